@@ -1,0 +1,38 @@
+// Welding and the edge buffer: built on the CPU once per mesh, read by the silhouette kernel.
+//
+// Contract:
+//  - weldPositions: merges vertices whose positions are bit-identical (glTF splits vertices at
+//    normal/UV seams; those copies share the exact position). Triangle order and winding are kept,
+//    so per-triangle data stays valid. Index-degenerate triangles are kept (they cast nothing).
+//  - buildEdgeBuffer: one GpuEdge per undirected edge {v0 < v1} of the welded mesh, with every
+//    triangle that uses it listed in edgeTris as (triangle << 1) | SVGEN_EDGE_REVERSED-if-it-runs-
+//    v1->v0. Boundary (1 triangle) and non-manifold (>= 3) edges are kept. Edges with v0 == v1 are
+//    dropped. Edge order is deterministic (sorted by (v0, v1)); each edge's triangles are sorted.
+//  - triFlags[t] has SVGEN_TRI_CLOSED when t's connected part (triangles linked through shared
+//    edges) is a closed 2-manifold: every edge of the part has exactly two triangles that traverse it
+//    in opposite directions, and no triangle of the part is index-degenerate.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "gpu_layout.h"
+#include "mesh.h"
+
+namespace svgen {
+
+struct EdgeBuffer {
+    std::vector<gpu::GpuEdge> edges;
+    std::vector<uint32_t> edgeTris;
+    std::vector<uint32_t> triFlags;  // one per triangle
+    uint32_t boundaryEdges = 0;
+    uint32_t nonManifoldEdges = 0;
+    uint32_t closedParts = 0;
+    uint32_t openParts = 0;
+};
+
+// Returns the welded mesh (positions deduplicated, indices remapped; colours kept).
+TriangleMesh weldPositions(const TriangleMesh& mesh);
+
+EdgeBuffer buildEdgeBuffer(const TriangleMesh& welded);
+
+}  // namespace svgen

@@ -1,0 +1,60 @@
+#include "camera.h"
+
+#include <cmath>
+
+namespace svgen {
+
+CameraBasis cameraBasis(const Camera& cam, int width, int height) {
+    CameraBasis b;
+    b.forward = glm::normalize(cam.target - cam.eye);
+    b.right = glm::normalize(glm::cross(b.forward, cam.up));
+    b.up = glm::cross(b.right, b.forward);
+    b.tanHalfY = std::tan(glm::radians(cam.fovYDegrees) * 0.5f);
+    b.tanHalfX = b.tanHalfY * float(width) / float(height);
+    return b;
+}
+
+glm::vec3 pixelRayDirection(const CameraBasis& b, int i, int j, int width, int height) {
+    const float sx = (2.0f * (float(i) + 0.5f) / float(width) - 1.0f) * b.tanHalfX;
+    const float sy = (1.0f - 2.0f * (float(j) + 0.5f) / float(height)) * b.tanHalfY;
+    return b.forward + sx * b.right + sy * b.up;
+}
+
+glm::mat4 viewMatrix(const Camera& cam) {
+    const glm::vec3 f = glm::normalize(cam.target - cam.eye);
+    const glm::vec3 r = glm::normalize(glm::cross(f, cam.up));
+    const glm::vec3 u = glm::cross(r, f);
+    glm::mat4 m(1.0f);
+    m[0][0] = r.x; m[1][0] = r.y; m[2][0] = r.z;
+    m[0][1] = u.x; m[1][1] = u.y; m[2][1] = u.z;
+    m[0][2] = -f.x; m[1][2] = -f.y; m[2][2] = -f.z;
+    m[3][0] = -glm::dot(r, cam.eye);
+    m[3][1] = -glm::dot(u, cam.eye);
+    m[3][2] = glm::dot(f, cam.eye);
+    return m;
+}
+
+glm::mat4 infiniteProjection(float fovYDegrees, float aspect, float n, float eps) {
+    const float t = 1.0f / std::tan(glm::radians(fovYDegrees) * 0.5f);
+    glm::mat4 p(0.0f);
+    p[0][0] = t / aspect;
+    p[1][1] = -t;
+    // z_clip = (1 - eps) * (-z_view - n), w_clip = -z_view: depth 0 at z = -n, 1 - eps at infinity.
+    p[2][2] = -(1.0f - eps);
+    p[3][2] = -(1.0f - eps) * n;
+    p[2][3] = -1.0f;
+    return p;
+}
+
+glm::mat4 finiteProjection(float fovYDegrees, float aspect, float n, float f) {
+    const float t = 1.0f / std::tan(glm::radians(fovYDegrees) * 0.5f);
+    glm::mat4 p(0.0f);
+    p[0][0] = t / aspect;
+    p[1][1] = -t;
+    p[2][2] = f / (n - f);
+    p[3][2] = n * f / (n - f);
+    p[2][3] = -1.0f;
+    return p;
+}
+
+}  // namespace svgen

@@ -1,0 +1,37 @@
+// Camera conventions shared by the rasterizer and the reference ray caster, so both sample the
+// same rays: pixel (i, j), row 0 at the top, samples the ray through (i + 0.5, j + 0.5).
+#pragma once
+#include <glm/glm.hpp>
+
+namespace svgen {
+
+struct Camera {
+    glm::vec3 eye{0.0f, 0.0f, 5.0f};
+    glm::vec3 target{0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float fovYDegrees = 45.0f;  // vertical
+    float nearDist = 0.1f;
+};
+
+struct CameraBasis {
+    glm::vec3 forward, right, up;  // orthonormal; right = forward x up
+    float tanHalfY, tanHalfX;
+};
+
+CameraBasis cameraBasis(const Camera& cam, int width, int height);
+
+// Unnormalised world-space direction of the primary ray through pixel (i, j)'s centre.
+glm::vec3 pixelRayDirection(const CameraBasis& basis, int i, int j, int width, int height);
+
+// Right-handed look-at view matrix.
+glm::mat4 viewMatrix(const Camera& cam);
+
+// Infinite far plane perspective (Everitt & Kilgard's Pinf) for Vulkan: depth 0 at the near plane,
+// approaching 1 - epsilon at infinity, so w = 0 vertices never hit the far clip plane. Clip-space y
+// is flipped so the image comes out upright in a Vulkan framebuffer (row 0 at the top).
+glm::mat4 infiniteProjection(float fovYDegrees, float aspect, float nearDist, float epsilon = 1.0f / 8388608.0f);
+
+// Conventional finite-far projection, same conventions (for comparisons and failure cases).
+glm::mat4 finiteProjection(float fovYDegrees, float aspect, float nearDist, float farDist);
+
+}  // namespace svgen

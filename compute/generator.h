@@ -1,0 +1,73 @@
+// GPU shadow-volume generator: per light, three compute dispatches recorded into the caller's
+// command buffer — facing (+ caps), silhouettes, finalize — that append volume triangles to an
+// index buffer and write the VkDrawIndexedIndirectCommand the stencil pass draws. No CPU
+// read-back sits between generation and drawing.
+//
+// Buffers (the input / temp / output split of Doom 3's shadow code):
+//   input  GeneratorMesh    positions (float, positionStride floats per vertex), triangles (3 uint
+//                           each), triFlags (1 uint each), edges (GpuEdge), edgeTris (uint refs);
+//                           built once per mesh (positions may change every frame).
+//   temp   facing           1 uint per triangle.
+//   output indices          indexCapacity uints; counters: GenCounters (draw command first).
+// Capacity: the worst case is known from the mesh (caps: 6 indices per open triangle, 3 per closed
+// one; sides: 6 per edge-triangle reference), but the initial buffer is smaller; when the kernels
+// need more they write nothing out of bounds, set counters.overflow and draw nothing, and the host
+// grows the buffer to counters.requiredIndices and records the frame again.
+#pragma once
+#include <glm/glm.hpp>
+
+#include "adjacency.h"
+#include "vk/buffer.h"
+
+namespace svgen {
+
+struct GeneratorMesh {
+    vk::Buffer positions;
+    vk::Buffer triangles;
+    vk::Buffer triFlags;
+    vk::Buffer edges;
+    vk::Buffer edgeTris;
+    uint32_t vertexCount = 0;
+    uint32_t triangleCount = 0;
+    uint32_t edgeCount = 0;
+    uint32_t positionStride = 3;
+    uint64_t worstCaseIndices = 0;
+};
+
+struct GeneratorOutput {
+    vk::Buffer facing;
+    vk::Buffer indices;
+    vk::Buffer counters;
+    uint32_t indexCapacity = 0;
+};
+
+struct VolumeGenerator {
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VkPipeline facing = VK_NULL_HANDLE;
+    VkPipeline silhouette = VK_NULL_HANDLE;
+    VkPipeline finalize = VK_NULL_HANDLE;
+};
+
+VolumeGenerator createVolumeGenerator(const vk::Device& dev);
+void destroyVolumeGenerator(const vk::Device& dev, VolumeGenerator& gen);
+
+// welded and edges must come from weldPositions / buildEdgeBuffer of the same mesh.
+GeneratorMesh uploadGeneratorMesh(vk::Context& ctx, const TriangleMesh& welded, const EdgeBuffer& edges);
+void destroyGeneratorMesh(const vk::Device& dev, GeneratorMesh& mesh);
+
+// The largest index count the kernels can ever ask for with the given flags.
+uint64_t worstCaseIndices(const TriangleMesh& welded, const EdgeBuffer& edges);
+// A first capacity: every cap plus room for a generous silhouette; at most the worst case.
+uint32_t initialIndexCapacity(const vk::Device& dev, const GeneratorMesh& mesh);
+// Throws VulkanError when capacity exceeds what one storage-buffer binding can address.
+GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh& mesh, uint32_t indexCapacity);
+void destroyGeneratorOutput(const vk::Device& dev, GeneratorOutput& out);
+
+// Records generation for one light. flags: SVGEN_GEN_CAPS (z-fail), SVGEN_GEN_OPEN_FORM.
+// Before: waits for earlier draws / copies that read out.indices or out.counters. After: the index
+// buffer and draw command are visible to index input and indirect reads.
+void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, const VolumeGenerator& gen, const GeneratorMesh& mesh,
+                    const GeneratorOutput& out, glm::vec4 light, uint32_t flags);
+
+}  // namespace svgen

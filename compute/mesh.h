@@ -1,0 +1,41 @@
+// Triangle soup in world space: the generator's and the reference caster's common input.
+// Contract: indices.size() is a multiple of 3, every index < positions.size(); a triangle's
+// front face is counter-clockwise (glTF convention). Triangles may be open, non-manifold or
+// degenerate; nothing here assumes a closed mesh.
+#pragma once
+#include <glm/glm.hpp>
+#include <cstdint>
+#include <vector>
+
+namespace svgen {
+
+struct Bounds {
+    glm::vec3 min{0.0f};
+    glm::vec3 max{0.0f};
+    bool empty() const { return max.x < min.x; }
+    glm::vec3 center() const { return 0.5f * (min + max); }
+    float radius() const { return 0.5f * glm::length(max - min); }
+};
+
+struct TriangleMesh {
+    std::vector<glm::vec3> positions;
+    std::vector<uint32_t> indices;
+    // Optional, one per triangle: linear RGB albedo (empty means a neutral grey).
+    std::vector<glm::vec3> triangleColors;
+
+    uint32_t triangleCount() const { return uint32_t(indices.size() / 3); }
+    Bounds bounds() const;
+    // Appends other, offsetting its indices. Colours are kept when either side has them.
+    void append(const TriangleMesh& other);
+};
+
+// A homogeneous light: point lights are (x, y, z, 1); a directional light whose rays travel
+// along d is the point at infinity it comes from, (-d, 0).
+struct Light {
+    glm::vec4 position{0.0f, 10.0f, 0.0f, 1.0f};
+    glm::vec3 color{1.0f};
+    static Light point(glm::vec3 p) { return {glm::vec4(p, 1.0f), glm::vec3(1.0f)}; }
+    static Light directional(glm::vec3 travel) { return {glm::vec4(-glm::normalize(travel), 0.0f), glm::vec3(1.0f)}; }
+};
+
+}  // namespace svgen

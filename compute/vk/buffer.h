@@ -1,0 +1,38 @@
+#pragma once
+#include <vulkan/vulkan.h>
+
+#include "context.h"
+
+namespace svgen::vk {
+
+struct Buffer {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkDeviceSize size = 0;
+    void* mapped = nullptr;  // non-null for host-visible buffers
+};
+
+enum class MemoryUse { DeviceLocal, HostVisible, Readback };
+
+Buffer createBuffer(const Device& dev, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use);
+void destroyBuffer(const Device& dev, Buffer& buffer);
+
+uint32_t findMemoryType(const Device& dev, uint32_t typeBits, VkMemoryPropertyFlags required,
+                        VkMemoryPropertyFlags preferred);
+
+// Copies bytes into a device-local buffer through a staging buffer (or directly when mapped).
+void uploadBuffer(Context& ctx, Buffer& dst, const void* data, VkDeviceSize size);
+
+struct Image {
+    VkImage image = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    VkExtent2D extent{};
+};
+
+Image createImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
+                  VkImageAspectFlags aspect);
+void destroyImage(const Device& dev, Image& image);
+
+}  // namespace svgen::vk

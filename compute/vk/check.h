@@ -1,0 +1,23 @@
+#pragma once
+#include <vulkan/vulkan.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace svgen::vk {
+
+struct VulkanError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+const char* resultName(VkResult r);
+[[noreturn]] void fail(VkResult r, const char* call, const char* file, int line);
+
+}  // namespace svgen::vk
+
+// Reports the failing call, its VkResult, file and line as a svgen::vk::VulkanError.
+#define VK_CHECK(call)                                                                 \
+    do {                                                                               \
+        VkResult vk_check_result_ = (call);                                            \
+        if (vk_check_result_ != VK_SUCCESS) ::svgen::vk::fail(vk_check_result_, #call, __FILE__, __LINE__); \
+    } while (0)

@@ -1,0 +1,258 @@
+// Instance and device creation for headless use: no surface, no swapchain. Device choice: a
+// named device (substring match) when asked, else the first discrete, integrated or virtual GPU,
+// else a CPU implementation (lavapipe).
+#include "context.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+
+namespace svgen::vk {
+namespace {
+
+const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+
+VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                              VkDebugUtilsMessageTypeFlagsEXT type,
+                                              const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+    auto* ctx = static_cast<Context*>(user);
+    if (severity < VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) return VK_FALSE;
+    // Drivers report through the same messenger (Mesa's SPIR-V front end warns that Invariant on
+    // gl_PerVertex members is "not allowed", though glslang always emits it so): those general
+    // warnings are not validation findings. Validation and performance warnings, and any error, count.
+    const bool counts = (type & (VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT)) ||
+                        severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    if (!counts) return VK_FALSE;
+    ctx->validationMessages.fetch_add(1);
+    std::lock_guard<std::mutex> lock(ctx->messageMutex);
+    if (ctx->messages.size() < 64) ctx->messages.emplace_back(data->pMessage ? data->pMessage : "");
+    return VK_FALSE;
+}
+
+bool hasLayer(const char* name) {
+    uint32_t n = 0;
+    vkEnumerateInstanceLayerProperties(&n, nullptr);
+    std::vector<VkLayerProperties> layers(n);
+    vkEnumerateInstanceLayerProperties(&n, layers.data());
+    return std::any_of(layers.begin(), layers.end(), [&](const VkLayerProperties& l) { return std::strcmp(l.layerName, name) == 0; });
+}
+
+bool hasDeviceExtension(VkPhysicalDevice pd, const char* name) {
+    uint32_t n = 0;
+    vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, nullptr);
+    std::vector<VkExtensionProperties> exts(n);
+    vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, exts.data());
+    return std::any_of(exts.begin(), exts.end(), [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
+}
+
+// Returns the queue family with graphics + compute, or UINT32_MAX.
+uint32_t findQueueFamily(VkPhysicalDevice pd) {
+    uint32_t n = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, nullptr);
+    std::vector<VkQueueFamilyProperties> families(n);
+    vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, families.data());
+    for (uint32_t i = 0; i < n; ++i) {
+        const VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
+        if ((families[i].queueFlags & need) == need) return i;
+    }
+    return UINT32_MAX;
+}
+
+std::string unsuitableReason(VkPhysicalDevice pd) {
+    VkPhysicalDeviceProperties props;
+    vkGetPhysicalDeviceProperties(pd, &props);
+    if (props.apiVersion < VK_API_VERSION_1_3) return "needs Vulkan 1.3";
+    if (!hasDeviceExtension(pd, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME)) return "lacks VK_KHR_push_descriptor";
+    if (findQueueFamily(pd) == UINT32_MAX) return "has no graphics+compute queue";
+    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
+    vkGetPhysicalDeviceFeatures2(pd, &f2);
+    if (!f13.dynamicRendering || !f13.synchronization2) return "lacks dynamicRendering/synchronization2";
+    if (!f2.features.geometryShader || !f2.features.independentBlend) return "lacks geometryShader/independentBlend";
+    return "";
+}
+
+int typeRank(VkPhysicalDeviceType t) {
+    switch (t) {
+        case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
+        case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 1;
+        case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+        case VK_PHYSICAL_DEVICE_TYPE_CPU: return 3;
+        default: return 4;
+    }
+}
+
+std::string lower(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return s;
+}
+
+void createInstance(Context& ctx, bool validation) {
+    VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+    app.pApplicationName = "svgen";
+    app.apiVersion = VK_API_VERSION_1_3;
+    std::vector<const char*> layers, extensions;
+    if (validation) {
+        if (!hasLayer(kValidationLayer))
+            throw VulkanError("validation requested but VK_LAYER_KHRONOS_validation is not installed (vulkan-validationlayers)");
+        layers.push_back(kValidationLayer);
+        extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    }
+    VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    info.pApplicationInfo = &app;
+    info.enabledLayerCount = uint32_t(layers.size());
+    info.ppEnabledLayerNames = layers.data();
+    info.enabledExtensionCount = uint32_t(extensions.size());
+    info.ppEnabledExtensionNames = extensions.data();
+    VK_CHECK(vkCreateInstance(&info, nullptr, &ctx.instance));
+    if (!validation) return;
+    VkDebugUtilsMessengerCreateInfoEXT m{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    m.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    m.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                    VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+    m.pfnUserCallback = onDebugMessage;
+    m.pUserData = &ctx;
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(ctx.instance, "vkCreateDebugUtilsMessengerEXT"));
+    if (!create) throw VulkanError("vkCreateDebugUtilsMessengerEXT unavailable");
+    VK_CHECK(create(ctx.instance, &m, nullptr, &ctx.messenger));
+}
+
+VkPhysicalDevice pickDevice(VkInstance instance, const std::string& wanted) {
+    uint32_t n = 0;
+    VK_CHECK(vkEnumeratePhysicalDevices(instance, &n, nullptr));
+    std::vector<VkPhysicalDevice> devices(n);
+    VK_CHECK(vkEnumeratePhysicalDevices(instance, &n, devices.data()));
+    VkPhysicalDevice best = VK_NULL_HANDLE;
+    int bestRank = 1 << 30;
+    std::string reasons;
+    for (VkPhysicalDevice pd : devices) {
+        VkPhysicalDeviceProperties props;
+        vkGetPhysicalDeviceProperties(pd, &props);
+        const std::string name = props.deviceName;
+        if (!wanted.empty() && lower(name).find(lower(wanted)) == std::string::npos) continue;
+        const std::string why = unsuitableReason(pd);
+        if (!why.empty()) {
+            reasons += "; " + name + " " + why;
+            continue;
+        }
+        const int rank = typeRank(props.deviceType);
+        if (rank < bestRank) best = pd, bestRank = rank;
+    }
+    if (best == VK_NULL_HANDLE) {
+        std::string msg = wanted.empty() ? "no suitable Vulkan device" : "no suitable Vulkan device matches '" + wanted + "'";
+        throw VulkanError(msg + (reasons.empty() ? std::string(" (found ") + std::to_string(n) + " devices)" : reasons));
+    }
+    return best;
+}
+
+void createDevice(Context& ctx) {
+    Device& d = ctx.dev;
+    d.queueFamily = findQueueFamily(d.physical);
+    vkGetPhysicalDeviceProperties(d.physical, &d.properties);
+    vkGetPhysicalDeviceMemoryProperties(d.physical, &d.memory);
+    const float priority = 1.0f;
+    VkDeviceQueueCreateInfo q{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+    q.queueFamilyIndex = d.queueFamily;
+    q.queueCount = 1;
+    q.pQueuePriorities = &priority;
+    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    f13.dynamicRendering = VK_TRUE;
+    f13.synchronization2 = VK_TRUE;
+    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
+    f2.features.geometryShader = VK_TRUE;
+    f2.features.independentBlend = VK_TRUE;
+    const char* extensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+    VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};
+    info.queueCreateInfoCount = 1;
+    info.pQueueCreateInfos = &q;
+    info.enabledExtensionCount = 1;
+    info.ppEnabledExtensionNames = extensions;
+    VK_CHECK(vkCreateDevice(d.physical, &info, nullptr, &d.device));
+    vkGetDeviceQueue(d.device, d.queueFamily, 0, &d.queue);
+    d.cmdPushDescriptorSet = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
+        vkGetDeviceProcAddr(d.device, "vkCmdPushDescriptorSetKHR"));
+    if (!d.cmdPushDescriptorSet) throw VulkanError("vkCmdPushDescriptorSetKHR unavailable");
+}
+
+}  // namespace
+
+void createContext(Context& ctx, const ContextOptions& options) {
+    createInstance(ctx, options.validation);
+    ctx.dev.physical = pickDevice(ctx.instance, options.deviceName);
+    createDevice(ctx);
+    VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    pool.queueFamilyIndex = ctx.dev.queueFamily;
+    VK_CHECK(vkCreateCommandPool(ctx.dev.device, &pool, nullptr, &ctx.commandPool));
+}
+
+void destroyContext(Context& ctx) {
+    if (ctx.dev.device) {
+        vkDeviceWaitIdle(ctx.dev.device);
+        if (ctx.commandPool) vkDestroyCommandPool(ctx.dev.device, ctx.commandPool, nullptr);
+        vkDestroyDevice(ctx.dev.device, nullptr);
+    }
+    if (ctx.messenger) {
+        auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+            vkGetInstanceProcAddr(ctx.instance, "vkDestroyDebugUtilsMessengerEXT"));
+        if (destroy) destroy(ctx.instance, ctx.messenger, nullptr);
+    }
+    if (ctx.instance) vkDestroyInstance(ctx.instance, nullptr);
+    ctx.commandPool = VK_NULL_HANDLE;
+    ctx.dev = Device{};
+    ctx.messenger = VK_NULL_HANDLE;
+    ctx.instance = VK_NULL_HANDLE;
+}
+
+std::vector<std::string> listDevices() {
+    VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+    app.apiVersion = VK_API_VERSION_1_3;
+    VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    info.pApplicationInfo = &app;
+    VkInstance instance;
+    std::vector<std::string> names;
+    if (vkCreateInstance(&info, nullptr, &instance) != VK_SUCCESS) return names;
+    uint32_t n = 0;
+    vkEnumeratePhysicalDevices(instance, &n, nullptr);
+    std::vector<VkPhysicalDevice> devices(n);
+    vkEnumeratePhysicalDevices(instance, &n, devices.data());
+    for (VkPhysicalDevice pd : devices) {
+        VkPhysicalDeviceProperties props;
+        vkGetPhysicalDeviceProperties(pd, &props);
+        const std::string why = unsuitableReason(pd);
+        names.push_back(std::string(props.deviceName) + (why.empty() ? "" : " (unsuitable: " + why + ")"));
+    }
+    vkDestroyInstance(instance, nullptr);
+    return names;
+}
+
+VkCommandBuffer beginOneShot(Context& ctx) {
+    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    alloc.commandPool = ctx.commandPool;
+    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    alloc.commandBufferCount = 1;
+    VkCommandBuffer cmd;
+    VK_CHECK(vkAllocateCommandBuffers(ctx.dev.device, &alloc, &cmd));
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+    return cmd;
+}
+
+void submitAndWait(Context& ctx, VkCommandBuffer cmd) {
+    VK_CHECK(vkEndCommandBuffer(cmd));
+    VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VkFence fence;
+    VK_CHECK(vkCreateFence(ctx.dev.device, &fi, nullptr, &fence));
+    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    submit.commandBufferCount = 1;
+    submit.pCommandBuffers = &cmd;
+    VkResult r = vkQueueSubmit(ctx.dev.queue, 1, &submit, fence);
+    if (r == VK_SUCCESS) r = vkWaitForFences(ctx.dev.device, 1, &fence, VK_TRUE, UINT64_MAX);
+    vkDestroyFence(ctx.dev.device, fence, nullptr);
+    vkFreeCommandBuffers(ctx.dev.device, ctx.commandPool, 1, &cmd);
+    VK_CHECK(r);
+}
+
+}  // namespace svgen::vk

@@ -1,0 +1,37 @@
+// Graphics pipelines of a frame (dynamic rendering, two colour attachments: shaded colour and the
+// current light's mask, plus depth/stencil). All of them run shaders/volume.vert, so the depth
+// pre-pass, near caps and light pass share one transform (invariant gl_Position):
+//   prepass     depth LESS + write, ambient colour                 (cull none: open meshes)
+//   stencilZFail  depth LESS, no writes; depth fail: back +1, front -1 (wrapping, two-sided)
+//   stencilZPass  depth LESS, no writes; depth pass: front +1, back -1
+//   maskBase    depth EQUAL: visible surface -> mask 0
+//   light       depth EQUAL, stencil == 0: additive Lambert, mask 255 where it faces the light
+#pragma once
+#include <vulkan/vulkan.h>
+
+#include "../compute/vk/context.h"
+
+namespace svgen {
+
+struct RasterFormats {
+    VkFormat color = VK_FORMAT_R8G8B8A8_SRGB;
+    VkFormat mask = VK_FORMAT_R8_UNORM;
+    VkFormat depthStencil = VK_FORMAT_D32_SFLOAT_S8_UINT;
+};
+
+struct RasterPipelines {
+    RasterFormats formats;
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;  // 0 positions, 1 triangles, 2 colours
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VkPipeline prepass = VK_NULL_HANDLE;
+    VkPipeline stencilZFail = VK_NULL_HANDLE;
+    VkPipeline stencilZPass = VK_NULL_HANDLE;
+    VkPipeline maskBase = VK_NULL_HANDLE;
+    VkPipeline light = VK_NULL_HANDLE;
+};
+
+RasterFormats chooseFormats(const vk::Device& dev);
+RasterPipelines createRasterPipelines(const vk::Device& dev);
+void destroyRasterPipelines(const vk::Device& dev, RasterPipelines& p);
+
+}  // namespace svgen

@@ -1,0 +1,381 @@
+#include "renderer.h"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+#include "../compute/vk/barrier.h"
+#include "../compute/vk/pipeline.h"
+
+namespace svgen {
+namespace {
+
+constexpr uint32_t kMaxRegenerations = 4;
+
+struct Targets {
+    vk::Image color, mask, depth;
+    vk::Buffer colorReadback, maskReadback, counterReadback;
+};
+
+Targets createTargets(const vk::Device& dev, const RasterFormats& f, VkExtent2D extent, size_t lights) {
+    Targets t;
+    const VkImageUsageFlags att = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    t.color = vk::createImage(dev, extent, f.color, att, VK_IMAGE_ASPECT_COLOR_BIT);
+    t.mask = vk::createImage(dev, extent, f.mask, att, VK_IMAGE_ASPECT_COLOR_BIT);
+    t.depth = vk::createImage(dev, extent, f.depthStencil, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                              VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT);
+    const VkDeviceSize pixels = VkDeviceSize(extent.width) * extent.height;
+    t.colorReadback = vk::createBuffer(dev, pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
+    t.maskReadback = vk::createBuffer(dev, pixels * lights, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
+    t.counterReadback = vk::createBuffer(dev, sizeof(gpu::GenCounters) * lights, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                         vk::MemoryUse::Readback);
+    return t;
+}
+
+void destroyTargets(const vk::Device& dev, Targets& t) {
+    for (vk::Image* i : {&t.color, &t.mask, &t.depth}) vk::destroyImage(dev, *i);
+    for (vk::Buffer* b : {&t.colorReadback, &t.maskReadback, &t.counterReadback}) vk::destroyBuffer(dev, *b);
+}
+
+VkRenderingAttachmentInfo attachment(VkImageView view, VkImageLayout layout, VkAttachmentLoadOp load,
+                                     VkClearValue clear) {
+    VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    a.imageView = view;
+    a.imageLayout = layout;
+    a.loadOp = load;
+    a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    a.clearValue = clear;
+    return a;
+}
+
+struct RenderingLoads {
+    VkAttachmentLoadOp color, mask, depth, stencil;
+};
+
+void beginRendering(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, RenderingLoads loads) {
+    VkClearValue background{}, maskEmpty{}, depthFar{};
+    background.color = {{0.02f, 0.022f, 0.028f, 1.0f}};
+    maskEmpty.color.float32[0] = float(kMaskEmpty) / 255.0f;
+    depthFar.depthStencil = {1.0f, 0};
+    VkRenderingAttachmentInfo colors[2] = {
+        attachment(t.color.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, loads.color, background),
+        attachment(t.mask.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, loads.mask, maskEmpty)};
+    VkRenderingAttachmentInfo depth =
+        attachment(t.depth.view, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, loads.depth, depthFar);
+    VkRenderingAttachmentInfo stencil =
+        attachment(t.depth.view, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, loads.stencil, depthFar);
+    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    info.renderArea = {{0, 0}, extent};
+    info.layerCount = 1;
+    info.colorAttachmentCount = 2;
+    info.pColorAttachments = colors;
+    info.pDepthAttachment = &depth;
+    info.pStencilAttachment = &stencil;
+    vkCmdBeginRendering(cmd, &info);
+    VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+    VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+void copyImageToBuffer(VkCommandBuffer cmd, const vk::Image& img, const vk::Buffer& dst, VkDeviceSize offset) {
+    VkBufferImageCopy region{};
+    region.bufferOffset = offset;
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {img.extent.width, img.extent.height, 1};
+    vkCmdCopyImageToBuffer(cmd, img.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst.buffer, 1, &region);
+}
+
+void toAttachment(VkCommandBuffer cmd, const vk::Image& img, VkImageLayout from) {
+    vk::imageBarrier(cmd, img.image, VK_IMAGE_ASPECT_COLOR_BIT, from, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+}
+
+void toTransferSource(VkCommandBuffer cmd, const vk::Image& img) {
+    vk::imageBarrier(cmd, img.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+}
+
+struct FrameContext {
+    Renderer& r;
+    const SceneGPU& scene;
+    const FrameSettings& settings;
+    const Targets& targets;
+    VkExtent2D extent;
+    glm::mat4 viewProj;
+};
+
+void pushRaster(const FrameContext& f, VkCommandBuffer cmd, glm::vec4 light, glm::vec4 lightColor) {
+    gpu::RasterParams p{};
+    std::memcpy(p.viewProj.m, &f.viewProj[0][0], sizeof(p.viewProj.m));
+    p.light = {light.x, light.y, light.z, light.w};
+    p.lightColor = {lightColor.x, lightColor.y, lightColor.z, lightColor.w};
+    p.eye = {f.settings.camera.eye.x, f.settings.camera.eye.y, f.settings.camera.eye.z, 1.0f};
+    p.positionStride = f.scene.mesh.positionStride;
+    const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    vkCmdPushConstants(cmd, f.r.pipelines.layout, stages, 0, sizeof(p), &p);
+    const auto whole = [](const vk::Buffer& b) { return VkDescriptorBufferInfo{b.buffer, 0, VK_WHOLE_SIZE}; };
+    vk::pushStorageBuffers(f.r.ctx->dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, f.r.pipelines.layout,
+                           {whole(f.scene.mesh.positions), whole(f.scene.mesh.triangles), whole(f.scene.colors)});
+}
+
+void drawMesh(const FrameContext& f, VkCommandBuffer cmd, VkPipeline pipeline) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdBindIndexBuffer(cmd, f.scene.mesh.triangles.buffer, 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, f.scene.mesh.triangleCount * 3, 1, 0, 0, 0);
+}
+
+void timestamp(const FrameContext& f, VkCommandBuffer cmd, uint32_t query) {
+    if (f.r.timestamps) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, f.r.timestamps, query);
+}
+
+void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
+    const Light& light = f.settings.lights[l];
+    const bool zfail = f.settings.method == ShadowMethod::ZFail;
+    uint32_t flags = zfail ? gpu::SVGEN_GEN_CAPS : 0u;
+    if (f.settings.openForm) flags |= gpu::SVGEN_GEN_OPEN_FORM;
+    const uint32_t q = 2 + 3 * uint32_t(l);
+
+    recordGenerate(cmd, f.r.ctx->dev, f.r.generator, f.scene.mesh, f.r.output, light.position, flags);
+    timestamp(f, cmd, q);
+
+    beginRendering(cmd, f.targets, f.extent,
+                   {VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_CLEAR});
+    pushRaster(f, cmd, light.position, glm::vec4(light.color, 0.0f));
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, zfail ? f.r.pipelines.stencilZFail : f.r.pipelines.stencilZPass);
+    vkCmdBindIndexBuffer(cmd, f.r.output.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexedIndirect(cmd, f.r.output.counters.buffer, 0, 1, sizeof(VkDrawIndexedIndirectCommand));
+    timestamp(f, cmd, q + 1);
+    drawMesh(f, cmd, f.r.pipelines.maskBase);
+    drawMesh(f, cmd, f.r.pipelines.light);
+    vkCmdEndRendering(cmd);
+    timestamp(f, cmd, q + 2);
+
+    VkBufferCopy counters{0, sizeof(gpu::GenCounters) * l, sizeof(gpu::GenCounters)};
+    vkCmdCopyBuffer(cmd, f.r.output.counters.buffer, f.targets.counterReadback.buffer, 1, &counters);
+    toTransferSource(cmd, f.targets.mask);
+    copyImageToBuffer(cmd, f.targets.mask, f.targets.maskReadback, VkDeviceSize(f.extent.width) * f.extent.height * l);
+    toAttachment(cmd, f.targets.mask, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+}
+
+void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
+    if (f.r.timestamps) vkCmdResetQueryPool(cmd, f.r.timestamps, 0, f.r.timestampCount);
+    const VkPipelineStageFlags2 none = VK_PIPELINE_STAGE_2_NONE;
+    for (const vk::Image* img : {&f.targets.color, &f.targets.mask})
+        vk::imageBarrier(cmd, img->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, none, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+    vk::imageBarrier(cmd, f.targets.depth.image, VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT,
+                     VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, none, 0,
+                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+    timestamp(f, cmd, 0);
+    beginRendering(cmd, f.targets, f.extent,
+                   {VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR});
+    pushRaster(f, cmd, glm::vec4(0.0f), glm::vec4(0.0f, 0.0f, 0.0f, f.settings.ambient));
+    drawMesh(f, cmd, f.r.pipelines.prepass);
+    vkCmdEndRendering(cmd);
+    timestamp(f, cmd, 1);
+
+    for (size_t l = 0; l < f.settings.lights.size(); ++l) {
+        // The next rendering loads depth/colour the previous one stored.
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT,
+                          VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
+                              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+        recordLight(f, cmd, l);
+    }
+    toTransferSource(cmd, f.targets.color);
+    copyImageToBuffer(cmd, f.targets.color, f.targets.colorReadback, 0);
+    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                      VK_ACCESS_2_HOST_READ_BIT);
+}
+
+void ensureOutput(Renderer& r, const GeneratorMesh& mesh, uint32_t capacity) {
+    if (r.outputFor == &mesh && r.output.indexCapacity >= capacity) return;
+    if (r.output.indices.buffer) destroyGeneratorOutput(r.ctx->dev, r.output);
+    r.output = createGeneratorOutput(r.ctx->dev, mesh, capacity);
+    r.outputFor = &mesh;
+}
+
+void ensureTimestamps(Renderer& r, uint32_t count) {
+    if (r.timestampCount >= count) return;
+    if (r.timestamps) vkDestroyQueryPool(r.ctx->dev.device, r.timestamps, nullptr);
+    r.timestamps = VK_NULL_HANDLE;
+    r.timestampCount = 0;
+    uint32_t n = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(r.ctx->dev.physical, &n, nullptr);
+    std::vector<VkQueueFamilyProperties> families(n);
+    vkGetPhysicalDeviceQueueFamilyProperties(r.ctx->dev.physical, &n, families.data());
+    if (families[r.ctx->dev.queueFamily].timestampValidBits == 0) return;
+    VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    info.queryCount = count;
+    VK_CHECK(vkCreateQueryPool(r.ctx->dev.device, &info, nullptr, &r.timestamps));
+    r.timestampCount = count;
+}
+
+void readTimings(const Renderer& r, FrameResult& out) {
+    if (!r.timestamps) return;
+    const uint32_t count = 2 + 3 * uint32_t(out.lights.size());
+    std::vector<uint64_t> t(count);
+    VK_CHECK(vkGetQueryPoolResults(r.ctx->dev.device, r.timestamps, 0, count, count * 8, t.data(), 8,
+                                   VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    const double ms = r.ctx->dev.properties.limits.timestampPeriod * 1e-6;
+    out.prepassMs = double(t[1] - t[0]) * ms;
+    for (size_t l = 0; l < out.lights.size(); ++l) {
+        const uint32_t q = 2 + 3 * uint32_t(l);
+        out.lights[l].generateMs = double(t[q] - t[q - 1]) * ms;
+        out.lights[l].stencilMs = double(t[q + 1] - t[q]) * ms;
+        out.lights[l].shadeMs = double(t[q + 2] - t[q + 1]) * ms;
+    }
+}
+
+Image8 imageFrom(const vk::Buffer& b, VkDeviceSize offset, int w, int h, int channels) {
+    Image8 img;
+    img.width = w;
+    img.height = h;
+    img.channels = channels;
+    img.pixels.resize(size_t(w) * h * channels);
+    std::memcpy(img.pixels.data(), static_cast<const uint8_t*>(b.mapped) + offset, img.pixels.size());
+    return img;
+}
+
+void validate(const FrameSettings& s) {
+    if (s.width <= 0 || s.height <= 0 || s.width > 16384 || s.height > 16384)
+        throw std::invalid_argument("image size must be between 1 and 16384 pixels");
+    if (s.lights.empty()) throw std::invalid_argument("at least one light is needed");
+    if (s.lights.size() > gpu::SVGEN_MAX_LIGHTS)
+        throw std::invalid_argument("at most " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " lights");
+    if (!(s.camera.nearDist > 0.0f)) throw std::invalid_argument("near distance must be positive");
+    if (glm::length(s.camera.target - s.camera.eye) <= 0.0f) throw std::invalid_argument("eye and target coincide");
+    if (glm::length(glm::cross(s.camera.target - s.camera.eye, s.camera.up)) <= 0.0f)
+        throw std::invalid_argument("up is parallel to the view direction");
+    if (!(s.camera.fovYDegrees > 0.0f && s.camera.fovYDegrees < 180.0f))
+        throw std::invalid_argument("fov must be between 0 and 180 degrees");
+}
+
+}  // namespace
+
+glm::mat4 frameViewProjection(const FrameSettings& s) {
+    return infiniteProjection(s.camera.fovYDegrees, float(s.width) / float(s.height), s.camera.nearDist) *
+           viewMatrix(s.camera);
+}
+
+SceneGPU uploadScene(vk::Context& ctx, const TriangleMesh& welded, const EdgeBuffer& edges) {
+    SceneGPU s;
+    s.mesh = uploadGeneratorMesh(ctx, welded, edges);
+    std::vector<float> colors(3 * size_t(welded.triangleCount()), 0.7f);
+    for (size_t t = 0; t < welded.triangleColors.size() && t < welded.triangleCount(); ++t)
+        std::memcpy(&colors[3 * t], &welded.triangleColors[t], 12);
+    s.colors = vk::createBuffer(ctx.dev, std::max<size_t>(colors.size() * 4, 4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                vk::MemoryUse::DeviceLocal);
+    vk::uploadBuffer(ctx, s.colors, colors.data(), colors.size() * 4);
+    return s;
+}
+
+void destroyScene(const vk::Device& dev, SceneGPU& s) {
+    destroyGeneratorMesh(dev, s.mesh);
+    vk::destroyBuffer(dev, s.colors);
+}
+
+Renderer createRenderer(vk::Context& ctx) {
+    Renderer r;
+    r.ctx = &ctx;
+    r.pipelines = createRasterPipelines(ctx.dev);
+    r.generator = createVolumeGenerator(ctx.dev);
+    return r;
+}
+
+void destroyRenderer(Renderer& r) {
+    if (!r.ctx) return;
+    const vk::Device& dev = r.ctx->dev;
+    vkDeviceWaitIdle(dev.device);
+    if (r.output.indices.buffer) destroyGeneratorOutput(dev, r.output);
+    if (r.timestamps) vkDestroyQueryPool(dev.device, r.timestamps, nullptr);
+    destroyVolumeGenerator(dev, r.generator);
+    destroyRasterPipelines(dev, r.pipelines);
+    r = Renderer{};
+}
+
+FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings& settings) {
+    validate(settings);
+    const VkExtent2D extent{uint32_t(settings.width), uint32_t(settings.height)};
+    const size_t lights = settings.lights.size();
+    ensureTimestamps(r, 2 + 3 * uint32_t(lights));
+    uint32_t capacity = r.requestedCapacity ? r.requestedCapacity : initialIndexCapacity(r.ctx->dev, scene.mesh);
+    Targets targets = createTargets(r.ctx->dev, r.pipelines.formats, extent, lights);
+    FrameResult out;
+    try {
+        for (;;) {
+            ensureOutput(r, scene.mesh, capacity);
+            FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings)};
+            VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
+            recordFrame(f, cmd);
+            vk::submitAndWait(*r.ctx, cmd);
+            const auto* counters = static_cast<const gpu::GenCounters*>(targets.counterReadback.mapped);
+            uint32_t required = 0;
+            bool overflow = false;
+            for (size_t l = 0; l < lights; ++l) {
+                overflow |= counters[l].overflow != 0;
+                required = std::max(required, counters[l].requiredIndices);
+            }
+            if (!overflow || out.regenerations >= kMaxRegenerations) {
+                if (overflow) throw vk::VulkanError("shadow volume buffer still overflowing after regeneration");
+                out.lights.resize(lights);
+                for (size_t l = 0; l < lights; ++l) {
+                    out.lights[l].silhouetteEdges = counters[l].silhouetteEdges;
+                    out.lights[l].sideTriangles = counters[l].sideTriangles;
+                    out.lights[l].capTriangles = counters[l].capTriangles;
+                    out.lights[l].indices = counters[l].indexCount;
+                }
+                break;
+            }
+            ++out.regenerations;
+            const uint64_t grown = std::min<uint64_t>(uint64_t(required) + required / 4, scene.mesh.worstCaseIndices);
+            capacity = uint32_t(std::max<uint64_t>(grown, required));
+        }
+        readTimings(r, out);
+        out.indexCapacity = r.output.indexCapacity;
+        out.color = imageFrom(targets.colorReadback, 0, settings.width, settings.height, 4);
+        for (size_t l = 0; l < lights; ++l)
+            out.masks.push_back(imageFrom(targets.maskReadback, VkDeviceSize(settings.width) * settings.height * l,
+                                          settings.width, settings.height, 1));
+    } catch (...) {
+        vkDeviceWaitIdle(r.ctx->dev.device);
+        destroyTargets(r.ctx->dev, targets);
+        throw;
+    }
+    destroyTargets(r.ctx->dev, targets);
+    return out;
+}
+
+std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, glm::vec4 light, uint32_t flags,
+                                          gpu::GenCounters& counters) {
+    ensureOutput(r, scene.mesh, r.requestedCapacity ? r.requestedCapacity : initialIndexCapacity(r.ctx->dev, scene.mesh));
+    const VkDeviceSize bytes = 4ull * r.output.indexCapacity;
+    vk::Buffer indices = vk::createBuffer(r.ctx->dev, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
+    vk::Buffer counterBuf =
+        vk::createBuffer(r.ctx->dev, sizeof(gpu::GenCounters), VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
+    VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
+    recordGenerate(cmd, r.ctx->dev, r.generator, scene.mesh, r.output, light, flags);
+    VkBufferCopy all{0, 0, bytes};
+    vkCmdCopyBuffer(cmd, r.output.indices.buffer, indices.buffer, 1, &all);
+    VkBufferCopy c{0, 0, sizeof(gpu::GenCounters)};
+    vkCmdCopyBuffer(cmd, r.output.counters.buffer, counterBuf.buffer, 1, &c);
+    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                      VK_ACCESS_2_HOST_READ_BIT);
+    vk::submitAndWait(*r.ctx, cmd);
+    std::memcpy(&counters, counterBuf.mapped, sizeof(counters));
+    std::vector<uint32_t> out(std::min(counters.indexCount, r.output.indexCapacity));
+    std::memcpy(out.data(), indices.mapped, out.size() * 4);
+    vk::destroyBuffer(r.ctx->dev, indices);
+    vk::destroyBuffer(r.ctx->dev, counterBuf);
+    return out;
+}
+
+}  // namespace svgen

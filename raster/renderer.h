@@ -1,0 +1,84 @@
+// One frame: depth pre-pass with ambient, then per light: generate volumes on the GPU, count
+// them into the stencil buffer (z-fail with Pinf, or z-pass), add the light where the count is
+// zero and write the light's mask; finally read colour and masks back.
+//
+// Robustness (Everitt & Kilgard's requirements): Pinf projection and w = 0 far vertices so z-fail
+// volumes never clip; one vertex shader with invariant gl_Position for pre-pass, caps and light
+// pass; depth LESS in the stencil pass (a cap coinciding with its own surface counts as behind
+// it), EQUAL in the light pass; wrapping 8-bit stencil, so counts are exact modulo 256 — 256
+// overlapping volume layers along one ray wrap to zero (documented limit).
+#pragma once
+#include <vector>
+
+#include "../compute/camera.h"
+#include "../compute/generator.h"
+#include "image.h"
+#include "passes.h"
+
+namespace svgen {
+
+enum class ShadowMethod { ZFail, ZPass };
+
+struct FrameSettings {
+    int width = 640;
+    int height = 480;
+    Camera camera;
+    std::vector<Light> lights;
+    ShadowMethod method = ShadowMethod::ZFail;
+    float ambient = 0.12f;
+    bool openForm = false;  // every triangle casts, also in closed parts
+};
+
+struct LightStats {
+    uint32_t silhouetteEdges = 0;
+    uint32_t sideTriangles = 0;
+    uint32_t capTriangles = 0;
+    uint32_t indices = 0;
+    double generateMs = -1.0;  // GPU timestamps; negative when the device has none
+    double stencilMs = -1.0;
+    double shadeMs = -1.0;
+};
+
+struct FrameResult {
+    Image8 color;               // RGBA, sRGB-encoded
+    std::vector<Image8> masks;  // one per light, the mask contract
+    std::vector<LightStats> lights;
+    double prepassMs = -1.0;
+    uint32_t regenerations = 0;  // frames re-recorded after an index-buffer overflow
+    uint32_t indexCapacity = 0;  // capacity the final frame ran with
+};
+
+struct SceneGPU {
+    GeneratorMesh mesh;
+    vk::Buffer colors;  // 3 floats per triangle
+};
+
+SceneGPU uploadScene(vk::Context& ctx, const TriangleMesh& welded, const EdgeBuffer& edges);
+void destroyScene(const vk::Device& dev, SceneGPU& scene);
+
+struct Renderer {
+    vk::Context* ctx = nullptr;
+    RasterPipelines pipelines;
+    VolumeGenerator generator;
+    GeneratorOutput output;
+    const GeneratorMesh* outputFor = nullptr;
+    uint32_t requestedCapacity = 0;  // 0: initialIndexCapacity of the mesh
+    VkQueryPool timestamps = VK_NULL_HANDLE;
+    uint32_t timestampCount = 0;
+};
+
+Renderer createRenderer(vk::Context& ctx);
+void destroyRenderer(Renderer& r);
+
+// Throws VulkanError on device failures; invalid settings (no lights, zero size) throw
+// std::invalid_argument.
+FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings& settings);
+
+// Generation alone, once, read back for tests: the index stream and the counters (no regeneration:
+// on overflow the stream is empty and counters.overflow is set).
+std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, glm::vec4 light, uint32_t flags,
+                                          gpu::GenCounters& counters);
+
+glm::mat4 frameViewProjection(const FrameSettings& settings);
+
+}  // namespace svgen

@@ -1,0 +1,102 @@
+#include "cli_options.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "procedural.h"
+
+namespace svgen::cli {
+
+void addViewOptions(CLI::App& app, ViewOptions& o) {
+    app.add_option("scene", o.scene, "glTF 2.0 scene (.gltf or .glb), or builtin:NAME")->required();
+    app.add_option("--width", o.width, "image width in pixels")->check(CLI::Range(1, 16384));
+    app.add_option("--height", o.height, "image height in pixels")->check(CLI::Range(1, 16384));
+    app.add_option("--eye", o.eye, "camera position X,Y,Z");
+    app.add_option("--target", o.target, "point the camera looks at X,Y,Z");
+    app.add_option("--up", o.up, "camera up vector X,Y,Z");
+    app.add_option("--fov", o.fov, "vertical field of view in degrees");
+    app.add_option("--near", o.nearDist, "near plane distance");
+    app.add_option("--light", o.lights, "point:X,Y,Z (position) or dir:X,Y,Z (direction the rays travel); repeatable");
+    app.add_option("--device", o.device, "Vulkan device name (substring); default: a GPU if present, else lavapipe");
+}
+
+glm::vec3 parseVec3(const std::string& text, const std::string& flag) {
+    glm::vec3 v;
+    std::istringstream in(text);
+    char c1 = 0, c2 = 0;
+    std::string rest;
+    if (!(in >> v.x >> c1 >> v.y >> c2 >> v.z) || c1 != ',' || c2 != ',' || (in >> rest))
+        throw UsageError(flag + " expects X,Y,Z (three comma-separated numbers), got '" + text + "'");
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+        throw UsageError(flag + " has a non-finite component: '" + text + "'");
+    return v;
+}
+
+Light parseLight(const std::string& text) {
+    const size_t colon = text.find(':');
+    const std::string kind = colon == std::string::npos ? "" : text.substr(0, colon);
+    if (kind != "point" && kind != "dir")
+        throw UsageError("--light expects point:X,Y,Z or dir:X,Y,Z, got '" + text + "'");
+    const glm::vec3 v = parseVec3(text.substr(colon + 1), "--light " + kind);
+    if (kind == "point") return Light::point(v);
+    if (glm::length(v) == 0.0f) throw UsageError("--light dir: direction must not be zero");
+    return Light::directional(v);
+}
+
+Scene loadScene(const std::string& spec) {
+    Scene scene;
+    const std::string builtin = "builtin:";
+    if (spec.compare(0, builtin.size(), builtin) == 0) {
+        try {
+            scene.mesh = procedural::sampleScene(spec.substr(builtin.size()));
+        } catch (const std::invalid_argument&) {
+            std::string names;
+            for (const std::string& n : procedural::sampleSceneNames()) names += (names.empty() ? "" : ", ") + n;
+            throw UsageError("unknown built-in scene '" + spec.substr(builtin.size()) + "' (known: " + names + ")");
+        }
+        return scene;
+    }
+    std::string error;
+    if (!loadGltf(spec, scene, error)) throw UsageError(error);
+    return scene;
+}
+
+Camera resolveCamera(const ViewOptions& o, const Bounds& bounds) {
+    Camera cam = frameBounds(bounds, float(o.width) / float(o.height));
+    const bool placed = o.eye || o.target;
+    if (o.eye) cam.eye = parseVec3(*o.eye, "--eye");
+    if (o.target) cam.target = parseVec3(*o.target, "--target");
+    if (o.up) cam.up = parseVec3(*o.up, "--up");
+    if (o.fov) cam.fovYDegrees = *o.fov;
+    if (placed && !o.nearDist) {
+        // Near plane from the scene's extent along the new view: the default framing's choice no longer holds.
+        const float dist = glm::length(bounds.center() - cam.eye);
+        cam.nearDist = std::max(1e-4f * std::max(dist, bounds.radius()), std::min(0.05f * bounds.radius(), dist - bounds.radius()));
+        if (!(cam.nearDist > 0.0f)) cam.nearDist = 1e-3f * std::max(1.0f, bounds.radius());
+    }
+    if (o.nearDist) cam.nearDist = *o.nearDist;
+    if (!(cam.fovYDegrees > 0.0f && cam.fovYDegrees < 180.0f)) throw UsageError("--fov must be between 0 and 180 degrees");
+    if (!(cam.nearDist > 0.0f) || !std::isfinite(cam.nearDist)) throw UsageError("--near must be a positive distance");
+    const glm::vec3 view = cam.target - cam.eye;
+    if (glm::length(view) == 0.0f) throw UsageError("--eye and --target must differ");
+    if (glm::length(glm::cross(glm::normalize(view), cam.up)) < 1e-6f) throw UsageError("--up must not be parallel to the view direction");
+    return cam;
+}
+
+std::vector<Light> resolveLights(const ViewOptions& o, const Bounds& bounds) {
+    std::vector<Light> lights;
+    for (const std::string& l : o.lights) lights.push_back(parseLight(l));
+    if (lights.empty()) lights.push_back(defaultLight(bounds));
+    return lights;
+}
+
+std::string maskPath(const std::string& base, size_t light, size_t count) {
+    if (count <= 1) return base;
+    const size_t slash = base.find_last_of('/');
+    const size_t dot = base.find_last_of('.');
+    const bool hasExt = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+    const std::string suffix = "_L" + std::to_string(light);
+    return hasExt ? base.substr(0, dot) + suffix + base.substr(dot) : base + suffix;
+}
+
+}  // namespace svgen::cli

@@ -1,0 +1,43 @@
+// Command-line flags shared by `svgen render` and `svgen reference`: scene, camera, lights, size.
+#pragma once
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene.h"
+
+namespace svgen::cli {
+
+struct ViewOptions {
+    std::string scene;
+    int width = 640;
+    int height = 480;
+    std::optional<std::string> eye, target, up;
+    std::optional<float> fov, nearDist;
+    std::vector<std::string> lights;  // "point:X,Y,Z" or "dir:X,Y,Z"
+    std::string device;
+};
+
+// A usage problem the user can fix: reported on one line, exit status 2.
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+void addViewOptions(CLI::App& app, ViewOptions& options);
+
+glm::vec3 parseVec3(const std::string& text, const std::string& flag);
+Light parseLight(const std::string& text);
+
+// Loads options.scene: a .gltf/.glb path, or builtin:NAME for a procedural sample scene.
+Scene loadScene(const std::string& spec);
+
+// The camera and lights the flags ask for, framing the scene where they are absent.
+Camera resolveCamera(const ViewOptions& options, const Bounds& bounds);
+std::vector<Light> resolveLights(const ViewOptions& options, const Bounds& bounds);
+
+// MASK.png -> MASK_L<i>.png when there are several lights.
+std::string maskPath(const std::string& base, size_t light, size_t lightCount);
+
+}  // namespace svgen::cli

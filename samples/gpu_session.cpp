@@ -1,0 +1,47 @@
+#include "gpu_session.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+
+namespace svgen::cli {
+
+bool validationRequested(bool flag) {
+    const char* env = std::getenv("SVGEN_VALIDATION");
+    return flag || (env && std::strcmp(env, "0") != 0 && *env);
+}
+
+GpuSession::GpuSession(const std::string& device, bool validation) {
+    vk::ContextOptions options;
+    options.validation = validation;
+    options.deviceName = device;
+    try {
+        vk::createContext(ctx_, options);
+        renderer_ = createRenderer(ctx_);
+    } catch (...) {
+        vk::destroyContext(ctx_);
+        throw;
+    }
+}
+
+GpuSession::~GpuSession() {
+    destroyRenderer(renderer_);
+    vk::destroyContext(ctx_);
+}
+
+uint32_t GpuSession::reportValidation() {
+    const uint32_t n = ctx_.validationMessages.load();
+    std::lock_guard<std::mutex> lock(ctx_.messageMutex);
+    for (const std::string& m : ctx_.messages) std::cerr << "validation: " << m << "\n";
+    ctx_.messages.clear();
+    return n;
+}
+
+PreparedMesh prepareMesh(const TriangleMesh& mesh) {
+    PreparedMesh p;
+    p.welded = weldPositions(mesh);
+    p.edges = buildEdgeBuffer(p.welded);
+    return p;
+}
+
+}  // namespace svgen::cli

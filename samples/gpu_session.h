@@ -1,0 +1,39 @@
+// A headless Vulkan context + renderer for CLI commands, with the validation policy: validation
+// is on when asked (--validate or SVGEN_VALIDATION=1), and any message it reports fails the run.
+#pragma once
+#include <memory>
+#include <string>
+
+#include "../compute/adjacency.h"
+#include "../raster/renderer.h"
+
+namespace svgen::cli {
+
+bool validationRequested(bool flag);
+
+class GpuSession {
+public:
+    GpuSession(const std::string& device, bool validation);
+    ~GpuSession();
+    GpuSession(const GpuSession&) = delete;
+    GpuSession& operator=(const GpuSession&) = delete;
+
+    vk::Context& context() { return ctx_; }
+    Renderer& renderer() { return renderer_; }
+    std::string deviceName() const { return ctx_.dev.properties.deviceName; }
+    // Validation messages so far; prints them to stderr.
+    uint32_t reportValidation();
+
+private:
+    vk::Context ctx_;
+    Renderer renderer_;
+};
+
+// The mesh the GPU consumes: welded, with its edge buffer.
+struct PreparedMesh {
+    TriangleMesh welded;
+    EdgeBuffer edges;
+};
+PreparedMesh prepareMesh(const TriangleMesh& mesh);
+
+}  // namespace svgen::cli

@@ -1,0 +1,118 @@
+// `svgen render`: load, weld, build adjacency, render one frame on the GPU, write colour, masks
+// and statistics.
+#include "render_command.h"
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "gpu_session.h"
+
+namespace svgen::cli {
+namespace {
+
+ShadowMethod parseMethod(const std::string& m) {
+    if (m == "zfail") return ShadowMethod::ZFail;
+    if (m == "zpass") return ShadowMethod::ZPass;
+    throw UsageError("--method must be zfail or zpass, got '" + m + "'");
+}
+
+nlohmann::json timing(double ms) { return ms < 0.0 ? nlohmann::json(nullptr) : nlohmann::json(ms); }
+
+nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const FrameSettings& settings,
+                         const FrameResult& frame, const std::string& device) {
+    nlohmann::json j;
+    j["scene"] = o.view.scene;
+    j["device"] = device;
+    j["method"] = o.method;
+    j["width"] = settings.width;
+    j["height"] = settings.height;
+    j["triangles"] = mesh.welded.triangleCount();
+    j["vertices"] = mesh.welded.positions.size();
+    j["edges"] = mesh.edges.edges.size();
+    j["boundary_edges"] = mesh.edges.boundaryEdges;
+    j["non_manifold_edges"] = mesh.edges.nonManifoldEdges;
+    j["closed_parts"] = mesh.edges.closedParts;
+    j["open_parts"] = mesh.edges.openParts;
+    j["index_capacity"] = frame.indexCapacity;
+    j["regenerations"] = frame.regenerations;
+    j["prepass_ms"] = timing(frame.prepassMs);
+    nlohmann::json lights = nlohmann::json::array();
+    for (size_t l = 0; l < frame.lights.size(); ++l) {
+        const LightStats& s = frame.lights[l];
+        const glm::vec4 p = settings.lights[l].position;
+        lights.push_back({{"light", {p.x, p.y, p.z, p.w}},
+                          {"silhouette_edges", s.silhouetteEdges},
+                          {"side_triangles", s.sideTriangles},
+                          {"cap_triangles", s.capTriangles},
+                          {"generation_ms", timing(s.generateMs)},
+                          {"stencil_ms", timing(s.stencilMs)},
+                          {"shading_ms", timing(s.shadeMs)}});
+    }
+    j["lights"] = lights;
+    return j;
+}
+
+void writeImage(const std::string& path, const Image8& image) {
+    std::string error;
+    if (!writePng(path, image, error)) throw UsageError(error);
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app, RenderOptions& o) {
+    addViewOptions(app, o.view);
+    app.add_option("--out", o.out, "colour image (PNG)")->required();
+    app.add_option("--mask", o.mask, "per-light shadow mask (PNG; MASK_L<i>.png with several lights)");
+    app.add_option("--stats", o.stats, "statistics and GPU timings (JSON)");
+    app.add_option("--method", o.method, "zfail (default) or zpass");
+    app.add_flag("--open-form", o.openForm, "every triangle casts, also in closed parts");
+    app.add_flag("--validate", o.validate, "enable Vulkan validation; any message fails the run (also SVGEN_VALIDATION=1)");
+    app.add_option("--index-capacity", o.indexCapacity, "initial volume index buffer size (testing the overflow path)");
+}
+
+int runRender(const RenderOptions& o) {
+    FrameSettings settings;
+    settings.method = parseMethod(o.method);
+    settings.openForm = o.openForm;
+    settings.width = o.view.width;
+    settings.height = o.view.height;
+    const Scene scene = loadScene(o.view.scene);
+    for (const std::string& note : scene.notes) std::cerr << "note: " << note << "\n";
+    const Bounds bounds = scene.mesh.bounds();
+    settings.camera = resolveCamera(o.view, bounds);
+    settings.lights = resolveLights(o.view, bounds);
+    const PreparedMesh mesh = prepareMesh(scene.mesh);
+
+    GpuSession gpu(o.view.device, validationRequested(o.validate));
+    gpu.renderer().requestedCapacity = o.indexCapacity;
+    SceneGPU sceneGpu = uploadScene(gpu.context(), mesh.welded, mesh.edges);
+    FrameResult frame;
+    try {
+        frame = renderFrame(gpu.renderer(), sceneGpu, settings);
+    } catch (...) {
+        destroyScene(gpu.context().dev, sceneGpu);
+        throw;
+    }
+    destroyScene(gpu.context().dev, sceneGpu);
+
+    writeImage(o.out, frame.color);
+    if (!o.mask.empty())
+        for (size_t l = 0; l < frame.masks.size(); ++l) writeImage(maskPath(o.mask, l, frame.masks.size()), frame.masks[l]);
+    if (!o.stats.empty()) {
+        std::ofstream f(o.stats);
+        f << statsJson(o, mesh, settings, frame, gpu.deviceName()).dump(2) << "\n";
+        if (!f) throw UsageError("cannot write '" + o.stats + "'");
+    }
+    std::cout << "rendered " << o.out << " (" << settings.width << "x" << settings.height << ", "
+              << mesh.welded.triangleCount() << " triangles, " << settings.lights.size() << " light(s), " << o.method
+              << ", " << gpu.deviceName() << ")\n";
+    if (gpu.reportValidation() > 0) {
+        std::cerr << "svgen: error: Vulkan validation reported problems\n";
+        return 4;
+    }
+    return 0;
+}
+
+}  // namespace svgen::cli

@@ -1,0 +1,21 @@
+#pragma once
+#include "cli_options.h"
+
+namespace svgen::cli {
+
+struct RenderOptions {
+    ViewOptions view;
+    std::string out;
+    std::string mask;
+    std::string stats;
+    std::string method = "zfail";
+    bool openForm = false;
+    bool validate = false;
+    uint32_t indexCapacity = 0;  // 0: sized from the mesh
+};
+
+void addRenderCommand(CLI::App& app, RenderOptions& options);
+// Returns the process exit status; throws UsageError for bad input.
+int runRender(const RenderOptions& options);
+
+}  // namespace svgen::cli

@@ -1,0 +1,31 @@
+// Bindings and helpers shared by the generation kernels (facing.comp, silhouette.comp, finalize.comp).
+#include "svgen_shared.h"
+
+layout(push_constant) uniform Push { GenParams params; };
+
+layout(std430, binding = 0) readonly buffer Positions { float positions[]; };
+layout(std430, binding = 1) readonly buffer Triangles { uint triangles[]; };
+layout(std430, binding = 2) readonly buffer TriFlags { uint triFlags[]; };
+layout(std430, binding = 3) readonly buffer Edges { GpuEdge edges[]; };
+layout(std430, binding = 4) readonly buffer EdgeTris { uint edgeTris[]; };
+layout(std430, binding = 5) buffer Facing { uint facing[]; };
+layout(std430, binding = 6) writeonly buffer OutIndices { uint outIndices[]; };
+layout(std430, binding = 7) buffer Counters { GenCounters counters; };
+
+vec3 vertexPosition(uint v) {
+    uint base = v * params.positionStride;
+    return vec3(positions[base], positions[base + 1u], positions[base + 2u]);
+}
+
+// Reserves n indices; returns the first, or 0xffffffff when they would not fit (nothing may be
+// written then: the frame is drawn without this light's volumes and regenerated larger).
+uint reserveIndices(uint n) {
+    uint first = atomicAdd(counters.requiredIndices, n);
+    return (first + n <= params.indexCapacity) ? first : 0xffffffffu;
+}
+
+void emitTriangle(uint at, uint a, uint b, uint c) {
+    outIndices[at] = a;
+    outIndices[at + 1u] = b;
+    outIndices[at + 2u] = c;
+}

@@ -1,0 +1,3 @@
+#include "svgen_shared.h"
+
+layout(push_constant) uniform Push { RasterParams params; };

@@ -1,0 +1,40 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Kernel 2: possible-silhouette edges with signed multiplicity (see compute/adjacency.cpp):
+// m(e) = sum over e's triangles of c(t) * d(t, e); c = +1 light-facing, -1 back-facing (open
+// form only; 0 for closed-form back faces), d = +1 when t runs v0 -> v1. Emits |m| side quads
+// from the edge to infinity, oriented by the sign of m.
+#include "generator_common.glsl"
+
+layout(local_size_x = SVGEN_GROUP_SIZE) in;
+
+int castWeight(uint t) {
+    uint f = facing[t];
+    if (f == SVGEN_FACING_FRONT) return 1;
+    bool closedForm = (triFlags[t] & SVGEN_TRI_CLOSED) != 0u && (params.flags & SVGEN_GEN_OPEN_FORM) == 0u;
+    return (f == SVGEN_FACING_BACK && !closedForm) ? -1 : 0;
+}
+
+void main() {
+    uint e = gl_GlobalInvocationID.x;
+    if (e >= params.edgeCount) return;
+    GpuEdge edge = edges[e];
+    int m = 0;
+    for (uint k = 0u; k < edge.triCount; ++k) {
+        uint ref = edgeTris[edge.triOffset + k];
+        int w = castWeight(ref >> 1u);
+        m += (ref & SVGEN_EDGE_REVERSED) != 0u ? -w : w;
+    }
+    if (m == 0) return;
+    uint count = uint(abs(m));
+    uint p = m > 0 ? edge.v0 : edge.v1;
+    uint q = m > 0 ? edge.v1 : edge.v0;
+    atomicAdd(counters.silhouetteEdges, 1u);
+    atomicAdd(counters.sideTriangles, 2u * count);
+    uint at = reserveIndices(6u * count);
+    if (at == 0xffffffffu) return;
+    for (uint k = 0u; k < count; ++k) {
+        emitTriangle(at + 6u * k, p, p | SVGEN_FAR_BIT, q | SVGEN_FAR_BIT);
+        emitTriangle(at + 6u * k + 3u, p, q | SVGEN_FAR_BIT, q);
+    }
+}

@@ -1,0 +1,19 @@
+// Per-triangle surface data for the raster fragment shaders (gl_PrimitiveID = triangle index).
+layout(std430, binding = 1) readonly buffer Triangles { uint triangles[]; };
+layout(std430, binding = 2) readonly buffer Colors { float colors[]; };
+
+vec3 fetchPosition(uint v) {
+    uint base = v * params.positionStride;
+    return vec3(positions[base], positions[base + 1u], positions[base + 2u]);
+}
+
+// Geometric normal of the triangle, turned toward the eye (the mask contract's normal).
+vec3 facingNormal(uint t, vec3 p) {
+    vec3 a = fetchPosition(triangles[3u * t]);
+    vec3 b = fetchPosition(triangles[3u * t + 1u]);
+    vec3 c = fetchPosition(triangles[3u * t + 2u]);
+    vec3 n = cross(b - a, c - a);
+    return dot(n, params.eye.xyz - p) < 0.0 ? -n : n;
+}
+
+vec3 albedo(uint t) { return vec3(colors[3u * t], colors[3u * t + 1u], colors[3u * t + 2u]); }

@@ -1,0 +1,93 @@
+// Buffer layouts and limits shared by the C++ host code and the GLSL kernels.
+// The C++ side static_asserts every size and offset (compute/gpu_layout.h), so the two cannot drift.
+//
+// Index encoding of generated volume geometry (Doom 3's doubled-vertex idea without doubling the
+// vertex buffer): an index i < SVGEN_FAR_BIT names mesh vertex i at w = 1; i | SVGEN_FAR_BIT names
+// the same vertex extruded away from the light to infinity (w = 0). The vertex shader pulls
+// positions from a storage buffer and applies the extrusion, so near caps and the depth pre-pass
+// run the same transform code on the same floats.
+#ifndef SVGEN_SHARED_H
+#define SVGEN_SHARED_H
+
+#ifdef __cplusplus
+#include <cstdint>
+namespace svgen::gpu {
+typedef uint32_t uint;
+struct vec4 { float x, y, z, w; };
+struct mat4 { float m[16]; };
+#define SVGEN_CONST static constexpr
+#else
+#define SVGEN_CONST const
+#endif
+
+SVGEN_CONST uint SVGEN_GROUP_SIZE = 64u;
+SVGEN_CONST uint SVGEN_FAR_BIT = 0x80000000u;
+// Edge-triangle reference: (triangle << 1) | SVGEN_EDGE_REVERSED when the triangle traverses the
+// edge from v1 to v0 (against the edge's canonical direction).
+SVGEN_CONST uint SVGEN_EDGE_REVERSED = 1u;
+// Per-triangle flags (adjacency output).
+SVGEN_CONST uint SVGEN_TRI_CLOSED = 1u;  // part of a closed, consistently oriented 2-manifold part
+// Facing codes written by the facing kernel.
+SVGEN_CONST uint SVGEN_FACING_BACK = 0u;
+SVGEN_CONST uint SVGEN_FACING_FRONT = 1u;
+SVGEN_CONST uint SVGEN_FACING_NONE = 2u;  // zero area or light in the triangle's plane: casts nothing
+// Generator option flags (GenParams.flags).
+SVGEN_CONST uint SVGEN_GEN_CAPS = 1u;        // emit near/far caps (z-fail); z-pass needs none
+SVGEN_CONST uint SVGEN_GEN_OPEN_FORM = 2u;   // ignore SVGEN_TRI_CLOSED: every triangle casts
+SVGEN_CONST uint SVGEN_MAX_LIGHTS = 16u;
+
+struct GpuEdge {
+    uint v0;         // canonical: v0 < v1
+    uint v1;
+    uint triOffset;  // first entry in the edge-triangle list
+    uint triCount;   // 1: boundary, 2: manifold, >= 3: non-manifold
+};
+
+// Written by the kernels; its first five words are the VkDrawIndexedIndirectCommand the stencil
+// pass draws. requiredIndices counts every index the kernels wanted to write. When it exceeds
+// indexCapacity, nothing was written out of bounds but the stream has holes, so indexCount is 0
+// (no volumes drawn) and overflow is 1: the host regenerates the frame with a bigger buffer.
+struct GenCounters {
+    uint indexCount;
+    uint instanceCount;
+    uint firstIndex;
+    int vertexOffset;
+    uint firstInstance;
+    uint requiredIndices;
+    uint silhouetteEdges;  // edges with m != 0
+    uint sideTriangles;
+    uint capTriangles;
+    uint overflow;
+    uint pad0;
+    uint pad1;
+};
+
+// Push constants of the generation kernels.
+struct GenParams {
+    vec4 light;           // homogeneous light position
+    uint triangleCount;
+    uint edgeCount;
+    uint indexCapacity;   // indices the output buffer holds
+    uint flags;           // SVGEN_GEN_*
+    uint positionStride;  // floats between consecutive vertices in the position buffer
+    uint pad0;
+    uint pad1;
+    uint pad2;
+};
+
+// Push constants of the raster passes.
+struct RasterParams {
+    mat4 viewProj;
+    vec4 light;        // homogeneous light position (extrusion and shading)
+    vec4 lightColor;   // rgb, a = ambient factor in the depth pre-pass
+    vec4 eye;          // world-space eye position, w = 1
+    uint positionStride;
+    uint pad0;
+    uint pad1;
+    uint pad2;
+};
+
+#ifdef __cplusplus
+}  // namespace svgen::gpu
+#endif
+#endif

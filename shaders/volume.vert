@@ -1,0 +1,21 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// The one transform every pass uses (depth pre-pass, stencil volumes, light pass), so near caps
+// and the pre-pass produce bit-identical depths. Positions are pulled from a storage buffer; an
+// index with SVGEN_FAR_BIT is that vertex extruded away from the light to w = 0.
+#include "raster_common.glsl"
+
+layout(std430, binding = 0) readonly buffer Positions { float positions[]; };
+
+invariant gl_Position;
+layout(location = 0) out vec3 worldPos;
+
+void main() {
+    uint index = uint(gl_VertexIndex);
+    uint v = index & ~SVGEN_FAR_BIT;
+    uint base = v * params.positionStride;
+    vec3 p = vec3(positions[base], positions[base + 1u], positions[base + 2u]);
+    vec4 h = (index & SVGEN_FAR_BIT) != 0u ? vec4(p * params.light.w - params.light.xyz, 0.0) : vec4(p, 1.0);
+    worldPos = p;
+    gl_Position = params.viewProj * h;
+}

@@ -1,0 +1,17 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB SVGEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(svgen_tests ${SVGEN_TEST_SOURCES})
+target_link_libraries(svgen_tests PRIVATE svgen_app GTest::gtest GTest::gtest_main)
+target_compile_definitions(svgen_tests PRIVATE
+  SVGEN_CLI_PATH="$<TARGET_FILE:svgen>" SVGEN_TEST_OUT="${CMAKE_BINARY_DIR}/test-out")
+add_dependencies(svgen_tests svgen)
+
+# Lavapipe everywhere, validation on: GPU tests fail on any validation message.
+set(SVGEN_TEST_ENV
+  "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
+  "MESA_VK_IGNORE_CONFORMANCE_WARNING=1"
+  "SVGEN_VALIDATION=1"
+  "LP_NUM_THREADS=2")
+gtest_discover_tests(svgen_tests PROPERTIES ENVIRONMENT "${SVGEN_TEST_ENV}" DISCOVERY_TIMEOUT 60)
