@@ -87,6 +87,7 @@ GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh
                               "storage buffer binding can hold (" + std::to_string(limit) + ")");
     GeneratorOutput o;
     o.indexCapacity = std::max<uint32_t>(indexCapacity, 3);
+    o.facingCapacity = mesh.triangleCount;
     o.facing = vk::createBuffer(dev, std::max<VkDeviceSize>(4ull * mesh.triangleCount, 4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                 vk::MemoryUse::DeviceLocal);
     o.indices = vk::createBuffer(dev, 4ull * o.indexCapacity, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT,

@@ -39,6 +39,7 @@ struct GeneratorOutput {
     vk::Buffer indices;
     vk::Buffer counters;
     uint32_t indexCapacity = 0;
+    uint32_t facingCapacity = 0;  // triangles the facing buffer holds
 };
 
 struct VolumeGenerator {

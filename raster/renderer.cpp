@@ -195,11 +195,14 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
                       VK_ACCESS_2_HOST_READ_BIT);
 }
 
-void ensureOutput(Renderer& r, const GeneratorMesh& mesh, uint32_t capacity) {
-    if (r.outputFor == &mesh && r.output.indexCapacity >= capacity) return;
+// Grows (never shrinks) the shared output to fit mesh and capacity; an explicitly requested
+// capacity is honoured exactly, so tests can force the overflow path.
+void ensureOutput(Renderer& r, const GeneratorMesh& mesh, uint32_t capacity, bool exact) {
+    const bool fits = r.output.indices.buffer && r.output.facingCapacity >= mesh.triangleCount &&
+                      (exact ? r.output.indexCapacity == capacity : r.output.indexCapacity >= capacity);
+    if (fits) return;
     if (r.output.indices.buffer) destroyGeneratorOutput(r.ctx->dev, r.output);
     r.output = createGeneratorOutput(r.ctx->dev, mesh, capacity);
-    r.outputFor = &mesh;
 }
 
 void ensureTimestamps(Renderer& r, uint32_t count) {
@@ -308,11 +311,12 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
     const size_t lights = settings.lights.size();
     ensureTimestamps(r, 2 + 3 * uint32_t(lights));
     uint32_t capacity = r.requestedCapacity ? r.requestedCapacity : initialIndexCapacity(r.ctx->dev, scene.mesh);
+    bool exact = r.requestedCapacity != 0;
     Targets targets = createTargets(r.ctx->dev, r.pipelines.formats, extent, lights);
     FrameResult out;
     try {
         for (;;) {
-            ensureOutput(r, scene.mesh, capacity);
+            ensureOutput(r, scene.mesh, capacity, exact);
             FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings)};
             VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
             recordFrame(f, cmd);
@@ -338,6 +342,7 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
             ++out.regenerations;
             const uint64_t grown = std::min<uint64_t>(uint64_t(required) + required / 4, scene.mesh.worstCaseIndices);
             capacity = uint32_t(std::max<uint64_t>(grown, required));
+            exact = false;
         }
         readTimings(r, out);
         out.indexCapacity = r.output.indexCapacity;
@@ -356,7 +361,8 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
 
 std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, glm::vec4 light, uint32_t flags,
                                           gpu::GenCounters& counters) {
-    ensureOutput(r, scene.mesh, r.requestedCapacity ? r.requestedCapacity : initialIndexCapacity(r.ctx->dev, scene.mesh));
+    ensureOutput(r, scene.mesh, r.requestedCapacity ? r.requestedCapacity : initialIndexCapacity(r.ctx->dev, scene.mesh),
+                 r.requestedCapacity != 0);
     const VkDeviceSize bytes = 4ull * r.output.indexCapacity;
     vk::Buffer indices = vk::createBuffer(r.ctx->dev, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
     vk::Buffer counterBuf =

@@ -60,9 +60,8 @@ struct Renderer {
     vk::Context* ctx = nullptr;
     RasterPipelines pipelines;
     VolumeGenerator generator;
-    GeneratorOutput output;
-    const GeneratorMesh* outputFor = nullptr;
-    uint32_t requestedCapacity = 0;  // 0: initialIndexCapacity of the mesh
+    GeneratorOutput output;          // shared by every light and mesh; grows on demand
+    uint32_t requestedCapacity = 0;  // 0: initialIndexCapacity of the mesh; else exactly this first
     VkQueryPool timestamps = VK_NULL_HANDLE;
     uint32_t timestampCount = 0;
 };

@@ -1,0 +1,225 @@
+// Design note: the signed-multiplicity counting rule.
+//
+// Every triangle t casts V(t), the semi-infinite prism swept from t away from the light. A point p
+// is in V(t) iff the segment from p to the light crosses t, so the number of triangles between p
+// and the light is N(p) = Σ_t [p ∈ V(t)], for any triangle soup. The stencil test only counts
+// signed crossings of the boundary of the union-with-multiplicity of these prisms, so it suffices
+// to emit a surface whose winding number around p equals N(p): the sum of the prism boundaries.
+//
+// Proof sketch. Orient every ∂V(t) outward: near cap t turned to face the light, far cap t at
+// infinity reversed, one side quad per edge of t. On an edge e, the quad of t over e is the same
+// quad for every triangle that uses e (it only depends on e's endpoints and the light), with
+// orientation f(t)·d(t,e): f(t) = +1 if t faces the light and -1 if not (a back-facing t is cast
+// reversed so that its prism is still outward), d(t,e) = ±1 by the direction t traverses e.
+// Oppositely oriented copies cancel as chains, leaving m(e) = Σ_t f(t)·d(t,e) copies of one quad,
+// oriented by the sign of m(e). Winding numbers are additive over chains, so the emitted surface
+// counts N(p) exactly for closed, open and non-manifold meshes alike; triangles coplanar with the
+// light (f = 0) have empty prisms and cast nothing.
+//
+// On a closed, consistently oriented 2-manifold part only light-facing triangles need to cast: a
+// segment to the light leaving the part crosses it last through a light-facing triangle, so the
+// count is nonzero exactly where the full count is; every manifold edge then has |m| ≤ 1
+// (Everitt & Kilgard's silhouette rule), with caps = front faces near, back faces far.
+//
+// This file finds those parts (triFlags |= SVGEN_TRI_CLOSED) and lists, per edge, the triangles
+// and their traversal directions the kernels need to evaluate m(e).
+//
+// References: C. Everitt, M. Kilgard, "Practical and Robust Stenciled Shadow Volumes for
+// Hardware-Accelerated Rendering", NVIDIA, 2002. S. Brabec, H.-P. Seidel, "Shadow Volumes on
+// Programmable Graphics Hardware", Eurographics 2003. J. Pečiva, T. Milet et al., "Robust
+// Silhouette Shadow Volumes on Contemporary Hardware", GraphiCon 2013 (multiplicity-based
+// silhouettes for arbitrary meshes, evaluated in compute shaders).
+#include "adjacency.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cstring>
+#include <numeric>
+#include <utility>
+
+#include "../shaders/svgen_shared.h"
+
+namespace svgen {
+namespace {
+
+uint32_t floatKeyBits(float f) {
+    if (f == 0.0f) f = 0.0f;
+    uint32_t bits;
+    std::memcpy(&bits, &f, sizeof(bits));
+    return bits;
+}
+
+uint64_t hashPosition(const glm::vec3& p) {
+    uint64_t h = uint64_t(floatKeyBits(p.x)) * 0x9E3779B97F4A7C15ull;
+    h = (h ^ (h >> 29) ^ floatKeyBits(p.y)) * 0xBF58476D1CE4E5B9ull;
+    h = (h ^ (h >> 32) ^ floatKeyBits(p.z)) * 0x94D049BB133111EBull;
+    return h ^ (h >> 31);
+}
+
+bool samePosition(const glm::vec3& a, const glm::vec3& b) {
+    return floatKeyBits(a.x) == floatKeyBits(b.x) && floatKeyBits(a.y) == floatKeyBits(b.y) &&
+           floatKeyBits(a.z) == floatKeyBits(b.z);
+}
+
+// Open-addressing table from position to its first index in `unique` (slots hold index + 1).
+class PositionTable {
+public:
+    explicit PositionTable(size_t expected) {
+        size_t size = 16;
+        while (size < 2 * expected) size <<= 1;
+        slots_.assign(size, 0u);
+        mask_ = size - 1;
+    }
+    uint32_t findOrInsert(const glm::vec3& p, std::vector<glm::vec3>& unique) {
+        for (size_t i = hashPosition(p) & mask_;; i = (i + 1) & mask_) {
+            if (slots_[i] == 0) {
+                unique.push_back(p);
+                slots_[i] = uint32_t(unique.size());
+                return slots_[i] - 1;
+            }
+            if (samePosition(unique[slots_[i] - 1], p)) return slots_[i] - 1;
+        }
+    }
+
+private:
+    std::vector<uint32_t> slots_;
+    size_t mask_ = 0;
+};
+
+void checkMesh(const TriangleMesh& mesh) {
+    assert(mesh.indices.size() % 3 == 0);
+    assert(mesh.positions.size() < gpu::SVGEN_FAR_BIT);
+    assert(mesh.indices.size() < (uint64_t(1) << 32));
+    for ([[maybe_unused]] uint32_t i : mesh.indices) assert(i < mesh.positions.size());
+}
+
+bool isIndexDegenerate(const uint32_t* t) { return t[0] == t[1] || t[1] == t[2] || t[2] == t[0]; }
+
+// Edge references bucketed by their smaller vertex (a counting sort), each bucket sorted by
+// (v1 << 32 | ref): the concatenation is sorted by (v0, v1, ref) in O(n) plus small sorts.
+struct EdgeRefs {
+    std::vector<uint32_t> bucketStart;  // per vertex, size vertexCount + 1
+    std::vector<uint64_t> entries;      // (v1 << 32) | ((triangle << 1) | reversed)
+};
+
+template <typename Visit>
+void forEachEdge(const TriangleMesh& mesh, Visit&& visit) {
+    const uint32_t n = mesh.triangleCount();
+    for (uint32_t t = 0; t < n; ++t) {
+        const uint32_t* v = &mesh.indices[3 * size_t(t)];
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t a = v[k], b = v[(k + 1) % 3];
+            if (a == b) continue;
+            const uint32_t reversed = a > b ? gpu::SVGEN_EDGE_REVERSED : 0u;
+            visit(std::min(a, b), std::max(a, b), (t << 1) | reversed);
+        }
+    }
+}
+
+EdgeRefs collectEdgeRefs(const TriangleMesh& mesh) {
+    EdgeRefs refs;
+    const size_t vertexCount = mesh.positions.size();
+    refs.bucketStart.assign(vertexCount + 1, 0u);
+    forEachEdge(mesh, [&](uint32_t v0, uint32_t, uint32_t) { ++refs.bucketStart[v0 + 1]; });
+    std::partial_sum(refs.bucketStart.begin(), refs.bucketStart.end(), refs.bucketStart.begin());
+    refs.entries.resize(refs.bucketStart.back());
+    std::vector<uint32_t> cursor(refs.bucketStart.begin(), refs.bucketStart.end() - 1);
+    forEachEdge(mesh, [&](uint32_t v0, uint32_t v1, uint32_t ref) {
+        refs.entries[cursor[v0]++] = (uint64_t(v1) << 32) | ref;
+    });
+    for (size_t v = 0; v < vertexCount; ++v)
+        std::sort(refs.entries.begin() + refs.bucketStart[v], refs.entries.begin() + refs.bucketStart[v + 1]);
+    return refs;
+}
+
+void fillBucket(uint32_t v0, const EdgeRefs& refs, EdgeBuffer& out) {
+    const uint32_t end = refs.bucketStart[v0 + 1];
+    for (uint32_t i = refs.bucketStart[v0]; i < end;) {
+        const uint32_t v1 = uint32_t(refs.entries[i] >> 32);
+        uint32_t j = i + 1;
+        while (j < end && uint32_t(refs.entries[j] >> 32) == v1) ++j;
+        const uint32_t count = j - i;
+        out.edges.push_back({v0, v1, i, count});
+        if (count == 1) ++out.boundaryEdges;
+        if (count >= 3) ++out.nonManifoldEdges;
+        i = j;
+    }
+}
+
+void fillEdges(const EdgeRefs& refs, EdgeBuffer& out) {
+    out.edgeTris.resize(refs.entries.size());
+    for (size_t i = 0; i < refs.entries.size(); ++i) out.edgeTris[i] = uint32_t(refs.entries[i]);
+    out.edges.reserve(refs.entries.size() / 2 + 1);
+    for (uint32_t v0 = 0; v0 + 1 < refs.bucketStart.size(); ++v0) fillBucket(v0, refs, out);
+}
+
+class UnionFind {
+public:
+    explicit UnionFind(uint32_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0u); }
+    uint32_t find(uint32_t x) {
+        while (parent_[x] != x) {
+            parent_[x] = parent_[parent_[x]];
+            x = parent_[x];
+        }
+        return x;
+    }
+    void unite(uint32_t a, uint32_t b) {
+        a = find(a);
+        b = find(b);
+        if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+    }
+
+private:
+    std::vector<uint32_t> parent_;
+};
+
+bool isClosedManifoldEdge(const gpu::GpuEdge& e, const std::vector<uint32_t>& edgeTris) {
+    if (e.triCount != 2) return false;
+    const uint32_t r0 = edgeTris[e.triOffset], r1 = edgeTris[e.triOffset + 1];
+    return ((r0 ^ r1) & gpu::SVGEN_EDGE_REVERSED) != 0;
+}
+
+void classifyParts(const TriangleMesh& mesh, EdgeBuffer& out) {
+    const uint32_t n = mesh.triangleCount();
+    UnionFind parts(n);
+    for (const gpu::GpuEdge& e : out.edges)
+        for (uint32_t k = 1; k < e.triCount; ++k)
+            parts.unite(out.edgeTris[e.triOffset] >> 1, out.edgeTris[e.triOffset + k] >> 1);
+
+    std::vector<uint8_t> open(n, 0);
+    for (uint32_t t = 0; t < n; ++t)
+        if (isIndexDegenerate(&mesh.indices[3 * size_t(t)])) open[parts.find(t)] = 1;
+    for (const gpu::GpuEdge& e : out.edges)
+        if (!isClosedManifoldEdge(e, out.edgeTris)) open[parts.find(out.edgeTris[e.triOffset] >> 1)] = 1;
+
+    out.triFlags.assign(n, 0u);
+    for (uint32_t t = 0; t < n; ++t) {
+        const uint32_t root = parts.find(t);
+        if (root == t) ++(open[t] ? out.openParts : out.closedParts);
+        if (!open[root]) out.triFlags[t] = gpu::SVGEN_TRI_CLOSED;
+    }
+}
+
+}  // namespace
+
+TriangleMesh weldPositions(const TriangleMesh& mesh) {
+    checkMesh(mesh);
+    TriangleMesh out;
+    out.triangleColors = mesh.triangleColors;
+    std::vector<uint32_t> remap(mesh.positions.size());
+    PositionTable table(mesh.positions.size());
+    for (size_t i = 0; i < mesh.positions.size(); ++i) remap[i] = table.findOrInsert(mesh.positions[i], out.positions);
+    out.indices.resize(mesh.indices.size());
+    for (size_t i = 0; i < mesh.indices.size(); ++i) out.indices[i] = remap[mesh.indices[i]];
+    return out;
+}
+
+EdgeBuffer buildEdgeBuffer(const TriangleMesh& welded) {
+    checkMesh(welded);
+    EdgeBuffer out;
+    fillEdges(collectEdgeRefs(welded), out);
+    classifyParts(welded, out);
+    return out;
+}
+
+}  // namespace svgen

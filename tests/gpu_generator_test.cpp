@@ -1,0 +1,128 @@
+// GPU kernels against the CPU reference generator: the same silhouette edges with the same
+// multiplicities and the same caps, compared as multisets (GPU append order varies).
+#include <gtest/gtest.h>
+
+#include "../compute/reference_generator.h"
+#include "../samples/procedural.h"
+#include "gpu_test_util.h"
+
+namespace svgen::test {
+namespace {
+
+using procedural::box;
+
+struct Case {
+    const char* name;
+    TriangleMesh mesh;
+};
+
+std::vector<glm::vec4> testLights() {
+    return {glm::vec4(0.3f, 4.0f, 0.7f, 1.0f), glm::vec4(-3.0f, 0.4f, 2.0f, 1.0f), glm::vec4(0.2f, 1.0f, -0.4f, 0.0f),
+            glm::vec4(0.05f, 0.3f, 0.02f, 1.0f)};
+}
+
+class GpuGenerator : public GpuTest {
+protected:
+    void expectMatches(const TriangleMesh& mesh, uint32_t flags) {
+        Uploaded& u = upload(mesh);
+        size_t emitted = 0;
+        for (glm::vec4 light : testLights()) {
+            SCOPED_TRACE(testing::Message() << "light (" << light.x << "," << light.y << "," << light.z << "," << light.w
+                                            << ") flags " << flags);
+            gpu::GenCounters counters{};
+            const std::vector<uint32_t> gpuIndices = generateAndReadBack(renderer, u.gpu, light, flags, counters);
+            const ReferenceVolume ref = generateReferenceVolume(u.welded, u.edges, light, flags);
+            ASSERT_EQ(counters.overflow, 0u);
+            EXPECT_EQ(counters.indexCount, ref.indices.size());
+            EXPECT_EQ(counters.silhouetteEdges, ref.silhouetteEdges);
+            EXPECT_EQ(counters.sideTriangles, ref.sideTriangles);
+            EXPECT_EQ(counters.capTriangles, ref.capTriangles);
+            EXPECT_EQ(counters.instanceCount, 1u);
+            EXPECT_EQ(canonicalTriangles(gpuIndices), canonicalTriangles(ref.indices));
+            emitted += ref.indices.size();
+        }
+        EXPECT_GT(emitted, 0u);
+    }
+};
+
+TEST_F(GpuGenerator, ClosedMeshMatchesReference) {
+    TriangleMesh m = procedural::uvSphere(glm::vec3(0.0f, 1.0f, 0.0f), 0.8f, 9, 14);
+    expectMatches(m, gpu::SVGEN_GEN_CAPS);
+    expectMatches(m, gpu::SVGEN_GEN_CAPS | gpu::SVGEN_GEN_OPEN_FORM);
+    expectMatches(m, 0);
+}
+
+TEST_F(GpuGenerator, OpenMeshMatchesReference) {
+    TriangleMesh m = procedural::openBox(glm::vec3(-0.5f, 0.0f, -0.5f), glm::vec3(0.5f, 1.0f, 0.5f));
+    m.append(procedural::quad(glm::vec2(0.0f), 3.0f, 3.0f, -0.01f));
+    expectMatches(m, gpu::SVGEN_GEN_CAPS);
+    expectMatches(m, 0);
+}
+
+TEST_F(GpuGenerator, NonManifoldMeshMatchesReference) {
+    TriangleMesh m = procedural::nonManifoldFin();
+    Uploaded& probe = upload(m);
+    ASSERT_EQ(probe.edges.nonManifoldEdges, 1u);
+    expectMatches(m, gpu::SVGEN_GEN_CAPS);
+    expectMatches(m, 0);
+}
+
+TEST_F(GpuGenerator, WeldedSeamMeshMatchesReference) {
+    TriangleMesh m = procedural::seamedBox(glm::vec3(-0.5f, 0.2f, -0.5f), glm::vec3(0.5f, 1.2f, 0.5f));
+    ASSERT_EQ(m.positions.size(), 24u);
+    Uploaded& probe = upload(m);
+    ASSERT_EQ(probe.welded.positions.size(), 8u);
+    ASSERT_EQ(probe.edges.boundaryEdges, 0u);
+    ASSERT_EQ(probe.edges.closedParts, 1u);
+    expectMatches(m, gpu::SVGEN_GEN_CAPS);
+}
+
+TEST_F(GpuGenerator, StackedTrianglesEmitDoubleMultiplicity) {
+    TriangleMesh m;
+    m.positions = {{0, 1, 0}, {1, 1, 0}, {0, 1, 1}};
+    m.indices = {0, 2, 1, 0, 2, 1};
+    Uploaded& u = upload(m);
+    gpu::GenCounters counters{};
+    generateAndReadBack(renderer, u.gpu, glm::vec4(0.2f, 3.0f, 0.2f, 1.0f), gpu::SVGEN_GEN_CAPS, counters);
+    EXPECT_EQ(counters.silhouetteEdges, 3u);
+    EXPECT_EQ(counters.sideTriangles, 12u);  // |m| = 2 on each edge
+    expectMatches(m, gpu::SVGEN_GEN_CAPS);
+}
+
+TEST_F(GpuGenerator, OverflowWritesNothingAndReportsRequiredSize) {
+    TriangleMesh m = procedural::uvSphere(glm::vec3(0.0f), 1.0f, 8, 12);
+    Uploaded& u = upload(m);
+    const glm::vec4 light(2.0f, 3.0f, 1.0f, 1.0f);
+    const ReferenceVolume ref = generateReferenceVolume(u.welded, u.edges, light, gpu::SVGEN_GEN_CAPS);
+    renderer.requestedCapacity = 30;
+    gpu::GenCounters counters{};
+    const std::vector<uint32_t> small = generateAndReadBack(renderer, u.gpu, light, gpu::SVGEN_GEN_CAPS, counters);
+    EXPECT_EQ(counters.overflow, 1u);
+    EXPECT_EQ(counters.indexCount, 0u) << "an overflowing stream has holes and must not be drawn";
+    EXPECT_EQ(counters.requiredIndices, ref.indices.size());
+    EXPECT_TRUE(small.empty());
+    renderer.requestedCapacity = counters.requiredIndices;
+    generateAndReadBack(renderer, u.gpu, light, gpu::SVGEN_GEN_CAPS, counters);
+    EXPECT_EQ(counters.overflow, 0u);
+    EXPECT_EQ(counters.indexCount, ref.indices.size());
+}
+
+TEST_F(GpuGenerator, RenderRegeneratesAfterOverflowWithTheSameResult) {
+    TriangleMesh m = procedural::sampleScene("sphere-on-plane");
+    Camera cam;
+    cam.eye = glm::vec3(3.0f, 4.0f, 5.0f);
+    cam.target = glm::vec3(0.0f, 0.5f, 0.0f);
+    const FrameSettings s = settingsFor(cam, {Light::point(glm::vec3(-1.0f, 5.0f, 1.0f)), Light::directional({0.3f, -1.0f, 0.2f})});
+    const FrameResult full = render(m, s);
+    EXPECT_EQ(full.regenerations, 0u);
+    renderer.requestedCapacity = 12;
+    const FrameResult regen = render(m, s);
+    EXPECT_GE(regen.regenerations, 1u);
+    ASSERT_EQ(regen.masks.size(), 2u);
+    EXPECT_EQ(regen.masks[0].pixels, full.masks[0].pixels);
+    EXPECT_EQ(regen.masks[1].pixels, full.masks[1].pixels);
+    EXPECT_GT(countValue(full.masks[0], kMaskShadow), 0u);
+}
+
+}  // namespace
+}  // namespace svgen::test

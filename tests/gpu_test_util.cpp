@@ -1,0 +1,64 @@
+#include "gpu_test_util.h"
+
+#include <algorithm>
+
+namespace svgen::test {
+
+void GpuTest::SetUp() {
+    vk::ContextOptions options;
+    options.validation = true;
+    vk::createContext(ctx, options);
+    renderer = createRenderer(ctx);
+}
+
+void GpuTest::TearDown() {
+    for (auto& u : uploads) destroyScene(ctx.dev, u->gpu);
+    uploads.clear();
+    destroyRenderer(renderer);
+    std::vector<std::string> messages;
+    {
+        std::lock_guard<std::mutex> lock(ctx.messageMutex);
+        messages = ctx.messages;
+    }
+    const uint32_t count = ctx.validationMessages.load();
+    vk::destroyContext(ctx);
+    EXPECT_EQ(count, 0u) << "Vulkan validation messages, first: " << (messages.empty() ? "" : messages.front());
+}
+
+GpuTest::Uploaded& GpuTest::upload(const TriangleMesh& mesh) {
+    auto u = std::make_unique<Uploaded>();
+    u->welded = weldPositions(mesh);
+    u->edges = buildEdgeBuffer(u->welded);
+    u->gpu = uploadScene(ctx, u->welded, u->edges);
+    uploads.push_back(std::move(u));
+    return *uploads.back();
+}
+
+FrameResult GpuTest::render(const TriangleMesh& mesh, const FrameSettings& settings) {
+    return renderFrame(renderer, upload(mesh).gpu, settings);
+}
+
+Image8 GpuTest::reference(const TriangleMesh& mesh, const FrameSettings& s, size_t light, Image8* grazing) {
+    std::string error;
+    RaycastScenePtr scene = buildRaycastScene(mesh, error);
+    EXPECT_TRUE(scene) << error;
+    if (!scene) return {};
+    ReferenceMask ref = raycastMask(*scene, s.camera, s.width, s.height, s.lights[light]);
+    if (grazing) *grazing = ref.grazing;
+    return ref.mask;
+}
+
+FrameSettings settingsFor(Camera camera, std::vector<Light> lights, int width, int height) {
+    FrameSettings s;
+    s.camera = camera;
+    s.lights = std::move(lights);
+    s.width = width;
+    s.height = height;
+    return s;
+}
+
+size_t countValue(const Image8& img, uint8_t value) {
+    return size_t(std::count(img.pixels.begin(), img.pixels.end(), value));
+}
+
+}  // namespace svgen::test
