@@ -1,0 +1,391 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "compute/mask_metric.h"
+#include "compute/raycast.h"
+
+namespace svgen {
+namespace {
+
+void addQuad(TriangleMesh& m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, glm::vec3 outward) {
+    const uint32_t base = uint32_t(m.positions.size());
+    const bool ccw = glm::dot(glm::cross(b - a, c - a), outward) > 0.0f;
+    m.positions.insert(m.positions.end(), {a, b, c, d});
+    const uint32_t order[6] = {0, 1, 2, 0, 2, 3};
+    const uint32_t flipped[6] = {0, 2, 1, 0, 3, 2};
+    for (uint32_t k : ccw ? order : flipped) m.indices.push_back(base + k);
+}
+
+TriangleMesh boxMesh(glm::vec3 lo, glm::vec3 hi) {
+    TriangleMesh m;
+    auto corner = [&](int x, int y, int z) { return glm::vec3(x ? hi.x : lo.x, y ? hi.y : lo.y, z ? hi.z : lo.z); };
+    for (int axis = 0; axis < 3; ++axis) {
+        for (int side = 0; side < 2; ++side) {
+            glm::vec3 q[4];
+            for (int k = 0; k < 4; ++k) {
+                int c[3];
+                c[axis] = side;
+                c[(axis + 1) % 3] = (k == 1 || k == 2);
+                c[(axis + 2) % 3] = (k >= 2);
+                q[k] = corner(c[0], c[1], c[2]);
+            }
+            glm::vec3 out(0.0f);
+            out[axis] = side ? 1.0f : -1.0f;
+            addQuad(m, q[0], q[1], q[2], q[3], out);
+        }
+    }
+    return m;
+}
+
+TriangleMesh groundQuad(float y, float half) {
+    TriangleMesh m;
+    addQuad(m, {-half, y, -half}, {half, y, -half}, {half, y, half}, {-half, y, half}, {0, 1, 0});
+    return m;
+}
+
+TriangleMesh sphereMesh(glm::vec3 center, float r, int slices, int stacks) {
+    TriangleMesh m;
+    const double pi = 3.14159265358979323846;
+    for (int k = 0; k <= stacks; ++k) {
+        const double theta = pi * k / stacks;
+        for (int s = 0; s <= slices; ++s) {
+            const double phi = 2.0 * pi * s / slices;
+            const glm::dvec3 dir(std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi));
+            m.positions.push_back(center + r * glm::vec3(dir));
+        }
+    }
+    auto at = [&](int k, int s) { return uint32_t(k * (slices + 1) + s); };
+    for (int k = 0; k < stacks; ++k) {
+        for (int s = 0; s < slices; ++s) {
+            const uint32_t a = at(k, s), b = at(k + 1, s), c = at(k + 1, s + 1), d = at(k, s + 1);
+            if (k > 0) m.indices.insert(m.indices.end(), {a, b, d});
+            if (k < stacks - 1) m.indices.insert(m.indices.end(), {b, c, d});
+        }
+    }
+    return m;
+}
+
+RaycastScenePtr build(const TriangleMesh& mesh) {
+    std::string error;
+    RaycastScenePtr s = buildRaycastScene(mesh, error);
+    EXPECT_TRUE(s) << error;
+    return s;
+}
+
+Camera topDownCamera(glm::vec3 eye, float fov) {
+    Camera c;
+    c.eye = eye;
+    c.target = glm::vec3(eye.x, 0.0f, eye.z);
+    c.up = glm::vec3(0, 0, -1);
+    c.fovYDegrees = fov;
+    return c;
+}
+
+// Analytic tracer for a box resting on a ground quad (y = 0, |x|,|z| <= groundHalf), light above.
+struct BoxScene {
+    glm::dvec3 lo, hi;
+    double groundHalf;
+};
+
+// Slab test; on entry returns t and the entry face's normal. An origin inside counts as a hit at tmin.
+bool hitBox(const BoxScene& b, glm::dvec3 o, glm::dvec3 d, double tmin, double tmax, double& t, glm::dvec3& n) {
+    double t0 = tmin, t1 = tmax;
+    n = glm::dvec3(0.0);
+    for (int a = 0; a < 3; ++a) {
+        if (d[a] == 0.0) {
+            if (o[a] < b.lo[a] || o[a] > b.hi[a]) return false;
+            continue;
+        }
+        double ta = (b.lo[a] - o[a]) / d[a], tb = (b.hi[a] - o[a]) / d[a];
+        double sign = -1.0;
+        if (ta > tb) std::swap(ta, tb), sign = 1.0;
+        if (ta > t0) {
+            t0 = ta;
+            n = glm::dvec3(0.0);
+            n[a] = sign;
+        }
+        t1 = std::min(t1, tb);
+        if (t0 > t1) return false;
+    }
+    t = t0;
+    return true;
+}
+
+uint8_t analyticPixel(const BoxScene& b, const Camera& cam, glm::dvec3 dir, const Light& light) {
+    const glm::dvec3 eye(cam.eye);
+    const double tnear = cam.nearDist / glm::dot(dir, glm::normalize(glm::dvec3(cam.target - cam.eye)));
+    double tBox = std::numeric_limits<double>::infinity(), tGround = tBox;
+    glm::dvec3 boxNormal;
+    if (!hitBox(b, eye, dir, tnear, tBox, tBox, boxNormal)) tBox = std::numeric_limits<double>::infinity();
+    if (dir.y != 0.0) {
+        const double t = -eye.y / dir.y;
+        const glm::dvec3 g = eye + t * dir;
+        if (t >= tnear && std::abs(g.x) <= b.groundHalf && std::abs(g.z) <= b.groundHalf) tGround = t;
+    }
+    if (std::isinf(tBox) && std::isinf(tGround)) return kMaskEmpty;
+    const bool onBox = tBox <= tGround;
+    const glm::dvec3 p = eye + (onBox ? tBox : tGround) * dir;
+    glm::dvec3 n = onBox ? boxNormal : glm::dvec3(0, 1, 0);
+    if (glm::dot(n, dir) > 0.0) n = -n;
+    const bool isPoint = light.position.w != 0.0f;
+    const glm::dvec3 l = isPoint ? glm::dvec3(light.position) - p : glm::dvec3(light.position);
+    if (glm::dot(n, l) <= 0.0) return kMaskShadow;
+    double t;
+    glm::dvec3 unused;
+    if (!onBox && hitBox(b, p, l, 1e-9, isPoint ? 1.0 : 1e30, t, unused)) return kMaskShadow;
+    return kMaskLit;
+}
+
+Image8 analyticMask(const BoxScene& b, const Camera& cam, int w, int h, const Light& light) {
+    Image8 img;
+    img.width = w;
+    img.height = h;
+    img.channels = 1;
+    img.pixels.resize(size_t(w) * h);
+    const CameraBasis basis = cameraBasis(cam, w, h);
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i)
+            img.pixels[size_t(j) * w + i] =
+                analyticPixel(b, cam, glm::normalize(glm::dvec3(pixelRayDirection(basis, i, j, w, h))), light);
+    return img;
+}
+
+TriangleMesh boxOnGround(const BoxScene& b) {
+    TriangleMesh m = boxMesh(glm::vec3(b.lo), glm::vec3(b.hi));
+    m.append(groundQuad(0.0f, float(b.groundHalf)));
+    return m;
+}
+
+void expectMatchesAnalytic(const ReferenceMask& ref, const Image8& expected) {
+    const MaskComparison c = compareMasks(ref.mask, expected, nullptr);
+    EXPECT_EQ(c.interiorMismatches, 0u);
+    EXPECT_LE(c.boundaryMismatches, c.boundaryPixels / 200 + 2);
+    EXPECT_GT(c.referenceShadowPixels, 0u);
+    EXPECT_GT(c.referenceLitPixels, 0u);
+}
+
+void saveMask(const Image8& mask, const std::string& name) {
+    const std::filesystem::path dir = std::filesystem::path(SVGEN_TEST_OUT) / "raycast";
+    std::filesystem::create_directories(dir);
+    std::string error;
+    EXPECT_TRUE(writePng((dir / name).string(), mask, error)) << error;
+}
+
+const BoxScene kUnitCube{{-0.5, 0.0, -0.5}, {0.5, 1.0, 0.5}, 10.0};
+
+TEST(Raycast, PointLightAboveCubeCastsProjectedSquare) {
+    const RaycastScenePtr scene = build(boxOnGround(kUnitCube));
+    ASSERT_TRUE(scene);
+    const int w = 640, h = 480;
+    const Camera cam = topDownCamera({0, 10, 0}, 20.0f);
+    const Light light = Light::point({0, 4, 0});
+    const ReferenceMask ref = raycastMask(*scene, cam, w, h, light);
+    saveMask(ref.mask, "cube_point.png");
+    expectMatchesAnalytic(ref, analyticMask(kUnitCube, cam, w, h, light));
+
+    // Shadow seen from above: the light's square (half-width 2/3) minus what the cube top
+    // (half-width 0.5 at distance 9, i.e. 5/9 on the ground) hides.
+    const double pixel = 2.0 * 10.0 * std::tan(glm::radians(10.0)) / h;
+    const double outer = 0.5 * 4.0 / 3.0, inner = 0.5 * 10.0 / 9.0;
+    const double area = (4.0 * outer * outer - 4.0 * inner * inner) / (pixel * pixel);
+    const double perimeter = 8.0 * (outer + inner) / pixel;
+    EXPECT_NEAR(double(ref.shadowPixels), area, 0.5 * perimeter);
+    EXPECT_EQ(ref.emptyPixels, 0u);
+}
+
+TEST(Raycast, ObliqueSunAndCameraMatchAnalyticBox) {
+    const RaycastScenePtr scene = build(boxOnGround(kUnitCube));
+    ASSERT_TRUE(scene);
+    Camera cam;
+    cam.eye = {3.0f, 2.5f, 4.0f};
+    cam.target = {0.3f, 0.2f, 0.0f};
+    cam.fovYDegrees = 50.0f;
+    const Light sun = Light::directional({1.0f, -2.0f, 0.6f});
+    const ReferenceMask ref = raycastMask(*scene, cam, 400, 300, sun);
+    saveMask(ref.mask, "cube_sun.png");
+    expectMatchesAnalytic(ref, analyticMask(kUnitCube, cam, 400, 300, sun));
+    EXPECT_GT(ref.emptyPixels, 0u);
+}
+
+TEST(Raycast, SunStraightDownFromObliqueCameraShadowsOnlyTheFootprint) {
+    const RaycastScenePtr scene = build(boxOnGround(kUnitCube));
+    ASSERT_TRUE(scene);
+    Camera cam;
+    cam.eye = {2.0f, 3.0f, 3.5f};
+    cam.target = {0.0f, 0.3f, 0.0f};
+    const Light sun = Light::directional({0.0f, -1.0f, 0.0f});
+    const ReferenceMask ref = raycastMask(*scene, cam, 320, 240, sun);
+    const Image8 expected = analyticMask(kUnitCube, cam, 320, 240, sun);
+    const MaskComparison c = compareMasks(ref.mask, expected, &ref.grazing);
+    EXPECT_EQ(c.interiorMismatches, 0u);
+    EXPECT_LE(c.boundaryMismatches, c.boundaryPixels / 200 + 2);
+}
+
+TEST(Raycast, SphereShadowUnderObliqueSunIsAnEllipse) {
+    const float r = 0.5f;
+    TriangleMesh mesh = sphereMesh({0.0f, 1.5f, 0.0f}, r, 256, 128);
+    mesh.append(groundQuad(0.0f, 10.0f));
+    const RaycastScenePtr scene = build(mesh);
+    ASSERT_TRUE(scene);
+    const int w = 480, h = 480;
+    const Camera cam = topDownCamera({1.0f, 10.0f, 0.0f}, 30.0f);
+    const Light sun = Light::directional({1.0f, -1.0f, 0.0f});
+    const ReferenceMask ref = raycastMask(*scene, cam, w, h, sun);
+    saveMask(ref.mask, "sphere_sun.png");
+
+    const CameraBasis basis = cameraBasis(cam, w, h);
+    uint64_t groundShadow = 0;
+    for (int j = 0; j < h; ++j) {
+        for (int i = 0; i < w; ++i) {
+            const glm::vec3 d = pixelRayDirection(basis, i, j, w, h);
+            const float gx = cam.eye.x + d.x * (cam.eye.y / -d.y);
+            groundShadow += gx > 0.65f && ref.mask.at(i, j) == kMaskShadow;
+        }
+    }
+    // Ellipse centred at x = 1.5: semi-axes r / cos 45 along x, r along z.
+    const double pi = 3.14159265358979323846;
+    const double pixel = 2.0 * 10.0 * std::tan(glm::radians(15.0)) / h;
+    const double a = r * std::sqrt(2.0), b = r;
+    const double area = pi * a * b / (pixel * pixel);
+    const double perimeter = pi * (3.0 * (a + b) - std::sqrt((3.0 * a + b) * (a + 3.0 * b))) / pixel;
+    EXPECT_NEAR(double(groundShadow), area, 0.1 * perimeter);
+    EXPECT_GT(ref.shadowPixels, groundShadow);  // the sphere's own night side is visible too
+}
+
+TEST(Raycast, GrazingMarksLitPixelsAtTheTerminator) {
+    const TriangleMesh mesh = sphereMesh({0.0f, 0.0f, 0.0f}, 1.0f, 128, 64);
+    const RaycastScenePtr scene = build(mesh);
+    ASSERT_TRUE(scene);
+    Camera cam;
+    cam.eye = {0.0f, 0.0f, 4.0f};
+    const Light sun = Light::directional({-1.0f, 0.0f, 0.0f});
+    const ReferenceMask ref = raycastMask(*scene, cam, 200, 200, sun, 5.0f);
+    EXPECT_GT(ref.grazingPixels, 0u);
+    EXPECT_GT(ref.litPixels, ref.grazingPixels);
+    EXPECT_GT(ref.shadowPixels, 0u);
+    for (size_t k = 0; k < ref.grazing.pixels.size(); ++k) {
+        if (ref.grazing.pixels[k]) {
+            ASSERT_EQ(ref.mask.pixels[k], kMaskLit) << k;
+        }
+    }
+    const ReferenceMask none = raycastMask(*scene, cam, 200, 200, sun, 0.0f);
+    EXPECT_EQ(none.grazingPixels, 0u);
+    EXPECT_EQ(none.mask.pixels, ref.mask.pixels);
+}
+
+TEST(Raycast, FaceTurnedAwayFromLightIsShadow) {
+    const RaycastScenePtr scene = build(groundQuad(0.0f, 1.0f));
+    ASSERT_TRUE(scene);
+    const Camera cam = topDownCamera({0, 5, 0}, 60.0f);
+    for (const Light& light : {Light::point({0, -4, 0}), Light::directional({0.2f, 1.0f, 0.0f})}) {
+        const ReferenceMask ref = raycastMask(*scene, cam, 64, 48, light);
+        EXPECT_EQ(ref.litPixels, 0u);
+        EXPECT_GT(ref.shadowPixels, 0u);
+        EXPECT_GT(ref.emptyPixels, 0u);
+        EXPECT_EQ(ref.shadowPixels + ref.emptyPixels, 64u * 48u);
+    }
+    const ReferenceMask lit = raycastMask(*scene, cam, 64, 48, Light::point({0, 4, 0}));
+    EXPECT_EQ(lit.shadowPixels, 0u);
+    EXPECT_GT(lit.litPixels, 0u);
+}
+
+TEST(Raycast, FacingIgnoresWinding) {
+    TriangleMesh downward;
+    addQuad(downward, {-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, {0, -1, 0});
+    const RaycastScenePtr scene = build(downward);
+    ASSERT_TRUE(scene);
+    const Camera cam = topDownCamera({0, 5, 0}, 60.0f);
+    const ReferenceMask above = raycastMask(*scene, cam, 64, 48, Light::point({0, 4, 0}));
+    EXPECT_EQ(above.shadowPixels, 0u);
+    EXPECT_GT(above.litPixels, 0u);
+    const ReferenceMask below = raycastMask(*scene, cam, 64, 48, Light::point({0, -4, 0}));
+    EXPECT_EQ(below.litPixels, 0u);
+    EXPECT_EQ(below.shadowPixels, above.litPixels);
+}
+
+TEST(Raycast, BackgroundIsEmpty) {
+    const RaycastScenePtr scene = build(boxOnGround(kUnitCube));
+    ASSERT_TRUE(scene);
+    Camera cam;
+    cam.eye = {0, 5, 0};
+    cam.target = {0, 10, 0};
+    cam.up = {0, 0, 1};
+    const ReferenceMask ref = raycastMask(*scene, cam, 32, 24, Light::point({0, 4, 0}));
+    EXPECT_EQ(ref.emptyPixels, 32u * 24u);
+    for (uint8_t v : ref.mask.pixels) ASSERT_EQ(v, kMaskEmpty);
+}
+
+TEST(Raycast, NearPlaneClipsAlongTheViewAxis) {
+    // 90 degree square view: at the corners a surface at view depth 0.09 is ~0.156 along the ray.
+    Camera cam;
+    cam.eye = {0, 0, 0};
+    cam.target = {0, 0, -1};
+    cam.fovYDegrees = 90.0f;
+    cam.nearDist = 0.1f;
+    const Light light = Light::point({3, 0, 0});
+    auto wall = [](float z) {
+        TriangleMesh m;
+        addQuad(m, {-1, -1, z}, {1, -1, z}, {1, 1, z}, {-1, 1, z}, {0, 0, 1});
+        return m;
+    };
+    const RaycastScenePtr clipped = build(wall(-0.09f));
+    ASSERT_TRUE(clipped);
+    EXPECT_EQ(raycastMask(*clipped, cam, 40, 40, light).emptyPixels, 40u * 40u);
+    const RaycastScenePtr kept = build(wall(-0.105f));
+    ASSERT_TRUE(kept);
+    EXPECT_EQ(raycastMask(*kept, cam, 40, 40, light).litPixels, 40u * 40u);
+}
+
+TEST(Raycast, OccludedSegments) {
+    const RaycastScenePtr scene = build(boxOnGround(kUnitCube));
+    ASSERT_TRUE(scene);
+    EXPECT_TRUE(raycastOccluded(*scene, {0, 3, 0}, {0, 0.5f, 0}));
+    EXPECT_TRUE(raycastOccluded(*scene, {3, 1, 3}, {3, -1, 3}));
+    EXPECT_FALSE(raycastOccluded(*scene, {2, 3, 0}, {2, 0.5f, 0}));
+    EXPECT_FALSE(raycastOccluded(*scene, {0, 3, 0}, {0, 1.5f, 0}));
+}
+
+TEST(Raycast, InvalidMeshesAreRejectedAndEmptyMeshIsEmpty) {
+    std::string error;
+    TriangleMesh bad = groundQuad(0.0f, 1.0f);
+    bad.indices[4] = 99;
+    EXPECT_FALSE(buildRaycastScene(bad, error));
+    EXPECT_NE(error.find("out of range"), std::string::npos) << error;
+    TriangleMesh nan = groundQuad(0.0f, 1.0f);
+    nan.positions[2].y = std::numeric_limits<float>::quiet_NaN();
+    error.clear();
+    EXPECT_FALSE(buildRaycastScene(nan, error));
+    EXPECT_NE(error.find("not finite"), std::string::npos) << error;
+
+    const RaycastScenePtr empty = build(TriangleMesh{});
+    ASSERT_TRUE(empty);
+    EXPECT_EQ(raycastMask(*empty, Camera{}, 16, 16, Light{}).emptyPixels, 256u);
+    EXPECT_THROW(raycastMask(*empty, Camera{}, 0, 16, Light{}), std::invalid_argument);
+}
+
+TEST(Raycast, TimingSmokeMillionTriangles) {
+    TriangleMesh mesh = sphereMesh({0.0f, 1.2f, 0.0f}, 1.0f, 1000, 500);
+    mesh.append(groundQuad(0.0f, 20.0f));
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    const RaycastScenePtr scene = build(mesh);
+    ASSERT_TRUE(scene);
+    const auto t1 = Clock::now();
+    Camera cam;
+    cam.eye = {3.0f, 3.0f, 4.0f};
+    cam.target = {0.0f, 0.8f, 0.0f};
+    const ReferenceMask ref = raycastMask(*scene, cam, 640, 480, Light::point({2.0f, 6.0f, 1.0f}));
+    const auto t2 = Clock::now();
+    const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
+    std::printf("[timing] %u triangles: BVH build %.0f ms, 640x480 mask %.0f ms\n", mesh.triangleCount(),
+                ms(t1 - t0), ms(t2 - t1));
+    EXPECT_GT(ref.shadowPixels, 0u);
+    EXPECT_GT(ref.litPixels, 0u);
+}
+
+}  // namespace
+}  // namespace svgen
