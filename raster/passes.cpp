@@ -8,6 +8,7 @@ namespace {
 
 enum class Pass { Prepass, StencilZFail, StencilZPass, MaskBase, Light };
 
+
 VkStencilOpState stencilOps(VkStencilOp pass, VkStencilOp depthFail, VkCompareOp compare) {
     VkStencilOpState s{};
     s.failOp = VK_STENCIL_OP_KEEP;
@@ -44,8 +45,9 @@ void setDepthStencil(Pass pass, VkPipelineDepthStencilStateCreateInfo& ds) {
     }
 }
 
-VkPipeline createPass(const vk::Device& dev, const RasterPipelines& p, Pass pass, const char* fragment) {
-    VkShaderModule vs = vk::createShaderModule(dev, "volume.vert");
+VkPipeline createPass(const vk::Device& dev, const RasterPipelines& p, Pass pass, const char* fragment,
+                      const char* vertex = "volume.vert") {
+    VkShaderModule vs = vk::createShaderModule(dev, vertex);
     VkShaderModule fs = fragment ? vk::createShaderModule(dev, fragment) : VK_NULL_HANDLE;
     VkPipelineShaderStageCreateInfo stages[2] = {
         {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main", nullptr},
@@ -134,18 +136,19 @@ RasterPipelines createRasterPipelines(const vk::Device& dev) {
     RasterPipelines p;
     p.formats = chooseFormats(dev);
     const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    p.setLayout = vk::createStorageSetLayout(dev, 3, stages);
+    p.setLayout = vk::createStorageSetLayout(dev, 4, stages);
     p.layout = vk::createPipelineLayout(dev, p.setLayout, sizeof(gpu::RasterParams), stages);
     p.prepass = createPass(dev, p, Pass::Prepass, "ambient.frag");
     p.stencilZFail = createPass(dev, p, Pass::StencilZFail, nullptr);
     p.stencilZPass = createPass(dev, p, Pass::StencilZPass, nullptr);
+    p.stencilVertexNormal = createPass(dev, p, Pass::StencilZFail, nullptr, "extrude_normal.vert");
     p.maskBase = createPass(dev, p, Pass::MaskBase, "maskbase.frag");
     p.light = createPass(dev, p, Pass::Light, "light.frag");
     return p;
 }
 
 void destroyRasterPipelines(const vk::Device& dev, RasterPipelines& p) {
-    for (VkPipeline x : {p.prepass, p.stencilZFail, p.stencilZPass, p.maskBase, p.light})
+    for (VkPipeline x : {p.prepass, p.stencilZFail, p.stencilZPass, p.stencilVertexNormal, p.maskBase, p.light})
         if (x) vkDestroyPipeline(dev.device, x, nullptr);
     if (p.layout) vkDestroyPipelineLayout(dev.device, p.layout, nullptr);
     if (p.setLayout) vkDestroyDescriptorSetLayout(dev.device, p.setLayout, nullptr);

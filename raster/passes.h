@@ -4,6 +4,7 @@
 //   prepass     depth LESS + write, ambient colour                 (cull none: open meshes)
 //   stencilZFail  depth LESS, no writes; depth fail: back +1, front -1 (wrapping, two-sided)
 //   stencilZPass  depth LESS, no writes; depth pass: front +1, back -1
+//   stencilVertexNormal  as stencilZFail, with extrude_normal.vert (vertex-normal extrusion)
 //   maskBase    depth EQUAL: visible surface -> mask 0
 //   light       depth EQUAL, stencil == 0: additive Lambert, mask 255 where it faces the light
 #pragma once
@@ -21,11 +22,12 @@ struct RasterFormats {
 
 struct RasterPipelines {
     RasterFormats formats;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;  // 0 positions, 1 triangles, 2 colours
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;  // 0 positions, 1 triangles, 2 colours, 3 vertex normals
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkPipeline prepass = VK_NULL_HANDLE;
     VkPipeline stencilZFail = VK_NULL_HANDLE;
     VkPipeline stencilZPass = VK_NULL_HANDLE;
+    VkPipeline stencilVertexNormal = VK_NULL_HANDLE;  // z-fail state, extrude_normal.vert
     VkPipeline maskBase = VK_NULL_HANDLE;
     VkPipeline light = VK_NULL_HANDLE;
 };

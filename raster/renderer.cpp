@@ -1,8 +1,11 @@
 #include "renderer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <stdexcept>
+
+#include "../compute/reference_generator.h"
 
 #include "../compute/vk/barrier.h"
 #include "../compute/vk/pipeline.h"
@@ -15,6 +18,8 @@ constexpr uint32_t kMaxRegenerations = 4;
 struct Targets {
     vk::Image color, mask, depth;
     vk::Buffer colorReadback, maskReadback, counterReadback;
+    vk::Buffer cpuIndices;                 // cpu-zfail: every light's uploaded volume
+    std::vector<uint32_t> cpuFirst, cpuCount;  // per light: first index and count in cpuIndices
 };
 
 Targets createTargets(const vk::Device& dev, const RasterFormats& f, VkExtent2D extent, size_t lights) {
@@ -34,7 +39,7 @@ Targets createTargets(const vk::Device& dev, const RasterFormats& f, VkExtent2D 
 
 void destroyTargets(const vk::Device& dev, Targets& t) {
     for (vk::Image* i : {&t.color, &t.mask, &t.depth}) vk::destroyImage(dev, *i);
-    for (vk::Buffer* b : {&t.colorReadback, &t.maskReadback, &t.counterReadback}) vk::destroyBuffer(dev, *b);
+    for (vk::Buffer* b : {&t.colorReadback, &t.maskReadback, &t.counterReadback, &t.cpuIndices}) vk::destroyBuffer(dev, *b);
 }
 
 VkRenderingAttachmentInfo attachment(VkImageView view, VkImageLayout layout, VkAttachmentLoadOp load,
@@ -108,18 +113,24 @@ struct FrameContext {
     glm::mat4 viewProj;
 };
 
-void pushRaster(const FrameContext& f, VkCommandBuffer cmd, glm::vec4 light, glm::vec4 lightColor) {
+gpu::RasterParams rasterParams(const FrameContext& f, glm::vec4 light, glm::vec4 lightColor) {
     gpu::RasterParams p{};
     std::memcpy(p.viewProj.m, &f.viewProj[0][0], sizeof(p.viewProj.m));
     p.light = {light.x, light.y, light.z, light.w};
     p.lightColor = {lightColor.x, lightColor.y, lightColor.z, lightColor.w};
     p.eye = {f.settings.camera.eye.x, f.settings.camera.eye.y, f.settings.camera.eye.z, 1.0f};
     p.positionStride = f.scene.mesh.positionStride;
+    return p;
+}
+
+void pushRaster(const FrameContext& f, VkCommandBuffer cmd, glm::vec4 light, glm::vec4 lightColor) {
+    const gpu::RasterParams p = rasterParams(f, light, lightColor);
     const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     vkCmdPushConstants(cmd, f.r.pipelines.layout, stages, 0, sizeof(p), &p);
     const auto whole = [](const vk::Buffer& b) { return VkDescriptorBufferInfo{b.buffer, 0, VK_WHOLE_SIZE}; };
     vk::pushStorageBuffers(f.r.ctx->dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, f.r.pipelines.layout,
-                           {whole(f.scene.mesh.positions), whole(f.scene.mesh.triangles), whole(f.scene.colors)});
+                           {whole(f.scene.mesh.positions), whole(f.scene.mesh.triangles), whole(f.scene.colors),
+                            whole(f.scene.vertexNormals)});
 }
 
 void drawMesh(const FrameContext& f, VkCommandBuffer cmd, VkPipeline pipeline) {
@@ -132,33 +143,95 @@ void timestamp(const FrameContext& f, VkCommandBuffer cmd, uint32_t query) {
     if (f.r.timestamps) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, f.r.timestamps, query);
 }
 
+void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
+    const ShadowMethod m = f.settings.method;
+    const RasterPipelines& p = f.r.pipelines;
+    if (m == ShadowMethod::ZFail || m == ShadowMethod::ZPass) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, m == ShadowMethod::ZFail ? p.stencilZFail : p.stencilZPass);
+        vkCmdBindIndexBuffer(cmd, f.r.output.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexedIndirect(cmd, f.r.output.counters.buffer, 0, 1, sizeof(VkDrawIndexedIndirectCommand));
+    } else if (m == ShadowMethod::CpuZFail) {
+        if (!f.targets.cpuCount[l]) return;
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZFail);
+        vkCmdBindIndexBuffer(cmd, f.targets.cpuIndices.buffer, 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(cmd, f.targets.cpuCount[l], 1, f.targets.cpuFirst[l], 0, 0);
+    } else if (m == ShadowMethod::VertexNormal) {
+        if (!f.scene.closedIndexCount) return;
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilVertexNormal);
+        vkCmdBindIndexBuffer(cmd, f.scene.closedTriangles.buffer, 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(cmd, f.scene.closedIndexCount, 1, 0, 0, 0);
+    }
+}
+
 void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     const Light& light = f.settings.lights[l];
-    const bool zfail = f.settings.method == ShadowMethod::ZFail;
-    uint32_t flags = zfail ? gpu::SVGEN_GEN_CAPS : 0u;
-    if (f.settings.openForm) flags |= gpu::SVGEN_GEN_OPEN_FORM;
+    const ShadowMethod method = f.settings.method;
     const uint32_t q = 2 + 3 * uint32_t(l);
 
-    recordGenerate(cmd, f.r.ctx->dev, f.r.generator, f.scene.mesh, f.r.output, light.position, flags);
+    if (method == ShadowMethod::ZFail || method == ShadowMethod::ZPass) {
+        uint32_t flags = method == ShadowMethod::ZFail ? gpu::SVGEN_GEN_CAPS : 0u;
+        if (f.settings.openForm) flags |= gpu::SVGEN_GEN_OPEN_FORM;
+        recordGenerate(cmd, f.r.ctx->dev, f.r.generator, f.scene.mesh, f.r.output, light.position, flags);
+    } else if (method == ShadowMethod::ShadowMap) {
+        recordShadowMap(cmd, f.r.ctx->dev, *f.r.shadowMap, f.scene, light, f.settings.shadowMap);
+    }
     timestamp(f, cmd, q);
 
     beginRendering(cmd, f.targets, f.extent,
                    {VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_CLEAR});
     pushRaster(f, cmd, light.position, glm::vec4(light.color, 0.0f));
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, zfail ? f.r.pipelines.stencilZFail : f.r.pipelines.stencilZPass);
-    vkCmdBindIndexBuffer(cmd, f.r.output.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexedIndirect(cmd, f.r.output.counters.buffer, 0, 1, sizeof(VkDrawIndexedIndirectCommand));
+    recordVolumes(f, cmd, l);
     timestamp(f, cmd, q + 1);
     drawMesh(f, cmd, f.r.pipelines.maskBase);
-    drawMesh(f, cmd, f.r.pipelines.light);
+    if (method == ShadowMethod::ShadowMap)
+        recordShadowMapLighting(cmd, f.r.ctx->dev, *f.r.shadowMap, f.scene, rasterParams(f, light.position, glm::vec4(light.color, 0.0f)),
+                                f.settings.shadowMap);
+    else
+        drawMesh(f, cmd, f.r.pipelines.light);
     vkCmdEndRendering(cmd);
     timestamp(f, cmd, q + 2);
 
-    VkBufferCopy counters{0, sizeof(gpu::GenCounters) * l, sizeof(gpu::GenCounters)};
-    vkCmdCopyBuffer(cmd, f.r.output.counters.buffer, f.targets.counterReadback.buffer, 1, &counters);
+    if (method == ShadowMethod::ZFail || method == ShadowMethod::ZPass) {
+        VkBufferCopy counters{0, sizeof(gpu::GenCounters) * l, sizeof(gpu::GenCounters)};
+        vkCmdCopyBuffer(cmd, f.r.output.counters.buffer, f.targets.counterReadback.buffer, 1, &counters);
+    }
     toTransferSource(cmd, f.targets.mask);
     copyImageToBuffer(cmd, f.targets.mask, f.targets.maskReadback, VkDeviceSize(f.extent.width) * f.extent.height * l);
     toAttachment(cmd, f.targets.mask, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+}
+
+// Doom 3 style: the CPU finds every light's silhouettes and caps (the reference generator's rules)
+// and writes them straight into a host-visible index buffer the GPU reads.
+void generateOnCpu(const Renderer& r, const SceneGPU& scene, const FrameSettings& s, Targets& t, FrameResult& out) {
+    if (!scene.welded || !scene.edges) throw std::invalid_argument("cpu-zfail needs the scene's CPU mesh");
+    const uint32_t flags = gpu::SVGEN_GEN_CAPS | (s.openForm ? gpu::SVGEN_GEN_OPEN_FORM : 0u);
+    std::vector<ReferenceVolume> volumes;
+    std::vector<double> ms;
+    size_t total = 0;
+    for (const Light& light : s.lights) {
+        const auto start = std::chrono::steady_clock::now();
+        volumes.push_back(generateReferenceVolume(*scene.welded, *scene.edges, light.position, flags));
+        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        total += volumes.back().indices.size();
+    }
+    t.cpuIndices = vk::createBuffer(r.ctx->dev, std::max<size_t>(4, total * 4), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                                    vk::MemoryUse::HostVisible);
+    out.lights.resize(s.lights.size());
+    size_t at = 0;
+    for (size_t l = 0; l < volumes.size(); ++l) {
+        const auto start = std::chrono::steady_clock::now();
+        const std::vector<uint32_t>& idx = volumes[l].indices;
+        std::memcpy(static_cast<uint32_t*>(t.cpuIndices.mapped) + at, idx.data(), idx.size() * 4);
+        t.cpuFirst.push_back(uint32_t(at));
+        t.cpuCount.push_back(uint32_t(idx.size()));
+        at += idx.size();
+        LightStats& st = out.lights[l];
+        st.generateMs = ms[l] + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        st.silhouetteEdges = volumes[l].silhouetteEdges;
+        st.sideTriangles = volumes[l].sideTriangles;
+        st.capTriangles = volumes[l].capTriangles;
+        st.indices = uint32_t(idx.size());
+    }
 }
 
 void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
@@ -222,7 +295,7 @@ void ensureTimestamps(Renderer& r, uint32_t count) {
     r.timestampCount = count;
 }
 
-void readTimings(const Renderer& r, FrameResult& out) {
+void readTimings(const Renderer& r, FrameResult& out, bool cpuGeneration) {
     if (!r.timestamps) return;
     const uint32_t count = 2 + 3 * uint32_t(out.lights.size());
     std::vector<uint64_t> t(count);
@@ -232,7 +305,7 @@ void readTimings(const Renderer& r, FrameResult& out) {
     out.prepassMs = double(t[1] - t[0]) * ms;
     for (size_t l = 0; l < out.lights.size(); ++l) {
         const uint32_t q = 2 + 3 * uint32_t(l);
-        out.lights[l].generateMs = double(t[q] - t[q - 1]) * ms;
+        if (!cpuGeneration) out.lights[l].generateMs = double(t[q] - t[q - 1]) * ms;
         out.lights[l].stencilMs = double(t[q + 1] - t[q]) * ms;
         out.lights[l].shadeMs = double(t[q + 2] - t[q + 1]) * ms;
     }
@@ -269,21 +342,75 @@ glm::mat4 frameViewProjection(const FrameSettings& s) {
            viewMatrix(s.camera);
 }
 
+namespace {
+
+std::vector<float> areaWeightedNormals(const TriangleMesh& m) {
+    std::vector<glm::vec3> n(m.positions.size(), glm::vec3(0.0f));
+    for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+        const uint32_t a = m.indices[t], b = m.indices[t + 1], c = m.indices[t + 2];
+        const glm::vec3 face = glm::cross(m.positions[b] - m.positions[a], m.positions[c] - m.positions[a]);
+        n[a] += face, n[b] += face, n[c] += face;
+    }
+    std::vector<float> out(3 * n.size());
+    for (size_t v = 0; v < n.size(); ++v) {
+        const float len = glm::length(n[v]);
+        const glm::vec3 u = len > 0.0f ? n[v] / len : glm::vec3(0.0f);
+        out[3 * v] = u.x, out[3 * v + 1] = u.y, out[3 * v + 2] = u.z;
+    }
+    return out;
+}
+
+vk::Buffer storageFrom(vk::Context& ctx, const void* data, size_t bytes, VkBufferUsageFlags extra = 0) {
+    vk::Buffer b = vk::createBuffer(ctx.dev, std::max<size_t>(bytes, 4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | extra,
+                                    vk::MemoryUse::DeviceLocal);
+    vk::uploadBuffer(ctx, b, data, bytes);
+    return b;
+}
+
+}  // namespace
+
 SceneGPU uploadScene(vk::Context& ctx, const TriangleMesh& welded, const EdgeBuffer& edges) {
     SceneGPU s;
     s.mesh = uploadGeneratorMesh(ctx, welded, edges);
+    s.bounds = welded.bounds();
+    s.welded = &welded;
+    s.edges = &edges;
     std::vector<float> colors(3 * size_t(welded.triangleCount()), 0.7f);
     for (size_t t = 0; t < welded.triangleColors.size() && t < welded.triangleCount(); ++t)
         std::memcpy(&colors[3 * t], &welded.triangleColors[t], 12);
-    s.colors = vk::createBuffer(ctx.dev, std::max<size_t>(colors.size() * 4, 4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                vk::MemoryUse::DeviceLocal);
-    vk::uploadBuffer(ctx, s.colors, colors.data(), colors.size() * 4);
+    s.colors = storageFrom(ctx, colors.data(), colors.size() * 4);
+    const std::vector<float> normals = areaWeightedNormals(welded);
+    s.vertexNormals = storageFrom(ctx, normals.data(), normals.size() * 4);
+    std::vector<uint32_t> closed;
+    for (uint32_t t = 0; t < welded.triangleCount(); ++t)
+        if (edges.triFlags[t] & gpu::SVGEN_TRI_CLOSED) closed.insert(closed.end(), &welded.indices[3 * t], &welded.indices[3 * t] + 3);
+    s.closedIndexCount = uint32_t(closed.size());
+    s.closedTriangles = storageFrom(ctx, closed.data(), closed.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     return s;
 }
 
 void destroyScene(const vk::Device& dev, SceneGPU& s) {
     destroyGeneratorMesh(dev, s.mesh);
-    vk::destroyBuffer(dev, s.colors);
+    for (vk::Buffer* b : {&s.colors, &s.vertexNormals, &s.closedTriangles}) vk::destroyBuffer(dev, *b);
+    s = SceneGPU{};
+}
+
+const char* methodName(ShadowMethod m) {
+    switch (m) {
+        case ShadowMethod::ZFail: return "zfail";
+        case ShadowMethod::ZPass: return "zpass";
+        case ShadowMethod::CpuZFail: return "cpu-zfail";
+        case ShadowMethod::VertexNormal: return "vertex-normal";
+        case ShadowMethod::ShadowMap: return "shadowmap";
+    }
+    return "?";
+}
+
+bool parseMethodName(const std::string& name, ShadowMethod& out) {
+    for (ShadowMethod m : {ShadowMethod::ZFail, ShadowMethod::ZPass, ShadowMethod::CpuZFail, ShadowMethod::VertexNormal,
+                           ShadowMethod::ShadowMap})
+        if (name == methodName(m)) return out = m, true;
+    return false;
 }
 
 Renderer createRenderer(vk::Context& ctx) {
@@ -300,6 +427,7 @@ void destroyRenderer(Renderer& r) {
     vkDeviceWaitIdle(dev.device);
     if (r.output.indices.buffer) destroyGeneratorOutput(dev, r.output);
     if (r.timestamps) vkDestroyQueryPool(dev.device, r.timestamps, nullptr);
+    if (r.shadowMap) destroyShadowMapPass(dev, r.shadowMap);
     destroyVolumeGenerator(dev, r.generator);
     destroyRasterPipelines(dev, r.pipelines);
     r = Renderer{};
@@ -314,7 +442,12 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
     bool exact = r.requestedCapacity != 0;
     Targets targets = createTargets(r.ctx->dev, r.pipelines.formats, extent, lights);
     FrameResult out;
+    const bool gpuVolumes = settings.method == ShadowMethod::ZFail || settings.method == ShadowMethod::ZPass;
     try {
+        if (settings.method == ShadowMethod::CpuZFail) generateOnCpu(r, scene, settings, targets, out);
+        if (settings.method == ShadowMethod::ShadowMap && !r.shadowMap)
+            r.shadowMap = createShadowMapPass(r.ctx->dev, r.pipelines.formats);
+        if (!gpuVolumes) std::memset(targets.counterReadback.mapped, 0, sizeof(gpu::GenCounters) * lights);
         for (;;) {
             ensureOutput(r, scene.mesh, capacity, exact);
             FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings)};
@@ -331,7 +464,7 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
             if (!overflow || out.regenerations >= kMaxRegenerations) {
                 if (overflow) throw vk::VulkanError("shadow volume buffer still overflowing after regeneration");
                 out.lights.resize(lights);
-                for (size_t l = 0; l < lights; ++l) {
+                for (size_t l = 0; l < lights && gpuVolumes; ++l) {
                     out.lights[l].silhouetteEdges = counters[l].silhouetteEdges;
                     out.lights[l].sideTriangles = counters[l].sideTriangles;
                     out.lights[l].capTriangles = counters[l].capTriangles;
@@ -344,7 +477,7 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
             capacity = uint32_t(std::max<uint64_t>(grown, required));
             exact = false;
         }
-        readTimings(r, out);
+        readTimings(r, out, settings.method == ShadowMethod::CpuZFail);
         out.indexCapacity = r.output.indexCapacity;
         out.color = imageFrom(targets.colorReadback, 0, settings.width, settings.height, 4);
         for (size_t l = 0; l < lights; ++l)

@@ -14,10 +14,21 @@
 #include "../compute/generator.h"
 #include "image.h"
 #include "passes.h"
+#include "shadowmap.h"
 
 namespace svgen {
 
-enum class ShadowMethod { ZFail, ZPass };
+enum class ShadowMethod {
+    ZFail,         // GPU compute volumes, caps, z-fail (Carmack's reverse) with Pinf
+    ZPass,         // GPU compute volumes, no caps, z-pass
+    CpuZFail,      // Doom 3 style: silhouettes and caps found on the CPU every frame and uploaded
+    VertexNormal,  // closed parts drawn with vertices extruded where their normal faces away
+    ShadowMap,     // depth map from the light (cube map for point lights)
+};
+
+// Names as the CLI spells them: zfail, zpass, cpu-zfail, vertex-normal, shadowmap.
+const char* methodName(ShadowMethod m);
+bool parseMethodName(const std::string& name, ShadowMethod& out);
 
 struct FrameSettings {
     int width = 640;
@@ -27,6 +38,7 @@ struct FrameSettings {
     ShadowMethod method = ShadowMethod::ZFail;
     float ambient = 0.12f;
     bool openForm = false;  // every triangle casts, also in closed parts
+    ShadowMapSettings shadowMap;
 };
 
 struct LightStats {
@@ -34,7 +46,7 @@ struct LightStats {
     uint32_t sideTriangles = 0;
     uint32_t capTriangles = 0;
     uint32_t indices = 0;
-    double generateMs = -1.0;  // GPU timestamps; negative when the device has none
+    double generateMs = -1.0;  // GPU timestamps (CPU time for cpu-zfail); negative when unavailable
     double stencilMs = -1.0;
     double shadeMs = -1.0;
 };
@@ -50,7 +62,14 @@ struct FrameResult {
 
 struct SceneGPU {
     GeneratorMesh mesh;
-    vk::Buffer colors;  // 3 floats per triangle
+    vk::Buffer colors;          // 3 floats per triangle
+    vk::Buffer vertexNormals;   // 3 floats per vertex, area-weighted (vertex-normal extrusion)
+    vk::Buffer closedTriangles; // indices of the triangles in closed parts (vertex-normal extrusion)
+    uint32_t closedIndexCount = 0;
+    Bounds bounds;
+    // The CPU copies the scene was uploaded from (cpu-zfail); they must outlive the SceneGPU.
+    const TriangleMesh* welded = nullptr;
+    const EdgeBuffer* edges = nullptr;
 };
 
 SceneGPU uploadScene(vk::Context& ctx, const TriangleMesh& welded, const EdgeBuffer& edges);
@@ -62,6 +81,7 @@ struct Renderer {
     VolumeGenerator generator;
     GeneratorOutput output;          // shared by every light and mesh; grows on demand
     uint32_t requestedCapacity = 0;  // 0: initialIndexCapacity of the mesh; else exactly this first
+    ShadowMapPass* shadowMap = nullptr;  // created on first use
     VkQueryPool timestamps = VK_NULL_HANDLE;
     uint32_t timestampCount = 0;
 };

@@ -13,9 +13,10 @@ namespace svgen::cli {
 namespace {
 
 ShadowMethod parseMethod(const std::string& m) {
-    if (m == "zfail") return ShadowMethod::ZFail;
-    if (m == "zpass") return ShadowMethod::ZPass;
-    throw UsageError("--method must be zfail or zpass, got '" + m + "'");
+    ShadowMethod method;
+    if (!parseMethodName(m, method))
+        throw UsageError("--method must be zfail, zpass, cpu-zfail, vertex-normal or shadowmap, got '" + m + "'");
+    return method;
 }
 
 nlohmann::json timing(double ms) { return ms < 0.0 ? nlohmann::json(nullptr) : nlohmann::json(ms); }

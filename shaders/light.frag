@@ -6,17 +6,15 @@
 #include "raster_common.glsl"
 layout(std430, binding = 0) readonly buffer Positions { float positions[]; };
 #include "surface.glsl"
+#include "shading.glsl"
 
 layout(location = 0) in vec3 worldPos;
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out float outMask;
 
 void main() {
-    uint t = uint(gl_PrimitiveID);
-    vec3 n = normalize(facingNormal(t, worldPos));
-    vec3 l = params.light.xyz - worldPos * params.light.w;
-    float ndotl = dot(n, normalize(l));
-    if (ndotl <= 0.0) discard;
-    outColor = vec4(albedo(t) * params.lightColor.rgb * ndotl, 0.0);
+    vec4 color;
+    if (!shadeLit(uint(gl_PrimitiveID), worldPos, color)) discard;
+    outColor = color;
     outMask = 1.0;
 }
