@@ -3,10 +3,14 @@
 //   4 Vulkan validation messages (with --validate / SVGEN_VALIDATION=1).
 #include <CLI/CLI.hpp>
 
+#include <cstdlib>
 #include <iostream>
 
 #include "../compute/vk/context.h"
+#include "compare_command.h"
+#include "reference_command.h"
 #include "render_command.h"
+#include "write_scene_command.h"
 
 namespace {
 
@@ -21,13 +25,35 @@ std::string oneLine(std::string s) {
 
 int main(int argc, char** argv) {
     using namespace svgen::cli;
+    setenv("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1", 0);  // lavapipe's banner is not an error
     CLI::App app{"svgen: shadow volumes generated on the GPU"};
     app.require_subcommand(1);
     RenderOptions render;
     CLI::App* renderCmd = app.add_subcommand("render", "render a scene with shadow volumes");
     addRenderCommand(*renderCmd, render);
+    ReferenceOptions reference;
+    CLI::App* referenceCmd = app.add_subcommand("reference", "ray-traced reference mask (Embree)");
+    addReferenceCommand(*referenceCmd, reference);
+    CompareOptions compare;
+    CLI::App* compareCmd = app.add_subcommand("compare", "score a mask against a reference mask");
+    addCompareCommand(*compareCmd, compare);
+    WriteSceneOptions writeScene;
+    CLI::App* writeSceneCmd = app.add_subcommand("write-scene", "write a built-in scene as glTF");
+    addWriteSceneCommand(*writeSceneCmd, writeScene);
     CLI::App* devicesCmd = app.add_subcommand("devices", "list Vulkan devices");
 
+    if (argc > 1 && argv[1][0] != '-') {
+        bool known = false;
+        std::string names;
+        for (const CLI::App* sub : app.get_subcommands({})) {
+            known |= sub->get_name() == argv[1];
+            names += (names.empty() ? "" : ", ") + sub->get_name();
+        }
+        if (!known) {
+            std::cerr << "svgen: error: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
+            return 2;
+        }
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -44,6 +70,9 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (*renderCmd) return runRender(render);
+        if (*writeSceneCmd) return runWriteScene(writeScene);
+        if (*referenceCmd) return runReference(reference);
+        if (*compareCmd) return runCompare(compare);
     } catch (const UsageError& e) {
         std::cerr << "svgen: error: " << oneLine(e.what()) << "\n";
         return 2;

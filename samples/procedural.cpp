@@ -179,7 +179,18 @@ struct Sample {
     TriangleMesh (*make)();
 };
 
+TriangleMesh showcase() {
+    TriangleMesh m = quad({0.0f, 0.0f}, 4.0f, 4.0f, 0.0f, kGround);
+    m.append(box({-2.2f, 0.0f, -1.0f}, {-1.2f, 1.0f, 0.0f}, glm::vec3(0.8f, 0.2f, 0.2f)));
+    m.append(uvSphere({0.9f, 0.8f, -1.2f}, 0.8f, 16, 32, glm::vec3(0.2f, 0.4f, 0.8f)));
+    m.append(torus({-0.4f, 1.2f, 1.3f}, 0.7f, 0.22f, 32, 16, glm::vec3(0.7f, 0.3f, 0.7f)));
+    m.append(fence({-3.0f, 0.0f, -3.0f}, 6.0f, 1.2f, 9, 2, 0.08f, glm::vec3(0.55f, 0.35f, 0.2f)));
+    m.append(openBox({1.6f, 0.0f, 0.8f}, {2.6f, 0.8f, 1.8f}, glm::vec3(0.3f, 0.7f, 0.3f)));
+    return m;
+}
+
 const Sample kSamples[] = {
+    {"default", showcase},
     {"cube-on-plane", [] { return onGround(box({-0.5f, 0.0f, -0.5f}, {0.5f, 1.0f, 0.5f}, glm::vec3(0.8f, 0.2f, 0.2f)), 5, 5); }},
     {"sphere-on-plane", [] { return onGround(uvSphere({0.0f, 1.0f, 0.0f}, 0.8f, 16, 32, glm::vec3(0.2f, 0.4f, 0.8f)), 5, 5); }},
     {"fence",

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -425,24 +426,40 @@ bool loadGltf(const std::string& path, Scene& scene, std::string& error) {
     return false;
 }
 
+// Three-quarter view from above, pulled back just far enough that all eight corners of the
+// bounds fit the frustum (a bounding sphere wastes most of the image on flat scenes).
 Camera frameBounds(const Bounds& bounds, float aspect) {
     const glm::vec3 center = safeCenter(bounds);
     const float radius = safeRadius(bounds);
+    const glm::vec3 half = bounds.empty() ? glm::vec3(radius) : glm::max(0.5f * (bounds.max - bounds.min), glm::vec3(1e-3f * radius));
     if (!(aspect > 0.0f) || !std::isfinite(aspect)) aspect = 1.0f;
     Camera cam;
     cam.fovYDegrees = 45.0f;
-    const float halfY = glm::radians(cam.fovYDegrees) * 0.5f;
-    const float halfX = std::atan(std::tan(halfY) * aspect);
-    const float distance = radius / std::sin(std::min(halfY, halfX));
+    const float tanY = std::tan(glm::radians(cam.fovYDegrees) * 0.5f), tanX = tanY * aspect;
+    const glm::vec3 toEye = glm::normalize(glm::vec3(0.55f, 0.6f, 1.0f));
+    const glm::vec3 right = glm::normalize(glm::cross(-toEye, glm::vec3(0.0f, 1.0f, 0.0f)));
+    const glm::vec3 up = glm::cross(right, -toEye);
+    float distance = 0.0f, nearest = std::numeric_limits<float>::max();
+    for (int c = 0; c < 8; ++c) {
+        const glm::vec3 o((c & 1) ? half.x : -half.x, (c & 2) ? half.y : -half.y, (c & 4) ? half.z : -half.z);
+        const float z = glm::dot(o, toEye);
+        distance = std::max({distance, z + std::abs(glm::dot(o, right)) / tanX, z + std::abs(glm::dot(o, up)) / tanY});
+    }
+    distance *= 1.04f;
+    for (int c = 0; c < 8; ++c) {
+        const glm::vec3 o((c & 1) ? half.x : -half.x, (c & 2) ? half.y : -half.y, (c & 4) ? half.z : -half.z);
+        nearest = std::min(nearest, distance - glm::dot(o, toEye));
+    }
     cam.target = center;
-    cam.eye = center + distance * glm::normalize(glm::vec3(0.6f, 0.55f, 1.0f));
+    cam.eye = center + distance * toEye;
     cam.up = glm::vec3(0.0f, 1.0f, 0.0f);
-    cam.nearDist = std::max(1e-3f * distance, distance - 1.5f * radius);
+    cam.nearDist = std::max(1e-3f * distance, 0.5f * nearest);
     return cam;
 }
 
+// A point light above and to the side, low enough for shadows of a useful length.
 Light defaultLight(const Bounds& bounds) {
-    return Light::point(safeCenter(bounds) + safeRadius(bounds) * glm::vec3(-0.8f, 2.2f, 0.6f));
+    return Light::point(safeCenter(bounds) + safeRadius(bounds) * glm::vec3(-0.7f, 0.75f, 0.35f));
 }
 
 }  // namespace svgen

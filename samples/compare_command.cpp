@@ -1,0 +1,58 @@
+#include "compare_command.h"
+
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "../compute/mask_metric.h"
+#include "cli_options.h"
+
+namespace svgen::cli {
+namespace {
+
+Image8 readMask(const std::string& path) {
+    Image8 img;
+    std::string error;
+    if (!readPng(path, img, error)) throw UsageError(error);
+    if (img.channels != 1) throw UsageError("'" + path + "' is not a single-channel mask");
+    return img;
+}
+
+}  // namespace
+
+void addCompareCommand(CLI::App& app, CompareOptions& o) {
+    app.add_option("mask", o.mask, "method mask (PNG)")->required();
+    app.add_option("reference", o.reference, "reference mask (PNG)")->required();
+    app.add_option("--grazing", o.grazing, "grazing mask from svgen reference --grazing");
+    app.add_option("--diff", o.diff, "diff image: red interior, yellow boundary mismatches");
+    app.add_option("--json", o.json, "write the comparison as JSON");
+}
+
+int runCompare(const CompareOptions& o) {
+    const Image8 mask = readMask(o.mask), ref = readMask(o.reference);
+    Image8 grazing;
+    if (!o.grazing.empty()) grazing = readMask(o.grazing);
+    MaskComparison c;
+    try {
+        c = compareMasks(mask, ref, o.grazing.empty() ? nullptr : &grazing);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+    nlohmann::json j{{"interior_pixels", c.interiorPixels},       {"interior_mismatches", c.interiorMismatches},
+                     {"interior_error_percent", c.interiorErrorPercent()}, {"boundary_pixels", c.boundaryPixels},
+                     {"boundary_mismatches", c.boundaryMismatches}, {"boundary_error_percent", c.boundaryErrorPercent()},
+                     {"excluded_grazing", c.excludedGrazing},       {"reference_shadow_pixels", c.referenceShadowPixels},
+                     {"shadow_error_percent", c.shadowErrorPercent()}};
+    std::cout << j.dump() << "\n";
+    std::string error;
+    if (!o.diff.empty() && !writePng(o.diff, diffImage(mask, ref, o.grazing.empty() ? nullptr : &grazing), error))
+        throw UsageError(error);
+    if (!o.json.empty()) {
+        std::ofstream f(o.json);
+        f << j.dump(2) << "\n";
+        if (!f) throw UsageError("cannot write '" + o.json + "'");
+    }
+    return 0;
+}
+
+}  // namespace svgen::cli

@@ -1,0 +1,37 @@
+#include "reference_command.h"
+
+#include <chrono>
+#include <iostream>
+
+#include "../compute/raycast.h"
+
+namespace svgen::cli {
+
+void addReferenceCommand(CLI::App& app, ReferenceOptions& o) {
+    addViewOptions(app, o.view);
+    app.add_option("--mask", o.mask, "reference mask (PNG; MASK_L<i>.png with several lights)")->required();
+    app.add_option("--grazing", o.grazing, "also write the grazing-pixel mask (PNG, 255 = excluded from scoring)");
+    app.add_option("--grazing-degrees", o.grazingDegrees, "terminator band left out of scoring")->check(CLI::Range(0.0f, 45.0f));
+}
+
+int runReference(const ReferenceOptions& o) {
+    const Scene scene = loadScene(o.view.scene);
+    const Bounds bounds = scene.mesh.bounds();
+    const Camera camera = resolveCamera(o.view, bounds);
+    const std::vector<Light> lights = resolveLights(o.view, bounds);
+    const auto start = std::chrono::steady_clock::now();
+    std::string error;
+    RaycastScenePtr rt = buildRaycastScene(scene.mesh, error);
+    if (!rt) throw std::runtime_error(error);
+    for (size_t l = 0; l < lights.size(); ++l) {
+        const ReferenceMask ref = raycastMask(*rt, camera, o.view.width, o.view.height, lights[l], o.grazingDegrees);
+        if (!writePng(maskPath(o.mask, l, lights.size()), ref.mask, error)) throw UsageError(error);
+        if (!o.grazing.empty() && !writePng(maskPath(o.grazing, l, lights.size()), ref.grazing, error)) throw UsageError(error);
+    }
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    std::cout << "reference " << o.mask << " (" << o.view.width << "x" << o.view.height << ", "
+              << scene.mesh.triangleCount() << " triangles, " << lights.size() << " light(s), " << ms << " ms)\n";
+    return 0;
+}
+
+}  // namespace svgen::cli

@@ -1,0 +1,170 @@
+// The svgen CLI as users run it: exit codes, one-line errors, output files and the mask
+// contract on real meshes that nothing was tuned for.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "../raster/image.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+    int status = -1;
+    std::string err;
+    std::string out;
+};
+
+std::string outDir() {
+    const fs::path dir = fs::path(SVGEN_TEST_OUT) / "cli";
+    fs::create_directories(dir);
+    return dir.string();
+}
+
+CliRun svgen(const std::string& args) {
+    const std::string errFile = outDir() + "/stderr-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                                ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
+    const std::string cmd = std::string(SVGEN_CLI_PATH) + " " + args + " 2>" + errFile;
+    CliRun r;
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p) return r;
+    std::array<char, 512> buf;
+    while (fgets(buf.data(), int(buf.size()), p)) r.out += buf.data();
+    const int raw = pclose(p);
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    std::ifstream f(errFile);
+    r.err.assign(std::istreambuf_iterator<char>(f), {});
+    return r;
+}
+
+std::string sceneFile(const std::string& name) { return std::string(SVGEN_SOURCE_DIR) + "/samples/scenes/" + name; }
+
+svgen::Image8 png(const std::string& path) {
+    svgen::Image8 img;
+    std::string error;
+    EXPECT_TRUE(svgen::readPng(path, img, error)) << error;
+    return img;
+}
+
+void expectUsageError(const std::string& args, const std::string& mention) {
+    const CliRun r = svgen(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line expected: " << r.err;
+    EXPECT_NE(r.err.find("svgen: error:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(mention), std::string::npos) << r.err;
+}
+
+TEST(Cli, RendersDefaultSceneWithMaskAndStats) {
+    const std::string d = outDir();
+    const CliRun r = svgen("render " + sceneFile("default.gltf") + " --out " + d + "/default.png --mask " + d +
+                        "/default_mask.png --stats " + d + "/default.json --width 320 --height 240 --validate");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const svgen::Image8 color = png(d + "/default.png"), mask = png(d + "/default_mask.png");
+    EXPECT_EQ(color.width, 320);
+    EXPECT_EQ(color.height, 240);
+    ASSERT_EQ(mask.channels, 1);
+    EXPECT_EQ(mask.width, 320);
+    size_t counts[256] = {};
+    for (uint8_t v : mask.pixels) ++counts[v];
+    EXPECT_EQ(counts[0] + counts[128] + counts[255], mask.pixels.size());
+    EXPECT_GT(counts[0], 1000u);
+    EXPECT_GT(counts[255], 1000u);
+    EXPECT_GT(counts[128], 1000u);
+    std::ifstream f(d + "/default.json");
+    const nlohmann::json j = nlohmann::json::parse(f);
+    EXPECT_EQ(j["triangles"], 2140);
+    EXPECT_GT(j["edges"].get<int>(), 0);
+    EXPECT_GT(j["boundary_edges"].get<int>(), 0);
+    EXPECT_EQ(j["non_manifold_edges"], 0);
+    ASSERT_EQ(j["lights"].size(), 1u);
+    const nlohmann::json& l = j["lights"][0];
+    EXPECT_GT(l["silhouette_edges"].get<int>(), 0);
+    EXPECT_GT(l["side_triangles"].get<int>(), 0);
+    EXPECT_GT(l["cap_triangles"].get<int>(), 0);
+    for (const char* key : {"generation_ms", "stencil_ms", "shading_ms"}) EXPECT_TRUE(l[key].is_number()) << key;
+}
+
+TEST(Cli, SeveralLightsWriteSuffixedMasks) {
+    const std::string d = outDir();
+    const CliRun r = svgen("render builtin:torus-on-plane --out " + d + "/two.png --mask " + d +
+                        "/two_mask.png --light point:2,4,1 --light dir:0.3,-1,0.2 --width 160 --height 120 --validate");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(fs::exists(d + "/two_mask_L0.png"));
+    EXPECT_TRUE(fs::exists(d + "/two_mask_L1.png"));
+    EXPECT_FALSE(fs::exists(d + "/two_mask.png"));
+    EXPECT_NE(png(d + "/two_mask_L0.png").pixels, png(d + "/two_mask_L1.png").pixels);
+}
+
+TEST(Cli, OverflowingIndexBufferIsRegeneratedWithTheSameMask) {
+    const std::string d = outDir();
+    const std::string common = "render builtin:sphere-on-plane --width 160 --height 120 --validate --out " + d + "/o.png";
+    ASSERT_EQ(svgen(common + " --mask " + d + "/full.png").status, 0);
+    const CliRun r = svgen(common + " --mask " + d + "/small.png --index-capacity 16 --stats " + d + "/small.json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::ifstream f(d + "/small.json");
+    EXPECT_GE(nlohmann::json::parse(f)["regenerations"].get<int>(), 1);
+    EXPECT_EQ(png(d + "/full.png").pixels, png(d + "/small.png").pixels);
+}
+
+TEST(Cli, EveryMethodRenders) {
+    const std::string d = outDir();
+    for (const char* m : {"zfail", "zpass", "cpu-zfail", "vertex-normal"}) {
+        const CliRun r = svgen(std::string("render builtin:cube-on-plane --width 96 --height 64 --validate --method ") + m +
+                            " --out " + d + "/m_" + m + ".png");
+        EXPECT_EQ(r.status, 0) << m << ": " << r.err;
+    }
+}
+
+TEST(Cli, BadInputGivesOneLineErrorAndStatus2) {
+    const std::string d = outDir();
+    const std::string out = " --out " + d + "/bad.png";
+    expectUsageError("render" + out, "scene");
+    expectUsageError("render builtin:cube-on-plane", "--out");
+    expectUsageError("render builtin:cube-on-plane --bogus 1" + out, "bogus");
+    expectUsageError("render builtin:cube-on-plane --eye 1,2" + out, "--eye");
+    expectUsageError("render builtin:cube-on-plane --eye 1,2,x" + out, "--eye");
+    expectUsageError("render builtin:cube-on-plane --light spot:1,2,3" + out, "--light");
+    expectUsageError("render builtin:cube-on-plane --light dir:0,0,0" + out, "direction");
+    expectUsageError("render builtin:cube-on-plane --method magic" + out, "--method");
+    expectUsageError("render builtin:cube-on-plane --width 0" + out, "width");
+    expectUsageError("render builtin:cube-on-plane --eye 0,1,0 --target 0,1,0" + out, "--target");
+    expectUsageError("render builtin:cube-on-plane --fov 190" + out, "--fov");
+    expectUsageError("render builtin:no-such-scene" + out, "no-such-scene");
+    expectUsageError("render /nonexistent/scene.gltf" + out, "scene.gltf");
+    std::ofstream(d + "/broken.gltf") << "{ \"asset\": {\"version\": \"2.0\"}, \"buffers\": [{\"byteLength\": 4";
+    expectUsageError("render " + d + "/broken.gltf" + out, "broken.gltf");
+    expectUsageError("render builtin:cube-on-plane --out /nonexistent-dir/x.png", "x.png");
+    expectUsageError("frobnicate", "frobnicate");
+}
+
+// The mask contract on meshes from Debian's assimp-testmodels, against the ray-traced reference.
+TEST(Cli, MaskMatchesReferenceOnRealMeshes) {
+    const std::string d = outDir();
+    const char* models[] = {"/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb",
+                            "/usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf"};
+    int tested = 0;
+    for (const char* model : models) {
+        if (!fs::exists(model)) continue;
+        ++tested;
+        const std::string view = std::string(model) + " --width 320 --height 240 --light dir:-0.4,-1,-0.3 --light point:300,200,100";
+        ASSERT_EQ(svgen("render " + view + " --validate --out " + d + "/real.png --mask " + d + "/real.png.mask.png").status, 0);
+        ASSERT_EQ(svgen("reference " + view + " --mask " + d + "/real_ref.png --grazing " + d + "/real_graz.png").status, 0);
+        for (int l = 0; l < 2; ++l) {
+            const std::string L = "_L" + std::to_string(l) + ".png";
+            const CliRun c = svgen("compare " + d + "/real.png.mask" + L + " " + d + "/real_ref" + L + " --grazing " + d +
+                                "/real_graz" + L);
+            ASSERT_EQ(c.status, 0) << c.err;
+            const nlohmann::json j = nlohmann::json::parse(c.out);
+            EXPECT_LE(j["interior_error_percent"].get<double>(), 0.1) << model << " light " << l << ": " << c.out;
+            EXPECT_GT(j["interior_pixels"].get<int>(), 1000);
+        }
+    }
+    if (!tested) GTEST_SKIP() << "assimp-testmodels not installed";
+}
+
+}  // namespace
