@@ -303,6 +303,7 @@ void readTimings(const Renderer& r, FrameResult& out, bool cpuGeneration) {
                                    VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
     const double ms = r.ctx->dev.properties.limits.timestampPeriod * 1e-6;
     out.prepassMs = double(t[1] - t[0]) * ms;
+    out.frameMs = double(t[count - 1] - t[0]) * ms;
     for (size_t l = 0; l < out.lights.size(); ++l) {
         const uint32_t q = 2 + 3 * uint32_t(l);
         if (!cpuGeneration) out.lights[l].generateMs = double(t[q] - t[q - 1]) * ms;

@@ -56,6 +56,9 @@ struct FrameResult {
     std::vector<Image8> masks;  // one per light, the mask contract
     std::vector<LightStats> lights;
     double prepassMs = -1.0;
+    // Whole frame on the GPU (pre-pass to the last light's shading). On lavapipe rasterization is
+    // deferred, so time moves between the per-pass numbers; this total is the robust figure.
+    double frameMs = -1.0;
     uint32_t regenerations = 0;  // frames re-recorded after an index-buffer overflow
     uint32_t indexCapacity = 0;  // capacity the final frame ran with
 };

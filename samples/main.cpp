@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "../compute/vk/context.h"
+#include "bench_accuracy_command.h"
 #include "compare_command.h"
 #include "reference_command.h"
 #include "render_command.h"
@@ -37,6 +38,9 @@ int main(int argc, char** argv) {
     CompareOptions compare;
     CLI::App* compareCmd = app.add_subcommand("compare", "score a mask against a reference mask");
     addCompareCommand(*compareCmd, compare);
+    BenchAccuracyOptions benchAccuracy;
+    CLI::App* benchAccuracyCmd = app.add_subcommand("bench-accuracy", "speed-versus-accuracy benchmark and chart");
+    addBenchAccuracyCommand(*benchAccuracyCmd, benchAccuracy);
     WriteSceneOptions writeScene;
     CLI::App* writeSceneCmd = app.add_subcommand("write-scene", "write a built-in scene as glTF");
     addWriteSceneCommand(*writeSceneCmd, writeScene);
@@ -73,6 +77,7 @@ int main(int argc, char** argv) {
         if (*writeSceneCmd) return runWriteScene(writeScene);
         if (*referenceCmd) return runReference(reference);
         if (*compareCmd) return runCompare(compare);
+        if (*benchAccuracyCmd) return runBenchAccuracy(benchAccuracy);
     } catch (const UsageError& e) {
         std::cerr << "svgen: error: " << oneLine(e.what()) << "\n";
         return 2;

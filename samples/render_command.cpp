@@ -39,6 +39,7 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
     j["index_capacity"] = frame.indexCapacity;
     j["regenerations"] = frame.regenerations;
     j["prepass_ms"] = timing(frame.prepassMs);
+    j["frame_ms"] = timing(frame.frameMs);
     nlohmann::json lights = nlohmann::json::array();
     for (size_t l = 0; l < frame.lights.size(); ++l) {
         const LightStats& s = frame.lights[l];

@@ -22,15 +22,16 @@ void main() {
     uint ia = triangles[3u * t], ib = triangles[3u * t + 1u], ic = triangles[3u * t + 2u];
     uint f = classify(vertexPosition(ia), vertexPosition(ib), vertexPosition(ic), params.light);
     facing[t] = f;
-    if ((params.flags & SVGEN_GEN_CAPS) == 0u || f == SVGEN_FACING_NONE) return;
 
     bool closedForm = (triFlags[t] & SVGEN_TRI_CLOSED) != 0u && (params.flags & SVGEN_GEN_OPEN_FORM) == 0u;
+    bool caps = (params.flags & SVGEN_GEN_CAPS) != 0u && f != SVGEN_FACING_NONE;
+    uint n = caps ? (closedForm ? 3u : 6u) : 0u;
+    uint at = reserveIndices(n);
+    countSubgroup(n / 3u, 0u);
+    if (n == 0u || at == 0xffffffffu) return;
+
     uint fa = ia | SVGEN_FAR_BIT, fb = ib | SVGEN_FAR_BIT, fc = ic | SVGEN_FAR_BIT;
     bool front = f == SVGEN_FACING_FRONT;
-    uint n = closedForm ? 3u : 6u;
-    uint at = reserveIndices(n);
-    atomicAdd(counters.capTriangles, n / 3u);
-    if (at == 0xffffffffu) return;
     if (closedForm) {
         if (front) emitTriangle(at, ia, ib, ic);
         else emitTriangle(at, fa, fb, fc);

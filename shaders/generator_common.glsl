@@ -1,4 +1,7 @@
 // Bindings and helpers shared by the generation kernels (facing.comp, silhouette.comp, finalize.comp).
+#extension GL_KHR_shader_subgroup_basic : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_KHR_shader_subgroup_ballot : require
 #include "svgen_shared.h"
 
 layout(push_constant) uniform Push { GenParams params; };
@@ -17,11 +20,26 @@ vec3 vertexPosition(uint v) {
     return vec3(positions[base], positions[base + 1u], positions[base + 2u]);
 }
 
-// Reserves n indices; returns the first, or 0xffffffff when they would not fit (nothing may be
-// written then: the frame is drawn without this light's volumes and regenerated larger).
+// Reserves n indices (n may be 0) for this invocation with one atomic per subgroup; returns the
+// first, or 0xffffffff when they would not fit (nothing may be written then: the frame is drawn
+// without this light's volumes and regenerated larger). Every active invocation must call it.
 uint reserveIndices(uint n) {
-    uint first = atomicAdd(counters.requiredIndices, n);
+    uint total = subgroupAdd(n);
+    uint prefix = subgroupExclusiveAdd(n);
+    uint base = 0u;
+    if (subgroupElect() && total > 0u) base = atomicAdd(counters.requiredIndices, total);
+    uint first = subgroupBroadcastFirst(base) + prefix;
     return (first + n <= params.indexCapacity) ? first : 0xffffffffu;
+}
+
+// Adds every active invocation's value to a statistics counter with one atomic per subgroup.
+void countSubgroup(uint value, uint which) {
+    uint total = subgroupAdd(value);
+    if (subgroupElect() && total > 0u) {
+        if (which == 0u) atomicAdd(counters.capTriangles, total);
+        else if (which == 1u) atomicAdd(counters.sideTriangles, total);
+        else atomicAdd(counters.silhouetteEdges, total);
+    }
 }
 
 void emitTriangle(uint at, uint a, uint b, uint c) {

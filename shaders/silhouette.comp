@@ -25,14 +25,13 @@ void main() {
         int w = castWeight(ref >> 1u);
         m += (ref & SVGEN_EDGE_REVERSED) != 0u ? -w : w;
     }
-    if (m == 0) return;
     uint count = uint(abs(m));
+    uint at = reserveIndices(6u * count);
+    countSubgroup(2u * count, 1u);
+    countSubgroup(count != 0u ? 1u : 0u, 2u);
+    if (count == 0u || at == 0xffffffffu) return;
     uint p = m > 0 ? edge.v0 : edge.v1;
     uint q = m > 0 ? edge.v1 : edge.v0;
-    atomicAdd(counters.silhouetteEdges, 1u);
-    atomicAdd(counters.sideTriangles, 2u * count);
-    uint at = reserveIndices(6u * count);
-    if (at == 0xffffffffu) return;
     for (uint k = 0u; k < count; ++k) {
         emitTriangle(at + 6u * k, p, p | SVGEN_FAR_BIT, q | SVGEN_FAR_BIT);
         emitTriangle(at + 6u * k + 3u, p, q | SVGEN_FAR_BIT, q);

@@ -69,6 +69,12 @@ std::string unsuitableReason(VkPhysicalDevice pd) {
     vkGetPhysicalDeviceFeatures2(pd, &f2);
     if (!f13.dynamicRendering || !f13.synchronization2) return "lacks dynamicRendering/synchronization2";
     if (!f2.features.geometryShader || !f2.features.independentBlend) return "lacks geometryShader/independentBlend";
+    VkPhysicalDeviceSubgroupProperties sub{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+    VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &sub};
+    vkGetPhysicalDeviceProperties2(pd, &p2);
+    const VkSubgroupFeatureFlags ops = VK_SUBGROUP_FEATURE_BASIC_BIT | VK_SUBGROUP_FEATURE_ARITHMETIC_BIT | VK_SUBGROUP_FEATURE_BALLOT_BIT;
+    if (!(sub.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) || (sub.supportedOperations & ops) != ops)
+        return "lacks compute subgroup arithmetic/ballot";
     return "";
 }
 

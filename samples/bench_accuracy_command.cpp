@@ -1,0 +1,215 @@
+// Speed versus accuracy. Frame time is the GPU time of the whole frame: depth pre-pass (the same
+// for every method) + per light volume generation, stencil and shading, or shadow-map render and
+// lookup; cpu-zfail adds its CPU generation time. The per-pass columns are kept in the CSV, but on
+// lavapipe (deferred rasterization) they shift time between passes. Compare ratios within one run.
+#include "bench_accuracy_command.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "../compute/mask_metric.h"
+#include "../compute/raycast.h"
+#include "bench_scenes.h"
+#include "cli_options.h"
+#include "gpu_session.h"
+
+namespace svgen::cli {
+namespace {
+
+struct Config {
+    std::string label;  // chart / CSV name
+    ShadowMethod method;
+    ShadowMapSettings shadowMap;
+};
+
+std::vector<Config> allConfigs() {
+    std::vector<Config> c = {{"zfail", ShadowMethod::ZFail, {}},
+                             {"zpass", ShadowMethod::ZPass, {}},
+                             {"cpu-zfail", ShadowMethod::CpuZFail, {}},
+                             {"vertex-normal", ShadowMethod::VertexNormal, {}}};
+    for (uint32_t size : {512u, 1024u, 2048u, 4096u}) {
+        ShadowMapSettings s;
+        s.size = size;
+        c.push_back({"shadowmap-" + std::to_string(size), ShadowMethod::ShadowMap, s});
+    }
+    ShadowMapSettings pcf;
+    pcf.size = 2048;
+    pcf.pcf = true;
+    c.push_back({"shadowmap-2048-pcf", ShadowMethod::ShadowMap, pcf});
+    return c;
+}
+
+bool selected(const std::vector<std::string>& filter, const std::string& name, const std::string& alt = "") {
+    return filter.empty() || std::find(filter.begin(), filter.end(), name) != filter.end() ||
+           (!alt.empty() && std::find(filter.begin(), filter.end(), alt) != filter.end());
+}
+
+// The whole frame: on lavapipe deferred rasterization blurs the per-pass split, so the total,
+// which includes the depth pre-pass that every method shares, is what is compared. cpu-zfail's
+// CPU generation runs before the GPU frame and is added.
+double methodMs(const FrameResult& f, ShadowMethod m) {
+    double ms = std::max(0.0, f.frameMs);
+    if (m == ShadowMethod::CpuZFail)
+        for (const LightStats& l : f.lights) ms += std::max(0.0, l.generateMs);
+    return ms;
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct Row {
+    std::string scene, config;
+    uint32_t triangles = 0;
+    double medianMs = 0, minMs = 0, generateMs = 0, stencilMs = 0, shadeMs = 0;
+    MaskComparison cmp;
+};
+
+void writeCsv(const std::string& path, const std::vector<Row>& rows) {
+    std::ofstream f(path);
+    f << "scene,method,triangles,frame_ms_median,frame_ms_min,generate_ms,stencil_ms,shade_ms,interior_error_pct,"
+         "interior_mismatches,interior_pixels,boundary_error_pct,boundary_mismatches,boundary_pixels,shadow_error_pct,"
+         "excluded_grazing\n";
+    f << std::setprecision(6);
+    for (const Row& r : rows)
+        f << r.scene << "," << r.config << "," << r.triangles << "," << r.medianMs << "," << r.minMs << "," << r.generateMs
+          << "," << r.stencilMs << "," << r.shadeMs << "," << r.cmp.interiorErrorPercent() << "," << r.cmp.interiorMismatches
+          << "," << r.cmp.interiorPixels << "," << r.cmp.boundaryErrorPercent() << "," << r.cmp.boundaryMismatches << ","
+          << r.cmp.boundaryPixels << "," << r.cmp.shadowErrorPercent() << "," << r.cmp.excludedGrazing << "\n";
+    if (!f) throw UsageError("cannot write '" + path + "'");
+}
+
+// A gnuplot script with the data inline: colour per method/setting, marker per scene.
+std::string chartScript(const std::vector<Row>& rows, const std::vector<std::string>& scenes,
+                        const std::vector<std::string>& configs, const std::string& png, const std::string& device,
+                        int width, int height) {
+    static const char* colors[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02", "#a6761d", "#666666", "#1f78b4", "#b2df8a"};
+    static const int markers[] = {7, 5, 9, 11, 13, 15, 1, 2, 3, 4, 6, 8};
+    std::ostringstream s;
+    s << "set terminal pngcairo size 1400,900 font ',11'\nset output '" << png << "'\n";
+    s << "set title 'svgen speed vs accuracy (" << device << ", " << width << "x" << height << ")'\n";
+    s << "set logscale x\nset logscale y\nset xlabel 'frame time on this device, ms (log)'\n";
+    s << "set ylabel 'interior error, % of interior pixels (log; 0 plotted at 0.001)'\nset grid\n";
+    s << "set key outside right top\nset yrange [0.0005:*]\n";
+    for (size_t c = 0; c < configs.size(); ++c) {
+        s << "$c" << c << " << EOD\n";
+        for (const Row& r : rows)
+            if (r.config == configs[c]) {
+                const size_t si = size_t(std::find(scenes.begin(), scenes.end(), r.scene) - scenes.begin());
+                s << std::max(r.medianMs, 1e-3) << " " << std::max(r.cmp.interiorErrorPercent(), 1e-3) << " "
+                  << markers[si % 12] << "\n";
+            }
+        s << "EOD\n";
+    }
+    s << "plot ";
+    for (size_t c = 0; c < configs.size(); ++c)
+        s << "$c" << c << " using 1:2:3 with points pt variable ps 1.8 lc rgb '" << colors[c % 10] << "' title '"
+          << configs[c] << "', ";
+    for (size_t i = 0; i < scenes.size(); ++i)
+        s << "NaN with points pt " << markers[i % 12] << " ps 1.8 lc rgb 'black' title '" << scenes[i] << "'"
+          << (i + 1 < scenes.size() ? ", " : "\n");
+    return s.str();
+}
+
+}  // namespace
+
+void addBenchAccuracyCommand(CLI::App& app, BenchAccuracyOptions& o) {
+    app.add_option("--out-dir", o.outDir, "where accuracy.csv and accuracy.png go");
+    app.add_option("--width", o.width, "image width")->check(CLI::Range(16, 8192));
+    app.add_option("--height", o.height, "image height")->check(CLI::Range(16, 8192));
+    app.add_option("--repeats", o.repeats, "timed frames per method (median)")->check(CLI::Range(1, 1000));
+    app.add_option("--warmup", o.warmup, "untimed frames first")->check(CLI::Range(0, 100));
+    app.add_option("--scene", o.scenes, "only these scenes (repeatable)");
+    app.add_option("--method", o.methods, "only these methods, e.g. zfail or shadowmap-2048 (repeatable)");
+    app.add_option("--device", o.device, "Vulkan device name (substring)");
+    app.add_flag("--validate", o.validate, "Vulkan validation on");
+}
+
+int runBenchAccuracy(const BenchAccuracyOptions& o) {
+    std::filesystem::create_directories(o.outDir);
+    std::vector<std::string> skipped;
+    const std::vector<bench::BenchScene> scenes = bench::accuracyScenes(float(o.width) / float(o.height), &skipped, o.scenes);
+    for (const std::string& s : o.scenes) {
+        const std::vector<std::string> known = bench::accuracySceneNames();
+        if (std::find(known.begin(), known.end(), s) == known.end()) throw UsageError("unknown benchmark scene '" + s + "'");
+    }
+    for (const std::string& s : skipped) std::cerr << "note: scene '" << s << "' skipped: its mesh file is not installed\n";
+    GpuSession gpu(o.device, validationRequested(o.validate));
+    std::vector<Row> rows;
+    std::vector<std::string> sceneNames, configNames;
+    for (const Config& c : allConfigs())
+        if (selected(o.methods, c.label, methodName(c.method))) configNames.push_back(c.label);
+    for (const bench::BenchScene& scene : scenes) {
+        if (!selected(o.scenes, scene.name)) continue;
+        sceneNames.push_back(scene.name);
+        const PreparedMesh mesh = prepareMesh(scene.mesh);
+        std::string error;
+        RaycastScenePtr rt = buildRaycastScene(scene.mesh, error);
+        if (!rt) throw std::runtime_error(error);
+        std::vector<ReferenceMask> refs;
+        for (const Light& l : scene.lights) refs.push_back(raycastMask(*rt, scene.camera, o.width, o.height, l));
+        SceneGPU sceneGpu = uploadScene(gpu.context(), mesh.welded, mesh.edges);
+        for (const Config& c : allConfigs()) {
+            if (!selected(o.methods, c.label, methodName(c.method))) continue;
+            FrameSettings fs;
+            fs.width = o.width;
+            fs.height = o.height;
+            fs.camera = scene.camera;
+            fs.lights = scene.lights;
+            fs.method = c.method;
+            fs.shadowMap = c.shadowMap;
+            FrameResult frame;
+            for (int i = 0; i < o.warmup; ++i) frame = renderFrame(gpu.renderer(), sceneGpu, fs);
+            std::vector<double> ms, gen, stencil, shade;
+            for (int i = 0; i < o.repeats; ++i) {
+                frame = renderFrame(gpu.renderer(), sceneGpu, fs);
+                ms.push_back(methodMs(frame, c.method));
+                double g = 0, st = 0, sh = 0;
+                for (const LightStats& l : frame.lights) g += l.generateMs, st += l.stencilMs, sh += l.shadeMs;
+                gen.push_back(g), stencil.push_back(st), shade.push_back(sh);
+            }
+            Row r;
+            r.scene = scene.name;
+            r.config = c.label;
+            r.triangles = mesh.welded.triangleCount();
+            r.medianMs = median(ms);
+            r.minMs = *std::min_element(ms.begin(), ms.end());
+            r.generateMs = median(gen), r.stencilMs = median(stencil), r.shadeMs = median(shade);
+            for (size_t l = 0; l < refs.size(); ++l) {
+                const MaskComparison m = compareMasks(frame.masks[l], refs[l].mask, &refs[l].grazing);
+                r.cmp.interiorPixels += m.interiorPixels, r.cmp.interiorMismatches += m.interiorMismatches;
+                r.cmp.boundaryPixels += m.boundaryPixels, r.cmp.boundaryMismatches += m.boundaryMismatches;
+                r.cmp.excludedGrazing += m.excludedGrazing, r.cmp.referenceShadowPixels += m.referenceShadowPixels;
+                r.cmp.referenceLitPixels += m.referenceLitPixels;
+            }
+            std::cout << std::left << std::setw(18) << scene.name << std::setw(20) << c.label << std::right << std::fixed
+                      << std::setprecision(2) << std::setw(10) << r.medianMs << " ms  interior error " << std::setprecision(4)
+                      << r.cmp.interiorErrorPercent() << " %  boundary " << std::setprecision(2)
+                      << r.cmp.boundaryErrorPercent() << " %\n";
+            rows.push_back(r);
+        }
+        destroyScene(gpu.context().dev, sceneGpu);
+    }
+    const std::string csv = o.outDir + "/accuracy.csv", gp = o.outDir + "/accuracy.gp", png = o.outDir + "/accuracy.png";
+    writeCsv(csv, rows);
+    {
+        std::ofstream f(gp);
+        f << chartScript(rows, sceneNames, configNames, png, gpu.deviceName(), o.width, o.height);
+    }
+    const int rc = std::system(("gnuplot '" + gp + "'").c_str());
+    std::cout << "wrote " << csv << (rc == 0 ? " and " + png : " (gnuplot failed; chart script in " + gp + ")") << "\n";
+    if (gpu.reportValidation() > 0) {
+        std::cerr << "svgen: error: Vulkan validation reported problems\n";
+        return 4;
+    }
+    return rc == 0 ? 0 : 3;
+}
+
+}  // namespace svgen::cli

@@ -1,0 +1,27 @@
+#pragma once
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace svgen::cli {
+
+struct BenchAccuracyOptions {
+    std::string outDir = "out/bench-accuracy";
+    int width = 1280;
+    int height = 720;
+    int repeats = 5;
+    int warmup = 1;
+    std::vector<std::string> scenes;   // empty: all
+    std::vector<std::string> methods;  // empty: all
+    std::string device;
+    bool validate = false;
+};
+
+// `svgen bench-accuracy`: every method and setting on every benchmark scene, timed (warm-up,
+// median of repeats) and scored against the ray-traced reference; writes accuracy.csv and
+// accuracy.png (gnuplot) into the output directory.
+void addBenchAccuracyCommand(CLI::App& app, BenchAccuracyOptions& options);
+int runBenchAccuracy(const BenchAccuracyOptions& options);
+
+}  // namespace svgen::cli
