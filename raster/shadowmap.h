@@ -12,10 +12,18 @@ namespace svgen {
 
 struct SceneGPU;
 
+// Biases are applied in the lookup (shaders/shadowmap_light.frag), along the ray toward the light,
+// in units of one map texel's world size at the receiver (directional: map extent / size; point:
+// 2 * major-axis distance / size, the face texel there):
+//   offset = texel * (depthBias + slopeBias * min(tan(theta), 10)),  theta = angle(normal, light).
+// depthBias covers depth quantisation and interpolation differences; slopeBias covers the depth
+// change across the up to ~0.7 texel (nearest) or ~1.4 texel (3x3 PCF) between a receiver and the
+// texel centres it is compared with. Larger values: less acne, more peter panning (light leaking
+// under contact points); both scale with the texel, so they shrink as size grows.
 struct ShadowMapSettings {
-    uint32_t size = 2048;      // texels per side (per cube face for point lights)
-    float depthBias = 1.5f;    // constant bias in texels of depth (map-specific units, see shadowmap.cpp)
-    float slopeBias = 2.0f;    // slope-scaled bias
+    uint32_t size = 2048;      // texels per side (per cube face for point lights); 1 .. device limit
+    float depthBias = 1.5f;    // constant bias, texels (see above)
+    float slopeBias = 2.0f;    // slope-scaled bias, texels per unit tan(theta)
     bool pcf = false;          // 3x3 percentage-closer filtering (mask stays binary: lit iff > 50%)
 };
 

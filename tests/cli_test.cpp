@@ -168,3 +168,24 @@ TEST(Cli, MaskMatchesReferenceOnRealMeshes) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, BenchAccuracyWritesCsvAndChart) {
+    const std::string d = outDir() + "/bench";
+    fs::remove_all(d);
+    const CliRun r = svgen("bench-accuracy --width 96 --height 54 --repeats 1 --warmup 0 --scene sphere-on-plane --scene "
+                           "fence-grazing --method zfail --method vertex-normal --out-dir " + d);
+    ASSERT_EQ(r.status, 0) << r.err << r.out;
+    std::ifstream csv(d + "/accuracy.csv");
+    std::string header, line;
+    std::getline(csv, header);
+    EXPECT_EQ(header.rfind("scene,method,triangles,frame_ms_median", 0), 0u) << header;
+    int rows = 0;
+    while (std::getline(csv, line)) ++rows;
+    EXPECT_EQ(rows, 4);
+    EXPECT_GT(fs::file_size(d + "/accuracy.png"), 1000u);
+    EXPECT_EQ(svgen("bench-accuracy --scene nowhere --out-dir " + d).status, 2);
+}
+
+}  // namespace
