@@ -31,6 +31,8 @@
 // silhouettes for arbitrary meshes, evaluated in compute shaders).
 #include "adjacency.h"
 
+#include <limits>
+
 #include <algorithm>
 #include <cassert>
 #include <cstring>
@@ -193,10 +195,27 @@ void classifyParts(const TriangleMesh& mesh, EdgeBuffer& out) {
         if (!isClosedManifoldEdge(e, out.edgeTris)) open[parts.find(out.edgeTris[e.triOffset] >> 1)] = 1;
 
     out.triFlags.assign(n, 0u);
+    out.triPart.assign(n, 0u);
+    std::vector<uint32_t> dense(n, UINT32_MAX);
     for (uint32_t t = 0; t < n; ++t) {
         const uint32_t root = parts.find(t);
         if (root == t) ++(open[t] ? out.openParts : out.closedParts);
         if (!open[root]) out.triFlags[t] = gpu::SVGEN_TRI_CLOSED;
+        if (dense[root] == UINT32_MAX) {
+            dense[root] = uint32_t(out.partBounds.size());
+            Bounds b;
+            b.min = glm::vec3(std::numeric_limits<float>::max());
+            b.max = glm::vec3(-std::numeric_limits<float>::max());
+            out.partBounds.push_back(b);
+            out.partClosed.push_back(!open[root]);
+        }
+        const uint32_t part = dense[root];
+        out.triPart[t] = part;
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec3& p = mesh.positions[mesh.indices[3 * size_t(t) + k]];
+            out.partBounds[part].min = glm::min(out.partBounds[part].min, p);
+            out.partBounds[part].max = glm::max(out.partBounds[part].max, p);
+        }
     }
 }
 

@@ -10,7 +10,8 @@
 //    dropped. Edge order is deterministic (sorted by (v0, v1)); each edge's triangles are sorted.
 //  - triFlags[t] has SVGEN_TRI_CLOSED when t's connected part (triangles linked through shared
 //    edges) is a closed 2-manifold: every edge of the part has exactly two triangles that traverse it
-//    in opposite directions, and no triangle of the part is index-degenerate.
+//    in opposite directions, and no triangle of the part is index-degenerate. triPart / partBounds
+//    name each triangle's part and bound it (the auto method picks z-pass or z-fail per part).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -24,6 +25,10 @@ struct EdgeBuffer {
     std::vector<gpu::GpuEdge> edges;
     std::vector<uint32_t> edgeTris;
     std::vector<uint32_t> triFlags;  // one per triangle
+    // Connected parts (occluders): dense ids numbered in order of their first triangle.
+    std::vector<uint32_t> triPart;   // one per triangle
+    std::vector<Bounds> partBounds;  // one per part
+    std::vector<uint8_t> partClosed; // one per part: 1 when closed (SVGEN_TRI_CLOSED on its triangles)
     uint32_t boundaryEdges = 0;
     uint32_t nonManifoldEdges = 0;
     uint32_t closedParts = 0;

@@ -12,7 +12,8 @@
 namespace svgen {
 namespace {
 
-constexpr uint32_t kBindingCount = 8;
+constexpr uint32_t kBindingCount = 10;
+static_assert(sizeof(gpu::DrawIndexed) == sizeof(VkDrawIndexedIndirectCommand));
 
 VkDescriptorBufferInfo whole(const vk::Buffer& b) { return {b.buffer, 0, VK_WHOLE_SIZE}; }
 
@@ -65,32 +66,39 @@ GeneratorMesh uploadGeneratorMesh(vk::Context& ctx, const TriangleMesh& welded, 
     m.triFlags = storageWith(ctx, edges.triFlags.data(), edges.triFlags.size() * 4);
     m.edges = storageWith(ctx, edges.edges.data(), edges.edges.size() * sizeof(gpu::GpuEdge));
     m.edgeTris = storageWith(ctx, edges.edgeTris.data(), edges.edgeTris.size() * 4);
+    m.triPart = storageWith(ctx, edges.triPart.data(), edges.triPart.size() * 4);
+    m.partCount = uint32_t(edges.partBounds.size());
     return m;
 }
 
 void destroyGeneratorMesh(const vk::Device& dev, GeneratorMesh& m) {
-    for (vk::Buffer* b : {&m.positions, &m.triangles, &m.triFlags, &m.edges, &m.edgeTris}) vk::destroyBuffer(dev, *b);
+    for (vk::Buffer* b : {&m.positions, &m.triangles, &m.triFlags, &m.edges, &m.edgeTris, &m.triPart}) vk::destroyBuffer(dev, *b);
     m = GeneratorMesh{};
 }
 
-uint32_t initialIndexCapacity(const vk::Device& dev, const GeneratorMesh& mesh) {
+StreamCapacity initialCapacity(const vk::Device& dev, const GeneratorMesh& mesh, bool zfailUsed, bool zpassUsed) {
     const uint64_t caps = 6ull * mesh.triangleCount;
     const uint64_t sides = 6ull * std::max<uint64_t>(8192, mesh.edgeCount / 4);
-    const uint64_t limit = dev.properties.limits.maxStorageBufferRange / 4;
-    return uint32_t(std::max<uint64_t>(3, std::min({caps + sides, mesh.worstCaseIndices, limit})));
+    const uint64_t limit = dev.properties.limits.maxStorageBufferRange / 8;
+    StreamCapacity c;
+    c.zfail = zfailUsed ? uint32_t(std::max<uint64_t>(3, std::min({caps + sides, mesh.worstCaseIndices, limit}))) : 3u;
+    c.zpass = zpassUsed ? uint32_t(std::max<uint64_t>(3, std::min({sides, mesh.worstCaseIndices, limit}))) : 3u;
+    return c;
 }
 
-GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh& mesh, uint32_t indexCapacity) {
+GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh& mesh, StreamCapacity capacity) {
     const uint64_t limit = dev.properties.limits.maxStorageBufferRange / 4;
-    if (indexCapacity > limit)
-        throw vk::VulkanError("shadow volume needs " + std::to_string(indexCapacity) + " indices, more than one " +
+    const uint64_t total = uint64_t(std::max<uint32_t>(capacity.zfail, 3)) + std::max<uint32_t>(capacity.zpass, 3);
+    if (total > limit)
+        throw vk::VulkanError("shadow volume needs " + std::to_string(total) + " indices, more than one " +
                               "storage buffer binding can hold (" + std::to_string(limit) + ")");
     GeneratorOutput o;
-    o.indexCapacity = std::max<uint32_t>(indexCapacity, 3);
+    o.zfailCapacity = std::max<uint32_t>(capacity.zfail, 3);
+    o.zpassCapacity = std::max<uint32_t>(capacity.zpass, 3);
     o.facingCapacity = mesh.triangleCount;
     o.facing = vk::createBuffer(dev, std::max<VkDeviceSize>(4ull * mesh.triangleCount, 4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                 vk::MemoryUse::DeviceLocal);
-    o.indices = vk::createBuffer(dev, 4ull * o.indexCapacity, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+    o.indices = vk::createBuffer(dev, 4ull * total, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
                                  vk::MemoryUse::DeviceLocal);
     o.counters = vk::createBuffer(dev, sizeof(gpu::GenCounters),
                                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, vk::MemoryUse::DeviceLocal);
@@ -103,7 +111,7 @@ void destroyGeneratorOutput(const vk::Device& dev, GeneratorOutput& o) {
 }
 
 void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, const VolumeGenerator& gen, const GeneratorMesh& mesh,
-                    const GeneratorOutput& out, glm::vec4 light, uint32_t flags) {
+                    const GeneratorOutput& out, glm::vec4 light, VkDescriptorBufferInfo partModes) {
     // Earlier users of the output: the previous light's stencil draw and counter copies.
     vk::memoryBarrier(cmd,
                       VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT |
@@ -118,12 +126,14 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, const VolumeGene
     params.light = {light.x, light.y, light.z, light.w};
     params.triangleCount = mesh.triangleCount;
     params.edgeCount = mesh.edgeCount;
-    params.indexCapacity = out.indexCapacity;
-    params.flags = flags;
+    params.zfailCapacity = out.zfailCapacity;
+    params.zpassCapacity = out.zpassCapacity;
     params.positionStride = mesh.positionStride;
+    params.partCount = mesh.partCount;
     vk::pushStorageBuffers(dev, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, gen.layout,
                            {whole(mesh.positions), whole(mesh.triangles), whole(mesh.triFlags), whole(mesh.edges),
-                            whole(mesh.edgeTris), whole(out.facing), whole(out.indices), whole(out.counters)});
+                            whole(mesh.edgeTris), whole(out.facing), whole(out.indices), whole(out.counters),
+                            whole(mesh.triPart), partModes});
     vkCmdPushConstants(cmd, gen.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
 
     const VkPipelineStageFlags2 cs = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;

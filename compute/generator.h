@@ -5,14 +5,16 @@
 //
 // Buffers (the input / temp / output split of Doom 3's shadow code):
 //   input  GeneratorMesh    positions (float, positionStride floats per vertex), triangles (3 uint
-//                           each), triFlags (1 uint each), edges (GpuEdge), edgeTris (uint refs);
-//                           built once per mesh (positions may change every frame).
+//                           each), triFlags and triPart (1 uint each), edges (GpuEdge), edgeTris
+//                           (uint refs); built once per mesh (positions may change every frame).
+//          part modes       1 uint per part (SVGEN_PART_*) for this light: z-fail or z-pass, open form.
 //   temp   facing           1 uint per triangle.
-//   output indices          indexCapacity uints; counters: GenCounters (draw command first).
+//   output indices          two streams: z-fail [0, zfailCapacity), z-pass after it;
+//          counters         GenCounters: the two draw commands first.
 // Capacity: the worst case is known from the mesh (caps: 6 indices per open triangle, 3 per closed
-// one; sides: 6 per edge-triangle reference), but the initial buffer is smaller; when the kernels
+// one; sides: 6 per edge-triangle reference), but the initial streams are smaller; when the kernels
 // need more they write nothing out of bounds, set counters.overflow and draw nothing, and the host
-// grows the buffer to counters.requiredIndices and records the frame again.
+// grows the streams to counters.required* and records the frame again.
 #pragma once
 #include <glm/glm.hpp>
 
@@ -27,6 +29,8 @@ struct GeneratorMesh {
     vk::Buffer triFlags;
     vk::Buffer edges;
     vk::Buffer edgeTris;
+    vk::Buffer triPart;
+    uint32_t partCount = 0;
     uint32_t vertexCount = 0;
     uint32_t triangleCount = 0;
     uint32_t edgeCount = 0;
@@ -38,8 +42,14 @@ struct GeneratorOutput {
     vk::Buffer facing;
     vk::Buffer indices;
     vk::Buffer counters;
-    uint32_t indexCapacity = 0;
+    uint32_t zfailCapacity = 0;
+    uint32_t zpassCapacity = 0;
     uint32_t facingCapacity = 0;  // triangles the facing buffer holds
+};
+
+struct StreamCapacity {
+    uint32_t zfail = 0;
+    uint32_t zpass = 0;
 };
 
 struct VolumeGenerator {
@@ -59,16 +69,18 @@ void destroyGeneratorMesh(const vk::Device& dev, GeneratorMesh& mesh);
 
 // The largest index count the kernels can ever ask for with the given flags.
 uint64_t worstCaseIndices(const TriangleMesh& welded, const EdgeBuffer& edges);
-// A first capacity: every cap plus room for a generous silhouette; at most the worst case.
-uint32_t initialIndexCapacity(const vk::Device& dev, const GeneratorMesh& mesh);
-// Throws VulkanError when capacity exceeds what one storage-buffer binding can address.
-GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh& mesh, uint32_t indexCapacity);
+// A first capacity: every cap plus room for a generous silhouette; at most the worst case. A stream
+// that will not be used (z-pass for the zfail method, ...) gets a token size.
+StreamCapacity initialCapacity(const vk::Device& dev, const GeneratorMesh& mesh, bool zfailUsed, bool zpassUsed);
+// Throws VulkanError when the streams exceed what one storage-buffer binding can address.
+GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh& mesh, StreamCapacity capacity);
 void destroyGeneratorOutput(const vk::Device& dev, GeneratorOutput& out);
 
-// Records generation for one light. flags: SVGEN_GEN_CAPS (z-fail), SVGEN_GEN_OPEN_FORM.
-// Before: waits for earlier draws / copies that read out.indices or out.counters. After: the index
-// buffer and draw command are visible to index input and indirect reads.
+// Records generation for one light. partModes: mesh.partCount uints (SVGEN_PART_*), e.g. from
+// uniformPartModes or the auto method. Before: waits for earlier draws / copies that read
+// out.indices or out.counters. After: the index streams and draw commands are visible to index
+// input and indirect reads.
 void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, const VolumeGenerator& gen, const GeneratorMesh& mesh,
-                    const GeneratorOutput& out, glm::vec4 light, uint32_t flags);
+                    const GeneratorOutput& out, glm::vec4 light, VkDescriptorBufferInfo partModes);
 
 }  // namespace svgen

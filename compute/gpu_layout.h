@@ -8,9 +8,11 @@
 namespace svgen::gpu {
 static_assert(sizeof(GpuEdge) == 16, "GpuEdge is four uints in std430");
 static_assert(offsetof(GpuEdge, triCount) == 12);
-static_assert(sizeof(GenCounters) == 48);
-static_assert(offsetof(GenCounters, requiredIndices) == 20, "draw command occupies the first 20 bytes");
-static_assert(offsetof(GenCounters, overflow) == 36);
+static_assert(sizeof(DrawIndexed) == 20, "matches VkDrawIndexedIndirectCommand");
+static_assert(sizeof(GenCounters) == 72);
+static_assert(offsetof(GenCounters, zpass) == 20, "the two draw commands occupy the first 40 bytes");
+static_assert(offsetof(GenCounters, requiredZFail) == 40);
+static_assert(offsetof(GenCounters, overflow) == 60);
 static_assert(sizeof(GenParams) == 48);
 static_assert(offsetof(GenParams, triangleCount) == 16);
 static_assert(offsetof(GenParams, positionStride) == 32);

@@ -33,8 +33,14 @@ namespace {
 
 constexpr uint32_t kFar = gpu::SVGEN_FAR_BIT;
 
-bool isClosedForm(const EdgeBuffer& edges, uint32_t t, uint32_t flags) {
-    return (edges.triFlags[t] & gpu::SVGEN_TRI_CLOSED) != 0 && (flags & gpu::SVGEN_GEN_OPEN_FORM) == 0;
+uint32_t partModeOf(const EdgeBuffer& edges, const std::vector<uint32_t>& partModes, uint32_t t) {
+    const uint32_t part = edges.triPart.empty() ? 0u : edges.triPart[t];
+    assert(part < partModes.size());
+    return partModes[part];
+}
+
+bool isClosedForm(const EdgeBuffer& edges, uint32_t t, uint32_t mode) {
+    return (edges.triFlags[t] & gpu::SVGEN_TRI_CLOSED) != 0 && (mode & gpu::SVGEN_PART_OPEN) == 0;
 }
 
 int32_t castWeight(uint32_t facing, bool closedForm) {
@@ -101,22 +107,34 @@ uint32_t classifyFacing(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec4 light) 
     return gpu::SVGEN_FACING_NONE;
 }
 
+std::vector<uint32_t> uniformPartModes(const EdgeBuffer& edges, uint32_t flags) {
+    const uint32_t mode = ((flags & gpu::SVGEN_GEN_CAPS) ? gpu::SVGEN_PART_ZFAIL : 0u) |
+                          ((flags & gpu::SVGEN_GEN_OPEN_FORM) ? gpu::SVGEN_PART_OPEN : 0u);
+    return std::vector<uint32_t>(std::max<size_t>(1, edges.partBounds.size()), mode);
+}
+
 ReferenceVolume generateReferenceVolume(const TriangleMesh& welded, const EdgeBuffer& edges, glm::vec4 light,
                                         uint32_t flags) {
+    return generateReferenceVolume(welded, edges, light, uniformPartModes(edges, flags));
+}
+
+ReferenceVolume generateReferenceVolume(const TriangleMesh& welded, const EdgeBuffer& edges, glm::vec4 light,
+                                        const std::vector<uint32_t>& partModes) {
     const uint32_t n = welded.triangleCount();
     assert(edges.triFlags.size() == n);
     ReferenceVolume out;
     out.facing.resize(n);
     std::vector<int32_t> weight(n);
-    const bool caps = (flags & gpu::SVGEN_GEN_CAPS) != 0;
+    std::vector<uint32_t> zpass;
     for (uint32_t t = 0; t < n; ++t) {
         const uint32_t* v = &welded.indices[3 * size_t(t)];
         assert(v[0] < welded.positions.size() && v[1] < welded.positions.size() && v[2] < welded.positions.size());
         const uint32_t f = classifyFacing(welded.positions[v[0]], welded.positions[v[1]], welded.positions[v[2]], light);
-        const bool closedForm = isClosedForm(edges, t, flags);
+        const uint32_t mode = partModeOf(edges, partModes, t);
+        const bool closedForm = isClosedForm(edges, t, mode);
         out.facing[t] = f;
         weight[t] = castWeight(f, closedForm);
-        if (caps) out.capTriangles += emitCaps(v[0], v[1], v[2], f, closedForm, out.indices);
+        if (mode & gpu::SVGEN_PART_ZFAIL) out.capTriangles += emitCaps(v[0], v[1], v[2], f, closedForm, out.indices);
     }
     out.edgeMultiplicity.resize(edges.edges.size());
     for (size_t i = 0; i < edges.edges.size(); ++i) {
@@ -127,8 +145,11 @@ ReferenceVolume generateReferenceVolume(const TriangleMesh& welded, const EdgeBu
         if (m == 0) continue;
         ++out.silhouetteEdges;
         out.sideTriangles += 2u * uint32_t(std::abs(m));
-        emitSides(e, m, out.indices);
+        const bool zfail = partModeOf(edges, partModes, edges.edgeTris[e.triOffset] >> 1) & gpu::SVGEN_PART_ZFAIL;
+        emitSides(e, m, zfail ? out.indices : zpass);
     }
+    out.zpassIndexCount = uint32_t(zpass.size());
+    out.indices.insert(out.indices.end(), zpass.begin(), zpass.end());
     return out;
 }
 

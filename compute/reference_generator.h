@@ -18,11 +18,17 @@ struct ReferenceVolume {
     uint32_t silhouetteEdges = 0;
     uint32_t sideTriangles = 0;
     uint32_t capTriangles = 0;
+    uint32_t zpassIndexCount = 0;  // the last ones in indices: sides of parts drawn with z-pass
 };
 
-// flags: SVGEN_GEN_CAPS and/or SVGEN_GEN_OPEN_FORM, as for the GPU generator.
+// flags: SVGEN_GEN_CAPS and/or SVGEN_GEN_OPEN_FORM for every part alike.
 ReferenceVolume generateReferenceVolume(const TriangleMesh& welded, const EdgeBuffer& edges, glm::vec4 light,
                                         uint32_t flags);
+// partModes: one SVGEN_PART_* word per part of edges (z-fail with caps, open form), as the GPU
+// generator reads them.
+ReferenceVolume generateReferenceVolume(const TriangleMesh& welded, const EdgeBuffer& edges, glm::vec4 light,
+                                        const std::vector<uint32_t>& partModes);
+std::vector<uint32_t> uniformPartModes(const EdgeBuffer& edges, uint32_t flags);
 
 // Facing of one triangle against a homogeneous light, computed exactly as the kernel does.
 uint32_t classifyFacing(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec4 light);

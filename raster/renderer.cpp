@@ -5,6 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "../compute/near_plane_test.h"
 #include "../compute/reference_generator.h"
 
 #include "../compute/vk/barrier.h"
@@ -18,6 +19,8 @@ constexpr uint32_t kMaxRegenerations = 4;
 struct Targets {
     vk::Image color, mask, depth;
     vk::Buffer colorReadback, maskReadback, counterReadback;
+    vk::Buffer partModes;                  // per light: one SVGEN_PART_* word per part
+    VkDeviceSize partModeStride = 0;
     vk::Buffer cpuIndices;                 // cpu-zfail: every light's uploaded volume
     std::vector<uint32_t> cpuFirst, cpuCount;  // per light: first index and count in cpuIndices
 };
@@ -39,7 +42,7 @@ Targets createTargets(const vk::Device& dev, const RasterFormats& f, VkExtent2D 
 
 void destroyTargets(const vk::Device& dev, Targets& t) {
     for (vk::Image* i : {&t.color, &t.mask, &t.depth}) vk::destroyImage(dev, *i);
-    for (vk::Buffer* b : {&t.colorReadback, &t.maskReadback, &t.counterReadback, &t.cpuIndices}) vk::destroyBuffer(dev, *b);
+    for (vk::Buffer* b : {&t.colorReadback, &t.maskReadback, &t.counterReadback, &t.cpuIndices, &t.partModes}) vk::destroyBuffer(dev, *b);
 }
 
 VkRenderingAttachmentInfo attachment(VkImageView view, VkImageLayout layout, VkAttachmentLoadOp load,
@@ -104,6 +107,26 @@ void toTransferSource(VkCommandBuffer cmd, const vk::Image& img) {
                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
 }
 
+// Per part, for one light: z-fail (with caps) or z-pass, and whether every triangle must cast.
+std::vector<uint32_t> partModesFor(const SceneGPU& scene, const FrameSettings& s, const Light& light) {
+    const EdgeBuffer& e = *scene.edges;
+    std::vector<uint32_t> modes(std::max<size_t>(1, e.partBounds.size()), 0u);
+    const float aspect = float(s.width) / float(s.height);
+    for (size_t p = 0; p < e.partBounds.size(); ++p) {
+        uint32_t m = 0;
+        switch (s.method) {
+            case ShadowMethod::ZPass: break;
+            case ShadowMethod::Auto:
+                if (volumeMayCrossNearPlane(e.partBounds[p], light.position, s.camera, aspect)) m = gpu::SVGEN_PART_ZFAIL;
+                break;
+            default: m = gpu::SVGEN_PART_ZFAIL;
+        }
+        if (s.openForm || (e.partClosed[p] && lightInsideBounds(e.partBounds[p], light.position))) m |= gpu::SVGEN_PART_OPEN;
+        modes[p] = m;
+    }
+    return modes;
+}
+
 struct FrameContext {
     Renderer& r;
     const SceneGPU& scene;
@@ -143,13 +166,20 @@ void timestamp(const FrameContext& f, VkCommandBuffer cmd, uint32_t query) {
     if (f.r.timestamps) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, f.r.timestamps, query);
 }
 
+bool usesGpuVolumes(ShadowMethod m) {
+    return m == ShadowMethod::Auto || m == ShadowMethod::ZFail || m == ShadowMethod::ZPass;
+}
+
 void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     const ShadowMethod m = f.settings.method;
     const RasterPipelines& p = f.r.pipelines;
-    if (m == ShadowMethod::ZFail || m == ShadowMethod::ZPass) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, m == ShadowMethod::ZFail ? p.stencilZFail : p.stencilZPass);
+    if (usesGpuVolumes(m)) {
+        // Both streams, each with its own counting rule, add into one stencil count.
         vkCmdBindIndexBuffer(cmd, f.r.output.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
-        vkCmdDrawIndexedIndirect(cmd, f.r.output.counters.buffer, 0, 1, sizeof(VkDrawIndexedIndirectCommand));
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZFail);
+        vkCmdDrawIndexedIndirect(cmd, f.r.output.counters.buffer, offsetof(gpu::GenCounters, zfail), 1, sizeof(VkDrawIndexedIndirectCommand));
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZPass);
+        vkCmdDrawIndexedIndirect(cmd, f.r.output.counters.buffer, offsetof(gpu::GenCounters, zpass), 1, sizeof(VkDrawIndexedIndirectCommand));
     } else if (m == ShadowMethod::CpuZFail) {
         if (!f.targets.cpuCount[l]) return;
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZFail);
@@ -168,10 +198,10 @@ void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     const ShadowMethod method = f.settings.method;
     const uint32_t q = 2 + 3 * uint32_t(l);
 
-    if (method == ShadowMethod::ZFail || method == ShadowMethod::ZPass) {
-        uint32_t flags = method == ShadowMethod::ZFail ? gpu::SVGEN_GEN_CAPS : 0u;
-        if (f.settings.openForm) flags |= gpu::SVGEN_GEN_OPEN_FORM;
-        recordGenerate(cmd, f.r.ctx->dev, f.r.generator, f.scene.mesh, f.r.output, light.position, flags);
+    if (usesGpuVolumes(method)) {
+        const VkDescriptorBufferInfo modes{f.targets.partModes.buffer, f.targets.partModeStride * l,
+                                           std::max<VkDeviceSize>(4, 4ull * f.scene.mesh.partCount)};
+        recordGenerate(cmd, f.r.ctx->dev, f.r.generator, f.scene.mesh, f.r.output, light.position, modes);
     } else if (method == ShadowMethod::ShadowMap) {
         recordShadowMap(cmd, f.r.ctx->dev, *f.r.shadowMap, f.scene, light, f.settings.shadowMap);
     }
@@ -191,7 +221,7 @@ void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     vkCmdEndRendering(cmd);
     timestamp(f, cmd, q + 2);
 
-    if (method == ShadowMethod::ZFail || method == ShadowMethod::ZPass) {
+    if (usesGpuVolumes(method)) {
         VkBufferCopy counters{0, sizeof(gpu::GenCounters) * l, sizeof(gpu::GenCounters)};
         vkCmdCopyBuffer(cmd, f.r.output.counters.buffer, f.targets.counterReadback.buffer, 1, &counters);
     }
@@ -204,13 +234,12 @@ void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
 // and writes them straight into a host-visible index buffer the GPU reads.
 void generateOnCpu(const Renderer& r, const SceneGPU& scene, const FrameSettings& s, Targets& t, FrameResult& out) {
     if (!scene.welded || !scene.edges) throw std::invalid_argument("cpu-zfail needs the scene's CPU mesh");
-    const uint32_t flags = gpu::SVGEN_GEN_CAPS | (s.openForm ? gpu::SVGEN_GEN_OPEN_FORM : 0u);
     std::vector<ReferenceVolume> volumes;
     std::vector<double> ms;
     size_t total = 0;
     for (const Light& light : s.lights) {
         const auto start = std::chrono::steady_clock::now();
-        volumes.push_back(generateReferenceVolume(*scene.welded, *scene.edges, light.position, flags));
+        volumes.push_back(generateReferenceVolume(*scene.welded, *scene.edges, light.position, partModesFor(scene, s, light)));
         ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
         total += volumes.back().indices.size();
     }
@@ -270,12 +299,24 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
 
 // Grows (never shrinks) the shared output to fit mesh and capacity; an explicitly requested
 // capacity is honoured exactly, so tests can force the overflow path.
-void ensureOutput(Renderer& r, const GeneratorMesh& mesh, uint32_t capacity, bool exact) {
-    const bool fits = r.output.indices.buffer && r.output.facingCapacity >= mesh.triangleCount &&
-                      (exact ? r.output.indexCapacity == capacity : r.output.indexCapacity >= capacity);
+void ensureOutput(Renderer& r, const GeneratorMesh& mesh, StreamCapacity c, bool exact) {
+    const GeneratorOutput& o = r.output;
+    const bool fits = o.indices.buffer && o.facingCapacity >= mesh.triangleCount &&
+                      (exact ? o.zfailCapacity == std::max<uint32_t>(c.zfail, 3) && o.zpassCapacity == std::max<uint32_t>(c.zpass, 3)
+                             : o.zfailCapacity >= c.zfail && o.zpassCapacity >= c.zpass);
     if (fits) return;
     if (r.output.indices.buffer) destroyGeneratorOutput(r.ctx->dev, r.output);
-    r.output = createGeneratorOutput(r.ctx->dev, mesh, capacity);
+    r.output = createGeneratorOutput(r.ctx->dev, mesh, c);
+}
+
+StreamCapacity firstCapacity(const Renderer& r, const GeneratorMesh& mesh, ShadowMethod m) {
+    if (r.requestedCapacity) return {r.requestedCapacity, r.requestedCapacity};
+    return initialCapacity(r.ctx->dev, mesh, m != ShadowMethod::ZPass, m != ShadowMethod::ZFail);
+}
+
+uint32_t grow(uint32_t required, uint32_t current, uint64_t worst) {
+    if (required <= current) return current;
+    return uint32_t(std::max<uint64_t>(std::min<uint64_t>(uint64_t(required) + required / 4, worst), required));
 }
 
 void ensureTimestamps(Renderer& r, uint32_t count) {
@@ -334,6 +375,22 @@ void validate(const FrameSettings& s) {
         throw std::invalid_argument("up is parallel to the view direction");
     if (!(s.camera.fovYDegrees > 0.0f && s.camera.fovYDegrees < 180.0f))
         throw std::invalid_argument("fov must be between 0 and 180 degrees");
+}
+
+void writePartModes(const Renderer& r, const SceneGPU& scene, const FrameSettings& s, Targets& t, FrameResult& out) {
+    if (!scene.edges) throw std::invalid_argument("GPU volumes need the scene's edge buffer");
+    const VkDeviceSize align = std::max<VkDeviceSize>(4, r.ctx->dev.properties.limits.minStorageBufferOffsetAlignment);
+    const VkDeviceSize bytes = 4ull * std::max<uint32_t>(1, scene.mesh.partCount);
+    t.partModeStride = (bytes + align - 1) / align * align;
+    t.partModes = vk::createBuffer(r.ctx->dev, t.partModeStride * s.lights.size(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                   vk::MemoryUse::HostVisible);
+    out.lights.resize(s.lights.size());
+    for (size_t l = 0; l < s.lights.size(); ++l) {
+        const std::vector<uint32_t> modes = partModesFor(scene, s, s.lights[l]);
+        std::memcpy(static_cast<uint8_t*>(t.partModes.mapped) + t.partModeStride * l, modes.data(), modes.size() * 4);
+        for (size_t p = 0; p < scene.mesh.partCount; ++p)
+            ++((modes[p] & gpu::SVGEN_PART_ZFAIL) ? out.lights[l].zfailParts : out.lights[l].zpassParts);
+    }
 }
 
 }  // namespace
@@ -398,6 +455,7 @@ void destroyScene(const vk::Device& dev, SceneGPU& s) {
 
 const char* methodName(ShadowMethod m) {
     switch (m) {
+        case ShadowMethod::Auto: return "auto";
         case ShadowMethod::ZFail: return "zfail";
         case ShadowMethod::ZPass: return "zpass";
         case ShadowMethod::CpuZFail: return "cpu-zfail";
@@ -408,7 +466,7 @@ const char* methodName(ShadowMethod m) {
 }
 
 bool parseMethodName(const std::string& name, ShadowMethod& out) {
-    for (ShadowMethod m : {ShadowMethod::ZFail, ShadowMethod::ZPass, ShadowMethod::CpuZFail, ShadowMethod::VertexNormal,
+    for (ShadowMethod m : {ShadowMethod::Auto, ShadowMethod::ZFail, ShadowMethod::ZPass, ShadowMethod::CpuZFail, ShadowMethod::VertexNormal,
                            ShadowMethod::ShadowMap})
         if (name == methodName(m)) return out = m, true;
     return false;
@@ -439,12 +497,13 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
     const VkExtent2D extent{uint32_t(settings.width), uint32_t(settings.height)};
     const size_t lights = settings.lights.size();
     ensureTimestamps(r, 2 + 3 * uint32_t(lights));
-    uint32_t capacity = r.requestedCapacity ? r.requestedCapacity : initialIndexCapacity(r.ctx->dev, scene.mesh);
+    StreamCapacity capacity = firstCapacity(r, scene.mesh, settings.method);
     bool exact = r.requestedCapacity != 0;
     Targets targets = createTargets(r.ctx->dev, r.pipelines.formats, extent, lights);
     FrameResult out;
-    const bool gpuVolumes = settings.method == ShadowMethod::ZFail || settings.method == ShadowMethod::ZPass;
+    const bool gpuVolumes = usesGpuVolumes(settings.method);
     try {
+        if (gpuVolumes) writePartModes(r, scene, settings, targets, out);
         if (settings.method == ShadowMethod::CpuZFail) generateOnCpu(r, scene, settings, targets, out);
         if (settings.method == ShadowMethod::ShadowMap && !r.shadowMap)
             r.shadowMap = createShadowMapPass(r.ctx->dev, r.pipelines.formats);
@@ -456,11 +515,12 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
             recordFrame(f, cmd);
             vk::submitAndWait(*r.ctx, cmd);
             const auto* counters = static_cast<const gpu::GenCounters*>(targets.counterReadback.mapped);
-            uint32_t required = 0;
+            StreamCapacity required;
             bool overflow = false;
             for (size_t l = 0; l < lights; ++l) {
                 overflow |= counters[l].overflow != 0;
-                required = std::max(required, counters[l].requiredIndices);
+                required.zfail = std::max(required.zfail, counters[l].requiredZFail);
+                required.zpass = std::max(required.zpass, counters[l].requiredZPass);
             }
             if (!overflow || out.regenerations >= kMaxRegenerations) {
                 if (overflow) throw vk::VulkanError("shadow volume buffer still overflowing after regeneration");
@@ -469,17 +529,17 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
                     out.lights[l].silhouetteEdges = counters[l].silhouetteEdges;
                     out.lights[l].sideTriangles = counters[l].sideTriangles;
                     out.lights[l].capTriangles = counters[l].capTriangles;
-                    out.lights[l].indices = counters[l].indexCount;
+                    out.lights[l].indices = counters[l].zfail.indexCount + counters[l].zpass.indexCount;
                 }
                 break;
             }
             ++out.regenerations;
-            const uint64_t grown = std::min<uint64_t>(uint64_t(required) + required / 4, scene.mesh.worstCaseIndices);
-            capacity = uint32_t(std::max<uint64_t>(grown, required));
+            capacity.zfail = grow(required.zfail, r.output.zfailCapacity, scene.mesh.worstCaseIndices);
+            capacity.zpass = grow(required.zpass, r.output.zpassCapacity, scene.mesh.worstCaseIndices);
             exact = false;
         }
         readTimings(r, out, settings.method == ShadowMethod::CpuZFail);
-        out.indexCapacity = r.output.indexCapacity;
+        out.indexCapacity = r.output.zfailCapacity + r.output.zpassCapacity;
         out.color = imageFrom(targets.colorReadback, 0, settings.width, settings.height, 4);
         for (size_t l = 0; l < lights; ++l)
             out.masks.push_back(imageFrom(targets.maskReadback, VkDeviceSize(settings.width) * settings.height * l,
@@ -495,14 +555,18 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
 
 std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, glm::vec4 light, uint32_t flags,
                                           gpu::GenCounters& counters) {
-    ensureOutput(r, scene.mesh, r.requestedCapacity ? r.requestedCapacity : initialIndexCapacity(r.ctx->dev, scene.mesh),
+    const bool caps = (flags & gpu::SVGEN_GEN_CAPS) != 0;
+    ensureOutput(r, scene.mesh, firstCapacity(r, scene.mesh, caps ? ShadowMethod::ZFail : ShadowMethod::ZPass),
                  r.requestedCapacity != 0);
-    const VkDeviceSize bytes = 4ull * r.output.indexCapacity;
+    const std::vector<uint32_t> modes = uniformPartModes(*scene.edges, flags);
+    vk::Buffer modeBuf = vk::createBuffer(r.ctx->dev, modes.size() * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::HostVisible);
+    std::memcpy(modeBuf.mapped, modes.data(), modes.size() * 4);
+    const VkDeviceSize bytes = 4ull * (r.output.zfailCapacity + r.output.zpassCapacity);
     vk::Buffer indices = vk::createBuffer(r.ctx->dev, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
     vk::Buffer counterBuf =
         vk::createBuffer(r.ctx->dev, sizeof(gpu::GenCounters), VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
     VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
-    recordGenerate(cmd, r.ctx->dev, r.generator, scene.mesh, r.output, light, flags);
+    recordGenerate(cmd, r.ctx->dev, r.generator, scene.mesh, r.output, light, {modeBuf.buffer, 0, VK_WHOLE_SIZE});
     VkBufferCopy all{0, 0, bytes};
     vkCmdCopyBuffer(cmd, r.output.indices.buffer, indices.buffer, 1, &all);
     VkBufferCopy c{0, 0, sizeof(gpu::GenCounters)};
@@ -511,10 +575,10 @@ std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, gl
                       VK_ACCESS_2_HOST_READ_BIT);
     vk::submitAndWait(*r.ctx, cmd);
     std::memcpy(&counters, counterBuf.mapped, sizeof(counters));
-    std::vector<uint32_t> out(std::min(counters.indexCount, r.output.indexCapacity));
-    std::memcpy(out.data(), indices.mapped, out.size() * 4);
-    vk::destroyBuffer(r.ctx->dev, indices);
-    vk::destroyBuffer(r.ctx->dev, counterBuf);
+    const uint32_t* data = static_cast<const uint32_t*>(indices.mapped);
+    std::vector<uint32_t> out(data + counters.zfail.firstIndex, data + counters.zfail.firstIndex + counters.zfail.indexCount);
+    out.insert(out.end(), data + counters.zpass.firstIndex, data + counters.zpass.firstIndex + counters.zpass.indexCount);
+    for (vk::Buffer* b : {&indices, &counterBuf, &modeBuf}) vk::destroyBuffer(r.ctx->dev, *b);
     return out;
 }
 

@@ -19,6 +19,7 @@
 namespace svgen {
 
 enum class ShadowMethod {
+    Auto,          // per occluder and light: z-pass where the near plane cannot cut its volume, else z-fail
     ZFail,         // GPU compute volumes, caps, z-fail (Carmack's reverse) with Pinf
     ZPass,         // GPU compute volumes, no caps, z-pass
     CpuZFail,      // Doom 3 style: silhouettes and caps found on the CPU every frame and uploaded
@@ -26,7 +27,7 @@ enum class ShadowMethod {
     ShadowMap,     // depth map from the light (cube map for point lights)
 };
 
-// Names as the CLI spells them: zfail, zpass, cpu-zfail, vertex-normal, shadowmap.
+// Names as the CLI spells them: auto, zfail, zpass, cpu-zfail, vertex-normal, shadowmap.
 const char* methodName(ShadowMethod m);
 bool parseMethodName(const std::string& name, ShadowMethod& out);
 
@@ -35,10 +36,14 @@ struct FrameSettings {
     int height = 480;
     Camera camera;
     std::vector<Light> lights;
-    ShadowMethod method = ShadowMethod::ZFail;
+    ShadowMethod method = ShadowMethod::Auto;
     float ambient = 0.12f;
     bool openForm = false;  // every triangle casts, also in closed parts
     ShadowMapSettings shadowMap;
+    // Volume methods: also count, per pixel, the volume faces that cross the eye ray behind the
+    // surface (z-fail) / in front of it (z-pass) without wrapping, and report pixels where 8-bit
+    // stencil arithmetic may have wrapped (>= 256 crossings).
+    bool detectStencilOverflow = false;
 };
 
 struct LightStats {
@@ -46,6 +51,9 @@ struct LightStats {
     uint32_t sideTriangles = 0;
     uint32_t capTriangles = 0;
     uint32_t indices = 0;
+    uint32_t zfailParts = 0;  // auto: parts of the mesh whose volume needed z-fail (and caps) for this light
+    uint32_t zpassParts = 0;
+    int64_t stencilOverflowPixels = -1;  // with detectStencilOverflow; -1 when not measured
     double generateMs = -1.0;  // GPU timestamps (CPU time for cpu-zfail); negative when unavailable
     double stencilMs = -1.0;
     double shadeMs = -1.0;
@@ -83,7 +91,7 @@ struct Renderer {
     RasterPipelines pipelines;
     VolumeGenerator generator;
     GeneratorOutput output;          // shared by every light and mesh; grows on demand
-    uint32_t requestedCapacity = 0;  // 0: initialIndexCapacity of the mesh; else exactly this first
+    uint32_t requestedCapacity = 0;  // 0: sized from the mesh; else each stream exactly this at first
     ShadowMapPass* shadowMap = nullptr;  // created on first use
     VkQueryPool timestamps = VK_NULL_HANDLE;
     uint32_t timestampCount = 0;

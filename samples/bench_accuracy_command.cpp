@@ -28,7 +28,8 @@ struct Config {
 };
 
 std::vector<Config> allConfigs() {
-    std::vector<Config> c = {{"zfail", ShadowMethod::ZFail, {}},
+    std::vector<Config> c = {{"auto", ShadowMethod::Auto, {}},
+                             {"zfail", ShadowMethod::ZFail, {}},
                              {"zpass", ShadowMethod::ZPass, {}},
                              {"cpu-zfail", ShadowMethod::CpuZFail, {}},
                              {"vertex-normal", ShadowMethod::VertexNormal, {}}};

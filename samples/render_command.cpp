@@ -15,7 +15,7 @@ namespace {
 ShadowMethod parseMethod(const std::string& m) {
     ShadowMethod method;
     if (!parseMethodName(m, method))
-        throw UsageError("--method must be zfail, zpass, cpu-zfail, vertex-normal or shadowmap, got '" + m + "'");
+        throw UsageError("--method must be auto, zfail, zpass, cpu-zfail, vertex-normal or shadowmap, got '" + m + "'");
     return method;
 }
 
@@ -48,6 +48,8 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
                           {"silhouette_edges", s.silhouetteEdges},
                           {"side_triangles", s.sideTriangles},
                           {"cap_triangles", s.capTriangles},
+                          {"zfail_parts", s.zfailParts},
+                          {"zpass_parts", s.zpassParts},
                           {"generation_ms", timing(s.generateMs)},
                           {"stencil_ms", timing(s.stencilMs)},
                           {"shading_ms", timing(s.shadeMs)}});
@@ -68,7 +70,11 @@ void addRenderCommand(CLI::App& app, RenderOptions& o) {
     app.add_option("--out", o.out, "colour image (PNG)")->required();
     app.add_option("--mask", o.mask, "per-light shadow mask (PNG; MASK_L<i>.png with several lights)");
     app.add_option("--stats", o.stats, "statistics and GPU timings (JSON)");
-    app.add_option("--method", o.method, "zfail (default) or zpass");
+    app.add_option("--method", o.method, "auto (default), zfail, zpass, cpu-zfail, vertex-normal or shadowmap");
+    app.add_option("--shadowmap-size", o.shadowMapSize, "shadow map texels per side (per cube face)")->check(CLI::Range(16, 16384));
+    app.add_option("--depth-bias", o.depthBias, "shadow map constant bias, in texels")->check(CLI::Range(0.0f, 1000.0f));
+    app.add_option("--slope-bias", o.slopeBias, "shadow map slope-scaled bias, in texels")->check(CLI::Range(0.0f, 1000.0f));
+    app.add_flag("--pcf", o.pcf, "3x3 percentage-closer filtering for shadow maps");
     app.add_flag("--open-form", o.openForm, "every triangle casts, also in closed parts");
     app.add_flag("--validate", o.validate, "enable Vulkan validation; any message fails the run (also SVGEN_VALIDATION=1)");
     app.add_option("--index-capacity", o.indexCapacity, "initial volume index buffer size (testing the overflow path)");
@@ -78,6 +84,10 @@ int runRender(const RenderOptions& o) {
     FrameSettings settings;
     settings.method = parseMethod(o.method);
     settings.openForm = o.openForm;
+    settings.shadowMap.size = o.shadowMapSize;
+    settings.shadowMap.depthBias = o.depthBias;
+    settings.shadowMap.slopeBias = o.slopeBias;
+    settings.shadowMap.pcf = o.pcf;
     settings.width = o.view.width;
     settings.height = o.view.height;
     const Scene scene = loadScene(o.view.scene);

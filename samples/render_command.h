@@ -8,10 +8,14 @@ struct RenderOptions {
     std::string out;
     std::string mask;
     std::string stats;
-    std::string method = "zfail";
+    std::string method = "auto";
     bool openForm = false;
     bool validate = false;
     uint32_t indexCapacity = 0;  // 0: sized from the mesh
+    uint32_t shadowMapSize = 2048;
+    float depthBias = 1.5f;
+    float slopeBias = 2.0f;
+    bool pcf = false;
 };
 
 void addRenderCommand(CLI::App& app, RenderOptions& options);

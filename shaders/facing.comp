@@ -1,7 +1,7 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Kernel 1: facing of every triangle against the light, and its caps (z-fail only).
-// Closed-form triangles (SVGEN_TRI_CLOSED, unless SVGEN_GEN_OPEN_FORM): a light-facing triangle is
+// Kernel 1: facing of every triangle against the light, and its caps (parts in z-fail mode only).
+// Closed-form triangles (SVGEN_TRI_CLOSED, unless the part is SVGEN_PART_OPEN): a light-facing triangle is
 // a near cap, a back-facing one, projected to infinity with its own winding, a far cap
 // (Everitt & Kilgard). Open form: every triangle casts, turned to face the light; near cap that
 // way round, far cap reversed at infinity. Zero-area triangles, or ones whose plane holds the
@@ -23,10 +23,11 @@ void main() {
     uint f = classify(vertexPosition(ia), vertexPosition(ib), vertexPosition(ic), params.light);
     facing[t] = f;
 
-    bool closedForm = (triFlags[t] & SVGEN_TRI_CLOSED) != 0u && (params.flags & SVGEN_GEN_OPEN_FORM) == 0u;
-    bool caps = (params.flags & SVGEN_GEN_CAPS) != 0u && f != SVGEN_FACING_NONE;
+    uint mode = modeOf(t);
+    bool closedForm = closedFormOf(t, mode);
+    bool caps = (mode & SVGEN_PART_ZFAIL) != 0u && f != SVGEN_FACING_NONE;
     uint n = caps ? (closedForm ? 3u : 6u) : 0u;
-    uint at = reserveIndices(n);
+    uint at = reserveIndices(n, true);
     countSubgroup(n / 3u, 0u);
     if (n == 0u || at == 0xffffffffu) return;
 

@@ -14,22 +14,36 @@ layout(std430, binding = 4) readonly buffer EdgeTris { uint edgeTris[]; };
 layout(std430, binding = 5) buffer Facing { uint facing[]; };
 layout(std430, binding = 6) writeonly buffer OutIndices { uint outIndices[]; };
 layout(std430, binding = 7) buffer Counters { GenCounters counters; };
+layout(std430, binding = 8) readonly buffer TriPart { uint triPart[]; };
+layout(std430, binding = 9) readonly buffer PartMode { uint partMode[]; };
+
+uint modeOf(uint t) { return partMode[triPart[t]]; }
+
+bool closedFormOf(uint t, uint mode) {
+    return (triFlags[t] & SVGEN_TRI_CLOSED) != 0u && (mode & SVGEN_PART_OPEN) == 0u;
+}
 
 vec3 vertexPosition(uint v) {
     uint base = v * params.positionStride;
     return vec3(positions[base], positions[base + 1u], positions[base + 2u]);
 }
 
-// Reserves n indices (n may be 0) for this invocation with one atomic per subgroup; returns the
-// first, or 0xffffffff when they would not fit (nothing may be written then: the frame is drawn
-// without this light's volumes and regenerated larger). Every active invocation must call it.
-uint reserveIndices(uint n) {
-    uint total = subgroupAdd(n);
-    uint prefix = subgroupExclusiveAdd(n);
-    uint base = 0u;
-    if (subgroupElect() && total > 0u) base = atomicAdd(counters.requiredIndices, total);
-    uint first = subgroupBroadcastFirst(base) + prefix;
-    return (first + n <= params.indexCapacity) ? first : 0xffffffffu;
+// Reserves n indices (n may be 0) in the z-fail or the z-pass stream with one atomic per
+// subgroup and stream; returns the absolute first index, or 0xffffffff when they would not fit
+// (nothing may be written then: see GenCounters). Every active invocation must call it.
+uint reserveIndices(uint n, bool zfail) {
+    uint nf = zfail ? n : 0u, np = zfail ? 0u : n;
+    uint totalF = subgroupAdd(nf), totalP = subgroupAdd(np);
+    uint prefixF = subgroupExclusiveAdd(nf), prefixP = subgroupExclusiveAdd(np);
+    uint baseF = 0u, baseP = 0u;
+    if (subgroupElect()) {
+        if (totalF > 0u) baseF = atomicAdd(counters.requiredZFail, totalF);
+        if (totalP > 0u) baseP = atomicAdd(counters.requiredZPass, totalP);
+    }
+    uint first = zfail ? subgroupBroadcastFirst(baseF) + prefixF : subgroupBroadcastFirst(baseP) + prefixP;
+    uint capacity = zfail ? params.zfailCapacity : params.zpassCapacity;
+    if (first + n > capacity) return 0xffffffffu;
+    return zfail ? first : params.zfailCapacity + first;
 }
 
 // Adds every active invocation's value to a statistics counter with one atomic per subgroup.

@@ -8,25 +8,26 @@
 
 layout(local_size_x = SVGEN_GROUP_SIZE) in;
 
-int castWeight(uint t) {
+int castWeight(uint t, uint mode) {
     uint f = facing[t];
     if (f == SVGEN_FACING_FRONT) return 1;
-    bool closedForm = (triFlags[t] & SVGEN_TRI_CLOSED) != 0u && (params.flags & SVGEN_GEN_OPEN_FORM) == 0u;
-    return (f == SVGEN_FACING_BACK && !closedForm) ? -1 : 0;
+    return (f == SVGEN_FACING_BACK && !closedFormOf(t, mode)) ? -1 : 0;
 }
 
 void main() {
     uint e = gl_GlobalInvocationID.x;
     if (e >= params.edgeCount) return;
     GpuEdge edge = edges[e];
+    // All triangles of an edge belong to one part (parts are edge-connected).
+    uint mode = modeOf(edgeTris[edge.triOffset] >> 1u);
     int m = 0;
     for (uint k = 0u; k < edge.triCount; ++k) {
         uint ref = edgeTris[edge.triOffset + k];
-        int w = castWeight(ref >> 1u);
+        int w = castWeight(ref >> 1u, mode);
         m += (ref & SVGEN_EDGE_REVERSED) != 0u ? -w : w;
     }
     uint count = uint(abs(m));
-    uint at = reserveIndices(6u * count);
+    uint at = reserveIndices(6u * count, (mode & SVGEN_PART_ZFAIL) != 0u);
     countSubgroup(2u * count, 1u);
     countSubgroup(count != 0u ? 1u : 0u, 2u);
     if (count == 0u || at == 0xffffffffu) return;

@@ -31,9 +31,12 @@ SVGEN_CONST uint SVGEN_TRI_CLOSED = 1u;  // part of a closed, consistently orien
 SVGEN_CONST uint SVGEN_FACING_BACK = 0u;
 SVGEN_CONST uint SVGEN_FACING_FRONT = 1u;
 SVGEN_CONST uint SVGEN_FACING_NONE = 2u;  // zero area or light in the triangle's plane: casts nothing
-// Generator option flags (GenParams.flags).
+// Host-side generator flags, turned into one mode word per part (uniformPartModes).
 SVGEN_CONST uint SVGEN_GEN_CAPS = 1u;        // emit near/far caps (z-fail); z-pass needs none
 SVGEN_CONST uint SVGEN_GEN_OPEN_FORM = 2u;   // ignore SVGEN_TRI_CLOSED: every triangle casts
+// Per-part, per-light mode words the kernels read (partMode buffer).
+SVGEN_CONST uint SVGEN_PART_ZFAIL = 1u;  // caps, and sides into the z-fail stream; else z-pass stream
+SVGEN_CONST uint SVGEN_PART_OPEN = 2u;   // every triangle casts even if the part is closed (light inside it)
 SVGEN_CONST uint SVGEN_MAX_LIGHTS = 16u;
 
 struct GpuEdge {
@@ -43,17 +46,24 @@ struct GpuEdge {
     uint triCount;   // 1: boundary, 2: manifold, >= 3: non-manifold
 };
 
-// Written by the kernels; its first five words are the VkDrawIndexedIndirectCommand the stencil
-// pass draws. requiredIndices counts every index the kernels wanted to write. When it exceeds
-// indexCapacity, nothing was written out of bounds but the stream has holes, so indexCount is 0
-// (no volumes drawn) and overflow is 1: the host regenerates the frame with a bigger buffer.
-struct GenCounters {
+struct DrawIndexed {  // VkDrawIndexedIndirectCommand
     uint indexCount;
     uint instanceCount;
     uint firstIndex;
     int vertexOffset;
     uint firstInstance;
-    uint requiredIndices;
+};
+
+// Written by the kernels: two indexed draws the stencil pass consumes — z-fail volumes (with caps)
+// at [0, zfailCapacity) and z-pass volumes at [zfailCapacity, zfailCapacity + zpassCapacity) of the
+// index buffer. required* count every index the kernels wanted. When either stream needs more
+// than its capacity, nothing was written out of bounds but that stream has holes, so both draws
+// are emptied and overflow is 1: the host regenerates the frame with bigger streams.
+struct GenCounters {
+    DrawIndexed zfail;
+    DrawIndexed zpass;
+    uint requiredZFail;
+    uint requiredZPass;
     uint silhouetteEdges;  // edges with m != 0
     uint sideTriangles;
     uint capTriangles;
@@ -67,10 +77,10 @@ struct GenParams {
     vec4 light;           // homogeneous light position
     uint triangleCount;
     uint edgeCount;
-    uint indexCapacity;   // indices the output buffer holds
-    uint flags;           // SVGEN_GEN_*
+    uint zfailCapacity;   // indices of the z-fail stream, which starts at 0
+    uint zpassCapacity;   // indices of the z-pass stream, which starts at zfailCapacity
     uint positionStride;  // floats between consecutive vertices in the position buffer
-    uint pad0;
+    uint partCount;
     uint pad1;
     uint pad2;
 };

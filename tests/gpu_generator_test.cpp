@@ -33,11 +33,13 @@ protected:
             const std::vector<uint32_t> gpuIndices = generateAndReadBack(renderer, u.gpu, light, flags, counters);
             const ReferenceVolume ref = generateReferenceVolume(u.welded, u.edges, light, flags);
             ASSERT_EQ(counters.overflow, 0u);
-            EXPECT_EQ(counters.indexCount, ref.indices.size());
+            EXPECT_EQ(counters.zfail.indexCount + counters.zpass.indexCount, ref.indices.size());
+            EXPECT_EQ(counters.zpass.indexCount, ref.zpassIndexCount);
             EXPECT_EQ(counters.silhouetteEdges, ref.silhouetteEdges);
             EXPECT_EQ(counters.sideTriangles, ref.sideTriangles);
             EXPECT_EQ(counters.capTriangles, ref.capTriangles);
-            EXPECT_EQ(counters.instanceCount, 1u);
+            EXPECT_EQ(counters.zfail.instanceCount, 1u);
+            EXPECT_EQ(counters.zpass.instanceCount, 1u);
             EXPECT_EQ(canonicalTriangles(gpuIndices), canonicalTriangles(ref.indices));
             emitted += ref.indices.size();
         }
@@ -98,13 +100,14 @@ TEST_F(GpuGenerator, OverflowWritesNothingAndReportsRequiredSize) {
     gpu::GenCounters counters{};
     const std::vector<uint32_t> small = generateAndReadBack(renderer, u.gpu, light, gpu::SVGEN_GEN_CAPS, counters);
     EXPECT_EQ(counters.overflow, 1u);
-    EXPECT_EQ(counters.indexCount, 0u) << "an overflowing stream has holes and must not be drawn";
-    EXPECT_EQ(counters.requiredIndices, ref.indices.size());
+    EXPECT_EQ(counters.zfail.indexCount, 0u) << "an overflowing stream has holes and must not be drawn";
+    EXPECT_EQ(counters.zpass.indexCount, 0u);
+    EXPECT_EQ(counters.requiredZFail, ref.indices.size());
     EXPECT_TRUE(small.empty());
-    renderer.requestedCapacity = counters.requiredIndices;
+    renderer.requestedCapacity = counters.requiredZFail;
     generateAndReadBack(renderer, u.gpu, light, gpu::SVGEN_GEN_CAPS, counters);
     EXPECT_EQ(counters.overflow, 0u);
-    EXPECT_EQ(counters.indexCount, ref.indices.size());
+    EXPECT_EQ(counters.zfail.indexCount, ref.indices.size());
 }
 
 TEST_F(GpuGenerator, RenderRegeneratesAfterOverflowWithTheSameResult) {
