@@ -370,6 +370,7 @@ void validate(const FrameSettings& s) {
     if (s.lights.size() > gpu::SVGEN_MAX_LIGHTS)
         throw std::invalid_argument("at most " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " lights");
     if (!(s.camera.nearDist > 0.0f)) throw std::invalid_argument("near distance must be positive");
+    if (s.farPlane != 0.0f && !(s.farPlane > s.camera.nearDist)) throw std::invalid_argument("far plane must lie beyond the near plane");
     if (glm::length(s.camera.target - s.camera.eye) <= 0.0f) throw std::invalid_argument("eye and target coincide");
     if (glm::length(glm::cross(s.camera.target - s.camera.eye, s.camera.up)) <= 0.0f)
         throw std::invalid_argument("up is parallel to the view direction");
@@ -396,8 +397,10 @@ void writePartModes(const Renderer& r, const SceneGPU& scene, const FrameSetting
 }  // namespace
 
 glm::mat4 frameViewProjection(const FrameSettings& s) {
-    return infiniteProjection(s.camera.fovYDegrees, float(s.width) / float(s.height), s.camera.nearDist) *
-           viewMatrix(s.camera);
+    const float aspect = float(s.width) / float(s.height);
+    const glm::mat4 proj = s.farPlane > 0.0f ? finiteProjection(s.camera.fovYDegrees, aspect, s.camera.nearDist, s.farPlane)
+                                             : infiniteProjection(s.camera.fovYDegrees, aspect, s.camera.nearDist);
+    return proj * viewMatrix(s.camera);
 }
 
 namespace {

@@ -39,6 +39,9 @@ struct FrameSettings {
     ShadowMethod method = ShadowMethod::Auto;
     float ambient = 0.12f;
     bool openForm = false;  // every triangle casts, also in closed parts
+    // 0: infinite far plane (Pinf, the robust default). > 0: a conventional far plane at this
+    // distance, to show what it does to z-fail volumes (their far caps get clipped).
+    float farPlane = 0.0f;
     ShadowMapSettings shadowMap;
     // Volume methods: also count, per pixel, the volume faces that cross the eye ray behind the
     // surface (z-fail) / in front of it (z-pass) without wrapping, and report pixels where 8-bit

@@ -113,9 +113,9 @@ TEST(Cli, OverflowingIndexBufferIsRegeneratedWithTheSameMask) {
 
 TEST(Cli, EveryMethodRenders) {
     const std::string d = outDir();
-    for (const char* m : {"zfail", "zpass", "cpu-zfail", "vertex-normal"}) {
+    for (const char* m : {"zfail", "zpass", "cpu-zfail", "vertex-normal", "shadowmap --shadowmap-size 512 --pcf"}) {
         const CliRun r = svgen(std::string("render builtin:cube-on-plane --width 96 --height 64 --validate --method ") + m +
-                            " --out " + d + "/m_" + m + ".png");
+                            " --out " + d + "/m_" + std::string(m).substr(0, 5) + ".png");
         EXPECT_EQ(r.status, 0) << m << ": " << r.err;
     }
 }
