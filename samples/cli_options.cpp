@@ -3,12 +3,13 @@
 #include <cmath>
 #include <sstream>
 
+#include "mesh_import.h"
 #include "procedural.h"
 
 namespace svgen::cli {
 
 void addViewOptions(CLI::App& app, ViewOptions& o) {
-    app.add_option("scene", o.scene, "glTF 2.0 scene (.gltf or .glb), or builtin:NAME")->required();
+    app.add_option("scene", o.scene, "glTF 2.0 scene (.gltf/.glb), a mesh (.obj/.off/.stl/.ply), or builtin:NAME")->required();
     app.add_option("--width", o.width, "image width in pixels")->check(CLI::Range(1, 16384));
     app.add_option("--height", o.height, "image height in pixels")->check(CLI::Range(1, 16384));
     app.add_option("--eye", o.eye, "camera position X,Y,Z");
@@ -57,7 +58,8 @@ Scene loadScene(const std::string& spec) {
         return scene;
     }
     std::string error;
-    if (!loadGltf(spec, scene, error)) throw UsageError(error);
+    const bool ok = isMeshFileExtension(spec) ? loadMeshFile(spec, scene, error) : loadGltf(spec, scene, error);
+    if (!ok) throw UsageError(error);
     return scene;
 }
 

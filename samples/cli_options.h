@@ -30,7 +30,7 @@ void addViewOptions(CLI::App& app, ViewOptions& options);
 glm::vec3 parseVec3(const std::string& text, const std::string& flag);
 Light parseLight(const std::string& text);
 
-// Loads options.scene: a .gltf/.glb path, or builtin:NAME for a procedural sample scene.
+// Loads a scene: a .gltf/.glb, .obj/.off/.stl/.ply path, or builtin:NAME for a procedural sample scene.
 Scene loadScene(const std::string& spec);
 
 // The camera and lights the flags ask for, framing the scene where they are absent.
