@@ -6,7 +6,9 @@
 namespace svgen {
 namespace {
 
-enum class Pass { Prepass, StencilZFail, StencilZPass, MaskBase, Light };
+enum class Pass { Prepass, StencilZFail, StencilZPass, MaskBase, Light, CountZFail, CountZPass };
+
+bool isCount(Pass p) { return p == Pass::CountZFail || p == Pass::CountZPass; }
 
 
 VkStencilOpState stencilOps(VkStencilOp pass, VkStencilOp depthFail, VkCompareOp compare) {
@@ -25,6 +27,9 @@ void setDepthStencil(Pass pass, VkPipelineDepthStencilStateCreateInfo& ds) {
     ds.depthTestEnable = VK_TRUE;
     ds.depthWriteEnable = pass == Pass::Prepass;
     ds.depthCompareOp = (pass == Pass::MaskBase || pass == Pass::Light) ? VK_COMPARE_OP_EQUAL : VK_COMPARE_OP_LESS;
+    // Counting passes keep exactly the fragments the stencil pass counts: behind the surface
+    // (depth test LESS fails) for z-fail, in front of it for z-pass.
+    if (pass == Pass::CountZFail) ds.depthCompareOp = VK_COMPARE_OP_GREATER_OR_EQUAL;
     const VkStencilOp keep = VK_STENCIL_OP_KEEP, inc = VK_STENCIL_OP_INCREMENT_AND_WRAP, dec = VK_STENCIL_OP_DECREMENT_AND_WRAP;
     switch (pass) {
         case Pass::StencilZFail:
@@ -73,9 +78,9 @@ VkPipeline createPass(const vk::Device& dev, const RasterPipelines& p, Pass pass
     const VkColorComponentFlags rgba = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
                                        VK_COLOR_COMPONENT_A_BIT;
     VkPipelineColorBlendAttachmentState blend[2]{};
-    blend[0].colorWriteMask = (pass == Pass::Prepass || pass == Pass::Light) ? rgba : 0;
+    blend[0].colorWriteMask = (pass == Pass::Prepass || pass == Pass::Light || isCount(pass)) ? rgba : 0;
     blend[1].colorWriteMask = (pass == Pass::MaskBase || pass == Pass::Light) ? VK_COLOR_COMPONENT_R_BIT : 0;
-    if (pass == Pass::Light) {
+    if (pass == Pass::Light || isCount(pass)) {
         blend[0].blendEnable = VK_TRUE;
         blend[0].srcColorBlendFactor = blend[0].dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
         blend[0].srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
@@ -83,16 +88,16 @@ VkPipeline createPass(const vk::Device& dev, const RasterPipelines& p, Pass pass
         blend[0].colorBlendOp = blend[0].alphaBlendOp = VK_BLEND_OP_ADD;
     }
     VkPipelineColorBlendStateCreateInfo colorBlend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    colorBlend.attachmentCount = 2;
+    colorBlend.attachmentCount = isCount(pass) ? 1 : 2;
     colorBlend.pAttachments = blend;
     const VkDynamicState dynamic[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
     VkPipelineDynamicStateCreateInfo dynamicState{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
     dynamicState.dynamicStateCount = 2;
     dynamicState.pDynamicStates = dynamic;
 
-    const VkFormat colorFormats[2] = {p.formats.color, p.formats.mask};
+    const VkFormat colorFormats[2] = {isCount(pass) ? p.formats.count : p.formats.color, p.formats.mask};
     VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-    rendering.colorAttachmentCount = 2;
+    rendering.colorAttachmentCount = isCount(pass) ? 1 : 2;
     rendering.pColorAttachmentFormats = colorFormats;
     rendering.depthAttachmentFormat = p.formats.depthStencil;
     rendering.stencilAttachmentFormat = p.formats.depthStencil;
@@ -129,6 +134,9 @@ RasterFormats chooseFormats(const vk::Device& dev) {
     RasterFormats f;
     if (!supportsDepthStencil(dev, f.depthStencil)) f.depthStencil = VK_FORMAT_D24_UNORM_S8_UINT;
     if (!supportsDepthStencil(dev, f.depthStencil)) throw vk::VulkanError("no depth/stencil format with 8 stencil bits");
+    VkFormatProperties props;
+    vkGetPhysicalDeviceFormatProperties(dev.physical, f.count, &props);
+    if (!(props.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT)) f.count = VK_FORMAT_R16_SFLOAT;
     return f;
 }
 
@@ -144,11 +152,15 @@ RasterPipelines createRasterPipelines(const vk::Device& dev) {
     p.stencilVertexNormal = createPass(dev, p, Pass::StencilZFail, nullptr, "extrude_normal.vert");
     p.maskBase = createPass(dev, p, Pass::MaskBase, "maskbase.frag");
     p.light = createPass(dev, p, Pass::Light, "light.frag");
+    p.countZFail = createPass(dev, p, Pass::CountZFail, "count.frag");
+    p.countZPass = createPass(dev, p, Pass::CountZPass, "count.frag");
+    p.countVertexNormal = createPass(dev, p, Pass::CountZFail, "count.frag", "extrude_normal.vert");
     return p;
 }
 
 void destroyRasterPipelines(const vk::Device& dev, RasterPipelines& p) {
-    for (VkPipeline x : {p.prepass, p.stencilZFail, p.stencilZPass, p.stencilVertexNormal, p.maskBase, p.light})
+    for (VkPipeline x : {p.prepass, p.stencilZFail, p.stencilZPass, p.stencilVertexNormal, p.maskBase, p.light, p.countZFail,
+                         p.countZPass, p.countVertexNormal})
         if (x) vkDestroyPipeline(dev.device, x, nullptr);
     if (p.layout) vkDestroyPipelineLayout(dev.device, p.layout, nullptr);
     if (p.setLayout) vkDestroyDescriptorSetLayout(dev.device, p.setLayout, nullptr);

@@ -7,6 +7,7 @@
 //   stencilVertexNormal  as stencilZFail, with extrude_normal.vert (vertex-normal extrusion)
 //   maskBase    depth EQUAL: visible surface -> mask 0
 //   light       depth EQUAL, stencil == 0: additive Lambert, mask 255 where it faces the light
+//   count*      the stencil passes' fragments, added up in R32F (stencil-overflow detection)
 #pragma once
 #include <vulkan/vulkan.h>
 
@@ -18,6 +19,7 @@ struct RasterFormats {
     VkFormat color = VK_FORMAT_R8G8B8A8_SRGB;
     VkFormat mask = VK_FORMAT_R8_UNORM;
     VkFormat depthStencil = VK_FORMAT_D32_SFLOAT_S8_UINT;
+    VkFormat count = VK_FORMAT_R32_SFLOAT;  // stencil-overflow detection: unwrapped crossing counts
 };
 
 struct RasterPipelines {
@@ -30,6 +32,11 @@ struct RasterPipelines {
     VkPipeline stencilVertexNormal = VK_NULL_HANDLE;  // z-fail state, extrude_normal.vert
     VkPipeline maskBase = VK_NULL_HANDLE;
     VkPipeline light = VK_NULL_HANDLE;
+    // Stencil-overflow detection: the same volumes, each counted fragment adding 1.0 to an R32F
+    // attachment (one colour attachment + the frame's depth), so crossings are counted unwrapped.
+    VkPipeline countZFail = VK_NULL_HANDLE;
+    VkPipeline countZPass = VK_NULL_HANDLE;
+    VkPipeline countVertexNormal = VK_NULL_HANDLE;
 };
 
 RasterFormats chooseFormats(const vk::Device& dev);

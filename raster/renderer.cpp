@@ -18,6 +18,8 @@ constexpr uint32_t kMaxRegenerations = 4;
 
 struct Targets {
     vk::Image color, mask, depth;
+    vk::Image count;          // stencil-overflow detection only
+    vk::Buffer countReadback;
     vk::Buffer colorReadback, maskReadback, counterReadback;
     vk::Buffer partModes;                  // per light: one SVGEN_PART_* word per part
     VkDeviceSize partModeStride = 0;
@@ -25,8 +27,14 @@ struct Targets {
     std::vector<uint32_t> cpuFirst, cpuCount;  // per light: first index and count in cpuIndices
 };
 
-Targets createTargets(const vk::Device& dev, const RasterFormats& f, VkExtent2D extent, size_t lights) {
+Targets createTargets(const vk::Device& dev, const RasterFormats& f, VkExtent2D extent, size_t lights, bool counting) {
     Targets t;
+    if (counting) {
+        t.count = vk::createImage(dev, extent, f.count, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                  VK_IMAGE_ASPECT_COLOR_BIT);
+        t.countReadback = vk::createBuffer(dev, VkDeviceSize(extent.width) * extent.height * 4 * lights,
+                                           VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
+    }
     const VkImageUsageFlags att = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     t.color = vk::createImage(dev, extent, f.color, att, VK_IMAGE_ASPECT_COLOR_BIT);
     t.mask = vk::createImage(dev, extent, f.mask, att, VK_IMAGE_ASPECT_COLOR_BIT);
@@ -41,7 +49,8 @@ Targets createTargets(const vk::Device& dev, const RasterFormats& f, VkExtent2D 
 }
 
 void destroyTargets(const vk::Device& dev, Targets& t) {
-    for (vk::Image* i : {&t.color, &t.mask, &t.depth}) vk::destroyImage(dev, *i);
+    for (vk::Image* i : {&t.color, &t.mask, &t.depth, &t.count}) vk::destroyImage(dev, *i);
+    vk::destroyBuffer(dev, t.countReadback);
     for (vk::Buffer* b : {&t.colorReadback, &t.maskReadback, &t.counterReadback, &t.cpuIndices, &t.partModes}) vk::destroyBuffer(dev, *b);
 }
 
@@ -170,9 +179,14 @@ bool usesGpuVolumes(ShadowMethod m) {
     return m == ShadowMethod::Auto || m == ShadowMethod::ZFail || m == ShadowMethod::ZPass;
 }
 
-void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
+void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, bool counting = false) {
     const ShadowMethod m = f.settings.method;
-    const RasterPipelines& p = f.r.pipelines;
+    RasterPipelines p = f.r.pipelines;
+    if (counting) {
+        p.stencilZFail = p.countZFail;
+        p.stencilZPass = p.countZPass;
+        p.stencilVertexNormal = p.countVertexNormal;
+    }
     if (usesGpuVolumes(m)) {
         // Both streams, each with its own counting rule, add into one stencil count.
         vkCmdBindIndexBuffer(cmd, f.r.output.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
@@ -191,6 +205,41 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
         vkCmdBindIndexBuffer(cmd, f.scene.closedTriangles.buffer, 0, VK_INDEX_TYPE_UINT32);
         vkCmdDrawIndexed(cmd, f.scene.closedIndexCount, 1, 0, 0, 0);
     }
+}
+
+// Stencil-overflow detection: the light's volumes again, every fragment the stencil pass counted
+// adding 1.0 into an R32F image, so the number of crossings is known without wrapping.
+void recordCrossingCount(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
+    const vk::Image& img = f.targets.count;
+    vk::imageBarrier(cmd, img.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+    VkClearValue zero{}, unused{};
+    VkRenderingAttachmentInfo color = attachment(img.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR, zero);
+    VkRenderingAttachmentInfo depth = attachment(f.targets.depth.view, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
+                                                 VK_ATTACHMENT_LOAD_OP_LOAD, unused);
+    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    info.renderArea = {{0, 0}, f.extent};
+    info.layerCount = 1;
+    info.colorAttachmentCount = 1;
+    info.pColorAttachments = &color;
+    info.pDepthAttachment = &depth;
+    info.pStencilAttachment = &depth;
+    vkCmdBeginRendering(cmd, &info);
+    VkViewport viewport{0.0f, 0.0f, float(f.extent.width), float(f.extent.height), 0.0f, 1.0f};
+    VkRect2D scissor{{0, 0}, f.extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    pushRaster(f, cmd, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
+    recordVolumes(f, cmd, l, true);
+    vkCmdEndRendering(cmd);
+    vk::imageBarrier(cmd, img.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    copyImageToBuffer(cmd, img, f.targets.countReadback, VkDeviceSize(f.extent.width) * f.extent.height * 4 * l);
 }
 
 void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
@@ -228,6 +277,7 @@ void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     toTransferSource(cmd, f.targets.mask);
     copyImageToBuffer(cmd, f.targets.mask, f.targets.maskReadback, VkDeviceSize(f.extent.width) * f.extent.height * l);
     toAttachment(cmd, f.targets.mask, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    if (f.targets.count.image) recordCrossingCount(f, cmd, l);
 }
 
 // Doom 3 style: the CPU finds every light's silhouettes and caps (the reference generator's rules)
@@ -378,6 +428,18 @@ void validate(const FrameSettings& s) {
         throw std::invalid_argument("fov must be between 0 and 180 degrees");
 }
 
+// 8-bit wrapping stencil arithmetic is exact while fewer than 256 faces cross the ray on the
+// counted side; pixels at or past that may alias (a multiple of 256 reads as lit).
+void countOverflows(const Targets& t, const FrameSettings& s, FrameResult& out) {
+    const size_t pixels = size_t(s.width) * s.height;
+    const float* counts = static_cast<const float*>(t.countReadback.mapped);
+    for (size_t l = 0; l < s.lights.size(); ++l) {
+        int64_t n = 0;
+        for (size_t i = 0; i < pixels; ++i) n += counts[l * pixels + i] >= 255.5f;
+        out.lights[l].stencilOverflowPixels = n;
+    }
+}
+
 void writePartModes(const Renderer& r, const SceneGPU& scene, const FrameSettings& s, Targets& t, FrameResult& out) {
     if (!scene.edges) throw std::invalid_argument("GPU volumes need the scene's edge buffer");
     const VkDeviceSize align = std::max<VkDeviceSize>(4, r.ctx->dev.properties.limits.minStorageBufferOffsetAlignment);
@@ -502,7 +564,8 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
     ensureTimestamps(r, 2 + 3 * uint32_t(lights));
     StreamCapacity capacity = firstCapacity(r, scene.mesh, settings.method);
     bool exact = r.requestedCapacity != 0;
-    Targets targets = createTargets(r.ctx->dev, r.pipelines.formats, extent, lights);
+    const bool counting = settings.detectStencilOverflow && settings.method != ShadowMethod::ShadowMap;
+    Targets targets = createTargets(r.ctx->dev, r.pipelines.formats, extent, lights, counting);
     FrameResult out;
     const bool gpuVolumes = usesGpuVolumes(settings.method);
     try {
@@ -542,6 +605,7 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
             exact = false;
         }
         readTimings(r, out, settings.method == ShadowMethod::CpuZFail);
+        if (counting) countOverflows(targets, settings, out);
         out.indexCapacity = r.output.zfailCapacity + r.output.zpassCapacity;
         out.color = imageFrom(targets.colorReadback, 0, settings.width, settings.height, 4);
         for (size_t l = 0; l < lights; ++l)

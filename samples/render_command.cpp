@@ -50,6 +50,7 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
                           {"cap_triangles", s.capTriangles},
                           {"zfail_parts", s.zfailParts},
                           {"zpass_parts", s.zpassParts},
+                          {"stencil_overflow_pixels", s.stencilOverflowPixels < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.stencilOverflowPixels)},
                           {"generation_ms", timing(s.generateMs)},
                           {"stencil_ms", timing(s.stencilMs)},
                           {"shading_ms", timing(s.shadeMs)}});
@@ -75,6 +76,7 @@ void addRenderCommand(CLI::App& app, RenderOptions& o) {
     app.add_option("--depth-bias", o.depthBias, "shadow map constant bias, in texels")->check(CLI::Range(0.0f, 1000.0f));
     app.add_option("--slope-bias", o.slopeBias, "shadow map slope-scaled bias, in texels")->check(CLI::Range(0.0f, 1000.0f));
     app.add_flag("--pcf", o.pcf, "3x3 percentage-closer filtering for shadow maps");
+    app.add_flag("--detect-overflow", o.detectOverflow, "count volume crossings unwrapped; report pixels past the 8-bit stencil");
     app.add_flag("--open-form", o.openForm, "every triangle casts, also in closed parts");
     app.add_flag("--validate", o.validate, "enable Vulkan validation; any message fails the run (also SVGEN_VALIDATION=1)");
     app.add_option("--index-capacity", o.indexCapacity, "initial volume index buffer size (testing the overflow path)");
@@ -88,6 +90,7 @@ int runRender(const RenderOptions& o) {
     settings.shadowMap.depthBias = o.depthBias;
     settings.shadowMap.slopeBias = o.slopeBias;
     settings.shadowMap.pcf = o.pcf;
+    settings.detectStencilOverflow = o.detectOverflow;
     settings.width = o.view.width;
     settings.height = o.view.height;
     const Scene scene = loadScene(o.view.scene);
@@ -120,6 +123,10 @@ int runRender(const RenderOptions& o) {
     std::cout << "rendered " << o.out << " (" << settings.width << "x" << settings.height << ", "
               << mesh.welded.triangleCount() << " triangles, " << settings.lights.size() << " light(s), " << o.method
               << ", " << gpu.deviceName() << ")\n";
+    for (size_t l = 0; l < frame.lights.size(); ++l)
+        if (frame.lights[l].stencilOverflowPixels > 0)
+            std::cerr << "warning: light " << l << ": " << frame.lights[l].stencilOverflowPixels
+                      << " pixels have 256 or more volume crossings; 8-bit stencil counts may wrap there\n";
     if (gpu.reportValidation() > 0) {
         std::cerr << "svgen: error: Vulkan validation reported problems\n";
         return 4;

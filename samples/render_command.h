@@ -16,6 +16,7 @@ struct RenderOptions {
     float depthBias = 1.5f;
     float slopeBias = 2.0f;
     bool pcf = false;
+    bool detectOverflow = false;
 };
 
 void addRenderCommand(CLI::App& app, RenderOptions& options);

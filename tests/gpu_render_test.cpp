@@ -167,3 +167,34 @@ TEST_F(GpuRender, ColourImageShowsAmbientInShadowAndLightElsewhere) {
 
 }  // namespace
 }  // namespace svgen::test
+
+namespace svgen::test {
+namespace {
+
+TriangleMesh stackedSlabs(int layers) {
+    TriangleMesh m = procedural::quad(glm::vec2(0.0f), 4.0f, 4.0f, 0.0f);
+    for (int i = 0; i < layers; ++i)
+        m.append(procedural::quad(glm::vec2(0.0f), 0.5f, 0.5f, 1.0f + 0.002f * float(i)));
+    return m;
+}
+
+TEST_F(GpuRender, StencilOverflowIsDetectedPastTheEightBitLimit) {
+    Camera cam;
+    cam.eye = glm::vec3(0.0f, 6.0f, 4.0f);
+    cam.target = glm::vec3(0.0f);
+    FrameSettings s = settingsFor(cam, {Light::point(glm::vec3(0.3f, 5.0f, 0.2f))}, 96, 72);
+    s.method = ShadowMethod::ZFail;
+    s.detectStencilOverflow = true;
+    const FrameResult within = render(stackedSlabs(100), s);
+    EXPECT_EQ(within.lights[0].stencilOverflowPixels, 0);
+    Image8 grazing;
+    EXPECT_EQ(compareMasks(within.masks[0], reference(stackedSlabs(100), s, 0, &grazing), &grazing).interiorMismatches, 0u);
+
+    const FrameResult beyond = render(stackedSlabs(300), s);
+    EXPECT_GT(beyond.lights[0].stencilOverflowPixels, 20);
+    s.detectStencilOverflow = false;
+    EXPECT_EQ(render(stackedSlabs(300), s).lights[0].stencilOverflowPixels, -1);
+}
+
+}  // namespace
+}  // namespace svgen::test
