@@ -52,74 +52,27 @@ void setDepthStencil(Pass pass, VkPipelineDepthStencilStateCreateInfo& ds) {
 
 VkPipeline createPass(const vk::Device& dev, const RasterPipelines& p, Pass pass, const char* fragment,
                       const char* vertex = "volume.vert") {
-    VkShaderModule vs = vk::createShaderModule(dev, vertex);
-    VkShaderModule fs = fragment ? vk::createShaderModule(dev, fragment) : VK_NULL_HANDLE;
-    VkPipelineShaderStageCreateInfo stages[2] = {
-        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main", nullptr},
-        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main", nullptr}};
-
-    VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-    viewport.viewportCount = 1;
-    viewport.scissorCount = 1;
-    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-    raster.polygonMode = VK_POLYGON_MODE_FILL;
-    raster.cullMode = VK_CULL_MODE_NONE;
-    raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
-    raster.depthClampEnable = VK_FALSE;  // w = 0 vertices need depth clipping on (and Pinf keeps them inside)
-    raster.lineWidth = 1.0f;
-    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-    VkPipelineDepthStencilStateCreateInfo depthStencil{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-    setDepthStencil(pass, depthStencil);
-
+    vk::GraphicsPipelineDesc d;
+    d.layout = p.layout;
+    d.vertexShader = vertex;
+    d.fragmentShader = fragment;
+    setDepthStencil(pass, d.depthStencil);
+    d.depthFormat = d.stencilFormat = p.formats.depthStencil;
     const VkColorComponentFlags rgba = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
                                        VK_COLOR_COMPONENT_A_BIT;
-    VkPipelineColorBlendAttachmentState blend[2]{};
-    blend[0].colorWriteMask = (pass == Pass::Prepass || pass == Pass::Light || isCount(pass)) ? rgba : 0;
-    blend[1].colorWriteMask = (pass == Pass::MaskBase || pass == Pass::Light) ? VK_COLOR_COMPONENT_R_BIT : 0;
-    if (pass == Pass::Light || isCount(pass)) {
-        blend[0].blendEnable = VK_TRUE;
-        blend[0].srcColorBlendFactor = blend[0].dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
-        blend[0].srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
-        blend[0].dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-        blend[0].colorBlendOp = blend[0].alphaBlendOp = VK_BLEND_OP_ADD;
+    if (isCount(pass)) {
+        d.colorFormats = {p.formats.count};
+        d.blend = {vk::additiveRgb()};
+        return vk::createGraphicsPipeline(dev, d);
     }
-    VkPipelineColorBlendStateCreateInfo colorBlend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    colorBlend.attachmentCount = isCount(pass) ? 1 : 2;
-    colorBlend.pAttachments = blend;
-    const VkDynamicState dynamic[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-    VkPipelineDynamicStateCreateInfo dynamicState{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dynamicState.dynamicStateCount = 2;
-    dynamicState.pDynamicStates = dynamic;
-
-    const VkFormat colorFormats[2] = {isCount(pass) ? p.formats.count : p.formats.color, p.formats.mask};
-    VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-    rendering.colorAttachmentCount = isCount(pass) ? 1 : 2;
-    rendering.pColorAttachmentFormats = colorFormats;
-    rendering.depthAttachmentFormat = p.formats.depthStencil;
-    rendering.stencilAttachmentFormat = p.formats.depthStencil;
-
-    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
-    info.stageCount = fs ? 2 : 1;
-    info.pStages = stages;
-    info.pVertexInputState = &vertexInput;
-    info.pInputAssemblyState = &assembly;
-    info.pViewportState = &viewport;
-    info.pRasterizationState = &raster;
-    info.pMultisampleState = &multisample;
-    info.pDepthStencilState = &depthStencil;
-    info.pColorBlendState = &colorBlend;
-    info.pDynamicState = &dynamicState;
-    info.layout = p.layout;
-    VkPipeline pipeline;
-    VkResult r = vkCreateGraphicsPipelines(dev.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
-    vkDestroyShaderModule(dev.device, vs, nullptr);
-    if (fs) vkDestroyShaderModule(dev.device, fs, nullptr);
-    VK_CHECK(r);
-    return pipeline;
+    d.colorFormats = {p.formats.color, p.formats.mask};
+    switch (pass) {
+        case Pass::Prepass: d.blend = {vk::overwrite(rgba), vk::noColorWrites()}; break;
+        case Pass::MaskBase: d.blend = {vk::noColorWrites(), vk::overwrite(VK_COLOR_COMPONENT_R_BIT)}; break;
+        case Pass::Light: d.blend = {vk::additiveRgb(), vk::overwrite(VK_COLOR_COMPONENT_R_BIT)}; break;
+        default: d.blend = {vk::noColorWrites(), vk::noColorWrites()};
+    }
+    return vk::createGraphicsPipeline(dev, d);
 }
 
 bool supportsDepthStencil(const vk::Device& dev, VkFormat f) {

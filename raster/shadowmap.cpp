@@ -171,82 +171,20 @@ VkDescriptorSetLayout createSetLayout(const vk::Device& dev) {
 // otherwise the light pass in the frame's rendering (depth EQUAL, stencil off, additive colour).
 VkPipeline createPipeline(const vk::Device& dev, VkPipelineLayout layout, const RasterFormats& formats,
                           VkFormat depthFormat, bool depthOnly) {
-    VkShaderModule vs = vk::createShaderModule(dev, "volume.vert");
-    VkShaderModule fs = VK_NULL_HANDLE;
-    try {
-        fs = vk::createShaderModule(dev, depthOnly ? "shadowmap_depth.frag" : "shadowmap_light.frag");
-    } catch (...) {
-        vkDestroyShaderModule(dev.device, vs, nullptr);
-        throw;
-    }
-    VkPipelineShaderStageCreateInfo stages[2] = {
-        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main", nullptr},
-        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main", nullptr}};
-    VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-    viewport.viewportCount = 1;
-    viewport.scissorCount = 1;
-    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-    raster.polygonMode = VK_POLYGON_MODE_FILL;
-    raster.cullMode = VK_CULL_MODE_NONE;  // open meshes cast from both sides
-    raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
-    raster.lineWidth = 1.0f;
-    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-    VkPipelineDepthStencilStateCreateInfo depthStencil{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-    depthStencil.depthTestEnable = VK_TRUE;
-    depthStencil.depthWriteEnable = depthOnly ? VK_TRUE : VK_FALSE;
-    depthStencil.depthCompareOp = depthOnly ? VK_COMPARE_OP_LESS : VK_COMPARE_OP_EQUAL;
-    depthStencil.stencilTestEnable = VK_FALSE;
-
-    VkPipelineColorBlendAttachmentState blend[2]{};
-    blend[0].colorWriteMask =
-        VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-    blend[0].blendEnable = VK_TRUE;
-    blend[0].srcColorBlendFactor = blend[0].dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
-    blend[0].srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
-    blend[0].dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-    blend[0].colorBlendOp = blend[0].alphaBlendOp = VK_BLEND_OP_ADD;
-    blend[1].colorWriteMask = VK_COLOR_COMPONENT_R_BIT;  // mask: no blending
-    VkPipelineColorBlendStateCreateInfo colorBlend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    colorBlend.attachmentCount = depthOnly ? 0u : 2u;
-    colorBlend.pAttachments = blend;
-    const VkDynamicState dynamic[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-    VkPipelineDynamicStateCreateInfo dynamicState{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dynamicState.dynamicStateCount = 2;
-    dynamicState.pDynamicStates = dynamic;
-
-    const VkFormat colorFormats[2] = {formats.color, formats.mask};
-    VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+    vk::GraphicsPipelineDesc d;
+    d.layout = layout;
+    d.fragmentShader = depthOnly ? "shadowmap_depth.frag" : "shadowmap_light.frag";
+    d.depthStencil.depthTestEnable = VK_TRUE;
+    d.depthStencil.depthWriteEnable = depthOnly ? VK_TRUE : VK_FALSE;
+    d.depthStencil.depthCompareOp = depthOnly ? VK_COMPARE_OP_LESS : VK_COMPARE_OP_EQUAL;
     if (depthOnly) {
-        rendering.depthAttachmentFormat = depthFormat;
+        d.depthFormat = depthFormat;
     } else {
-        rendering.colorAttachmentCount = 2;
-        rendering.pColorAttachmentFormats = colorFormats;
-        rendering.depthAttachmentFormat = formats.depthStencil;
-        rendering.stencilAttachmentFormat = formats.depthStencil;
+        d.colorFormats = {formats.color, formats.mask};
+        d.blend = {vk::additiveRgb(), vk::overwrite(VK_COLOR_COMPONENT_R_BIT)};
+        d.depthFormat = d.stencilFormat = formats.depthStencil;
     }
-
-    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
-    info.stageCount = 2;
-    info.pStages = stages;
-    info.pVertexInputState = &vertexInput;
-    info.pInputAssemblyState = &assembly;
-    info.pViewportState = &viewport;
-    info.pRasterizationState = &raster;
-    info.pMultisampleState = &multisample;
-    info.pDepthStencilState = &depthStencil;
-    info.pColorBlendState = &colorBlend;
-    info.pDynamicState = &dynamicState;
-    info.layout = layout;
-    VkPipeline pipeline;
-    VkResult r = vkCreateGraphicsPipelines(dev.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
-    vkDestroyShaderModule(dev.device, vs, nullptr);
-    vkDestroyShaderModule(dev.device, fs, nullptr);
-    VK_CHECK(r);
-    return pipeline;
+    return vk::createGraphicsPipeline(dev, d);
 }
 
 VkSampler createCompareSampler(const vk::Device& dev) {

@@ -54,6 +54,85 @@ VkPipeline createComputePipeline(const Device& dev, VkPipelineLayout layout, con
     return pipeline;
 }
 
+VkPipeline createGraphicsPipeline(const Device& dev, const GraphicsPipelineDesc& d) {
+    if (d.blend.size() != d.colorFormats.size()) throw VulkanError("graphics pipeline: one blend state per colour attachment");
+    VkShaderModule vs = createShaderModule(dev, d.vertexShader);
+    VkShaderModule fs = VK_NULL_HANDLE;
+    try {
+        if (d.fragmentShader) fs = createShaderModule(dev, d.fragmentShader);
+    } catch (...) {
+        vkDestroyShaderModule(dev.device, vs, nullptr);
+        throw;
+    }
+    VkPipelineShaderStageCreateInfo stages[2] = {
+        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main", nullptr},
+        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main", nullptr}};
+    VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    viewport.viewportCount = 1;
+    viewport.scissorCount = 1;
+    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    raster.cullMode = VK_CULL_MODE_NONE;
+    raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    raster.depthClampEnable = VK_FALSE;
+    raster.lineWidth = 1.0f;
+    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    VkPipelineColorBlendStateCreateInfo colorBlend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    colorBlend.attachmentCount = uint32_t(d.blend.size());
+    colorBlend.pAttachments = d.blend.data();
+    const VkDynamicState dynamic[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dynamicState{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dynamicState.dynamicStateCount = 2;
+    dynamicState.pDynamicStates = dynamic;
+    VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+    rendering.colorAttachmentCount = uint32_t(d.colorFormats.size());
+    rendering.pColorAttachmentFormats = d.colorFormats.data();
+    rendering.depthAttachmentFormat = d.depthFormat;
+    rendering.stencilAttachmentFormat = d.stencilFormat;
+
+    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
+    info.stageCount = fs ? 2 : 1;
+    info.pStages = stages;
+    info.pVertexInputState = &vertexInput;
+    info.pInputAssemblyState = &assembly;
+    info.pViewportState = &viewport;
+    info.pRasterizationState = &raster;
+    info.pMultisampleState = &multisample;
+    info.pDepthStencilState = &d.depthStencil;
+    info.pColorBlendState = &colorBlend;
+    info.pDynamicState = &dynamicState;
+    info.layout = d.layout;
+    VkPipeline pipeline;
+    VkResult r = vkCreateGraphicsPipelines(dev.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+    vkDestroyShaderModule(dev.device, vs, nullptr);
+    if (fs) vkDestroyShaderModule(dev.device, fs, nullptr);
+    VK_CHECK(r);
+    return pipeline;
+}
+
+VkPipelineColorBlendAttachmentState noColorWrites() { return VkPipelineColorBlendAttachmentState{}; }
+
+VkPipelineColorBlendAttachmentState overwrite(VkColorComponentFlags components) {
+    VkPipelineColorBlendAttachmentState b{};
+    b.colorWriteMask = components;
+    return b;
+}
+
+VkPipelineColorBlendAttachmentState additiveRgb() {
+    VkPipelineColorBlendAttachmentState b{};
+    b.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    b.blendEnable = VK_TRUE;
+    b.srcColorBlendFactor = b.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
+    b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+    b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    b.colorBlendOp = b.alphaBlendOp = VK_BLEND_OP_ADD;
+    return b;
+}
+
 void pushStorageBuffers(const Device& dev, VkCommandBuffer cmd, VkPipelineBindPoint bind, VkPipelineLayout layout,
                         const std::vector<VkDescriptorBufferInfo>& buffers) {
     std::vector<VkWriteDescriptorSet> writes(buffers.size());

@@ -17,6 +17,27 @@ VkPipelineLayout createPipelineLayout(const Device& dev, VkDescriptorSetLayout s
 
 VkPipeline createComputePipeline(const Device& dev, VkPipelineLayout layout, const char* shader);
 
+// What differs between svgen's graphics pipelines. Fixed for all: triangle lists, fill, no culling
+// (open meshes are seen and cast from both sides), counter-clockwise front faces, depth clamp off
+// (w = 0 vertices need depth clipping), one sample, dynamic viewport and scissor, dynamic rendering.
+struct GraphicsPipelineDesc {
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    const char* vertexShader = "volume.vert";
+    const char* fragmentShader = nullptr;  // none: depth/stencil-only pass
+    VkPipelineDepthStencilStateCreateInfo depthStencil{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    std::vector<VkFormat> colorFormats;
+    std::vector<VkPipelineColorBlendAttachmentState> blend;  // one per colour format
+    VkFormat depthFormat = VK_FORMAT_UNDEFINED;
+    VkFormat stencilFormat = VK_FORMAT_UNDEFINED;
+};
+
+VkPipeline createGraphicsPipeline(const Device& dev, const GraphicsPipelineDesc& desc);
+
+// Attachment states: writes nothing / writes the given components / adds RGB (ONE, ONE), keeps alpha.
+VkPipelineColorBlendAttachmentState noColorWrites();
+VkPipelineColorBlendAttachmentState overwrite(VkColorComponentFlags components);
+VkPipelineColorBlendAttachmentState additiveRgb();
+
 // Pushes storage-buffer descriptors for bindings 0..buffers.size()-1 (whole ranges).
 void pushStorageBuffers(const Device& dev, VkCommandBuffer cmd, VkPipelineBindPoint bind, VkPipelineLayout layout,
                         const std::vector<VkDescriptorBufferInfo>& buffers);
