@@ -85,7 +85,10 @@ TEST(Cli, RendersDefaultSceneWithMaskAndStats) {
     const nlohmann::json& l = j["lights"][0];
     EXPECT_GT(l["silhouette_edges"].get<int>(), 0);
     EXPECT_GT(l["side_triangles"].get<int>(), 0);
-    EXPECT_GT(l["cap_triangles"].get<int>(), 0);
+    // auto: the eye is outside every volume here, so every part goes z-pass and no caps are drawn.
+    EXPECT_EQ(l["zfail_parts"].get<int>() + l["zpass_parts"].get<int>(), j["closed_parts"].get<int>() + j["open_parts"].get<int>());
+    EXPECT_EQ(l["zfail_parts"], 0);
+    EXPECT_EQ(l["cap_triangles"], 0);
     for (const char* key : {"generation_ms", "stencil_ms", "shading_ms"}) EXPECT_TRUE(l[key].is_number()) << key;
 }
 
