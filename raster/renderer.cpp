@@ -152,6 +152,7 @@ gpu::RasterParams rasterParams(const FrameContext& f, glm::vec4 light, glm::vec4
     p.lightColor = {lightColor.x, lightColor.y, lightColor.z, lightColor.w};
     p.eye = {f.settings.camera.eye.x, f.settings.camera.eye.y, f.settings.camera.eye.z, 1.0f};
     p.positionStride = f.scene.mesh.positionStride;
+    p.rasterFlags = f.settings.farPlane > 0.0f ? 0u : gpu::SVGEN_RASTER_PIN_FAR;
     return p;
 }
 
@@ -622,10 +623,17 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
 
 std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, glm::vec4 light, uint32_t flags,
                                           gpu::GenCounters& counters) {
-    const bool caps = (flags & gpu::SVGEN_GEN_CAPS) != 0;
-    ensureOutput(r, scene.mesh, firstCapacity(r, scene.mesh, caps ? ShadowMethod::ZFail : ShadowMethod::ZPass),
+    return generateAndReadBack(r, scene, light, uniformPartModes(*scene.edges, flags), counters);
+}
+
+std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, glm::vec4 light,
+                                          const std::vector<uint32_t>& modes, gpu::GenCounters& counters) {
+    bool anyZFail = false, anyZPass = false;
+    for (uint32_t m : modes) ((m & gpu::SVGEN_PART_ZFAIL) ? anyZFail : anyZPass) = true;
+    ensureOutput(r, scene.mesh, firstCapacity(r, scene.mesh, anyZFail && anyZPass ? ShadowMethod::Auto
+                                                             : anyZFail            ? ShadowMethod::ZFail
+                                                                                   : ShadowMethod::ZPass),
                  r.requestedCapacity != 0);
-    const std::vector<uint32_t> modes = uniformPartModes(*scene.edges, flags);
     vk::Buffer modeBuf = vk::createBuffer(r.ctx->dev, modes.size() * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::HostVisible);
     std::memcpy(modeBuf.mapped, modes.data(), modes.size() * 4);
     const VkDeviceSize bytes = 4ull * (r.output.zfailCapacity + r.output.zpassCapacity);

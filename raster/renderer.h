@@ -111,6 +111,9 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
 // on overflow the stream is empty and counters.overflow is set).
 std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, glm::vec4 light, uint32_t flags,
                                           gpu::GenCounters& counters);
+// The same with one SVGEN_PART_* mode per part (as the auto method mixes them).
+std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, glm::vec4 light,
+                                          const std::vector<uint32_t>& partModes, gpu::GenCounters& counters);
 
 glm::mat4 frameViewProjection(const FrameSettings& settings);
 

@@ -8,6 +8,7 @@
 
 #include "../compute/vk/context.h"
 #include "bench_accuracy_command.h"
+#include "bench_stability_command.h"
 #include "compare_command.h"
 #include "reference_command.h"
 #include "render_command.h"
@@ -41,6 +42,9 @@ int main(int argc, char** argv) {
     BenchAccuracyOptions benchAccuracy;
     CLI::App* benchAccuracyCmd = app.add_subcommand("bench-accuracy", "speed-versus-accuracy benchmark and chart");
     addBenchAccuracyCommand(*benchAccuracyCmd, benchAccuracy);
+    BenchStabilityOptions benchStability;
+    CLI::App* benchStabilityCmd = app.add_subcommand("bench-stability", "failure cases x methods: table and heat map");
+    addBenchStabilityCommand(*benchStabilityCmd, benchStability);
     WriteSceneOptions writeScene;
     CLI::App* writeSceneCmd = app.add_subcommand("write-scene", "write a built-in scene as glTF");
     addWriteSceneCommand(*writeSceneCmd, writeScene);
@@ -78,6 +82,7 @@ int main(int argc, char** argv) {
         if (*referenceCmd) return runReference(reference);
         if (*compareCmd) return runCompare(compare);
         if (*benchAccuracyCmd) return runBenchAccuracy(benchAccuracy);
+        if (*benchStabilityCmd) return runBenchStability(benchStability);
     } catch (const UsageError& e) {
         std::cerr << "svgen: error: " << oneLine(e.what()) << "\n";
         return 2;

@@ -20,5 +20,7 @@ void main() {
     vec3 toLight = params.light.xyz - p * params.light.w;
     vec4 h = dot(n, toLight) < 0.0 ? vec4(p * params.light.w - params.light.xyz, 0.0) : vec4(p, 1.0);
     worldPos = p;
-    gl_Position = params.viewProj * h;
+    vec4 clip = params.viewProj * h;
+    if (h.w == 0.0 && (params.rasterFlags & SVGEN_RASTER_PIN_FAR) != 0u) clip.z = clip.w * (1.0 - 1.0 / 1048576.0);
+    gl_Position = clip;
 }

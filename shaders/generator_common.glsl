@@ -40,7 +40,11 @@ uint reserveIndices(uint n, bool zfail) {
         if (totalF > 0u) baseF = atomicAdd(counters.requiredZFail, totalF);
         if (totalP > 0u) baseP = atomicAdd(counters.requiredZPass, totalP);
     }
-    uint first = zfail ? subgroupBroadcastFirst(baseF) + prefixF : subgroupBroadcastFirst(baseP) + prefixP;
+    // Both broadcasts run in uniform control flow: inside a ?: only the lanes of one stream would
+    // take part, and the lowest of those need not be the lane that did the atomics.
+    uint firstF = subgroupBroadcastFirst(baseF) + prefixF;
+    uint firstP = subgroupBroadcastFirst(baseP) + prefixP;
+    uint first = zfail ? firstF : firstP;
     uint capacity = zfail ? params.zfailCapacity : params.zpassCapacity;
     if (first + n > capacity) return 0xffffffffu;
     return zfail ? first : params.zfailCapacity + first;

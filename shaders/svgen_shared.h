@@ -38,6 +38,11 @@ SVGEN_CONST uint SVGEN_GEN_OPEN_FORM = 2u;   // ignore SVGEN_TRI_CLOSED: every t
 SVGEN_CONST uint SVGEN_PART_ZFAIL = 1u;  // caps, and sides into the z-fail stream; else z-pass stream
 SVGEN_CONST uint SVGEN_PART_OPEN = 2u;   // every triangle casts even if the part is closed (light inside it)
 SVGEN_CONST uint SVGEN_MAX_LIGHTS = 16u;
+// Raster flags (RasterParams.rasterFlags).
+// Vertices at infinity get z_clip = w_clip * (1 - 2^-20): with Pinf their depth is 1 - 2^-23 in
+// exact arithmetic, but the float dot products of viewProj * (d, 0) err by more than that margin
+// and would push some of them past the far plane (z > w), cutting holes into far caps.
+SVGEN_CONST uint SVGEN_RASTER_PIN_FAR = 1u;
 
 struct GpuEdge {
     uint v0;         // canonical: v0 < v1
@@ -92,7 +97,7 @@ struct RasterParams {
     vec4 lightColor;   // rgb, a = ambient factor in the depth pre-pass
     vec4 eye;          // world-space eye position, w = 1
     uint positionStride;
-    uint pad0;
+    uint rasterFlags;  // SVGEN_RASTER_*
     uint pad1;
     uint pad2;
 };

@@ -17,5 +17,7 @@ void main() {
     vec3 p = vec3(positions[base], positions[base + 1u], positions[base + 2u]);
     vec4 h = (index & SVGEN_FAR_BIT) != 0u ? vec4(p * params.light.w - params.light.xyz, 0.0) : vec4(p, 1.0);
     worldPos = p;
-    gl_Position = params.viewProj * h;
+    vec4 clip = params.viewProj * h;
+    if (h.w == 0.0 && (params.rasterFlags & SVGEN_RASTER_PIN_FAR) != 0u) clip.z = clip.w * (1.0 - 1.0 / 1048576.0);
+    gl_Position = clip;
 }

@@ -79,6 +79,41 @@ TEST_F(GpuGenerator, WeldedSeamMeshMatchesReference) {
     expectMatches(m, gpu::SVGEN_GEN_CAPS);
 }
 
+TEST_F(GpuGenerator, MixedPartModesMatchReference) {
+    // Many small parts whose modes alternate, so one subgroup holds z-fail and z-pass work: the
+    // per-stream reservations must not mix up their bases.
+    TriangleMesh m = procedural::quad(glm::vec2(0.0f), 4.0f, 4.0f, 0.0f);
+    for (int i = 0; i < 40; ++i) {
+        const float x = -3.0f + 0.15f * float(i);
+        if (i % 3 == 0)
+            m.append(procedural::openBox(glm::vec3(x, 0.5f, -0.2f), glm::vec3(x + 0.1f, 0.7f, 0.2f)));
+        else
+            m.append(box(glm::vec3(x, 0.5f + 0.01f * float(i), -0.3f), glm::vec3(x + 0.1f, 0.8f, 0.3f)));
+    }
+    Uploaded& u = upload(m);
+    ASSERT_GT(u.edges.partBounds.size(), 30u);
+    for (int pattern = 0; pattern < 3; ++pattern) {
+        std::vector<uint32_t> modes(u.edges.partBounds.size());
+        for (size_t p = 0; p < modes.size(); ++p)
+            modes[p] = ((p + pattern) % 2 ? gpu::SVGEN_PART_ZFAIL : 0u) | ((p + pattern) % 5 == 0 ? gpu::SVGEN_PART_OPEN : 0u);
+        for (glm::vec4 light : testLights()) {
+            gpu::GenCounters counters{};
+            const std::vector<uint32_t> gpuIndices = generateAndReadBack(renderer, u.gpu, light, modes, counters);
+            const ReferenceVolume ref = generateReferenceVolume(u.welded, u.edges, light, modes);
+            ASSERT_EQ(counters.overflow, 0u);
+            EXPECT_EQ(counters.zpass.indexCount, ref.zpassIndexCount);
+            EXPECT_EQ(counters.zfail.indexCount, ref.indices.size() - ref.zpassIndexCount);
+            const size_t zfailCount = counters.zfail.indexCount;
+            const std::vector<uint32_t> gpuZFail(gpuIndices.begin(), gpuIndices.begin() + zfailCount);
+            const std::vector<uint32_t> gpuZPass(gpuIndices.begin() + zfailCount, gpuIndices.end());
+            const std::vector<uint32_t> refZFail(ref.indices.begin(), ref.indices.end() - ref.zpassIndexCount);
+            const std::vector<uint32_t> refZPass(ref.indices.end() - ref.zpassIndexCount, ref.indices.end());
+            EXPECT_EQ(canonicalTriangles(gpuZFail), canonicalTriangles(refZFail));
+            EXPECT_EQ(canonicalTriangles(gpuZPass), canonicalTriangles(refZPass));
+        }
+    }
+}
+
 TEST_F(GpuGenerator, StackedTrianglesEmitDoubleMultiplicity) {
     TriangleMesh m;
     m.positions = {{0, 1, 0}, {1, 1, 0}, {0, 1, 1}};

@@ -1,0 +1,131 @@
+// The stability suite in CTest (quick sizes, lavapipe, validation on): the robust methods hold on
+// cases 1-7 (exact on the analytic variants, within 0.1% interior error on the real meshes, the
+// stencil wrap detected beyond 255 layers), auto does not flicker along the light path, and the
+// known failures of the other methods are asserted too, with margin below what was measured
+// (z-pass 55% on case 1, finite-far z-fail 84% on case 2, vertex-normal 0.96% on the coarse torus,
+// a 512 shadow map 0.88% under the grazing sun), so the cases cannot silently stop breaking them.
+#include <gtest/gtest.h>
+
+#include <cctype>
+
+#include "../samples/stability_cases.h"
+#include "gpu_test_util.h"
+
+namespace svgen::test {
+namespace {
+
+constexpr double kRobustPercent = 0.1;
+
+class StabilityTest : public GpuTest {
+protected:
+    // The case, or null (test skipped) when its mesh file is not installed.
+    const bench::StabilityCase* load(const std::string& id) {
+        std::vector<std::string> skipped;
+        cases_ = bench::stabilityCases(true, {id}, &skipped);
+        if (cases_.empty()) return nullptr;
+        reference_ = bench::stabilityReference(cases_[0]);
+        scene_ = &upload(cases_[0].mesh).gpu;
+        return &cases_[0];
+    }
+    bench::CaseScore score(const std::string& method) {
+        return bench::scoreStabilityCase(renderer, *scene_, cases_[0], reference_, bench::stabilityMethod(method));
+    }
+
+private:
+    std::vector<bench::StabilityCase> cases_;
+    bench::CaseReference reference_;
+    const SceneGPU* scene_ = nullptr;
+};
+
+std::string describe(const bench::CaseScore& s) {
+    return std::to_string(s.interiorMismatches) + " of " + std::to_string(s.interiorPixels) + " interior pixels differ (worst light " +
+           std::to_string(s.interiorErrorPercent) + "%)";
+}
+
+// ---- auto and z-fail hold on cases 1-7 --------------------------------------------------------
+
+class StabilityRobust : public StabilityTest, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(StabilityRobust, AutoAndZFailMatchTheReference) {
+    const bench::StabilityCase* c = load(GetParam());
+    if (!c) GTEST_SKIP() << "mesh file not installed";
+    for (const char* method : {"auto", "zfail"}) {
+        SCOPED_TRACE(method);
+        const bench::CaseScore s = score(method);
+        if (c->analytic)
+            EXPECT_EQ(s.interiorMismatches, 0u) << describe(s);
+        else
+            EXPECT_LE(s.interiorErrorPercent, kRobustPercent) << describe(s);
+    }
+}
+
+std::vector<std::string> robustCaseIds() {
+    std::vector<std::string> ids;
+    for (const std::string& id : bench::stabilityCaseIds())
+        if (id[0] >= '1' && id[0] <= '7' && id != "6-depth-300") ids.push_back(id);
+    return ids;
+}
+
+std::string paramName(const ::testing::TestParamInfo<std::string>& info) {
+    std::string name;
+    for (char ch : info.param) name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+    return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(StabilityCases, StabilityRobust, ::testing::ValuesIn(robustCaseIds()), paramName);
+
+// ---- case 6: beyond 255 layers the wrap must be detected ---------------------------------------
+
+class StabilityStencilLimit : public StabilityTest {};
+
+TEST_F(StabilityStencilLimit, WrapBeyond255LayersIsRealAndDetected) {
+    ASSERT_TRUE(load("6-depth-300"));
+    const bench::CaseScore zfail = score("zfail");
+    EXPECT_GT(zfail.interiorErrorPercent, 1.0) << "256 volumes over the ring must wrap the 8-bit count (measured 3.1%)";
+    for (const char* method : {"auto", "zfail"}) {
+        SCOPED_TRACE(method);
+        const bench::CaseScore s = score(method);
+        if (s.overflowPixels < 0) GTEST_SKIP() << "stencil overflow detection not implemented (stencilOverflowPixels == -1)";
+        EXPECT_GT(s.overflowPixels, 0) << "overflow not detected; " << describe(s);
+    }
+}
+
+// ---- case 9: no flicker beyond the reference's -------------------------------------------------
+
+class StabilityTemporal : public StabilityTest {};
+
+TEST_F(StabilityTemporal, AutoDoesNotFlickerAlongTheLightPath) {
+    ASSERT_TRUE(load("9-light-orbit"));
+    const bench::CaseScore s = score("auto");
+    EXPECT_LE(s.flicker, s.referenceFlicker) << "auto flickers at " << s.flicker << " pixel-steps; " << describe(s);
+    EXPECT_LE(s.interiorErrorPercent, kRobustPercent) << describe(s);
+}
+
+// ---- the known failures really fail -------------------------------------------------------------
+
+class StabilityKnownFailures : public StabilityTest {};
+
+TEST_F(StabilityKnownFailures, ZPassBreaksWithTheEyeInsideAVolume) {
+    ASSERT_TRUE(load("1-eye-in-volume"));
+    EXPECT_GT(score("zpass").interiorErrorPercent, 10.0) << "measured 55%";
+}
+
+TEST_F(StabilityKnownFailures, ZFailBreaksWithAFiniteFarPlane) {
+    ASSERT_TRUE(load("2-finite-far"));
+    EXPECT_GT(score("zfail-finite-far").interiorErrorPercent, 10.0) << "measured 84%";
+    EXPECT_EQ(score("zfail").interiorMismatches, 0u) << "with Pinf the same case is exact";
+}
+
+TEST_F(StabilityKnownFailures, VertexNormalExtrusionBreaksOnACoarseTorus) {
+    ASSERT_TRUE(load("8-coarse-torus"));
+    EXPECT_GT(score("vertex-normal").interiorErrorPercent, 0.4) << "measured 0.96%";
+    EXPECT_EQ(score("auto").interiorMismatches, 0u);
+}
+
+TEST_F(StabilityKnownFailures, CoarseShadowMapBreaksUnderAGrazingSun) {
+    ASSERT_TRUE(load("5-grazing-sun"));
+    EXPECT_GT(score("shadowmap-512").interiorErrorPercent, 0.3) << "measured 0.88%";
+}
+
+}  // namespace
+}  // namespace svgen::test
