@@ -148,7 +148,8 @@ struct FrameContext {
 gpu::RasterParams rasterParams(const FrameContext& f, glm::vec4 light, glm::vec4 lightColor) {
     gpu::RasterParams p{};
     std::memcpy(p.viewProj.m, &f.viewProj[0][0], sizeof(p.viewProj.m));
-    p.light = {light.x, light.y, light.z, light.w};
+    const glm::dvec3 rel = glm::dvec3(light) - glm::dvec3(f.settings.camera.eye) * double(light.w);
+    p.light = {float(rel.x), float(rel.y), float(rel.z), light.w};
     p.lightColor = {lightColor.x, lightColor.y, lightColor.z, lightColor.w};
     p.eye = {f.settings.camera.eye.x, f.settings.camera.eye.y, f.settings.camera.eye.z, 1.0f};
     p.positionStride = f.scene.mesh.positionStride;
@@ -461,9 +462,12 @@ void writePartModes(const Renderer& r, const SceneGPU& scene, const FrameSetting
 
 glm::mat4 frameViewProjection(const FrameSettings& s) {
     const float aspect = float(s.width) / float(s.height);
+    Camera relative = s.camera;  // eye-relative, as shaders/volume.vert transforms
+    relative.target = glm::vec3(glm::dvec3(s.camera.target) - glm::dvec3(s.camera.eye));
+    relative.eye = glm::vec3(0.0f);
     const glm::mat4 proj = s.farPlane > 0.0f ? finiteProjection(s.camera.fovYDegrees, aspect, s.camera.nearDist, s.farPlane)
                                              : infiniteProjection(s.camera.fovYDegrees, aspect, s.camera.nearDist);
-    return proj * viewMatrix(s.camera);
+    return proj * viewMatrix(relative);
 }
 
 namespace {

@@ -115,6 +115,7 @@ std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, gl
 std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, glm::vec4 light,
                                           const std::vector<uint32_t>& partModes, gpu::GenCounters& counters);
 
+// Eye-relative view-projection (positions have the eye subtracted first; see shaders/volume.vert).
 glm::mat4 frameViewProjection(const FrameSettings& settings);
 
 }  // namespace svgen

@@ -125,8 +125,11 @@ StabilityCase openBoxCase(bool quick) {
     StabilityCase c = base(3, "3-open-box", "box without a top on a ground quad (boundary edges)",
                            "boundary edges: closed-mesh silhouettes and caps leave holes in the volume", quick, true);
     c.mesh = ground(5.0f);
-    c.mesh.append(proc::openBox({-0.75f, 0.0f, -0.75f}, {0.75f, 1.0f, 0.75f}, glm::vec3(0.3f, 0.7f, 0.3f)));
-    c.camera = look({3.0f, 4.5f, 4.0f}, {0.0f, 0.3f, 0.0f});
+    // Lifted off the ground: a bottom coplanar with it would z-fight (that is case 4's subject).
+    c.mesh.append(proc::openBox({-0.75f, 0.02f, -0.75f}, {0.75f, 1.02f, 0.75f}, glm::vec3(0.3f, 0.7f, 0.3f)));
+    // The view avoids a box corner seen as a sub-pixel sliver, where rasterizer and ray caster may
+    // pick different faces for one pixel (a geometry tie, not a shadow error).
+    c.camera = look({3.2f, 4.5f, 4.1f}, {0.0f, 0.3f, 0.0f});
     c.lights = {Light::point({0.6f, 4.0f, 0.5f}), Light::directional({0.5f, -1.0f, -0.3f})};
     return c;
 }

@@ -15,12 +15,13 @@ layout(location = 0) out vec3 worldPos;
 void main() {
     uint v = uint(gl_VertexIndex);
     uint base = v * params.positionStride;
-    vec3 p = vec3(positions[base], positions[base + 1u], positions[base + 2u]);
+    precise vec3 p = vec3(positions[base], positions[base + 1u], positions[base + 2u]) - params.eye.xyz;  // eye-relative, as volume.vert
     vec3 n = vec3(normals[3u * v], normals[3u * v + 1u], normals[3u * v + 2u]);
     vec3 toLight = params.light.xyz - p * params.light.w;
-    vec4 h = dot(n, toLight) < 0.0 ? vec4(p * params.light.w - params.light.xyz, 0.0) : vec4(p, 1.0);
+    precise vec4 h = dot(n, toLight) < 0.0 ? vec4(p * params.light.w - params.light.xyz, 0.0) : vec4(p, 1.0);
     worldPos = p;
-    vec4 clip = params.viewProj * h;
+    // precise: no pipeline may fuse these differently (Mesa drops invariant on gl_PerVertex members).
+    precise vec4 clip = params.viewProj * h;
     if (h.w == 0.0 && (params.rasterFlags & SVGEN_RASTER_PIN_FAR) != 0u) clip.z = clip.w * (1.0 - 1.0 / 1048576.0);
     gl_Position = clip;
 }

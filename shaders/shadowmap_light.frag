@@ -48,7 +48,7 @@ float visibility(uint t) {
             for (int j = -r; j <= r; ++j)
                 sum += texture(cubeMap, vec4(d + (float(i) * u + float(j) * v) * texel, ref));
     } else {
-        vec4 clip = sm.lightViewProj * vec4(worldPos, 1.0);
+        vec4 clip = sm.lightViewProj * vec4(worldPos + params.eye.xyz, 1.0);  // the map is in world space
         vec3 s = clip.xyz / clip.w;
         vec2 uv = s.xy * 0.5 + 0.5;
         float ref = s.z - sm.map.z * (sm.bias.x + sm.bias.y * tanTheta) * sm.map.y;

@@ -92,10 +92,10 @@ struct GenParams {
 
 // Push constants of the raster passes.
 struct RasterParams {
-    mat4 viewProj;
-    vec4 light;        // homogeneous light position (extrusion and shading)
+    mat4 viewProj;     // eye-relative: projection * rotation of the view (no translation)
+    vec4 light;        // homogeneous light position relative to the eye: (L.xyz - eye * L.w, L.w)
     vec4 lightColor;   // rgb, a = ambient factor in the depth pre-pass
-    vec4 eye;          // world-space eye position, w = 1
+    vec4 eye;          // world-space eye position, w = 1 (subtracted from positions first)
     uint positionStride;
     uint rasterFlags;  // SVGEN_RASTER_*
     uint pad1;

@@ -3,6 +3,9 @@
 // The one transform every pass uses (depth pre-pass, stencil volumes, light pass), so near caps
 // and the pre-pass produce bit-identical depths. Positions are pulled from a storage buffer; an
 // index with SVGEN_FAR_BIT is that vertex extruded away from the light to w = 0.
+// Eye-relative: params.eye is subtracted first (exact for nearby floats, Sterbenz), and viewProj
+// and params.light are eye-relative too, so scenes far from the origin keep their precision.
+// worldPos carries the eye-relative position to the fragment shaders.
 #include "raster_common.glsl"
 
 layout(std430, binding = 0) readonly buffer Positions { float positions[]; };
@@ -14,10 +17,11 @@ void main() {
     uint index = uint(gl_VertexIndex);
     uint v = index & ~SVGEN_FAR_BIT;
     uint base = v * params.positionStride;
-    vec3 p = vec3(positions[base], positions[base + 1u], positions[base + 2u]);
-    vec4 h = (index & SVGEN_FAR_BIT) != 0u ? vec4(p * params.light.w - params.light.xyz, 0.0) : vec4(p, 1.0);
+    precise vec3 p = vec3(positions[base], positions[base + 1u], positions[base + 2u]) - params.eye.xyz;
+    precise vec4 h = (index & SVGEN_FAR_BIT) != 0u ? vec4(p * params.light.w - params.light.xyz, 0.0) : vec4(p, 1.0);
     worldPos = p;
-    vec4 clip = params.viewProj * h;
+    // precise: no pipeline may fuse these differently (Mesa drops invariant on gl_PerVertex members).
+    precise vec4 clip = params.viewProj * h;
     if (h.w == 0.0 && (params.rasterFlags & SVGEN_RASTER_PIN_FAR) != 0u) clip.z = clip.w * (1.0 - 1.0 / 1048576.0);
     gl_Position = clip;
 }
