@@ -105,9 +105,9 @@ RasterPipelines createRasterPipelines(const vk::Device& dev) {
     p.stencilVertexNormal = createPass(dev, p, Pass::StencilZFail, nullptr, "extrude_normal.vert");
     p.maskBase = createPass(dev, p, Pass::MaskBase, "maskbase.frag");
     p.light = createPass(dev, p, Pass::Light, "light.frag");
-    p.countZFail = createPass(dev, p, Pass::CountZFail, "count.frag");
-    p.countZPass = createPass(dev, p, Pass::CountZPass, "count.frag");
-    p.countVertexNormal = createPass(dev, p, Pass::CountZFail, "count.frag", "extrude_normal.vert");
+    p.countZFail = createPass(dev, p, Pass::CountZFail, "count_zfail.frag");
+    p.countZPass = createPass(dev, p, Pass::CountZPass, "count_zpass.frag");
+    p.countVertexNormal = createPass(dev, p, Pass::CountZFail, "count_zfail.frag", "extrude_normal.vert");
     return p;
 }
 

@@ -7,7 +7,7 @@
 //   stencilVertexNormal  as stencilZFail, with extrude_normal.vert (vertex-normal extrusion)
 //   maskBase    depth EQUAL: visible surface -> mask 0
 //   light       depth EQUAL, stencil == 0: additive Lambert, mask 255 where it faces the light
-//   count*      the stencil passes' fragments, added up in R32F (stencil-overflow detection)
+//   count*      the stencil passes' signed increments, added up in R32F (stencil-overflow detection)
 #pragma once
 #include <vulkan/vulkan.h>
 
@@ -32,8 +32,9 @@ struct RasterPipelines {
     VkPipeline stencilVertexNormal = VK_NULL_HANDLE;  // z-fail state, extrude_normal.vert
     VkPipeline maskBase = VK_NULL_HANDLE;
     VkPipeline light = VK_NULL_HANDLE;
-    // Stencil-overflow detection: the same volumes, each counted fragment adding 1.0 to an R32F
-    // attachment (one colour attachment + the frame's depth), so crossings are counted unwrapped.
+    // Stencil-overflow detection: the same volumes, each counted fragment adding its stencil
+    // increment (+1 / -1) to an R32F attachment (one colour attachment + the frame's depth), so the
+    // signed count is known without wrapping.
     VkPipeline countZFail = VK_NULL_HANDLE;
     VkPipeline countZPass = VK_NULL_HANDLE;
     VkPipeline countVertexNormal = VK_NULL_HANDLE;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -210,7 +211,7 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, bool co
 }
 
 // Stencil-overflow detection: the light's volumes again, every fragment the stencil pass counted
-// adding 1.0 into an R32F image, so the number of crossings is known without wrapping.
+// adding its +1 / -1 into an R32F image, so the signed count is known without wrapping.
 void recordCrossingCount(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     const vk::Image& img = f.targets.count;
     vk::imageBarrier(cmd, img.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
@@ -430,14 +431,14 @@ void validate(const FrameSettings& s) {
         throw std::invalid_argument("fov must be between 0 and 180 degrees");
 }
 
-// 8-bit wrapping stencil arithmetic is exact while fewer than 256 faces cross the ray on the
-// counted side; pixels at or past that may alias (a multiple of 256 reads as lit).
+// Wrapping 8-bit stencil arithmetic keeps the count modulo 256, so it is exact while the true
+// signed count stays within +-255; pixels past that may alias (a multiple of 256 reads as lit).
 void countOverflows(const Targets& t, const FrameSettings& s, FrameResult& out) {
     const size_t pixels = size_t(s.width) * s.height;
     const float* counts = static_cast<const float*>(t.countReadback.mapped);
     for (size_t l = 0; l < s.lights.size(); ++l) {
         int64_t n = 0;
-        for (size_t i = 0; i < pixels; ++i) n += counts[l * pixels + i] >= 255.5f;
+        for (size_t i = 0; i < pixels; ++i) n += std::abs(counts[l * pixels + i]) >= 255.5f;
         out.lights[l].stencilOverflowPixels = n;
     }
 }

@@ -43,9 +43,8 @@ struct FrameSettings {
     // distance, to show what it does to z-fail volumes (their far caps get clipped).
     float farPlane = 0.0f;
     ShadowMapSettings shadowMap;
-    // Volume methods: also count, per pixel, the volume faces that cross the eye ray behind the
-    // surface (z-fail) / in front of it (z-pass) without wrapping, and report pixels where 8-bit
-    // stencil arithmetic may have wrapped (>= 256 crossings).
+    // Volume methods: also sum, per pixel, the stencil pass's signed increments without wrapping,
+    // and report pixels whose count leaves +-255, where the 8-bit stencil wraps.
     bool detectStencilOverflow = false;
 };
 

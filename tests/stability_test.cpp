@@ -85,8 +85,17 @@ TEST_F(StabilityStencilLimit, WrapBeyond255LayersIsRealAndDetected) {
     for (const char* method : {"auto", "zfail"}) {
         SCOPED_TRACE(method);
         const bench::CaseScore s = score(method);
-        if (s.overflowPixels < 0) GTEST_SKIP() << "stencil overflow detection not implemented (stencilOverflowPixels == -1)";
         EXPECT_GT(s.overflowPixels, 0) << "overflow not detected; " << describe(s);
+    }
+}
+
+TEST_F(StabilityStencilLimit, NothingIsFlaggedWithinTheLimit) {
+    ASSERT_TRUE(load("6-depth-200"));
+    for (const char* method : {"auto", "zfail"}) {
+        SCOPED_TRACE(method);
+        const bench::CaseScore s = score(method);
+        EXPECT_EQ(s.overflowPixels, 0) << describe(s);
+        EXPECT_EQ(s.interiorMismatches, 0u) << describe(s);
     }
 }
 
