@@ -34,14 +34,13 @@ glm::mat4 viewMatrix(const Camera& cam) {
     return m;
 }
 
-glm::mat4 infiniteProjection(float fovYDegrees, float aspect, float n, float eps) {
+glm::mat4 infiniteProjection(float fovYDegrees, float aspect, float n) {
     const float t = 1.0f / std::tan(glm::radians(fovYDegrees) * 0.5f);
     glm::mat4 p(0.0f);
     p[0][0] = t / aspect;
     p[1][1] = -t;
-    // z_clip = (1 - eps) * (-z_view - n), w_clip = -z_view: depth 0 at z = -n, 1 - eps at infinity.
-    p[2][2] = -(1.0f - eps);
-    p[3][2] = -(1.0f - eps) * n;
+    // z_clip = n * w, w_clip = -z_view: depth n / distance, 1 at the near plane, 0 at infinity.
+    p[3][2] = n;
     p[2][3] = -1.0f;
     return p;
 }
@@ -51,8 +50,8 @@ glm::mat4 finiteProjection(float fovYDegrees, float aspect, float n, float f) {
     glm::mat4 p(0.0f);
     p[0][0] = t / aspect;
     p[1][1] = -t;
-    p[2][2] = f / (n - f);
-    p[3][2] = n * f / (n - f);
+    p[2][2] = n / (f - n);
+    p[3][2] = f * n / (f - n);
     p[2][3] = -1.0f;
     return p;
 }

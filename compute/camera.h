@@ -26,12 +26,15 @@ glm::vec3 pixelRayDirection(const CameraBasis& basis, int i, int j, int width, i
 // Right-handed look-at view matrix.
 glm::mat4 viewMatrix(const Camera& cam);
 
-// Infinite far plane perspective (Everitt & Kilgard's Pinf) for Vulkan: depth 0 at the near plane,
-// approaching 1 - epsilon at infinity, so w = 0 vertices never hit the far clip plane. Clip-space y
-// is flipped so the image comes out upright in a Vulkan framebuffer (row 0 at the top).
-glm::mat4 infiniteProjection(float fovYDegrees, float aspect, float nearDist, float epsilon = 1.0f / 8388608.0f);
+// Infinite far plane perspective (Everitt & Kilgard's Pinf) for Vulkan, with reversed depth:
+// depth = near / distance, 1 at the near plane and 0 at infinity, so w = 0 vertices land exactly
+// on depth 0 (z_clip = near * w = 0) and float depth keeps its relative precision at every
+// distance (what a tiny near plane needs). Clip-space y is flipped so the image comes out upright
+// in a Vulkan framebuffer (row 0 at the top).
+glm::mat4 infiniteProjection(float fovYDegrees, float aspect, float nearDist);
 
-// Conventional finite-far projection, same conventions (for comparisons and failure cases).
+// Conventional finite-far projection, same conventions (reversed: 1 near, 0 far), for comparisons
+// and failure cases.
 glm::mat4 finiteProjection(float fovYDegrees, float aspect, float nearDist, float farDist);
 
 }  // namespace svgen

@@ -26,10 +26,11 @@ VkStencilOpState stencilOps(VkStencilOp pass, VkStencilOp depthFail, VkCompareOp
 void setDepthStencil(Pass pass, VkPipelineDepthStencilStateCreateInfo& ds) {
     ds.depthTestEnable = VK_TRUE;
     ds.depthWriteEnable = pass == Pass::Prepass;
-    ds.depthCompareOp = (pass == Pass::MaskBase || pass == Pass::Light) ? VK_COMPARE_OP_EQUAL : VK_COMPARE_OP_LESS;
+    // Reversed Z (1 at the near plane, 0 at infinity): GREATER is "nearer".
+    ds.depthCompareOp = (pass == Pass::MaskBase || pass == Pass::Light) ? VK_COMPARE_OP_EQUAL : VK_COMPARE_OP_GREATER;
     // Counting passes keep exactly the fragments the stencil pass counts: behind the surface
-    // (depth test LESS fails) for z-fail, in front of it for z-pass.
-    if (pass == Pass::CountZFail) ds.depthCompareOp = VK_COMPARE_OP_GREATER_OR_EQUAL;
+    // (depth test GREATER fails) for z-fail, in front of it for z-pass.
+    if (pass == Pass::CountZFail) ds.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
     const VkStencilOp keep = VK_STENCIL_OP_KEEP, inc = VK_STENCIL_OP_INCREMENT_AND_WRAP, dec = VK_STENCIL_OP_DECREMENT_AND_WRAP;
     switch (pass) {
         case Pass::StencilZFail:

@@ -1,9 +1,10 @@
 // Graphics pipelines of a frame (dynamic rendering, two colour attachments: shaded colour and the
 // current light's mask, plus depth/stencil). All of them run shaders/volume.vert, so the depth
 // pre-pass, near caps and light pass share one transform (invariant gl_Position):
-//   prepass     depth LESS + write, ambient colour                 (cull none: open meshes)
-//   stencilZFail  depth LESS, no writes; depth fail: back +1, front -1 (wrapping, two-sided)
-//   stencilZPass  depth LESS, no writes; depth pass: front +1, back -1
+// Depth is reversed (1 at the near plane, 0 at infinity), so "nearer" is GREATER:
+//   prepass     depth GREATER + write, ambient colour              (cull none: open meshes)
+//   stencilZFail  depth GREATER, no writes; depth fail: back +1, front -1 (wrapping, two-sided)
+//   stencilZPass  depth GREATER, no writes; depth pass: front +1, back -1
 //   stencilVertexNormal  as stencilZFail, with extrude_normal.vert (vertex-normal extrusion)
 //   maskBase    depth EQUAL: visible surface -> mask 0
 //   light       depth EQUAL, stencil == 0: additive Lambert, mask 255 where it faces the light

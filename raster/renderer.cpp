@@ -74,7 +74,7 @@ void beginRendering(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, Re
     VkClearValue background{}, maskEmpty{}, depthFar{};
     background.color = {{0.02f, 0.022f, 0.028f, 1.0f}};
     maskEmpty.color.float32[0] = float(kMaskEmpty) / 255.0f;
-    depthFar.depthStencil = {1.0f, 0};
+    depthFar.depthStencil = {0.0f, 0};  // reversed Z: 0 is infinitely far
     VkRenderingAttachmentInfo colors[2] = {
         attachment(t.color.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, loads.color, background),
         attachment(t.mask.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, loads.mask, maskEmpty)};

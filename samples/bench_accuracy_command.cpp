@@ -111,8 +111,8 @@ std::string chartScript(const std::vector<Row>& rows, const std::vector<std::str
     }
     s << "plot ";
     for (size_t c = 0; c < configs.size(); ++c)
-        s << "$c" << c << " using 1:2:3 with points pt variable ps 1.8 lc rgb '" << colors[c % 10] << "' title '"
-          << configs[c] << "', ";
+        s << "$c" << c << " using 1:2:3 with points pt variable ps 1.8 lc rgb '" << colors[c % 10] << "' notitle, "
+          << "NaN with points pt 5 ps 1.8 lc rgb '" << colors[c % 10] << "' title '" << configs[c] << "', ";
     for (size_t i = 0; i < scenes.size(); ++i)
         s << "NaN with points pt " << markers[i % 12] << " ps 1.8 lc rgb 'black' title '" << scenes[i] << "'"
           << (i + 1 < scenes.size() ? ", " : "\n");

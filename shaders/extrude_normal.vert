@@ -22,6 +22,6 @@ void main() {
     worldPos = p;
     // precise: no pipeline may fuse these differently (Mesa drops invariant on gl_PerVertex members).
     precise vec4 clip = params.viewProj * h;
-    if (h.w == 0.0 && (params.rasterFlags & SVGEN_RASTER_PIN_FAR) != 0u) clip.z = clip.w * (1.0 - 1.0 / 1048576.0);
+    if (h.w == 0.0 && (params.rasterFlags & SVGEN_RASTER_PIN_FAR) != 0u) clip.z = clip.w * (1.0 / 1073741824.0);
     gl_Position = clip;
 }

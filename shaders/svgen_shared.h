@@ -39,9 +39,9 @@ SVGEN_CONST uint SVGEN_PART_ZFAIL = 1u;  // caps, and sides into the z-fail stre
 SVGEN_CONST uint SVGEN_PART_OPEN = 2u;   // every triangle casts even if the part is closed (light inside it)
 SVGEN_CONST uint SVGEN_MAX_LIGHTS = 16u;
 // Raster flags (RasterParams.rasterFlags).
-// Vertices at infinity get z_clip = w_clip * (1 - 2^-20): with Pinf their depth is 1 - 2^-23 in
-// exact arithmetic, but the float dot products of viewProj * (d, 0) err by more than that margin
-// and would push some of them past the far plane (z > w), cutting holes into far caps.
+// Vertices at infinity get z_clip = w_clip * 2^-30, a depth just inside the far end of the
+// reversed range (Pinf gives them exactly 0, on the clip boundary, which clippers need not keep;
+// only surfaces farther than 2^30 near distances compare as beyond them).
 SVGEN_CONST uint SVGEN_RASTER_PIN_FAR = 1u;
 
 struct GpuEdge {
