@@ -2,11 +2,12 @@
 // them into the stencil buffer (z-fail with Pinf, or z-pass), add the light where the count is
 // zero and write the light's mask; finally read colour and masks back.
 //
-// Robustness (Everitt & Kilgard's requirements): Pinf projection and w = 0 far vertices so z-fail
-// volumes never clip; one vertex shader with invariant gl_Position for pre-pass, caps and light
-// pass; depth LESS in the stencil pass (a cap coinciding with its own surface counts as behind
-// it), EQUAL in the light pass; wrapping 8-bit stencil, so counts are exact modulo 256 — 256
-// overlapping volume layers along one ray wrap to zero (documented limit).
+// Robustness (Everitt & Kilgard's requirements): Pinf projection with reversed depth and w = 0 far
+// vertices pinned inside the far end, so z-fail volumes never clip; eye-relative transforms; one
+// vertex shader (precise, invariant gl_Position) for pre-pass, caps and light pass; depth GREATER
+// (reversed "less") in the stencil pass, so a cap coinciding with its own surface counts as behind
+// it, EQUAL in the light pass; wrapping 8-bit stencil, so counts are exact modulo 256 — a signed
+// count past +-255 can alias (documented limit; detectStencilOverflow finds such pixels).
 #pragma once
 #include <vector>
 
