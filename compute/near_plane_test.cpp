@@ -61,6 +61,28 @@ bool volumeMayCrossNearPlane(const Bounds& occluder, glm::vec4 light, const Came
     return true;
 }
 
+bool volumeMayIntersectView(const Bounds& b, glm::vec4 light, const Camera& cam, float aspect) {
+    if (b.empty()) return false;
+    const glm::vec3 fwd = glm::normalize(cam.target - cam.eye);
+    const glm::vec3 right = glm::normalize(glm::cross(fwd, cam.up));
+    const glm::vec3 up = glm::cross(right, fwd);
+    const float ty = 1.02f * std::tan(glm::radians(cam.fovYDegrees) * 0.5f), tx = ty * aspect;
+    // Inward normals of the four side planes through the eye, and the near plane.
+    const std::array<Plane, 5> planes = {Plane{glm::normalize(fwd + right / tx), cam.eye}, Plane{glm::normalize(fwd - right / tx), cam.eye},
+                                         Plane{glm::normalize(fwd + up / ty), cam.eye}, Plane{glm::normalize(fwd - up / ty), cam.eye},
+                                         Plane{fwd, cam.eye + 0.98f * cam.nearDist * fwd}};
+    for (const Plane& pl : planes) {
+        bool outside = true;
+        for (int c = 0; c < 8 && outside; ++c) {
+            const glm::vec3 corner((c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y, (c & 4) ? b.max.z : b.min.z);
+            const glm::vec3 away = glm::vec3(light.w != 0.0f ? corner * light.w - glm::vec3(light) : -glm::vec3(light));
+            outside = glm::dot(pl.n, corner - pl.p) < 0.0f && glm::dot(pl.n, away) <= 0.0f;
+        }
+        if (outside) return false;
+    }
+    return true;
+}
+
 bool lightInsideBounds(const Bounds& b, glm::vec4 light) {
     if (light.w == 0.0f || b.empty()) return false;
     const glm::vec3 L = glm::vec3(light) / light.w;

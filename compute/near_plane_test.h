@@ -15,6 +15,12 @@ namespace svgen {
 // aspect = width / height of the view. The rectangle is enlarged slightly to stay conservative.
 bool volumeMayCrossNearPlane(const Bounds& occluder, glm::vec4 light, const Camera& camera, float aspect);
 
+// Shadow-volume culling: false when nothing of the occluder's shadow volume can be inside the view
+// frustum (near plane and four sides; the far plane is at infinity). The volume lies in the hull
+// of the box and its corners extruded away from the light, so a frustum plane with every corner
+// outside and every extrusion direction pointing further out separates them. Conservative.
+bool volumeMayIntersectView(const Bounds& occluder, glm::vec4 light, const Camera& camera, float aspect);
+
 // A point light inside (or on) the bounds: the closed-form rule (only light-facing triangles cast)
 // fails for a light inside a closed part, so such parts cast with every triangle.
 bool lightInsideBounds(const Bounds& bounds, glm::vec4 light);

@@ -134,18 +134,20 @@ ReferenceVolume generateReferenceVolume(const TriangleMesh& welded, const EdgeBu
         const bool closedForm = isClosedForm(edges, t, mode);
         out.facing[t] = f;
         weight[t] = castWeight(f, closedForm);
-        if (mode & gpu::SVGEN_PART_ZFAIL) out.capTriangles += emitCaps(v[0], v[1], v[2], f, closedForm, out.indices);
+        if ((mode & (gpu::SVGEN_PART_ZFAIL | gpu::SVGEN_PART_SKIP)) == gpu::SVGEN_PART_ZFAIL)
+            out.capTriangles += emitCaps(v[0], v[1], v[2], f, closedForm, out.indices);
     }
     out.edgeMultiplicity.resize(edges.edges.size());
     for (size_t i = 0; i < edges.edges.size(); ++i) {
         const gpu::GpuEdge& e = edges.edges[i];
         assert(size_t(e.triOffset) + e.triCount <= edges.edgeTris.size());
-        const int32_t m = edgeMultiplicity(e, edges, weight);
+        const uint32_t mode = partModeOf(edges, partModes, edges.edgeTris[e.triOffset] >> 1);
+        const int32_t m = (mode & gpu::SVGEN_PART_SKIP) ? 0 : edgeMultiplicity(e, edges, weight);
         out.edgeMultiplicity[i] = m;
         if (m == 0) continue;
         ++out.silhouetteEdges;
         out.sideTriangles += 2u * uint32_t(std::abs(m));
-        const bool zfail = partModeOf(edges, partModes, edges.edgeTris[e.triOffset] >> 1) & gpu::SVGEN_PART_ZFAIL;
+        const bool zfail = mode & gpu::SVGEN_PART_ZFAIL;
         emitSides(e, m, zfail ? out.indices : zpass);
     }
     out.zpassIndexCount = uint32_t(zpass.size());

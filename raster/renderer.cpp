@@ -132,6 +132,7 @@ std::vector<uint32_t> partModesFor(const SceneGPU& scene, const FrameSettings& s
             default: m = gpu::SVGEN_PART_ZFAIL;
         }
         if (s.openForm || (e.partClosed[p] && lightInsideBounds(e.partBounds[p], light.position))) m |= gpu::SVGEN_PART_OPEN;
+        if (s.cullVolumes && !volumeMayIntersectView(e.partBounds[p], light.position, s.camera, aspect)) m |= gpu::SVGEN_PART_SKIP;
         modes[p] = m;
     }
     return modes;
@@ -454,8 +455,10 @@ void writePartModes(const Renderer& r, const SceneGPU& scene, const FrameSetting
     for (size_t l = 0; l < s.lights.size(); ++l) {
         const std::vector<uint32_t> modes = partModesFor(scene, s, s.lights[l]);
         std::memcpy(static_cast<uint8_t*>(t.partModes.mapped) + t.partModeStride * l, modes.data(), modes.size() * 4);
-        for (size_t p = 0; p < scene.mesh.partCount; ++p)
-            ++((modes[p] & gpu::SVGEN_PART_ZFAIL) ? out.lights[l].zfailParts : out.lights[l].zpassParts);
+        for (size_t p = 0; p < scene.mesh.partCount; ++p) {
+            LightStats& st = out.lights[l];
+            ++((modes[p] & gpu::SVGEN_PART_SKIP) ? st.culledParts : (modes[p] & gpu::SVGEN_PART_ZFAIL) ? st.zfailParts : st.zpassParts);
+        }
     }
 }
 

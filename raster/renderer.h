@@ -40,6 +40,7 @@ struct FrameSettings {
     ShadowMethod method = ShadowMethod::Auto;
     float ambient = 0.12f;
     bool openForm = false;  // every triangle casts, also in closed parts
+    bool cullVolumes = true;  // GPU volumes: generate nothing for parts whose volume misses the view
     // 0: infinite far plane (Pinf, the robust default). > 0: a conventional far plane at this
     // distance, to show what it does to z-fail volumes (their far caps get clipped).
     float farPlane = 0.0f;
@@ -56,6 +57,7 @@ struct LightStats {
     uint32_t indices = 0;
     uint32_t zfailParts = 0;  // auto: parts of the mesh whose volume needed z-fail (and caps) for this light
     uint32_t zpassParts = 0;
+    uint32_t culledParts = 0;  // parts whose volume misses the view frustum: nothing generated
     int64_t stencilOverflowPixels = -1;  // with detectStencilOverflow; -1 when not measured
     double generateMs = -1.0;  // GPU timestamps (CPU time for cpu-zfail); negative when unavailable
     double stencilMs = -1.0;

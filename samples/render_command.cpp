@@ -50,6 +50,7 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
                           {"cap_triangles", s.capTriangles},
                           {"zfail_parts", s.zfailParts},
                           {"zpass_parts", s.zpassParts},
+                          {"culled_parts", s.culledParts},
                           {"stencil_overflow_pixels", s.stencilOverflowPixels < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.stencilOverflowPixels)},
                           {"generation_ms", timing(s.generateMs)},
                           {"stencil_ms", timing(s.stencilMs)},

@@ -25,7 +25,7 @@ void main() {
 
     uint mode = modeOf(t);
     bool closedForm = closedFormOf(t, mode);
-    bool caps = (mode & SVGEN_PART_ZFAIL) != 0u && f != SVGEN_FACING_NONE;
+    bool caps = (mode & (SVGEN_PART_ZFAIL | SVGEN_PART_SKIP)) == SVGEN_PART_ZFAIL && f != SVGEN_FACING_NONE;
     uint n = caps ? (closedForm ? 3u : 6u) : 0u;
     uint at = reserveIndices(n, true);
     countSubgroup(n / 3u, 0u);

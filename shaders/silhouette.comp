@@ -26,7 +26,7 @@ void main() {
         int w = castWeight(ref >> 1u, mode);
         m += (ref & SVGEN_EDGE_REVERSED) != 0u ? -w : w;
     }
-    uint count = uint(abs(m));
+    uint count = (mode & SVGEN_PART_SKIP) != 0u ? 0u : uint(abs(m));
     uint at = reserveIndices(6u * count, (mode & SVGEN_PART_ZFAIL) != 0u);
     countSubgroup(2u * count, 1u);
     countSubgroup(count != 0u ? 1u : 0u, 2u);

@@ -37,6 +37,7 @@ SVGEN_CONST uint SVGEN_GEN_OPEN_FORM = 2u;   // ignore SVGEN_TRI_CLOSED: every t
 // Per-part, per-light mode words the kernels read (partMode buffer).
 SVGEN_CONST uint SVGEN_PART_ZFAIL = 1u;  // caps, and sides into the z-fail stream; else z-pass stream
 SVGEN_CONST uint SVGEN_PART_OPEN = 2u;   // every triangle casts even if the part is closed (light inside it)
+SVGEN_CONST uint SVGEN_PART_SKIP = 4u;   // its volume misses the view frustum: emits nothing
 SVGEN_CONST uint SVGEN_MAX_LIGHTS = 16u;
 // Raster flags (RasterParams.rasterFlags).
 // Vertices at infinity get z_clip = w_clip * 2^-30, a depth just inside the far end of the

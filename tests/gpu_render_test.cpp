@@ -198,3 +198,35 @@ TEST_F(GpuRender, StencilOverflowIsDetectedPastTheEightBitLimit) {
 
 }  // namespace
 }  // namespace svgen::test
+
+namespace svgen::test {
+namespace {
+
+TEST_F(GpuRender, VolumeCullingSkipsOnlyVolumesThatMissTheView) {
+    // Ground, a box in view, a box behind the camera (its shadow falls away from the view) and a
+    // box outside the view whose shadow reaches into it.
+    TriangleMesh m = procedural::quad(glm::vec2(0.0f), 20.0f, 20.0f, 0.0f);
+    m.append(procedural::box(glm::vec3(-0.5f, 0.0f, -0.5f), glm::vec3(0.5f, 1.0f, 0.5f)));
+    m.append(procedural::box(glm::vec3(-0.5f, 0.0f, 9.5f), glm::vec3(0.5f, 1.0f, 10.5f)));
+    m.append(procedural::box(glm::vec3(5.5f, 0.0f, -0.5f), glm::vec3(6.5f, 1.0f, 0.5f)));
+    Camera cam;
+    cam.eye = glm::vec3(0.0f, 3.0f, 6.0f);
+    cam.target = glm::vec3(0.0f, 0.0f, 0.0f);
+    FrameSettings s = settingsFor(cam, {Light::point(glm::vec3(9.0f, 2.0f, 0.0f)), Light::directional(glm::vec3(0.0f, -1.0f, 1.0f))}, 160, 120);
+    const FrameResult culled = render(m, s);
+    s.cullVolumes = false;
+    const FrameResult all = render(m, s);
+    for (size_t l = 0; l < 2; ++l) {
+        EXPECT_EQ(culled.masks[l].pixels, all.masks[l].pixels) << "light " << l;
+        EXPECT_EQ(all.lights[l].culledParts, 0u);
+        EXPECT_LT(culled.lights[l].sideTriangles, all.lights[l].sideTriangles) << "light " << l;
+    }
+    EXPECT_EQ(culled.lights[0].culledParts, 1u) << "only the box behind the camera";
+    Image8 grazing;
+    const Image8 ref = reference(m, s, 0, &grazing);
+    EXPECT_EQ(compareMasks(culled.masks[0], ref, &grazing).interiorMismatches, 0u);
+    EXPECT_GT(countValue(culled.masks[0], kMaskShadow), 500u);
+}
+
+}  // namespace
+}  // namespace svgen::test
