@@ -421,6 +421,9 @@ void validate(const FrameSettings& s) {
     if (s.width <= 0 || s.height <= 0 || s.width > 16384 || s.height > 16384)
         throw std::invalid_argument("image size must be between 1 and 16384 pixels");
     if (s.lights.empty()) throw std::invalid_argument("at least one light is needed");
+    // Read-back buffers hold every light's mask (and, when detecting overflow, an R32F count).
+    if (uint64_t(s.width) * uint64_t(s.height) * s.lights.size() > (uint64_t(1) << 27))
+        throw std::invalid_argument("width x height x lights must stay within 134M pixels");
     if (s.lights.size() > gpu::SVGEN_MAX_LIGHTS)
         throw std::invalid_argument("at most " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " lights");
     if (!(s.camera.nearDist > 0.0f)) throw std::invalid_argument("near distance must be positive");
@@ -587,7 +590,12 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
             ensureOutput(r, scene.mesh, capacity, exact);
             FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings)};
             VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
-            recordFrame(f, cmd);
+            try {
+                recordFrame(f, cmd);
+            } catch (...) {
+                vkFreeCommandBuffers(r.ctx->dev.device, r.ctx->commandPool, 1, &cmd);
+                throw;
+            }
             vk::submitAndWait(*r.ctx, cmd);
             const auto* counters = static_cast<const gpu::GenCounters*>(targets.counterReadback.mapped);
             StreamCapacity required;

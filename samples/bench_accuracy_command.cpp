@@ -94,8 +94,8 @@ std::string chartScript(const std::vector<Row>& rows, const std::vector<std::str
     static const char* colors[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02", "#a6761d", "#666666", "#1f78b4", "#b2df8a"};
     static const int markers[] = {7, 5, 9, 11, 13, 15, 1, 2, 3, 4, 6, 8};
     std::ostringstream s;
-    s << "set terminal pngcairo size 1400,900 font ',11'\nset output '" << png << "'\n";
-    s << "set title 'svgen speed vs accuracy (" << device << ", " << width << "x" << height << ")'\n";
+    s << "set terminal pngcairo size 1400,900 font ',11'\nset output " << gnuplotString(png) << "\n";
+    s << "set title " << gnuplotString("svgen speed vs accuracy (" + device + ", " + std::to_string(width) + "x" + std::to_string(height) + ")") << "\n";
     s << "set logscale x\nset logscale y\nset xlabel 'frame time on this device, ms (log)'\n";
     s << "set ylabel 'interior error, % of interior pixels (log; 0 plotted at 0.001)'\nset grid\n";
     s << "set key outside right top\nset yrange [0.0005:*]\n";
@@ -134,13 +134,20 @@ void addBenchAccuracyCommand(CLI::App& app, BenchAccuracyOptions& o) {
 }
 
 int runBenchAccuracy(const BenchAccuracyOptions& o) {
-    std::filesystem::create_directories(o.outDir);
-    std::vector<std::string> skipped;
-    const std::vector<bench::BenchScene> scenes = bench::accuracyScenes(float(o.width) / float(o.height), &skipped, o.scenes);
+    for (const std::string& m : o.methods) {
+        bool known = false;
+        for (const Config& c : allConfigs()) known |= c.label == m || methodName(c.method) == m;
+        if (!known) throw UsageError("unknown benchmark method '" + m + "'");
+    }
     for (const std::string& s : o.scenes) {
         const std::vector<std::string> known = bench::accuracySceneNames();
         if (std::find(known.begin(), known.end(), s) == known.end()) throw UsageError("unknown benchmark scene '" + s + "'");
     }
+    std::error_code ec;
+    std::filesystem::create_directories(o.outDir, ec);
+    if (ec) throw UsageError("cannot create '" + o.outDir + "': " + ec.message());
+    std::vector<std::string> skipped;
+    const std::vector<bench::BenchScene> scenes = bench::accuracyScenes(float(o.width) / float(o.height), &skipped, o.scenes);
     for (const std::string& s : skipped) std::cerr << "note: scene '" << s << "' skipped: its mesh file is not installed\n";
     GpuSession gpu(o.device, validationRequested(o.validate));
     std::vector<Row> rows;
@@ -204,7 +211,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
         std::ofstream f(gp);
         f << chartScript(rows, sceneNames, configNames, png, gpu.deviceName(), o.width, o.height);
     }
-    const int rc = std::system(("gnuplot '" + gp + "'").c_str());
+    const int rc = runGnuplot(gp);
     std::cout << "wrote " << csv << (rc == 0 ? " and " + png : " (gnuplot failed; chart script in " + gp + ")") << "\n";
     if (gpu.reportValidation() > 0) {
         std::cerr << "svgen: error: Vulkan validation reported problems\n";

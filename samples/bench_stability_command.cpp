@@ -181,25 +181,21 @@ void writeMarkdown(const std::string& path, const Table& t, const std::string& d
     if (!f) throw UsageError("cannot write '" + path + "'");
 }
 
-std::string gnuplotQuote(std::string s) {
-    std::replace(s.begin(), s.end(), '\'', '"');
-    return "'" + s + "'";
-}
 
 // Heat map of log10(interior error %), 0 drawn at 1e-3; rows cases (top first), columns methods.
 std::string heatMapScript(const Table& t, const std::string& png, const std::string& device) {
     const size_t nc = t.cases.size(), nm = t.methods.size();
     std::ostringstream s;
-    s << "set terminal pngcairo size " << 260 + 130 * nm << "," << 160 + 34 * nc << " font ',10'\nset output " << gnuplotQuote(png)
+    s << "set terminal pngcairo size " << 260 + 130 * nm << "," << 160 + 34 * nc << " font ',10'\nset output " << gnuplotString(png)
       << "\n";
-    s << "set title " << gnuplotQuote("svgen stability: log10 interior error % (" + device + ")") << "\n";
+    s << "set title " << gnuplotString("svgen stability: log10 interior error % (" + device + ")") << "\n";
     s << "set xrange [-0.5:" << nm - 0.5 << "]\nset yrange [" << nc - 0.5 << ":-0.5]\nset cbrange [-3:2]\n";
     s << "set palette defined (-3 '#1a9850', -1 '#d9ef8b', 0 '#fee08b', 1 '#f46d43', 2 '#a50026')\n";
     s << "set cblabel 'log10(error %); 0 shown as -3'\nset xtics rotate by 30 right\nset tics scale 0\n";
     s << "set xtics (";
-    for (size_t mi = 0; mi < nm; ++mi) s << (mi ? ", " : "") << gnuplotQuote(t.methods[mi].label) << " " << mi;
+    for (size_t mi = 0; mi < nm; ++mi) s << (mi ? ", " : "") << gnuplotString(t.methods[mi].label) << " " << mi;
     s << ")\nset ytics (";
-    for (size_t ci = 0; ci < nc; ++ci) s << (ci ? ", " : "") << gnuplotQuote(t.cases[ci].id) << " " << ci;
+    for (size_t ci = 0; ci < nc; ++ci) s << (ci ? ", " : "") << gnuplotString(t.cases[ci].id) << " " << ci;
     s << ")\n$map << EOD\n";
     std::ostringstream labels;
     for (size_t ci = 0; ci < nc; ++ci) {
@@ -294,7 +290,9 @@ int runBenchStability(const BenchStabilityOptions& o) {
     t.methods = selectedMethods(o.methods);
     t.cases = selectedCases(o);
     if (t.cases.empty()) throw UsageError("no stability case to run");
-    std::filesystem::create_directories(o.outDir);
+    std::error_code ec;
+    std::filesystem::create_directories(o.outDir, ec);
+    if (ec) throw UsageError("cannot create '" + o.outDir + "': " + ec.message());
     GpuSession gpu(o.device, validationRequested(o.validate));
     t.cells.assign(t.cases.size(), std::vector<Cell>(t.methods.size()));
     for (size_t ci = 0; ci < t.cases.size(); ++ci) runCase(gpu, t, ci);
@@ -306,7 +304,7 @@ int runBenchStability(const BenchStabilityOptions& o) {
         std::ofstream f(gp);
         f << heatMapScript(t, png, gpu.deviceName());
     }
-    const int rc = std::system(("gnuplot '" + gp + "'").c_str());
+    const int rc = runGnuplot(gp);
     std::cout << "wrote " << csv << ", " << md << (rc == 0 ? " and " + png : " (gnuplot failed; chart script in " + gp + ")")
               << "\n";
     if (gpu.reportValidation() > 0) {

@@ -30,6 +30,10 @@ glm::vec3 parseVec3(const std::string& text, const std::string& flag) {
         throw UsageError(flag + " expects X,Y,Z (three comma-separated numbers), got '" + text + "'");
     if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
         throw UsageError(flag + " has a non-finite component: '" + text + "'");
+    // Bounded so that squared lengths (normalisation, shading) stay finite in float.
+    const float limit = 1e15f;
+    if (std::abs(v.x) > limit || std::abs(v.y) > limit || std::abs(v.z) > limit)
+        throw UsageError(flag + " components must lie within +-1e15, got '" + text + "'");
     return v;
 }
 

@@ -1,5 +1,9 @@
 #include "gpu_session.h"
 
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -42,6 +46,26 @@ PreparedMesh prepareMesh(const TriangleMesh& mesh) {
     p.welded = weldPositions(mesh);
     p.edges = buildEdgeBuffer(p.welded);
     return p;
+}
+
+std::string gnuplotString(const std::string& s) {
+    std::string out = "'";
+    for (char c : s) {
+        if (c == '\n' || c == '\r') continue;
+        out += c;
+        if (c == '\'') out += '\'';
+    }
+    return out + "'";
+}
+
+int runGnuplot(const std::string& script) {
+    std::string program = "gnuplot", path = script;
+    char* argv[] = {program.data(), path.data(), nullptr};
+    pid_t pid;
+    if (posix_spawnp(&pid, "gnuplot", nullptr, nullptr, argv, ::environ) != 0) return -1;
+    int status = 0;
+    if (waitpid(pid, &status, 0) < 0) return -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 }  // namespace svgen::cli

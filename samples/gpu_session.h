@@ -36,4 +36,10 @@ struct PreparedMesh {
 };
 PreparedMesh prepareMesh(const TriangleMesh& mesh);
 
+// Runs gnuplot on a script file (no shell involved); returns its exit status, or -1 when it could
+// not be started.
+int runGnuplot(const std::string& script);
+// A gnuplot single-quoted string literal of s (quotes doubled, line breaks dropped).
+std::string gnuplotString(const std::string& s);
+
 }  // namespace svgen::cli

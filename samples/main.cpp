@@ -86,6 +86,9 @@ int main(int argc, char** argv) {
     } catch (const UsageError& e) {
         std::cerr << "svgen: error: " << oneLine(e.what()) << "\n";
         return 2;
+    } catch (const svgen::vk::NoSuitableDevice& e) {
+        std::cerr << "svgen: error: " << oneLine(e.what()) << "\n";
+        return 2;
     } catch (const std::invalid_argument& e) {
         std::cerr << "svgen: error: " << oneLine(e.what()) << "\n";
         return 2;

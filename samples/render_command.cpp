@@ -73,14 +73,15 @@ void addRenderCommand(CLI::App& app, RenderOptions& o) {
     app.add_option("--mask", o.mask, "per-light shadow mask (PNG; MASK_L<i>.png with several lights)");
     app.add_option("--stats", o.stats, "statistics and GPU timings (JSON)");
     app.add_option("--method", o.method, "auto (default), zfail, zpass, cpu-zfail, vertex-normal or shadowmap");
-    app.add_option("--shadowmap-size", o.shadowMapSize, "shadow map texels per side (per cube face)")->check(CLI::Range(16, 16384));
+    app.add_option("--shadowmap-size", o.shadowMapSize, "shadow map texels per side (per cube face)")->check(CLI::Range(16, 8192));
     app.add_option("--depth-bias", o.depthBias, "shadow map constant bias, in texels")->check(CLI::Range(0.0f, 1000.0f));
     app.add_option("--slope-bias", o.slopeBias, "shadow map slope-scaled bias, in texels")->check(CLI::Range(0.0f, 1000.0f));
     app.add_flag("--pcf", o.pcf, "3x3 percentage-closer filtering for shadow maps");
     app.add_flag("--detect-overflow", o.detectOverflow, "count volume crossings unwrapped; report pixels past the 8-bit stencil");
     app.add_flag("--open-form", o.openForm, "every triangle casts, also in closed parts");
     app.add_flag("--validate", o.validate, "enable Vulkan validation; any message fails the run (also SVGEN_VALIDATION=1)");
-    app.add_option("--index-capacity", o.indexCapacity, "initial volume index buffer size (testing the overflow path)");
+    app.add_option("--index-capacity", o.indexCapacity, "initial volume index buffer size (testing the overflow path)")
+        ->check(CLI::Range(0u, 1u << 24));
 }
 
 int runRender(const RenderOptions& o) {

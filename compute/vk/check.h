@@ -10,6 +10,11 @@ struct VulkanError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// No device matches what was asked for (a usage problem rather than a device failure).
+struct NoSuitableDevice : VulkanError {
+    using VulkanError::VulkanError;
+};
+
 const char* resultName(VkResult r);
 [[noreturn]] void fail(VkResult r, const char* call, const char* file, int line);
 

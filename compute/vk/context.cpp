@@ -69,6 +69,7 @@ std::string unsuitableReason(VkPhysicalDevice pd) {
     vkGetPhysicalDeviceFeatures2(pd, &f2);
     if (!f13.dynamicRendering || !f13.synchronization2) return "lacks dynamicRendering/synchronization2";
     if (!f2.features.geometryShader || !f2.features.independentBlend) return "lacks geometryShader/independentBlend";
+    if (!f2.features.fullDrawIndexUint32) return "lacks fullDrawIndexUint32 (far vertices use index bit 31)";
     VkPhysicalDeviceSubgroupProperties sub{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
     VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &sub};
     vkGetPhysicalDeviceProperties2(pd, &p2);
@@ -147,7 +148,7 @@ VkPhysicalDevice pickDevice(VkInstance instance, const std::string& wanted) {
     }
     if (best == VK_NULL_HANDLE) {
         std::string msg = wanted.empty() ? "no suitable Vulkan device" : "no suitable Vulkan device matches '" + wanted + "'";
-        throw VulkanError(msg + (reasons.empty() ? std::string(" (found ") + std::to_string(n) + " devices)" : reasons));
+        throw NoSuitableDevice(msg + (reasons.empty() ? std::string(" (found ") + std::to_string(n) + " devices)" : reasons));
     }
     return best;
 }
@@ -168,6 +169,7 @@ void createDevice(Context& ctx) {
     VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
     f2.features.geometryShader = VK_TRUE;
     f2.features.independentBlend = VK_TRUE;
+    f2.features.fullDrawIndexUint32 = VK_TRUE;
     const char* extensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};
     info.queueCreateInfoCount = 1;

@@ -14,8 +14,8 @@ namespace svgen::vk {
 
 // What the svgen modules need from a device they do not own. Required: Vulkan 1.3 with
 // dynamicRendering, synchronization2; features geometryShader (gl_PrimitiveID in fragments) and
-// independentBlend; compute-stage subgroup basic/arithmetic/ballot; VK_KHR_push_descriptor; a
-// queue with graphics and compute.
+// independentBlend, fullDrawIndexUint32; compute-stage subgroup basic/arithmetic/ballot;
+// VK_KHR_push_descriptor; a queue with graphics and compute.
 struct Device {
     VkPhysicalDevice physical = VK_NULL_HANDLE;
     VkDevice device = VK_NULL_HANDLE;
