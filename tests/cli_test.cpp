@@ -143,6 +143,13 @@ TEST(Cli, BadInputGivesOneLineErrorAndStatus2) {
     expectUsageError("render " + d + "/broken.gltf" + out, "broken.gltf");
     expectUsageError("render builtin:cube-on-plane --out /nonexistent-dir/x.png", "x.png");
     expectUsageError("frobnicate", "frobnicate");
+    expectUsageError("render builtin:cube-on-plane --light dir:1e20,-1e20,0" + out, "1e15");
+    expectUsageError("render builtin:cube-on-plane --up 1e30,1e30,0" + out, "--up");
+    expectUsageError("render builtin:cube-on-plane --device no-such-gpu-anywhere" + out, "no-such-gpu-anywhere");
+    expectUsageError("render builtin:cube-on-plane --width 16384 --height 16384 --light point:1,2,3 --light point:2,3,4" + out,
+                     "pixels");
+    expectUsageError("bench-accuracy --method magic --out-dir " + d + "/never", "magic");
+    EXPECT_FALSE(fs::exists(d + "/never"));
 }
 
 // The mask contract on meshes from Debian's assimp-testmodels, against the ray-traced reference.
