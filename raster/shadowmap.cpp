@@ -96,8 +96,29 @@ namespace {
 
 VkImageSubresourceRange allLayers(const MapImage& m) { return {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, m.layers}; }
 
+void destroyMapImage(const vk::Device& dev, MapImage& m) {
+    for (VkImageView v : m.faces)
+        if (v) vkDestroyImageView(dev.device, v, nullptr);
+    if (m.sampled) vkDestroyImageView(dev.device, m.sampled, nullptr);
+    if (m.image) vkDestroyImage(dev.device, m.image, nullptr);
+    if (m.memory) vkFreeMemory(dev.device, m.memory, nullptr);
+    m = MapImage{};
+}
+
+void fillMapImage(const vk::Device& dev, VkFormat format, uint32_t size, bool cube, MapImage& m);
+
 MapImage createMapImage(const vk::Device& dev, VkFormat format, uint32_t size, bool cube) {
     MapImage m;
+    try {
+        fillMapImage(dev, format, size, cube, m);
+    } catch (...) {
+        destroyMapImage(dev, m);  // releases whatever was created before the failure
+        throw;
+    }
+    return m;
+}
+
+void fillMapImage(const vk::Device& dev, VkFormat format, uint32_t size, bool cube, MapImage& m) {
     m.size = size;
     m.layers = cube ? 6u : 1u;
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
@@ -130,17 +151,8 @@ MapImage createMapImage(const vk::Device& dev, VkFormat format, uint32_t size, b
         view.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, l, 1};
         VK_CHECK(vkCreateImageView(dev.device, &view, nullptr, &m.faces[l]));
     }
-    return m;
 }
 
-void destroyMapImage(const vk::Device& dev, MapImage& m) {
-    for (VkImageView v : m.faces)
-        if (v) vkDestroyImageView(dev.device, v, nullptr);
-    if (m.sampled) vkDestroyImageView(dev.device, m.sampled, nullptr);
-    if (m.image) vkDestroyImage(dev.device, m.image, nullptr);
-    if (m.memory) vkFreeMemory(dev.device, m.memory, nullptr);
-    m = MapImage{};
-}
 
 bool supportsShadowFormat(const vk::Device& dev, VkFormat f) {
     VkFormatProperties props;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "../compute/gpu_layout.h"
 #include "mesh_import.h"
 #include "procedural.h"
 
@@ -91,6 +92,8 @@ Camera resolveCamera(const ViewOptions& o, const Bounds& bounds) {
 
 std::vector<Light> resolveLights(const ViewOptions& o, const Bounds& bounds) {
     std::vector<Light> lights;
+    if (o.lights.size() > gpu::SVGEN_MAX_LIGHTS)
+        throw UsageError("at most " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " --light flags");
     for (const std::string& l : o.lights) lights.push_back(parseLight(l));
     if (lights.empty()) lights.push_back(defaultLight(bounds));
     return lights;

@@ -43,7 +43,6 @@ int runCompare(const CompareOptions& o) {
                      {"boundary_mismatches", c.boundaryMismatches}, {"boundary_error_percent", c.boundaryErrorPercent()},
                      {"excluded_grazing", c.excludedGrazing},       {"reference_shadow_pixels", c.referenceShadowPixels},
                      {"shadow_error_percent", c.shadowErrorPercent()}};
-    std::cout << j.dump() << "\n";
     std::string error;
     if (!o.diff.empty() && !writePng(o.diff, diffImage(mask, ref, o.grazing.empty() ? nullptr : &grazing), error))
         throw UsageError(error);
@@ -52,6 +51,7 @@ int runCompare(const CompareOptions& o) {
         f << j.dump(2) << "\n";
         if (!f) throw UsageError("cannot write '" + o.json + "'");
     }
+    std::cout << j.dump() << "\n";
     return 0;
 }
 

@@ -379,7 +379,10 @@ void Walker::visit(int node, const glm::dmat4& parent, int depth) {
 
 std::vector<int> rootNodes(const Model& model) {
     if (!model.scenes.empty()) {
-        const int chosen = model.defaultScene >= 0 && size_t(model.defaultScene) < model.scenes.size() ? model.defaultScene : 0;
+        if (model.defaultScene >= 0 && size_t(model.defaultScene) >= model.scenes.size())
+            throw LoadError("default scene " + std::to_string(model.defaultScene) + " does not exist (" +
+                            std::to_string(model.scenes.size()) + " scenes)");
+        const int chosen = model.defaultScene >= 0 ? model.defaultScene : 0;
         return model.scenes[size_t(chosen)].nodes;
     }
     std::vector<bool> isChild(model.nodes.size(), false);

@@ -534,6 +534,14 @@ TEST(SceneLoaderHostile, NoTriangles) {
     EXPECT_EQ(mustFail(empty.write("empty.gltf")), "scene has no triangles");
 }
 
+TEST(SceneLoaderHostile, DefaultSceneOutOfRange) {
+    GltfBuilder g;
+    g.single({prim(g.positions(kTriangle), -1, 4)});
+    g.doc["scene"] = 3;
+    const std::string error = mustFail(g.write("bad_scene.gltf"));
+    EXPECT_NE(error.find("default scene 3"), std::string::npos) << error;
+}
+
 // --- Real files --------------------------------------------------------------------------------
 
 TEST(SceneRealFiles, BoxTextured) {

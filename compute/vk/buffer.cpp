@@ -19,8 +19,35 @@ uint32_t findMemoryType(const Device& dev, uint32_t typeBits, VkMemoryPropertyFl
     return fallback;
 }
 
+namespace {
+Buffer createBufferUnguarded(const Device& dev, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use, Buffer& b);
+Image createImageUnguarded(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
+                           VkImageAspectFlags aspect, Image& img);
+}  // namespace
+
 Buffer createBuffer(const Device& dev, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use) {
     Buffer b;
+    try {
+        return createBufferUnguarded(dev, size, usage, use, b);
+    } catch (...) {
+        destroyBuffer(dev, b);
+        throw;
+    }
+}
+
+Image createImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
+                  VkImageAspectFlags aspect) {
+    Image img;
+    try {
+        return createImageUnguarded(dev, extent, format, usage, aspect, img);
+    } catch (...) {
+        destroyImage(dev, img);
+        throw;
+    }
+}
+
+namespace {
+Buffer createBufferUnguarded(const Device& dev, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use, Buffer& b) {
     b.size = size;
     VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
     info.size = size;
@@ -50,6 +77,7 @@ Buffer createBuffer(const Device& dev, VkDeviceSize size, VkBufferUsageFlags usa
     if (flags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) VK_CHECK(vkMapMemory(dev.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
     return b;
 }
+}  // namespace
 
 void destroyBuffer(const Device& dev, Buffer& b) {
     if (b.buffer) vkDestroyBuffer(dev.device, b.buffer, nullptr);
@@ -64,17 +92,22 @@ void uploadBuffer(Context& ctx, Buffer& dst, const void* data, VkDeviceSize size
         return;
     }
     Buffer staging = createBuffer(ctx.dev, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::HostVisible);
-    std::memcpy(staging.mapped, data, size);
-    VkCommandBuffer cmd = beginOneShot(ctx);
-    VkBufferCopy region{0, 0, size};
-    vkCmdCopyBuffer(cmd, staging.buffer, dst.buffer, 1, &region);
-    submitAndWait(ctx, cmd);
+    try {
+        std::memcpy(staging.mapped, data, size);
+        VkCommandBuffer cmd = beginOneShot(ctx);
+        VkBufferCopy region{0, 0, size};
+        vkCmdCopyBuffer(cmd, staging.buffer, dst.buffer, 1, &region);
+        submitAndWait(ctx, cmd);
+    } catch (...) {
+        destroyBuffer(ctx.dev, staging);
+        throw;
+    }
     destroyBuffer(ctx.dev, staging);
 }
 
-Image createImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
-                  VkImageAspectFlags aspect) {
-    Image img;
+namespace {
+Image createImageUnguarded(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
+                           VkImageAspectFlags aspect, Image& img) {
     img.format = format;
     img.extent = extent;
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
@@ -103,6 +136,7 @@ Image createImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImage
     VK_CHECK(vkCreateImageView(dev.device, &view, nullptr, &img.view));
     return img;
 }
+}  // namespace
 
 void destroyImage(const Device& dev, Image& img) {
     if (img.view) vkDestroyImageView(dev.device, img.view, nullptr);
