@@ -11,6 +11,8 @@
 // internally and come out of loadMeshFile as one line; the scene is only replaced on success.
 #include "mesh_import.h"
 
+#include "load_guard.h"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -23,10 +25,6 @@
 
 namespace svgen {
 namespace {
-
-struct LoadError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
 
 [[noreturn]] void fail(const std::string& message) { throw LoadError(message); }
 
@@ -844,23 +842,11 @@ bool isMeshFileExtension(const std::string& path) {
 }
 
 bool loadMeshFile(const std::string& path, Scene& scene, std::string& error) {
-    try {
+    return guardedLoad(path, scene, error, [&](Scene& loaded) {
         if (!isMeshFileExtension(path))
             fail("cannot read '" + path + "': unsupported mesh file extension (expected .obj, .off, .stl or .ply)");
-        const std::string data = readFile(path);
-        Scene loaded;
-        parseByExtension(path, lowerExtension(path), data, loaded);
-        scene = std::move(loaded);
-        error.clear();
-        return true;
-    } catch (const LoadError& e) {
-        error = e.what();
-    } catch (const std::bad_alloc&) {
-        error = "cannot load '" + path + "': out of memory";
-    } catch (const std::exception& e) {
-        error = "cannot load '" + path + "': " + e.what();
-    }
-    return false;
+        parseByExtension(path, lowerExtension(path), readFile(path), loaded);
+    });
 }
 
 }  // namespace svgen

@@ -14,6 +14,8 @@
 
 #include "scene.h"
 
+#include "load_guard.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -34,10 +36,6 @@ namespace {
 using tinygltf::Accessor;
 using tinygltf::Model;
 
-struct LoadError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
 [[noreturn]] void fail(const std::string& message) { throw LoadError(message); }
 
 constexpr uint64_t kMaxAccessorCount = uint64_t(1) << 26;
@@ -45,21 +43,6 @@ constexpr uint64_t kMaxSceneTriangles = uint64_t(1) << 26;
 constexpr uint64_t kMaxNodeVisits = uint64_t(1) << 20;
 constexpr int kMaxNodeDepth = 256;
 const glm::vec3 kDefaultColor(0.8f);
-
-std::string oneLine(const std::string& text) {
-    std::string out;
-    bool space = false;
-    for (char c : text) {
-        if (std::isspace(static_cast<unsigned char>(c))) {
-            space = !out.empty();
-            continue;
-        }
-        if (space) out += ' ';
-        space = false;
-        out += c;
-    }
-    return out;
-}
 
 bool ignoreImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
                  void*) {
@@ -411,22 +394,11 @@ float safeRadius(const Bounds& b) {
 }  // namespace
 
 bool loadGltf(const std::string& path, Scene& scene, std::string& error) {
-    try {
+    return guardedLoad(path, scene, error, [&](Scene& loaded) {
         Model model;
-        Scene loaded;
         parseFile(path, model, loaded.notes);
         buildScene(model, loaded);
-        scene = std::move(loaded);
-        error.clear();
-        return true;
-    } catch (const LoadError& e) {
-        error = e.what();
-    } catch (const std::bad_alloc&) {
-        error = "cannot load '" + path + "': out of memory";
-    } catch (const std::exception& e) {
-        error = "cannot load '" + path + "': " + oneLine(e.what());
-    }
-    return false;
+    });
 }
 
 // Three-quarter view from above, pulled back just far enough that all eight corners of the

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "mesh_fixtures.h"
+
 #include <algorithm>
 #include <set>
 #include <utility>
@@ -14,17 +16,8 @@ namespace {
 using gpu::SVGEN_EDGE_REVERSED;
 using gpu::SVGEN_TRI_CLOSED;
 
-TriangleMesh makeMesh(std::vector<glm::vec3> positions, std::vector<uint32_t> indices) {
-    TriangleMesh m;
-    m.positions = std::move(positions);
-    m.indices = std::move(indices);
-    return m;
-}
-
-// Outward, counter-clockwise faces of the unit tetrahedron.
-TriangleMesh tetrahedron() {
-    return makeMesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3});
-}
+using test::makeMesh;
+using test::tetrahedron;
 
 // A unit cube split at every face, as glTF exports it: 4 vertices per face, 24 in all.
 TriangleMesh seamedCube() {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "mesh_fixtures.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -24,17 +26,8 @@ using gpu::SVGEN_GEN_CAPS;
 using gpu::SVGEN_GEN_OPEN_FORM;
 constexpr uint32_t F = gpu::SVGEN_FAR_BIT;
 
-TriangleMesh makeMesh(std::vector<glm::vec3> positions, std::vector<uint32_t> indices) {
-    TriangleMesh m;
-    m.positions = std::move(positions);
-    m.indices = std::move(indices);
-    return m;
-}
-
-// Outward, counter-clockwise faces: 0 (z = 0), 1 (y = 0), 2 (x = 0), 3 (x + y + z = 1).
-TriangleMesh tetrahedron() {
-    return makeMesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3});
-}
+using test::makeMesh;
+using test::tetrahedron;
 
 TriangleMesh singleTriangle() { return makeMesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1, 2}); }
 

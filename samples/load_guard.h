@@ -1,0 +1,25 @@
+// What the scene loaders (glTF, OBJ/OFF/STL/PLY) share: one error type for validation failures
+// and one wrapper that turns any failure into a one-line message and leaves the caller's scene
+// untouched.
+#pragma once
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "scene.h"
+
+namespace svgen {
+
+// A loader's validation failure; its message is the one-line error the user sees.
+struct LoadError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// Whitespace runs (newlines included) collapsed to single spaces, trimmed.
+std::string oneLine(const std::string& text);
+
+// Runs parse on a fresh Scene and moves it into scene on success. On failure returns false with
+// error set: a LoadError's message, or "cannot load 'PATH': ..." for anything else.
+bool guardedLoad(const std::string& path, Scene& scene, std::string& error, const std::function<void(Scene&)>& parse);
+
+}  // namespace svgen
