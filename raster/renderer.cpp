@@ -49,10 +49,44 @@ Targets createTargets(const vk::Device& dev, const RasterFormats& f, VkExtent2D 
     return t;
 }
 
+// The per-frame buffers (part modes, CPU-generated indices); images and read-back buffers stay.
+void releaseFrameBuffers(const vk::Device& dev, Targets& t) {
+    vk::destroyBuffer(dev, t.partModes);
+    vk::destroyBuffer(dev, t.cpuIndices);
+    t.partModeStride = 0;
+    t.cpuFirst.clear();
+    t.cpuCount.clear();
+}
+
 void destroyTargets(const vk::Device& dev, Targets& t) {
     for (vk::Image* i : {&t.color, &t.mask, &t.depth, &t.count}) vk::destroyImage(dev, *i);
     vk::destroyBuffer(dev, t.countReadback);
     for (vk::Buffer* b : {&t.colorReadback, &t.maskReadback, &t.counterReadback, &t.cpuIndices, &t.partModes}) vk::destroyBuffer(dev, *b);
+}
+
+}  // namespace
+
+// Render targets and read-back buffers, kept between frames of the same size and light count.
+struct RenderTargetsCache {
+    Targets targets;
+    VkExtent2D extent{};
+    size_t lights = 0;
+    bool counting = false;
+};
+
+namespace {
+
+Targets& acquireTargets(Renderer& r, VkExtent2D extent, size_t lights, bool counting) {
+    if (!r.targets) r.targets = new RenderTargetsCache;
+    RenderTargetsCache& c = *r.targets;
+    const bool fits = c.targets.color.image && c.extent.width == extent.width && c.extent.height == extent.height &&
+                      c.lights == lights && c.counting == counting;
+    if (fits) return c.targets;
+    destroyTargets(r.ctx->dev, c.targets);
+    c.targets = Targets{};
+    c.targets = createTargets(r.ctx->dev, r.pipelines.formats, extent, lights, counting);
+    c.extent = extent, c.lights = lights, c.counting = counting;
+    return c.targets;
 }
 
 VkRenderingAttachmentInfo attachment(VkImageView view, VkImageLayout layout, VkAttachmentLoadOp load,
@@ -564,6 +598,10 @@ void destroyRenderer(Renderer& r) {
     if (r.output.indices.buffer) destroyGeneratorOutput(dev, r.output);
     if (r.timestamps) vkDestroyQueryPool(dev.device, r.timestamps, nullptr);
     if (r.shadowMap) destroyShadowMapPass(dev, r.shadowMap);
+    if (r.targets) {
+        destroyTargets(dev, r.targets->targets);
+        delete r.targets;
+    }
     destroyVolumeGenerator(dev, r.generator);
     destroyRasterPipelines(dev, r.pipelines);
     r = Renderer{};
@@ -577,7 +615,7 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
     StreamCapacity capacity = firstCapacity(r, scene.mesh, settings.method);
     bool exact = r.requestedCapacity != 0;
     const bool counting = settings.detectStencilOverflow && settings.method != ShadowMethod::ShadowMap;
-    Targets targets = createTargets(r.ctx->dev, r.pipelines.formats, extent, lights, counting);
+    Targets& targets = acquireTargets(r, extent, lights, counting);
     FrameResult out;
     const bool gpuVolumes = usesGpuVolumes(settings.method);
     try {
@@ -630,10 +668,10 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
                                           settings.width, settings.height, 1));
     } catch (...) {
         vkDeviceWaitIdle(r.ctx->dev.device);
-        destroyTargets(r.ctx->dev, targets);
+        releaseFrameBuffers(r.ctx->dev, targets);
         throw;
     }
-    destroyTargets(r.ctx->dev, targets);
+    releaseFrameBuffers(r.ctx->dev, targets);
     return out;
 }
 

@@ -91,6 +91,8 @@ struct SceneGPU {
 SceneGPU uploadScene(vk::Context& ctx, const TriangleMesh& welded, const EdgeBuffer& edges);
 void destroyScene(const vk::Device& dev, SceneGPU& scene);
 
+struct RenderTargetsCache;  // renderer.cpp: images and read-back buffers reused between frames
+
 struct Renderer {
     vk::Context* ctx = nullptr;
     RasterPipelines pipelines;
@@ -98,6 +100,7 @@ struct Renderer {
     GeneratorOutput output;          // shared by every light and mesh; grows on demand
     uint32_t requestedCapacity = 0;  // 0: sized from the mesh; else each stream exactly this at first
     ShadowMapPass* shadowMap = nullptr;  // created on first use
+    RenderTargetsCache* targets = nullptr;  // created on first frame, rebuilt when size or light count changes
     VkQueryPool timestamps = VK_NULL_HANDLE;
     uint32_t timestampCount = 0;
 };
