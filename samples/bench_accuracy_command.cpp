@@ -129,8 +129,7 @@ void addBenchAccuracyCommand(CLI::App& app, BenchAccuracyOptions& o) {
     app.add_option("--warmup", o.warmup, "untimed frames first")->check(CLI::Range(0, 100));
     app.add_option("--scene", o.scenes, "only these scenes (repeatable)");
     app.add_option("--method", o.methods, "only these methods, e.g. zfail or shadowmap-2048 (repeatable)");
-    app.add_option("--device", o.device, "Vulkan device name (substring)");
-    app.add_flag("--validate", o.validate, "Vulkan validation on");
+    addDeviceOptions(app, o.device, o.validate);
 }
 
 int runBenchAccuracy(const BenchAccuracyOptions& o) {

@@ -281,8 +281,7 @@ void addBenchStabilityCommand(CLI::App& app, BenchStabilityOptions& o) {
                    "only these methods (repeatable): auto, zfail, zfail-finite-far, zpass, cpu-zfail, vertex-normal, "
                    "shadowmap-512, shadowmap-2048");
     app.add_option("--case", o.cases, "only these cases (repeatable), e.g. 1-eye-in-volume");
-    app.add_option("--device", o.device, "Vulkan device name (substring)");
-    app.add_flag("--validate", o.validate, "Vulkan validation on");
+    addDeviceOptions(app, o.device, o.validate);
 }
 
 int runBenchStability(const BenchStabilityOptions& o) {

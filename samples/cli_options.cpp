@@ -19,7 +19,11 @@ void addViewOptions(CLI::App& app, ViewOptions& o) {
     app.add_option("--fov", o.fov, "vertical field of view in degrees");
     app.add_option("--near", o.nearDist, "near plane distance");
     app.add_option("--light", o.lights, "point:X,Y,Z (position) or dir:X,Y,Z (direction the rays travel); repeatable");
-    app.add_option("--device", o.device, "Vulkan device name (substring); default: a GPU if present, else lavapipe");
+}
+
+void addDeviceOptions(CLI::App& app, std::string& device, bool& validate) {
+    app.add_option("--device", device, "Vulkan device name (substring); default: a GPU if present, else lavapipe");
+    app.add_flag("--validate", validate, "enable Vulkan validation; any message fails the run (also SVGEN_VALIDATION=1)");
 }
 
 glm::vec3 parseVec3(const std::string& text, const std::string& flag) {

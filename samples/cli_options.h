@@ -17,7 +17,7 @@ struct ViewOptions {
     std::optional<std::string> eye, target, up;
     std::optional<float> fov, nearDist;
     std::vector<std::string> lights;  // "point:X,Y,Z" or "dir:X,Y,Z"
-    std::string device;
+    std::string device;               // registered by addDeviceOptions where a device is used
 };
 
 // A usage problem the user can fix: reported on one line, exit status 2.
@@ -26,6 +26,8 @@ struct UsageError : std::runtime_error {
 };
 
 void addViewOptions(CLI::App& app, ViewOptions& options);
+// --device and --validate, for the commands that run on a Vulkan device.
+void addDeviceOptions(CLI::App& app, std::string& device, bool& validate);
 
 glm::vec3 parseVec3(const std::string& text, const std::string& flag);
 Light parseLight(const std::string& text);

@@ -79,7 +79,7 @@ void addRenderCommand(CLI::App& app, RenderOptions& o) {
     app.add_flag("--pcf", o.pcf, "3x3 percentage-closer filtering for shadow maps");
     app.add_flag("--detect-overflow", o.detectOverflow, "count volume crossings unwrapped; report pixels past the 8-bit stencil");
     app.add_flag("--open-form", o.openForm, "every triangle casts, also in closed parts");
-    app.add_flag("--validate", o.validate, "enable Vulkan validation; any message fails the run (also SVGEN_VALIDATION=1)");
+    addDeviceOptions(app, o.view.device, o.validate);
     app.add_option("--index-capacity", o.indexCapacity, "initial volume index buffer size (testing the overflow path)")
         ->check(CLI::Range(0u, 1u << 24));
 }
