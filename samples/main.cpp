@@ -4,23 +4,24 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdlib>
+#include <functional>
 #include <iostream>
+#include <vector>
 
 #include "../compute/vk/context.h"
 #include "bench_accuracy_command.h"
 #include "bench_stability_command.h"
 #include "compare_command.h"
+#include "load_guard.h"
 #include "reference_command.h"
 #include "render_command.h"
 #include "write_scene_command.h"
 
 namespace {
 
-std::string oneLine(std::string s) {
-    for (char& c : s)
-        if (c == '\n' || c == '\r') c = ' ';
-    while (!s.empty() && s.back() == ' ') s.pop_back();
-    return s;
+int report(const std::exception& e, int status) {
+    std::cerr << "svgen: error: " << svgen::oneLine(e.what()) << "\n";
+    return status;
 }
 
 }  // namespace
@@ -31,31 +32,36 @@ int main(int argc, char** argv) {
     CLI::App app{"svgen: shadow volumes generated on the GPU"};
     app.require_subcommand(1);
     RenderOptions render;
-    CLI::App* renderCmd = app.add_subcommand("render", "render a scene with shadow volumes");
-    addRenderCommand(*renderCmd, render);
     ReferenceOptions reference;
-    CLI::App* referenceCmd = app.add_subcommand("reference", "ray-traced reference mask (Embree)");
-    addReferenceCommand(*referenceCmd, reference);
     CompareOptions compare;
-    CLI::App* compareCmd = app.add_subcommand("compare", "score a mask against a reference mask");
-    addCompareCommand(*compareCmd, compare);
     BenchAccuracyOptions benchAccuracy;
-    CLI::App* benchAccuracyCmd = app.add_subcommand("bench-accuracy", "speed-versus-accuracy benchmark and chart");
-    addBenchAccuracyCommand(*benchAccuracyCmd, benchAccuracy);
     BenchStabilityOptions benchStability;
-    CLI::App* benchStabilityCmd = app.add_subcommand("bench-stability", "failure cases x methods: table and heat map");
-    addBenchStabilityCommand(*benchStabilityCmd, benchStability);
     WriteSceneOptions writeScene;
-    CLI::App* writeSceneCmd = app.add_subcommand("write-scene", "write a built-in scene as glTF");
-    addWriteSceneCommand(*writeSceneCmd, writeScene);
-    CLI::App* devicesCmd = app.add_subcommand("devices", "list Vulkan devices");
+    std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
+    const auto add = [&](const char* name, const char* help, auto& options, auto addOptions, auto run) {
+        CLI::App* sub = app.add_subcommand(name, help);
+        addOptions(*sub, options);
+        commands.emplace_back(sub, [&options, run] { return run(options); });
+    };
+    add("render", "render a scene with shadow volumes", render, addRenderCommand, runRender);
+    add("reference", "ray-traced reference mask (Embree)", reference, addReferenceCommand, runReference);
+    add("compare", "score a mask against a reference mask", compare, addCompareCommand, runCompare);
+    add("bench-accuracy", "speed-versus-accuracy benchmark and chart", benchAccuracy, addBenchAccuracyCommand,
+        runBenchAccuracy);
+    add("bench-stability", "failure cases x methods: table and heat map", benchStability, addBenchStabilityCommand,
+        runBenchStability);
+    add("write-scene", "write a built-in scene as glTF", writeScene, addWriteSceneCommand, runWriteScene);
+    commands.emplace_back(app.add_subcommand("devices", "list Vulkan devices"), [] {
+        for (const std::string& d : svgen::vk::listDevices()) std::cout << d << "\n";
+        return 0;
+    });
 
     if (argc > 1 && argv[1][0] != '-') {
         bool known = false;
         std::string names;
-        for (const CLI::App* sub : app.get_subcommands({})) {
-            known |= sub->get_name() == argv[1];
-            names += (names.empty() ? "" : ", ") + sub->get_name();
+        for (const auto& c : commands) {
+            known |= c.first->get_name() == argv[1];
+            names += (names.empty() ? "" : ", ") + c.first->get_name();
         }
         if (!known) {
             std::cerr << "svgen: error: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
@@ -69,32 +75,19 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForAllHelp& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::cerr << "svgen: error: " << oneLine(e.what()) << "\n";
-        return 2;
+        return report(e, 2);
     }
     try {
-        if (*devicesCmd) {
-            for (const std::string& d : svgen::vk::listDevices()) std::cout << d << "\n";
-            return 0;
-        }
-        if (*renderCmd) return runRender(render);
-        if (*writeSceneCmd) return runWriteScene(writeScene);
-        if (*referenceCmd) return runReference(reference);
-        if (*compareCmd) return runCompare(compare);
-        if (*benchAccuracyCmd) return runBenchAccuracy(benchAccuracy);
-        if (*benchStabilityCmd) return runBenchStability(benchStability);
+        for (const auto& c : commands)
+            if (*c.first) return c.second();
     } catch (const UsageError& e) {
-        std::cerr << "svgen: error: " << oneLine(e.what()) << "\n";
-        return 2;
+        return report(e, 2);
     } catch (const svgen::vk::NoSuitableDevice& e) {
-        std::cerr << "svgen: error: " << oneLine(e.what()) << "\n";
-        return 2;
+        return report(e, 2);
     } catch (const std::invalid_argument& e) {
-        std::cerr << "svgen: error: " << oneLine(e.what()) << "\n";
-        return 2;
+        return report(e, 2);
     } catch (const std::exception& e) {
-        std::cerr << "svgen: error: " << oneLine(e.what()) << "\n";
-        return 3;
+        return report(e, 3);
     }
     return 0;
 }
