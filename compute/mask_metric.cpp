@@ -68,6 +68,19 @@ double percent(uint64_t part, uint64_t whole) { return whole ? 100.0 * double(pa
 double MaskComparison::interiorErrorPercent() const { return percent(interiorMismatches, interiorPixels); }
 double MaskComparison::boundaryErrorPercent() const { return percent(boundaryMismatches, boundaryPixels); }
 double MaskComparison::shadowErrorPercent() const { return percent(interiorMismatches, referenceShadowPixels); }
+double MaskComparison::totalErrorPercent() const { return percent(totalMismatches(), geometryPixels); }
+
+MaskComparison& MaskComparison::operator+=(const MaskComparison& o) {
+    interiorPixels += o.interiorPixels;
+    interiorMismatches += o.interiorMismatches;
+    boundaryPixels += o.boundaryPixels;
+    boundaryMismatches += o.boundaryMismatches;
+    excludedGrazing += o.excludedGrazing;
+    referenceShadowPixels += o.referenceShadowPixels;
+    referenceLitPixels += o.referenceLitPixels;
+    geometryPixels += o.geometryPixels;
+    return *this;
+}
 
 MaskComparison compareMasks(const Image8& method, const Image8& reference, const Image8* grazing) {
     validate(method, reference, grazing);
@@ -81,6 +94,7 @@ MaskComparison compareMasks(const Image8& method, const Image8& reference, const
             }
             c.referenceShadowPixels += reference.at(x, y) == kMaskShadow;
             c.referenceLitPixels += reference.at(x, y) == kMaskLit;
+            c.geometryPixels += reference.at(x, y) != kMaskEmpty || method.at(x, y) != kMaskEmpty;
             const bool interior = k == PixelClass::InteriorMatch || k == PixelClass::InteriorMismatch;
             (interior ? c.interiorPixels : c.boundaryPixels) += 1;
             c.interiorMismatches += k == PixelClass::InteriorMismatch;

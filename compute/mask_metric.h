@@ -18,10 +18,16 @@ struct MaskComparison {
     uint64_t excludedGrazing = 0;
     uint64_t referenceShadowPixels = 0;  // over non-excluded pixels
     uint64_t referenceLitPixels = 0;     // over non-excluded pixels
+    uint64_t geometryPixels = 0;         // non-excluded pixels where either mask is not kMaskEmpty
+
+    uint64_t totalMismatches() const { return interiorMismatches + boundaryMismatches; }
 
     double interiorErrorPercent() const;  // interiorMismatches / interiorPixels * 100 (0 if none)
     double boundaryErrorPercent() const;  // boundaryMismatches / boundaryPixels * 100 (0 if none)
     double shadowErrorPercent() const;    // interiorMismatches / referenceShadowPixels * 100 (0 if none)
+    double totalErrorPercent() const;     // totalMismatches / geometryPixels * 100 (0 if none)
+
+    MaskComparison& operator+=(const MaskComparison& other);  // pools the counts (e.g. over lights)
 };
 
 // method and reference: 1-channel masks of equal size; grazing: null or a 1-channel image of the

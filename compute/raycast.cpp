@@ -7,12 +7,19 @@
 // eye) decides facing: n.l <= 0 is shadow. Otherwise a shadow ray goes from p toward the light;
 // any hit before the light (point) or at all (directional) is shadow, else lit.
 //
-// Self-intersection epsilon: the shadow ray starts at p + eps n with
-//   eps = 1e-4 * sceneRadius + 1e-5 * |p| + 1e-6 * t,
-// a scene-relative term that clears the hit triangle's plane for any reasonable geometry, plus
-// terms that dominate the float error of p itself (absolute coordinates, and distance along the
-// primary ray). Offsetting along n (the lit side) rather than along the ray keeps contact
-// shadows (box on a floor) correct down to eps.
+// Shadow rays start on the surface, never beside it. Offsetting the origin (along n, say) moves
+// the whole ray sideways, and every shadow edge with it by offset / tan(light elevation): pixels
+// under a low light. Instead:
+//   - p is recomputed in double as the primary ray's intersection with the plane of the hit
+//     triangle's float vertices, so it lies on the surface up to double rounding; the only error
+//     left is rounding it to float for Embree, at most half an ulp per coordinate, a distance
+//     delta <= (sqrt(3)/2) ulp(max |p_i|) from the plane (the same holds for any triangle through p).
+//   - the hit triangle itself is skipped exactly, by a per-query Embree filter (a triangle's own
+//     prism never contains a point of the triangle: the counting rule agrees).
+//   - other triangles count from tnear = 4 delta / max(sin a, 0.01), a the angle between the shadow
+//     ray and the surface: a neighbour through p (a shared edge, a coplanar copy) is re-hit within
+//     delta / sin a when the float origin sits on its far side. That is ~1e-6 of |p|, far below a
+//     pixel, so contact shadows (a box on a floor, a post on the ground) stay right.
 //
 // Grazing: lit pixels with n.l < sin(grazingDegrees) are flagged, since there the rasterizer's
 // answer legitimately depends on precision (the surface nearly contains the volume's sides).
@@ -36,7 +43,6 @@ struct RaycastScene {
     RTCScene scene = nullptr;
     std::vector<glm::vec3> positions;
     std::vector<uint32_t> indices;
-    float radius = 1.0f;
     std::mutex errorMutex;
     std::string deviceError;
 
@@ -95,12 +101,6 @@ void attachTriangles(RaycastScene& s) {
     rtcReleaseGeometry(geom);
 }
 
-float sceneRadius(const TriangleMesh& mesh) {
-    if (mesh.indices.empty()) return 1.0f;
-    const Bounds b = mesh.bounds();
-    return std::max(b.radius(), 1e-6f);
-}
-
 }  // namespace
 
 RaycastScenePtr buildRaycastScene(const TriangleMesh& mesh, std::string& error) {
@@ -108,7 +108,6 @@ RaycastScenePtr buildRaycastScene(const TriangleMesh& mesh, std::string& error) 
     RaycastScenePtr s(new RaycastScene);
     s->positions = mesh.positions;
     s->indices = mesh.indices;
-    s->radius = sceneRadius(mesh);
     s->device = rtcNewDevice(nullptr);
     if (!s->device) {
         error = "raycast: rtcNewDevice failed (" + std::to_string(int(rtcGetDeviceError(nullptr))) + ")";
@@ -117,7 +116,7 @@ RaycastScenePtr buildRaycastScene(const TriangleMesh& mesh, std::string& error) 
     rtcSetDeviceErrorFunction(s->device, onEmbreeError, s.get());
     s->scene = rtcNewScene(s->device);
     if (s->scene) {
-        rtcSetSceneFlags(s->scene, RTC_SCENE_FLAG_ROBUST);
+        rtcSetSceneFlags(s->scene, RTCSceneFlags(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION));
         rtcSetSceneBuildQuality(s->scene, RTC_BUILD_QUALITY_HIGH);
         if (!s->indices.empty()) attachTriangles(*s);
         rtcCommitScene(s->scene);
@@ -159,27 +158,67 @@ Hit intersect(const RaycastScene& s, glm::vec3 origin, glm::vec3 dir, float tnea
     return h;
 }
 
-bool occluded(const RaycastScene& s, glm::vec3 origin, glm::vec3 dir, float tnear, float tfar) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
+// An intersection context that rejects one primitive: the triangle the shadow ray starts on.
+struct SkipContext {
+    RTCIntersectContext base;  // first member: Embree hands the filter a pointer to it
+    uint32_t skipPrimitive;
+};
+
+void skipOwnPrimitive(const RTCFilterFunctionNArguments* args) {
+    const auto* context = reinterpret_cast<const SkipContext*>(args->context);
+    for (unsigned k = 0; k < args->N; ++k)
+        if (args->valid[k] != 0 && RTCHitN_primID(args->hit, args->N, k) == context->skipPrimitive)
+            args->valid[k] = 0;
+}
+
+constexpr uint32_t kSkipNone = RTC_INVALID_GEOMETRY_ID;
+
+bool occluded(const RaycastScene& s, glm::vec3 origin, glm::vec3 dir, float tnear, float tfar,
+              uint32_t skipPrimitive = kSkipNone) {
+    SkipContext context;
+    rtcInitIntersectContext(&context.base);
+    context.skipPrimitive = skipPrimitive;
+    if (skipPrimitive != kSkipNone) context.base.filter = skipOwnPrimitive;
     RTCRay ray{};
     ray.org_x = origin.x; ray.org_y = origin.y; ray.org_z = origin.z;
     ray.dir_x = dir.x; ray.dir_y = dir.y; ray.dir_z = dir.z;
     ray.tnear = tnear;
     ray.tfar = tfar;
     ray.mask = 0xFFFFFFFFu;
-    rtcOccluded1(s.scene, &context, &ray);
+    rtcOccluded1(s.scene, &context.base, &ray);
     return ray.tfar == -std::numeric_limits<float>::infinity();
 }
 
+glm::dvec3 triangleVertex(const RaycastScene& s, uint32_t primitive, int k) {
+    return glm::dvec3(s.positions[s.indices[3 * size_t(primitive) + size_t(k)]]);
+}
+
 glm::dvec3 triangleNormal(const RaycastScene& s, const Hit& hit) {
-    const glm::dvec3 a(s.positions[s.indices[3 * size_t(hit.primitive)]]);
-    const glm::dvec3 b(s.positions[s.indices[3 * size_t(hit.primitive) + 1]]);
-    const glm::dvec3 c(s.positions[s.indices[3 * size_t(hit.primitive) + 2]]);
-    glm::dvec3 n = glm::cross(b - a, c - a);
+    const glm::dvec3 a = triangleVertex(s, hit.primitive, 0);
+    glm::dvec3 n = glm::cross(triangleVertex(s, hit.primitive, 1) - a, triangleVertex(s, hit.primitive, 2) - a);
     if (glm::dot(n, n) == 0.0) n = glm::dvec3(hit.embreeNormal);
     const double len = glm::length(n);
     return len > 0.0 ? n / len : glm::dvec3(0.0);
+}
+
+// The primary ray's hit recomputed on the plane of the hit triangle (n: its unit normal), in
+// double; Embree's float t where the ray runs (nearly) inside the plane.
+glm::dvec3 hitOnPlane(const RaycastScene& s, glm::vec3 eye, glm::vec3 dir, const Hit& hit, glm::dvec3 n) {
+    const glm::dvec3 o(eye), d(dir);
+    const double denom = glm::dot(d, n);
+    const double t = glm::dot(triangleVertex(s, hit.primitive, 0) - o, n) / denom;
+    const bool usable = std::isfinite(t) && std::abs(denom) > 1e-9 * glm::length(d) &&
+                        std::abs(t - double(hit.t)) <= 1e-3 * double(hit.t) + 1e-6;
+    return o + (usable ? t : double(hit.t)) * d;
+}
+
+// Half an ulp per coordinate of the float origin, as a distance: how far the rounded origin can
+// sit from any plane through p.
+double originRounding(glm::vec3 origin) {
+    const float m = std::max({std::abs(origin.x), std::abs(origin.y), std::abs(origin.z),
+                              std::numeric_limits<float>::min()});
+    const double ulp = double(std::nextafter(m, std::numeric_limits<float>::infinity())) - double(m);
+    return 0.8660254037844386 * ulp;
 }
 
 struct PixelResult {
@@ -193,24 +232,27 @@ struct ShadeParams {
 };
 
 PixelResult shadeHit(const RaycastScene& s, const ShadeParams& sp, glm::vec3 eye, glm::vec3 dir, const Hit& hit) {
-    const glm::dvec3 p = glm::dvec3(eye) + double(hit.t) * glm::dvec3(dir);
     glm::dvec3 n = triangleNormal(s, hit);
+    const glm::dvec3 p = hitOnPlane(s, eye, dir, hit, n);
     if (glm::dot(n, glm::dvec3(dir)) > 0.0) n = -n;
     const bool isPoint = sp.light.w != 0.0f;
     const glm::dvec3 toLight = isPoint ? glm::dvec3(sp.light) / double(sp.light.w) - p : glm::dvec3(sp.light);
     const double cosLight = glm::dot(n, toLight);
     if (!(cosLight > 0.0)) return {kMaskShadow, false};
-
-    const double eps = 1e-4 * s.radius + 1e-5 * glm::length(p) + 1e-6 * hit.t;
-    const glm::dvec3 origin = p + eps * n;
-    glm::dvec3 ray = isPoint ? glm::dvec3(sp.light) / double(sp.light.w) - origin : toLight;
-    const double dist = glm::length(ray);
+    const double dist = glm::length(toLight);
     if (!(dist > 0.0)) return {kMaskLit, false};
-    ray /= dist;
-    const float tfar = isPoint ? float(std::max(dist - eps, 0.0)) : std::numeric_limits<float>::infinity();
-    if (occluded(s, glm::vec3(origin), glm::vec3(ray), 0.0f, tfar)) return {kMaskShadow, false};
-    const bool grazing = cosLight / glm::length(toLight) < sp.sinGrazing;
-    return {kMaskLit, grazing};
+    const double sinElevation = cosLight / dist;
+
+    const glm::vec3 origin(p);
+    const double delta = originRounding(origin);
+    const float tnear = float(4.0 * delta / std::max(sinElevation, 0.01));
+    const glm::dvec3 ray = isPoint ? glm::dvec3(sp.light) / double(sp.light.w) - glm::dvec3(origin) : toLight;
+    const double rayLength = glm::length(ray);
+    if (!(rayLength > 0.0)) return {kMaskLit, false};
+    const float tfar = isPoint ? float(rayLength * (1.0 - 1e-6)) : std::numeric_limits<float>::infinity();
+    if (tfar > tnear && occluded(s, origin, glm::vec3(ray / rayLength), tnear, tfar, hit.primitive))
+        return {kMaskShadow, false};
+    return {kMaskLit, sinElevation < sp.sinGrazing};
 }
 
 struct RowJob {

@@ -77,45 +77,62 @@ void writeCsv(const std::string& path, const std::vector<Row>& rows) {
     std::ofstream f(path);
     f << "scene,method,triangles,frame_ms_median,frame_ms_min,generate_ms,stencil_ms,shade_ms,interior_error_pct,"
          "interior_mismatches,interior_pixels,boundary_error_pct,boundary_mismatches,boundary_pixels,shadow_error_pct,"
-         "excluded_grazing\n";
+         "excluded_grazing,total_error_pct,total_mismatches,geometry_pixels\n";
     f << std::setprecision(6);
     for (const Row& r : rows)
         f << r.scene << "," << r.config << "," << r.triangles << "," << r.medianMs << "," << r.minMs << "," << r.generateMs
           << "," << r.stencilMs << "," << r.shadeMs << "," << r.cmp.interiorErrorPercent() << "," << r.cmp.interiorMismatches
           << "," << r.cmp.interiorPixels << "," << r.cmp.boundaryErrorPercent() << "," << r.cmp.boundaryMismatches << ","
-          << r.cmp.boundaryPixels << "," << r.cmp.shadowErrorPercent() << "," << r.cmp.excludedGrazing << "\n";
+          << r.cmp.boundaryPixels << "," << r.cmp.shadowErrorPercent() << "," << r.cmp.excludedGrazing << ","
+          << r.cmp.totalErrorPercent() << "," << r.cmp.totalMismatches() << "," << r.cmp.geometryPixels << "\n";
     if (!f) throw UsageError("cannot write '" + path + "'");
 }
 
-// A gnuplot script with the data inline: colour per method/setting, marker per scene.
+// A gnuplot script with the data inline, two panels sharing the x axis: interior error (the left)
+// and total error over all geometry pixels, shadow edges included (the right). Colour per
+// method/setting, marker per scene.
 std::string chartScript(const std::vector<Row>& rows, const std::vector<std::string>& scenes,
                         const std::vector<std::string>& configs, const std::string& png, const std::string& device,
                         int width, int height) {
     static const char* colors[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02", "#a6761d", "#666666", "#1f78b4", "#b2df8a"};
     static const int markers[] = {7, 5, 9, 11, 13, 15, 1, 2, 3, 4, 6, 8};
     std::ostringstream s;
-    s << "set terminal pngcairo size 1400,900 font ',11'\nset output " << gnuplotString(png) << "\n";
-    s << "set title " << gnuplotString("svgen speed vs accuracy (" + device + ", " + std::to_string(width) + "x" + std::to_string(height) + ")") << "\n";
-    s << "set logscale x\nset logscale y\nset xlabel 'frame time on this device, ms (log)'\n";
-    s << "set ylabel 'interior error, % of interior pixels (log; 0 plotted at 0.001)'\nset grid\n";
-    s << "set key outside right top\nset yrange [0.0005:*]\n";
+    s << "set terminal pngcairo size 1800,820 font ',11'\nset output " << gnuplotString(png) << "\n";
     for (size_t c = 0; c < configs.size(); ++c) {
         s << "$c" << c << " << EOD\n";
         for (const Row& r : rows)
             if (r.config == configs[c]) {
                 const size_t si = size_t(std::find(scenes.begin(), scenes.end(), r.scene) - scenes.begin());
                 s << std::max(r.medianMs, 1e-3) << " " << std::max(r.cmp.interiorErrorPercent(), 1e-3) << " "
-                  << markers[si % 12] << "\n";
+                  << std::max(r.cmp.totalErrorPercent(), 1e-3) << " " << markers[si % 12] << "\n";
             }
         s << "EOD\n";
     }
-    s << "plot ";
-    for (size_t c = 0; c < configs.size(); ++c)
-        s << "$c" << c << " using 1:2:3 with points pt variable ps 1.8 lc rgb '" << colors[c % 10] << "' notitle, "
-          << "NaN with points pt 5 ps 1.8 lc rgb '" << colors[c % 10] << "' title '" << configs[c] << "', ";
-    for (size_t i = 0; i < scenes.size(); ++i)
-        s << "NaN with points pt " << markers[i % 12] << " ps 1.8 lc rgb 'black' title '" << scenes[i] << "'"
-          << (i + 1 < scenes.size() ? ", " : "\n");
+    s << "set multiplot layout 1,2 title "
+      << gnuplotString("svgen speed vs accuracy (" + device + ", " + std::to_string(width) + "x" + std::to_string(height) + ")")
+      << "\n";
+    s << "set logscale x\nset logscale y\nset xlabel 'frame time on this device, ms (log)'\nset grid\n";
+    s << "set yrange [0.0005:*]\nset rmargin 2\n";
+    const auto panel = [&](int column, const char* title, const char* ylabel, bool key) {
+        s << "set title '" << title << "'\nset ylabel '" << ylabel << "'\n";
+        s << (key ? "set key outside right top\n" : "unset key\n");
+        s << "plot ";
+        for (size_t c = 0; c < configs.size(); ++c) {
+            s << "$c" << c << " using 1:" << column << ":4 with points pt variable ps 1.8 lc rgb '" << colors[c % 10]
+              << "' notitle, ";
+            if (key) s << "NaN with points pt 5 ps 1.8 lc rgb '" << colors[c % 10] << "' title '" << configs[c] << "', ";
+        }
+        if (!key) {
+            s << "NaN notitle\n";
+            return;
+        }
+        for (size_t i = 0; i < scenes.size(); ++i)
+            s << "NaN with points pt " << markers[i % 12] << " ps 1.8 lc rgb 'black' title '" << scenes[i] << "'"
+              << (i + 1 < scenes.size() ? ", " : "\n");
+    };
+    panel(2, "interior (3x3 away from shadow edges)", "interior error, % of interior pixels (log; 0 at 0.001)", false);
+    panel(3, "total (every geometry pixel, edges included)", "total error, % of geometry pixels (log; 0 at 0.001)", true);
+    s << "unset multiplot\n";
     return s.str();
 }
 
@@ -189,17 +206,13 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             r.medianMs = median(ms);
             r.minMs = *std::min_element(ms.begin(), ms.end());
             r.generateMs = median(gen), r.stencilMs = median(stencil), r.shadeMs = median(shade);
-            for (size_t l = 0; l < refs.size(); ++l) {
-                const MaskComparison m = compareMasks(frame.masks[l], refs[l].mask, &refs[l].grazing);
-                r.cmp.interiorPixels += m.interiorPixels, r.cmp.interiorMismatches += m.interiorMismatches;
-                r.cmp.boundaryPixels += m.boundaryPixels, r.cmp.boundaryMismatches += m.boundaryMismatches;
-                r.cmp.excludedGrazing += m.excludedGrazing, r.cmp.referenceShadowPixels += m.referenceShadowPixels;
-                r.cmp.referenceLitPixels += m.referenceLitPixels;
-            }
+            for (size_t l = 0; l < refs.size(); ++l)
+                r.cmp += compareMasks(frame.masks[l], refs[l].mask, &refs[l].grazing);
             std::cout << std::left << std::setw(18) << scene.name << std::setw(20) << c.label << std::right << std::fixed
                       << std::setprecision(2) << std::setw(10) << r.medianMs << " ms  interior error " << std::setprecision(4)
                       << r.cmp.interiorErrorPercent() << " %  boundary " << std::setprecision(2)
-                      << r.cmp.boundaryErrorPercent() << " %\n";
+                      << r.cmp.boundaryErrorPercent() << " %  total " << std::setprecision(4)
+                      << r.cmp.totalErrorPercent() << " %\n";
             rows.push_back(r);
         }
         destroyScene(gpu.context().dev, sceneGpu);

@@ -42,7 +42,8 @@ int runCompare(const CompareOptions& o) {
                      {"interior_error_percent", c.interiorErrorPercent()}, {"boundary_pixels", c.boundaryPixels},
                      {"boundary_mismatches", c.boundaryMismatches}, {"boundary_error_percent", c.boundaryErrorPercent()},
                      {"excluded_grazing", c.excludedGrazing},       {"reference_shadow_pixels", c.referenceShadowPixels},
-                     {"shadow_error_percent", c.shadowErrorPercent()}};
+                     {"shadow_error_percent", c.shadowErrorPercent()}, {"geometry_pixels", c.geometryPixels},
+                     {"total_mismatches", c.totalMismatches()},     {"total_error_percent", c.totalErrorPercent()}};
     std::string error;
     if (!o.diff.empty() && !writePng(o.diff, diffImage(mask, ref, o.grazing.empty() ? nullptr : &grazing), error))
         throw UsageError(error);

@@ -367,6 +367,113 @@ TEST(Raycast, InvalidMeshesAreRejectedAndEmptyMeshIsEmpty) {
     EXPECT_THROW(raycastMask(*empty, Camera{}, 0, 16, Light{}), std::invalid_argument);
 }
 
+// ---- shadow edges sit where the geometry puts them -------------------------------------------
+
+// The analytic class of the ray through (i + 0.5 + dx, j + 0.5 + dy), in double.
+uint8_t analyticSample(const BoxScene& b, const Camera& cam, const CameraBasis& basis, int w, int h, double px,
+                       double py, const Light& light) {
+    const double sx = (2.0 * px / w - 1.0) * basis.tanHalfX, sy = (1.0 - 2.0 * py / h) * basis.tanHalfY;
+    const glm::dvec3 d =
+        glm::dvec3(basis.forward) + sx * glm::dvec3(basis.right) + sy * glm::dvec3(basis.up);
+    return analyticPixel(b, cam, glm::normalize(d), light);
+}
+
+struct EdgeCheck {
+    uint64_t clearPixels = 0;     // analytic class constant within 0.1 pixel of the centre
+    uint64_t clearMismatches = 0; // of those, reference pixels that disagree
+    uint64_t edgePixels = 0;      // pixels with a shadow edge within 0.1 pixel of the centre
+};
+
+// The reference must agree with the analytic answer at every pixel whose centre lies more than 0.1
+// pixel from an analytic edge: a shadow edge displaced by 0.1 pixel or more shows as a mismatch.
+EdgeCheck checkEdges(const ReferenceMask& ref, const BoxScene& b, const Camera& cam, int w, int h, const Light& light) {
+    const CameraBasis basis = cameraBasis(cam, w, h);
+    EdgeCheck e;
+    for (int j = 0; j < h; ++j) {
+        for (int i = 0; i < w; ++i) {
+            const double cx = i + 0.5, cy = j + 0.5;
+            const uint8_t v = analyticSample(b, cam, basis, w, h, cx, cy, light);
+            bool clear = true;
+            for (const auto& o : {glm::dvec2(0.1, 0), glm::dvec2(-0.1, 0), glm::dvec2(0, 0.1), glm::dvec2(0, -0.1)})
+                clear &= analyticSample(b, cam, basis, w, h, cx + o.x, cy + o.y, light) == v;
+            if (!clear) {
+                ++e.edgePixels;
+                continue;
+            }
+            ++e.clearPixels;
+            e.clearMismatches += ref.mask.at(i, j) != v;
+        }
+    }
+    return e;
+}
+
+// The camera straight above the point where the ray from the light through `at` meets the ground,
+// turned by about 3 degrees so that straight edges cross the pixel rows at every sub-pixel offset.
+Camera aboveShadowOf(glm::dvec3 at, const Light& light, double height, float fov) {
+    const glm::dvec3 dir = light.position.w != 0.0f ? at - glm::dvec3(light.position) : glm::dvec3(light.position);
+    const glm::dvec3 g = at + (-at.y / dir.y) * dir;
+    Camera cam = topDownCamera(glm::vec3(float(g.x), float(height), float(g.z)), fov);
+    cam.up = glm::normalize(glm::vec3(0.05f, 0.0f, -1.0f));
+    return cam;
+}
+
+Light sunFromMinusZ(double elevationDegrees) {
+    const double e = glm::radians(elevationDegrees);
+    return Light::directional(glm::vec3(0.0f, float(-std::sin(e)), float(std::cos(e))));
+}
+
+struct EdgeCase {
+    const char* name;
+    Light light;
+};
+
+class RaycastEdges : public ::testing::TestWithParam<EdgeCase> {};
+
+// A long horizontal bar over a plane: its shadow's two long edges are straight lines across the
+// image. A normal-offset origin (the old reference) moved them by offset / tan(elevation): about
+// 4 pixels here at 5 degrees.
+TEST_P(RaycastEdges, BarShadowEdgesSitOnTheAnalyticProjection) {
+    const BoxScene bar{{-3.0, 1.0, -0.05}, {3.0, 1.1, 0.05}, 40.0};
+    TriangleMesh mesh = boxMesh(glm::vec3(bar.lo), glm::vec3(bar.hi));
+    mesh.append(groundQuad(0.0f, float(bar.groundHalf)));
+    const RaycastScenePtr scene = build(mesh);
+    ASSERT_TRUE(scene);
+    const Light light = GetParam().light;
+    const int w = 480, h = 360;
+    const Camera cam = aboveShadowOf({0.0, 1.05, 0.0}, light, 6.0, 20.0f);
+    const ReferenceMask ref = raycastMask(*scene, cam, w, h, light);
+    saveMask(ref.mask, std::string("bar_") + GetParam().name + ".png");
+    const EdgeCheck e = checkEdges(ref, bar, cam, w, h, light);
+    EXPECT_EQ(e.clearMismatches, 0u) << "of " << e.clearPixels << " pixels more than 0.1 px from an edge";
+    EXPECT_GE(e.edgePixels, uint64_t(w / 3)) << "both long shadow edges must cross the view";
+    EXPECT_GT(ref.shadowPixels, uint64_t(4 * w));
+    EXPECT_GT(ref.litPixels, uint64_t(4 * w));
+}
+
+// Contact shadows: a thin post standing on the ground and a box on a floor, under a low sun,
+// seen from above the foot of the post, where the shadow starts at the contact line.
+TEST_P(RaycastEdges, ContactShadowsOfAPostAndABoxStayRight) {
+    for (const BoxScene& b : {BoxScene{{-0.05, 0.0, -0.05}, {0.05, 2.0, 0.05}, 40.0},
+                              BoxScene{{-0.5, 0.0, -0.5}, {0.5, 1.0, 0.5}, 40.0}}) {
+        SCOPED_TRACE(b.hi.y);
+        const RaycastScenePtr scene = build(boxOnGround(b));
+        ASSERT_TRUE(scene);
+        const Light light = GetParam().light;
+        if (light.position.w != 0.0f) continue;  // the point light sits below the post's top
+        Camera cam = topDownCamera({0.0f, float(b.hi.y) + 1.5f, 0.3f}, 40.0f);
+        const ReferenceMask ref = raycastMask(*scene, cam, 320, 240, light);
+        const EdgeCheck e = checkEdges(ref, b, cam, 320, 240, light);
+        EXPECT_EQ(e.clearMismatches, 0u) << "of " << e.clearPixels;
+        EXPECT_GT(ref.shadowPixels, 0u);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(LowLights, RaycastEdges,
+                         ::testing::Values(EdgeCase{"sun5", sunFromMinusZ(5.0)}, EdgeCase{"sun15", sunFromMinusZ(15.0)},
+                                           EdgeCase{"sun45", sunFromMinusZ(45.0)},
+                                           EdgeCase{"lowpoint", Light::point({0.5f, 2.5f, -8.0f})}),
+                         [](const ::testing::TestParamInfo<EdgeCase>& info) { return std::string(info.param.name); });
+
 TEST(Raycast, TimingSmokeMillionTriangles) {
     TriangleMesh mesh = sphereMesh({0.0f, 1.2f, 0.0f}, 1.0f, 1000, 500);
     mesh.append(groundQuad(0.0f, 20.0f));
