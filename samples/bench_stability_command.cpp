@@ -27,6 +27,9 @@ namespace svgen::cli {
 namespace {
 
 constexpr double kThresholdPercent = 0.1;
+// Group 10 (judged on total error, edges included): a tenth of the interior threshold, a shadow
+// edge displaced by one pixel along a few rails already costs more.
+constexpr double kTotalThresholdPercent = 0.01;
 
 struct Cell {
     bool ran = false;
@@ -42,12 +45,18 @@ struct Table {
 
 bool overflowDetected(const bench::CaseScore& s) { return s.overflowPixels > 0; }
 
+// The error a case is judged on: interior, or total (edges included) for group 10.
+double judgedPercent(const bench::StabilityCase& c, const bench::CaseScore& s) {
+    return c.judgeTotalError ? s.totalErrorPercent : s.interiorErrorPercent;
+}
+
 // The pass rule: interior error within the threshold; beyond the stencil limit a detected
 // overflow also counts as handled; along a light path no flicker beyond the reference's.
 bool passes(const bench::StabilityCase& c, const Cell& cell) {
     if (!cell.ran || !cell.error.empty()) return false;
     const bench::CaseScore& s = cell.score;
     const bool accurate = s.interiorErrorPercent <= kThresholdPercent;
+    if (c.judgeTotalError) return accurate && s.totalErrorPercent <= kTotalThresholdPercent;
     if (!c.lightPath.empty()) return accurate && s.flicker <= s.referenceFlicker;
     if (c.beyondStencilLimit) return accurate || overflowDetected(s);
     return accurate;
@@ -63,7 +72,7 @@ std::string markdownCell(const bench::StabilityCase& c, const Cell& cell) {
     if (!cell.ran) return "–";
     if (!cell.error.empty()) return "error";
     const bench::CaseScore& s = cell.score;
-    std::string text = percent(s.interiorErrorPercent);
+    std::string text = c.judgeTotalError ? "total " + percent(s.totalErrorPercent) : percent(s.interiorErrorPercent);
     if (!c.lightPath.empty()) text = std::to_string(s.flicker) + " flicker, " + text;
     if (c.beyondStencilLimit && s.overflowPixels >= 0) text += overflowDetected(s) ? " (overflow detected)" : " (not detected)";
     return text + (passes(c, cell) ? " ✓" : " ✗");
@@ -73,6 +82,11 @@ std::string markdownCell(const bench::StabilityCase& c, const Cell& cell) {
 std::string failureReason(const bench::StabilityMethod& m, const bench::StabilityCase& c) {
     const bool shadowMap = m.method == ShadowMethod::ShadowMap;
     if (!c.lightPath.empty()) return "shadow edges flicker as the light moves (pixels flip where the reference is steady)";
+    if (c.number == 10) {
+        if (shadowMap) return "texels and depth bias displace the long edges of thin shadows under a low light";
+        if (m.method == ShadowMethod::VertexNormal) return "extrusion by smoothed normals moves silhouettes, so thin shadows shift or vanish";
+        return "shadow edges of thin casters displaced under a low light";
+    }
     if (shadowMap) {
         switch (c.number) {
             case 5: return "texels stretch over receivers at grazing incidence / around an enclosed light: aliasing and bias leaks";
@@ -103,7 +117,7 @@ void writeCsv(const std::string& path, const Table& t) {
     std::ofstream f(path);
     f << "case,number,analytic,method,width,height,frames,interior_error_pct,boundary_error_pct,interior_mismatches,"
          "interior_pixels,reference_shadow_pixels,beyond_stencil_limit,overflow_pixels,flicker,reference_flicker,"
-         "zfail_parts,zpass_parts,pass,error\n";
+         "zfail_parts,zpass_parts,pass,error,total_error_pct,total_mismatches,geometry_pixels\n";
     f << std::setprecision(6);
     for (size_t ci = 0; ci < t.cases.size(); ++ci) {
         const bench::StabilityCase& c = t.cases[ci];
@@ -116,7 +130,8 @@ void writeCsv(const std::string& path, const Table& t) {
               << c.height << "," << frames << "," << s.interiorErrorPercent << "," << s.boundaryErrorPercent << ","
               << s.interiorMismatches << "," << s.interiorPixels << "," << s.referenceShadowPixels << ","
               << c.beyondStencilLimit << "," << s.overflowPixels << "," << s.flicker << "," << s.referenceFlicker << ","
-              << s.zfailParts << "," << s.zpassParts << "," << passes(c, cell) << ",\"" << cell.error << "\"\n";
+              << s.zfailParts << "," << s.zpassParts << "," << passes(c, cell) << ",\"" << cell.error << "\","
+              << s.totalErrorPercent << "," << s.totalMismatches << "," << s.geometryPixels << "\n";
         }
     }
     if (!f) throw UsageError("cannot write '" + path + "'");
@@ -162,7 +177,8 @@ void writeMarkdown(const std::string& path, const Table& t, const std::string& d
     f << "Device: " << device << ". Interior error: worst light's share of interior pixels whose mask differs from the "
          "Embree reference (boundary band and grazing pixels excluded). ✓: within " << kThresholdPercent
       << "% (case 6 beyond the stencil limit: or the overflow detected; case 9: also no flicker beyond the reference's, "
-         "whose own A-B-A flips are listed in stability.csv). – : not run.\n\n";
+         "whose own A-B-A flips are listed in stability.csv; group 10: total error, every geometry pixel with shadow "
+         "edges included, within " << kTotalThresholdPercent << "%). – : not run.\n\n";
     f << "| case |";
     for (const bench::StabilityMethod& m : t.methods) f << " " << m.label << " |";
     f << "\n|---|";
@@ -182,13 +198,14 @@ void writeMarkdown(const std::string& path, const Table& t, const std::string& d
 }
 
 
-// Heat map of log10(interior error %), 0 drawn at 1e-3; rows cases (top first), columns methods.
+// Heat map of log10(judged error %: interior, total for group 10, labelled "T"), 0 drawn at 1e-3;
+// rows cases (top first), columns methods.
 std::string heatMapScript(const Table& t, const std::string& png, const std::string& device) {
     const size_t nc = t.cases.size(), nm = t.methods.size();
     std::ostringstream s;
     s << "set terminal pngcairo size " << 260 + 130 * nm << "," << 160 + 34 * nc << " font ',10'\nset output " << gnuplotString(png)
       << "\n";
-    s << "set title " << gnuplotString("svgen stability: log10 interior error % (" + device + ")") << "\n";
+    s << "set title " << gnuplotString("svgen stability: log10 interior error %, T: total error (" + device + ")") << "\n";
     s << "set xrange [-0.5:" << nm - 0.5 << "]\nset yrange [" << nc - 0.5 << ":-0.5]\nset cbrange [-3:2]\n";
     s << "set palette defined (-3 '#1a9850', -1 '#d9ef8b', 0 '#fee08b', 1 '#f46d43', 2 '#a50026')\n";
     s << "set cblabel 'log10(error %); 0 shown as -3'\nset xtics rotate by 30 right\nset tics scale 0\n";
@@ -202,9 +219,10 @@ std::string heatMapScript(const Table& t, const std::string& png, const std::str
         for (size_t mi = 0; mi < nm; ++mi) {
             const Cell& cell = t.cells[ci][mi];
             const bool value = cell.ran && cell.error.empty();
-            s << (mi ? " " : "") << (value ? std::log10(std::max(cell.score.interiorErrorPercent, 1e-3)) : NAN);
+            const double judged = judgedPercent(t.cases[ci], cell.score);
+            s << (mi ? " " : "") << (value ? std::log10(std::max(judged, 1e-3)) : NAN);
             if (value)
-                labels << mi << " " << ci << " \"" << percent(cell.score.interiorErrorPercent)
+                labels << mi << " " << ci << " \"" << (t.cases[ci].judgeTotalError ? "T " : "") << percent(judged)
                        << (passes(t.cases[ci], cell) ? "" : " x") << "\"\n";
         }
         s << "\n";
@@ -222,7 +240,7 @@ void printCell(const bench::StabilityCase& c, const bench::StabilityMethod& m, c
     }
     const bench::CaseScore& s = cell.score;
     std::cout << "interior " << std::setw(8) << percent(s.interiorErrorPercent) << "  boundary " << std::setw(8)
-              << percent(s.boundaryErrorPercent);
+              << percent(s.boundaryErrorPercent) << "  total " << std::setw(8) << percent(s.totalErrorPercent);
     if (s.overflowPixels >= 0) std::cout << "  overflow px " << s.overflowPixels;
     if (s.flicker >= 0) std::cout << "  flicker " << s.flicker << " (reference " << s.referenceFlicker << ")";
     std::cout << (passes(c, cell) ? "  pass" : "  FAIL") << "\n";

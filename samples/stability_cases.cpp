@@ -372,6 +372,39 @@ StabilityCase orbitCase(bool quick) {
     return c;
 }
 
+// ---- 10: low lights over fine casters ----------------------------------------------------------
+
+// Thin rails and slats under lights 5-20 degrees up: every shadow edge is long and the shadows are
+// a few pixels wide, so any method that displaces edges (shadow-map texels and bias, smoothed
+// normals, a ray caster that offsets its shadow-ray origins) loses a large share of them. These
+// cases are judged on total error, shadow edges included.
+StabilityCase lowLightCase(bool quick, int variant) {
+    static const char* ids[] = {"10-rails-sun-5", "10-rails-sun-20", "10-slats-point-12"};
+    static const char* titles[] = {"lattice fence under a sun 5 degrees up", "lattice fence under a sun 20 degrees up",
+                                   "slatted bench under a point light 12 degrees up"};
+    StabilityCase c = base(10, ids[variant], titles[variant],
+                           "long thin shadows under a low light: displaced edges cost a large share of every shadow",
+                           quick, true);
+    c.judgeTotalError = true;
+    if (quick) c.width = 320, c.height = 240;  // at 160x120 one tie pixel alone is 0.005% of the total
+    c.mesh = ground(25.0f);
+    if (variant < 2) {
+        c.mesh.append(proc::fence({-3.0f, 0.0f, -0.05f}, 6.0f, 1.2f, 7, 3, 0.06f, glm::vec3(0.55f, 0.35f, 0.2f)));
+        c.lights = {variant == 0 ? grazingSun(5.0f, -80.0f) : grazingSun(20.0f, -70.0f)};
+        c.camera = look({1.0f, 4.0f, 9.0f}, {0.0f, 0.0f, 3.0f});
+    } else {
+        const glm::vec3 wood(0.6f, 0.45f, 0.3f);
+        for (int k = 0; k < 6; ++k) {
+            const float z = -0.6f + 0.22f * float(k);
+            c.mesh.append(proc::box({-1.5f, 0.6f, z}, {1.5f, 0.64f, z + 0.12f}, wood));
+        }
+        for (float x : {-1.3f, 1.2f}) c.mesh.append(proc::box({x, 0.0f, -0.6f}, {x + 0.1f, 0.6f, 0.6f}, wood));
+        c.lights = {Light::point({0.5f, 1.4f, -4.0f})};
+        c.camera = look({0.5f, 3.5f, 5.0f}, {0.0f, 0.0f, 1.2f});
+    }
+    return c;
+}
+
 struct Builder {
     std::string id;
     std::string model;  // a model file it needs, or empty
@@ -404,6 +437,9 @@ std::vector<Builder> builders() {
         {"8-coarse-sphere", "", [](bool q) { return coarseCase(q, false); }},
         {"8-coarse-torus", "", [](bool q) { return coarseCase(q, true); }},
         {"9-light-orbit", "", orbitCase},
+        {"10-rails-sun-5", "", [](bool q) { return lowLightCase(q, 0); }},
+        {"10-rails-sun-20", "", [](bool q) { return lowLightCase(q, 1); }},
+        {"10-slats-point-12", "", [](bool q) { return lowLightCase(q, 2); }},
     };
 }
 
@@ -491,6 +527,9 @@ namespace {
 void addComparison(CaseScore& s, const MaskComparison& m) {
     s.interiorErrorPercent = std::max(s.interiorErrorPercent, m.interiorErrorPercent());
     s.boundaryErrorPercent = std::max(s.boundaryErrorPercent, m.boundaryErrorPercent());
+    s.totalErrorPercent = std::max(s.totalErrorPercent, m.totalErrorPercent());
+    s.totalMismatches += m.totalMismatches();
+    s.geometryPixels += m.geometryPixels;
     s.interiorMismatches += m.interiorMismatches;
     s.interiorPixels += m.interiorPixels;
     s.referenceShadowPixels += m.referenceShadowPixels;

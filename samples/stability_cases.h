@@ -15,7 +15,7 @@
 namespace svgen::bench {
 
 struct StabilityCase {
-    int number = 0;      // the failure case of the issue, 1..9
+    int number = 0;      // the failure group, 1..10
     std::string id;      // e.g. "1-eye-in-volume"; variants share the number prefix
     std::string title;   // one line for tables
     std::string why;     // what breaks, and for which method
@@ -35,6 +35,9 @@ struct StabilityCase {
     // answer is translation invariant, and the reference's own epsilon grows with |p|).
     glm::vec3 offset{0.0f};
     std::vector<Light> lightPath;  // case 9: one frame per light, in order (lights is then unused)
+    // Group 10: judged on total error (shadow edges included), since what breaks there is where
+    // the edges sit, not the shadows' interiors.
+    bool judgeTotalError = false;
 };
 
 // Every case id, in table order, without building any mesh.
@@ -69,6 +72,9 @@ CaseReference stabilityReference(const StabilityCase& c);
 struct CaseScore {
     double interiorErrorPercent = 0.0;  // worst over the case's lights / path steps
     double boundaryErrorPercent = 0.0;  // worst likewise
+    double totalErrorPercent = 0.0;     // worst likewise: every geometry pixel, edges included
+    uint64_t totalMismatches = 0;       // summed over lights / steps
+    uint64_t geometryPixels = 0;
     uint64_t interiorMismatches = 0;    // summed over lights / steps
     uint64_t interiorPixels = 0;
     uint64_t referenceShadowPixels = 0;

@@ -43,6 +43,24 @@ TEST_F(Accuracy, AnalyticScenesHaveNoInteriorMismatches) {
     }
 }
 
+// The lattice fence seen from the front under low lights behind it, at 1280x720: its rails cast
+// long thin shadows toward the eye, where a biased reference displaced the edges by 1-3 pixels
+// (939 + 10,613 pixels off under the point light). Reference and volumes must now agree in all
+// but 0.01% of the geometry pixels, shadow edges included, and nothing is excluded as grazing here.
+TEST_F(Accuracy, FenceUnderLowLightsAgreesWithTheReferenceEdgesIncluded) {
+    const TriangleMesh mesh = procedural::sampleScene("fence");
+    Camera cam;
+    cam.eye = {0.0f, 2.5f, 9.0f};
+    cam.target = {0.0f, 0.3f, 1.0f};
+    for (const Light& light : {Light::point({-3.0f, 3.0f, -10.0f}), Light::directional({0.3f, -0.35f, 1.0f})}) {
+        SCOPED_TRACE(light.position.w == 0.0f ? "sun 18.6 degrees up" : "low point light");
+        const MaskComparison c = score(mesh, settingsFor(cam, {light}, 1280, 720));
+        EXPECT_LE(c.totalErrorPercent(), 0.01) << c.totalMismatches() << " of " << c.geometryPixels;
+        EXPECT_EQ(c.interiorMismatches, 0u);
+        EXPECT_GT(c.referenceShadowPixels, 50000u);
+    }
+}
+
 TEST_F(Accuracy, EveryBenchmarkSceneWithinATenthOfAPercent) {
     std::vector<std::string> skipped;
     const std::vector<bench::BenchScene> scenes = bench::accuracyScenes(16.0f / 9.0f, &skipped);

@@ -62,7 +62,7 @@ TEST_P(StabilityRobust, AutoAndZFailMatchTheReference) {
 std::vector<std::string> robustCaseIds() {
     std::vector<std::string> ids;
     for (const std::string& id : bench::stabilityCaseIds())
-        if (id[0] >= '1' && id[0] <= '7' && id != "6-depth-300") ids.push_back(id);
+        if (const int group = std::stoi(id); group >= 1 && group <= 7 && id != "6-depth-300") ids.push_back(id);
     return ids;
 }
 
@@ -109,6 +109,37 @@ TEST_F(StabilityTemporal, AutoDoesNotFlickerAlongTheLightPath) {
     EXPECT_LE(s.flicker, s.referenceFlicker) << "auto flickers at " << s.flicker << " pixel-steps; " << describe(s);
     EXPECT_LE(s.interiorErrorPercent, kRobustPercent) << describe(s);
 }
+
+// ---- group 10: low lights over fine casters, judged with the shadow edges ---------------------
+
+class StabilityLowLight : public StabilityTest, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(StabilityLowLight, VolumesPutEveryEdgeWhereTheReferenceDoes) {
+    const bench::StabilityCase* c = load(GetParam());
+    ASSERT_TRUE(c);
+    ASSERT_TRUE(c->judgeTotalError);
+    for (const char* method : {"auto", "zfail"}) {
+        SCOPED_TRACE(method);
+        const bench::CaseScore s = score(method);
+        EXPECT_EQ(s.interiorMismatches, 0u) << describe(s);
+        EXPECT_LE(s.totalErrorPercent, 0.01) << s.totalMismatches << " of " << s.geometryPixels << " geometry pixels";
+    }
+}
+
+TEST_P(StabilityLowLight, ShadowMapsDisplaceTheEdges) {
+    ASSERT_TRUE(load(GetParam()));
+    EXPECT_GT(score("shadowmap-512").totalErrorPercent, 0.2) << "measured 0.5-4.1%";
+    EXPECT_GT(score("shadowmap-2048").totalErrorPercent, 0.03) << "measured 0.09-1.0%";
+}
+
+std::vector<std::string> lowLightCaseIds() {
+    std::vector<std::string> ids;
+    for (const std::string& id : bench::stabilityCaseIds())
+        if (std::stoi(id) == 10) ids.push_back(id);
+    return ids;
+}
+
+INSTANTIATE_TEST_SUITE_P(StabilityCases, StabilityLowLight, ::testing::ValuesIn(lowLightCaseIds()), paramName);
 
 // ---- the known failures really fail -------------------------------------------------------------
 
