@@ -22,7 +22,10 @@
 //     pixel, so contact shadows (a box on a floor, a post on the ground) stay right.
 //
 // Grazing: lit pixels with n.l < sin(grazingDegrees) are flagged, since there the rasterizer's
-// answer legitimately depends on precision (the surface nearly contains the volume's sides).
+// answer legitimately depends on precision (the surface nearly contains the volume's sides). So
+// are facing ties on either side, faces whose plane holds the light (|n.l| < 1e-5 |l|): a box
+// face edge-on to a light at its height is unlit by the contract's n.l <= 0, but the rasterizer's
+// float n.l there is rounding noise around zero.
 #include "raycast.h"
 
 #include <embree3/rtcore.h>
@@ -221,6 +224,10 @@ double originRounding(glm::vec3 origin) {
     return 0.8660254037844386 * ulp;
 }
 
+// A face whose plane holds the light (to this sine of the light's elevation over it) is a tie: lit
+// and unlit are both right within float precision, so the pixel is flagged like a grazing one.
+constexpr double kFacingTie = 1e-5;
+
 struct PixelResult {
     uint8_t mask = kMaskEmpty;
     bool grazing = false;
@@ -238,10 +245,10 @@ PixelResult shadeHit(const RaycastScene& s, const ShadeParams& sp, glm::vec3 eye
     const bool isPoint = sp.light.w != 0.0f;
     const glm::dvec3 toLight = isPoint ? glm::dvec3(sp.light) / double(sp.light.w) - p : glm::dvec3(sp.light);
     const double cosLight = glm::dot(n, toLight);
-    if (!(cosLight > 0.0)) return {kMaskShadow, false};
     const double dist = glm::length(toLight);
     if (!(dist > 0.0)) return {kMaskLit, false};
     const double sinElevation = cosLight / dist;
+    if (!(cosLight > 0.0)) return {kMaskShadow, std::abs(sinElevation) < kFacingTie};
 
     const glm::vec3 origin(p);
     const double delta = originRounding(origin);

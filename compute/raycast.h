@@ -27,7 +27,8 @@ RaycastScenePtr buildRaycastScene(const TriangleMesh& mesh, std::string& error);
 
 struct ReferenceMask {
     Image8 mask;     // 1 channel: kMaskLit, kMaskShadow or kMaskEmpty
-    Image8 grazing;  // 1 channel: 255 where lit but within grazingDegrees of the terminator, else 0
+    Image8 grazing;  // 1 channel: 255 where lit but within grazingDegrees of the terminator, or where the
+                     // face's plane holds the light (a facing tie, either answer right), else 0
     uint32_t litPixels = 0;
     uint32_t shadowPixels = 0;
     uint32_t emptyPixels = 0;

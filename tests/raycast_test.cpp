@@ -277,6 +277,22 @@ TEST(Raycast, GrazingMarksLitPixelsAtTheTerminator) {
     EXPECT_EQ(none.mask.pixels, ref.mask.pixels);
 }
 
+// A light in the plane of the cube's top: every top pixel is unlit by the contract (n.l = 0) and
+// flagged as a tie, since the rasterizer's float n.l there is noise around zero.
+TEST(Raycast, FaceHoldingTheLightIsAFlaggedTie) {
+    const RaycastScenePtr scene = build(boxOnGround(kUnitCube));
+    ASSERT_TRUE(scene);
+    const Camera cam = topDownCamera({0, 10, 0}, 5.0f);  // sees only the top face (y = 1, |x|, |z| <= 0.5)
+    const ReferenceMask ref = raycastMask(*scene, cam, 64, 64, Light::point({3.0f, 1.0f, 0.2f}));
+    EXPECT_EQ(ref.shadowPixels, 64u * 64u);
+    EXPECT_EQ(ref.grazingPixels, 64u * 64u);
+    const ReferenceMask above = raycastMask(*scene, cam, 64, 64, Light::point({3.0f, 1.01f, 0.2f}));
+    EXPECT_EQ(above.litPixels, 64u * 64u);
+    EXPECT_EQ(above.grazingPixels, 64u * 64u) << "0.2 degrees up: grazing";
+    const ReferenceMask high = raycastMask(*scene, cam, 64, 64, Light::point({3.0f, 3.0f, 0.2f}));
+    EXPECT_EQ(high.grazingPixels, 0u);
+}
+
 TEST(Raycast, FaceTurnedAwayFromLightIsShadow) {
     const RaycastScenePtr scene = build(groundQuad(0.0f, 1.0f));
     ASSERT_TRUE(scene);
