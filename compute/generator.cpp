@@ -1,10 +1,14 @@
-// Host side of the volume generator: buffers, pipelines and dispatch recording. The kernels'
-// rules are in shaders/facing.comp and shaders/silhouette.comp; compute/reference_generator.cpp
-// implements the same rules on the CPU for tests.
+// Host side of the volume generator: buffers, pipelines and dispatch recording. The kernels' rules
+// are in shaders/generate_triangles.comp and shaders/generate_edges.comp; the layout they stream is
+// built in compute/generation_layout.cpp; compute/reference_generator.cpp implements the same rules
+// on the CPU for tests, compute/cpu_generator.cpp as a plain loop for the benchmark.
 #include "generator.h"
 
 #include <algorithm>
 #include <cassert>
+#include <cstring>
+#include <stdexcept>
+#include <string>
 
 #include "vk/barrier.h"
 #include "vk/pipeline.h"
@@ -12,36 +16,82 @@
 namespace svgen {
 namespace {
 
-constexpr uint32_t kBindingCount = 10;
+constexpr uint32_t kStorageBindings = 9;  // bindings 1..9
+constexpr uint32_t kOutBinding = 10;
 static_assert(sizeof(gpu::DrawIndexed) == sizeof(VkDrawIndexedIndirectCommand));
 
 VkDescriptorBufferInfo whole(const vk::Buffer& b) { return {b.buffer, 0, VK_WHOLE_SIZE}; }
-
-uint32_t groups(uint32_t n) { return (n + gpu::SVGEN_GROUP_SIZE - 1) / gpu::SVGEN_GROUP_SIZE; }
 
 vk::Buffer storageWith(vk::Context& ctx, const void* data, size_t bytes, VkBufferUsageFlags extra = 0) {
     // A zero-sized buffer is invalid; one word keeps empty meshes (no edges) legal.
     const VkDeviceSize size = std::max<VkDeviceSize>(bytes, 4);
     vk::Buffer b = vk::createBuffer(ctx.dev, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | extra, vk::MemoryUse::DeviceLocal);
-    vk::uploadBuffer(ctx, b, data, bytes);
+    if (bytes) vk::uploadBuffer(ctx, b, data, bytes);
     return b;
+}
+
+VkDescriptorSetLayout createSetLayout(const vk::Device& dev) {
+    std::vector<VkDescriptorSetLayoutBinding> b;
+    b.push_back({0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
+    for (uint32_t i = 1; i <= kStorageBindings; ++i) b.push_back({i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
+    b.push_back({kOutBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu::SVGEN_MAX_LIGHTS, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
+    VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    info.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+    info.bindingCount = uint32_t(b.size());
+    info.pBindings = b.data();
+    VkDescriptorSetLayout layout;
+    VK_CHECK(vkCreateDescriptorSetLayout(dev.device, &info, nullptr, &layout));
+    return layout;
+}
+
+VkPipeline createVariant(const vk::Device& dev, VkPipelineLayout layout, const char* shader, uint32_t lights) {
+    VkShaderModule module = vk::createShaderModule(dev, shader);
+    VkSpecializationMapEntry entry{0, 0, sizeof(uint32_t)};
+    VkSpecializationInfo spec{1, &entry, sizeof(uint32_t), &lights};
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module, "main", &spec};
+    info.layout = layout;
+    VkPipeline pipeline;
+    VkResult r = vkCreateComputePipelines(dev.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+    vkDestroyShaderModule(dev.device, module, nullptr);
+    VK_CHECK(r);
+    return pipeline;
+}
+
+// A 2D grid covering n items in groups of SVGEN_GROUP_SIZE (maxComputeWorkGroupCount[0] >= 65535).
+struct Grid {
+    uint32_t x = 0, y = 0, rowItems = 0;
+};
+Grid gridFor(uint32_t n) {
+    const uint32_t groups = (n + gpu::SVGEN_GROUP_SIZE - 1) / gpu::SVGEN_GROUP_SIZE;
+    Grid g;
+    g.x = std::min<uint32_t>(groups, 65535u);
+    g.y = g.x ? (groups + g.x - 1) / g.x : 0;
+    g.rowItems = g.x * gpu::SVGEN_GROUP_SIZE;
+    return g;
+}
+
+void updateBuffer(VkCommandBuffer cmd, const vk::Buffer& dst, const void* data, size_t bytes) {
+    const auto* p = static_cast<const uint8_t*>(data);
+    for (size_t at = 0; at < bytes; at += 65536)
+        vkCmdUpdateBuffer(cmd, dst.buffer, at, std::min<size_t>(65536, bytes - at), p + at);
 }
 
 }  // namespace
 
 VolumeGenerator createVolumeGenerator(const vk::Device& dev) {
     VolumeGenerator g;
-    g.setLayout = vk::createStorageSetLayout(dev, kBindingCount, VK_SHADER_STAGE_COMPUTE_BIT);
+    g.setLayout = createSetLayout(dev);
     g.layout = vk::createPipelineLayout(dev, g.setLayout, sizeof(gpu::GenParams), VK_SHADER_STAGE_COMPUTE_BIT);
-    g.facing = vk::createComputePipeline(dev, g.layout, "facing.comp");
-    g.silhouette = vk::createComputePipeline(dev, g.layout, "silhouette.comp");
-    g.finalize = vk::createComputePipeline(dev, g.layout, "finalize.comp");
+    g.finalize = createVariant(dev, g.layout, "finalize.comp", 1);
     return g;
 }
 
 void destroyVolumeGenerator(const vk::Device& dev, VolumeGenerator& g) {
-    for (VkPipeline p : {g.facing, g.silhouette, g.finalize})
-        if (p) vkDestroyPipeline(dev.device, p, nullptr);
+    for (auto* set : {&g.triangles, &g.edges})
+        for (VkPipeline p : *set)
+            if (p) vkDestroyPipeline(dev.device, p, nullptr);
+    if (g.finalize) vkDestroyPipeline(dev.device, g.finalize, nullptr);
     if (g.layout) vkDestroyPipelineLayout(dev.device, g.layout, nullptr);
     if (g.setLayout) vkDestroyDescriptorSetLayout(dev.device, g.setLayout, nullptr);
     g = VolumeGenerator{};
@@ -55,96 +105,178 @@ uint64_t worstCaseIndices(const TriangleMesh& welded, const EdgeBuffer& edges) {
 
 GeneratorMesh uploadGeneratorMesh(vk::Context& ctx, const TriangleMesh& welded, const EdgeBuffer& edges) {
     assert(edges.triFlags.size() == welded.triangleCount());
+    const GenerationLayout g = buildGenerationLayout(welded, edges);
     GeneratorMesh m;
     m.vertexCount = uint32_t(welded.positions.size());
     m.triangleCount = welded.triangleCount();
-    m.edgeCount = uint32_t(edges.edges.size());
+    m.pairEdgeCount = uint32_t(g.pairEdges.size());
+    m.fanEdgeCount = uint32_t(g.fanEdges.size());
+    m.edgeCount = m.pairEdgeCount + m.fanEdgeCount;
     m.positionStride = 3;
     m.worstCaseIndices = worstCaseIndices(welded, edges);
+    m.partCount = g.partCount();
+    m.partStart = g.partStart;
+    m.partClosed = g.partClosed;
     m.positions = storageWith(ctx, welded.positions.data(), welded.positions.size() * sizeof(glm::vec3));
     m.triangles = storageWith(ctx, welded.indices.data(), welded.indices.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-    m.triFlags = storageWith(ctx, edges.triFlags.data(), edges.triFlags.size() * 4);
-    m.edges = storageWith(ctx, edges.edges.data(), edges.edges.size() * sizeof(gpu::GpuEdge));
-    m.edgeTris = storageWith(ctx, edges.edgeTris.data(), edges.edgeTris.size() * 4);
-    m.triPart = storageWith(ctx, edges.triPart.data(), edges.triPart.size() * 4);
-    m.partCount = uint32_t(edges.partBounds.size());
+    m.genTriangles = storageWith(ctx, g.triangles.data(), g.triangles.size() * 4);
+    m.triPart = storageWith(ctx, g.triPart.data(), g.triPart.size() * 4);
+    m.pairEdges = storageWith(ctx, g.pairEdges.data(), g.pairEdges.size() * sizeof(glm::uvec2));
+    m.fanEdges = storageWith(ctx, g.fanEdges.data(), g.fanEdges.size() * sizeof(gpu::GpuEdge));
+    m.fanRefs = storageWith(ctx, g.fanRefs.data(), g.fanRefs.size() * 4);
     return m;
 }
 
 void destroyGeneratorMesh(const vk::Device& dev, GeneratorMesh& m) {
-    for (vk::Buffer* b : {&m.positions, &m.triangles, &m.triFlags, &m.edges, &m.edgeTris, &m.triPart}) vk::destroyBuffer(dev, *b);
+    for (vk::Buffer* b : {&m.positions, &m.triangles, &m.genTriangles, &m.triPart, &m.pairEdges, &m.fanEdges, &m.fanRefs})
+        vk::destroyBuffer(dev, *b);
     m = GeneratorMesh{};
 }
 
-StreamCapacity initialCapacity(const vk::Device& dev, const GeneratorMesh& mesh, bool zfailUsed, bool zpassUsed) {
-    const uint64_t caps = 6ull * mesh.triangleCount;
-    const uint64_t sides = 6ull * std::max<uint64_t>(8192, mesh.edgeCount / 4);
+LightPlan planLight(const GeneratorMesh& mesh, glm::vec4 light, const std::vector<uint32_t>& partModes) {
+    return planLight(mesh.partStart, mesh.partClosed, light, partModes);
+}
+
+StreamCapacity initialCapacity(const vk::Device& dev, const GeneratorMesh& mesh, const std::vector<LightPlan>& plans) {
+    uint64_t caps = 0;
+    bool zfailUsed = false, zpassUsed = false;
+    for (const LightPlan& p : plans) {
+        caps = std::max<uint64_t>(caps, p.capSlots);
+        for (const gpu::PartLight& pl : p.parts) ((pl.flags & gpu::SVGEN_LIGHT_ZFAIL) ? zfailUsed : zpassUsed) = true;
+    }
+    const uint64_t sides = 6ull * std::max<uint64_t>(8192, mesh.edgeCount / 8);
     const uint64_t limit = dev.properties.limits.maxStorageBufferRange / 8;
     StreamCapacity c;
-    c.zfail = zfailUsed ? uint32_t(std::max<uint64_t>(3, std::min({caps + sides, mesh.worstCaseIndices, limit}))) : 3u;
+    c.zfail = zfailUsed ? uint32_t(std::max<uint64_t>(3, std::max(caps, std::min({caps + sides, mesh.worstCaseIndices, limit})))) : 3u;
     c.zpass = zpassUsed ? uint32_t(std::max<uint64_t>(3, std::min({sides, mesh.worstCaseIndices, limit}))) : 3u;
     return c;
 }
 
-GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh& mesh, StreamCapacity capacity) {
+GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh& mesh, StreamCapacity capacity,
+                                      uint32_t lightSlots) {
+    if (lightSlots == 0 || lightSlots > gpu::SVGEN_MAX_LIGHTS)
+        throw std::invalid_argument("between 1 and " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " light slots");
     const uint64_t limit = dev.properties.limits.maxStorageBufferRange / 4;
     const uint64_t total = uint64_t(std::max<uint32_t>(capacity.zfail, 3)) + std::max<uint32_t>(capacity.zpass, 3);
     if (total > limit)
-        throw vk::VulkanError("shadow volume needs " + std::to_string(total) + " indices, more than one " +
+        throw vk::VulkanError("one light's shadow volume needs " + std::to_string(total) + " indices, more than one " +
                               "storage buffer binding can hold (" + std::to_string(limit) + ")");
     GeneratorOutput o;
     o.zfailCapacity = std::max<uint32_t>(capacity.zfail, 3);
     o.zpassCapacity = std::max<uint32_t>(capacity.zpass, 3);
-    o.facingCapacity = mesh.triangleCount;
-    o.facing = vk::createBuffer(dev, std::max<VkDeviceSize>(4ull * mesh.triangleCount, 4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                vk::MemoryUse::DeviceLocal);
-    o.indices = vk::createBuffer(dev, 4ull * total, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
-                                 vk::MemoryUse::DeviceLocal);
-    o.counters = vk::createBuffer(dev, sizeof(gpu::GenCounters),
-                                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, vk::MemoryUse::DeviceLocal);
+    o.codesCapacity = mesh.triangleCount;
+    o.lightSlots = lightSlots;
+    o.partLightCapacity = std::max<uint32_t>(1, mesh.partCount) * lightSlots;
+    const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    o.codes = vk::createBuffer(dev, std::max<VkDeviceSize>(4ull * mesh.triangleCount, 4), storage, vk::MemoryUse::DeviceLocal);
+    for (uint32_t l = 0; l < lightSlots; ++l)
+        o.indices.push_back(vk::createBuffer(dev, 4ull * total, storage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT, vk::MemoryUse::DeviceLocal));
+    o.counters = vk::createBuffer(dev, sizeof(gpu::GenCounters) * lightSlots,
+                                  storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                                      VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                  vk::MemoryUse::DeviceLocal);
+    o.lights = vk::createBuffer(dev, sizeof(gpu::GenLight) * gpu::SVGEN_MAX_LIGHTS,
+                                VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::DeviceLocal);
+    o.partLights = vk::createBuffer(dev, sizeof(gpu::PartLight) * o.partLightCapacity, storage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                    vk::MemoryUse::DeviceLocal);
     return o;
 }
 
 void destroyGeneratorOutput(const vk::Device& dev, GeneratorOutput& o) {
-    for (vk::Buffer* b : {&o.facing, &o.indices, &o.counters}) vk::destroyBuffer(dev, *b);
+    for (vk::Buffer& b : o.indices) vk::destroyBuffer(dev, b);
+    for (vk::Buffer* b : {&o.codes, &o.counters, &o.lights, &o.partLights}) vk::destroyBuffer(dev, *b);
     o = GeneratorOutput{};
 }
 
-void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, const VolumeGenerator& gen, const GeneratorMesh& mesh,
-                    const GeneratorOutput& out, glm::vec4 light, VkDescriptorBufferInfo partModes) {
-    // Earlier users of the output: the previous light's stencil draw and counter copies.
+VkDeviceSize zfailDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, zfail); }
+VkDeviceSize zpassDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, zpass); }
+
+void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
+                    const GeneratorOutput& out, const std::vector<LightPlan>& plans) {
+    const uint32_t lights = uint32_t(plans.size());
+    if (lights == 0 || lights > out.lightSlots) throw std::invalid_argument("recordGenerate: 1 to lightSlots lights");
+    if (out.codesCapacity < mesh.triangleCount) throw std::invalid_argument("recordGenerate: output made for a smaller mesh");
+    bool mixed = false;
+    for (const LightPlan& p : plans) mixed |= !p.uniform;
+    if (mixed && mesh.partCount * lights > out.partLightCapacity) throw std::invalid_argument("recordGenerate: part table too small");
+    VkPipeline& triangles = gen.triangles[lights - 1];
+    VkPipeline& edges = gen.edges[lights - 1];
+    if (!triangles) triangles = createVariant(dev, gen.layout, "generate_triangles.comp", lights);
+    if (!edges) edges = createVariant(dev, gen.layout, "generate_edges.comp", lights);
+
+    // Earlier users of the output: the previous frame's stencil draws and counter copies.
     vk::memoryBarrier(cmd,
                       VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT |
-                          VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
-                      VK_ACCESS_2_MEMORY_READ_BIT, VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                          VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_MEMORY_READ_BIT,
+                      VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                       VK_ACCESS_2_MEMORY_WRITE_BIT);
+    std::vector<gpu::GenLight> gl(gpu::SVGEN_MAX_LIGHTS, gpu::GenLight{});
+    for (uint32_t l = 0; l < lights; ++l) {
+        const LightPlan& p = plans[l];
+        gl[l].position = {p.position.x, p.position.y, p.position.z, p.position.w};
+        gl[l].capBase = p.parts.empty() ? 0 : p.parts[0].capBase;
+        gl[l].flags = p.parts.empty() ? 0u : p.parts[0].flags;
+        gl[l].capSlots = p.capSlots;
+    }
+    updateBuffer(cmd, out.lights, gl.data(), gl.size() * sizeof(gpu::GenLight));
+    if (mixed) {
+        std::vector<gpu::PartLight> table(size_t(mesh.partCount) * lights);
+        for (uint32_t part = 0; part < mesh.partCount; ++part)
+            for (uint32_t l = 0; l < lights; ++l) table[size_t(part) * lights + l] = plans[l].parts[part];
+        updateBuffer(cmd, out.partLights, table.data(), table.size() * sizeof(gpu::PartLight));
+    }
     vkCmdFillBuffer(cmd, out.counters.buffer, 0, VK_WHOLE_SIZE, 0);
-    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_UNIFORM_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+
+    std::vector<VkDescriptorBufferInfo> infos = {whole(out.lights),     whole(mesh.positions), whole(mesh.genTriangles),
+                                                 whole(mesh.triPart),   whole(out.partLights), whole(mesh.pairEdges),
+                                                 whole(mesh.fanEdges),  whole(mesh.fanRefs),   whole(out.codes),
+                                                 whole(out.counters)};
+    // Unused output slots name light 0's buffer: the pipeline variant never writes them.
+    for (uint32_t l = 0; l < gpu::SVGEN_MAX_LIGHTS; ++l) infos.push_back(whole(out.indices[l < out.lightSlots ? l : 0]));
+    std::vector<VkWriteDescriptorSet> writes;
+    for (uint32_t i = 0; i <= kStorageBindings; ++i) {
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstBinding = i;
+        w.descriptorCount = 1;
+        w.descriptorType = i == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        w.pBufferInfo = &infos[i];
+        writes.push_back(w);
+    }
+    VkWriteDescriptorSet outs{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    outs.dstBinding = kOutBinding;
+    outs.descriptorCount = gpu::SVGEN_MAX_LIGHTS;
+    outs.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    outs.pBufferInfo = &infos[kStorageBindings + 1];
+    writes.push_back(outs);
+    dev.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, gen.layout, 0, uint32_t(writes.size()), writes.data());
 
     gpu::GenParams params{};
-    params.light = {light.x, light.y, light.z, light.w};
     params.triangleCount = mesh.triangleCount;
-    params.edgeCount = mesh.edgeCount;
+    params.pairEdgeCount = mesh.pairEdgeCount;
+    params.fanEdgeCount = mesh.fanEdgeCount;
     params.zfailCapacity = out.zfailCapacity;
     params.zpassCapacity = out.zpassCapacity;
     params.positionStride = mesh.positionStride;
-    params.partCount = mesh.partCount;
-    vk::pushStorageBuffers(dev, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, gen.layout,
-                           {whole(mesh.positions), whole(mesh.triangles), whole(mesh.triFlags), whole(mesh.edges),
-                            whole(mesh.edgeTris), whole(out.facing), whole(out.indices), whole(out.counters),
-                            whole(mesh.triPart), partModes});
-    vkCmdPushConstants(cmd, gen.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-
+    params.lightCount = lights;
+    params.mixedParts = mixed ? 1u : 0u;
+    const auto dispatch = [&](VkPipeline pipeline, uint32_t items) {
+        const Grid g = gridFor(items);
+        params.rowItems = g.rowItems;
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+        vkCmdPushConstants(cmd, gen.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
+        if (items) vkCmdDispatch(cmd, g.x, g.y, 1);
+    };
     const VkPipelineStageFlags2 cs = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
     const VkAccessFlags2 rw = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, gen.facing);
-    if (mesh.triangleCount) vkCmdDispatch(cmd, groups(mesh.triangleCount), 1, 1);
+    dispatch(triangles, mesh.triangleCount);
     vk::memoryBarrier(cmd, cs, rw, cs, rw);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, gen.silhouette);
-    if (mesh.edgeCount) vkCmdDispatch(cmd, groups(mesh.edgeCount), 1, 1);
+    dispatch(edges, mesh.edgeCount);
     vk::memoryBarrier(cmd, cs, rw, cs, rw);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, gen.finalize);
+    dispatch(gen.finalize, 0);
     vkCmdDispatch(cmd, 1, 1, 1);
     vk::memoryBarrier(cmd, cs, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,

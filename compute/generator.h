@@ -1,50 +1,69 @@
-// GPU shadow-volume generator: per light, three compute dispatches recorded into the caller's
-// command buffer — facing (+ caps), silhouettes, finalize — that append volume triangles to an
-// index buffer and write the VkDrawIndexedIndirectCommand the stencil pass draws. No CPU
-// read-back sits between generation and drawing.
+// GPU shadow-volume generator: for up to SVGEN_MAX_LIGHTS lights at once, three compute dispatches
+// recorded into the caller's command buffer — triangles (facing + caps), edges (silhouettes),
+// finalize — that read the mesh once for all the lights, write each light's volume into its own
+// index buffer and write each light's two VkDrawIndexedIndirectCommands. No CPU read-back sits
+// between generation and drawing.
 //
 // Buffers (the input / temp / output split of Doom 3's shadow code):
 //   input  GeneratorMesh    positions (float, positionStride floats per vertex), triangles (3 uint
-//                           each), triFlags and triPart (1 uint each), edges (GpuEdge), edgeTris
-//                           (uint refs); built once per mesh (positions may change every frame).
-//          part modes       1 uint per part (SVGEN_PART_*) for this light: z-fail or z-pass, open form.
-//   temp   facing           1 uint per triangle.
-//   output indices          two streams: z-fail [0, zfailCapacity), z-pass after it;
-//          counters         GenCounters: the two draw commands first.
-// Capacity: the worst case is known from the mesh (caps: 6 indices per open triangle, 3 per closed
-// one; sides: 6 per edge-triangle reference), but the initial streams are smaller; when the kernels
-// need more they write nothing out of bounds, set counters.overflow and draw nothing, and the host
-// grows the streams to counters.required* and records the frame again.
+//                           each, mesh order: the raster passes draw them), and the streaming layout
+//                           of compute/generation_layout.h: triangles in generator order with
+//                           their part, 8-byte pair edges, fan edges and refs; built once per mesh
+//                           (positions may change every frame).
+//          per dispatch     the lights (uniform buffer) and, when a light treats parts differently,
+//                           one PartLight per part and light; written into the command buffer.
+//   temp   codes            1 uint per triangle: 2 bits of casting weight per light.
+//   output indices[l]       per light: z-fail stream [0, zfailCapacity) — fixed cap slots, then
+//                           sides — and the z-pass stream after it.
+//          counters         GenCounters[l]: the two draw commands first.
+// Capacity: caps need exactly LightPlan::capSlots; sides are appended. The worst case is known
+// from the mesh (caps: 6 indices per triangle; sides: 6 per edge-triangle reference), but the
+// streams start smaller; when the kernels need more they write nothing out of bounds, set the
+// light's overflow and draw nothing, and the host grows the streams to counters.required* and
+// records the frame again. Each light's buffer is one storage-buffer binding, so it is limited to
+// maxStorageBufferRange (lavapipe: 128 MiB, 33M indices); the lights together are not.
 #pragma once
+#include <array>
 #include <glm/glm.hpp>
 
 #include "adjacency.h"
+#include "generation_layout.h"
 #include "vk/buffer.h"
 
 namespace svgen {
 
 struct GeneratorMesh {
     vk::Buffer positions;
-    vk::Buffer triangles;
-    vk::Buffer triFlags;
-    vk::Buffer edges;
-    vk::Buffer edgeTris;
-    vk::Buffer triPart;
+    vk::Buffer triangles;     // mesh order (index buffer of the raster passes)
+    vk::Buffer genTriangles;  // generator order
+    vk::Buffer triPart;       // generator order
+    vk::Buffer pairEdges;
+    vk::Buffer fanEdges;
+    vk::Buffer fanRefs;
     uint32_t partCount = 0;
     uint32_t vertexCount = 0;
     uint32_t triangleCount = 0;
-    uint32_t edgeCount = 0;
+    uint32_t edgeCount = 0;  // pair + fan edges
+    uint32_t pairEdgeCount = 0;
+    uint32_t fanEdgeCount = 0;
     uint32_t positionStride = 3;
     uint64_t worstCaseIndices = 0;
+    // CPU copies the per-light plans need.
+    std::vector<uint32_t> partStart;
+    std::vector<uint8_t> partClosed;
 };
 
 struct GeneratorOutput {
-    vk::Buffer facing;
-    vk::Buffer indices;
-    vk::Buffer counters;
-    uint32_t zfailCapacity = 0;
-    uint32_t zpassCapacity = 0;
-    uint32_t facingCapacity = 0;  // triangles the facing buffer holds
+    std::vector<vk::Buffer> indices;  // one per light slot
+    vk::Buffer codes;
+    vk::Buffer counters;    // GenCounters per light slot
+    vk::Buffer lights;      // GenLight[SVGEN_MAX_LIGHTS] (uniform)
+    vk::Buffer partLights;  // PartLight per part and light
+    uint32_t zfailCapacity = 0;  // per light
+    uint32_t zpassCapacity = 0;  // per light
+    uint32_t codesCapacity = 0;  // triangles the codes buffer holds
+    uint32_t lightSlots = 0;
+    uint32_t partLightCapacity = 0;
 };
 
 struct StreamCapacity {
@@ -55,8 +74,9 @@ struct StreamCapacity {
 struct VolumeGenerator {
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
     VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkPipeline facing = VK_NULL_HANDLE;
-    VkPipeline silhouette = VK_NULL_HANDLE;
+    // Per light count (specialization constant), created on first use.
+    std::array<VkPipeline, gpu::SVGEN_MAX_LIGHTS> triangles{};
+    std::array<VkPipeline, gpu::SVGEN_MAX_LIGHTS> edges{};
     VkPipeline finalize = VK_NULL_HANDLE;
 };
 
@@ -67,20 +87,29 @@ void destroyVolumeGenerator(const vk::Device& dev, VolumeGenerator& gen);
 GeneratorMesh uploadGeneratorMesh(vk::Context& ctx, const TriangleMesh& welded, const EdgeBuffer& edges);
 void destroyGeneratorMesh(const vk::Device& dev, GeneratorMesh& mesh);
 
-// The largest index count the kernels can ever ask for with the given flags.
+// The largest index count the kernels can ever ask for, per light.
 uint64_t worstCaseIndices(const TriangleMesh& welded, const EdgeBuffer& edges);
-// A first capacity: every cap plus room for a generous silhouette; at most the worst case. A stream
-// that will not be used (z-pass for the zfail method, ...) gets a token size.
-StreamCapacity initialCapacity(const vk::Device& dev, const GeneratorMesh& mesh, bool zfailUsed, bool zpassUsed);
-// Throws VulkanError when the streams exceed what one storage-buffer binding can address.
-GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh& mesh, StreamCapacity capacity);
+
+// The plan of one light: partModes holds one SVGEN_PART_* word per part.
+LightPlan planLight(const GeneratorMesh& mesh, glm::vec4 light, const std::vector<uint32_t>& partModes);
+
+// A first capacity per light: the cap slots of the largest plan plus room for a generous
+// silhouette; at most the worst case. A stream no plan uses gets a token size.
+StreamCapacity initialCapacity(const vk::Device& dev, const GeneratorMesh& mesh, const std::vector<LightPlan>& plans);
+// Throws VulkanError when one light's streams exceed what one storage-buffer binding can address.
+GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh& mesh, StreamCapacity capacity,
+                                      uint32_t lightSlots);
 void destroyGeneratorOutput(const vk::Device& dev, GeneratorOutput& out);
 
-// Records generation for one light. partModes: mesh.partCount uints (SVGEN_PART_*), e.g. from
-// uniformPartModes or the auto method. Before: waits for earlier draws / copies that read
-// out.indices or out.counters. After: the index streams and draw commands are visible to index
-// input and indirect reads.
-void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, const VolumeGenerator& gen, const GeneratorMesh& mesh,
-                    const GeneratorOutput& out, glm::vec4 light, VkDescriptorBufferInfo partModes);
+// Records generation for plans.size() <= out.lightSlots lights (at most SVGEN_MAX_LIGHTS): light l
+// writes out.indices[l] and counters slot l. Before: waits for earlier draws / copies that read the
+// output. After: the index streams and draw commands are visible to index input, indirect and
+// copy reads. Creates the pipeline variant for this light count on first use.
+void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
+                    const GeneratorOutput& out, const std::vector<LightPlan>& plans);
+
+// Bytes of the indirect command of light l's z-fail / z-pass draw in out.counters.
+VkDeviceSize zfailDrawOffset(uint32_t light);
+VkDeviceSize zpassDrawOffset(uint32_t light);
 
 }  // namespace svgen

@@ -14,8 +14,15 @@ static_assert(offsetof(GenCounters, zpass) == 20, "the two draw commands occupy 
 static_assert(offsetof(GenCounters, requiredZFail) == 40);
 static_assert(offsetof(GenCounters, overflow) == 60);
 static_assert(sizeof(GenParams) == 48);
-static_assert(offsetof(GenParams, triangleCount) == 16);
-static_assert(offsetof(GenParams, positionStride) == 32);
+static_assert(offsetof(GenParams, zfailCapacity) == 12);
+static_assert(offsetof(GenParams, positionStride) == 20);
+static_assert(offsetof(GenParams, rowItems) == 32);
+static_assert(sizeof(PartLight) == 8, "two words in std430");
+static_assert(sizeof(GenLight) == 32, "a std140 array element: vec4 + four words");
+static_assert(offsetof(GenLight, capBase) == 16);
+static_assert(offsetof(GenLight, capSlots) == 24);
+static_assert(offsetof(GenCounters, capPlaceholders) == 64);
+static_assert(SVGEN_MAX_LIGHTS * 2 <= 32, "a triangle's code word holds 2 bits per light");
 static_assert(sizeof(RasterParams) == 128, "push constants must stay within the guaranteed 128 bytes");
 static_assert(offsetof(RasterParams, light) == 64);
 static_assert(offsetof(RasterParams, eye) == 96);

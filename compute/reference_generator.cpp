@@ -27,6 +27,7 @@
 #include <cstdlib>
 
 #include "../shaders/svgen_shared.h"
+#include "facing.h"
 
 namespace svgen {
 namespace {
@@ -96,16 +97,7 @@ void emitSides(const gpu::GpuEdge& e, int32_t m, std::vector<uint32_t>& out) {
 
 }  // namespace
 
-uint32_t classifyFacing(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec4 light) {
-    const glm::vec3 e1 = b - a;
-    const glm::vec3 e2 = c - a;
-    const glm::vec3 n(e1.y * e2.z - e2.y * e1.z, e1.z * e2.x - e2.z * e1.x, e1.x * e2.y - e2.x * e1.y);
-    const glm::vec3 toLight = glm::vec3(light) - a * light.w;
-    const float s = (n.x * toLight.x + n.y * toLight.y) + n.z * toLight.z;
-    if (s > 0.0f) return gpu::SVGEN_FACING_FRONT;
-    if (s < 0.0f) return gpu::SVGEN_FACING_BACK;
-    return gpu::SVGEN_FACING_NONE;
-}
+uint32_t classifyFacing(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec4 light) { return facingOf(a, b, c, light); }
 
 std::vector<uint32_t> uniformPartModes(const EdgeBuffer& edges, uint32_t flags) {
     const uint32_t mode = ((flags & gpu::SVGEN_GEN_CAPS) ? gpu::SVGEN_PART_ZFAIL : 0u) |

@@ -22,8 +22,7 @@ struct Targets {
     vk::Image count;          // stencil-overflow detection only
     vk::Buffer countReadback;
     vk::Buffer colorReadback, maskReadback, counterReadback;
-    vk::Buffer partModes;                  // per light: one SVGEN_PART_* word per part
-    VkDeviceSize partModeStride = 0;
+    std::vector<LightPlan> plans;          // GPU volumes: per light, what each part casts
     vk::Buffer cpuIndices;                 // cpu-zfail: every light's uploaded volume
     std::vector<uint32_t> cpuFirst, cpuCount;  // per light: first index and count in cpuIndices
 };
@@ -51,9 +50,8 @@ Targets createTargets(const vk::Device& dev, const RasterFormats& f, VkExtent2D 
 
 // The per-frame buffers (part modes, CPU-generated indices); images and read-back buffers stay.
 void releaseFrameBuffers(const vk::Device& dev, Targets& t) {
-    vk::destroyBuffer(dev, t.partModes);
     vk::destroyBuffer(dev, t.cpuIndices);
-    t.partModeStride = 0;
+    t.plans.clear();
     t.cpuFirst.clear();
     t.cpuCount.clear();
 }
@@ -61,7 +59,7 @@ void releaseFrameBuffers(const vk::Device& dev, Targets& t) {
 void destroyTargets(const vk::Device& dev, Targets& t) {
     for (vk::Image* i : {&t.color, &t.mask, &t.depth, &t.count}) vk::destroyImage(dev, *i);
     vk::destroyBuffer(dev, t.countReadback);
-    for (vk::Buffer* b : {&t.colorReadback, &t.maskReadback, &t.counterReadback, &t.cpuIndices, &t.partModes}) vk::destroyBuffer(dev, *b);
+    for (vk::Buffer* b : {&t.colorReadback, &t.maskReadback, &t.counterReadback, &t.cpuIndices}) vk::destroyBuffer(dev, *b);
 }
 
 }  // namespace
@@ -226,12 +224,15 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, bool co
         p.stencilVertexNormal = p.countVertexNormal;
     }
     if (usesGpuVolumes(m)) {
-        // Both streams, each with its own counting rule, add into one stencil count.
-        vkCmdBindIndexBuffer(cmd, f.r.output.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+        // Both streams of this light's range, each with its own counting rule, add into one
+        // stencil count. The index buffer is bound at 0 (indirect draws ignore bind offsets on
+        // lavapipe); the draw commands carry firstIndex.
+        const uint32_t light = uint32_t(l);
+        vkCmdBindIndexBuffer(cmd, f.r.output.indices[light].buffer, 0, VK_INDEX_TYPE_UINT32);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZFail);
-        vkCmdDrawIndexedIndirect(cmd, f.r.output.counters.buffer, offsetof(gpu::GenCounters, zfail), 1, sizeof(VkDrawIndexedIndirectCommand));
+        vkCmdDrawIndexedIndirect(cmd, f.r.output.counters.buffer, zfailDrawOffset(light), 1, sizeof(VkDrawIndexedIndirectCommand));
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZPass);
-        vkCmdDrawIndexedIndirect(cmd, f.r.output.counters.buffer, offsetof(gpu::GenCounters, zpass), 1, sizeof(VkDrawIndexedIndirectCommand));
+        vkCmdDrawIndexedIndirect(cmd, f.r.output.counters.buffer, zpassDrawOffset(light), 1, sizeof(VkDrawIndexedIndirectCommand));
     } else if (m == ShadowMethod::CpuZFail) {
         if (!f.targets.cpuCount[l]) return;
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZFail);
@@ -285,11 +286,8 @@ void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     const ShadowMethod method = f.settings.method;
     const uint32_t q = 2 + 3 * uint32_t(l);
 
-    if (usesGpuVolumes(method)) {
-        const VkDescriptorBufferInfo modes{f.targets.partModes.buffer, f.targets.partModeStride * l,
-                                           std::max<VkDeviceSize>(4, 4ull * f.scene.mesh.partCount)};
-        recordGenerate(cmd, f.r.ctx->dev, f.r.generator, f.scene.mesh, f.r.output, light.position, modes);
-    } else if (method == ShadowMethod::ShadowMap) {
+    // GPU volumes of every light were generated in one dispatch before the first light.
+    if (method == ShadowMethod::ShadowMap) {
         recordShadowMap(cmd, f.r.ctx->dev, *f.r.shadowMap, f.scene, light, f.settings.shadowMap);
     }
     timestamp(f, cmd, q);
@@ -308,10 +306,6 @@ void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     vkCmdEndRendering(cmd);
     timestamp(f, cmd, q + 2);
 
-    if (usesGpuVolumes(method)) {
-        VkBufferCopy counters{0, sizeof(gpu::GenCounters) * l, sizeof(gpu::GenCounters)};
-        vkCmdCopyBuffer(cmd, f.r.output.counters.buffer, f.targets.counterReadback.buffer, 1, &counters);
-    }
     toTransferSource(cmd, f.targets.mask);
     copyImageToBuffer(cmd, f.targets.mask, f.targets.maskReadback, VkDeviceSize(f.extent.width) * f.extent.height * l);
     toAttachment(cmd, f.targets.mask, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
@@ -370,6 +364,12 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
     vkCmdEndRendering(cmd);
     timestamp(f, cmd, 1);
 
+    if (usesGpuVolumes(f.settings.method)) {
+        // All lights at once: the mesh is read once, each light gets its own range and draws.
+        recordGenerate(cmd, f.r.ctx->dev, f.r.generator, f.scene.mesh, f.r.output, f.targets.plans);
+        VkBufferCopy counters{0, 0, sizeof(gpu::GenCounters) * f.targets.plans.size()};
+        vkCmdCopyBuffer(cmd, f.r.output.counters.buffer, f.targets.counterReadback.buffer, 1, &counters);
+    }
     for (size_t l = 0; l < f.settings.lights.size(); ++l) {
         // The next rendering loads depth/colour the previous one stored.
         vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
@@ -387,19 +387,20 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
 
 // Grows (never shrinks) the shared output to fit mesh and capacity; an explicitly requested
 // capacity is honoured exactly, so tests can force the overflow path.
-void ensureOutput(Renderer& r, const GeneratorMesh& mesh, StreamCapacity c, bool exact) {
+void ensureOutput(Renderer& r, const GeneratorMesh& mesh, StreamCapacity c, bool exact, uint32_t lights) {
     const GeneratorOutput& o = r.output;
-    const bool fits = o.indices.buffer && o.facingCapacity >= mesh.triangleCount &&
+    const bool fits = !o.indices.empty() && o.codesCapacity >= mesh.triangleCount && o.lightSlots >= lights &&
+                      o.partLightCapacity >= std::max<uint32_t>(1, mesh.partCount) * lights &&
                       (exact ? o.zfailCapacity == std::max<uint32_t>(c.zfail, 3) && o.zpassCapacity == std::max<uint32_t>(c.zpass, 3)
                              : o.zfailCapacity >= c.zfail && o.zpassCapacity >= c.zpass);
     if (fits) return;
-    if (r.output.indices.buffer) destroyGeneratorOutput(r.ctx->dev, r.output);
-    r.output = createGeneratorOutput(r.ctx->dev, mesh, c);
+    if (!r.output.indices.empty()) destroyGeneratorOutput(r.ctx->dev, r.output);
+    r.output = createGeneratorOutput(r.ctx->dev, mesh, c, std::max<uint32_t>(lights, std::max<uint32_t>(1, o.lightSlots)));
 }
 
-StreamCapacity firstCapacity(const Renderer& r, const GeneratorMesh& mesh, ShadowMethod m) {
+StreamCapacity firstCapacity(const Renderer& r, const GeneratorMesh& mesh, const std::vector<LightPlan>& plans) {
     if (r.requestedCapacity) return {r.requestedCapacity, r.requestedCapacity};
-    return initialCapacity(r.ctx->dev, mesh, m != ShadowMethod::ZPass, m != ShadowMethod::ZFail);
+    return initialCapacity(r.ctx->dev, mesh, plans);
 }
 
 uint32_t grow(uint32_t required, uint32_t current, uint64_t worst) {
@@ -424,7 +425,9 @@ void ensureTimestamps(Renderer& r, uint32_t count) {
     r.timestampCount = count;
 }
 
-void readTimings(const Renderer& r, FrameResult& out, bool cpuGeneration) {
+// GPU volumes: every light is generated in one dispatch before the first light's stencil pass,
+// so each light reports an equal share of that dispatch's time.
+void readTimings(const Renderer& r, FrameResult& out, bool cpuGeneration, bool sharedGeneration) {
     if (!r.timestamps) return;
     const uint32_t count = 2 + 3 * uint32_t(out.lights.size());
     std::vector<uint64_t> t(count);
@@ -435,7 +438,8 @@ void readTimings(const Renderer& r, FrameResult& out, bool cpuGeneration) {
     out.frameMs = double(t[count - 1] - t[0]) * ms;
     for (size_t l = 0; l < out.lights.size(); ++l) {
         const uint32_t q = 2 + 3 * uint32_t(l);
-        if (!cpuGeneration) out.lights[l].generateMs = double(t[q] - t[q - 1]) * ms;
+        if (sharedGeneration) out.lights[l].generateMs = double(t[2] - t[1]) * ms / double(out.lights.size());
+        else if (!cpuGeneration) out.lights[l].generateMs = double(t[q] - t[q - 1]) * ms;
         out.lights[l].stencilMs = double(t[q + 1] - t[q]) * ms;
         out.lights[l].shadeMs = double(t[q + 2] - t[q + 1]) * ms;
     }
@@ -481,17 +485,13 @@ void countOverflows(const Targets& t, const FrameSettings& s, FrameResult& out) 
     }
 }
 
-void writePartModes(const Renderer& r, const SceneGPU& scene, const FrameSettings& s, Targets& t, FrameResult& out) {
+void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, FrameResult& out) {
     if (!scene.edges) throw std::invalid_argument("GPU volumes need the scene's edge buffer");
-    const VkDeviceSize align = std::max<VkDeviceSize>(4, r.ctx->dev.properties.limits.minStorageBufferOffsetAlignment);
-    const VkDeviceSize bytes = 4ull * std::max<uint32_t>(1, scene.mesh.partCount);
-    t.partModeStride = (bytes + align - 1) / align * align;
-    t.partModes = vk::createBuffer(r.ctx->dev, t.partModeStride * s.lights.size(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                   vk::MemoryUse::HostVisible);
     out.lights.resize(s.lights.size());
+    t.plans.clear();
     for (size_t l = 0; l < s.lights.size(); ++l) {
         const std::vector<uint32_t> modes = partModesFor(scene, s, s.lights[l]);
-        std::memcpy(static_cast<uint8_t*>(t.partModes.mapped) + t.partModeStride * l, modes.data(), modes.size() * 4);
+        t.plans.push_back(planLight(scene.mesh, s.lights[l].position, modes));
         for (size_t p = 0; p < scene.mesh.partCount; ++p) {
             LightStats& st = out.lights[l];
             ++((modes[p] & gpu::SVGEN_PART_SKIP) ? st.culledParts : (modes[p] & gpu::SVGEN_PART_ZFAIL) ? st.zfailParts : st.zpassParts);
@@ -595,7 +595,7 @@ void destroyRenderer(Renderer& r) {
     if (!r.ctx) return;
     const vk::Device& dev = r.ctx->dev;
     vkDeviceWaitIdle(dev.device);
-    if (r.output.indices.buffer) destroyGeneratorOutput(dev, r.output);
+    if (!r.output.indices.empty()) destroyGeneratorOutput(dev, r.output);
     if (r.timestamps) vkDestroyQueryPool(dev.device, r.timestamps, nullptr);
     if (r.shadowMap) destroyShadowMapPass(dev, r.shadowMap);
     if (r.targets) {
@@ -612,20 +612,20 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
     const VkExtent2D extent{uint32_t(settings.width), uint32_t(settings.height)};
     const size_t lights = settings.lights.size();
     ensureTimestamps(r, 2 + 3 * uint32_t(lights));
-    StreamCapacity capacity = firstCapacity(r, scene.mesh, settings.method);
     bool exact = r.requestedCapacity != 0;
     const bool counting = settings.detectStencilOverflow && settings.method != ShadowMethod::ShadowMap;
     Targets& targets = acquireTargets(r, extent, lights, counting);
     FrameResult out;
     const bool gpuVolumes = usesGpuVolumes(settings.method);
     try {
-        if (gpuVolumes) writePartModes(r, scene, settings, targets, out);
+        if (gpuVolumes) writePartModes(scene, settings, targets, out);
+        StreamCapacity capacity = gpuVolumes ? firstCapacity(r, scene.mesh, targets.plans) : StreamCapacity{3, 3};
         if (settings.method == ShadowMethod::CpuZFail) generateOnCpu(r, scene, settings, targets, out);
         if (settings.method == ShadowMethod::ShadowMap && !r.shadowMap)
             r.shadowMap = createShadowMapPass(r.ctx->dev, r.pipelines.formats);
         if (!gpuVolumes) std::memset(targets.counterReadback.mapped, 0, sizeof(gpu::GenCounters) * lights);
         for (;;) {
-            ensureOutput(r, scene.mesh, capacity, exact);
+            ensureOutput(r, scene.mesh, capacity, exact, uint32_t(lights));
             FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings)};
             VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
             try {
@@ -659,7 +659,7 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
             capacity.zpass = grow(required.zpass, r.output.zpassCapacity, scene.mesh.worstCaseIndices);
             exact = false;
         }
-        readTimings(r, out, settings.method == ShadowMethod::CpuZFail);
+        readTimings(r, out, settings.method == ShadowMethod::CpuZFail, gpuVolumes);
         if (counting) countOverflows(targets, settings, out);
         out.indexCapacity = r.output.zfailCapacity + r.output.zpassCapacity;
         out.color = imageFrom(targets.colorReadback, 0, settings.width, settings.height, 4);
@@ -682,32 +682,46 @@ std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, gl
 
 std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, glm::vec4 light,
                                           const std::vector<uint32_t>& modes, gpu::GenCounters& counters) {
-    bool anyZFail = false, anyZPass = false;
-    for (uint32_t m : modes) ((m & gpu::SVGEN_PART_ZFAIL) ? anyZFail : anyZPass) = true;
-    ensureOutput(r, scene.mesh, firstCapacity(r, scene.mesh, anyZFail && anyZPass ? ShadowMethod::Auto
-                                                             : anyZFail            ? ShadowMethod::ZFail
-                                                                                   : ShadowMethod::ZPass),
-                 r.requestedCapacity != 0);
-    vk::Buffer modeBuf = vk::createBuffer(r.ctx->dev, modes.size() * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::HostVisible);
-    std::memcpy(modeBuf.mapped, modes.data(), modes.size() * 4);
+    std::vector<gpu::GenCounters> c;
+    std::vector<std::vector<uint32_t>> out = generateAndReadBack(r, scene, {light}, {modes}, c);
+    counters = c[0];
+    return out[0];
+}
+
+std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneGPU& scene, const std::vector<glm::vec4>& lights,
+                                                       const std::vector<std::vector<uint32_t>>& modes,
+                                                       std::vector<gpu::GenCounters>& counters) {
+    if (lights.empty() || lights.size() > gpu::SVGEN_MAX_LIGHTS || modes.size() != lights.size())
+        throw std::invalid_argument("generateAndReadBack: 1 to SVGEN_MAX_LIGHTS lights, one mode list each");
+    std::vector<LightPlan> plans;
+    for (size_t l = 0; l < lights.size(); ++l) plans.push_back(planLight(scene.mesh, lights[l], modes[l]));
+    const uint32_t n = uint32_t(lights.size());
+    ensureOutput(r, scene.mesh, firstCapacity(r, scene.mesh, plans), r.requestedCapacity != 0, n);
     const VkDeviceSize bytes = 4ull * (r.output.zfailCapacity + r.output.zpassCapacity);
-    vk::Buffer indices = vk::createBuffer(r.ctx->dev, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
+    std::vector<vk::Buffer> indices;
+    for (uint32_t l = 0; l < n; ++l)
+        indices.push_back(vk::createBuffer(r.ctx->dev, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback));
     vk::Buffer counterBuf =
-        vk::createBuffer(r.ctx->dev, sizeof(gpu::GenCounters), VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
+        vk::createBuffer(r.ctx->dev, sizeof(gpu::GenCounters) * n, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
     VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
-    recordGenerate(cmd, r.ctx->dev, r.generator, scene.mesh, r.output, light, {modeBuf.buffer, 0, VK_WHOLE_SIZE});
+    recordGenerate(cmd, r.ctx->dev, r.generator, scene.mesh, r.output, plans);
     VkBufferCopy all{0, 0, bytes};
-    vkCmdCopyBuffer(cmd, r.output.indices.buffer, indices.buffer, 1, &all);
-    VkBufferCopy c{0, 0, sizeof(gpu::GenCounters)};
+    for (uint32_t l = 0; l < n; ++l) vkCmdCopyBuffer(cmd, r.output.indices[l].buffer, indices[l].buffer, 1, &all);
+    VkBufferCopy c{0, 0, sizeof(gpu::GenCounters) * n};
     vkCmdCopyBuffer(cmd, r.output.counters.buffer, counterBuf.buffer, 1, &c);
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
                       VK_ACCESS_2_HOST_READ_BIT);
     vk::submitAndWait(*r.ctx, cmd);
-    std::memcpy(&counters, counterBuf.mapped, sizeof(counters));
-    const uint32_t* data = static_cast<const uint32_t*>(indices.mapped);
-    std::vector<uint32_t> out(data + counters.zfail.firstIndex, data + counters.zfail.firstIndex + counters.zfail.indexCount);
-    out.insert(out.end(), data + counters.zpass.firstIndex, data + counters.zpass.firstIndex + counters.zpass.indexCount);
-    for (vk::Buffer* b : {&indices, &counterBuf, &modeBuf}) vk::destroyBuffer(r.ctx->dev, *b);
+    counters.assign(static_cast<const gpu::GenCounters*>(counterBuf.mapped), static_cast<const gpu::GenCounters*>(counterBuf.mapped) + n);
+    std::vector<std::vector<uint32_t>> out(n);
+    for (uint32_t l = 0; l < n; ++l) {
+        const uint32_t* data = static_cast<const uint32_t*>(indices[l].mapped);
+        const gpu::GenCounters& k = counters[l];
+        out[l].assign(data + k.zfail.firstIndex, data + k.zfail.firstIndex + k.zfail.indexCount);
+        out[l].insert(out[l].end(), data + k.zpass.firstIndex, data + k.zpass.firstIndex + k.zpass.indexCount);
+        vk::destroyBuffer(r.ctx->dev, indices[l]);
+    }
+    vk::destroyBuffer(r.ctx->dev, counterBuf);
     return out;
 }
 

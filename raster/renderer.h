@@ -59,7 +59,9 @@ struct LightStats {
     uint32_t zpassParts = 0;
     uint32_t culledParts = 0;  // parts whose volume misses the view frustum: nothing generated
     int64_t stencilOverflowPixels = -1;  // with detectStencilOverflow; -1 when not measured
-    double generateMs = -1.0;  // GPU timestamps (CPU time for cpu-zfail); negative when unavailable
+    // GPU timestamps (CPU time for cpu-zfail); negative when unavailable. GPU volumes of all lights
+    // are generated in one dispatch: each light reports an equal share of it.
+    double generateMs = -1.0;
     double stencilMs = -1.0;
     double shadeMs = -1.0;
 };
@@ -97,7 +99,7 @@ struct Renderer {
     vk::Context* ctx = nullptr;
     RasterPipelines pipelines;
     VolumeGenerator generator;
-    GeneratorOutput output;          // shared by every light and mesh; grows on demand
+    GeneratorOutput output;          // one range per light, shared by every mesh; grows on demand
     uint32_t requestedCapacity = 0;  // 0: sized from the mesh; else each stream exactly this at first
     ShadowMapPass* shadowMap = nullptr;  // created on first use
     RenderTargetsCache* targets = nullptr;  // created on first frame, rebuilt when size or light count changes
@@ -112,13 +114,20 @@ void destroyRenderer(Renderer& r);
 // std::invalid_argument.
 FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings& settings);
 
-// Generation alone, once, read back for tests: the index stream and the counters (no regeneration:
-// on overflow the stream is empty and counters.overflow is set).
+// Generation alone, once, read back for tests: the index stream (z-fail then z-pass; cap slots
+// that cast nothing hold placeholders (a, a, a)) and the counters (no regeneration: on overflow
+// the stream is empty and counters.overflow is set).
 std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, glm::vec4 light, uint32_t flags,
                                           gpu::GenCounters& counters);
 // The same with one SVGEN_PART_* mode per part (as the auto method mixes them).
 std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, glm::vec4 light,
                                           const std::vector<uint32_t>& partModes, gpu::GenCounters& counters);
+// Several lights in one dispatch (at most SVGEN_MAX_LIGHTS), one mode list per light; per light the
+// z-fail stream (its cap slots, placeholders (a, a, a) included, then sides) followed by the z-pass
+// stream.
+std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneGPU& scene, const std::vector<glm::vec4>& lights,
+                                                       const std::vector<std::vector<uint32_t>>& partModes,
+                                                       std::vector<gpu::GenCounters>& counters);
 
 // Eye-relative view-projection (positions have the eye subtracted first; see shaders/volume.vert).
 glm::mat4 frameViewProjection(const FrameSettings& settings);

@@ -10,6 +10,7 @@
 
 #include "../compute/vk/context.h"
 #include "bench_accuracy_command.h"
+#include "bench_generation_command.h"
 #include "bench_stability_command.h"
 #include "compare_command.h"
 #include "load_guard.h"
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
     CompareOptions compare;
     BenchAccuracyOptions benchAccuracy;
     BenchStabilityOptions benchStability;
+    BenchGenerationOptions benchGeneration;
     WriteSceneOptions writeScene;
     std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
     const auto add = [&](const char* name, const char* help, auto& options, auto addOptions, auto run) {
@@ -50,6 +52,8 @@ int main(int argc, char** argv) {
         runBenchAccuracy);
     add("bench-stability", "failure cases x methods: table and heat map", benchStability, addBenchStabilityCommand,
         runBenchStability);
+    add("bench-generation", "volume generation: GPU kernels vs a CPU loop vs the bandwidth floor", benchGeneration,
+        addBenchGenerationCommand, runBenchGeneration);
     add("write-scene", "write a built-in scene as glTF", writeScene, addWriteSceneCommand, runWriteScene);
     commands.emplace_back(app.add_subcommand("devices", "list Vulkan devices"), [] {
         for (const std::string& d : svgen::vk::listDevices()) std::cout << d << "\n";

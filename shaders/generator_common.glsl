@@ -1,67 +1,58 @@
-// Bindings and helpers shared by the generation kernels (facing.comp, silhouette.comp, finalize.comp).
+// Bindings and helpers shared by the generation kernels (generate_triangles.comp,
+// generate_edges.comp, finalize.comp). Every light of a dispatch has its own index buffer
+// (outIndices[l], one storage-buffer binding each, so no single binding limits the total) and its
+// own GenCounters; the mesh is read once for all of them.
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_ballot : require
+#extension GL_KHR_shader_subgroup_vote : require
+#extension GL_EXT_control_flow_attributes : require
 #include "svgen_shared.h"
 
 layout(push_constant) uniform Push { GenParams params; };
 
-layout(std430, binding = 0) readonly buffer Positions { float positions[]; };
-layout(std430, binding = 1) readonly buffer Triangles { uint triangles[]; };
-layout(std430, binding = 2) readonly buffer TriFlags { uint triFlags[]; };
-layout(std430, binding = 3) readonly buffer Edges { GpuEdge edges[]; };
-layout(std430, binding = 4) readonly buffer EdgeTris { uint edgeTris[]; };
-layout(std430, binding = 5) buffer Facing { uint facing[]; };
-layout(std430, binding = 6) writeonly buffer OutIndices { uint outIndices[]; };
-layout(std430, binding = 7) buffer Counters { GenCounters counters; };
-layout(std430, binding = 8) readonly buffer TriPart { uint triPart[]; };
-layout(std430, binding = 9) readonly buffer PartMode { uint partMode[]; };
+// Lights sit in a uniform buffer: constant indices after unrolling, read once per invocation.
+layout(std140, binding = 0) uniform Lights { GenLight lights[SVGEN_MAX_LIGHTS]; };
+layout(std430, binding = 1) readonly buffer Positions { float positions[]; };
+layout(std430, binding = 2) readonly buffer Triangles { uint triangles[]; };
+layout(std430, binding = 3) readonly buffer TriPart { uint triPart[]; };
+layout(std430, binding = 4) readonly buffer PartLights { PartLight partLights[]; };
+layout(std430, binding = 5) readonly buffer PairEdges { uvec2 pairEdges[]; };
+layout(std430, binding = 6) readonly buffer FanEdges { GpuEdge fanEdges[]; };
+layout(std430, binding = 7) readonly buffer FanRefs { uint fanRefs[]; };
+layout(std430, binding = 8) buffer Codes { uint codes[]; };
+layout(std430, binding = 9) buffer Counters { GenCounters counters[]; };
+layout(std430, binding = 10) writeonly buffer OutIndices { uint v[]; } outIndices[SVGEN_MAX_LIGHTS];
 
-uint modeOf(uint t) { return partMode[triPart[t]]; }
+// Number of lights of this pipeline variant (the loops over lights unroll, so every outIndices
+// index below is a constant).
+layout(constant_id = 0) const uint LIGHTS = 1u;
 
-bool closedFormOf(uint t, uint mode) {
-    return (triFlags[t] & SVGEN_TRI_CLOSED) != 0u && (mode & SVGEN_PART_OPEN) == 0u;
-}
+// Item of a 2D dispatch (maxComputeWorkGroupCount[0] may be 65535).
+uint itemIndex() { return gl_WorkGroupID.y * params.rowItems + gl_GlobalInvocationID.x; }
 
 vec3 vertexPosition(uint v) {
     uint base = v * params.positionStride;
     return vec3(positions[base], positions[base + 1u], positions[base + 2u]);
 }
 
-// Reserves n indices (n may be 0) in the z-fail or the z-pass stream with one atomic per
-// subgroup and stream; returns the absolute first index, or 0xffffffff when they would not fit
-// (nothing may be written then: see GenCounters). Every active invocation must call it.
-uint reserveIndices(uint n, bool zfail) {
-    uint nf = zfail ? n : 0u, np = zfail ? 0u : n;
-    uint totalF = subgroupAdd(nf), totalP = subgroupAdd(np);
-    uint prefixF = subgroupExclusiveAdd(nf), prefixP = subgroupExclusiveAdd(np);
-    uint baseF = 0u, baseP = 0u;
-    if (subgroupElect()) {
-        if (totalF > 0u) baseF = atomicAdd(counters.requiredZFail, totalF);
-        if (totalP > 0u) baseP = atomicAdd(counters.requiredZPass, totalP);
-    }
-    // Both broadcasts run in uniform control flow: inside a ?: only the lanes of one stream would
-    // take part, and the lowest of those need not be the lane that did the atomics.
-    uint firstF = subgroupBroadcastFirst(baseF) + prefixF;
-    uint firstP = subgroupBroadcastFirst(baseP) + prefixP;
-    uint first = zfail ? firstF : firstP;
-    uint capacity = zfail ? params.zfailCapacity : params.zpassCapacity;
-    if (first + n > capacity) return 0xffffffffu;
-    return zfail ? first : params.zfailCapacity + first;
+uint capStrideOf(uint flags) {
+    if ((flags & (SVGEN_LIGHT_ZFAIL | SVGEN_LIGHT_SKIP)) != SVGEN_LIGHT_ZFAIL) return 0u;
+    return (flags & SVGEN_LIGHT_CLOSED_FORM) != 0u ? 3u : 6u;
 }
 
-// Adds every active invocation's value to a statistics counter with one atomic per subgroup.
-void countSubgroup(uint value, uint which) {
-    uint total = subgroupAdd(value);
-    if (subgroupElect() && total > 0u) {
-        if (which == 0u) atomicAdd(counters.capTriangles, total);
-        else if (which == 1u) atomicAdd(counters.sideTriangles, total);
-        else atomicAdd(counters.silhouetteEdges, total);
-    }
+int weightOf(uint code, uint l) {
+    uint b = (code >> (2u * l)) & 3u;
+    return int(b & 1u) - int(b >> 1u);
 }
 
-void emitTriangle(uint at, uint a, uint b, uint c) {
-    outIndices[at] = a;
-    outIndices[at + 1u] = b;
-    outIndices[at + 2u] = c;
+#define SVGEN_STORE3_CASE(i) case i: outIndices[i].v[at] = a; outIndices[i].v[at + 1u] = b; outIndices[i].v[at + 2u] = c; break;
+// Writes one triangle into light l's index buffer (l is a constant once the light loop unrolls).
+void store3(uint l, uint at, uint a, uint b, uint c) {
+    switch (l) {
+        SVGEN_STORE3_CASE(0) SVGEN_STORE3_CASE(1) SVGEN_STORE3_CASE(2) SVGEN_STORE3_CASE(3)
+        SVGEN_STORE3_CASE(4) SVGEN_STORE3_CASE(5) SVGEN_STORE3_CASE(6) SVGEN_STORE3_CASE(7)
+        SVGEN_STORE3_CASE(8) SVGEN_STORE3_CASE(9) SVGEN_STORE3_CASE(10) SVGEN_STORE3_CASE(11)
+        SVGEN_STORE3_CASE(12) SVGEN_STORE3_CASE(13) SVGEN_STORE3_CASE(14) SVGEN_STORE3_CASE(15)
+    }
 }

@@ -60,9 +60,9 @@ struct DrawIndexed {  // VkDrawIndexedIndirectCommand
     uint firstInstance;
 };
 
-// Written by the kernels: two indexed draws the stencil pass consumes — z-fail volumes (with caps)
+// Written by the kernels, one per light: two indexed draws the stencil pass consumes — z-fail volumes (with caps)
 // at [0, zfailCapacity) and z-pass volumes at [zfailCapacity, zfailCapacity + zpassCapacity) of the
-// index buffer. required* count every index the kernels wanted. When either stream needs more
+// light's index buffer; the z-fail stream starts with its fixed cap slots. required* count every index the kernels wanted. When either stream needs more
 // than its capacity, nothing was written out of bounds but that stream has holes, so both draws
 // are emptied and overflow is 1: the host regenerates the frame with bigger streams.
 struct GenCounters {
@@ -74,19 +74,57 @@ struct GenCounters {
     uint sideTriangles;
     uint capTriangles;
     uint overflow;
-    uint pad0;
+    uint capPlaceholders;  // placeholder triangles in the cap slots (casting nothing)
     uint pad1;
+};
+
+// Generation layout (compute/generation_layout.h). Triangles are reordered so that every part is
+// one contiguous range ("generator order"); all triangle ids below are in that order.
+// Pair edge (one or two triangles, 8 bytes, Doom 3 BFG's compact record): x = (t0 << 2) | k0, the
+// edge k0 of t0, running from its vertex k0 to vertex (k0 + 1) % 3; y = (t1 << 1) | 1 when t1 runs
+// it the same way as t0, (t1 << 1) when the other way, or SVGEN_NO_TRIANGLE for a boundary edge.
+// Edges with three or more triangles are fan edges: GpuEdge + refs (t << 1) | SVGEN_EDGE_REVERSED.
+SVGEN_CONST uint SVGEN_NO_TRIANGLE = 0xffffffffu;
+// Triangle code word, written by the triangle kernel: 2 bits per light l at bit 2l, the triangle's
+// casting weight c(t) for that light (0, +1 or -1).
+SVGEN_CONST uint SVGEN_WEIGHT_ZERO = 0u;
+SVGEN_CONST uint SVGEN_WEIGHT_PLUS = 1u;
+SVGEN_CONST uint SVGEN_WEIGHT_MINUS = 2u;
+// What one light does with one part (PartLight.flags, or GenLight.flags when every part agrees).
+SVGEN_CONST uint SVGEN_LIGHT_ZFAIL = 1u;        // caps in fixed slots; sides into the z-fail stream
+SVGEN_CONST uint SVGEN_LIGHT_CLOSED_FORM = 2u;  // closed part, light outside: only light-facing triangles cast
+SVGEN_CONST uint SVGEN_LIGHT_SKIP = 4u;         // culled: casts nothing
+// A cap slot that casts nothing (zero area, or the light in the triangle's plane) holds the
+// placeholder (a, a, a): no area, no fragments. Counted in GenCounters.capPlaceholders.
+
+// Per (part, light), generator order: the caps of triangle t sit at capBase + t * stride, stride
+// 3 (closed form) or 6 (open form) for z-fail parts; z-pass and skipped parts have none.
+struct PartLight {
+    int capBase;
+    uint flags;
+};
+
+// One light of a dispatch (uniform buffer, std140: 32 bytes).
+struct GenLight {
+    vec4 position;  // homogeneous
+    int capBase;    // when GenParams.mixedParts == 0: every part's PartLight is (capBase, flags)
+    uint flags;
+    uint capSlots;  // indices of the fixed cap region at the start of the light's z-fail stream
+    uint pad0;
 };
 
 // Push constants of the generation kernels.
 struct GenParams {
-    vec4 light;           // homogeneous light position
     uint triangleCount;
-    uint edgeCount;
-    uint zfailCapacity;   // indices of the z-fail stream, which starts at 0
-    uint zpassCapacity;   // indices of the z-pass stream, which starts at zfailCapacity
+    uint pairEdgeCount;
+    uint fanEdgeCount;
+    uint zfailCapacity;   // per light: indices of the z-fail stream (caps, then sides), from 0
+    uint zpassCapacity;   // per light: indices of the z-pass stream, which starts at zfailCapacity
     uint positionStride;  // floats between consecutive vertices in the position buffer
-    uint partCount;
+    uint lightCount;
+    uint mixedParts;      // 1: per-triangle part lookups in the PartLight table [part * lightCount + l]
+    uint rowItems;        // items per row of a 2D dispatch (x groups * SVGEN_GROUP_SIZE)
+    uint pad0;
     uint pad1;
     uint pad2;
 };

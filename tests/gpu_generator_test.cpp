@@ -2,6 +2,7 @@
 // multiplicities and the same caps, compared as multisets (GPU append order varies).
 #include <gtest/gtest.h>
 
+#include "../compute/generation_layout.h"
 #include "../compute/reference_generator.h"
 #include "../samples/procedural.h"
 #include "gpu_test_util.h"
@@ -33,14 +34,14 @@ protected:
             const std::vector<uint32_t> gpuIndices = generateAndReadBack(renderer, u.gpu, light, flags, counters);
             const ReferenceVolume ref = generateReferenceVolume(u.welded, u.edges, light, flags);
             ASSERT_EQ(counters.overflow, 0u);
-            EXPECT_EQ(counters.zfail.indexCount + counters.zpass.indexCount, ref.indices.size());
+            EXPECT_EQ(counters.zfail.indexCount + counters.zpass.indexCount - 3 * counters.capPlaceholders, ref.indices.size());
             EXPECT_EQ(counters.zpass.indexCount, ref.zpassIndexCount);
             EXPECT_EQ(counters.silhouetteEdges, ref.silhouetteEdges);
             EXPECT_EQ(counters.sideTriangles, ref.sideTriangles);
             EXPECT_EQ(counters.capTriangles, ref.capTriangles);
             EXPECT_EQ(counters.zfail.instanceCount, 1u);
             EXPECT_EQ(counters.zpass.instanceCount, 1u);
-            EXPECT_EQ(canonicalTriangles(gpuIndices), canonicalTriangles(ref.indices));
+            EXPECT_EQ(canonicalTriangles(withoutPlaceholders(gpuIndices)), canonicalTriangles(ref.indices));
             emitted += ref.indices.size();
         }
         EXPECT_GT(emitted, 0u);
@@ -102,13 +103,13 @@ TEST_F(GpuGenerator, MixedPartModesMatchReference) {
             const ReferenceVolume ref = generateReferenceVolume(u.welded, u.edges, light, modes);
             ASSERT_EQ(counters.overflow, 0u);
             EXPECT_EQ(counters.zpass.indexCount, ref.zpassIndexCount);
-            EXPECT_EQ(counters.zfail.indexCount, ref.indices.size() - ref.zpassIndexCount);
+            EXPECT_EQ(counters.zfail.indexCount - 3 * counters.capPlaceholders, ref.indices.size() - ref.zpassIndexCount);
             const size_t zfailCount = counters.zfail.indexCount;
             const std::vector<uint32_t> gpuZFail(gpuIndices.begin(), gpuIndices.begin() + zfailCount);
             const std::vector<uint32_t> gpuZPass(gpuIndices.begin() + zfailCount, gpuIndices.end());
             const std::vector<uint32_t> refZFail(ref.indices.begin(), ref.indices.end() - ref.zpassIndexCount);
             const std::vector<uint32_t> refZPass(ref.indices.end() - ref.zpassIndexCount, ref.indices.end());
-            EXPECT_EQ(canonicalTriangles(gpuZFail), canonicalTriangles(refZFail));
+            EXPECT_EQ(canonicalTriangles(withoutPlaceholders(gpuZFail)), canonicalTriangles(refZFail));
             EXPECT_EQ(canonicalTriangles(gpuZPass), canonicalTriangles(refZPass));
         }
     }

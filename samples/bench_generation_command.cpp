@@ -1,0 +1,346 @@
+// Generation at the memory-bandwidth floor. For every mesh and light count, three methods do the
+// same work — facing, caps and silhouette sides of z-fail volumes (caps on every part) for L point
+// lights in one pass over the mesh:
+//   gpu   recordGenerate (all lights in one dispatch), GPU time between two timestamps around it;
+//   cpu1  compute/cpu_generator.cpp on one thread;
+//   cpuN  the same split across all hardware threads.
+// Warm: one untimed run, then the median (and minimum) of --repeats runs.
+// min_bytes is the least traffic the work needs whatever the method: positions (12 B a vertex) and
+// triangle indices (12 B a triangle) read once, one 8-byte record per edge (two triangle
+// references, Doom 3 BFG's silhouette record; non-manifold fans 16 B + 4 B a triangle), and every
+// emitted index written once (4 B each, per light). The floor is min_bytes at the streaming read
+// bandwidth measured in the same run (one thread, and all threads), over at least 256 MB.
+#include "bench_generation_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "../compute/cpu_generator.h"
+#include "../compute/reference_generator.h"
+#include "../compute/vk/barrier.h"
+#include "cli_options.h"
+#include "gpu_session.h"
+#include "procedural.h"
+
+namespace svgen::cli {
+namespace {
+
+const char* kEngine = "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Streaming read bandwidth in GB/s: the best of several sums over `bytes`, split across threads.
+double streamReadGBps(const std::vector<uint64_t>& data, unsigned threads) {
+    std::vector<uint64_t> sums(threads * 8);
+    double best = 0;
+    for (int rep = 0; rep < 5; ++rep) {
+        const auto start = std::chrono::steady_clock::now();
+        std::vector<std::thread> pool;
+        for (unsigned w = 0; w < threads; ++w)
+            pool.emplace_back([&, w] {
+                const size_t n = data.size(), a = n * w / threads, b = n * (w + 1) / threads;
+                uint64_t s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+                size_t i = a;
+                for (; i + 4 <= b; i += 4) s0 += data[i], s1 += data[i + 1], s2 += data[i + 2], s3 += data[i + 3];
+                for (; i < b; ++i) s0 += data[i];
+                sums[w * 8] = s0 + s1 + s2 + s3;
+            });
+        for (std::thread& t : pool) t.join();
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        best = std::max(best, double(data.size() * 8) / s / 1e9);
+    }
+    uint64_t total = 0;
+    for (uint64_t s : sums) total += s;
+    if (total == 42) std::cout << "";  // keeps the sums alive
+    return best;
+}
+
+struct Bandwidth {
+    double one = 0, all = 0;
+    unsigned threads = 1;
+    uint64_t bytes = 0;
+};
+
+Bandwidth measureBandwidth() {
+    Bandwidth b;
+    b.threads = std::max(1u, std::thread::hardware_concurrency());
+    std::vector<uint64_t> data(size_t(512) << 17);  // 512 MiB
+    for (size_t i = 0; i < data.size(); ++i) data[i] = i * 0x9E3779B97F4A7C15ull;
+    b.bytes = data.size() * 8;
+    b.one = streamReadGBps(data, 1);
+    b.all = streamReadGBps(data, b.threads);
+    return b;
+}
+
+struct BenchMesh {
+    std::string name;
+    TriangleMesh welded;
+    EdgeBuffer edges;
+    GenerationLayout layout;
+    glm::vec3 center{0.0f};
+    float radius = 1.0f;
+};
+
+// A closed torus of at least n triangles (2 * major * minor of them).
+TriangleMesh torusOf(uint64_t n) {
+    const uint64_t half = std::max<uint64_t>(9, (n + 1) / 2);
+    const int minor = std::max(3, int(std::lround(std::sqrt(double(half) / 2.0))));
+    const int major = std::max(3, int((half + uint64_t(minor) - 1) / uint64_t(minor)));
+    return procedural::torus(glm::vec3(0.0f), 1.0f, 0.3f, major, minor);
+}
+
+void prepare(BenchMesh& m, const TriangleMesh& mesh) {
+    m.welded = weldPositions(mesh);
+    m.edges = buildEdgeBuffer(m.welded);
+    m.layout = buildGenerationLayout(m.welded, m.edges);
+    const Bounds b = m.welded.bounds();
+    m.center = b.center();
+    m.radius = std::max(1e-3f, b.radius());
+}
+
+// L point lights around and above the mesh, outside its bounds (closed parts use the closed form).
+std::vector<LightPlan> plansFor(const BenchMesh& m, int lights) {
+    const std::vector<uint32_t> modes = uniformPartModes(m.edges, gpu::SVGEN_GEN_CAPS);
+    std::vector<LightPlan> plans;
+    for (int l = 0; l < lights; ++l) {
+        const float a = 6.2831853f * (float(l) + 0.25f) / float(lights);
+        const glm::vec3 p = m.center + m.radius * glm::vec3(2.5f * std::cos(a), 1.5f + 0.1f * float(l), 2.5f * std::sin(a));
+        plans.push_back(planLight(m.layout, glm::vec4(p, 1.0f), modes));
+    }
+    return plans;
+}
+
+uint64_t inputBytes(const BenchMesh& m) {
+    const GenerationLayout& g = m.layout;
+    return 12ull * g.vertexCount + 12ull * g.triangleCount() + 8ull * g.pairEdges.size() + 16ull * g.fanEdges.size() +
+           4ull * g.fanRefs.size();
+}
+
+struct Timing {
+    double medianMs = 0, minMs = 0;
+    uint64_t indices = 0;  // emitted over all lights
+};
+
+// GPU: every light in one recordGenerate, timed by timestamps; the output is resized to what the
+// first run needed, so the timed runs never overflow.
+Timing timeGpu(GpuSession& gpu, const GeneratorMesh& mesh, const std::vector<LightPlan>& plans, int repeats) {
+    vk::Context& ctx = gpu.context();
+    Renderer& r = gpu.renderer();
+    const uint32_t lights = uint32_t(plans.size());
+    VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    qi.queryCount = 2;
+    VkQueryPool pool;
+    VK_CHECK(vkCreateQueryPool(ctx.dev.device, &qi, nullptr, &pool));
+    vk::Buffer readback = vk::createBuffer(ctx.dev, sizeof(gpu::GenCounters) * lights, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                           vk::MemoryUse::Readback);
+    GeneratorOutput out = createGeneratorOutput(ctx.dev, mesh, initialCapacity(ctx.dev, mesh, plans), lights);
+    const auto run = [&]() {
+        VkCommandBuffer cmd = vk::beginOneShot(ctx);
+        vkCmdResetQueryPool(cmd, pool, 0, 2);
+        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool, 0);
+        recordGenerate(cmd, ctx.dev, r.generator, mesh, out, plans);
+        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool, 1);
+        VkBufferCopy c{0, 0, sizeof(gpu::GenCounters) * lights};
+        vkCmdCopyBuffer(cmd, out.counters.buffer, readback.buffer, 1, &c);
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                          VK_ACCESS_2_HOST_READ_BIT);
+        vk::submitAndWait(ctx, cmd);
+        uint64_t t[2];
+        VK_CHECK(vkGetQueryPoolResults(ctx.dev.device, pool, 0, 2, sizeof(t), t, 8, VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+        return double(t[1] - t[0]) * ctx.dev.properties.limits.timestampPeriod * 1e-6;
+    };
+    const auto counters = [&]() { return static_cast<const gpu::GenCounters*>(readback.mapped); };
+    run();
+    StreamCapacity need;
+    for (uint32_t l = 0; l < lights; ++l) {
+        need.zfail = std::max(need.zfail, counters()[l].requiredZFail + 3);
+        need.zpass = std::max(need.zpass, counters()[l].requiredZPass + 3);
+    }
+    destroyGeneratorOutput(ctx.dev, out);
+    out = createGeneratorOutput(ctx.dev, mesh, need, lights);
+    run();  // warm-up at the final size
+    std::vector<double> ms;
+    for (int i = 0; i < repeats; ++i) ms.push_back(run());
+    Timing t;
+    for (uint32_t l = 0; l < lights; ++l) {
+        if (counters()[l].overflow) throw std::runtime_error("bench-generation: GPU output overflowed after resizing");
+        t.indices += counters()[l].zfail.indexCount + counters()[l].zpass.indexCount;
+    }
+    t.medianMs = median(ms);
+    t.minMs = *std::min_element(ms.begin(), ms.end());
+    destroyGeneratorOutput(ctx.dev, out);
+    vk::destroyBuffer(ctx.dev, readback);
+    vkDestroyQueryPool(ctx.dev.device, pool, nullptr);
+    return t;
+}
+
+Timing timeCpu(const BenchMesh& m, const std::vector<LightPlan>& plans, unsigned threads, int repeats) {
+    CpuGeneration state;
+    generateOnCpu(state, m.layout, m.welded.positions, plans, threads);  // warm-up, sizes the buffers
+    std::vector<double> ms;
+    for (int i = 0; i < repeats; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        generateOnCpu(state, m.layout, m.welded.positions, plans, threads);
+        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    Timing t;
+    for (const CpuLightOutput& o : state.lights) t.indices += o.indexCount();
+    t.medianMs = median(ms);
+    t.minMs = *std::min_element(ms.begin(), ms.end());
+    return t;
+}
+
+struct Row {
+    std::string mesh, method;
+    uint64_t triangles = 0;
+    int lights = 0;
+    double medianMs = 0, minMs = 0;
+    uint64_t minBytes = 0, indices = 0;
+};
+
+void writeCsv(const std::string& path, const std::vector<Row>& rows, const Bandwidth& bw, const std::string& device, int repeats) {
+    std::ofstream f(path);
+    if (!f) throw UsageError("cannot write '" + path + "'");
+    f << "triangles,lights,method,median_ms,min_bytes,gbps,floor1_ratio,floorN_ratio,mesh,min_ms,repeats,indices,"
+         "bw1_gbps,bwN_gbps,threads,device\n";
+    f << std::setprecision(6);
+    for (const Row& r : rows) {
+        const double gbps = double(r.minBytes) / (r.medianMs * 1e-3) / 1e9;
+        f << r.triangles << ',' << r.lights << ',' << r.method << ',' << r.medianMs << ',' << r.minBytes << ',' << gbps << ','
+          << bw.one / gbps << ',' << bw.all / gbps << ',' << r.mesh << ',' << r.minMs << ',' << repeats << ',' << r.indices << ','
+          << bw.one << ',' << bw.all << ',' << bw.threads << ",\"" << device << "\"\n";
+    }
+}
+
+void writePlot(const std::string& png, const std::vector<Row>& rows, const std::vector<int>& lights, const Bandwidth& bw,
+               const std::string& device) {
+    const std::string gp = png + ".gp";
+    std::ofstream s(gp);
+    if (!s) throw UsageError("cannot write '" + gp + "'");
+    s << "set terminal pngcairo size 1200,800 font ',11'\nset output " << gnuplotString(png) << "\n";
+    s << "set title " << gnuplotString("svgen volume generation (" + device + "), z-fail caps, point lights, closed tori") << "\n";
+    s << "set logscale xy\nset grid\nset key outside right top\nset xlabel 'triangles'\nset ylabel 'median ms'\n";
+    s << "set format x '10^{%T}'\n";
+    std::vector<std::string> series;
+    std::ostringstream data;
+    const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c"};
+    const char* methods[] = {"gpu", "cpu1", "cpuN"};
+    int block = 0;
+    for (size_t li = 0; li < lights.size(); ++li)
+        for (int mi = 0; mi < 3; ++mi) {
+            std::vector<const Row*> pts;
+            for (const Row& r : rows)
+                if (r.mesh == "torus" && r.method == methods[mi] && r.lights == lights[li]) pts.push_back(&r);
+            if (pts.empty()) continue;
+            for (const Row* r : pts) data << r->triangles << ' ' << r->medianMs << '\n';
+            data << "\n\n";
+            std::ostringstream p;
+            p << "$data index " << block++ << " using 1:2 with linespoints lc rgb '" << colours[mi] << "' dt " << (li + 1)
+              << " pt " << (5 + 2 * int(li)) << " lw 2 title '" << methods[mi] << ", " << lights[li] << " light"
+              << (lights[li] > 1 ? "s'" : "'");
+            series.push_back(p.str());
+        }
+    // The single-thread bandwidth floor of each light count.
+    for (size_t li = 0; li < lights.size(); ++li) {
+        std::vector<const Row*> pts;
+        for (const Row& r : rows)
+            if (r.mesh == "torus" && r.method == "cpu1" && r.lights == lights[li]) pts.push_back(&r);
+        if (pts.empty()) continue;
+        for (const Row* r : pts) data << r->triangles << ' ' << double(r->minBytes) / (bw.one * 1e9) * 1e3 << '\n';
+        data << "\n\n";
+        std::ostringstream p;
+        p << "$data index " << block++ << " using 1:2 with lines lc rgb '#777777' dt " << (li + 1) << " lw 1 title '1-thread floor, "
+          << lights[li] << " light" << (lights[li] > 1 ? "s'" : "'");
+        series.push_back(p.str());
+    }
+    s << "$data << EOD\n" << data.str() << "EOD\n";
+    s << "plot ";
+    for (size_t i = 0; i < series.size(); ++i) s << (i ? ", \\\n     " : "") << series[i];
+    s << "\n";
+    s.close();
+    const int rc = runGnuplot(gp);
+    std::cout << (rc == 0 ? "wrote " + png : "gnuplot failed; chart script in " + gp) << "\n";
+}
+
+}  // namespace
+
+void addBenchGenerationCommand(CLI::App& app, BenchGenerationOptions& o) {
+    app.add_option("--csv", o.csv, "CSV file to write")->required();
+    app.add_option("--triangles", o.triangles, "closed torus of at least N triangles (repeatable; default 1k 10k 100k 1M 4M)")
+        ->check(CLI::Range(uint64_t(8), uint64_t(1) << 26));
+    app.add_option("--lights", o.lights, "point lights in one dispatch (repeatable; default 1 4 16)")
+        ->check(CLI::Range(1, int(gpu::SVGEN_MAX_LIGHTS)));
+    app.add_option("--repeats", o.repeats, "timed runs per row (median and minimum reported)")->check(CLI::Range(1, 1000));
+    app.add_option("--plot", o.plot, "log-log chart of time against triangles (PNG, needs gnuplot)");
+    app.add_flag("--no-engine", o.noEngine, "leave out the rows of the 121k-triangle engine mesh");
+    addDeviceOptions(app, o.device, o.validate);
+}
+
+int runBenchGeneration(const BenchGenerationOptions& o) {
+    std::vector<uint64_t> sizes = o.triangles;
+    if (sizes.empty()) sizes = {1000, 10000, 100000, 1000000, 4000000};
+    std::vector<int> lights = o.lights;
+    if (lights.empty()) lights = {1, 4, 16};
+    GpuSession gpu(o.device, validationRequested(o.validate));
+    const std::string device = gpu.deviceName();
+    std::cout << "measuring memory bandwidth (streaming read of 512 MiB) ..." << std::endl;
+    const Bandwidth bw = measureBandwidth();
+    std::cout << std::fixed << std::setprecision(2) << "bandwidth: " << bw.one << " GB/s on 1 thread, " << bw.all << " GB/s on "
+              << bw.threads << " threads\n";
+
+    std::vector<std::pair<std::string, std::string>> meshes;  // name, source
+    for (uint64_t n : sizes) meshes.emplace_back("torus", std::to_string(n));
+    if (!o.noEngine) {
+        if (std::filesystem::exists(kEngine)) meshes.emplace_back("engine", kEngine);
+        else std::cout << "note: " << kEngine << " not installed (assimp-testmodels); engine rows left out\n";
+    }
+    std::vector<Row> rows;
+    std::cout << std::left << std::setw(8) << "mesh" << std::right << std::setw(10) << "triangles" << std::setw(7) << "lights"
+              << std::setw(7) << "method" << std::setw(11) << "median ms" << std::setw(11) << "min_bytes" << std::setw(8) << "GB/s"
+              << std::setw(11) << "x 1T floor" << std::setw(11) << "x NT floor" << "\n";
+    for (const auto& [name, source] : meshes) {
+        BenchMesh m;
+        m.name = name;
+        prepare(m, name == "torus" ? torusOf(std::stoull(source)) : loadScene(source).mesh);
+        SceneGPU scene = uploadScene(gpu.context(), m.welded, m.edges);
+        for (int l : lights) {
+            const std::vector<LightPlan> plans = plansFor(m, l);
+            const Timing g = timeGpu(gpu, scene.mesh, plans, o.repeats);
+            const Timing c1 = timeCpu(m, plans, 1, o.repeats);
+            const Timing cn = timeCpu(m, plans, bw.threads, o.repeats);
+            if (g.indices != c1.indices || cn.indices != c1.indices)
+                throw std::runtime_error("bench-generation: gpu and cpu emitted different index counts (" + std::to_string(g.indices) +
+                                         " vs " + std::to_string(c1.indices) + ")");
+            const uint64_t minBytes = inputBytes(m) + 4ull * c1.indices;
+            for (const auto& [method, t] : {std::pair<const char*, Timing>{"gpu", g}, {"cpu1", c1}, {"cpuN", cn}}) {
+                Row r{m.name, method, m.welded.triangleCount(), l, t.medianMs, t.minMs, minBytes, t.indices};
+                rows.push_back(r);
+                const double gbps = double(minBytes) / (t.medianMs * 1e-3) / 1e9;
+                std::cout << std::left << std::setw(8) << r.mesh << std::right << std::setw(10) << r.triangles << std::setw(7) << l
+                          << std::setw(7) << method << std::setw(11) << std::setprecision(3) << t.medianMs << std::setw(11)
+                          << minBytes << std::setw(8) << std::setprecision(2) << gbps << std::setw(11) << bw.one / gbps
+                          << std::setw(11) << bw.all / gbps << std::endl;
+            }
+        }
+        destroyScene(gpu.context().dev, scene);
+    }
+    writeCsv(o.csv, rows, bw, device, o.repeats);
+    std::cout << "wrote " << o.csv << "\n";
+    if (!o.plot.empty()) writePlot(o.plot, rows, lights, bw, device);
+    return gpu.reportValidation() ? 4 : 0;
+}
+
+}  // namespace svgen::cli
