@@ -1,13 +1,59 @@
 #include "cli_options.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "../compute/gpu_layout.h"
+#include "load_guard.h"
 #include "mesh_import.h"
 #include "procedural.h"
 
 namespace svgen::cli {
+namespace {
+
+constexpr uint64_t kMaxTriangleBudget = uint64_t(1) << 26;  // what the loaders can hold at all
+constexpr uint64_t kMaxSceneMiB = uint64_t(1) << 16;
+
+// Thrown while CLI11 parses, so it must be one of its errors to come out as a usage error.
+void checkImageBudget(const ViewOptions& o) {
+    if (o.lights.size() > gpu::SVGEN_MAX_LIGHTS)
+        throw CLI::ValidationError("at most " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " --light flags");
+    const uint64_t lights = std::max<uint64_t>(1, o.lights.size());
+    const uint64_t pixels = uint64_t(o.width) * uint64_t(o.height) * lights;
+    if (pixels > kMaxPixels)
+        throw CLI::ValidationError("--width " + std::to_string(o.width) + " x --height " + std::to_string(o.height) + " x " +
+                                   std::to_string(lights) + (lights == 1 ? " light = " : " lights = ") +
+                                   std::to_string(pixels) + " pixels, over the budget of " + std::to_string(kMaxPixels) +
+                                   " (width x height x lights)");
+}
+
+std::string scientific(float value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", double(value));
+    return text;
+}
+
+void checkCoordinates(const Scene& scene) {
+    const float largest = largestCoordinate(scene.mesh.bounds());
+    if (largest > kMaxSceneCoordinate)
+        throw UsageError("scene coordinates reach " + scientific(largest) + "; svgen frames and shades in float and needs them within +-" +
+                         scientific(kMaxSceneCoordinate));
+}
+
+Scene builtinScene(const std::string& name) {
+    Scene scene;
+    try {
+        scene.mesh = procedural::sampleScene(name);
+    } catch (const std::invalid_argument&) {
+        std::string names;
+        for (const std::string& n : procedural::sampleSceneNames()) names += (names.empty() ? "" : ", ") + n;
+        throw UsageError("unknown built-in scene '" + name + "' (known: " + names + ")");
+    }
+    return scene;
+}
+
+}  // namespace
 
 void addViewOptions(CLI::App& app, ViewOptions& o) {
     app.add_option("scene", o.scene, "glTF 2.0 scene (.gltf/.glb), a mesh (.obj/.off/.stl/.ply), or builtin:NAME")->required();
@@ -19,6 +65,11 @@ void addViewOptions(CLI::App& app, ViewOptions& o) {
     app.add_option("--fov", o.fov, "vertical field of view in degrees");
     app.add_option("--near", o.nearDist, "near plane distance");
     app.add_option("--light", o.lights, "point:X,Y,Z (position) or dir:X,Y,Z (direction the rays travel); repeatable");
+    app.add_option("--max-triangles", o.maxTriangles, "scene budget: triangles after node instancing (default 4000000)")
+        ->check(CLI::Range(uint64_t(1), kMaxTriangleBudget));
+    app.add_option("--max-scene-mb", o.maxSceneMiB, "scene budget: MiB of expanded vertices, indices and colours (default 256)")
+        ->check(CLI::Range(uint64_t(1), kMaxSceneMiB));
+    app.callback([&o] { checkImageBudget(o); });
 }
 
 void addDeviceOptions(CLI::App& app, std::string& device, bool& validate) {
@@ -36,7 +87,7 @@ glm::vec3 parseVec3(const std::string& text, const std::string& flag) {
     if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
         throw UsageError(flag + " has a non-finite component: '" + text + "'");
     // Bounded so that squared lengths (normalisation, shading) stay finite in float.
-    const float limit = 1e15f;
+    const float limit = kMaxSceneCoordinate;
     if (std::abs(v.x) > limit || std::abs(v.y) > limit || std::abs(v.z) > limit)
         throw UsageError(flag + " components must lie within +-1e15, got '" + text + "'");
     return v;
@@ -53,25 +104,33 @@ Light parseLight(const std::string& text) {
     return Light::directional(v);
 }
 
-Scene loadScene(const std::string& spec) {
+SceneBudget sceneBudget(const ViewOptions& o) {
+    SceneBudget budget;
+    budget.maxTriangles = o.maxTriangles;
+    budget.maxBytes = o.maxSceneMiB << 20;
+    return budget;
+}
+
+Scene loadScene(const std::string& spec, const SceneBudget& budget) {
     Scene scene;
     const std::string builtin = "builtin:";
     if (spec.compare(0, builtin.size(), builtin) == 0) {
+        scene = builtinScene(spec.substr(builtin.size()));
         try {
-            scene.mesh = procedural::sampleScene(spec.substr(builtin.size()));
-        } catch (const std::invalid_argument&) {
-            std::string names;
-            for (const std::string& n : procedural::sampleSceneNames()) names += (names.empty() ? "" : ", ") + n;
-            throw UsageError("unknown built-in scene '" + spec.substr(builtin.size()) + "' (known: " + names + ")");
+            enforceBudget(budget, scene.mesh.positions.size(), scene.mesh.triangleCount(), "scene has", "");
+        } catch (const LoadError& e) {
+            throw UsageError(e.what());
         }
-        return scene;
+    } else {
+        std::string error;
+        const bool ok = isMeshFileExtension(spec) ? loadMeshFile(spec, scene, error, budget) : loadGltf(spec, scene, error, budget);
+        if (!ok) throw UsageError(error);
     }
-    std::string error;
-    const bool ok = isMeshFileExtension(spec) ? loadMeshFile(spec, scene, error) : loadGltf(spec, scene, error);
-    if (!ok) throw UsageError(error);
+    checkCoordinates(scene);
     return scene;
 }
 
+// Bounds within +-kMaxSceneCoordinate (loadScene checks), so float squares stay finite here.
 Camera resolveCamera(const ViewOptions& o, const Bounds& bounds) {
     Camera cam = frameBounds(bounds, float(o.width) / float(o.height));
     const bool placed = o.eye || o.target;

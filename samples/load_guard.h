@@ -1,7 +1,8 @@
-// What the scene loaders (glTF, OBJ/OFF/STL/PLY) share: one error type for validation failures
-// and one wrapper that turns any failure into a one-line message and leaves the caller's scene
-// untouched.
+// What the scene loaders (glTF, OBJ/OFF/STL/PLY) share: one error type for validation failures,
+// the scene budget check, and one wrapper that turns any failure into a one-line message (with
+// the notes gathered so far) and leaves the caller's scene untouched.
 #pragma once
+#include <cstdint>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -18,8 +19,14 @@ struct LoadError : std::runtime_error {
 // Whitespace runs (newlines included) collapsed to single spaces, trimmed.
 std::string oneLine(const std::string& text);
 
+// Throws LoadError when the counts exceed the budget. The message reads
+// "<subject> <figure><qualifier>, over the budget of <limit> (<flag> raises it)".
+void enforceBudget(const SceneBudget& budget, uint64_t vertices, uint64_t triangles, const std::string& subject,
+                   const std::string& qualifier);
+
 // Runs parse on a fresh Scene and moves it into scene on success. On failure returns false with
-// error set: a LoadError's message, or "cannot load 'PATH': ..." for anything else.
+// error set: a LoadError's message, or "cannot load 'PATH': ...", followed by the notes the
+// parse had gathered ("; note: ...").
 bool guardedLoad(const std::string& path, Scene& scene, std::string& error, const std::function<void(Scene&)>& parse);
 
 }  // namespace svgen

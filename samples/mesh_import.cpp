@@ -4,11 +4,12 @@
 // string_view; text formats go through a line reader (OBJ, OFF) or a whitespace tokenizer that
 // tracks line numbers (ASCII STL, ASCII PLY), binary data through a bounds-checked byte cursor.
 // Numbers are parsed with std::from_chars and must consume the whole token. Geometry goes
-// through one MeshBuilder that enforces the vertex/triangle limits, rejects non-finite
-// positions and fan-triangulates polygons (v0, vi, vi+1), which keeps their winding. Counts
-// read from headers are checked against the bytes actually left in the file before anything
-// is reserved, so a hostile header cannot trigger a giant allocation. Failures throw LoadError
-// internally and come out of loadMeshFile as one line; the scene is only replaced on success.
+// through one MeshBuilder that enforces the vertex/triangle limits and the scene budget,
+// rejects non-finite positions and fan-triangulates polygons (v0, vi, vi+1), which keeps their
+// winding. Counts read from headers are checked against the bytes actually left in the file
+// before anything is reserved, so a hostile header cannot trigger a giant allocation. Failures
+// throw LoadError internally and come out of loadMeshFile as one line; the scene is only
+// replaced on success.
 #include "mesh_import.h"
 
 #include "load_guard.h"
@@ -166,6 +167,7 @@ struct TokenReader {
 
 struct MeshBuilder {
     Scene& scene;
+    const SceneBudget& budget;
 
     // False when p is not finite (the caller reports where).
     bool addVertex(double x, double y, double z) {
@@ -173,12 +175,17 @@ struct MeshBuilder {
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return false;
         if (scene.mesh.positions.size() >= kMaxVertices) fail("mesh has more than " + std::to_string(kMaxVertices) + " vertices");
         scene.mesh.positions.push_back(p);
+        holdToBudget();
         return true;
     }
     void addTriangle(uint32_t a, uint32_t b, uint32_t c) {
         if (scene.mesh.indices.size() / 3 >= kMaxTriangles)
             fail("mesh has more than " + std::to_string(kMaxTriangles) + " triangles");
         scene.mesh.indices.insert(scene.mesh.indices.end(), {a, b, c});
+        holdToBudget();
+    }
+    void holdToBudget() const {
+        enforceBudget(budget, scene.mesh.positions.size(), scene.mesh.triangleCount(), "mesh file has at least", "");
     }
     void addFan(const std::vector<uint32_t>& polygon) {
         for (size_t i = 1; i + 1 < polygon.size(); ++i) addTriangle(polygon[0], polygon[i], polygon[i + 1]);
@@ -387,6 +394,7 @@ void parseStlBinary(const std::string& path, std::string_view data, MeshBuilder&
     if (data.size() < need)
         fail("'" + path + "': binary STL is truncated (" + std::to_string(count) + " triangles need " + std::to_string(need) +
              " bytes, file has " + std::to_string(data.size()) + ")");
+    enforceBudget(builder.budget, 3 * count, count, "binary STL declares", "");
     if (data.size() > need) builder.scene.notes.push_back("STL: ignored " + std::to_string(data.size() - need) + " trailing bytes");
     builder.scene.mesh.positions.reserve(size_t(3 * count));
     builder.scene.mesh.indices.reserve(size_t(3 * count));
@@ -481,8 +489,8 @@ bool startsWithSolid(std::string_view data) {
 
 // Binary when the size matches 84 + 50 * count exactly, ASCII when it starts with "solid"
 // (falling back to binary if that fails and the size is big enough), else binary.
-void parseStl(const std::string& path, std::string_view data, Scene& scene) {
-    MeshBuilder builder{scene};
+void parseStl(const std::string& path, std::string_view data, Scene& scene, const SceneBudget& budget) {
+    MeshBuilder builder{scene, budget};
     const uint64_t count = data.size() >= 84 ? readU32LE(reinterpret_cast<const unsigned char*>(data.data()) + 80) : 0;
     const bool exact = data.size() >= 84 && uint64_t(data.size()) == 84 + 50 * count;
     if (exact || !startsWithSolid(data)) {
@@ -812,13 +820,13 @@ struct PlyParser {
     }
 };
 
-void parsePly(const std::string& path, std::string_view data, Scene& scene) {
+void parsePly(const std::string& path, std::string_view data, Scene& scene, const SceneBudget& budget) {
     PlyHeader header = PlyHeaderParser{path, data, {}, {}, {}, false, scene.notes}.run();
     const std::string_view body = data.substr(header.dataOffset);
     PlyValues values{path, header.format, body, 0, TokenReader{body}};
     // Line numbers in ASCII bodies count from the start of the file.
     values.tokens.lineAtPos = values.tokens.line = 1 + size_t(std::count(data.begin(), data.begin() + long(header.dataOffset), '\n'));
-    PlyParser{path, MeshBuilder{scene}, std::move(header), std::move(values), {}}.run();
+    PlyParser{path, MeshBuilder{scene, budget}, std::move(header), std::move(values), {}}.run();
 }
 
 void rejectUtf16(const std::string& path, std::string_view data) {
@@ -826,12 +834,13 @@ void rejectUtf16(const std::string& path, std::string_view data) {
         fail("cannot read '" + path + "': UTF-16 text is not supported (save as UTF-8 or ASCII)");
 }
 
-void parseByExtension(const std::string& path, const std::string& ext, std::string_view data, Scene& scene) {
+void parseByExtension(const std::string& path, const std::string& ext, std::string_view data, Scene& scene,
+                      const SceneBudget& budget) {
     if (ext == ".obj" || ext == ".off") rejectUtf16(path, data);
-    if (ext == ".obj") return ObjParser{path, MeshBuilder{scene}, LineReader{skipBom(data)}, {}, {}, {}}.run();
-    if (ext == ".off") return OffParser{path, MeshBuilder{scene}, LineReader{skipBom(data)}, {}, {}}.run();
-    if (ext == ".stl") return parseStl(path, data, scene);
-    return parsePly(path, data, scene);
+    if (ext == ".obj") return ObjParser{path, MeshBuilder{scene, budget}, LineReader{skipBom(data)}, {}, {}, {}}.run();
+    if (ext == ".off") return OffParser{path, MeshBuilder{scene, budget}, LineReader{skipBom(data)}, {}, {}}.run();
+    if (ext == ".stl") return parseStl(path, data, scene, budget);
+    return parsePly(path, data, scene, budget);
 }
 
 }  // namespace
@@ -841,11 +850,11 @@ bool isMeshFileExtension(const std::string& path) {
     return ext == ".obj" || ext == ".off" || ext == ".stl" || ext == ".ply";
 }
 
-bool loadMeshFile(const std::string& path, Scene& scene, std::string& error) {
+bool loadMeshFile(const std::string& path, Scene& scene, std::string& error, const SceneBudget& budget) {
     return guardedLoad(path, scene, error, [&](Scene& loaded) {
         if (!isMeshFileExtension(path))
             fail("cannot read '" + path + "': unsupported mesh file extension (expected .obj, .off, .stl or .ply)");
-        parseByExtension(path, lowerExtension(path), readFile(path), loaded);
+        parseByExtension(path, lowerExtension(path), readFile(path), loaded, budget);
     });
 }
 

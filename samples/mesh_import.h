@@ -13,8 +13,9 @@ bool isMeshFileExtension(const std::string& path);
 
 // Loads the file, choosing the format by extension. Polygons are fan-triangulated with their
 // winding kept (counter-clockwise is front); STL triangles get three fresh vertices each.
-// Everything is validated (indices, counts against the file size, finite positions); on
-// failure returns false with a one-line message in error and leaves scene untouched.
-bool loadMeshFile(const std::string& path, Scene& scene, std::string& error);
+// Everything is validated (indices, counts against the file size, finite positions) and the
+// mesh must fit the budget; on failure returns false with a one-line message in error and
+// leaves scene untouched.
+bool loadMeshFile(const std::string& path, Scene& scene, std::string& error, const SceneBudget& budget = {});
 
 }  // namespace svgen

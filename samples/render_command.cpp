@@ -95,7 +95,7 @@ int runRender(const RenderOptions& o) {
     settings.detectStencilOverflow = o.detectOverflow;
     settings.width = o.view.width;
     settings.height = o.view.height;
-    const Scene scene = loadScene(o.view.scene);
+    const Scene scene = loadScene(o.view.scene, sceneBudget(o.view));
     for (const std::string& note : scene.notes) std::cerr << "note: " << note << "\n";
     const Bounds bounds = scene.mesh.bounds();
     settings.camera = resolveCamera(o.view, bounds);

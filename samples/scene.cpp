@@ -1,11 +1,18 @@
 // glTF 2.0 loading, camera framing and the default light.
 //
-// Design: tinygltf only parses the container (JSON or GLB, buffers and data URIs); images are
-// neither decoded nor read from disk. tinygltf 2.7 trusts every offset and count it hands back,
-// so each accessor, buffer view and index is re-validated here before a byte is read, with
-// overflow-safe uint64 arithmetic. Validation failures throw LoadError internally and come out
-// of loadGltf as a one-line message; nothing is added to the scene unless loading succeeds.
-// Node walks are bounded in depth and total visits so cycles and exponential DAGs cannot hang.
+// Design: loading runs in four steps, and nothing scene-sized is allocated before the last.
+//   1. Preflight: a SAX scan of the JSON (the .gltf text or the GLB JSON chunk) names what
+//      tinygltf would misreport or silently ignore: glTF 1.0, required extensions svgen lacks,
+//      members of the wrong JSON type.
+//   2. tinygltf parses the container (JSON or GLB, buffers and data URIs); images are neither
+//      decoded nor read from disk.
+//   3. Plan: walk the node hierarchy, validate every accessor and buffer view range the scene
+//      uses (tinygltf 2.7 trusts them all), count vertices and triangles after instancing and
+//      hold them to the SceneBudget. All arithmetic is overflow-safe uint64.
+//   4. Build: decode and transform into the world-space soup, reserved to the planned size.
+// Validation failures throw LoadError internally and come out of loadGltf as a one-line
+// message; nothing is added to the scene unless loading succeeds. Node walks are bounded in
+// depth and total visits so cycles and exponential DAGs cannot hang.
 #define TINYGLTF_IMPLEMENTATION
 #define TINYGLTF_NO_STB_IMAGE
 #define TINYGLTF_NO_STB_IMAGE_WRITE
@@ -19,11 +26,14 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <limits>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <limits>
 #include <map>
+#include <optional>
+#include <set>
 #include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -40,9 +50,19 @@ using tinygltf::Model;
 
 constexpr uint64_t kMaxAccessorCount = uint64_t(1) << 26;
 constexpr uint64_t kMaxSceneTriangles = uint64_t(1) << 26;
+constexpr uint64_t kMaxSceneVertices = 3 * kMaxSceneTriangles;
 constexpr uint64_t kMaxNodeVisits = uint64_t(1) << 20;
+constexpr uint64_t kMaxFileBytes = uint64_t(1) << 32;
 constexpr int kMaxNodeDepth = 256;
+constexpr size_t kMaxNotes = 100;  // distinct notes kept; the rest are counted
 const glm::vec3 kDefaultColor(0.8f);
+
+uint64_t saturatingAdd(uint64_t a, uint64_t b) { return a > UINT64_MAX - b ? UINT64_MAX : a + b; }
+uint64_t saturatingMul(uint64_t a, uint64_t b) { return b != 0 && a > UINT64_MAX / b ? UINT64_MAX : a * b; }
+
+std::string plural(uint64_t n, const std::string& one, const std::string& many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+}
 
 bool ignoreImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
                  void*) {
@@ -61,13 +81,259 @@ bool hasGlbMagic(const std::string& path) {
     return in.read(magic, 4) && std::memcmp(magic, "glTF", 4) == 0;
 }
 
+// --- Preflight: what tinygltf would misreport or silently ignore -------------------------------
+
+enum class JsonKind { Object, Array, String, Number, Boolean, Null };
+
+const char* kindName(JsonKind kind) {
+    switch (kind) {
+        case JsonKind::Object: return "an object";
+        case JsonKind::Array: return "an array";
+        case JsonKind::String: return "a string";
+        case JsonKind::Number: return "a number";
+        case JsonKind::Boolean: return "a boolean";
+        default: return "null";
+    }
+}
+
+struct MemberRule {
+    const char* pattern;  // array elements written as []
+    JsonKind kind;
+};
+
+// Members whose wrong type tinygltf skips without a word, leaving a scene that is silently wrong.
+constexpr MemberRule kMemberRules[] = {
+    {"accessors", JsonKind::Array},
+    {"animations", JsonKind::Array},
+    {"asset", JsonKind::Object},
+    {"asset.version", JsonKind::String},
+    {"buffers", JsonKind::Array},
+    {"bufferViews", JsonKind::Array},
+    {"cameras", JsonKind::Array},
+    {"extensionsRequired", JsonKind::Array},
+    {"extensionsRequired[]", JsonKind::String},
+    {"extensionsUsed", JsonKind::Array},
+    {"images", JsonKind::Array},
+    {"materials", JsonKind::Array},
+    {"meshes", JsonKind::Array},
+    {"meshes[]", JsonKind::Object},
+    {"meshes[].primitives", JsonKind::Array},
+    {"meshes[].primitives[]", JsonKind::Object},
+    {"meshes[].primitives[].attributes", JsonKind::Object},
+    {"meshes[].primitives[].indices", JsonKind::Number},
+    {"meshes[].primitives[].material", JsonKind::Number},
+    {"meshes[].primitives[].mode", JsonKind::Number},
+    {"nodes", JsonKind::Array},
+    {"nodes[]", JsonKind::Object},
+    {"nodes[].children", JsonKind::Array},
+    {"nodes[].matrix", JsonKind::Array},
+    {"nodes[].mesh", JsonKind::Number},
+    {"nodes[].rotation", JsonKind::Array},
+    {"nodes[].scale", JsonKind::Array},
+    {"nodes[].translation", JsonKind::Array},
+    {"samplers", JsonKind::Array},
+    {"scene", JsonKind::Number},
+    {"scenes", JsonKind::Array},
+    {"scenes[]", JsonKind::Object},
+    {"scenes[].nodes", JsonKind::Array},
+    {"skins", JsonKind::Array},
+    {"textures", JsonKind::Array},
+};
+constexpr size_t kMaxRuleDepth = 5;  // JSON containers above the deepest rule's value
+
+// Collections that glTF 1.0 writes as objects keyed by id and glTF 2.0 as arrays.
+constexpr const char* kCollections[] = {"accessors", "buffers", "bufferViews", "materials", "meshes", "nodes", "scenes"};
+
+// Required extensions svgen honours by ignoring them: textures are never read, and these leave
+// geometry and the base colour factor as they are.
+constexpr const char* kIgnorableRequiredExtensions[] = {"KHR_texture_transform", "KHR_texture_basisu", "EXT_texture_webp",
+                                                        "MSFT_texture_dds", "KHR_materials_unlit",
+                                                        "KHR_materials_emissive_strength"};
+
+// A SAX pass over the document that keeps only what the verdict needs: no DOM is built.
+class DocumentScan : public nlohmann::json_sax<nlohmann::json> {
+public:
+    bool rootIsObject = false;
+    bool sawAsset = false;
+    std::optional<std::string> version;  // asset.version: a string as written, a number as text
+    bool versionIsNumber = false;
+    std::string collectionAsObject;      // a top-level collection written glTF 1.0 style
+    std::string typeProblem;             // the first member of the wrong type
+    std::vector<std::string> required;   // extensionsRequired
+
+    bool null() override { return scalar(JsonKind::Null); }
+    bool boolean(bool) override { return scalar(JsonKind::Boolean); }
+    bool number_integer(number_integer_t v) override { return number(std::to_string(v)); }
+    bool number_unsigned(number_unsigned_t v) override { return number(std::to_string(v)); }
+    bool number_float(number_float_t, const string_t& text) override { return number(text); }
+    bool binary(binary_t&) override { return scalar(JsonKind::Null); }
+    bool string(string_t& value) override {
+        const std::string pattern = begin(JsonKind::String);
+        if (pattern == "asset.version") version = value;
+        if (pattern == "extensionsRequired[]") required.push_back(value);
+        return true;
+    }
+    bool start_object(std::size_t) override { return open(JsonKind::Object); }
+    bool start_array(std::size_t) override { return open(JsonKind::Array); }
+    bool end_object() override { return close(); }
+    bool end_array() override { return close(); }
+    bool key(string_t& name) override {
+        stack_.back().key = name;
+        return true;
+    }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+
+private:
+    struct Frame {
+        bool array = false;
+        std::string key;
+        uint64_t index = 0;  // elements begun so far: the current one is index - 1
+    };
+    std::vector<Frame> stack_;
+
+    bool scalar(JsonKind kind) {
+        begin(kind);
+        return true;
+    }
+    bool number(const std::string& text) {
+        if (begin(JsonKind::Number) == "asset.version") {
+            version = text;
+            versionIsNumber = true;
+        }
+        return true;
+    }
+    bool open(JsonKind kind) {
+        const std::string pattern = begin(kind);
+        if (pattern == "asset") sawAsset = kind == JsonKind::Object;
+        stack_.push_back({kind == JsonKind::Array, {}, 0});
+        return true;
+    }
+    bool close() {
+        stack_.pop_back();
+        return true;
+    }
+
+    // Records a value starting at the current position; returns its path pattern ("" when deep).
+    std::string begin(JsonKind kind) {
+        if (stack_.empty()) {
+            rootIsObject = kind == JsonKind::Object;
+            return "";
+        }
+        if (stack_.back().array) ++stack_.back().index;
+        std::string pattern, path;
+        if (rootIsObject && stack_.size() <= kMaxRuleDepth) {
+            describe(pattern, path);
+            check(pattern, path, kind);
+        }
+        return pattern;
+    }
+    void describe(std::string& pattern, std::string& path) const {
+        for (size_t i = 0; i < stack_.size(); ++i) {
+            const Frame& f = stack_[i];
+            if (f.array) {
+                pattern += "[]";
+                path += "[" + std::to_string(f.index - 1) + "]";
+            } else {
+                const std::string dot = i == 0 ? "" : ".";
+                pattern += dot + f.key;
+                path += dot + f.key;
+            }
+        }
+    }
+    void check(const std::string& pattern, const std::string& path, JsonKind kind) {
+        if (stack_.size() == 1 && kind == JsonKind::Object && collectionAsObject.empty())
+            for (const char* c : kCollections)
+                if (pattern == c) collectionAsObject = c;
+        if (!typeProblem.empty()) return;
+        for (const MemberRule& rule : kMemberRules)
+            if (pattern == rule.pattern && kind != rule.kind)
+                typeProblem = path + " is " + kindName(kind) + "; glTF 2.0 requires " + kindName(rule.kind);
+    }
+};
+
+// The JSON of a .gltf, or a GLB's JSON chunk; "" when the container is too broken to find it
+// (tinygltf then says why). GLB versions other than 2 are rejected here.
+std::string documentText(const std::string& path, bool binary) {
+    std::error_code ec;
+    const uintmax_t size = std::filesystem::file_size(path, ec);
+    if (ec) return "";
+    if (size > kMaxFileBytes) fail("cannot read '" + path + "': file is larger than 4 GiB");
+    std::ifstream in(path, std::ios::binary);
+    uint64_t offset = 0, length = size;
+    if (binary) {
+        unsigned char header[20] = {};
+        in.read(reinterpret_cast<char*>(header), sizeof header);
+        const auto le32 = [&](int at) {
+            return uint32_t(header[at]) | uint32_t(header[at + 1]) << 8 | uint32_t(header[at + 2]) << 16 |
+                   uint32_t(header[at + 3]) << 24;
+        };
+        if (in.gcount() >= 8 && le32(4) == 1)
+            fail("cannot read '" + path + "': glTF 1.0 is not supported (GLB version 1); only glTF 2.0 is read");
+        if (in.gcount() >= 8 && le32(4) != 2)
+            fail("cannot read '" + path + "': GLB version " + std::to_string(le32(4)) +
+                 " is not supported; only glTF 2.0 is read");
+        if (in.gcount() < 20 || le32(16) != 0x4E4F534Au || le32(12) > size - 20) return "";
+        offset = 20;
+        length = le32(12);
+    }
+    std::string text(size_t(length), '\0');
+    in.seekg(std::streamoff(offset));
+    if (length && !in.read(&text[0], std::streamsize(length))) return "";
+    return text;
+}
+
+bool isIgnorable(const std::string& extension) {
+    return std::any_of(std::begin(kIgnorableRequiredExtensions), std::end(kIgnorableRequiredExtensions),
+                       [&](const char* e) { return extension == e; });
+}
+
+void judgeVersion(const DocumentScan& scan, const std::string& where) {
+    const std::string only = "; only glTF 2.0 is read";
+    if (!scan.version) {
+        if (!scan.collectionAsObject.empty())
+            fail(where + "glTF 1.0 is not supported (\"" + scan.collectionAsObject + "\" is an object keyed by id, as in glTF 1.0)" +
+                 only);
+        fail(where + (scan.sawAsset ? "asset has no \"version\"" : "there is no \"asset\" object") +
+             " (glTF 2.0 requires \"asset\": {\"version\": \"2.0\"})");
+    }
+    const std::string& v = *scan.version;
+    const std::string major = v.substr(0, v.find('.'));
+    const std::string written = scan.versionIsNumber ? "the number " + v : "\"" + v + "\"";
+    if (major == "1") fail(where + "glTF 1.0 is not supported (asset.version is " + written + ")" + only);
+    if (scan.versionIsNumber) fail(where + "asset.version is " + written + "; glTF 2.0 requires the string \"2.0\"");
+    if (major != "2") fail(where + "glTF version " + written + " is not supported" + only);
+}
+
+void judgeExtensions(const DocumentScan& scan, const std::string& where) {
+    std::vector<std::string> missing;
+    for (const std::string& e : scan.required)
+        if (!isIgnorable(e) && std::find(missing.begin(), missing.end(), e) == missing.end()) missing.push_back(e);
+    if (missing.empty()) return;
+    std::string names;
+    for (const std::string& e : missing) names += (names.empty() ? "" : ", ") + e;
+    fail(where + "requires extension" + (missing.size() > 1 ? "s " : " ") + names + ", not supported");
+}
+
+void preflight(const std::string& path, bool binary) {
+    DocumentScan scan;
+    {
+        const std::string text = documentText(path, binary);
+        if (text.empty() || !nlohmann::json::sax_parse(text, &scan) || !scan.rootIsObject) return;
+    }
+    const std::string where = "cannot read '" + path + "': ";
+    judgeVersion(scan, where);
+    judgeExtensions(scan, where);
+    if (!scan.typeProblem.empty()) fail(where + scan.typeProblem);
+}
+
 void parseFile(const std::string& path, Model& model, std::vector<std::string>& notes) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) fail("cannot read '" + path + "': no such file");
+    const bool binary = lowerExtension(path) == ".glb" || hasGlbMagic(path);
+    preflight(path, binary);
     tinygltf::TinyGLTF parser;
     parser.SetImageLoader(&ignoreImage, nullptr);
     std::string err, warn;
-    const bool binary = lowerExtension(path) == ".glb" || hasGlbMagic(path);
     const bool ok = binary ? parser.LoadBinaryFromFile(&model, &err, &warn, path)
                            : parser.LoadASCIIFromFile(&model, &err, &warn, path);
     if (!ok) {
@@ -77,11 +343,27 @@ void parseFile(const std::string& path, Model& model, std::vector<std::string>& 
     if (!oneLine(warn).empty()) notes.push_back("tinygltf: " + oneLine(warn));
 }
 
-// --- Validated byte access -------------------------------------------------------------------
+// --- Validated accessor layouts: every range checked, nothing allocated ------------------------
 
 struct ByteRange {
     const unsigned char* data = nullptr;
     uint64_t size = 0;
+};
+
+struct SparseLayout {
+    uint64_t count = 0;
+    int indexType = 0;
+    uint64_t indexSize = 0;
+    ByteRange indices, values;
+};
+
+// Where an accessor's elements live, once every offset, stride and count has been checked.
+struct AccessorLayout {
+    uint64_t count = 0;
+    uint64_t elem = 0;
+    uint64_t stride = 0;
+    ByteRange dense;  // data is null without a bufferView: the elements start as zeros
+    std::optional<SparseLayout> sparse;
 };
 
 bool fits(uint64_t offset, uint64_t length, uint64_t size) { return offset <= size && length <= size - offset; }
@@ -106,19 +388,82 @@ uint64_t elementSize(const Accessor& accessor, int index) {
     return uint64_t(component) * uint64_t(components);
 }
 
-void copyDense(const Model& model, const Accessor& accessor, int index, uint64_t elem, std::vector<unsigned char>& out) {
+void layDense(const Model& model, const Accessor& accessor, int index, AccessorLayout& out) {
     const std::string name = "accessor " + std::to_string(index);
     const ByteRange range = bufferViewRange(model, accessor.bufferView, name);
     const uint64_t declared = model.bufferViews[size_t(accessor.bufferView)].byteStride;
-    const uint64_t stride = declared ? declared : elem;
-    if (stride < elem) fail(name + " byteStride " + std::to_string(stride) + " is smaller than its element size");
-    if (accessor.count == 0) return;
-    const uint64_t span = (uint64_t(accessor.count) - 1) * stride + elem;
+    out.stride = declared ? declared : out.elem;
+    if (out.stride < out.elem)
+        fail(name + " byteStride " + std::to_string(out.stride) + " is smaller than its element size");
+    if (out.count == 0) return;
+    const uint64_t span = saturatingAdd(saturatingMul(out.count - 1, out.stride), out.elem);
     if (!fits(accessor.byteOffset, span, range.size))
-        fail(name + " exceeds buffer view " + std::to_string(accessor.bufferView));
-    const unsigned char* src = range.data + accessor.byteOffset;
-    for (uint64_t i = 0; i < accessor.count; ++i) std::memcpy(out.data() + i * elem, src + i * stride, elem);
+        fail(name + " (" + plural(out.count, "element", "elements") + " of " + std::to_string(out.elem) + " bytes, stride " +
+             std::to_string(out.stride) + ", offset " + std::to_string(accessor.byteOffset) + ") exceeds buffer view " +
+             std::to_string(accessor.bufferView) + " (" + std::to_string(range.size) + " bytes)");
+    out.dense = {range.data + accessor.byteOffset, span};
 }
+
+uint64_t unsignedSize(int componentType) {
+    switch (componentType) {
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return 4;
+        default: return 0;
+    }
+}
+
+ByteRange sparseSection(const Model& model, int view, int offset, uint64_t bytes, const std::string& name) {
+    const ByteRange range = bufferViewRange(model, view, name);
+    if (offset < 0 || !fits(uint64_t(offset), bytes, range.size)) fail(name + " exceeds buffer view " + std::to_string(view));
+    return {range.data + offset, bytes};
+}
+
+void laySparse(const Model& model, const Accessor& accessor, int index, AccessorLayout& out) {
+    const std::string name = "sparse accessor " + std::to_string(index);
+    const auto& sparse = accessor.sparse;
+    if (sparse.count < 1 || uint64_t(sparse.count) > out.count) fail(name + " has an invalid count");
+    SparseLayout s;
+    s.count = uint64_t(sparse.count);
+    s.indexType = sparse.indices.componentType;
+    s.indexSize = unsignedSize(s.indexType);
+    if (s.indexSize == 0) fail(name + " has an invalid index component type");
+    s.indices = sparseSection(model, sparse.indices.bufferView, sparse.indices.byteOffset, s.count * s.indexSize, name);
+    s.values = sparseSection(model, sparse.values.bufferView, sparse.values.byteOffset, s.count * out.elem, name);
+    out.sparse = s;
+}
+
+AccessorLayout accessorLayout(const Model& model, int index) {
+    if (index < 0 || size_t(index) >= model.accessors.size()) fail("missing accessor " + std::to_string(index));
+    const Accessor& accessor = model.accessors[size_t(index)];
+    AccessorLayout layout;
+    layout.elem = elementSize(accessor, index);
+    if (accessor.count > kMaxAccessorCount)
+        fail("accessor " + std::to_string(index) + " count " + std::to_string(accessor.count) + " is too large (at most " +
+             std::to_string(kMaxAccessorCount) + ")");
+    layout.count = accessor.count;
+    if (accessor.bufferView >= 0) layDense(model, accessor, index, layout);
+    if (accessor.sparse.isSparse) laySparse(model, accessor, index, layout);
+    return layout;
+}
+
+AccessorLayout positionLayout(const Model& model, int index) {
+    if (index < 0 || size_t(index) >= model.accessors.size()) fail("missing POSITION accessor " + std::to_string(index));
+    const Accessor& accessor = model.accessors[size_t(index)];
+    if (accessor.type != TINYGLTF_TYPE_VEC3) fail("POSITION accessor " + std::to_string(index) + " is not VEC3");
+    if (accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) fail("unsupported POSITION component type");
+    return accessorLayout(model, index);
+}
+
+AccessorLayout indexLayout(const Model& model, int index) {
+    if (index < 0 || size_t(index) >= model.accessors.size()) fail("missing index accessor " + std::to_string(index));
+    const Accessor& accessor = model.accessors[size_t(index)];
+    if (accessor.type != TINYGLTF_TYPE_SCALAR || unsignedSize(accessor.componentType) == 0)
+        fail("index accessor " + std::to_string(index) + " is not an unsigned integer scalar");
+    return accessorLayout(model, index);
+}
+
+// --- Decoding into memory the caller sized from a validated layout -----------------------------
 
 uint32_t readUnsigned(const unsigned char* p, int componentType) {
     switch (componentType) {
@@ -136,61 +481,26 @@ uint32_t readUnsigned(const unsigned char* p, int componentType) {
     }
 }
 
-uint64_t unsignedSize(int componentType) {
-    switch (componentType) {
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return 4;
-        default: return 0;
+// Writes layout.count tightly packed elements to out, which the caller zero-filled.
+void decodeInto(const AccessorLayout& layout, int index, unsigned char* out) {
+    if (layout.dense.data)
+        for (uint64_t i = 0; i < layout.count; ++i)
+            std::memcpy(out + i * layout.elem, layout.dense.data + i * layout.stride, layout.elem);
+    if (!layout.sparse) return;
+    const SparseLayout& s = *layout.sparse;
+    for (uint64_t i = 0; i < s.count; ++i) {
+        const uint32_t target = readUnsigned(s.indices.data + i * s.indexSize, s.indexType);
+        if (target >= layout.count)
+            fail("sparse accessor " + std::to_string(index) + " index " + std::to_string(target) + " is out of range");
+        std::memcpy(out + uint64_t(target) * layout.elem, s.values.data + i * layout.elem, layout.elem);
     }
-}
-
-ByteRange sparseSection(const Model& model, int view, int offset, uint64_t bytes, const std::string& name) {
-    const ByteRange range = bufferViewRange(model, view, name);
-    if (offset < 0 || !fits(uint64_t(offset), bytes, range.size))
-        fail(name + " exceeds buffer view " + std::to_string(view));
-    return {range.data + offset, bytes};
-}
-
-void applySparse(const Model& model, const Accessor& accessor, int index, uint64_t elem, std::vector<unsigned char>& out) {
-    const std::string name = "sparse accessor " + std::to_string(index);
-    const auto& sparse = accessor.sparse;
-    if (sparse.count < 1 || uint64_t(sparse.count) > accessor.count) fail(name + " has an invalid count");
-    const uint64_t count = uint64_t(sparse.count);
-    const uint64_t indexSize = unsignedSize(sparse.indices.componentType);
-    if (indexSize == 0) fail(name + " has an invalid index component type");
-    const ByteRange indices =
-        sparseSection(model, sparse.indices.bufferView, sparse.indices.byteOffset, count * indexSize, name);
-    const ByteRange values = sparseSection(model, sparse.values.bufferView, sparse.values.byteOffset, count * elem, name);
-    for (uint64_t i = 0; i < count; ++i) {
-        const uint32_t target = readUnsigned(indices.data + i * indexSize, sparse.indices.componentType);
-        if (target >= accessor.count) fail(name + " index " + std::to_string(target) + " is out of range");
-        std::memcpy(out.data() + uint64_t(target) * elem, values.data + i * elem, elem);
-    }
-}
-
-// The accessor's elements, tightly packed, with any sparse substitution applied.
-std::vector<unsigned char> accessorBytes(const Model& model, int index, uint64_t& elem) {
-    if (index < 0 || size_t(index) >= model.accessors.size()) fail("missing accessor " + std::to_string(index));
-    const Accessor& accessor = model.accessors[size_t(index)];
-    elem = elementSize(accessor, index);
-    if (accessor.count > kMaxAccessorCount)
-        fail("accessor " + std::to_string(index) + " count " + std::to_string(accessor.count) + " is too large");
-    std::vector<unsigned char> out(accessor.count * elem, 0);
-    if (accessor.bufferView >= 0) copyDense(model, accessor, index, elem, out);
-    if (accessor.sparse.isSparse) applySparse(model, accessor, index, elem, out);
-    return out;
 }
 
 std::vector<glm::vec3> readPositions(const Model& model, int index) {
-    if (index < 0 || size_t(index) >= model.accessors.size()) fail("missing POSITION accessor " + std::to_string(index));
-    const Accessor& accessor = model.accessors[size_t(index)];
-    if (accessor.type != TINYGLTF_TYPE_VEC3) fail("POSITION accessor " + std::to_string(index) + " is not VEC3");
-    if (accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) fail("unsupported POSITION component type");
-    uint64_t elem = 0;
-    const std::vector<unsigned char> bytes = accessorBytes(model, index, elem);
-    std::vector<glm::vec3> positions(accessor.count);
-    if (!bytes.empty()) std::memcpy(positions.data(), bytes.data(), bytes.size());
+    static_assert(sizeof(glm::vec3) == 12, "POSITION elements are copied as three packed floats");
+    const AccessorLayout layout = positionLayout(model, index);
+    std::vector<glm::vec3> positions(layout.count, glm::vec3(0.0f));
+    decodeInto(layout, index, reinterpret_cast<unsigned char*>(positions.data()));
     for (const glm::vec3& p : positions)
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
             fail("POSITION accessor " + std::to_string(index) + " has non-finite values");
@@ -203,27 +513,36 @@ std::vector<uint32_t> readIndices(const Model& model, int index, uint64_t vertex
         for (uint64_t i = 0; i < vertexCount; ++i) sequential[i] = uint32_t(i);
         return sequential;
     }
-    if (size_t(index) >= model.accessors.size()) fail("missing index accessor " + std::to_string(index));
-    const Accessor& accessor = model.accessors[size_t(index)];
-    const uint64_t size = unsignedSize(accessor.componentType);
-    if (accessor.type != TINYGLTF_TYPE_SCALAR || size == 0)
-        fail("index accessor " + std::to_string(index) + " is not an unsigned integer scalar");
-    uint64_t elem = 0;
-    const std::vector<unsigned char> bytes = accessorBytes(model, index, elem);
-    std::vector<uint32_t> indices(accessor.count);
-    for (uint64_t i = 0; i < accessor.count; ++i) {
-        indices[i] = readUnsigned(bytes.data() + i * size, accessor.componentType);
+    const AccessorLayout layout = indexLayout(model, index);
+    std::vector<unsigned char> bytes(layout.count * layout.elem, 0);
+    decodeInto(layout, index, bytes.data());
+    const int type = model.accessors[size_t(index)].componentType;
+    std::vector<uint32_t> indices(layout.count);
+    for (uint64_t i = 0; i < layout.count; ++i) {
+        indices[i] = readUnsigned(bytes.data() + i * layout.elem, type);
         if (indices[i] >= vertexCount)
             fail("index " + std::to_string(indices[i]) + " in accessor " + std::to_string(index) + " is out of range");
     }
     return indices;
 }
 
-// --- Primitives ------------------------------------------------------------------------------
+// --- Primitives --------------------------------------------------------------------------------
+
+int primitiveMode(const tinygltf::Primitive& prim) { return prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode; }
+
+bool isTriangleMode(int mode) {
+    return mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_TRIANGLE_STRIP || mode == TINYGLTF_MODE_TRIANGLE_FAN;
+}
+
+uint64_t trianglesFrom(uint64_t vertices, int mode) {
+    if (mode == TINYGLTF_MODE_TRIANGLES) return vertices / 3;
+    return vertices >= 3 ? vertices - 2 : 0;
+}
 
 std::vector<uint32_t> toTriangleList(const std::vector<uint32_t>& v, int mode) {
     std::vector<uint32_t> out;
     const size_t n = v.size();
+    out.reserve(3 * trianglesFrom(n, mode));
     if (mode == TINYGLTF_MODE_TRIANGLES) {
         out.assign(v.begin(), v.begin() + long(n - n % 3));
     } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
@@ -247,6 +566,24 @@ const char* modeName(int mode) {
     }
 }
 
+std::string meshLabel(const tinygltf::Mesh& mesh, int index) {
+    return mesh.name.empty() ? "mesh " + std::to_string(index) : "mesh '" + mesh.name + "'";
+}
+
+const tinygltf::Mesh& meshAt(const Model& model, int index) {
+    if (size_t(index) >= model.meshes.size()) fail("node references missing mesh " + std::to_string(index));
+    const tinygltf::Mesh& mesh = model.meshes[size_t(index)];
+    if (mesh.primitives.empty()) fail(meshLabel(mesh, index) + " has no primitives");
+    return mesh;
+}
+
+int positionAccessor(const tinygltf::Mesh& mesh, int meshIndex, size_t p) {
+    const auto position = mesh.primitives[p].attributes.find("POSITION");
+    if (position == mesh.primitives[p].attributes.end())
+        fail(meshLabel(mesh, meshIndex) + " primitive " + std::to_string(p) + " has no POSITION attribute");
+    return position->second;
+}
+
 glm::vec3 materialColor(const Model& model, int material) {
     if (material < 0) return kDefaultColor;
     if (size_t(material) >= model.materials.size()) fail("primitive references missing material " + std::to_string(material));
@@ -258,68 +595,7 @@ glm::vec3 materialColor(const Model& model, int material) {
     return color;
 }
 
-struct Walker {
-    const Model& model;
-    Scene& scene;
-    std::vector<bool> onPath;
-    uint64_t visits = 0;
-
-    void addMesh(int meshIndex, const glm::dmat4& world);
-    void addPrimitive(const tinygltf::Mesh& mesh, size_t p, const glm::dmat4& world, bool flip,
-                      std::map<int, uint32_t>& positionBase);
-    uint32_t appendPositions(int accessor, const glm::dmat4& world);
-    void visit(int node, const glm::dmat4& parent, int depth);
-};
-
-uint32_t Walker::appendPositions(int accessor, const glm::dmat4& world) {
-    const std::vector<glm::vec3> local = readPositions(model, accessor);
-    TriangleMesh& mesh = scene.mesh;
-    if (mesh.positions.size() + local.size() > kMaxSceneTriangles * 3) fail("scene is too large");
-    const uint32_t base = uint32_t(mesh.positions.size());
-    for (const glm::vec3& p : local) {
-        const glm::dvec4 w = world * glm::dvec4(glm::dvec3(p), 1.0);
-        const glm::vec3 out(w);
-        if (!std::isfinite(out.x) || !std::isfinite(out.y) || !std::isfinite(out.z))
-            fail("transformed POSITION accessor " + std::to_string(accessor) + " is not finite");
-        mesh.positions.push_back(out);
-    }
-    return base;
-}
-
-void Walker::addPrimitive(const tinygltf::Mesh& mesh, size_t p, const glm::dmat4& world, bool flip,
-                          std::map<int, uint32_t>& positionBase) {
-    const tinygltf::Primitive& prim = mesh.primitives[p];
-    const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
-    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-        const std::string note =
-            "mesh '" + mesh.name + "' primitive " + std::to_string(p) + ": mode " + modeName(mode) + " ignored";
-        if (std::find(scene.notes.begin(), scene.notes.end(), note) == scene.notes.end()) scene.notes.push_back(note);
-        return;
-    }
-    const auto position = prim.attributes.find("POSITION");
-    if (position == prim.attributes.end())
-        fail("mesh '" + mesh.name + "' primitive " + std::to_string(p) + " has no POSITION attribute");
-    const int accessor = position->second;
-    auto base = positionBase.find(accessor);
-    if (base == positionBase.end()) base = positionBase.emplace(accessor, appendPositions(accessor, world)).first;
-    const uint64_t vertexCount = model.accessors[size_t(accessor)].count;
-    const std::vector<uint32_t> tris = toTriangleList(readIndices(model, prim.indices, vertexCount), mode);
-    TriangleMesh& out = scene.mesh;
-    if (out.indices.size() / 3 + tris.size() / 3 > kMaxSceneTriangles) fail("scene has too many triangles");
-    for (size_t t = 0; t < tris.size(); t += 3) {
-        const uint32_t a = tris[t], b = flip ? tris[t + 2] : tris[t + 1], c = flip ? tris[t + 1] : tris[t + 2];
-        out.indices.insert(out.indices.end(), {base->second + a, base->second + b, base->second + c});
-    }
-    out.triangleColors.resize(out.triangleCount(), materialColor(model, prim.material));
-}
-
-void Walker::addMesh(int meshIndex, const glm::dmat4& world) {
-    if (size_t(meshIndex) >= model.meshes.size()) fail("node references missing mesh " + std::to_string(meshIndex));
-    const tinygltf::Mesh& mesh = model.meshes[size_t(meshIndex)];
-    const bool flip = glm::determinant(glm::dmat3(world)) < 0.0;
-    std::map<int, uint32_t> positionBase;
-    for (size_t p = 0; p < mesh.primitives.size(); ++p) addPrimitive(mesh, p, world, flip, positionBase);
-}
+// --- Node hierarchy ----------------------------------------------------------------------------
 
 glm::dmat4 trsMatrix(const tinygltf::Node& node, int index) {
     auto malformed = [index](const char* what) { fail("node " + std::to_string(index) + " has a malformed " + what); };
@@ -347,27 +623,12 @@ glm::dmat4 localMatrix(const tinygltf::Node& node, int index) {
     return m;
 }
 
-void Walker::visit(int node, const glm::dmat4& parent, int depth) {
-    if (node < 0 || size_t(node) >= model.nodes.size()) fail("reference to missing node " + std::to_string(node));
-    if (onPath[size_t(node)]) fail("node " + std::to_string(node) + " is its own ancestor (cycle)");
-    if (depth > kMaxNodeDepth) fail("node hierarchy is deeper than " + std::to_string(kMaxNodeDepth));
-    if (++visits > kMaxNodeVisits) fail("node hierarchy has too many node instances");
-    const tinygltf::Node& n = model.nodes[size_t(node)];
-    const glm::dmat4 world = parent * localMatrix(n, node);
-    if (n.mesh >= 0) addMesh(n.mesh, world);
-    onPath[size_t(node)] = true;
-    for (int child : n.children) visit(child, world, depth + 1);
-    onPath[size_t(node)] = false;
-}
-
 std::vector<int> rootNodes(const Model& model) {
-    if (!model.scenes.empty()) {
-        if (model.defaultScene >= 0 && size_t(model.defaultScene) >= model.scenes.size())
-            throw LoadError("default scene " + std::to_string(model.defaultScene) + " does not exist (" +
-                            std::to_string(model.scenes.size()) + " scenes)");
-        const int chosen = model.defaultScene >= 0 ? model.defaultScene : 0;
-        return model.scenes[size_t(chosen)].nodes;
-    }
+    if (model.defaultScene >= 0 && size_t(model.defaultScene) >= model.scenes.size())
+        fail("default scene " + std::to_string(model.defaultScene) + " does not exist (" +
+             (model.scenes.empty() ? std::string("the file has no scenes") : plural(model.scenes.size(), "scene", "scenes")) +
+             ")");
+    if (!model.scenes.empty()) return model.scenes[size_t(std::max(model.defaultScene, 0))].nodes;
     std::vector<bool> isChild(model.nodes.size(), false);
     for (const tinygltf::Node& n : model.nodes)
         for (int c : n.children)
@@ -378,63 +639,227 @@ std::vector<int> rootNodes(const Model& model) {
     return roots;
 }
 
-void buildScene(const Model& model, Scene& scene) {
-    Walker walker{model, scene, std::vector<bool>(model.nodes.size(), false)};
-    for (int root : rootNodes(model)) walker.visit(root, glm::dmat4(1.0), 0);
-    if (scene.mesh.triangleCount() == 0) fail("scene has no triangles");
+using MeshVisit = std::function<void(int mesh, const glm::dmat4& world)>;
+
+// Calls onMesh for every node of the scene that has a mesh, with its world matrix.
+struct NodeWalk {
+    const Model& model;
+    const MeshVisit& onMesh;
+    std::vector<bool> onPath;
+    uint64_t visits = 0;
+
+    void visit(int node, const glm::dmat4& parent, int depth) {
+        if (node < 0 || size_t(node) >= model.nodes.size()) fail("reference to missing node " + std::to_string(node));
+        if (onPath[size_t(node)]) fail("node " + std::to_string(node) + " is its own ancestor (cycle)");
+        if (depth > kMaxNodeDepth) fail("node hierarchy is deeper than " + std::to_string(kMaxNodeDepth));
+        if (++visits > kMaxNodeVisits) fail("node hierarchy has too many node instances");
+        const tinygltf::Node& n = model.nodes[size_t(node)];
+        const glm::dmat4 world = parent * localMatrix(n, node);
+        if (n.mesh >= 0) onMesh(n.mesh, world);
+        onPath[size_t(node)] = true;
+        for (int child : n.children) visit(child, world, depth + 1);
+        onPath[size_t(node)] = false;
+    }
+};
+
+void forEachMeshInstance(const Model& model, const MeshVisit& onMesh) {
+    NodeWalk walk{model, onMesh, std::vector<bool>(model.nodes.size(), false)};
+    for (int root : rootNodes(model)) walk.visit(root, glm::dmat4(1.0), 0);
 }
 
-glm::vec3 safeCenter(const Bounds& b) { return b.empty() ? glm::vec3(0.0f) : b.center(); }
+// --- Plan: what the scene expands to, validated and counted before anything is decoded --------
 
-float safeRadius(const Bounds& b) {
-    const float r = b.empty() ? 0.0f : b.radius();
-    return std::isfinite(r) && r > 1e-6f ? r : 1.0f;
+struct Expansion {
+    uint64_t vertices = 0;
+    uint64_t triangles = 0;
+    uint64_t instances = 0;  // nodes with a mesh
+
+    void add(const Expansion& e) {
+        vertices = saturatingAdd(vertices, e.vertices);
+        triangles = saturatingAdd(triangles, e.triangles);
+        instances = saturatingAdd(instances, e.instances);
+    }
+};
+
+// One instance of the mesh: the vertices its triangle primitives append (each POSITION accessor
+// once) and the triangles they make.
+Expansion meshExpansion(const Model& model, int meshIndex) {
+    const tinygltf::Mesh& mesh = meshAt(model, meshIndex);
+    Expansion e;
+    e.instances = 1;
+    std::set<int> positions;
+    for (size_t p = 0; p < mesh.primitives.size(); ++p) {
+        const tinygltf::Primitive& prim = mesh.primitives[p];
+        const int mode = primitiveMode(prim);
+        if (!isTriangleMode(mode)) continue;
+        const int position = positionAccessor(mesh, meshIndex, p);
+        const uint64_t vertexCount = positionLayout(model, position).count;
+        if (positions.insert(position).second) e.vertices += vertexCount;
+        const uint64_t corners = prim.indices < 0 ? vertexCount : indexLayout(model, prim.indices).count;
+        e.triangles += trianglesFrom(corners, mode);
+        materialColor(model, prim.material);
+    }
+    return e;
+}
+
+Expansion planScene(const Model& model, const SceneBudget& budget) {
+    std::vector<std::optional<Expansion>> perMesh(model.meshes.size());
+    Expansion total;
+    forEachMeshInstance(model, [&](int mesh, const glm::dmat4&) {
+        if (size_t(mesh) >= perMesh.size()) fail("node references missing mesh " + std::to_string(mesh));
+        if (!perMesh[size_t(mesh)]) perMesh[size_t(mesh)] = meshExpansion(model, mesh);
+        total.add(*perMesh[size_t(mesh)]);
+    });
+    enforceBudget(budget, total.vertices, total.triangles, "scene expands to", " after node instancing");
+    if (total.triangles > kMaxSceneTriangles || total.vertices > kMaxSceneVertices)
+        fail("scene expands to " + plural(total.triangles, "triangle", "triangles") + " and " +
+             plural(total.vertices, "vertex", "vertices") + " after node instancing, more than svgen holds (" +
+             std::to_string(kMaxSceneTriangles) + " and " + std::to_string(kMaxSceneVertices) + ")");
+    return total;
+}
+
+// --- Build: decode and flatten into the world-space soup ---------------------------------------
+
+struct SceneBuilder {
+    const Model& model;
+    Scene& scene;
+    std::set<std::string> noted;
+    uint64_t unlisted = 0;
+
+    void note(const std::string& text) {
+        if (!noted.insert(text).second) return;
+        if (scene.notes.size() < kMaxNotes) scene.notes.push_back(text);
+        else ++unlisted;
+    }
+    void finish() {
+        if (unlisted) scene.notes.push_back(plural(unlisted, "more note", "more notes") + " not listed");
+    }
+
+    uint32_t appendPositions(int accessor, const glm::dmat4& world) {
+        const std::vector<glm::vec3> local = readPositions(model, accessor);
+        TriangleMesh& mesh = scene.mesh;
+        const uint32_t base = uint32_t(mesh.positions.size());
+        for (const glm::vec3& p : local) {
+            const glm::dvec4 w = world * glm::dvec4(glm::dvec3(p), 1.0);
+            const glm::vec3 out(w);
+            if (!std::isfinite(out.x) || !std::isfinite(out.y) || !std::isfinite(out.z))
+                fail("transformed POSITION accessor " + std::to_string(accessor) + " is not finite");
+            mesh.positions.push_back(out);
+        }
+        return base;
+    }
+
+    void noteTruncation(const std::string& where, const tinygltf::Primitive& prim, uint64_t corners) {
+        if (primitiveMode(prim) != TINYGLTF_MODE_TRIANGLES || corners % 3 == 0) return;
+        note(where + ": " + std::to_string(corners) + (prim.indices < 0 ? " vertices" : " indices") +
+             " are not a multiple of 3; the last " + std::to_string(corners % 3) + " ignored");
+    }
+
+    void addPrimitive(const tinygltf::Mesh& mesh, int meshIndex, size_t p, const glm::dmat4& world, bool flip,
+                      std::map<int, uint32_t>& positionBase) {
+        const tinygltf::Primitive& prim = mesh.primitives[p];
+        const int mode = primitiveMode(prim);
+        const std::string where = meshLabel(mesh, meshIndex) + " primitive " + std::to_string(p);
+        if (!isTriangleMode(mode)) return note(where + ": mode " + modeName(mode) + " ignored");
+        const int accessor = positionAccessor(mesh, meshIndex, p);
+        auto base = positionBase.find(accessor);
+        if (base == positionBase.end()) base = positionBase.emplace(accessor, appendPositions(accessor, world)).first;
+        const std::vector<uint32_t> corners = readIndices(model, prim.indices, model.accessors[size_t(accessor)].count);
+        noteTruncation(where, prim, corners.size());
+        const std::vector<uint32_t> tris = toTriangleList(corners, mode);
+        TriangleMesh& out = scene.mesh;
+        for (size_t t = 0; t < tris.size(); t += 3) {
+            const uint32_t a = tris[t], b = flip ? tris[t + 2] : tris[t + 1], c = flip ? tris[t + 1] : tris[t + 2];
+            out.indices.insert(out.indices.end(), {base->second + a, base->second + b, base->second + c});
+        }
+        out.triangleColors.resize(out.triangleCount(), materialColor(model, prim.material));
+    }
+
+    void addMesh(int meshIndex, const glm::dmat4& world) {
+        const tinygltf::Mesh& mesh = meshAt(model, meshIndex);
+        const bool flip = glm::determinant(glm::dmat3(world)) < 0.0;
+        std::map<int, uint32_t> positionBase;
+        for (size_t p = 0; p < mesh.primitives.size(); ++p) addPrimitive(mesh, meshIndex, p, world, flip, positionBase);
+    }
+};
+
+std::string whyNoTriangles(const Model& model, const Expansion& plan) {
+    if (plan.instances > 0) return "scene has no triangles";
+    if (model.nodes.empty()) return "scene has no triangles: the file has no nodes";
+    return "scene has no triangles: no node of the scene has a mesh";
+}
+
+void buildScene(const Model& model, const Expansion& plan, Scene& scene) {
+    scene.mesh.positions.reserve(plan.vertices);
+    scene.mesh.indices.reserve(3 * plan.triangles);
+    scene.mesh.triangleColors.reserve(plan.triangles);
+    SceneBuilder builder{model, scene, {}, 0};
+    forEachMeshInstance(model, [&](int mesh, const glm::dmat4& world) { builder.addMesh(mesh, world); });
+    builder.finish();
+    if (scene.mesh.triangleCount() == 0) fail(whyNoTriangles(model, plan));
 }
 
 }  // namespace
 
-bool loadGltf(const std::string& path, Scene& scene, std::string& error) {
+uint64_t sceneBytes(uint64_t vertices, uint64_t triangles) {
+    return saturatingAdd(saturatingMul(vertices, 12), saturatingMul(triangles, 24));
+}
+
+float largestCoordinate(const Bounds& bounds) {
+    if (bounds.empty()) return 0.0f;
+    const glm::vec3 m = glm::max(glm::abs(bounds.min), glm::abs(bounds.max));
+    return std::max({m.x, m.y, m.z});
+}
+
+bool loadGltf(const std::string& path, Scene& scene, std::string& error, const SceneBudget& budget) {
     return guardedLoad(path, scene, error, [&](Scene& loaded) {
         Model model;
         parseFile(path, model, loaded.notes);
-        buildScene(model, loaded);
+        buildScene(model, planScene(model, budget), loaded);
     });
 }
 
 // Three-quarter view from above, pulled back just far enough that all eight corners of the
-// bounds fit the frustum (a bounding sphere wastes most of the image on flat scenes).
+// bounds fit the frustum (a bounding sphere wastes most of the image on flat scenes). Double
+// precision: float squares overflow past 1e19.
 Camera frameBounds(const Bounds& bounds, float aspect) {
-    const glm::vec3 center = safeCenter(bounds);
-    const float radius = safeRadius(bounds);
-    const glm::vec3 half = bounds.empty() ? glm::vec3(radius) : glm::max(0.5f * (bounds.max - bounds.min), glm::vec3(1e-3f * radius));
-    if (!(aspect > 0.0f) || !std::isfinite(aspect)) aspect = 1.0f;
+    const bool empty = bounds.empty();
+    const glm::dvec3 lo(bounds.min), hi(bounds.max);
+    const glm::dvec3 center = empty ? glm::dvec3(0.0) : 0.5 * (lo + hi);
+    const double extent = empty ? 0.0 : 0.5 * glm::length(hi - lo);
+    const double radius = std::isfinite(extent) && extent > 1e-6 ? extent : 1.0;
+    const glm::dvec3 half = empty ? glm::dvec3(radius) : glm::max(0.5 * (hi - lo), glm::dvec3(1e-3 * radius));
+    const double aspectRatio = aspect > 0.0f && std::isfinite(aspect) ? double(aspect) : 1.0;
     Camera cam;
     cam.fovYDegrees = 45.0f;
-    const float tanY = std::tan(glm::radians(cam.fovYDegrees) * 0.5f), tanX = tanY * aspect;
-    const glm::vec3 toEye = glm::normalize(glm::vec3(0.55f, 0.6f, 1.0f));
-    const glm::vec3 right = glm::normalize(glm::cross(-toEye, glm::vec3(0.0f, 1.0f, 0.0f)));
-    const glm::vec3 up = glm::cross(right, -toEye);
-    float distance = 0.0f, nearest = std::numeric_limits<float>::max();
+    const double tanY = std::tan(glm::radians(double(cam.fovYDegrees)) * 0.5), tanX = tanY * aspectRatio;
+    const glm::dvec3 toEye = glm::normalize(glm::dvec3(0.55, 0.6, 1.0));
+    const glm::dvec3 right = glm::normalize(glm::cross(-toEye, glm::dvec3(0.0, 1.0, 0.0)));
+    const glm::dvec3 up = glm::cross(right, -toEye);
+    const auto corner = [&](int c) {
+        return glm::dvec3((c & 1) ? half.x : -half.x, (c & 2) ? half.y : -half.y, (c & 4) ? half.z : -half.z);
+    };
+    double distance = 0.0, nearest = std::numeric_limits<double>::max();
     for (int c = 0; c < 8; ++c) {
-        const glm::vec3 o((c & 1) ? half.x : -half.x, (c & 2) ? half.y : -half.y, (c & 4) ? half.z : -half.z);
-        const float z = glm::dot(o, toEye);
+        const glm::dvec3 o = corner(c);
+        const double z = glm::dot(o, toEye);
         distance = std::max({distance, z + std::abs(glm::dot(o, right)) / tanX, z + std::abs(glm::dot(o, up)) / tanY});
     }
-    distance *= 1.04f;
-    for (int c = 0; c < 8; ++c) {
-        const glm::vec3 o((c & 1) ? half.x : -half.x, (c & 2) ? half.y : -half.y, (c & 4) ? half.z : -half.z);
-        nearest = std::min(nearest, distance - glm::dot(o, toEye));
-    }
-    cam.target = center;
-    cam.eye = center + distance * toEye;
+    distance *= 1.04;
+    for (int c = 0; c < 8; ++c) nearest = std::min(nearest, distance - glm::dot(corner(c), toEye));
+    cam.target = glm::vec3(center);
+    cam.eye = glm::vec3(center + distance * toEye);
     cam.up = glm::vec3(0.0f, 1.0f, 0.0f);
-    cam.nearDist = std::max(1e-3f * distance, 0.5f * nearest);
+    cam.nearDist = float(std::max(1e-3 * distance, 0.5 * nearest));
     return cam;
 }
 
 // A point light above and to the side, low enough for shadows of a useful length.
 Light defaultLight(const Bounds& bounds) {
-    return Light::point(safeCenter(bounds) + safeRadius(bounds) * glm::vec3(-0.7f, 0.75f, 0.35f));
+    const glm::vec3 center = bounds.empty() ? glm::vec3(0.0f) : bounds.center();
+    const float r = bounds.empty() ? 0.0f : bounds.radius();
+    const float radius = std::isfinite(r) && r > 1e-6f ? r : 1.0f;
+    return Light::point(center + radius * glm::vec3(-0.7f, 0.75f, 0.35f));
 }
 
 }  // namespace svgen

@@ -1,6 +1,7 @@
 // A renderable scene: world-space triangles (node transforms flattened), lights and an optional
 // camera. Loaded from glTF 2.0 or built procedurally.
 #pragma once
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -14,13 +15,31 @@ struct Scene {
     std::vector<std::string> notes;  // things skipped while loading (unsupported modes, ...)
 };
 
+// What a scene file may expand to, counted after node instancing and enforced before anything
+// is expanded: a file of a few hundred bytes can describe millions of triangles.
+struct SceneBudget {
+    static constexpr uint64_t kDefaultTriangles = 4000000;
+    static constexpr uint64_t kDefaultBytes = uint64_t(256) << 20;
+    uint64_t maxTriangles = kDefaultTriangles;
+    uint64_t maxBytes = kDefaultBytes;  // the expanded soup, as sceneBytes counts it
+};
+
+// Memory of the world-space soup: 12 bytes a vertex, 24 a triangle (indices and colour).
+uint64_t sceneBytes(uint64_t vertices, uint64_t triangles);
+
+// Coordinates svgen can frame and shade: squared lengths must stay finite in float.
+constexpr float kMaxSceneCoordinate = 1e15f;
+// The largest absolute coordinate in the bounds (0 for empty bounds).
+float largestCoordinate(const Bounds& bounds);
+
 // Loads .gltf or .glb: the default scene (else scene 0), node hierarchy with matrix or TRS,
 // primitives of mode TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN (others noted and skipped),
-// u8/u16/u32 or absent indices, any byteStride; every accessor/bufferView range is validated.
+// u8/u16/u32 or absent indices, any byteStride; every accessor/bufferView range is validated
+// before anything is allocated, and the expanded scene must fit the budget.
 // On failure returns false with a one-line message in error.
-bool loadGltf(const std::string& path, Scene& scene, std::string& error);
+bool loadGltf(const std::string& path, Scene& scene, std::string& error, const SceneBudget& budget = {});
 
-// A camera that frames the bounds from a pleasant three-quarter view.
+// A camera that frames the bounds from a pleasant three-quarter view (computed in double).
 Camera frameBounds(const Bounds& bounds, float aspect);
 // A default light for the bounds: a point light above and to the side.
 Light defaultLight(const Bounds& bounds);

@@ -331,6 +331,43 @@ TEST(MeshImportStl, TriangleCountOnlyFromData) {
     EXPECT_FALSE(scene.notes.empty());
 }
 
+// --- Scene budget ----------------------------------------------------------------------------
+
+std::string budgetError(const std::string& path, const svgen::SceneBudget& budget) {
+    Scene scene;
+    std::string error;
+    EXPECT_FALSE(svgen::loadMeshFile(path, scene, error, budget)) << path;
+    EXPECT_EQ(scene.mesh.triangleCount(), 0u);
+    return error;
+}
+
+TEST(MeshImportBudget, TrianglesAndBytes) {
+    const std::string path = writeFile("budget.obj", cubeObj());
+    svgen::SceneBudget budget;
+    budget.maxTriangles = 11;
+    EXPECT_EQ(budgetError(path, budget), "mesh file has at least 12 triangles, over the budget of 11 (--max-triangles raises it)");
+    budget.maxTriangles = 12;
+    budget.maxBytes = svgen::sceneBytes(8, 12) - 1;
+    EXPECT_EQ(budgetError(path, budget), "mesh file has at least 384 bytes (8 vertices at 12 bytes, 12 triangles at 24 "
+                                         "bytes), over the budget of 383 bytes (--max-scene-mb raises it)");
+    budget.maxBytes = svgen::sceneBytes(8, 12);
+    Scene scene;
+    std::string error;
+    EXPECT_TRUE(svgen::loadMeshFile(path, scene, error, budget)) << error;
+}
+
+TEST(MeshImportBudget, BinaryStlIsCheckedBeforeReading) {
+    svgen::SceneBudget budget;
+    budget.maxTriangles = 11;
+    EXPECT_EQ(budgetError(writeFile("budget.stl", binaryStl("budget", 12, 12)), budget),
+              "binary STL declares 12 triangles, over the budget of 11 (--max-triangles raises it)");
+}
+
+TEST(MeshImportBudget, NotesComeWithTheError) {
+    const std::string error = loadErrorText("no_faces.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n");
+    EXPECT_NE(error.find("; note: "), std::string::npos) << error;
+}
+
 // --- Hostile input ---------------------------------------------------------------------------
 
 TEST(MeshImportHostile, MissingAndUnsupported) {

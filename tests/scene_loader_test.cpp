@@ -96,18 +96,18 @@ json prim(int position, int indices = -1, int mode = -1) {
 const std::vector<glm::vec3> kTriangle = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
 const std::vector<glm::vec3> kQuad = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
 
-Scene mustLoad(const std::string& path) {
+Scene mustLoad(const std::string& path, const svgen::SceneBudget& budget = {}) {
     Scene scene;
     std::string error;
-    EXPECT_TRUE(svgen::loadGltf(path, scene, error)) << error;
+    EXPECT_TRUE(svgen::loadGltf(path, scene, error, budget)) << error;
     EXPECT_EQ(scene.mesh.triangleColors.size(), scene.mesh.triangleCount());
     return scene;
 }
 
-std::string mustFail(const std::string& path) {
+std::string mustFail(const std::string& path, const svgen::SceneBudget& budget = {}) {
     Scene scene;
     std::string error;
-    EXPECT_FALSE(svgen::loadGltf(path, scene, error)) << path;
+    EXPECT_FALSE(svgen::loadGltf(path, scene, error, budget)) << path;
     EXPECT_FALSE(error.empty());
     EXPECT_EQ(error.find('\n'), std::string::npos) << error;
     EXPECT_EQ(scene.mesh.triangleCount(), 0u) << "a failed load leaves the scene untouched";
@@ -526,12 +526,94 @@ TEST(SceneLoaderHostile, MissingNodeMeshAndMaterial) {
     mustFail(m.write("missing_material.gltf"));
 }
 
-TEST(SceneLoaderHostile, NoTriangles) {
+TEST(SceneLoaderHostile, NoTrianglesKeepsTheNotes) {
     GltfBuilder g;
-    g.single({prim(g.positions(kTriangle), -1, 1)});
-    EXPECT_EQ(mustFail(g.write("lines_only.gltf")), "scene has no triangles");
+    g.single({prim(g.positions(kTriangle), -1, 1), prim(0, -1, 0)});
+    EXPECT_EQ(mustFail(g.write("lines_only.gltf")),
+              "scene has no triangles; note: mesh 'm' primitive 0: mode LINES ignored; note: mesh 'm' primitive 1: mode POINTS "
+              "ignored");
     GltfBuilder empty;
-    EXPECT_EQ(mustFail(empty.write("empty.gltf")), "scene has no triangles");
+    EXPECT_EQ(mustFail(empty.write("empty.gltf")), "scene has no triangles: the file has no nodes");
+    GltfBuilder meshless;
+    meshless.scene({meshless.node(json::object())});
+    EXPECT_EQ(mustFail(meshless.write("meshless.gltf")), "scene has no triangles: no node of the scene has a mesh");
+}
+
+TEST(SceneLoaderHostile, ManyNotesAreCappedInTheError) {
+    GltfBuilder g;
+    const int position = g.positions(kTriangle);
+    std::vector<json> points(40, prim(position, -1, 0));
+    g.single(points);
+    const std::string error = mustFail(g.write("many_points.gltf"));
+    EXPECT_NE(error.find("primitive 4: mode POINTS ignored; and 35 more notes"), std::string::npos) << error;
+    EXPECT_EQ(error.find("primitive 5:"), std::string::npos) << error;
+}
+
+TEST(SceneLoaderHostile, DefaultSceneWithoutScenes) {
+    GltfBuilder g;
+    g.mesh({prim(g.positions(kTriangle))});
+    g.node({{"mesh", 0}});
+    g.doc["scene"] = 0;
+    EXPECT_EQ(mustFail(g.write("default_no_scenes.gltf")), "default scene 0 does not exist (the file has no scenes)");
+}
+
+TEST(SceneLoaderHostile, MeshWithoutPrimitives) {
+    GltfBuilder g;
+    g.mesh({}, "bare");
+    g.scene({g.node({{"mesh", 0}})});
+    EXPECT_EQ(mustFail(g.write("no_primitives.gltf")), "mesh 'bare' has no primitives");
+}
+
+// Members tinygltf would skip without a word when they have the wrong JSON type.
+TEST(SceneLoaderHostile, MembersOfTheWrongTypeAreNamed) {
+    const auto failsWith = [](json doc, const std::string& name, const std::string& expected) {
+        writeText(tempPath(name), doc.dump());
+        const std::string error = mustFail(tempPath(name));
+        EXPECT_NE(error.find(expected), std::string::npos) << error;
+        EXPECT_EQ(error.rfind("cannot read '", 0), 0u) << error;
+    };
+    GltfBuilder g;
+    g.single({prim(g.positions(kTriangle))});
+    g.write("typed.gltf");
+    json doc = g.doc;
+    doc["meshes"][0]["primitives"] = {{"attributes", {{"POSITION", 0}}}};
+    failsWith(doc, "primitives_object.gltf", "meshes[0].primitives is an object; glTF 2.0 requires an array");
+    doc = g.doc;
+    doc["nodes"][0]["children"] = {{"a", 1}};
+    failsWith(doc, "children_object.gltf", "nodes[0].children is an object");
+    doc = g.doc;
+    doc["nodes"][0]["mesh"] = "0";
+    failsWith(doc, "mesh_string.gltf", "nodes[0].mesh is a string; glTF 2.0 requires a number");
+    doc = g.doc;
+    doc["scenes"] = json::object();
+    failsWith(doc, "scenes_object.gltf", "scenes is an object; glTF 2.0 requires an array");
+    doc = g.doc;
+    doc["asset"]["version"] = 2;
+    failsWith(doc, "version_number.gltf", "asset.version is the number 2; glTF 2.0 requires the string \"2.0\"");
+    doc = g.doc;
+    doc.erase("asset");
+    failsWith(doc, "no_asset.gltf", "there is no \"asset\" object");
+}
+
+TEST(SceneLoaderHostile, GltfOneIsNamed) {
+    const json v1 = {{"meshes", {{"box", {{"primitives", json::array()}}}}}, {"scene", "main"}};
+    json named = v1;
+    named["asset"] = {{"version", "1.0"}};
+    writeText(tempPath("v1.gltf"), named.dump());
+    EXPECT_NE(mustFail(tempPath("v1.gltf")).find("glTF 1.0 is not supported (asset.version is \"1.0\")"), std::string::npos);
+    writeText(tempPath("v1_bare.gltf"), v1.dump());
+    EXPECT_NE(mustFail(tempPath("v1_bare.gltf")).find("glTF 1.0 is not supported"), std::string::npos);
+}
+
+TEST(SceneLoaderHostile, RequiredExtensions) {
+    GltfBuilder g;
+    g.single({prim(g.positions(kTriangle))});
+    g.doc["extensionsRequired"] = {"KHR_texture_transform"};
+    EXPECT_EQ(mustLoad(g.write("texture_transform.gltf")).mesh.triangleCount(), 1u) << "textures are never read";
+    g.doc["extensionsRequired"] = {"KHR_mesh_quantization", "KHR_texture_transform", "EXT_meshopt_compression"};
+    EXPECT_NE(mustFail(g.write("quantized.gltf"))
+                  .find("requires extensions KHR_mesh_quantization, EXT_meshopt_compression, not supported"),
+              std::string::npos);
 }
 
 TEST(SceneLoaderHostile, DefaultSceneOutOfRange) {
@@ -540,6 +622,66 @@ TEST(SceneLoaderHostile, DefaultSceneOutOfRange) {
     g.doc["scene"] = 3;
     const std::string error = mustFail(g.write("bad_scene.gltf"));
     EXPECT_NE(error.find("default scene 3"), std::string::npos) << error;
+}
+
+// --- Budget: what a file may expand to, checked before the expansion ------------------------------
+
+TEST(SceneBudget, TrianglesCountAfterInstancing) {
+    GltfBuilder g;
+    g.mesh({prim(g.positions(kQuad), g.accessor(g.view(std::vector<uint8_t>{0, 1, 2, 0, 2, 3}), kU8, 6, "SCALAR"))});
+    g.node({{"children", {1, 1, 1}}});
+    g.node({{"mesh", 0}});
+    g.scene({0});
+    const std::string path = g.write("instanced.gltf");
+    svgen::SceneBudget budget;
+    budget.maxTriangles = 5;
+    EXPECT_EQ(mustFail(path, budget), "scene expands to 6 triangles after node instancing, over the budget of 5 "
+                                      "(--max-triangles raises it)");
+    budget.maxTriangles = 6;
+    EXPECT_EQ(mustLoad(path, budget).mesh.triangleCount(), 6u);
+}
+
+TEST(SceneBudget, BytesCountEveryInstancedVertex) {
+    GltfBuilder g;
+    const int position = g.accessor(-1, kFloat, 1000, "VEC3");
+    g.single({prim(position, g.accessor(g.view(std::vector<uint8_t>{0, 1, 2}), kU8, 3, "SCALAR"))});
+    const std::string path = g.write("zero_vertices.gltf");
+    svgen::SceneBudget budget;
+    budget.maxBytes = svgen::sceneBytes(1000, 1) - 1;
+    EXPECT_NE(mustFail(path, budget).find("(1000 vertices at 12 bytes, 1 triangle at 24 bytes), over the budget of"),
+              std::string::npos);
+    budget.maxBytes = svgen::sceneBytes(1000, 1);
+    EXPECT_EQ(mustLoad(path, budget).mesh.positions.size(), 1000u);
+}
+
+TEST(SceneBudget, RangesAreValidatedBeforeTheBudget) {
+    GltfBuilder g;
+    g.single({prim(g.accessor(g.view(kTriangle), kFloat, size_t(1) << 26, "VEC3"))});
+    const std::string error = mustFail(g.write("count_past_view.gltf"));
+    EXPECT_NE(error.find("exceeds buffer view 0 (36 bytes)"), std::string::npos) << error;
+}
+
+TEST(SceneBudget, StripsAndFansCountAsTheyExpand) {
+    GltfBuilder g;
+    const std::vector<glm::vec3> fan = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {-1, 1, 0}};
+    const int position = g.positions(fan);
+    g.single({prim(position, -1, 5), prim(position, -1, 6), prim(position)});
+    const std::string path = g.write("strip_fan.gltf");
+    svgen::SceneBudget budget;
+    budget.maxTriangles = 6;
+    EXPECT_NE(mustFail(path, budget).find("scene expands to 7 triangles"), std::string::npos) << "3 + 3 + 1";
+    budget.maxTriangles = 7;
+    EXPECT_EQ(mustLoad(path, budget).mesh.triangleCount(), 7u);
+}
+
+TEST(SceneLoader, TruncatedTrianglesAreNoted) {
+    GltfBuilder g;
+    const int position = g.positions(kQuad);
+    g.single({prim(position), prim(position, g.accessor(g.view(std::vector<uint8_t>{0, 1, 2, 0, 2}), kU8, 5, "SCALAR"))});
+    const Scene s = mustLoad(g.write("truncated.gltf"));
+    EXPECT_EQ(s.mesh.triangleCount(), 2u);
+    EXPECT_EQ(s.notes, (std::vector<std::string>{"mesh 'm' primitive 0: 4 vertices are not a multiple of 3; the last 1 ignored",
+                                                 "mesh 'm' primitive 1: 5 indices are not a multiple of 3; the last 2 ignored"}));
 }
 
 // --- Real files --------------------------------------------------------------------------------
@@ -565,6 +707,15 @@ TEST(SceneRealFiles, TwoCylinderEngineGlb) {
         EXPECT_TRUE(std::isfinite(b.min[k]));
         EXPECT_TRUE(std::isfinite(b.max[k]));
     }
+}
+
+TEST(SceneRealFiles, TruncatedCubeIsNoted) {
+    const std::string path = "/usr/share/assimp/models/glTF2/IncorrectVertexArrays/Cube.gltf";
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not installed";
+    const Scene s = mustLoad(path);
+    bool noted = false;
+    for (const std::string& n : s.notes) noted |= n.find("TruncatedCube") != std::string::npos && n.find("not a multiple of 3") != std::string::npos;
+    EXPECT_TRUE(noted) << (s.notes.empty() ? "no notes" : s.notes[0]);
 }
 
 // --- Framing ---------------------------------------------------------------------------------
@@ -598,6 +749,18 @@ TEST(SceneFraming, DegenerateBoundsStaySane) {
     EXPECT_GT(point.nearDist, 0.0f);
     const svgen::Camera empty = svgen::frameBounds(svgen::TriangleMesh{}.bounds(), 0.0f);
     EXPECT_TRUE(std::isfinite(empty.eye.x) && std::isfinite(empty.nearDist));
+}
+
+TEST(SceneFraming, HugeBoundsFrameInDouble) {
+    const svgen::Bounds bounds{{0, 0, 0}, {1e20f, 1e20f, 0}};
+    const svgen::Camera cam = svgen::frameBounds(bounds, 4.0f / 3.0f);
+    const glm::dvec3 view = glm::dvec3(cam.target) - glm::dvec3(cam.eye);
+    EXPECT_GT(glm::length(view), 1e20);
+    EXPECT_TRUE(std::isfinite(cam.eye.x) && std::isfinite(cam.eye.y) && std::isfinite(cam.eye.z));
+    EXPECT_TRUE(std::isfinite(cam.nearDist) && cam.nearDist > 0.0f);
+    EXPECT_GT(glm::length(glm::cross(glm::normalize(view), glm::dvec3(cam.up))), 0.5) << "up is not parallel to the view";
+    EXPECT_EQ(svgen::largestCoordinate(bounds), 1e20f);
+    EXPECT_GT(svgen::largestCoordinate(bounds), svgen::kMaxSceneCoordinate) << "loadScene rejects such scenes";
 }
 
 TEST(SceneFraming, DefaultLightIsAboveAndToTheSide) {
