@@ -52,6 +52,7 @@ constexpr uint64_t kMaxAccessorCount = uint64_t(1) << 26;
 constexpr uint64_t kMaxSceneTriangles = uint64_t(1) << 26;
 constexpr uint64_t kMaxSceneVertices = 3 * kMaxSceneTriangles;
 constexpr uint64_t kMaxNodeVisits = uint64_t(1) << 20;
+constexpr uint64_t kMaxPrimitiveInstances = uint64_t(1) << 22;
 constexpr uint64_t kMaxFileBytes = uint64_t(1) << 32;
 constexpr int kMaxNodeDepth = 256;
 constexpr size_t kMaxNotes = 100;  // distinct notes kept; the rest are counted
@@ -101,20 +102,20 @@ struct MemberRule {
     JsonKind kind;
 };
 
-// Members whose wrong type tinygltf skips without a word, leaving a scene that is silently wrong.
+// Members svgen reads whose wrong type tinygltf skips without a word, leaving a scene that is
+// silently wrong.
 constexpr MemberRule kMemberRules[] = {
     {"accessors", JsonKind::Array},
-    {"animations", JsonKind::Array},
     {"asset", JsonKind::Object},
     {"asset.version", JsonKind::String},
     {"buffers", JsonKind::Array},
     {"bufferViews", JsonKind::Array},
-    {"cameras", JsonKind::Array},
     {"extensionsRequired", JsonKind::Array},
     {"extensionsRequired[]", JsonKind::String},
-    {"extensionsUsed", JsonKind::Array},
-    {"images", JsonKind::Array},
     {"materials", JsonKind::Array},
+    {"materials[]", JsonKind::Object},
+    {"materials[].pbrMetallicRoughness", JsonKind::Object},
+    {"materials[].pbrMetallicRoughness.baseColorFactor", JsonKind::Array},
     {"meshes", JsonKind::Array},
     {"meshes[]", JsonKind::Object},
     {"meshes[].primitives", JsonKind::Array},
@@ -131,13 +132,10 @@ constexpr MemberRule kMemberRules[] = {
     {"nodes[].rotation", JsonKind::Array},
     {"nodes[].scale", JsonKind::Array},
     {"nodes[].translation", JsonKind::Array},
-    {"samplers", JsonKind::Array},
     {"scene", JsonKind::Number},
     {"scenes", JsonKind::Array},
     {"scenes[]", JsonKind::Object},
     {"scenes[].nodes", JsonKind::Array},
-    {"skins", JsonKind::Array},
-    {"textures", JsonKind::Array},
 };
 constexpr size_t kMaxRuleDepth = 5;  // JSON containers above the deepest rule's value
 
@@ -213,41 +211,40 @@ private:
         return true;
     }
 
-    // Records a value starting at the current position; returns its path pattern ("" when deep).
+    // Records a value starting at the current position; returns its path pattern ("" when no
+    // rule can apply: too deep, or a scalar element of an array other than extensionsRequired).
     std::string begin(JsonKind kind) {
         if (stack_.empty()) {
             rootIsObject = kind == JsonKind::Object;
             return "";
         }
-        if (stack_.back().array) ++stack_.back().index;
-        std::string pattern, path;
-        if (rootIsObject && stack_.size() <= kMaxRuleDepth) {
-            describe(pattern, path);
-            check(pattern, path, kind);
-        }
-        return pattern;
+        Frame& parent = stack_.back();
+        if (parent.array) ++parent.index;
+        const bool container = kind == JsonKind::Object || kind == JsonKind::Array;
+        if (!rootIsObject || stack_.size() > kMaxRuleDepth || (parent.array && !container && stack_.size() > 2)) return "";
+        const std::string where = pattern();
+        check(where, kind);
+        return where;
     }
-    void describe(std::string& pattern, std::string& path) const {
+    std::string pattern() const { return describe(false); }
+    std::string path() const { return describe(true); }
+    std::string describe(bool indices) const {
+        std::string out;
         for (size_t i = 0; i < stack_.size(); ++i) {
             const Frame& f = stack_[i];
-            if (f.array) {
-                pattern += "[]";
-                path += "[" + std::to_string(f.index - 1) + "]";
-            } else {
-                const std::string dot = i == 0 ? "" : ".";
-                pattern += dot + f.key;
-                path += dot + f.key;
-            }
+            if (f.array) out += indices ? "[" + std::to_string(f.index - 1) + "]" : "[]";
+            else out += (i == 0 ? "" : ".") + f.key;
         }
+        return out;
     }
-    void check(const std::string& pattern, const std::string& path, JsonKind kind) {
+    void check(const std::string& where, JsonKind kind) {
         if (stack_.size() == 1 && kind == JsonKind::Object && collectionAsObject.empty())
             for (const char* c : kCollections)
-                if (pattern == c) collectionAsObject = c;
+                if (where == c) collectionAsObject = c;
         if (!typeProblem.empty()) return;
         for (const MemberRule& rule : kMemberRules)
-            if (pattern == rule.pattern && kind != rule.kind)
-                typeProblem = path + " is " + kindName(kind) + "; glTF 2.0 requires " + kindName(rule.kind);
+            if (where == rule.pattern && kind != rule.kind)
+                typeProblem = path() + " is " + kindName(kind) + "; glTF 2.0 requires " + kindName(rule.kind);
     }
 };
 
@@ -305,12 +302,15 @@ void judgeVersion(const DocumentScan& scan, const std::string& where) {
 }
 
 void judgeExtensions(const DocumentScan& scan, const std::string& where) {
+    constexpr size_t kNamesListed = 5;
+    std::set<std::string> seen;
     std::vector<std::string> missing;
     for (const std::string& e : scan.required)
-        if (!isIgnorable(e) && std::find(missing.begin(), missing.end(), e) == missing.end()) missing.push_back(e);
+        if (!isIgnorable(e) && seen.insert(e).second) missing.push_back(e);
     if (missing.empty()) return;
     std::string names;
-    for (const std::string& e : missing) names += (names.empty() ? "" : ", ") + e;
+    for (size_t i = 0; i < missing.size() && i < kNamesListed; ++i) names += (i ? ", " : "") + missing[i];
+    if (missing.size() > kNamesListed) names += " and " + std::to_string(missing.size() - kNamesListed) + " more";
     fail(where + "requires extension" + (missing.size() > 1 ? "s " : " ") + names + ", not supported");
 }
 
@@ -669,52 +669,97 @@ void forEachMeshInstance(const Model& model, const MeshVisit& onMesh) {
 
 // --- Plan: what the scene expands to, validated and counted before anything is decoded --------
 
+// Distinct notes; past kMaxNotes they are only counted.
+struct NoteList {
+    std::vector<std::string>& notes;
+    std::set<std::string> seen;
+    uint64_t unlisted = 0;
+
+    void add(const std::string& text) {
+        if (!seen.insert(text).second) return;
+        if (notes.size() < kMaxNotes) notes.push_back(text);
+        else ++unlisted;
+    }
+    void finish() {
+        if (unlisted) notes.push_back(plural(unlisted, "more note", "more notes") + " not listed");
+    }
+};
+
 struct Expansion {
     uint64_t vertices = 0;
     uint64_t triangles = 0;
+    uint64_t primitives = 0;
     uint64_t instances = 0;  // nodes with a mesh
 
     void add(const Expansion& e) {
         vertices = saturatingAdd(vertices, e.vertices);
         triangles = saturatingAdd(triangles, e.triangles);
+        primitives = saturatingAdd(primitives, e.primitives);
         instances = saturatingAdd(instances, e.instances);
     }
 };
 
+std::string truncationNote(const tinygltf::Primitive& prim, uint64_t corners) {
+    return std::to_string(corners) + (prim.indices < 0 ? " vertices" : " indices") + " are not a multiple of 3; the last " +
+           std::to_string(corners % 3) + " ignored";
+}
+
 // One instance of the mesh: the vertices its triangle primitives append (each POSITION accessor
-// once) and the triangles they make.
-Expansion meshExpansion(const Model& model, int meshIndex) {
+// once) and the triangles they make. Notes what the build will skip.
+Expansion meshExpansion(const Model& model, int meshIndex, NoteList& notes) {
     const tinygltf::Mesh& mesh = meshAt(model, meshIndex);
     Expansion e;
     e.instances = 1;
+    e.primitives = mesh.primitives.size();
     std::set<int> positions;
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {
         const tinygltf::Primitive& prim = mesh.primitives[p];
         const int mode = primitiveMode(prim);
-        if (!isTriangleMode(mode)) continue;
+        const std::string where = meshLabel(mesh, meshIndex) + " primitive " + std::to_string(p) + ": ";
+        if (!isTriangleMode(mode)) {
+            notes.add(where + "mode " + modeName(mode) + " ignored");
+            continue;
+        }
         const int position = positionAccessor(mesh, meshIndex, p);
         const uint64_t vertexCount = positionLayout(model, position).count;
         if (positions.insert(position).second) e.vertices += vertexCount;
         const uint64_t corners = prim.indices < 0 ? vertexCount : indexLayout(model, prim.indices).count;
+        if (mode == TINYGLTF_MODE_TRIANGLES && corners % 3 != 0) notes.add(where + truncationNote(prim, corners));
         e.triangles += trianglesFrom(corners, mode);
         materialColor(model, prim.material);
     }
     return e;
 }
 
-Expansion planScene(const Model& model, const SceneBudget& budget) {
-    std::vector<std::optional<Expansion>> perMesh(model.meshes.size());
-    Expansion total;
-    forEachMeshInstance(model, [&](int mesh, const glm::dmat4&) {
-        if (size_t(mesh) >= perMesh.size()) fail("node references missing mesh " + std::to_string(mesh));
-        if (!perMesh[size_t(mesh)]) perMesh[size_t(mesh)] = meshExpansion(model, mesh);
-        total.add(*perMesh[size_t(mesh)]);
-    });
+std::string whyNoTriangles(const Model& model, const Expansion& plan) {
+    if (plan.instances > 0) return "scene has no triangles";
+    if (model.nodes.empty()) return "scene has no triangles: the file has no nodes";
+    return "scene has no triangles: no node of the scene has a mesh";
+}
+
+void holdToLimits(const Expansion& total, const SceneBudget& budget) {
     enforceBudget(budget, total.vertices, total.triangles, "scene expands to", " after node instancing");
     if (total.triangles > kMaxSceneTriangles || total.vertices > kMaxSceneVertices)
         fail("scene expands to " + plural(total.triangles, "triangle", "triangles") + " and " +
              plural(total.vertices, "vertex", "vertices") + " after node instancing, more than svgen holds (" +
              std::to_string(kMaxSceneTriangles) + " and " + std::to_string(kMaxSceneVertices) + ")");
+    if (total.primitives > kMaxPrimitiveInstances)
+        fail("node instancing reaches " + std::to_string(total.primitives) + " primitives, more than svgen walks (" +
+             std::to_string(kMaxPrimitiveInstances) + ")");
+}
+
+Expansion planScene(const Model& model, const SceneBudget& budget, Scene& scene) {
+    NoteList notes{scene.notes, {}, 0};
+    std::vector<std::optional<Expansion>> perMesh(model.meshes.size());
+    Expansion total;
+    forEachMeshInstance(model, [&](int mesh, const glm::dmat4&) {
+        if (size_t(mesh) >= perMesh.size()) fail("node references missing mesh " + std::to_string(mesh));
+        if (!perMesh[size_t(mesh)]) perMesh[size_t(mesh)] = meshExpansion(model, mesh, notes);
+        total.add(*perMesh[size_t(mesh)]);
+    });
+    notes.finish();
+    holdToLimits(total, budget);
+    if (total.triangles == 0) fail(whyNoTriangles(model, total));
     return total;
 }
 
@@ -722,52 +767,30 @@ Expansion planScene(const Model& model, const SceneBudget& budget) {
 
 struct SceneBuilder {
     const Model& model;
-    Scene& scene;
-    std::set<std::string> noted;
-    uint64_t unlisted = 0;
-
-    void note(const std::string& text) {
-        if (!noted.insert(text).second) return;
-        if (scene.notes.size() < kMaxNotes) scene.notes.push_back(text);
-        else ++unlisted;
-    }
-    void finish() {
-        if (unlisted) scene.notes.push_back(plural(unlisted, "more note", "more notes") + " not listed");
-    }
+    TriangleMesh& out;
 
     uint32_t appendPositions(int accessor, const glm::dmat4& world) {
         const std::vector<glm::vec3> local = readPositions(model, accessor);
-        TriangleMesh& mesh = scene.mesh;
-        const uint32_t base = uint32_t(mesh.positions.size());
+        const uint32_t base = uint32_t(out.positions.size());
         for (const glm::vec3& p : local) {
-            const glm::dvec4 w = world * glm::dvec4(glm::dvec3(p), 1.0);
-            const glm::vec3 out(w);
-            if (!std::isfinite(out.x) || !std::isfinite(out.y) || !std::isfinite(out.z))
+            const glm::vec3 w(world * glm::dvec4(glm::dvec3(p), 1.0));
+            if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z))
                 fail("transformed POSITION accessor " + std::to_string(accessor) + " is not finite");
-            mesh.positions.push_back(out);
+            out.positions.push_back(w);
         }
         return base;
-    }
-
-    void noteTruncation(const std::string& where, const tinygltf::Primitive& prim, uint64_t corners) {
-        if (primitiveMode(prim) != TINYGLTF_MODE_TRIANGLES || corners % 3 == 0) return;
-        note(where + ": " + std::to_string(corners) + (prim.indices < 0 ? " vertices" : " indices") +
-             " are not a multiple of 3; the last " + std::to_string(corners % 3) + " ignored");
     }
 
     void addPrimitive(const tinygltf::Mesh& mesh, int meshIndex, size_t p, const glm::dmat4& world, bool flip,
                       std::map<int, uint32_t>& positionBase) {
         const tinygltf::Primitive& prim = mesh.primitives[p];
         const int mode = primitiveMode(prim);
-        const std::string where = meshLabel(mesh, meshIndex) + " primitive " + std::to_string(p);
-        if (!isTriangleMode(mode)) return note(where + ": mode " + modeName(mode) + " ignored");
+        if (!isTriangleMode(mode)) return;
         const int accessor = positionAccessor(mesh, meshIndex, p);
         auto base = positionBase.find(accessor);
         if (base == positionBase.end()) base = positionBase.emplace(accessor, appendPositions(accessor, world)).first;
-        const std::vector<uint32_t> corners = readIndices(model, prim.indices, model.accessors[size_t(accessor)].count);
-        noteTruncation(where, prim, corners.size());
-        const std::vector<uint32_t> tris = toTriangleList(corners, mode);
-        TriangleMesh& out = scene.mesh;
+        const uint64_t vertexCount = model.accessors[size_t(accessor)].count;
+        const std::vector<uint32_t> tris = toTriangleList(readIndices(model, prim.indices, vertexCount), mode);
         for (size_t t = 0; t < tris.size(); t += 3) {
             const uint32_t a = tris[t], b = flip ? tris[t + 2] : tris[t + 1], c = flip ? tris[t + 1] : tris[t + 2];
             out.indices.insert(out.indices.end(), {base->second + a, base->second + b, base->second + c});
@@ -783,20 +806,12 @@ struct SceneBuilder {
     }
 };
 
-std::string whyNoTriangles(const Model& model, const Expansion& plan) {
-    if (plan.instances > 0) return "scene has no triangles";
-    if (model.nodes.empty()) return "scene has no triangles: the file has no nodes";
-    return "scene has no triangles: no node of the scene has a mesh";
-}
-
-void buildScene(const Model& model, const Expansion& plan, Scene& scene) {
-    scene.mesh.positions.reserve(plan.vertices);
-    scene.mesh.indices.reserve(3 * plan.triangles);
-    scene.mesh.triangleColors.reserve(plan.triangles);
-    SceneBuilder builder{model, scene, {}, 0};
-    forEachMeshInstance(model, [&](int mesh, const glm::dmat4& world) { builder.addMesh(mesh, world); });
-    builder.finish();
-    if (scene.mesh.triangleCount() == 0) fail(whyNoTriangles(model, plan));
+void buildScene(const Model& model, const Expansion& plan, TriangleMesh& mesh) {
+    mesh.positions.reserve(plan.vertices);
+    mesh.indices.reserve(3 * plan.triangles);
+    mesh.triangleColors.reserve(plan.triangles);
+    SceneBuilder builder{model, mesh};
+    forEachMeshInstance(model, [&](int index, const glm::dmat4& world) { builder.addMesh(index, world); });
 }
 
 }  // namespace
@@ -815,7 +830,7 @@ bool loadGltf(const std::string& path, Scene& scene, std::string& error, const S
     return guardedLoad(path, scene, error, [&](Scene& loaded) {
         Model model;
         parseFile(path, model, loaded.notes);
-        buildScene(model, planScene(model, budget), loaded);
+        buildScene(model, planScene(model, budget, loaded), loaded.mesh);
     });
 }
 

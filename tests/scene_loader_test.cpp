@@ -654,6 +654,18 @@ TEST(SceneBudget, BytesCountEveryInstancedVertex) {
     EXPECT_EQ(mustLoad(path, budget).mesh.positions.size(), 1000u);
 }
 
+TEST(SceneBudget, PrimitiveInstancesAreBounded) {
+    GltfBuilder g;
+    const int position = g.positions(kTriangle);
+    g.mesh(std::vector<json>(65, prim(position, -1, 0)));
+    const int levels = 16;
+    for (int i = 0; i < levels; ++i) g.node({{"children", {i + 1, i + 1}}});
+    g.node({{"mesh", 0}});
+    g.scene({0});
+    const std::string error = mustFail(g.write("primitive_instances.gltf"));
+    EXPECT_EQ(error.rfind("node instancing reaches 4259840 primitives, more than svgen walks (4194304)", 0), 0u) << error;
+}
+
 TEST(SceneBudget, RangesAreValidatedBeforeTheBudget) {
     GltfBuilder g;
     g.single({prim(g.accessor(g.view(kTriangle), kFloat, size_t(1) << 26, "VEC3"))});
