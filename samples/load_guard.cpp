@@ -16,10 +16,6 @@ std::string byteSize(uint64_t bytes) {
     return text;
 }
 
-std::string plural(uint64_t n, const std::string& one, const std::string& many) {
-    return std::to_string(n) + " " + (n == 1 ? one : many);
-}
-
 std::string withNotes(std::string error, const std::vector<std::string>& notes) {
     for (size_t i = 0; i < notes.size() && i < kNotesInError; ++i) error += "; note: " + oneLine(notes[i]);
     if (notes.size() > kNotesInError) error += "; and " + plural(notes.size() - kNotesInError, "more note", "more notes");
@@ -27,6 +23,10 @@ std::string withNotes(std::string error, const std::vector<std::string>& notes) 
 }
 
 }  // namespace
+
+std::string plural(uint64_t n, const std::string& one, const std::string& many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+}
 
 std::string oneLine(const std::string& text) {
     std::string out;

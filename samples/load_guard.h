@@ -19,6 +19,9 @@ struct LoadError : std::runtime_error {
 // Whitespace runs (newlines included) collapsed to single spaces, trimmed.
 std::string oneLine(const std::string& text);
 
+// "1 triangle", "2 triangles".
+std::string plural(uint64_t n, const std::string& one, const std::string& many);
+
 // Throws LoadError when the counts exceed the budget. The message reads
 // "<subject> <figure><qualifier>, over the budget of <limit> (<flag> raises it)".
 void enforceBudget(const SceneBudget& budget, uint64_t vertices, uint64_t triangles, const std::string& subject,

@@ -8,11 +8,12 @@
 //      decoded nor read from disk.
 //   3. Plan: walk the node hierarchy, validate every accessor and buffer view range the scene
 //      uses (tinygltf 2.7 trusts them all), count vertices and triangles after instancing and
-//      hold them to the SceneBudget. All arithmetic is overflow-safe uint64.
+//      hold them to the SceneBudget; note what the build will skip. All arithmetic is
+//      overflow-safe uint64.
 //   4. Build: decode and transform into the world-space soup, reserved to the planned size.
 // Validation failures throw LoadError internally and come out of loadGltf as a one-line
 // message; nothing is added to the scene unless loading succeeds. Node walks are bounded in
-// depth and total visits so cycles and exponential DAGs cannot hang.
+// depth, node visits and primitive instances, so cycles and exponential DAGs cannot hang.
 #define TINYGLTF_IMPLEMENTATION
 #define TINYGLTF_NO_STB_IMAGE
 #define TINYGLTF_NO_STB_IMAGE_WRITE
@@ -60,10 +61,6 @@ const glm::vec3 kDefaultColor(0.8f);
 
 uint64_t saturatingAdd(uint64_t a, uint64_t b) { return a > UINT64_MAX - b ? UINT64_MAX : a + b; }
 uint64_t saturatingMul(uint64_t a, uint64_t b) { return b != 0 && a > UINT64_MAX / b ? UINT64_MAX : a * b; }
-
-std::string plural(uint64_t n, const std::string& one, const std::string& many) {
-    return std::to_string(n) + " " + (n == 1 ? one : many);
-}
 
 bool ignoreImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
                  void*) {
