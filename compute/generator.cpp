@@ -18,6 +18,7 @@ namespace {
 
 constexpr uint32_t kStorageBindings = 9;  // bindings 1..9
 constexpr uint32_t kOutBinding = 10;
+constexpr uint32_t kSilhouetteBinding = 11;
 static_assert(sizeof(gpu::DrawIndexed) == sizeof(VkDrawIndexedIndirectCommand));
 
 VkDescriptorBufferInfo whole(const vk::Buffer& b) { return {b.buffer, 0, VK_WHOLE_SIZE}; }
@@ -35,6 +36,7 @@ VkDescriptorSetLayout createSetLayout(const vk::Device& dev) {
     b.push_back({0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
     for (uint32_t i = 1; i <= kStorageBindings; ++i) b.push_back({i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
     b.push_back({kOutBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu::SVGEN_MAX_LIGHTS, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
+    b.push_back({kSilhouetteBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
     VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     info.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
     info.bindingCount = uint32_t(b.size());
@@ -44,10 +46,16 @@ VkDescriptorSetLayout createSetLayout(const vk::Device& dev) {
     return layout;
 }
 
-VkPipeline createVariant(const vk::Device& dev, VkPipelineLayout layout, const char* shader, uint32_t lights) {
+const char* const kKernels[] = {"generate_triangles.comp", "generate_edges.comp", "silhouette_args.comp",
+                                "generate_sides.comp", "finalize.comp"};
+enum Kernel : uint32_t { kTriangles, kEdges, kArgs, kSides, kFinalize };
+
+VkPipeline createVariant(const vk::Device& dev, VkPipelineLayout layout, const char* shader, uint32_t lights, uint32_t mixed,
+                         uint32_t cap6, uint32_t fans) {
     VkShaderModule module = vk::createShaderModule(dev, shader);
-    VkSpecializationMapEntry entry{0, 0, sizeof(uint32_t)};
-    VkSpecializationInfo spec{1, &entry, sizeof(uint32_t), &lights};
+    const uint32_t values[4] = {lights, mixed, cap6, fans};
+    const VkSpecializationMapEntry entries[4] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}};
+    VkSpecializationInfo spec{4, entries, sizeof(values), values};
     VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module, "main", &spec};
     info.layout = layout;
@@ -58,17 +66,25 @@ VkPipeline createVariant(const vk::Device& dev, VkPipelineLayout layout, const c
     return pipeline;
 }
 
-// A 2D grid covering n items in groups of SVGEN_GROUP_SIZE (maxComputeWorkGroupCount[0] >= 65535).
+// A 2D grid covering n items in groups of SVGEN_GROUP_SIZE (maxComputeWorkGroupCount[0] >= 65535);
+// the kernels number items row by row (itemIndex in shaders/generator_common.glsl).
 struct Grid {
-    uint32_t x = 0, y = 0, rowItems = 0;
+    uint32_t x = 0, y = 0;
 };
 Grid gridFor(uint32_t n) {
     const uint32_t groups = (n + gpu::SVGEN_GROUP_SIZE - 1) / gpu::SVGEN_GROUP_SIZE;
     Grid g;
     g.x = std::min<uint32_t>(groups, 65535u);
     g.y = g.x ? (groups + g.x - 1) / g.x : 0;
-    g.rowItems = g.x * gpu::SVGEN_GROUP_SIZE;
     return g;
+}
+
+VkPipeline variant(const vk::Device& dev, VolumeGenerator& gen, Kernel k, uint32_t lights, uint32_t mixed, uint32_t cap6,
+                   uint32_t fans) {
+    const uint32_t key = (uint32_t(k) << 12) | (lights << 3) | (fans << 2) | (mixed << 1) | cap6;
+    VkPipeline& p = gen.variants[key];
+    if (!p) p = createVariant(dev, gen.layout, kKernels[k], lights, mixed, cap6, fans);
+    return p;
 }
 
 void updateBuffer(VkCommandBuffer cmd, const vk::Buffer& dst, const void* data, size_t bytes) {
@@ -83,15 +99,12 @@ VolumeGenerator createVolumeGenerator(const vk::Device& dev) {
     VolumeGenerator g;
     g.setLayout = createSetLayout(dev);
     g.layout = vk::createPipelineLayout(dev, g.setLayout, sizeof(gpu::GenParams), VK_SHADER_STAGE_COMPUTE_BIT);
-    g.finalize = createVariant(dev, g.layout, "finalize.comp", 1);
     return g;
 }
 
 void destroyVolumeGenerator(const vk::Device& dev, VolumeGenerator& g) {
-    for (auto* set : {&g.triangles, &g.edges})
-        for (VkPipeline p : *set)
-            if (p) vkDestroyPipeline(dev.device, p, nullptr);
-    if (g.finalize) vkDestroyPipeline(dev.device, g.finalize, nullptr);
+    for (auto& kv : g.variants)
+        if (kv.second) vkDestroyPipeline(dev.device, kv.second, nullptr);
     if (g.layout) vkDestroyPipelineLayout(dev.device, g.layout, nullptr);
     if (g.setLayout) vkDestroyDescriptorSetLayout(dev.device, g.setLayout, nullptr);
     g = VolumeGenerator{};
@@ -169,6 +182,9 @@ GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh
     o.partLightCapacity = std::max<uint32_t>(1, mesh.partCount) * lightSlots;
     const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     o.codes = vk::createBuffer(dev, std::max<VkDeviceSize>(4ull * mesh.triangleCount, 4), storage, vk::MemoryUse::DeviceLocal);
+    o.silhouettes = vk::createBuffer(dev, 4ull * (gpu::SVGEN_SILHOUETTE_LIST + mesh.edgeCount),
+                                     storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                     vk::MemoryUse::DeviceLocal);
     for (uint32_t l = 0; l < lightSlots; ++l)
         o.indices.push_back(vk::createBuffer(dev, 4ull * total, storage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT, vk::MemoryUse::DeviceLocal));
     o.counters = vk::createBuffer(dev, sizeof(gpu::GenCounters) * lightSlots,
@@ -184,7 +200,7 @@ GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh
 
 void destroyGeneratorOutput(const vk::Device& dev, GeneratorOutput& o) {
     for (vk::Buffer& b : o.indices) vk::destroyBuffer(dev, b);
-    for (vk::Buffer* b : {&o.codes, &o.counters, &o.lights, &o.partLights}) vk::destroyBuffer(dev, *b);
+    for (vk::Buffer* b : {&o.codes, &o.silhouettes, &o.counters, &o.lights, &o.partLights}) vk::destroyBuffer(dev, *b);
     o = GeneratorOutput{};
 }
 
@@ -195,14 +211,14 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
                     const GeneratorOutput& out, const std::vector<LightPlan>& plans) {
     const uint32_t lights = uint32_t(plans.size());
     if (lights == 0 || lights > out.lightSlots) throw std::invalid_argument("recordGenerate: 1 to lightSlots lights");
-    if (out.codesCapacity < mesh.triangleCount) throw std::invalid_argument("recordGenerate: output made for a smaller mesh");
+    if (out.codesCapacity < mesh.triangleCount || out.silhouettes.size < 4ull * (gpu::SVGEN_SILHOUETTE_LIST + mesh.edgeCount)) throw std::invalid_argument("recordGenerate: output made for a smaller mesh");
     bool mixed = false;
     for (const LightPlan& p : plans) mixed |= !p.uniform;
     if (mixed && mesh.partCount * lights > out.partLightCapacity) throw std::invalid_argument("recordGenerate: part table too small");
-    VkPipeline& triangles = gen.triangles[lights - 1];
-    VkPipeline& edges = gen.edges[lights - 1];
-    if (!triangles) triangles = createVariant(dev, gen.layout, "generate_triangles.comp", lights);
-    if (!edges) edges = createVariant(dev, gen.layout, "generate_edges.comp", lights);
+    uint32_t cap6 = 0;
+    for (const LightPlan& p : plans)
+        for (const gpu::PartLight& pl : p.parts) cap6 |= capStride(pl.flags) == 6 ? 1u : 0u;
+    const uint32_t mix = mixed ? 1u : 0u;
 
     // Earlier users of the output: the previous frame's stencil draws and counter copies.
     vk::memoryBarrier(cmd,
@@ -227,6 +243,7 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
         updateBuffer(cmd, out.partLights, table.data(), table.size() * sizeof(gpu::PartLight));
     }
     vkCmdFillBuffer(cmd, out.counters.buffer, 0, VK_WHOLE_SIZE, 0);
+    vkCmdFillBuffer(cmd, out.silhouettes.buffer, 0, 4 * gpu::SVGEN_SILHOUETTE_LIST, 0);
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                       VK_ACCESS_2_UNIFORM_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
@@ -252,6 +269,13 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
     outs.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     outs.pBufferInfo = &infos[kStorageBindings + 1];
     writes.push_back(outs);
+    const VkDescriptorBufferInfo silhouettes = whole(out.silhouettes);
+    VkWriteDescriptorSet sil{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    sil.dstBinding = kSilhouetteBinding;
+    sil.descriptorCount = 1;
+    sil.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    sil.pBufferInfo = &silhouettes;
+    writes.push_back(sil);
     dev.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, gen.layout, 0, uint32_t(writes.size()), writes.data());
 
     gpu::GenParams params{};
@@ -263,20 +287,28 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
     params.positionStride = mesh.positionStride;
     params.lightCount = lights;
     params.mixedParts = mixed ? 1u : 0u;
-    const auto dispatch = [&](VkPipeline pipeline, uint32_t items) {
+    vkCmdPushConstants(cmd, gen.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
+    const auto bind = [&](Kernel k) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, variant(dev, gen, k, lights, mix, cap6, mesh.fanEdgeCount ? 1u : 0u));
+    };
+    const auto dispatch = [&](Kernel k, uint32_t items) {
         const Grid g = gridFor(items);
-        params.rowItems = g.rowItems;
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-        vkCmdPushConstants(cmd, gen.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
+        bind(k);
         if (items) vkCmdDispatch(cmd, g.x, g.y, 1);
     };
     const VkPipelineStageFlags2 cs = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
     const VkAccessFlags2 rw = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-    dispatch(triangles, mesh.triangleCount);
+    dispatch(kTriangles, mesh.triangleCount);
     vk::memoryBarrier(cmd, cs, rw, cs, rw);
-    dispatch(edges, mesh.edgeCount);
+    dispatch(kEdges, mesh.edgeCount);
     vk::memoryBarrier(cmd, cs, rw, cs, rw);
-    dispatch(gen.finalize, 0);
+    bind(kArgs);
+    vkCmdDispatch(cmd, 1, 1, 1);
+    vk::memoryBarrier(cmd, cs, rw, cs | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, rw | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
+    bind(kSides);
+    vkCmdDispatchIndirect(cmd, out.silhouettes.buffer, 4);
+    vk::memoryBarrier(cmd, cs, rw, cs, rw);
+    bind(kFinalize);
     vkCmdDispatch(cmd, 1, 1, 1);
     vk::memoryBarrier(cmd, cs, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,

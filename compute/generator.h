@@ -1,6 +1,6 @@
-// GPU shadow-volume generator: for up to SVGEN_MAX_LIGHTS lights at once, three compute dispatches
-// recorded into the caller's command buffer — triangles (facing + caps), edges (silhouettes),
-// finalize — that read the mesh once for all the lights, write each light's volume into its own
+// GPU shadow-volume generator: for up to SVGEN_MAX_LIGHTS lights at once, five compute dispatches
+// recorded into the caller's command buffer — triangles (facing + caps), edges (silhouette list),
+// side-kernel arguments, sides (indirect, over the list), finalize — that read the mesh once for all the lights, write each light's volume into its own
 // index buffer and write each light's two VkDrawIndexedIndirectCommands. No CPU read-back sits
 // between generation and drawing.
 //
@@ -13,6 +13,7 @@
 //          per dispatch     the lights (uniform buffer) and, when a light treats parts differently,
 //                           one PartLight per part and light; written into the command buffer.
 //   temp   codes            1 uint per triangle: 2 bits of casting weight per light.
+//          silhouettes      ids of the edges with m != 0 for some light (the side kernel's work).
 //   output indices[l]       per light: z-fail stream [0, zfailCapacity) — fixed cap slots, then
 //                           sides — and the z-pass stream after it.
 //          counters         GenCounters[l]: the two draw commands first.
@@ -23,8 +24,8 @@
 // records the frame again. Each light's buffer is one storage-buffer binding, so it is limited to
 // maxStorageBufferRange (lavapipe: 128 MiB, 33M indices); the lights together are not.
 #pragma once
-#include <array>
 #include <glm/glm.hpp>
+#include <map>
 
 #include "adjacency.h"
 #include "generation_layout.h"
@@ -56,6 +57,7 @@ struct GeneratorMesh {
 struct GeneratorOutput {
     std::vector<vk::Buffer> indices;  // one per light slot
     vk::Buffer codes;
+    vk::Buffer silhouettes;  // count, side-kernel dispatch, then silhouette edge ids
     vk::Buffer counters;    // GenCounters per light slot
     vk::Buffer lights;      // GenLight[SVGEN_MAX_LIGHTS] (uniform)
     vk::Buffer partLights;  // PartLight per part and light
@@ -74,10 +76,9 @@ struct StreamCapacity {
 struct VolumeGenerator {
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
     VkPipelineLayout layout = VK_NULL_HANDLE;
-    // Per light count (specialization constant), created on first use.
-    std::array<VkPipeline, gpu::SVGEN_MAX_LIGHTS> triangles{};
-    std::array<VkPipeline, gpu::SVGEN_MAX_LIGHTS> edges{};
-    VkPipeline finalize = VK_NULL_HANDLE;
+    // Kernel variants by specialization constants (light count, mixed parts, open-form caps),
+    // created on first use; keyed by kernel and constants.
+    std::map<uint32_t, VkPipeline> variants;
 };
 
 VolumeGenerator createVolumeGenerator(const vk::Device& dev);

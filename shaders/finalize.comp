@@ -26,6 +26,6 @@ void main() {
     counters[l].zpass.firstIndex = params.zfailCapacity;
     counters[l].zpass.vertexOffset = 0;
     counters[l].zpass.firstInstance = 0u;
-    counters[l].capTriangles = lights[l].capSlots / 3u - counters[l].capPlaceholders;
+    counters[l].capTriangles = lights[l].capSlots / 3u;
     counters[l].overflow = overflow ? 1u : 0u;
 }

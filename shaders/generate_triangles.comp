@@ -8,7 +8,7 @@
 // a near cap, a back-facing one, projected to infinity with its own winding, a far cap
 // (Everitt & Kilgard). Open form: every triangle casts, turned to face the light; near cap that
 // way round, far cap reversed at infinity. Zero-area triangles, or ones whose plane holds the
-// light, cast nothing: their slots hold the placeholder (a, a, a) and are counted.
+// light, cast nothing: their slots hold the placeholder (a, a, a).
 // Overflow: a slot past the light's z-fail capacity is not written (finalize flags the light).
 #include "generator_common.glsl"
 
@@ -27,13 +27,13 @@ void main() {
     uint t = valid ? item : 0u;
     uint ia = triangles[3u * t], ib = triangles[3u * t + 1u], ic = triangles[3u * t + 2u];
     vec3 a = vertexPosition(ia), b = vertexPosition(ib), c = vertexPosition(ic);
-    uint part = params.mixedParts != 0u ? triPart[t] : 0u;
+    uint part = MIXED != 0u ? triPart[t] : 0u;
     uint fa = ia | SVGEN_FAR_BIT, fb = ib | SVGEN_FAR_BIT, fc = ic | SVGEN_FAR_BIT;
     uint code = 0u;
     [[unroll]] for (uint l = 0u; l < LIGHTS; ++l) {
         int capBase = lights[l].capBase;
         uint flags = lights[l].flags;
-        if (params.mixedParts != 0u) {
+        if (MIXED != 0u) {
             PartLight pl = partLights[part * LIGHTS + l];
             capBase = pl.capBase;
             flags = pl.flags;
@@ -49,22 +49,17 @@ void main() {
 
         uint stride = capStrideOf(flags);
         uint at = uint(capBase + int(t * stride));
-        if (valid && stride != 0u && at + stride <= params.zfailCapacity) {
-            // Near cap (or the closed form's only cap), then the open form's far cap.
-            uint n0 = none ? ia : (closedForm && !front) ? fa : ia;
-            uint n1 = none ? ia : (closedForm && !front) ? fb : (front ? ib : ic);
-            uint n2 = none ? ia : (closedForm && !front) ? fc : (front ? ic : ib);
-            store3(l, at, n0, n1, n2);
-            if (stride == 6u) {
-                if (none) store3(l, at + 3u, ia, ia, ia);
-                else if (front) store3(l, at + 3u, fa, fc, fb);
-                else store3(l, at + 3u, fa, fb, fc);
-            }
-        }
-        uint placeholders = (valid && none) ? stride / 3u : 0u;
-        if (subgroupAny(placeholders != 0u)) {
-            uint total = subgroupAdd(placeholders);
-            if (subgroupElect()) atomicAdd(counters[l].capPlaceholders, total);
+        // Near cap (or the closed form's only cap), then the open form's far cap; all selects.
+        bool farOnly = closedForm && !front;
+        uint n0 = none ? ia : farOnly ? fa : ia;
+        uint n1 = none ? ia : farOnly ? fb : (front ? ib : ic);
+        uint n2 = none ? ia : farOnly ? fc : (front ? ic : ib);
+        if (valid && stride != 0u && at + stride <= params.zfailCapacity) store3(l, at, n0, n1, n2);
+        if (CAP6 != 0u) {
+            uint f0 = none ? ia : fa;
+            uint f1 = none ? ia : (front ? fc : fb);
+            uint f2 = none ? ia : (front ? fb : fc);
+            if (valid && stride == 6u && at + stride <= params.zfailCapacity) store3(l, at + 3u, f0, f1, f2);
         }
     }
     if (valid) codes[t] = code;

@@ -1,5 +1,10 @@
 // Bindings and helpers shared by the generation kernels (generate_triangles.comp,
-// generate_edges.comp, finalize.comp). Every light of a dispatch has its own index buffer
+// generate_edges.comp, silhouette_args.comp, generate_sides.comp, finalize.comp).
+// Cost model that shaped them (lavapipe 22.3, measured): a branch does not skip masked-off code, so
+// every kernel pays for all the code it contains, taken or not; a subgroup reduction or scan is a
+// loop over the lanes. Hence: variants by specialization constant instead of branches, no subgroup
+// reservations in the per-edge pass, and rare work (silhouette sides) moved to its own kernel over
+// a compacted list. Every light of a dispatch has its own index buffer
 // (outIndices[l], one storage-buffer binding each, so no single binding limits the total) and its
 // own GenCounters; the mesh is read once for all of them.
 #extension GL_KHR_shader_subgroup_basic : require
@@ -23,13 +28,20 @@ layout(std430, binding = 7) readonly buffer FanRefs { uint fanRefs[]; };
 layout(std430, binding = 8) buffer Codes { uint codes[]; };
 layout(std430, binding = 9) buffer Counters { GenCounters counters[]; };
 layout(std430, binding = 10) writeonly buffer OutIndices { uint v[]; } outIndices[SVGEN_MAX_LIGHTS];
+layout(std430, binding = 11) buffer Silhouettes { uint silhouettes[]; };
 
 // Number of lights of this pipeline variant (the loops over lights unroll, so every outIndices
 // index below is a constant).
 layout(constant_id = 0) const uint LIGHTS = 1u;
+// 1: the lights treat parts differently; per-triangle part lookups in the PartLight table.
+layout(constant_id = 1) const uint MIXED = 0u;
+// 1: some part casts in open form with caps (6 cap indices per triangle).
+layout(constant_id = 2) const uint CAP6 = 0u;
+// 1: the mesh has fan edges (three or more triangles); else their path is compiled out.
+layout(constant_id = 3) const uint FANS = 0u;
 
 // Item of a 2D dispatch (maxComputeWorkGroupCount[0] may be 65535).
-uint itemIndex() { return gl_WorkGroupID.y * params.rowItems + gl_GlobalInvocationID.x; }
+uint itemIndex() { return gl_WorkGroupID.y * gl_NumWorkGroups.x * SVGEN_GROUP_SIZE + gl_GlobalInvocationID.x; }
 
 vec3 vertexPosition(uint v) {
     uint base = v * params.positionStride;
@@ -41,7 +53,7 @@ uint capStrideOf(uint flags) {
     return (flags & SVGEN_LIGHT_CLOSED_FORM) != 0u ? 3u : 6u;
 }
 
-int weightOf(uint code, uint l) {
+int weightOf(uint code, uint l) {  // declared before use below
     uint b = (code >> (2u * l)) & 3u;
     return int(b & 1u) - int(b >> 1u);
 }
@@ -56,3 +68,55 @@ void store3(uint l, uint at, uint a, uint b, uint c) {
         SVGEN_STORE3_CASE(12) SVGEN_STORE3_CASE(13) SVGEN_STORE3_CASE(14) SVGEN_STORE3_CASE(15)
     }
 }
+
+// Signed multiplicity of edge e (pair edges first, then fan edges) for every light; t0 is its
+// first triangle, (a, b) its vertices in the direction m refers to (read from the triangle
+// only when needed: call edgeVertices).
+struct EdgeView {
+    uint t0;
+    uint k0;    // pair edges: edge number within t0
+    uint a, b;  // fan edges: canonical vertices
+    bool pair;
+};
+
+void edgeMultiplicities(uint e, out EdgeView v, out int m[SVGEN_MAX_LIGHTS]) {
+    [[unroll]] for (uint l = 0u; l < LIGHTS; ++l) m[l] = 0;
+    v.pair = e < params.pairEdgeCount;
+    v.a = 0u;
+    v.b = 0u;
+    if (v.pair || FANS == 0u) {
+        uvec2 rec = pairEdges[e];
+        v.t0 = rec.x >> 2u;
+        v.k0 = rec.x & 3u;
+        uint code0 = codes[v.t0];
+        uint code1 = rec.y != SVGEN_NO_TRIANGLE ? codes[rec.y >> 1u] : 0u;
+        bool same = (rec.y & 1u) != 0u;
+        [[unroll]] for (uint l = 0u; l < LIGHTS; ++l) {
+            int w1 = weightOf(code1, l);
+            m[l] = weightOf(code0, l) + (same ? w1 : -w1);
+        }
+    } else {
+        GpuEdge f = fanEdges[e - params.pairEdgeCount];
+        v.a = f.v0;
+        v.b = f.v1;
+        v.k0 = 0u;
+        v.t0 = fanRefs[f.triOffset] >> 1u;
+        for (uint k = 0u; k < f.triCount; ++k) {
+            uint ref = fanRefs[f.triOffset + k];
+            uint code = codes[ref >> 1u];
+            bool reversed = (ref & SVGEN_EDGE_REVERSED) != 0u;
+            [[unroll]] for (uint l = 0u; l < LIGHTS; ++l) {
+                int w = weightOf(code, l);
+                m[l] += reversed ? -w : w;
+            }
+        }
+    }
+}
+
+void edgeVertices(inout EdgeView v) {
+    if (v.pair || FANS == 0u) {
+        v.a = triangles[3u * v.t0 + v.k0];
+        v.b = triangles[3u * v.t0 + (v.k0 + 1u) % 3u];
+    }
+}
+

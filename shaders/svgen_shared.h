@@ -72,9 +72,9 @@ struct GenCounters {
     uint requiredZPass;
     uint silhouetteEdges;  // edges with m != 0
     uint sideTriangles;
-    uint capTriangles;
+    uint capTriangles;     // cap slots / 3: placeholders (a, a, a) included
     uint overflow;
-    uint capPlaceholders;  // placeholder triangles in the cap slots (casting nothing)
+    uint pad0;
     uint pad1;
 };
 
@@ -95,7 +95,10 @@ SVGEN_CONST uint SVGEN_LIGHT_ZFAIL = 1u;        // caps in fixed slots; sides in
 SVGEN_CONST uint SVGEN_LIGHT_CLOSED_FORM = 2u;  // closed part, light outside: only light-facing triangles cast
 SVGEN_CONST uint SVGEN_LIGHT_SKIP = 4u;         // culled: casts nothing
 // A cap slot that casts nothing (zero area, or the light in the triangle's plane) holds the
-// placeholder (a, a, a): no area, no fragments. Counted in GenCounters.capPlaceholders.
+// placeholder (a, a, a): no area, no fragments.
+// Silhouette list (temp): words [0, 4) = count, then the indirect dispatch (x, y, z) of the side
+// kernel; from word SVGEN_SILHOUETTE_LIST on, the ids of edges with m != 0 for some light.
+SVGEN_CONST uint SVGEN_SILHOUETTE_LIST = 4u;
 
 // Per (part, light), generator order: the caps of triangle t sit at capBase + t * stride, stride
 // 3 (closed form) or 6 (open form) for z-fail parts; z-pass and skipped parts have none.
@@ -123,7 +126,7 @@ struct GenParams {
     uint positionStride;  // floats between consecutive vertices in the position buffer
     uint lightCount;
     uint mixedParts;      // 1: per-triangle part lookups in the PartLight table [part * lightCount + l]
-    uint rowItems;        // items per row of a 2D dispatch (x groups * SVGEN_GROUP_SIZE)
+    uint pad3;
     uint pad0;
     uint pad1;
     uint pad2;

@@ -34,14 +34,17 @@ protected:
             const std::vector<uint32_t> gpuIndices = generateAndReadBack(renderer, u.gpu, light, flags, counters);
             const ReferenceVolume ref = generateReferenceVolume(u.welded, u.edges, light, flags);
             ASSERT_EQ(counters.overflow, 0u);
-            EXPECT_EQ(counters.zfail.indexCount + counters.zpass.indexCount - 3 * counters.capPlaceholders, ref.indices.size());
+            const std::vector<uint32_t> real = withoutPlaceholders(gpuIndices);
+            const uint32_t placeholders = uint32_t(gpuIndices.size() - real.size()) / 3;
+            EXPECT_EQ(counters.zfail.indexCount + counters.zpass.indexCount, gpuIndices.size());
+            EXPECT_EQ(real.size(), ref.indices.size());
             EXPECT_EQ(counters.zpass.indexCount, ref.zpassIndexCount);
             EXPECT_EQ(counters.silhouetteEdges, ref.silhouetteEdges);
             EXPECT_EQ(counters.sideTriangles, ref.sideTriangles);
-            EXPECT_EQ(counters.capTriangles, ref.capTriangles);
+            EXPECT_EQ(counters.capTriangles, ref.capTriangles + placeholders) << "cap slots, placeholders included";
             EXPECT_EQ(counters.zfail.instanceCount, 1u);
             EXPECT_EQ(counters.zpass.instanceCount, 1u);
-            EXPECT_EQ(canonicalTriangles(withoutPlaceholders(gpuIndices)), canonicalTriangles(ref.indices));
+            EXPECT_EQ(canonicalTriangles(real), canonicalTriangles(ref.indices));
             emitted += ref.indices.size();
         }
         EXPECT_GT(emitted, 0u);
@@ -103,14 +106,56 @@ TEST_F(GpuGenerator, MixedPartModesMatchReference) {
             const ReferenceVolume ref = generateReferenceVolume(u.welded, u.edges, light, modes);
             ASSERT_EQ(counters.overflow, 0u);
             EXPECT_EQ(counters.zpass.indexCount, ref.zpassIndexCount);
-            EXPECT_EQ(counters.zfail.indexCount - 3 * counters.capPlaceholders, ref.indices.size() - ref.zpassIndexCount);
             const size_t zfailCount = counters.zfail.indexCount;
             const std::vector<uint32_t> gpuZFail(gpuIndices.begin(), gpuIndices.begin() + zfailCount);
             const std::vector<uint32_t> gpuZPass(gpuIndices.begin() + zfailCount, gpuIndices.end());
             const std::vector<uint32_t> refZFail(ref.indices.begin(), ref.indices.end() - ref.zpassIndexCount);
             const std::vector<uint32_t> refZPass(ref.indices.end() - ref.zpassIndexCount, ref.indices.end());
+            EXPECT_EQ(withoutPlaceholders(gpuZFail).size(), refZFail.size());
             EXPECT_EQ(canonicalTriangles(withoutPlaceholders(gpuZFail)), canonicalTriangles(refZFail));
             EXPECT_EQ(canonicalTriangles(gpuZPass), canonicalTriangles(refZPass));
+        }
+    }
+}
+
+TEST_F(GpuGenerator, ManyLightsInOneDispatchMatchReferencePerLight) {
+    // Every light of one dispatch gets its own range and draws; mixed part modes per light, point
+    // and directional lights, closed, open and non-manifold parts, and the 16-light maximum.
+    TriangleMesh m = procedural::uvSphere(glm::vec3(0.0f, 1.0f, 0.0f), 0.8f, 9, 14);
+    m.append(procedural::openBox(glm::vec3(-2.5f, 0.0f, -0.5f), glm::vec3(-1.5f, 1.0f, 0.5f)));
+    m.append(procedural::nonManifoldFin());
+    m.append(procedural::quad(glm::vec2(0.0f), 4.0f, 4.0f, -0.01f));
+    Uploaded& u = upload(m);
+    ASSERT_GT(u.edges.nonManifoldEdges, 0u);
+    for (size_t count : {size_t(3), size_t(gpu::SVGEN_MAX_LIGHTS)}) {
+        std::vector<glm::vec4> lights;
+        std::vector<std::vector<uint32_t>> modes;
+        for (size_t l = 0; l < count; ++l) {
+            const float a = 0.7f * float(l);
+            lights.push_back(l % 4 == 3 ? glm::vec4(std::cos(a), 1.0f, std::sin(a), 0.0f)
+                                        : glm::vec4(3.0f * std::cos(a), 2.0f + 0.1f * float(l), 3.0f * std::sin(a), 1.0f));
+            std::vector<uint32_t> mode(u.edges.partBounds.size());
+            for (size_t p = 0; p < mode.size(); ++p)
+                mode[p] = ((p + l) % 2 ? gpu::SVGEN_PART_ZFAIL : 0u) | ((p + l) % 3 == 0 ? gpu::SVGEN_PART_OPEN : 0u) |
+                          (l % 5 == 4 && p == 0 ? gpu::SVGEN_PART_SKIP : 0u);
+            if (l % 2 == 0) std::fill(mode.begin(), mode.end(), gpu::SVGEN_PART_ZFAIL);  // some lights uniform
+            modes.push_back(mode);
+        }
+        std::vector<gpu::GenCounters> counters;
+        const std::vector<std::vector<uint32_t>> gpuOut = generateAndReadBack(renderer, u.gpu, lights, modes, counters);
+        ASSERT_EQ(gpuOut.size(), count);
+        for (size_t l = 0; l < count; ++l) {
+            SCOPED_TRACE(testing::Message() << count << " lights, light " << l);
+            const ReferenceVolume ref = generateReferenceVolume(u.welded, u.edges, lights[l], modes[l]);
+            ASSERT_EQ(counters[l].overflow, 0u);
+            const std::vector<uint32_t> gpuZFail(gpuOut[l].begin(), gpuOut[l].begin() + counters[l].zfail.indexCount);
+            const std::vector<uint32_t> gpuZPass(gpuOut[l].begin() + counters[l].zfail.indexCount, gpuOut[l].end());
+            const std::vector<uint32_t> refZFail(ref.indices.begin(), ref.indices.end() - ref.zpassIndexCount);
+            const std::vector<uint32_t> refZPass(ref.indices.end() - ref.zpassIndexCount, ref.indices.end());
+            EXPECT_EQ(canonicalTriangles(withoutPlaceholders(gpuZFail)), canonicalTriangles(refZFail));
+            EXPECT_EQ(canonicalTriangles(gpuZPass), canonicalTriangles(refZPass));
+            EXPECT_EQ(counters[l].silhouetteEdges, ref.silhouetteEdges);
+            EXPECT_EQ(counters[l].sideTriangles, ref.sideTriangles);
         }
     }
 }

@@ -1,0 +1,42 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Kernel 4, one invocation per silhouette edge of the list: for every light with m != 0, |m| side
+// quads from the edge to infinity, oriented by the sign of m, appended to the light's z-fail
+// stream (after its cap slots) or z-pass stream. Reservation: one atomic per emitting edge and light.
+#include "generator_common.glsl"
+
+layout(local_size_x = SVGEN_GROUP_SIZE) in;
+
+void main() {
+    uint item = itemIndex();
+    bool valid = item < silhouettes[0];
+    uint e = valid ? silhouettes[SVGEN_SILHOUETTE_LIST + item] : 0u;
+    EdgeView v;
+    int m[SVGEN_MAX_LIGHTS];
+    edgeMultiplicities(e, v, m);
+    edgeVertices(v);
+    uint part = MIXED != 0u ? triPart[v.t0] : 0u;
+    [[unroll]] for (uint l = 0u; l < LIGHTS; ++l) {
+        uint count = valid ? uint(abs(m[l])) : 0u;
+        uint flags = MIXED != 0u ? partLights[part * LIGHTS + l].flags : lights[l].flags;
+        bool zfail = (flags & SVGEN_LIGHT_ZFAIL) != 0u;
+        uint at = 0xffffffffu;
+        if (count != 0u) {
+            atomicAdd(counters[l].silhouetteEdges, 1u);
+            atomicAdd(counters[l].sideTriangles, 2u * count);
+            if (zfail) {
+                uint first = atomicAdd(counters[l].requiredZFail, 6u * count) + lights[l].capSlots;
+                if (first + 6u * count <= params.zfailCapacity) at = first;
+            } else {
+                uint first = atomicAdd(counters[l].requiredZPass, 6u * count);
+                if (first + 6u * count <= params.zpassCapacity) at = params.zfailCapacity + first;
+            }
+        }
+        uint p = m[l] > 0 ? v.a : v.b;
+        uint q = m[l] > 0 ? v.b : v.a;
+        for (uint k = 0u; k < count && at != 0xffffffffu; ++k) {
+            store3(l, at + 6u * k, p, p | SVGEN_FAR_BIT, q | SVGEN_FAR_BIT);
+            store3(l, at + 6u * k + 3u, p, q | SVGEN_FAR_BIT, q);
+        }
+    }
+}

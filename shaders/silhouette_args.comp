@@ -1,0 +1,14 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Kernel 3: the indirect dispatch of the side kernel, one invocation per listed silhouette edge.
+#include "generator_common.glsl"
+
+layout(local_size_x = 1) in;
+
+void main() {
+    uint groups = (silhouettes[0] + SVGEN_GROUP_SIZE - 1u) / SVGEN_GROUP_SIZE;
+    uint x = min(groups, 65535u);
+    silhouettes[1] = x;
+    silhouettes[2] = x == 0u ? 0u : (groups + x - 1u) / x;
+    silhouettes[3] = 1u;
+}

@@ -1,0 +1,44 @@
+// `svgen bench-generation` at tiny sizes: the CSV contract (columns, methods, actual triangle
+// counts), not the timings — benchmarks are never timed tests.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace {
+
+TEST(BenchGeneration, WritesTheCsvContract) {
+    const std::filesystem::path dir = std::filesystem::path(SVGEN_TEST_OUT) / "bench-generation";
+    std::filesystem::create_directories(dir);
+    const std::string csv = (dir / "generation.csv").string();
+    std::filesystem::remove(csv);
+    const std::string cmd = std::string(SVGEN_CLI_PATH) + " bench-generation --csv " + csv +
+                            " --triangles 200 --lights 1 --lights 2 --repeats 1 --no-engine > " + (dir / "stdout.txt").string();
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    std::ifstream f(csv);
+    std::string header;
+    std::getline(f, header);
+    EXPECT_EQ(header.rfind("triangles,lights,method,median_ms,min_bytes,gbps,", 0), 0u) << header;
+    std::map<std::string, int> methods;
+    for (std::string line; std::getline(f, line);) {
+        std::stringstream row(line);
+        std::string triangles, lights, method, ms, bytes, gbps;
+        std::getline(row, triangles, ',');
+        std::getline(row, lights, ',');
+        std::getline(row, method, ',');
+        std::getline(row, ms, ',');
+        std::getline(row, bytes, ',');
+        std::getline(row, gbps, ',');
+        EXPECT_GE(std::stoull(triangles), 200u);
+        EXPECT_GT(std::stod(ms), 0.0);
+        EXPECT_GT(std::stoull(bytes), 24u * 200u) << "at least positions and triangles";
+        EXPECT_GT(std::stod(gbps), 0.0);
+        ++methods[method + "/" + lights];
+    }
+    for (const char* m : {"gpu/1", "cpu1/1", "cpuN/1", "gpu/2", "cpu1/2", "cpuN/2"}) EXPECT_EQ(methods[m], 1) << m;
+}
+
+}  // namespace

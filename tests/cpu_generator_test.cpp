@@ -1,0 +1,85 @@
+// The clean CPU loop (compute/cpu_generator.cpp) against the reference generator: one pass for
+// several lights, on one and on several threads, every cap strategy, open, closed and non-manifold
+// meshes, point and directional lights, compared as multisets once placeholders are dropped.
+#include <gtest/gtest.h>
+
+#include "../compute/cpu_generator.h"
+#include "../compute/reference_generator.h"
+#include "../samples/procedural.h"
+
+namespace svgen {
+namespace {
+
+std::vector<glm::vec4> lights() {
+    return {glm::vec4(0.3f, 4.0f, 0.7f, 1.0f), glm::vec4(-3.0f, 0.4f, 2.0f, 1.0f), glm::vec4(0.2f, 1.0f, -0.4f, 0.0f),
+            glm::vec4(0.05f, 0.3f, 0.02f, 1.0f), glm::vec4(0.0f, 0.5f, 0.0f, 1.0f)};
+}
+
+void expectMatches(const TriangleMesh& mesh, const std::vector<std::vector<uint32_t>>& modesPerLight) {
+    const TriangleMesh welded = weldPositions(mesh);
+    const EdgeBuffer edges = buildEdgeBuffer(welded);
+    const GenerationLayout layout = buildGenerationLayout(welded, edges);
+    std::vector<LightPlan> plans;
+    const std::vector<glm::vec4> ls = lights();
+    for (size_t l = 0; l < ls.size(); ++l) plans.push_back(planLight(layout, ls[l], modesPerLight[l % modesPerLight.size()]));
+    for (unsigned threads : {1u, 3u}) {
+        CpuGeneration out;
+        generateOnCpu(out, layout, welded.positions, plans, threads);
+        ASSERT_EQ(out.lights.size(), plans.size());
+        for (size_t l = 0; l < plans.size(); ++l) {
+            SCOPED_TRACE(testing::Message() << "light " << l << ", " << threads << " threads");
+            const ReferenceVolume ref = generateReferenceVolume(welded, edges, ls[l], modesPerLight[l % modesPerLight.size()]);
+            const std::vector<uint32_t> zfail = withoutPlaceholders(out.lights[l].zfailStream());
+            const std::vector<uint32_t> zpass = out.lights[l].zpassStream();
+            const std::vector<uint32_t> refZFail(ref.indices.begin(), ref.indices.end() - ref.zpassIndexCount);
+            const std::vector<uint32_t> refZPass(ref.indices.end() - ref.zpassIndexCount, ref.indices.end());
+            EXPECT_EQ(canonicalTriangles(zfail), canonicalTriangles(refZFail));
+            EXPECT_EQ(canonicalTriangles(zpass), canonicalTriangles(refZPass));
+            EXPECT_EQ(out.lights[l].silhouetteEdges, ref.silhouetteEdges);
+            EXPECT_EQ(out.lights[l].sideTriangles, ref.sideTriangles);
+            EXPECT_EQ(out.lights[l].caps.size() / 3 - out.lights[l].capPlaceholders, ref.capTriangles);
+        }
+    }
+}
+
+TEST(CpuGenerator, ClosedOpenAndNonManifoldMeshesMatchReference) {
+    TriangleMesh m = procedural::uvSphere(glm::vec3(0.0f, 1.0f, 0.0f), 0.8f, 9, 14);
+    m.append(procedural::openBox(glm::vec3(-0.5f, 0.0f, -0.5f), glm::vec3(0.5f, 1.0f, 0.5f)));
+    m.append(procedural::quad(glm::vec2(0.0f), 3.0f, 3.0f, -0.01f));
+    m.append(procedural::nonManifoldFin());
+    const TriangleMesh welded = weldPositions(m);
+    const EdgeBuffer edges = buildEdgeBuffer(welded);
+    ASSERT_GT(edges.nonManifoldEdges, 0u);
+    ASSERT_GT(edges.closedParts, 0u);
+    ASSERT_GT(edges.openParts, 0u);
+    for (uint32_t flags : {gpu::SVGEN_GEN_CAPS, gpu::SVGEN_GEN_CAPS | gpu::SVGEN_GEN_OPEN_FORM, 0u})
+        expectMatches(m, {uniformPartModes(edges, flags)});
+    // Mixed per part and per light: z-fail / z-pass, open form, culled parts.
+    std::vector<std::vector<uint32_t>> mixed;
+    for (uint32_t pattern = 0; pattern < 3; ++pattern) {
+        std::vector<uint32_t> modes(edges.partBounds.size());
+        for (size_t p = 0; p < modes.size(); ++p)
+            modes[p] = ((p + pattern) % 2 ? gpu::SVGEN_PART_ZFAIL : 0u) | ((p + pattern) % 3 == 0 ? gpu::SVGEN_PART_OPEN : 0u) |
+                       ((p + pattern) % 4 == 3 ? gpu::SVGEN_PART_SKIP : 0u);
+        mixed.push_back(modes);
+    }
+    expectMatches(m, mixed);
+}
+
+TEST(CpuGenerator, DegenerateTrianglesFillTheirSlotsWithPlaceholders) {
+    TriangleMesh m;
+    m.positions = {{0, 1, 0}, {1, 1, 0}, {0, 1, 1}, {2, 1, 2}};
+    m.indices = {0, 2, 1, 0, 0, 3};  // one real triangle, one index-degenerate
+    const TriangleMesh welded = weldPositions(m);
+    const EdgeBuffer edges = buildEdgeBuffer(welded);
+    const GenerationLayout layout = buildGenerationLayout(welded, edges);
+    const LightPlan plan = planLight(layout, glm::vec4(0.2f, 3.0f, 0.2f, 1.0f), uniformPartModes(edges, gpu::SVGEN_GEN_CAPS));
+    CpuGeneration out;
+    generateOnCpu(out, layout, welded.positions, {plan}, 1);
+    EXPECT_EQ(plan.capSlots, 12u);  // open parts: 6 slots per triangle
+    EXPECT_EQ(out.lights[0].capPlaceholders, 2u);
+    expectMatches(m, {uniformPartModes(edges, gpu::SVGEN_GEN_CAPS)});
+}
+
+}  // namespace
+}  // namespace svgen
