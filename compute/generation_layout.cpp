@@ -38,6 +38,7 @@ GenerationLayout buildGenerationLayout(const TriangleMesh& welded, const EdgeBuf
         std::copy_n(&welded.indices[3 * size_t(t)], 3, &g.triangles[3 * size_t(at)]);
     }
     g.pairEdges.reserve(edges.edges.size());
+    g.triAdjacency.assign(n, glm::uvec4(0u));
     for (const gpu::GpuEdge& e : edges.edges) {
         const uint32_t* refs = &edges.edgeTris[e.triOffset];
         if (e.triCount <= 2) {
@@ -45,10 +46,21 @@ GenerationLayout buildGenerationLayout(const TriangleMesh& welded, const EdgeBuf
             const uint32_t* v = &welded.indices[3 * size_t(t0)];
             const uint32_t k0 = rev0 ? edgeNumber(v, e.v1, e.v0) : edgeNumber(v, e.v0, e.v1);
             glm::uvec2 rec((toGen[t0] << 2) | k0, gpu::SVGEN_NO_TRIANGLE);
+            glm::uvec4& adj = g.triAdjacency[toGen[t0]];
+            uint32_t bits = gpu::SVGEN_ADJ_OWNED;
             if (e.triCount == 2) {
                 const uint32_t t1 = refs[1] >> 1, rev1 = refs[1] & gpu::SVGEN_EDGE_REVERSED;
-                rec.y = (toGen[t1] << 1) | (rev0 == rev1 ? 1u : 0u);
+                const bool same = rev0 == rev1;
+                rec.y = (toGen[t1] << 1) | (same ? 1u : 0u);
+                // t0's edge k0 runs p -> q; t1 runs it p -> q (same) or q -> p, as its own edge k1.
+                const uint32_t p = v[k0], q = v[(k0 + 1) % 3];
+                const uint32_t* w = &welded.indices[3 * size_t(t1)];
+                const uint32_t k1 = same ? edgeNumber(w, p, q) : edgeNumber(w, q, p);
+                adj[k0] = w[(k1 + 2) % 3];
+                bits |= gpu::SVGEN_ADJ_PAIR | (same ? gpu::SVGEN_ADJ_SAME : 0u) | (k1 << gpu::SVGEN_ADJ_K1_SHIFT);
             }
+            if ((adj.w >> (gpu::SVGEN_ADJ_EDGE_BITS * k0)) & 0xffu) throw std::logic_error("two edges name one triangle edge");
+            adj.w |= bits << (gpu::SVGEN_ADJ_EDGE_BITS * k0);
             g.pairEdges.push_back(rec);
         } else {
             gpu::GpuEdge f = e;

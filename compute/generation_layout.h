@@ -11,6 +11,13 @@
 //    triangle references, as in Doom 3 BFG's silhouette job. The first names which edge of its
 //    triangle it is, so the vertex ids are read from the triangle only for silhouette edges;
 //    facing comes from a per-triangle code word (2 bits per light) the triangle pass wrote.
+//  - The GPU's triangle kernel does not read the pair edges: each triangle carries its adjacency
+//    (16 bytes: for each of its three edges the neighbour's third vertex and how the neighbour
+//    stores its vertices, and whether this triangle owns the edge; dormon/Shadows' edges with
+//    their opposite vertices, turned per triangle). It recomputes each neighbour's facing exactly
+//    as the neighbour does (same vertex order, same operations), so one pass over the triangles
+//    finds every silhouette pair edge: no per-edge pass, no code words. The CPU loop keeps the
+//    two-pass form over pairEdges.
 //  - Edges with three or more triangles (non-manifold fans) keep the general GpuEdge + refs form.
 // Limits: fewer than 2^30 triangles (the pair-edge record keeps 2 bits for the edge number).
 #pragma once
@@ -29,6 +36,7 @@ struct GenerationLayout {
     std::vector<uint32_t> partStart;  // per part + 1: first triangle of each part
     std::vector<uint8_t> partClosed;  // per part
     std::vector<glm::uvec2> pairEdges;
+    std::vector<glm::uvec4> triAdjacency;  // per triangle, generator order: SVGEN_ADJ_* (shaders/svgen_shared.h)
     std::vector<gpu::GpuEdge> fanEdges;  // triOffset / triCount into fanRefs
     std::vector<uint32_t> fanRefs;       // (t << 1) | SVGEN_EDGE_REVERSED, generator order
     uint32_t vertexCount = 0;

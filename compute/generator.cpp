@@ -16,16 +16,23 @@
 namespace svgen {
 namespace {
 
-constexpr uint32_t kStorageBindings = 9;  // bindings 1..9
+constexpr uint32_t kStorageBindings = 9;  // bindings 1..9: storage buffers, except the texel views below
 constexpr uint32_t kOutBinding = 10;
 constexpr uint32_t kSilhouetteBinding = 11;
+constexpr uint32_t kCodeTexelBinding = 12;
+constexpr uint32_t kSilhouetteTexelBinding = 13;
+// Bindings read through uniform texel buffers (shaders/generator_common.glsl says why).
+bool isTexelBinding(uint32_t b) { return b == 1 || b == 2 || b == 5 || b >= kCodeTexelBinding; }
 static_assert(sizeof(gpu::DrawIndexed) == sizeof(VkDrawIndexedIndirectCommand));
 
 VkDescriptorBufferInfo whole(const vk::Buffer& b) { return {b.buffer, 0, VK_WHOLE_SIZE}; }
 
+// The silhouette list: a 16-byte header entry, then at most one 16-byte entry per edge.
+VkDeviceSize silhouetteBytes(const GeneratorMesh& mesh) { return 16ull * (1ull + mesh.edgeCount); }
+
 vk::Buffer storageWith(vk::Context& ctx, const void* data, size_t bytes, VkBufferUsageFlags extra = 0) {
-    // A zero-sized buffer is invalid; one word keeps empty meshes (no edges) legal.
-    const VkDeviceSize size = std::max<VkDeviceSize>(bytes, 4);
+    // A zero-sized buffer is invalid; 16 bytes keep empty meshes (no edges) legal and hold one texel.
+    const VkDeviceSize size = std::max<VkDeviceSize>(bytes, 16);
     vk::Buffer b = vk::createBuffer(ctx.dev, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | extra, vk::MemoryUse::DeviceLocal);
     if (bytes) vk::uploadBuffer(ctx, b, data, bytes);
     return b;
@@ -34,9 +41,13 @@ vk::Buffer storageWith(vk::Context& ctx, const void* data, size_t bytes, VkBuffe
 VkDescriptorSetLayout createSetLayout(const vk::Device& dev) {
     std::vector<VkDescriptorSetLayoutBinding> b;
     b.push_back({0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
-    for (uint32_t i = 1; i <= kStorageBindings; ++i) b.push_back({i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
+    for (uint32_t i = 1; i <= kStorageBindings; ++i)
+        b.push_back({i, isTexelBinding(i) ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
+                     VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
     b.push_back({kOutBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu::SVGEN_MAX_LIGHTS, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
     b.push_back({kSilhouetteBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
+    for (uint32_t i : {kCodeTexelBinding, kSilhouetteTexelBinding})
+        b.push_back({i, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
     VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     info.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
     info.bindingCount = uint32_t(b.size());
@@ -87,6 +98,23 @@ VkPipeline variant(const vk::Device& dev, VolumeGenerator& gen, Kernel k, uint32
     return p;
 }
 
+// A texel view of the first max(count, 1) texels of b (b holds at least one).
+VkBufferView texelView(const vk::Device& dev, const vk::Buffer& b, VkFormat format, uint32_t texelBytes, uint64_t count) {
+    const uint64_t texels = std::max<uint64_t>(count, 1);
+    if (texels > dev.properties.limits.maxTexelBufferElements)
+        throw vk::VulkanError("a generator stream of " + std::to_string(texels) + " texels exceeds maxTexelBufferElements (" +
+                              std::to_string(dev.properties.limits.maxTexelBufferElements) + ")");
+    VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+    info.buffer = b.buffer;
+    info.format = format;
+    info.offset = 0;
+    info.range = texels * texelBytes;
+    assert(info.range <= b.size);
+    VkBufferView view;
+    VK_CHECK(vkCreateBufferView(dev.device, &info, nullptr, &view));
+    return view;
+}
+
 void updateBuffer(VkCommandBuffer cmd, const vk::Buffer& dst, const void* data, size_t bytes) {
     const auto* p = static_cast<const uint8_t*>(data);
     for (size_t at = 0; at < bytes; at += 65536)
@@ -130,18 +158,24 @@ GeneratorMesh uploadGeneratorMesh(vk::Context& ctx, const TriangleMesh& welded, 
     m.partCount = g.partCount();
     m.partStart = g.partStart;
     m.partClosed = g.partClosed;
-    m.positions = storageWith(ctx, welded.positions.data(), welded.positions.size() * sizeof(glm::vec3));
+    const VkBufferUsageFlags texel = VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
+    m.positions = storageWith(ctx, welded.positions.data(), welded.positions.size() * sizeof(glm::vec3), texel);
     m.triangles = storageWith(ctx, welded.indices.data(), welded.indices.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-    m.genTriangles = storageWith(ctx, g.triangles.data(), g.triangles.size() * 4);
+    m.genTriangles = storageWith(ctx, g.triangles.data(), g.triangles.size() * 4, texel);
     m.triPart = storageWith(ctx, g.triPart.data(), g.triPart.size() * 4);
-    m.pairEdges = storageWith(ctx, g.pairEdges.data(), g.pairEdges.size() * sizeof(glm::uvec2));
+    m.adjacency = storageWith(ctx, g.triAdjacency.data(), g.triAdjacency.size() * sizeof(glm::uvec4), texel);
+    m.positionView = texelView(ctx.dev, m.positions, VK_FORMAT_R32G32B32_SFLOAT, 12, m.vertexCount);
+    m.triangleView = texelView(ctx.dev, m.genTriangles, VK_FORMAT_R32G32B32_UINT, 12, m.triangleCount);
+    m.adjacencyView = texelView(ctx.dev, m.adjacency, VK_FORMAT_R32G32B32A32_UINT, 16, m.triangleCount);
     m.fanEdges = storageWith(ctx, g.fanEdges.data(), g.fanEdges.size() * sizeof(gpu::GpuEdge));
     m.fanRefs = storageWith(ctx, g.fanRefs.data(), g.fanRefs.size() * 4);
     return m;
 }
 
 void destroyGeneratorMesh(const vk::Device& dev, GeneratorMesh& m) {
-    for (vk::Buffer* b : {&m.positions, &m.triangles, &m.genTriangles, &m.triPart, &m.pairEdges, &m.fanEdges, &m.fanRefs})
+    for (VkBufferView v : {m.positionView, m.triangleView, m.adjacencyView})
+        if (v) vkDestroyBufferView(dev.device, v, nullptr);
+    for (vk::Buffer* b : {&m.positions, &m.triangles, &m.genTriangles, &m.triPart, &m.adjacency, &m.fanEdges, &m.fanRefs})
         vk::destroyBuffer(dev, *b);
     m = GeneratorMesh{};
 }
@@ -181,10 +215,14 @@ GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh
     o.lightSlots = lightSlots;
     o.partLightCapacity = std::max<uint32_t>(1, mesh.partCount) * lightSlots;
     const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-    o.codes = vk::createBuffer(dev, std::max<VkDeviceSize>(4ull * mesh.triangleCount, 4), storage, vk::MemoryUse::DeviceLocal);
-    o.silhouettes = vk::createBuffer(dev, 4ull * (gpu::SVGEN_SILHOUETTE_LIST + mesh.edgeCount),
-                                     storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+    o.codes = vk::createBuffer(dev, std::max<VkDeviceSize>(4ull * mesh.triangleCount, 4),
+                               storage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, vk::MemoryUse::DeviceLocal);
+    o.codeView = texelView(dev, o.codes, VK_FORMAT_R32_UINT, 4, mesh.triangleCount);
+    o.silhouettes = vk::createBuffer(dev, silhouetteBytes(mesh),
+                                     storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                                         VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
                                      vk::MemoryUse::DeviceLocal);
+    o.silhouetteView = texelView(dev, o.silhouettes, VK_FORMAT_R32G32B32A32_UINT, 16, 1ull + mesh.edgeCount);
     for (uint32_t l = 0; l < lightSlots; ++l)
         o.indices.push_back(vk::createBuffer(dev, 4ull * total, storage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT, vk::MemoryUse::DeviceLocal));
     o.counters = vk::createBuffer(dev, sizeof(gpu::GenCounters) * lightSlots,
@@ -199,6 +237,8 @@ GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh
 }
 
 void destroyGeneratorOutput(const vk::Device& dev, GeneratorOutput& o) {
+    for (VkBufferView v : {o.codeView, o.silhouetteView})
+        if (v) vkDestroyBufferView(dev.device, v, nullptr);
     for (vk::Buffer& b : o.indices) vk::destroyBuffer(dev, b);
     for (vk::Buffer* b : {&o.codes, &o.silhouettes, &o.counters, &o.lights, &o.partLights}) vk::destroyBuffer(dev, *b);
     o = GeneratorOutput{};
@@ -210,8 +250,9 @@ VkDeviceSize zpassDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) *
 void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
                     const GeneratorOutput& out, const std::vector<LightPlan>& plans) {
     const uint32_t lights = uint32_t(plans.size());
+    if (mesh.positionStride != 3) throw std::invalid_argument("recordGenerate: the position view needs 3 floats a vertex");
     if (lights == 0 || lights > out.lightSlots) throw std::invalid_argument("recordGenerate: 1 to lightSlots lights");
-    if (out.codesCapacity < mesh.triangleCount || out.silhouettes.size < 4ull * (gpu::SVGEN_SILHOUETTE_LIST + mesh.edgeCount)) throw std::invalid_argument("recordGenerate: output made for a smaller mesh");
+    if (out.codesCapacity < mesh.triangleCount || out.silhouettes.size < silhouetteBytes(mesh)) throw std::invalid_argument("recordGenerate: output made for a smaller mesh");
     bool mixed = false;
     for (const LightPlan& p : plans) mixed |= !p.uniform;
     if (mixed && mesh.partCount * lights > out.partLightCapacity) throw std::invalid_argument("recordGenerate: part table too small");
@@ -249,18 +290,34 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
                       VK_ACCESS_2_UNIFORM_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
 
     std::vector<VkDescriptorBufferInfo> infos = {whole(out.lights),     whole(mesh.positions), whole(mesh.genTriangles),
-                                                 whole(mesh.triPart),   whole(out.partLights), whole(mesh.pairEdges),
+                                                 whole(mesh.triPart),   whole(out.partLights), whole(mesh.adjacency),
                                                  whole(mesh.fanEdges),  whole(mesh.fanRefs),   whole(out.codes),
                                                  whole(out.counters)};
     // Unused output slots name light 0's buffer: the pipeline variant never writes them.
     for (uint32_t l = 0; l < gpu::SVGEN_MAX_LIGHTS; ++l) infos.push_back(whole(out.indices[l < out.lightSlots ? l : 0]));
+    const VkBufferView views[kSilhouetteTexelBinding + 1] = {
+        VK_NULL_HANDLE, mesh.positionView, mesh.triangleView, VK_NULL_HANDLE, VK_NULL_HANDLE, mesh.adjacencyView, VK_NULL_HANDLE,
+        VK_NULL_HANDLE, VK_NULL_HANDLE,  VK_NULL_HANDLE,  VK_NULL_HANDLE,   VK_NULL_HANDLE,     out.codeView,   out.silhouetteView};
     std::vector<VkWriteDescriptorSet> writes;
     for (uint32_t i = 0; i <= kStorageBindings; ++i) {
         VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         w.dstBinding = i;
         w.descriptorCount = 1;
-        w.descriptorType = i == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        w.pBufferInfo = &infos[i];
+        if (isTexelBinding(i)) {
+            w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+            w.pTexelBufferView = &views[i];
+        } else {
+            w.descriptorType = i == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+            w.pBufferInfo = &infos[i];
+        }
+        writes.push_back(w);
+    }
+    for (uint32_t i : {kCodeTexelBinding, kSilhouetteTexelBinding}) {
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstBinding = i;
+        w.descriptorCount = 1;
+        w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+        w.pTexelBufferView = &views[i];
         writes.push_back(w);
     }
     VkWriteDescriptorSet outs{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
@@ -297,11 +354,14 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
         if (items) vkCmdDispatch(cmd, g.x, g.y, 1);
     };
     const VkPipelineStageFlags2 cs = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-    const VkAccessFlags2 rw = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+    const VkAccessFlags2 rw =
+        VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
     dispatch(kTriangles, mesh.triangleCount);
     vk::memoryBarrier(cmd, cs, rw, cs, rw);
-    dispatch(kEdges, mesh.edgeCount);
-    vk::memoryBarrier(cmd, cs, rw, cs, rw);
+    if (mesh.fanEdgeCount) {
+        dispatch(kEdges, mesh.fanEdgeCount);
+        vk::memoryBarrier(cmd, cs, rw, cs, rw);
+    }
     bind(kArgs);
     vkCmdDispatch(cmd, 1, 1, 1);
     vk::memoryBarrier(cmd, cs, rw, cs | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, rw | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);

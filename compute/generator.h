@@ -1,6 +1,7 @@
-// GPU shadow-volume generator: for up to SVGEN_MAX_LIGHTS lights at once, five compute dispatches
-// recorded into the caller's command buffer — triangles (facing + caps), edges (silhouette list),
-// side-kernel arguments, sides (indirect, over the list), finalize — that read the mesh once for all the lights, write each light's volume into its own
+// GPU shadow-volume generator: for up to SVGEN_MAX_LIGHTS lights at once, four or five compute
+// dispatches recorded into the caller's command buffer — triangles (facing, caps and the silhouette
+// test of the pair edges each triangle owns, from its adjacency record), fan edges (only for meshes
+// that have them), side-kernel arguments, sides (indirect, over the silhouette list), finalize — that read the mesh once for all the lights, write each light's volume into its own
 // index buffer and write each light's two VkDrawIndexedIndirectCommands. No CPU read-back sits
 // between generation and drawing.
 //
@@ -8,12 +9,14 @@
 //   input  GeneratorMesh    positions (float, positionStride floats per vertex), triangles (3 uint
 //                           each, mesh order: the raster passes draw them), and the streaming layout
 //                           of compute/generation_layout.h: triangles in generator order with
-//                           their part, 8-byte pair edges, fan edges and refs; built once per mesh
-//                           (positions may change every frame).
+//                           their part and 16-byte adjacency, fan edges and refs; built once per
+//                           mesh (positions may change every frame). Positions, triangles and
+//                           adjacency are read through uniform texel views.
 //          per dispatch     the lights (uniform buffer) and, when a light treats parts differently,
 //                           one PartLight per part and light; written into the command buffer.
-//   temp   codes            1 uint per triangle: 2 bits of casting weight per light.
-//          silhouettes      ids of the edges with m != 0 for some light (the side kernel's work).
+//   temp   codes            1 uint per triangle: 2 bits of casting weight per light (written only
+//                           for fan edges and mixed parts, the two readers).
+//          silhouettes      one uvec4 per edge with m != 0 for some light (the side kernel's work).
 //   output indices[l]       per light: z-fail stream [0, zfailCapacity) — fixed cap slots, then
 //                           sides — and the z-pass stream after it.
 //          counters         GenCounters[l]: the two draw commands first.
@@ -38,9 +41,14 @@ struct GeneratorMesh {
     vk::Buffer triangles;     // mesh order (index buffer of the raster passes)
     vk::Buffer genTriangles;  // generator order
     vk::Buffer triPart;       // generator order
-    vk::Buffer pairEdges;
+    vk::Buffer adjacency;     // SVGEN_ADJ_* record per triangle, generator order
     vk::Buffer fanEdges;
     vk::Buffer fanRefs;
+    // Uniform texel views the kernels read the streams through: RGB32F positions, RGB32UI
+    // generator-order triangles, RGBA32UI adjacency.
+    VkBufferView positionView = VK_NULL_HANDLE;
+    VkBufferView triangleView = VK_NULL_HANDLE;
+    VkBufferView adjacencyView = VK_NULL_HANDLE;
     uint32_t partCount = 0;
     uint32_t vertexCount = 0;
     uint32_t triangleCount = 0;
@@ -57,7 +65,9 @@ struct GeneratorMesh {
 struct GeneratorOutput {
     std::vector<vk::Buffer> indices;  // one per light slot
     vk::Buffer codes;
-    vk::Buffer silhouettes;  // count, side-kernel dispatch, then silhouette edge ids
+    VkBufferView codeView = VK_NULL_HANDLE;  // R32UI: the edge and side kernels read codes through it
+    vk::Buffer silhouettes;  // uvec4 entries: count and side-kernel dispatch, then one per silhouette edge
+    VkBufferView silhouetteView = VK_NULL_HANDLE;  // RGBA32UI: the side kernel reads the list through it
     vk::Buffer counters;    // GenCounters per light slot
     vk::Buffer lights;      // GenLight[SVGEN_MAX_LIGHTS] (uniform)
     vk::Buffer partLights;  // PartLight per part and light

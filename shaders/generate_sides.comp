@@ -1,6 +1,8 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Kernel 4, one invocation per silhouette edge of the list: for every light with m != 0, |m| side
+// Kernel 4, one invocation per silhouette edge of the list (a, b, c0, c1) (see
+// generate_triangles.comp; fan entries recompute m from the code words): for every light with
+// m = c0 + c1 != 0, |m| side
 // quads from the edge to infinity, oriented by the sign of m, appended to the light's z-fail
 // stream (after its cap slots) or z-pass stream. Reservation: one atomic per emitting edge and light.
 #include "generator_common.glsl"
@@ -9,13 +11,18 @@ layout(local_size_x = SVGEN_GROUP_SIZE) in;
 
 void main() {
     uint item = itemIndex();
-    bool valid = item < silhouettes[0];
-    uint e = valid ? silhouettes[SVGEN_SILHOUETTE_LIST + item] : 0u;
-    EdgeView v;
+    bool valid = item < texelFetch(silhouetteTexels, 0).x;
+    uvec4 s = texelFetch(silhouetteTexels, int(1u + (valid ? item : 0u)));
+    uint a = s.x, b = s.y;
+    uint code0 = MIXED != 0u ? codeOf(s.z) : s.z;
     int m[SVGEN_MAX_LIGHTS];
-    edgeMultiplicities(e, v, m);
-    edgeVertices(v);
-    uint part = MIXED != 0u ? triPart[v.t0] : 0u;
+    [[unroll]] for (uint l = 0u; l < LIGHTS; ++l) m[l] = weightOf(code0, l) + weightOf(s.w, l);
+    uint part = MIXED != 0u ? triPart[s.z] : 0u;
+    if (FANS != 0u && s.y == SVGEN_NO_TRIANGLE) {
+        uint t0;
+        fanMultiplicities(s.x, m, a, b, t0);
+        if (MIXED != 0u) part = triPart[t0];
+    }
     [[unroll]] for (uint l = 0u; l < LIGHTS; ++l) {
         uint count = valid ? uint(abs(m[l])) : 0u;
         uint flags = MIXED != 0u ? partLights[part * LIGHTS + l].flags : lights[l].flags;
@@ -32,8 +39,8 @@ void main() {
                 if (first + 6u * count <= params.zpassCapacity) at = params.zfailCapacity + first;
             }
         }
-        uint p = m[l] > 0 ? v.a : v.b;
-        uint q = m[l] > 0 ? v.b : v.a;
+        uint p = m[l] > 0 ? a : b;
+        uint q = m[l] > 0 ? b : a;
         for (uint k = 0u; k < count && at != 0xffffffffu; ++k) {
             store3(l, at + 6u * k, p, p | SVGEN_FAR_BIT, q | SVGEN_FAR_BIT);
             store3(l, at + 6u * k + 3u, p, q | SVGEN_FAR_BIT, q);

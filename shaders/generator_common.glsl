@@ -4,7 +4,9 @@
 // every kernel pays for all the code it contains, taken or not; a subgroup reduction or scan is a
 // loop over the lanes. Hence: variants by specialization constant instead of branches, no subgroup
 // reservations in the per-edge pass, and rare work (silhouette sides) moved to its own kernel over
-// a compacted list. Every light of a dispatch has its own index buffer
+// a compacted list; the per-edge pass is folded into the triangle pass (each triangle retests its
+// neighbours, see compute/generation_layout.h), and the mesh streams are read through texel
+// buffers (below). Every light of a dispatch has its own index buffer
 // (outIndices[l], one storage-buffer binding each, so no single binding limits the total) and its
 // own GenCounters; the mesh is read once for all of them.
 #extension GL_KHR_shader_subgroup_basic : require
@@ -18,17 +20,26 @@ layout(push_constant) uniform Push { GenParams params; };
 
 // Lights sit in a uniform buffer: constant indices after unrolling, read once per invocation.
 layout(std140, binding = 0) uniform Lights { GenLight lights[SVGEN_MAX_LIGHTS]; };
-layout(std430, binding = 1) readonly buffer Positions { float positions[]; };
-layout(std430, binding = 2) readonly buffer Triangles { uint triangles[]; };
+// Mesh streams are read through uniform texel buffers: llvmpipe fetches a texel for all 8 lanes of
+// a subgroup as one straight-line gather, where a divergent SSBO load is a loop over the lanes
+// with a bounds check and an exec-mask branch per lane and component (measured: see
+// samples/charts/generation-README-section.md).
+layout(binding = 1) uniform samplerBuffer positions;   // RGB32F view of the position buffer: one vertex a texel
+layout(binding = 2) uniform usamplerBuffer triangles;  // RGB32UI: one triangle a texel, generator order
 layout(std430, binding = 3) readonly buffer TriPart { uint triPart[]; };
 layout(std430, binding = 4) readonly buffer PartLights { PartLight partLights[]; };
-layout(std430, binding = 5) readonly buffer PairEdges { uvec2 pairEdges[]; };
+layout(binding = 5) uniform usamplerBuffer adjacency;  // RGBA32UI: one triangle's SVGEN_ADJ_* record a texel
 layout(std430, binding = 6) readonly buffer FanEdges { GpuEdge fanEdges[]; };
 layout(std430, binding = 7) readonly buffer FanRefs { uint fanRefs[]; };
 layout(std430, binding = 8) buffer Codes { uint codes[]; };
 layout(std430, binding = 9) buffer Counters { GenCounters counters[]; };
 layout(std430, binding = 10) writeonly buffer OutIndices { uint v[]; } outIndices[SVGEN_MAX_LIGHTS];
-layout(std430, binding = 11) buffer Silhouettes { uint silhouettes[]; };
+// Silhouette list: entry 0 = (count, side-kernel dispatch x, y, z); entry 1 + i = silhouette edge i.
+layout(std430, binding = 11) buffer Silhouettes { uvec4 silhouettes[]; };
+// R32UI view of the code words, for the kernels after the triangle kernel (which writes them).
+layout(binding = 12) uniform usamplerBuffer codeTexels;
+// RGBA32UI view of the silhouette list, for the side kernel.
+layout(binding = 13) uniform usamplerBuffer silhouetteTexels;
 
 // Number of lights of this pipeline variant (the loops over lights unroll, so every outIndices
 // index below is a constant).
@@ -43,10 +54,10 @@ layout(constant_id = 3) const uint FANS = 0u;
 // Item of a 2D dispatch (maxComputeWorkGroupCount[0] may be 65535).
 uint itemIndex() { return gl_WorkGroupID.y * gl_NumWorkGroups.x * SVGEN_GROUP_SIZE + gl_GlobalInvocationID.x; }
 
-vec3 vertexPosition(uint v) {
-    uint base = v * params.positionStride;
-    return vec3(positions[base], positions[base + 1u], positions[base + 2u]);
-}
+vec3 vertexPosition(uint v) { return texelFetch(positions, int(v)).xyz; }
+uvec3 triangleAt(uint t) { return texelFetch(triangles, int(t)).xyz; }
+uint codeOf(uint t) { return texelFetch(codeTexels, int(t)).x; }
+uvec4 adjacencyOf(uint t) { return texelFetch(adjacency, int(t)); }
 
 uint capStrideOf(uint flags) {
     if ((flags & (SVGEN_LIGHT_ZFAIL | SVGEN_LIGHT_SKIP)) != SVGEN_LIGHT_ZFAIL) return 0u;
@@ -69,54 +80,21 @@ void store3(uint l, uint at, uint a, uint b, uint c) {
     }
 }
 
-// Signed multiplicity of edge e (pair edges first, then fan edges) for every light; t0 is its
-// first triangle, (a, b) its vertices in the direction m refers to (read from the triangle
-// only when needed: call edgeVertices).
-struct EdgeView {
-    uint t0;
-    uint k0;    // pair edges: edge number within t0
-    uint a, b;  // fan edges: canonical vertices
-    bool pair;
-};
-
-void edgeMultiplicities(uint e, out EdgeView v, out int m[SVGEN_MAX_LIGHTS]) {
+// Signed multiplicity of fan edge f (three or more triangles) for every light, from the code words;
+// (a, b) its canonical vertices, t0 its first triangle.
+void fanMultiplicities(uint f, out int m[SVGEN_MAX_LIGHTS], out uint a, out uint b, out uint t0) {
     [[unroll]] for (uint l = 0u; l < LIGHTS; ++l) m[l] = 0;
-    v.pair = e < params.pairEdgeCount;
-    v.a = 0u;
-    v.b = 0u;
-    if (v.pair || FANS == 0u) {
-        uvec2 rec = pairEdges[e];
-        v.t0 = rec.x >> 2u;
-        v.k0 = rec.x & 3u;
-        uint code0 = codes[v.t0];
-        uint code1 = rec.y != SVGEN_NO_TRIANGLE ? codes[rec.y >> 1u] : 0u;
-        bool same = (rec.y & 1u) != 0u;
+    GpuEdge e = fanEdges[f];
+    a = e.v0;
+    b = e.v1;
+    t0 = fanRefs[e.triOffset] >> 1u;
+    for (uint k = 0u; k < e.triCount; ++k) {
+        uint ref = fanRefs[e.triOffset + k];
+        uint code = codeOf(ref >> 1u);
+        bool reversed = (ref & SVGEN_EDGE_REVERSED) != 0u;
         [[unroll]] for (uint l = 0u; l < LIGHTS; ++l) {
-            int w1 = weightOf(code1, l);
-            m[l] = weightOf(code0, l) + (same ? w1 : -w1);
-        }
-    } else {
-        GpuEdge f = fanEdges[e - params.pairEdgeCount];
-        v.a = f.v0;
-        v.b = f.v1;
-        v.k0 = 0u;
-        v.t0 = fanRefs[f.triOffset] >> 1u;
-        for (uint k = 0u; k < f.triCount; ++k) {
-            uint ref = fanRefs[f.triOffset + k];
-            uint code = codes[ref >> 1u];
-            bool reversed = (ref & SVGEN_EDGE_REVERSED) != 0u;
-            [[unroll]] for (uint l = 0u; l < LIGHTS; ++l) {
-                int w = weightOf(code, l);
-                m[l] += reversed ? -w : w;
-            }
+            int w = weightOf(code, l);
+            m[l] += reversed ? -w : w;
         }
     }
 }
-
-void edgeVertices(inout EdgeView v) {
-    if (v.pair || FANS == 0u) {
-        v.a = triangles[3u * v.t0 + v.k0];
-        v.b = triangles[3u * v.t0 + (v.k0 + 1u) % 3u];
-    }
-}
-

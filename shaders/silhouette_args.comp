@@ -6,9 +6,7 @@
 layout(local_size_x = 1) in;
 
 void main() {
-    uint groups = (silhouettes[0] + SVGEN_GROUP_SIZE - 1u) / SVGEN_GROUP_SIZE;
+    uint groups = (silhouettes[0].x + SVGEN_GROUP_SIZE - 1u) / SVGEN_GROUP_SIZE;
     uint x = min(groups, 65535u);
-    silhouettes[1] = x;
-    silhouettes[2] = x == 0u ? 0u : (groups + x - 1u) / x;
-    silhouettes[3] = 1u;
+    silhouettes[0].yzw = uvec3(x, x == 0u ? 0u : (groups + x - 1u) / x, 1u);
 }

@@ -85,6 +85,17 @@ struct GenCounters {
 // it the same way as t0, (t1 << 1) when the other way, or SVGEN_NO_TRIANGLE for a boundary edge.
 // Edges with three or more triangles are fan edges: GpuEdge + refs (t << 1) | SVGEN_EDGE_REVERSED.
 SVGEN_CONST uint SVGEN_NO_TRIANGLE = 0xffffffffu;
+// Triangle adjacency (uvec4, generator order): component k (0..2) is the third vertex of the
+// neighbour across t's edge k (t's vertex k to vertex (k + 1) % 3), or 0 where there is none; w
+// holds SVGEN_ADJ_EDGE_BITS per edge k at bit SVGEN_ADJ_EDGE_BITS * k: OWNED when t reports the
+// edge (the first triangle of a pair edge, or a boundary edge; never a fan edge), PAIR when it has
+// a neighbour, SAME when the neighbour runs the edge the same way as t, and K1, the neighbour's own
+// number for the edge, so the neighbour's vertex order is rebuilt exactly.
+SVGEN_CONST uint SVGEN_ADJ_OWNED = 1u;
+SVGEN_CONST uint SVGEN_ADJ_PAIR = 2u;
+SVGEN_CONST uint SVGEN_ADJ_SAME = 4u;
+SVGEN_CONST uint SVGEN_ADJ_K1_SHIFT = 3u;  // 2 bits
+SVGEN_CONST uint SVGEN_ADJ_EDGE_BITS = 8u;
 // Triangle code word, written by the triangle kernel: 2 bits per light l at bit 2l, the triangle's
 // casting weight c(t) for that light (0, +1 or -1).
 SVGEN_CONST uint SVGEN_WEIGHT_ZERO = 0u;
@@ -96,8 +107,10 @@ SVGEN_CONST uint SVGEN_LIGHT_CLOSED_FORM = 2u;  // closed part, light outside: o
 SVGEN_CONST uint SVGEN_LIGHT_SKIP = 4u;         // culled: casts nothing
 // A cap slot that casts nothing (zero area, or the light in the triangle's plane) holds the
 // placeholder (a, a, a): no area, no fragments.
-// Silhouette list (temp): words [0, 4) = count, then the indirect dispatch (x, y, z) of the side
-// kernel; from word SVGEN_SILHOUETTE_LIST on, the ids of edges with m != 0 for some light.
+// Silhouette list (temp, uvec4 entries): words [0, 4) = count, then the indirect dispatch (x, y, z)
+// of the side kernel; from word SVGEN_SILHOUETTE_LIST on, one entry per edge with m != 0 for some
+// light: (a, b, c0, c1) for a pair or boundary edge (shaders/generate_triangles.comp; c0 is the
+// triangle id when the parts are mixed), (fan edge, SVGEN_NO_TRIANGLE, 0, 0) for a fan edge.
 SVGEN_CONST uint SVGEN_SILHOUETTE_LIST = 4u;
 
 // Per (part, light), generator order: the caps of triangle t sit at capBase + t * stride, stride
