@@ -23,6 +23,7 @@ constexpr uint32_t kCodeTexelBinding = 12;
 constexpr uint32_t kSilhouetteTexelBinding = 13;
 // Bindings read through uniform texel buffers (shaders/generator_common.glsl says why).
 bool isTexelBinding(uint32_t b) { return b == 1 || b == 2 || b == 5 || b >= kCodeTexelBinding; }
+constexpr uint32_t kFreeBinding = 3;  // was the per-triangle part: it now rides with the triangle
 static_assert(sizeof(gpu::DrawIndexed) == sizeof(VkDrawIndexedIndirectCommand));
 
 VkDescriptorBufferInfo whole(const vk::Buffer& b) { return {b.buffer, 0, VK_WHOLE_SIZE}; }
@@ -42,7 +43,7 @@ VkDescriptorSetLayout createSetLayout(const vk::Device& dev) {
     std::vector<VkDescriptorSetLayoutBinding> b;
     b.push_back({0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
     for (uint32_t i = 1; i <= kStorageBindings; ++i)
-        b.push_back({i, isTexelBinding(i) ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
+        if (i != kFreeBinding) b.push_back({i, isTexelBinding(i) ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
                      VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
     b.push_back({kOutBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu::SVGEN_MAX_LIGHTS, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
     b.push_back({kSilhouetteBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
@@ -161,11 +162,16 @@ GeneratorMesh uploadGeneratorMesh(vk::Context& ctx, const TriangleMesh& welded, 
     const VkBufferUsageFlags texel = VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
     m.positions = storageWith(ctx, welded.positions.data(), welded.positions.size() * sizeof(glm::vec3), texel);
     m.triangles = storageWith(ctx, welded.indices.data(), welded.indices.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-    m.genTriangles = storageWith(ctx, g.triangles.data(), g.triangles.size() * 4, texel);
-    m.triPart = storageWith(ctx, g.triPart.data(), g.triPart.size() * 4);
+    std::vector<glm::uvec4> tris(m.triangleCount);
+    for (uint32_t t = 0; t < m.triangleCount; ++t)
+        tris[t] = glm::uvec4(g.triangles[3 * size_t(t)], g.triangles[3 * size_t(t) + 1], g.triangles[3 * size_t(t) + 2], g.triPart[t]);
+    m.genTriangles = storageWith(ctx, tris.data(), tris.size() * 16, texel);
+    std::vector<glm::vec4> pos4(m.vertexCount);
+    for (uint32_t v = 0; v < m.vertexCount; ++v) pos4[v] = glm::vec4(welded.positions[v], 0.0f);
+    m.genPositions = storageWith(ctx, pos4.data(), pos4.size() * 16, texel);
     m.adjacency = storageWith(ctx, g.triAdjacency.data(), g.triAdjacency.size() * sizeof(glm::uvec4), texel);
-    m.positionView = texelView(ctx.dev, m.positions, VK_FORMAT_R32G32B32_SFLOAT, 12, m.vertexCount);
-    m.triangleView = texelView(ctx.dev, m.genTriangles, VK_FORMAT_R32G32B32_UINT, 12, m.triangleCount);
+    m.positionView = texelView(ctx.dev, m.genPositions, VK_FORMAT_R32G32B32A32_SFLOAT, 16, m.vertexCount);
+    m.triangleView = texelView(ctx.dev, m.genTriangles, VK_FORMAT_R32G32B32A32_UINT, 16, m.triangleCount);
     m.adjacencyView = texelView(ctx.dev, m.adjacency, VK_FORMAT_R32G32B32A32_UINT, 16, m.triangleCount);
     m.fanEdges = storageWith(ctx, g.fanEdges.data(), g.fanEdges.size() * sizeof(gpu::GpuEdge));
     m.fanRefs = storageWith(ctx, g.fanRefs.data(), g.fanRefs.size() * 4);
@@ -175,7 +181,7 @@ GeneratorMesh uploadGeneratorMesh(vk::Context& ctx, const TriangleMesh& welded, 
 void destroyGeneratorMesh(const vk::Device& dev, GeneratorMesh& m) {
     for (VkBufferView v : {m.positionView, m.triangleView, m.adjacencyView})
         if (v) vkDestroyBufferView(dev.device, v, nullptr);
-    for (vk::Buffer* b : {&m.positions, &m.triangles, &m.genTriangles, &m.triPart, &m.adjacency, &m.fanEdges, &m.fanRefs})
+    for (vk::Buffer* b : {&m.positions, &m.triangles, &m.genTriangles, &m.genPositions, &m.adjacency, &m.fanEdges, &m.fanRefs})
         vk::destroyBuffer(dev, *b);
     m = GeneratorMesh{};
 }
@@ -290,7 +296,7 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
                       VK_ACCESS_2_UNIFORM_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
 
     std::vector<VkDescriptorBufferInfo> infos = {whole(out.lights),     whole(mesh.positions), whole(mesh.genTriangles),
-                                                 whole(mesh.triPart),   whole(out.partLights), whole(mesh.adjacency),
+                                                 VkDescriptorBufferInfo{}, whole(out.partLights), whole(mesh.adjacency),
                                                  whole(mesh.fanEdges),  whole(mesh.fanRefs),   whole(out.codes),
                                                  whole(out.counters)};
     // Unused output slots name light 0's buffer: the pipeline variant never writes them.
@@ -300,6 +306,7 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
         VK_NULL_HANDLE, VK_NULL_HANDLE,  VK_NULL_HANDLE,  VK_NULL_HANDLE,   VK_NULL_HANDLE,     out.codeView,   out.silhouetteView};
     std::vector<VkWriteDescriptorSet> writes;
     for (uint32_t i = 0; i <= kStorageBindings; ++i) {
+        if (i == kFreeBinding) continue;
         VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         w.dstBinding = i;
         w.descriptorCount = 1;

@@ -10,8 +10,9 @@
 //                           each, mesh order: the raster passes draw them), and the streaming layout
 //                           of compute/generation_layout.h: triangles in generator order with
 //                           their part and 16-byte adjacency, fan edges and refs; built once per
-//                           mesh (positions may change every frame). Positions, triangles and
-//                           adjacency are read through uniform texel views.
+//                           mesh. The kernels read 16-byte texels through uniform texel views: a
+//                           vec4 copy of the positions (made at upload), triangles with their part,
+//                           adjacency.
 //          per dispatch     the lights (uniform buffer) and, when a light treats parts differently,
 //                           one PartLight per part and light; written into the command buffer.
 //   temp   codes            1 uint per triangle: 2 bits of casting weight per light (written only
@@ -39,13 +40,12 @@ namespace svgen {
 struct GeneratorMesh {
     vk::Buffer positions;
     vk::Buffer triangles;     // mesh order (index buffer of the raster passes)
-    vk::Buffer genTriangles;  // generator order
-    vk::Buffer triPart;       // generator order
+    vk::Buffer genTriangles;  // generator order, uvec4 (a, b, c, part): one RGBA32UI texel each
+    vk::Buffer genPositions;  // vec4 (x, y, z, 0) per vertex: one RGBA32F texel each (RGB32 fetches cost more)
     vk::Buffer adjacency;     // SVGEN_ADJ_* record per triangle, generator order
     vk::Buffer fanEdges;
     vk::Buffer fanRefs;
-    // Uniform texel views the kernels read the streams through: RGB32F positions, RGB32UI
-    // generator-order triangles, RGBA32UI adjacency.
+    // Uniform texel views the kernels read the streams through (RGBA32F / RGBA32UI).
     VkBufferView positionView = VK_NULL_HANDLE;
     VkBufferView triangleView = VK_NULL_HANDLE;
     VkBufferView adjacencyView = VK_NULL_HANDLE;

@@ -4,7 +4,8 @@
 // generate_triangles.comp; fan entries recompute m from the code words): for every light with
 // m = c0 + c1 != 0, |m| side
 // quads from the edge to infinity, oriented by the sign of m, appended to the light's z-fail
-// stream (after its cap slots) or z-pass stream. Reservation: one atomic per emitting edge and light.
+// stream (after its cap slots) or z-pass stream. Side triangles are counted by finalize from the
+// reserved totals.
 #include "generator_common.glsl"
 
 layout(local_size_x = SVGEN_GROUP_SIZE) in;
@@ -17,27 +18,39 @@ void main() {
     uint code0 = MIXED != 0u ? codeOf(s.z) : s.z;
     int m[SVGEN_MAX_LIGHTS];
     [[unroll]] for (uint l = 0u; l < LIGHTS; ++l) m[l] = weightOf(code0, l) + weightOf(s.w, l);
-    uint part = MIXED != 0u ? triPart[s.z] : 0u;
+    uint part = MIXED != 0u ? triangleAt(s.z).w : 0u;
     if (FANS != 0u && s.y == SVGEN_NO_TRIANGLE) {
         uint t0;
         fanMultiplicities(s.x, m, a, b, t0);
-        if (MIXED != 0u) part = triPart[t0];
+        if (MIXED != 0u) part = triangleAt(t0).w;
     }
+    // Reservation: one atomic per subgroup, light and counter (a subgroup scan gives each edge its
+    // offset; the elected lane reserves the subgroup's total), not one per edge and light: on
+    // lavapipe each atomic costs about 18 ns, and with many lights most edges emit for several.
+    // Every lane reaches this point (no early exit), so the scans see the whole subgroup.
     [[unroll]] for (uint l = 0u; l < LIGHTS; ++l) {
         uint count = valid ? uint(abs(m[l])) : 0u;
         uint flags = MIXED != 0u ? partLights[part * LIGHTS + l].flags : lights[l].flags;
         bool zfail = (flags & SVGEN_LIGHT_ZFAIL) != 0u;
+        uint nf = zfail ? 6u * count : 0u, np = zfail ? 0u : 6u * count;
+        uint offF = subgroupExclusiveAdd(nf), offP = subgroupExclusiveAdd(np);
+        uint totF = subgroupAdd(nf), totP = subgroupAdd(np);
+        uint edges = subgroupAdd(count != 0u ? 1u : 0u);
+        uint baseF = 0u, baseP = 0u;
+        if (subgroupElect() && edges != 0u) {
+            atomicAdd(counters[l].silhouetteEdges, edges);
+            if (totF != 0u) baseF = atomicAdd(counters[l].requiredZFail, totF);
+            if (totP != 0u) baseP = atomicAdd(counters[l].requiredZPass, totP);
+        }
+        baseF = subgroupBroadcastFirst(baseF);
+        baseP = subgroupBroadcastFirst(baseP);
         uint at = 0xffffffffu;
-        if (count != 0u) {
-            atomicAdd(counters[l].silhouetteEdges, 1u);
-            atomicAdd(counters[l].sideTriangles, 2u * count);
-            if (zfail) {
-                uint first = atomicAdd(counters[l].requiredZFail, 6u * count) + lights[l].capSlots;
-                if (first + 6u * count <= params.zfailCapacity) at = first;
-            } else {
-                uint first = atomicAdd(counters[l].requiredZPass, 6u * count);
-                if (first + 6u * count <= params.zpassCapacity) at = params.zfailCapacity + first;
-            }
+        if (zfail) {
+            uint first = baseF + offF + lights[l].capSlots;
+            if (first + nf <= params.zfailCapacity) at = first;
+        } else {
+            uint first = baseP + offP;
+            if (first + np <= params.zpassCapacity) at = params.zfailCapacity + first;
         }
         uint p = m[l] > 0 ? a : b;
         uint q = m[l] > 0 ? b : a;

@@ -3,8 +3,8 @@
 // Kernel 1, one invocation per triangle (generator order), for every light of the dispatch:
 // facing, caps written straight into their fixed slots (no reservation, no atomics: see
 // compute/generation_layout.h), and the silhouette test of the edges this triangle owns.
-// Reads per triangle, all through texel fetches: its vertex ids (12 B), its adjacency record
-// (16 B), its three vertices and its three neighbours' third vertices (12 B each). Nothing else:
+// Reads per triangle, all through 16-byte texel fetches: its vertex ids and part, its adjacency
+// record, its three vertices and its three neighbours' third vertices. Nothing else:
 // no per-edge pass, no code words between passes (they are written only where a later kernel
 // reads them: fan edges, or parts the lights treat differently).
 // Caps (z-fail parts only): closed form (closed part, light outside it): a light-facing triangle is
@@ -50,12 +50,12 @@ void main() {
     uint item = itemIndex();
     bool valid = item < params.triangleCount;
     uint t = valid ? item : 0u;
-    uvec3 tri = triangleAt(t);
+    uvec4 tri = triangleAt(t);
     uvec4 adj = adjacencyOf(t);
     uint ia = tri.x, ib = tri.y, ic = tri.z;
     vec3 p[3] = vec3[3](vertexPosition(ia), vertexPosition(ib), vertexPosition(ic));
     vec3 n = normalOf(p[0], p[1], p[2]);
-    uint part = MIXED != 0u ? triPart[t] : 0u;
+    uint part = MIXED != 0u ? tri.w : 0u;
     uint fa = ia | SVGEN_FAR_BIT, fb = ib | SVGEN_FAR_BIT, fc = ic | SVGEN_FAR_BIT;
     uint flagsOf[SVGEN_MAX_LIGHTS];
     uint code = 0u;

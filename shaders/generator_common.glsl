@@ -24,9 +24,9 @@ layout(std140, binding = 0) uniform Lights { GenLight lights[SVGEN_MAX_LIGHTS]; 
 // a subgroup as one straight-line gather, where a divergent SSBO load is a loop over the lanes
 // with a bounds check and an exec-mask branch per lane and component (measured: see
 // samples/charts/generation-README-section.md).
-layout(binding = 1) uniform samplerBuffer positions;   // RGB32F view of the position buffer: one vertex a texel
-layout(binding = 2) uniform usamplerBuffer triangles;  // RGB32UI: one triangle a texel, generator order
-layout(std430, binding = 3) readonly buffer TriPart { uint triPart[]; };
+// 16-byte texels: RGB32 ones fetch measurably slower.
+layout(binding = 1) uniform samplerBuffer positions;   // RGBA32F: one vertex a texel, w unused
+layout(binding = 2) uniform usamplerBuffer triangles;  // RGBA32UI: (a, b, c, part), generator order
 layout(std430, binding = 4) readonly buffer PartLights { PartLight partLights[]; };
 layout(binding = 5) uniform usamplerBuffer adjacency;  // RGBA32UI: one triangle's SVGEN_ADJ_* record a texel
 layout(std430, binding = 6) readonly buffer FanEdges { GpuEdge fanEdges[]; };
@@ -55,7 +55,7 @@ layout(constant_id = 3) const uint FANS = 0u;
 uint itemIndex() { return gl_WorkGroupID.y * gl_NumWorkGroups.x * SVGEN_GROUP_SIZE + gl_GlobalInvocationID.x; }
 
 vec3 vertexPosition(uint v) { return texelFetch(positions, int(v)).xyz; }
-uvec3 triangleAt(uint t) { return texelFetch(triangles, int(t)).xyz; }
+uvec4 triangleAt(uint t) { return texelFetch(triangles, int(t)); }  // (a, b, c, part)
 uint codeOf(uint t) { return texelFetch(codeTexels, int(t)).x; }
 uvec4 adjacencyOf(uint t) { return texelFetch(adjacency, int(t)); }
 
