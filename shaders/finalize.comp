@@ -1,6 +1,6 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Kernel 3, one invocation per light: turns its counters into the two
+// Kernel 5, one invocation per light: turns its counters into the two
 // VkDrawIndexedIndirectCommands the stencil pass draws from the light's own index buffer. The
 // z-fail draw covers the fixed cap slots and the sides appended after them. On overflow nothing
 // was written past either stream, but what did not fit left holes, so both draws are emptied and
@@ -14,6 +14,7 @@ void main() {
     if (l >= params.lightCount) return;
     uint zfail = lights[l].capSlots + counters[l].requiredZFail;
     uint zpass = counters[l].requiredZPass;
+    counters[l].sideTriangles = (counters[l].requiredZFail + zpass) / 3u;  // the sides' indices, 3 a triangle
     bool overflow = zfail > params.zfailCapacity || zpass > params.zpassCapacity;
     counters[l].requiredZFail = zfail;
     counters[l].zfail.indexCount = overflow ? 0u : zfail;

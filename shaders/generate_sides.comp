@@ -10,6 +10,46 @@
 
 layout(local_size_x = SVGEN_GROUP_SIZE) in;
 
+// Reservation: one atomic per subgroup, light and counter (a subgroup scan gives each edge its
+// offset; the elected lane reserves the subgroup's total), not one per edge and light: on
+// lavapipe each atomic costs about 18 ns, and with many lights most edges emit for several.
+// Every lane makes every call (no early exit), so the scans see the whole subgroup.
+// Light l's quads of the edge (l is a constant at every call: each call's store3 and counter
+// indices fold, where a loop the compiler kept would run all 16 cases of store3).
+void emitLight(uint l, bool valid, int ml, uint a, uint b, uint part) {
+    uint count = valid ? uint(abs(ml)) : 0u;
+    uint flags = MIXED != 0u ? partLights[part * LIGHTS + l].flags : lights[l].flags;
+    bool zfail = (flags & SVGEN_LIGHT_ZFAIL) != 0u;
+    uint nf = zfail ? 6u * count : 0u, np = zfail ? 0u : 6u * count;
+    uint offF = subgroupExclusiveAdd(nf), offP = subgroupExclusiveAdd(np);
+    uint totF = subgroupAdd(nf), totP = subgroupAdd(np);
+    uint edges = subgroupAdd(count != 0u ? 1u : 0u);
+    uint baseF = 0u, baseP = 0u;
+    if (subgroupElect() && edges != 0u) {
+        atomicAdd(counters[l].silhouetteEdges, edges);
+        if (totF != 0u) baseF = atomicAdd(counters[l].requiredZFail, totF);
+        if (totP != 0u) baseP = atomicAdd(counters[l].requiredZPass, totP);
+    }
+    baseF = subgroupBroadcastFirst(baseF);
+    baseP = subgroupBroadcastFirst(baseP);
+    uint at = 0xffffffffu;
+    if (zfail) {
+        uint first = baseF + offF + lights[l].capSlots;
+        if (first + nf <= params.zfailCapacity) at = first;
+    } else {
+        uint first = baseP + offP;
+        if (first + np <= params.zpassCapacity) at = params.zfailCapacity + first;
+    }
+    uint p = ml > 0 ? a : b;
+    uint q = ml > 0 ? b : a;
+    for (uint k = 0u; k < count && at != 0xffffffffu; ++k) {
+        store3(l, at + 6u * k, p, p | SVGEN_FAR_BIT, q | SVGEN_FAR_BIT);
+        store3(l, at + 6u * k + 3u, p, q | SVGEN_FAR_BIT, q);
+    }
+}
+
+#define SVGEN_EMIT(l) if (LIGHTS > l) emitLight(l, valid, m[l], a, b, part);
+
 void main() {
     uint item = itemIndex();
     bool valid = item < texelFetch(silhouetteTexels, 0).x;
@@ -24,39 +64,6 @@ void main() {
         fanMultiplicities(s.x, m, a, b, t0);
         if (MIXED != 0u) part = triangleAt(t0).w;
     }
-    // Reservation: one atomic per subgroup, light and counter (a subgroup scan gives each edge its
-    // offset; the elected lane reserves the subgroup's total), not one per edge and light: on
-    // lavapipe each atomic costs about 18 ns, and with many lights most edges emit for several.
-    // Every lane reaches this point (no early exit), so the scans see the whole subgroup.
-    [[unroll]] for (uint l = 0u; l < LIGHTS; ++l) {
-        uint count = valid ? uint(abs(m[l])) : 0u;
-        uint flags = MIXED != 0u ? partLights[part * LIGHTS + l].flags : lights[l].flags;
-        bool zfail = (flags & SVGEN_LIGHT_ZFAIL) != 0u;
-        uint nf = zfail ? 6u * count : 0u, np = zfail ? 0u : 6u * count;
-        uint offF = subgroupExclusiveAdd(nf), offP = subgroupExclusiveAdd(np);
-        uint totF = subgroupAdd(nf), totP = subgroupAdd(np);
-        uint edges = subgroupAdd(count != 0u ? 1u : 0u);
-        uint baseF = 0u, baseP = 0u;
-        if (subgroupElect() && edges != 0u) {
-            atomicAdd(counters[l].silhouetteEdges, edges);
-            if (totF != 0u) baseF = atomicAdd(counters[l].requiredZFail, totF);
-            if (totP != 0u) baseP = atomicAdd(counters[l].requiredZPass, totP);
-        }
-        baseF = subgroupBroadcastFirst(baseF);
-        baseP = subgroupBroadcastFirst(baseP);
-        uint at = 0xffffffffu;
-        if (zfail) {
-            uint first = baseF + offF + lights[l].capSlots;
-            if (first + nf <= params.zfailCapacity) at = first;
-        } else {
-            uint first = baseP + offP;
-            if (first + np <= params.zpassCapacity) at = params.zfailCapacity + first;
-        }
-        uint p = m[l] > 0 ? a : b;
-        uint q = m[l] > 0 ? b : a;
-        for (uint k = 0u; k < count && at != 0xffffffffu; ++k) {
-            store3(l, at + 6u * k, p, p | SVGEN_FAR_BIT, q | SVGEN_FAR_BIT);
-            store3(l, at + 6u * k + 3u, p, q | SVGEN_FAR_BIT, q);
-        }
-    }
+    SVGEN_EMIT(0u) SVGEN_EMIT(1u) SVGEN_EMIT(2u) SVGEN_EMIT(3u) SVGEN_EMIT(4u) SVGEN_EMIT(5u) SVGEN_EMIT(6u) SVGEN_EMIT(7u)
+    SVGEN_EMIT(8u) SVGEN_EMIT(9u) SVGEN_EMIT(10u) SVGEN_EMIT(11u) SVGEN_EMIT(12u) SVGEN_EMIT(13u) SVGEN_EMIT(14u) SVGEN_EMIT(15u)
 }

@@ -81,5 +81,40 @@ TEST(CpuGenerator, DegenerateTrianglesFillTheirSlotsWithPlaceholders) {
     expectMatches(m, {uniformPartModes(edges, gpu::SVGEN_GEN_CAPS)});
 }
 
+// The triangle kernel's adjacency records: every pair edge is owned by exactly one triangle (its
+// first), no fan edge is, and each record rebuilds the neighbour's own vertex order exactly (so
+// the kernel's retest of the neighbour's facing is bitwise the neighbour's own).
+TEST(GenerationLayout, AdjacencyOwnsEveryPairEdgeOnceAndRebuildsTheNeighbour) {
+    TriangleMesh m = procedural::uvSphere(glm::vec3(0.0f, 1.0f, 0.0f), 0.8f, 9, 14);
+    m.append(procedural::openBox(glm::vec3(-0.5f, 0.0f, -0.5f), glm::vec3(0.5f, 1.0f, 0.5f)));
+    m.append(procedural::nonManifoldFin());
+    const TriangleMesh welded = weldPositions(m);
+    const EdgeBuffer edges = buildEdgeBuffer(welded);
+    const GenerationLayout g = buildGenerationLayout(welded, edges);
+    ASSERT_EQ(g.triAdjacency.size(), g.triangleCount());
+    ASSERT_GT(g.fanEdges.size(), 0u);
+    uint32_t owned = 0;
+    for (uint32_t t = 0; t < g.triangleCount(); ++t)
+        for (uint32_t k = 0; k < 3; ++k) owned += (g.triAdjacency[t].w >> (gpu::SVGEN_ADJ_EDGE_BITS * k)) & gpu::SVGEN_ADJ_OWNED;
+    EXPECT_EQ(owned, g.pairEdges.size());
+    for (const glm::uvec2& e : g.pairEdges) {
+        const uint32_t t0 = e.x >> 2, k0 = e.x & 3u;
+        const uint32_t bits = (g.triAdjacency[t0].w >> (gpu::SVGEN_ADJ_EDGE_BITS * k0)) & 0xffu;
+        ASSERT_TRUE(bits & gpu::SVGEN_ADJ_OWNED);
+        ASSERT_EQ((bits & gpu::SVGEN_ADJ_PAIR) != 0, e.y != gpu::SVGEN_NO_TRIANGLE);
+        if (e.y == gpu::SVGEN_NO_TRIANGLE) continue;
+        const bool same = bits & gpu::SVGEN_ADJ_SAME;
+        ASSERT_EQ(same, (e.y & 1u) != 0);
+        const uint32_t k1 = (bits >> gpu::SVGEN_ADJ_K1_SHIFT) & 3u;
+        const uint32_t p = g.triangles[3 * t0 + k0], q = g.triangles[3 * t0 + (k0 + 1) % 3];
+        uint32_t rebuilt[3];
+        rebuilt[k1] = same ? p : q;
+        rebuilt[(k1 + 1) % 3] = same ? q : p;
+        rebuilt[(k1 + 2) % 3] = g.triAdjacency[t0][k0];
+        const uint32_t t1 = e.y >> 1;
+        for (uint32_t i = 0; i < 3; ++i) EXPECT_EQ(rebuilt[i], g.triangles[3 * t1 + i]) << "pair edge of " << t0 << ", " << k0;
+    }
+}
+
 }  // namespace
 }  // namespace svgen
