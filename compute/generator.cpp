@@ -214,6 +214,9 @@ GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh
     if (total > limit)
         throw vk::VulkanError("one light's shadow volume needs " + std::to_string(total) + " indices, more than one " +
                               "storage buffer binding can hold (" + std::to_string(limit) + ")");
+    if (silhouetteBytes(mesh) > dev.properties.limits.maxStorageBufferRange)
+        throw vk::VulkanError("the silhouette list of " + std::to_string(mesh.edgeCount) + " edges (16 bytes each) exceeds one " +
+                              "storage buffer binding (" + std::to_string(dev.properties.limits.maxStorageBufferRange) + " bytes)");
     GeneratorOutput o;
     o.zfailCapacity = std::max<uint32_t>(capacity.zfail, 3);
     o.zpassCapacity = std::max<uint32_t>(capacity.zpass, 3);

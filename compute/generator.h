@@ -26,7 +26,10 @@
 // streams start smaller; when the kernels need more they write nothing out of bounds, set the
 // light's overflow and draw nothing, and the host grows the streams to counters.required* and
 // records the frame again. Each light's buffer is one storage-buffer binding, so it is limited to
-// maxStorageBufferRange (lavapipe: 128 MiB, 33M indices); the lights together are not.
+// maxStorageBufferRange (lavapipe: 128 MiB, 33M indices); the lights together are not. The mesh
+// streams are texel views (maxTexelBufferElements 16-byte texels: 2^27 on lavapipe); the
+// silhouette list (16 bytes an edge) is one storage binding, so lavapipe takes up to 8M edges
+// (about 5.5M closed-mesh triangles): createGeneratorOutput throws beyond that.
 #pragma once
 #include <glm/glm.hpp>
 #include <map>

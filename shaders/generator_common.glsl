@@ -1,14 +1,15 @@
 // Bindings and helpers shared by the generation kernels (generate_triangles.comp,
 // generate_edges.comp, silhouette_args.comp, generate_sides.comp, finalize.comp).
 // Cost model that shaped them (lavapipe 22.3, measured): a branch does not skip masked-off code, so
-// every kernel pays for all the code it contains, taken or not; a subgroup reduction or scan is a
-// loop over the lanes. Hence: variants by specialization constant instead of branches, no subgroup
-// reservations in the per-edge pass, and rare work (silhouette sides) moved to its own kernel over
-// a compacted list; the per-edge pass is folded into the triangle pass (each triangle retests its
-// neighbours, see compute/generation_layout.h), and the mesh streams are read through texel
-// buffers (below). Every light of a dispatch has its own index buffer
-// (outIndices[l], one storage-buffer binding each, so no single binding limits the total) and its
-// own GenCounters; the mesh is read once for all of them.
+// every kernel pays for all the code it contains, taken or not; every divergent SSBO load, store or
+// atomic is a loop over the 8 lanes, while a texel fetch is one gather for all of them; a loop over
+// lights the compiler keeps turns each constant-index store into all 16 cases of store3. Hence:
+// variants by specialization constant instead of branches, mesh streams read through 16-byte texel
+// buffers, the per-edge pass folded into the triangle pass (each triangle retests its neighbours,
+// see compute/generation_layout.h), rare work (silhouette sides) in its own kernel over a compacted
+// list, with per-light bodies called at constant light ids. Every light of a dispatch has its own
+// index buffer (outIndices[l], one storage-buffer binding each, so no single binding limits the
+// total) and its own GenCounters; the mesh is read once for all of them.
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_ballot : require
