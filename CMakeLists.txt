@@ -1,40 +1,41 @@
 cmake_minimum_required(VERSION 3.20)
 project(svgen LANGUAGES CXX VERSION 0.1.0)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release)
+# Defaults only when svgen is the top-level project: under add_subdirectory the host's build type
+# and flags stay the host's, and every svgen setting below is scoped to svgen's own targets.
+set(SVGEN_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  set(SVGEN_TOP_LEVEL ON)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 endif()
-set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(SVGEN_BUILD_TESTS "Build the test suite" ON)
+option(SVGEN_BUILD_TESTS "Build the test suite" ${SVGEN_TOP_LEVEL})
+option(SVGEN_BUILD_CLI "Build the svgen CLI, scene loaders and the ray-traced reference" ${SVGEN_TOP_LEVEL})
+option(SVGEN_INSTALL "Install the svgen library, headers and CMake package" ${SVGEN_TOP_LEVEL})
 
 find_package(Vulkan REQUIRED)
 find_package(glm REQUIRED)
-find_package(TinyGLTF REQUIRED)
-# Debian 12's OpenImageIOConfig.cmake names /usr/include/opencv4 even when OpenCV is absent, so the
-# library is found directly.
-find_path(OIIO_INCLUDE_DIR OpenImageIO/imageio.h REQUIRED)
-find_library(OIIO_LIBRARY OpenImageIO REQUIRED)
-find_library(OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
-add_library(svgen_oiio INTERFACE)
-target_include_directories(svgen_oiio INTERFACE ${OIIO_INCLUDE_DIR})
-target_link_libraries(svgen_oiio INTERFACE ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY})
-find_package(embree 3 REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
-add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -ffp-contract=off)
+set(SVGEN_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Warnings and strict float contraction (bit-identical transforms between passes) for svgen's
+# own targets only.
+function(svgen_target_defaults target)
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-missing-field-initializers -ffp-contract=off)
+endfunction()
 
 # --- Shaders: GLSL compiled to SPIR-V at build time and embedded as uint32_t arrays -------------
 file(GLOB SVGEN_SHADER_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_SOURCE_DIR}/shaders/*.comp ${CMAKE_SOURCE_DIR}/shaders/*.vert ${CMAKE_SOURCE_DIR}/shaders/*.frag)
-file(GLOB SVGEN_SHADER_HEADERS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.h ${CMAKE_SOURCE_DIR}/shaders/*.glsl)
-set(SVGEN_SPV_DIR ${CMAKE_BINARY_DIR}/spv)
+  ${SVGEN_DIR}/shaders/*.comp ${SVGEN_DIR}/shaders/*.vert ${SVGEN_DIR}/shaders/*.frag)
+file(GLOB SVGEN_SHADER_HEADERS CONFIGURE_DEPENDS ${SVGEN_DIR}/shaders/*.h ${SVGEN_DIR}/shaders/*.glsl)
+set(SVGEN_SPV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spv)
 file(MAKE_DIRECTORY ${SVGEN_SPV_DIR})
 set(SVGEN_SPV_HEADERS)
 set(SVGEN_SPV_INCLUDES "")
@@ -46,7 +47,7 @@ foreach(src ${SVGEN_SHADER_SOURCES})
   set(var spv_${name}_${stage})
   set(out ${SVGEN_SPV_DIR}/${name}_${stage}.h)
   add_custom_command(OUTPUT ${out}
-    COMMAND ${GLSLANG_VALIDATOR} --quiet -V --target-env vulkan1.2 -I${CMAKE_SOURCE_DIR}/shaders
+    COMMAND ${GLSLANG_VALIDATOR} --quiet -V --target-env vulkan1.2 -I${SVGEN_DIR}/shaders
             --vn ${var} -o ${out} ${src}
     DEPENDS ${src} ${SVGEN_SHADER_HEADERS}
     COMMENT "glslangValidator ${name}.${stage}" VERBATIM)
@@ -54,26 +55,82 @@ foreach(src ${SVGEN_SHADER_SOURCES})
   string(APPEND SVGEN_SPV_INCLUDES "#include \"${name}_${stage}.h\"\n")
   string(APPEND SVGEN_SPV_TABLE "    {\"${name}.${stage}\", ${var}, sizeof(${var})},\n")
 endforeach()
-configure_file(${CMAKE_SOURCE_DIR}/compute/vk/shader_table.cpp.in ${SVGEN_SPV_DIR}/shader_table.cpp @ONLY)
+configure_file(${SVGEN_DIR}/compute/vk/shader_table.cpp.in ${SVGEN_SPV_DIR}/shader_table.cpp @ONLY)
 add_custom_target(svgen_shaders DEPENDS ${SVGEN_SPV_HEADERS})
 
-# --- Core library: generator, adjacency, CPU references, raster passes -------------------------
+# --- svgen::svgen: the generator, adjacency, CPU generators and raster passes; Vulkan only -------
+set(SVGEN_EVAL_SOURCES ${SVGEN_DIR}/compute/raycast.cpp ${SVGEN_DIR}/compute/mask_metric.cpp
+                       ${SVGEN_DIR}/raster/image_io.cpp)
 file(GLOB SVGEN_CORE_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_SOURCE_DIR}/compute/*.cpp ${CMAKE_SOURCE_DIR}/compute/vk/*.cpp ${CMAKE_SOURCE_DIR}/raster/*.cpp)
-add_library(svgen_core STATIC ${SVGEN_CORE_SOURCES} ${SVGEN_SPV_DIR}/shader_table.cpp)
-add_dependencies(svgen_core svgen_shaders)
-target_include_directories(svgen_core PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${SVGEN_SPV_DIR})
-target_link_libraries(svgen_core PUBLIC Vulkan::Vulkan glm::glm embree svgen_oiio Threads::Threads)
+  ${SVGEN_DIR}/compute/*.cpp ${SVGEN_DIR}/compute/vk/*.cpp ${SVGEN_DIR}/raster/*.cpp)
+list(REMOVE_ITEM SVGEN_CORE_SOURCES ${SVGEN_EVAL_SOURCES})
+add_library(svgen STATIC ${SVGEN_CORE_SOURCES} ${SVGEN_SPV_DIR}/shader_table.cpp)
+add_library(svgen::svgen ALIAS svgen)
+add_dependencies(svgen svgen_shaders)
+svgen_target_defaults(svgen)
+# Headers keep their source layout and are included as <svgen/compute/generator.h>,
+# <svgen/raster/renderer.h>, ...: from include/ in an install, and through a link named svgen to
+# the source root in the build tree (add_subdirectory). svgen's own files include by relative path.
+set(SVGEN_BUILD_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${SVGEN_BUILD_INCLUDE})
+file(CREATE_LINK ${SVGEN_DIR} ${SVGEN_BUILD_INCLUDE}/svgen SYMBOLIC)
+target_include_directories(svgen
+  PUBLIC $<BUILD_INTERFACE:${SVGEN_DIR}> $<BUILD_INTERFACE:${SVGEN_BUILD_INCLUDE}> $<INSTALL_INTERFACE:include>
+  PRIVATE ${SVGEN_SPV_DIR})
+target_link_libraries(svgen PUBLIC Vulkan::Vulkan glm::glm PRIVATE Threads::Threads)
 
-# --- Scenes and the CLI ---------------------------------------------------------------------------
-file(GLOB SVGEN_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/samples/*.cpp)
-list(FILTER SVGEN_SCENE_SOURCES EXCLUDE REGEX ".*/samples/main\\.cpp$")
-add_library(svgen_app STATIC ${SVGEN_SCENE_SOURCES})
-target_link_libraries(svgen_app PUBLIC svgen_core CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(svgen_app PUBLIC SVGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(SVGEN_BUILD_CLI OR SVGEN_BUILD_TESTS)
+  find_package(TinyGLTF REQUIRED)
+  # Debian 12's OpenImageIOConfig.cmake names /usr/include/opencv4 even when OpenCV is absent, so
+  # the library is found directly.
+  find_path(OIIO_INCLUDE_DIR OpenImageIO/imageio.h REQUIRED)
+  find_library(OIIO_LIBRARY OpenImageIO REQUIRED)
+  find_library(OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
+  add_library(svgen_oiio INTERFACE)
+  target_include_directories(svgen_oiio INTERFACE ${OIIO_INCLUDE_DIR})
+  target_link_libraries(svgen_oiio INTERFACE ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY})
+  find_package(embree 3 REQUIRED)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json REQUIRED)
 
-add_executable(svgen ${CMAKE_SOURCE_DIR}/samples/main.cpp)
-target_link_libraries(svgen PRIVATE svgen_app)
+  # --- svgen_eval: the Embree reference, the mask metric and PNG I/O (CLI and tests only) --------
+  add_library(svgen_eval STATIC ${SVGEN_EVAL_SOURCES})
+  svgen_target_defaults(svgen_eval)
+  target_link_libraries(svgen_eval PUBLIC svgen PRIVATE embree svgen_oiio Threads::Threads)
+
+  # --- Scenes and the CLI -----------------------------------------------------------------------
+  file(GLOB SVGEN_SCENE_SOURCES CONFIGURE_DEPENDS ${SVGEN_DIR}/samples/*.cpp)
+  list(FILTER SVGEN_SCENE_SOURCES EXCLUDE REGEX ".*/samples/main\\.cpp$")
+  add_library(svgen_app STATIC ${SVGEN_SCENE_SOURCES})
+  svgen_target_defaults(svgen_app)
+  target_link_libraries(svgen_app PUBLIC svgen svgen_eval CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+  target_compile_definitions(svgen_app PUBLIC SVGEN_SOURCE_DIR="${SVGEN_DIR}")
+
+  add_executable(svgen_cli ${SVGEN_DIR}/samples/main.cpp)
+  set_target_properties(svgen_cli PROPERTIES OUTPUT_NAME svgen)
+  svgen_target_defaults(svgen_cli)
+  target_link_libraries(svgen_cli PRIVATE svgen_app)
+endif()
+
+# --- Install: the library, its headers and an svgenConfig.cmake with a version -------------------
+if(SVGEN_INSTALL)
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  install(TARGETS svgen EXPORT svgenTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  foreach(dir compute compute/vk raster)
+    file(GLOB headers ${SVGEN_DIR}/${dir}/*.h)
+    list(FILTER headers EXCLUDE REGEX "/(raycast|mask_metric|image_io)\\.h$")  # svgen_eval's
+    install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/${dir})
+  endforeach()
+  install(FILES ${SVGEN_DIR}/shaders/svgen_shared.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/shaders)
+  install(EXPORT svgenTargets NAMESPACE svgen:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/svgen)
+  configure_package_config_file(${SVGEN_DIR}/cmake/svgenConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/svgenConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/svgen)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/svgenConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/svgenConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/svgenConfigVersion.cmake
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/svgen)
+endif()
 
 if(SVGEN_BUILD_TESTS)
   enable_testing()

@@ -1,7 +1,8 @@
-// 8-bit images as the renderer reads them back and the CLI writes them (OpenImageIO PNG).
+// 8-bit images as the renderer reads them back, and the mask contract's values. Plain data: PNG
+// files are read and written by image_io.h (OpenImageIO, outside the svgen library).
 #pragma once
+#include <cstddef>
 #include <cstdint>
-#include <string>
 #include <vector>
 
 namespace svgen {
@@ -18,8 +19,5 @@ struct Image8 {
 constexpr uint8_t kMaskShadow = 0;
 constexpr uint8_t kMaskLit = 255;
 constexpr uint8_t kMaskEmpty = 128;
-
-bool writePng(const std::string& path, const Image8& image, std::string& error);
-bool readPng(const std::string& path, Image8& image, std::string& error);  // keeps the file's channels
 
 }  // namespace svgen

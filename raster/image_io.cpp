@@ -8,7 +8,7 @@
 #include <exception>
 #include <memory>
 
-#include "image.h"
+#include "image_io.h"
 
 namespace svgen {
 

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../compute/mask_metric.h"
+#include "../raster/image_io.h"
 #include "cli_options.h"
 
 namespace svgen::cli {

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "../compute/raycast.h"
+#include "../raster/image_io.h"
 
 namespace svgen::cli {
 

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "../raster/image_io.h"
 #include "gpu_session.h"
 
 namespace svgen::cli {

@@ -4,9 +4,10 @@ include(GoogleTest)
 file(GLOB SVGEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_executable(svgen_tests ${SVGEN_TEST_SOURCES})
 target_link_libraries(svgen_tests PRIVATE svgen_app GTest::gtest GTest::gtest_main)
+target_compile_options(svgen_tests PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 target_compile_definitions(svgen_tests PRIVATE
-  SVGEN_CLI_PATH="$<TARGET_FILE:svgen>" SVGEN_TEST_OUT="${CMAKE_BINARY_DIR}/test-out")
-add_dependencies(svgen_tests svgen)
+  SVGEN_CLI_PATH="$<TARGET_FILE:svgen_cli>" SVGEN_TEST_OUT="${PROJECT_BINARY_DIR}/test-out")
+add_dependencies(svgen_tests svgen_cli)
 
 # Lavapipe everywhere, validation on: GPU tests fail on any validation message.
 set(SVGEN_TEST_ENV
@@ -15,3 +16,9 @@ set(SVGEN_TEST_ENV
   "SVGEN_VALIDATION=1"
   "LP_NUM_THREADS=2")
 gtest_discover_tests(svgen_tests PROPERTIES ENVIRONMENT "${SVGEN_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+
+# The installed package: cmake --install into a scratch prefix, a find_package(svgen) consumer
+# built against it and run.
+add_test(NAME Package.InstallAndFindPackage
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/package-test
+          -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run.cmake)

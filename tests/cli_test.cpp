@@ -8,7 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "../raster/image.h"
+#include "../raster/image_io.h"
 
 namespace {
 

@@ -7,6 +7,7 @@
 
 #include "compute/mask_metric.h"
 #include "compute/raycast.h"
+#include "raster/image_io.h"
 
 namespace svgen {
 namespace {
