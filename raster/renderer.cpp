@@ -11,6 +11,8 @@
 
 #include "../compute/vk/barrier.h"
 #include "../compute/vk/pipeline.h"
+#include "fill_count.h"
+#include "fill_cuts.h"
 
 namespace svgen {
 namespace {
@@ -23,6 +25,7 @@ struct Targets {
     vk::Buffer countReadback;
     vk::Buffer colorReadback, maskReadback, counterReadback;
     std::vector<LightPlan> plans;          // GPU volumes: per light, what each part casts
+    std::vector<VolumeCuts> cuts;          // GPU volumes: per light, the fill cuts of its two streams
     vk::Buffer cpuIndices;                 // cpu-zfail: every light's uploaded volume
     std::vector<uint32_t> cpuFirst, cpuCount;  // per light: first index and count in cpuIndices
 };
@@ -52,6 +55,7 @@ Targets createTargets(const vk::Device& dev, const RasterFormats& f, VkExtent2D 
 void releaseFrameBuffers(const vk::Device& dev, Targets& t) {
     vk::destroyBuffer(dev, t.cpuIndices);
     t.plans.clear();
+    t.cuts.clear();
     t.cpuFirst.clear();
     t.cpuCount.clear();
 }
@@ -215,24 +219,46 @@ bool usesGpuVolumes(ShadowMethod m) {
     return m == ShadowMethod::Auto || m == ShadowMethod::ZFail || m == ShadowMethod::ZPass;
 }
 
-void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, bool counting = false) {
+// A stream's fill cut (fill_cuts.h): its scissor and clip plane, in the push constants.
+void applyCut(const FrameContext& f, VkCommandBuffer cmd, size_t l, const StreamCut* cut) {
+    gpu::RasterParams p = rasterParams(f, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
+    const VkRect2D whole{{0, 0}, f.extent};
+    if (cut) p.rasterFlags |= cut->clipFlags, p.clipDepth = cut->clipDepth;
+    vkCmdSetScissor(cmd, 0, 1, cut ? &cut->scissor : &whole);
+    vkCmdPushConstants(cmd, f.r.pipelines.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(p), &p);
+}
+
+enum class VolumePass { Stencil, Crossings, Fill };
+
+void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass = VolumePass::Stencil) {
     const ShadowMethod m = f.settings.method;
     RasterPipelines p = f.r.pipelines;
-    if (counting) {
+    if (pass == VolumePass::Crossings) {
         p.stencilZFail = p.countZFail;
         p.stencilZPass = p.countZPass;
         p.stencilVertexNormal = p.countVertexNormal;
+    } else if (pass == VolumePass::Fill) {
+        p.stencilZFail = p.stencilZPass = f.r.fill->volumes;
+        p.stencilVertexNormal = f.r.fill->vertexNormal;
     }
     if (usesGpuVolumes(m)) {
         // Both streams of this light's range, each with its own counting rule, add into one
         // stencil count. The index buffer is bound at 0 (indirect draws ignore bind offsets on
         // lavapipe); the draw commands carry firstIndex.
         const uint32_t light = uint32_t(l);
+        const VolumeCuts& cuts = f.targets.cuts[l];
         vkCmdBindIndexBuffer(cmd, f.r.output.indices[light].buffer, 0, VK_INDEX_TYPE_UINT32);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZFail);
-        vkCmdDrawIndexedIndirect(cmd, f.r.output.counters.buffer, zfailDrawOffset(light), 1, sizeof(VkDrawIndexedIndirectCommand));
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZPass);
-        vkCmdDrawIndexedIndirect(cmd, f.r.output.counters.buffer, zpassDrawOffset(light), 1, sizeof(VkDrawIndexedIndirectCommand));
+        if (cuts.zfail.draw) {
+            applyCut(f, cmd, l, &cuts.zfail);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZFail);
+            vkCmdDrawIndexedIndirect(cmd, f.r.output.counters.buffer, zfailDrawOffset(light), 1, sizeof(VkDrawIndexedIndirectCommand));
+        }
+        if (cuts.zpass.draw) {
+            applyCut(f, cmd, l, &cuts.zpass);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZPass);
+            vkCmdDrawIndexedIndirect(cmd, f.r.output.counters.buffer, zpassDrawOffset(light), 1, sizeof(VkDrawIndexedIndirectCommand));
+        }
+        applyCut(f, cmd, l, nullptr);  // the passes after the volumes: whole image, no clip
     } else if (m == ShadowMethod::CpuZFail) {
         if (!f.targets.cpuCount[l]) return;
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZFail);
@@ -273,12 +299,20 @@ void recordCrossingCount(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     pushRaster(f, cmd, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
-    recordVolumes(f, cmd, l, true);
+    recordVolumes(f, cmd, l, VolumePass::Crossings);
     vkCmdEndRendering(cmd);
     vk::imageBarrier(cmd, img.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
     copyImageToBuffer(cmd, img, f.targets.countReadback, VkDeviceSize(f.extent.width) * f.extent.height * 4 * l);
+}
+
+// Stencil-pass fill (fill_count.h): the light's volumes again, +1 per rasterized fragment.
+void recordFillCount(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
+    beginFillPass(cmd, *f.r.fill);
+    pushRaster(f, cmd, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
+    recordVolumes(f, cmd, l, VolumePass::Fill);
+    endFillPass(cmd, *f.r.fill, l);
 }
 
 void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
@@ -310,6 +344,7 @@ void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     copyImageToBuffer(cmd, f.targets.mask, f.targets.maskReadback, VkDeviceSize(f.extent.width) * f.extent.height * l);
     toAttachment(cmd, f.targets.mask, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
     if (f.targets.count.image) recordCrossingCount(f, cmd, l);
+    if (f.settings.countFill && f.r.fill && method != ShadowMethod::ShadowMap) recordFillCount(f, cmd, l);
 }
 
 // Doom 3 style: the CPU finds every light's silhouettes and caps (the reference generator's rules)
@@ -492,6 +527,8 @@ void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, F
     for (size_t l = 0; l < s.lights.size(); ++l) {
         const std::vector<uint32_t> modes = partModesFor(scene, s, s.lights[l]);
         t.plans.push_back(planLight(scene.mesh, s.lights[l].position, modes));
+        t.cuts.push_back(volumeCuts(scene.edges->partBounds, modes, scene.bounds, s.lights[l].position, s.camera, s.width, s.height,
+                                    {s.scissorVolumes, s.clipVolumeDepth}));
         for (size_t p = 0; p < scene.mesh.partCount; ++p) {
             LightStats& st = out.lights[l];
             ++((modes[p] & gpu::SVGEN_PART_SKIP) ? st.culledParts : (modes[p] & gpu::SVGEN_PART_ZFAIL) ? st.zfailParts : st.zpassParts);
@@ -598,6 +635,7 @@ void destroyRenderer(Renderer& r) {
     if (!r.output.indices.empty()) destroyGeneratorOutput(dev, r.output);
     if (r.timestamps) vkDestroyQueryPool(dev.device, r.timestamps, nullptr);
     if (r.shadowMap) destroyShadowMapPass(dev, r.shadowMap);
+    destroyFillCounter(dev, r.fill);
     if (r.targets) {
         destroyTargets(dev, r.targets->targets);
         delete r.targets;
@@ -624,6 +662,9 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
         if (settings.method == ShadowMethod::ShadowMap && !r.shadowMap)
             r.shadowMap = createShadowMapPass(r.ctx->dev, r.pipelines.formats);
         if (!gpuVolumes) std::memset(targets.counterReadback.mapped, 0, sizeof(gpu::GenCounters) * lights);
+        const bool countFill = settings.countFill && settings.method != ShadowMethod::ShadowMap;
+        if (countFill && !r.fill) r.fill = createFillCounter(r.ctx->dev, r.pipelines);
+        if (countFill) prepareFillTargets(r.ctx->dev, *r.fill, r.pipelines.formats, extent, lights);
         for (;;) {
             ensureOutput(r, scene.mesh, capacity, exact, uint32_t(lights));
             FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings)};
@@ -661,6 +702,11 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
         }
         readTimings(r, out, settings.method == ShadowMethod::CpuZFail, gpuVolumes);
         if (counting) countOverflows(targets, settings, out);
+        if (countFill) {
+            std::vector<int64_t> perLight;
+            readFillCounts(*r.fill, lights, perLight, out.fill);
+            for (size_t l = 0; l < lights; ++l) out.lights[l].stencilFragments = perLight[l];
+        }
         out.indexCapacity = r.output.zfailCapacity + r.output.zpassCapacity;
         out.color = imageFrom(targets.colorReadback, 0, settings.width, settings.height, 4);
         for (size_t l = 0; l < lights; ++l)

@@ -48,6 +48,12 @@ struct FrameSettings {
     // Volume methods: also sum, per pixel, the stencil pass's signed increments without wrapping,
     // and report pixels whose count leaves +-255, where the 8-bit stencil wraps.
     bool detectStencilOverflow = false;
+    // Volume methods: count the fragments the stencil pass rasterizes, per light and per pixel
+    // (raster/fill_count.h). A diagnostic: the frame's timings then include the counting passes.
+    bool countFill = false;
+    // GPU volumes: fill cuts that drop only fragments no visible count depends on (raster/fill_cuts.h).
+    bool scissorVolumes = true;   // per light and stream, the screen rectangle where shadows can fall on the scene
+    bool clipVolumeDepth = true;  // z-pass clipped just beyond the scene's farthest depth, z-fail just before its nearest
 };
 
 struct LightStats {
@@ -59,6 +65,7 @@ struct LightStats {
     uint32_t zpassParts = 0;
     uint32_t culledParts = 0;  // parts whose volume misses the view frustum: nothing generated
     int64_t stencilOverflowPixels = -1;  // with detectStencilOverflow; -1 when not measured
+    int64_t stencilFragments = -1;       // with countFill: fragments the stencil pass rasterized; -1 when not measured
     // GPU timestamps (CPU time for cpu-zfail); negative when unavailable. GPU volumes of all lights
     // are generated in one dispatch: each light reports an equal share of it.
     double generateMs = -1.0;
@@ -76,6 +83,7 @@ struct FrameResult {
     double frameMs = -1.0;
     uint32_t regenerations = 0;  // frames re-recorded after an index-buffer overflow
     uint32_t indexCapacity = 0;  // capacity the final frame ran with
+    std::vector<float> fill;     // with countFill: stencil-pass fragments per pixel, summed over the lights
 };
 
 struct SceneGPU {
@@ -94,6 +102,7 @@ SceneGPU uploadScene(vk::Context& ctx, const TriangleMesh& welded, const EdgeBuf
 void destroyScene(const vk::Device& dev, SceneGPU& scene);
 
 struct RenderTargetsCache;  // renderer.cpp: images and read-back buffers reused between frames
+struct FillCounter;         // fill_count.h
 
 struct Renderer {
     vk::Context* ctx = nullptr;
@@ -102,6 +111,7 @@ struct Renderer {
     GeneratorOutput output;          // one range per light, shared by every mesh; grows on demand
     uint32_t requestedCapacity = 0;  // 0: sized from the mesh; else each stream exactly this at first
     ShadowMapPass* shadowMap = nullptr;  // created on first use
+    FillCounter* fill = nullptr;         // created on first use (countFill)
     RenderTargetsCache* targets = nullptr;  // created on first frame, rebuilt when size or light count changes
     VkQueryPool timestamps = VK_NULL_HANDLE;
     uint32_t timestampCount = 0;

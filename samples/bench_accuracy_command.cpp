@@ -70,6 +70,7 @@ struct Row {
     std::string scene, config;
     uint32_t triangles = 0;
     double medianMs = 0, minMs = 0, generateMs = 0, stencilMs = 0, shadeMs = 0;
+    int64_t stencilFragments = -1;  // summed over lights, from an untimed counting frame; -1: no stencil pass
     MaskComparison cmp;
 };
 
@@ -77,14 +78,17 @@ void writeCsv(const std::string& path, const std::vector<Row>& rows) {
     std::ofstream f(path);
     f << "scene,method,triangles,frame_ms_median,frame_ms_min,generate_ms,stencil_ms,shade_ms,interior_error_pct,"
          "interior_mismatches,interior_pixels,boundary_error_pct,boundary_mismatches,boundary_pixels,shadow_error_pct,"
-         "excluded_grazing,total_error_pct,total_mismatches,geometry_pixels\n";
+         "excluded_grazing,total_error_pct,total_mismatches,geometry_pixels,stencil_fragments\n";
     f << std::setprecision(6);
-    for (const Row& r : rows)
+    for (const Row& r : rows) {
         f << r.scene << "," << r.config << "," << r.triangles << "," << r.medianMs << "," << r.minMs << "," << r.generateMs
           << "," << r.stencilMs << "," << r.shadeMs << "," << r.cmp.interiorErrorPercent() << "," << r.cmp.interiorMismatches
           << "," << r.cmp.interiorPixels << "," << r.cmp.boundaryErrorPercent() << "," << r.cmp.boundaryMismatches << ","
           << r.cmp.boundaryPixels << "," << r.cmp.shadowErrorPercent() << "," << r.cmp.excludedGrazing << ","
-          << r.cmp.totalErrorPercent() << "," << r.cmp.totalMismatches() << "," << r.cmp.geometryPixels << "\n";
+          << r.cmp.totalErrorPercent() << "," << r.cmp.totalMismatches() << "," << r.cmp.geometryPixels << ",";
+        if (r.stencilFragments >= 0) f << r.stencilFragments;
+        f << "\n";
+    }
     if (!f) throw UsageError("cannot write '" + path + "'");
 }
 
@@ -136,6 +140,42 @@ std::string chartScript(const std::vector<Row>& rows, const std::vector<std::str
     return s.str();
 }
 
+// The second chart: frame time against the stencil pass's fragments (volume methods only), one
+// colour per method and a marker per scene, as in the accuracy chart.
+std::string fillChartScript(const std::vector<Row>& rows, const std::vector<std::string>& scenes,
+                            const std::vector<std::string>& configs, const std::string& png, const std::string& device,
+                            int width, int height) {
+    static const char* colors[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02", "#a6761d", "#666666", "#1f78b4", "#b2df8a"};
+    static const int markers[] = {7, 5, 9, 11, 13, 15, 1, 2, 3, 4, 6, 8};
+    std::ostringstream s;
+    s << "set terminal pngcairo size 1200,760 font ',11'\nset output " << gnuplotString(png) << "\n";
+    std::vector<size_t> used;
+    for (size_t c = 0; c < configs.size(); ++c) {
+        std::ostringstream data;
+        for (const Row& r : rows)
+            if (r.config == configs[c] && r.stencilFragments > 0) {
+                const size_t si = size_t(std::find(scenes.begin(), scenes.end(), r.scene) - scenes.begin());
+                data << double(r.stencilFragments) * 1e-6 << " " << std::max(r.medianMs, 1e-3) << " " << markers[si % 12] << "\n";
+            }
+        if (data.str().empty()) continue;
+        used.push_back(c);
+        s << "$c" << c << " << EOD\n" << data.str() << "EOD\n";
+    }
+    s << "set title " << gnuplotString("stencil-pass fill (" + device + ", " + std::to_string(width) + "x" + std::to_string(height) + ")") << "\n";
+    s << "set logscale x\nset logscale y\nset grid\nset key outside right top\n";
+    s << "set xlabel 'fragments the stencil pass rasterizes, millions, all lights (log)'\n";
+    s << "set ylabel 'frame time on this device, ms (log)'\n";
+    s << "plot ";
+    for (size_t c : used)
+        s << "$c" << c << " using 1:2:3 with points pt variable ps 1.8 lc rgb '" << colors[c % 10] << "' notitle, "
+          << "NaN with points pt 5 ps 1.8 lc rgb '" << colors[c % 10] << "' title '" << configs[c] << "', ";
+    for (size_t i = 0; i < scenes.size(); ++i)
+        s << "NaN with points pt " << markers[i % 12] << " ps 1.8 lc rgb 'black' title '" << scenes[i] << "'"
+          << (i + 1 < scenes.size() ? ", " : "\n");
+    if (scenes.empty()) s << "NaN notitle\n";
+    return s.str();
+}
+
 }  // namespace
 
 void addBenchAccuracyCommand(CLI::App& app, BenchAccuracyOptions& o) {
@@ -146,6 +186,8 @@ void addBenchAccuracyCommand(CLI::App& app, BenchAccuracyOptions& o) {
     app.add_option("--warmup", o.warmup, "untimed frames first")->check(CLI::Range(0, 100));
     app.add_option("--scene", o.scenes, "only these scenes (repeatable)");
     app.add_option("--method", o.methods, "only these methods, e.g. zfail or shadowmap-2048 (repeatable)");
+    app.add_flag("--no-volume-scissor", o.noVolumeScissor, "fill cut off: no per-light scissor for the volumes");
+    app.add_flag("--no-depth-clip", o.noDepthClip, "fill cut off: no depth clip of z-pass / z-fail volumes");
     addDeviceOptions(app, o.device, o.validate);
 }
 
@@ -189,6 +231,8 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             fs.lights = scene.lights;
             fs.method = c.method;
             fs.shadowMap = c.shadowMap;
+            fs.scissorVolumes = !o.noVolumeScissor;
+            fs.clipVolumeDepth = !o.noDepthClip;
             FrameResult frame;
             for (int i = 0; i < o.warmup; ++i) frame = renderFrame(gpu.renderer(), sceneGpu, fs);
             std::vector<double> ms, gen, stencil, shade;
@@ -208,23 +252,36 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             r.generateMs = median(gen), r.stencilMs = median(stencil), r.shadeMs = median(shade);
             for (size_t l = 0; l < refs.size(); ++l)
                 r.cmp += compareMasks(frame.masks[l], refs[l].mask, &refs[l].grazing);
+            if (c.method != ShadowMethod::ShadowMap) {  // one more frame, untimed, counting the fill
+                fs.countFill = true;
+                const FrameResult counted = renderFrame(gpu.renderer(), sceneGpu, fs);
+                r.stencilFragments = 0;
+                for (const LightStats& l : counted.lights) r.stencilFragments += std::max<int64_t>(0, l.stencilFragments);
+            }
             std::cout << std::left << std::setw(18) << scene.name << std::setw(20) << c.label << std::right << std::fixed
                       << std::setprecision(2) << std::setw(10) << r.medianMs << " ms  interior error " << std::setprecision(4)
                       << r.cmp.interiorErrorPercent() << " %  boundary " << std::setprecision(2)
                       << r.cmp.boundaryErrorPercent() << " %  total " << std::setprecision(4)
-                      << r.cmp.totalErrorPercent() << " %\n";
+                      << r.cmp.totalErrorPercent() << " %";
+            if (r.stencilFragments >= 0) std::cout << "  stencil fragments " << r.stencilFragments;
+            std::cout << "\n";
             rows.push_back(r);
         }
         destroyScene(gpu.context().dev, sceneGpu);
     }
     const std::string csv = o.outDir + "/accuracy.csv", gp = o.outDir + "/accuracy.gp", png = o.outDir + "/accuracy.png";
+    const std::string fillGp = o.outDir + "/fill.gp", fillPng = o.outDir + "/fill.png";
     writeCsv(csv, rows);
     {
         std::ofstream f(gp);
         f << chartScript(rows, sceneNames, configNames, png, gpu.deviceName(), o.width, o.height);
+        std::ofstream g(fillGp);
+        g << fillChartScript(rows, sceneNames, configNames, fillPng, gpu.deviceName(), o.width, o.height);
     }
-    const int rc = runGnuplot(gp);
-    std::cout << "wrote " << csv << (rc == 0 ? " and " + png : " (gnuplot failed; chart script in " + gp + ")") << "\n";
+    int rc = runGnuplot(gp);
+    if (rc == 0) rc = runGnuplot(fillGp);
+    std::cout << "wrote " << csv << (rc == 0 ? ", " + png + " and " + fillPng : " (gnuplot failed; chart scripts in " + o.outDir + ")")
+              << "\n";
     if (gpu.reportValidation() > 0) {
         std::cerr << "svgen: error: Vulkan validation reported problems\n";
         return 4;

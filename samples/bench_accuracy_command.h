@@ -16,11 +16,14 @@ struct BenchAccuracyOptions {
     std::vector<std::string> methods;  // empty: all
     std::string device;
     bool validate = false;
+    bool noVolumeScissor = false;  // fill cuts off (raster/fill_cuts.h), for on/off comparisons
+    bool noDepthClip = false;
 };
 
 // `svgen bench-accuracy`: every method and setting on every benchmark scene, timed (warm-up,
-// median of repeats) and scored against the ray-traced reference; writes accuracy.csv and
-// accuracy.png (gnuplot) into the output directory.
+// median of repeats) and scored against the ray-traced reference; one more untimed frame counts
+// the stencil pass's fragments (volume methods). Writes accuracy.csv, accuracy.png and fill.png
+// (frame time against stencil-pass fragments) into the output directory.
 void addBenchAccuracyCommand(CLI::App& app, BenchAccuracyOptions& options);
 int runBenchAccuracy(const BenchAccuracyOptions& options);
 

@@ -1,12 +1,15 @@
-// `svgen render`: load, weld, build adjacency, render one frame on the GPU, write colour, masks
-// and statistics.
+// `svgen render`: load, weld, build adjacency, render one frame on the GPU (then --repeat warm
+// frames for the timings, and one untimed frame that counts the stencil pass's fill when asked),
+// write colour, masks, statistics and the fill map.
 #include "render_command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "../raster/fill_map.h"
 #include "gpu_session.h"
 
 namespace svgen::cli {
@@ -20,6 +23,31 @@ ShadowMethod parseMethod(const std::string& m) {
 }
 
 nlohmann::json timing(double ms) { return ms < 0.0 ? nlohmann::json(nullptr) : nlohmann::json(ms); }
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// --repeat: the timings of `timed` become the median over warm, field by field (negative:
+// unavailable stays unavailable).
+void takeMedianTimings(FrameResult& timed, const std::vector<FrameResult>& warm) {
+    const auto med = [&](auto field) {
+        std::vector<double> v;
+        for (const FrameResult& f : warm) v.push_back(field(f));
+        return median(v);
+    };
+    timed.frameMs = med([](const FrameResult& f) { return f.frameMs; });
+    timed.prepassMs = med([](const FrameResult& f) { return f.prepassMs; });
+    for (size_t l = 0; l < timed.lights.size(); ++l) {
+        timed.lights[l].generateMs = med([l](const FrameResult& f) { return f.lights[l].generateMs; });
+        timed.lights[l].stencilMs = med([l](const FrameResult& f) { return f.lights[l].stencilMs; });
+        timed.lights[l].shadeMs = med([l](const FrameResult& f) { return f.lights[l].shadeMs; });
+    }
+}
+
+nlohmann::json countOrNull(int64_t n) { return n < 0 ? nlohmann::json(nullptr) : nlohmann::json(n); }
 
 nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const FrameSettings& settings,
                          const FrameResult& frame, const std::string& device) {
@@ -40,6 +68,9 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
     j["regenerations"] = frame.regenerations;
     j["prepass_ms"] = timing(frame.prepassMs);
     j["frame_ms"] = timing(frame.frameMs);
+    j["repeats"] = o.repeat;  // 0: timings of the first (cold) frame; N: median of N warm frames after it
+    j["volume_scissor"] = settings.scissorVolumes;
+    j["volume_depth_clip"] = settings.clipVolumeDepth;
     nlohmann::json lights = nlohmann::json::array();
     for (size_t l = 0; l < frame.lights.size(); ++l) {
         const LightStats& s = frame.lights[l];
@@ -51,7 +82,8 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
                           {"zfail_parts", s.zfailParts},
                           {"zpass_parts", s.zpassParts},
                           {"culled_parts", s.culledParts},
-                          {"stencil_overflow_pixels", s.stencilOverflowPixels < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.stencilOverflowPixels)},
+                          {"stencil_overflow_pixels", countOrNull(s.stencilOverflowPixels)},
+                          {"stencil_fragments", countOrNull(s.stencilFragments)},
                           {"generation_ms", timing(s.generateMs)},
                           {"stencil_ms", timing(s.stencilMs)},
                           {"shading_ms", timing(s.shadeMs)}});
@@ -79,6 +111,11 @@ void addRenderCommand(CLI::App& app, RenderOptions& o) {
     app.add_flag("--pcf", o.pcf, "3x3 percentage-closer filtering for shadow maps");
     app.add_flag("--detect-overflow", o.detectOverflow, "count volume crossings unwrapped; report pixels past the 8-bit stencil");
     app.add_flag("--open-form", o.openForm, "every triangle casts, also in closed parts");
+    app.add_option("--repeat", o.repeat, "render N more warm frames; stats give their median timings")->check(CLI::Range(0, 10000));
+    app.add_flag("--count-fill", o.countFill, "count the stencil pass's fragments per light (stats: stencil_fragments), in an extra untimed frame");
+    app.add_option("--fill-map", o.fillMap, "heat map of stencil-pass fragments per pixel, summed over lights (PNG, log scale)");
+    app.add_flag("--no-volume-scissor", o.noVolumeScissor, "fill cut off: no per-light scissor for the volumes");
+    app.add_flag("--no-depth-clip", o.noDepthClip, "fill cut off: no depth clip of z-pass / z-fail volumes at the scene's depth range");
     addDeviceOptions(app, o.view.device, o.validate);
     app.add_option("--index-capacity", o.indexCapacity, "initial volume index buffer size (testing the overflow path)")
         ->check(CLI::Range(0u, 1u << 24));
@@ -93,6 +130,10 @@ int runRender(const RenderOptions& o) {
     settings.shadowMap.slopeBias = o.slopeBias;
     settings.shadowMap.pcf = o.pcf;
     settings.detectStencilOverflow = o.detectOverflow;
+    if (!o.fillMap.empty() && settings.method == ShadowMethod::ShadowMap)
+        throw UsageError("--fill-map needs a shadow-volume method (shadowmap has no stencil pass)");
+    settings.scissorVolumes = !o.noVolumeScissor;
+    settings.clipVolumeDepth = !o.noDepthClip;
     settings.width = o.view.width;
     settings.height = o.view.height;
     const Scene scene = loadScene(o.view.scene, sceneBudget(o.view));
@@ -106,8 +147,19 @@ int runRender(const RenderOptions& o) {
     gpu.renderer().requestedCapacity = o.indexCapacity;
     SceneGPU sceneGpu = uploadScene(gpu.context(), mesh.welded, mesh.edges);
     FrameResult frame;
+    const bool countFill = o.countFill || !o.fillMap.empty();
     try {
         frame = renderFrame(gpu.renderer(), sceneGpu, settings);
+        std::vector<FrameResult> warm;
+        for (int i = 0; i < o.repeat; ++i) warm.push_back(renderFrame(gpu.renderer(), sceneGpu, settings));
+        if (!warm.empty()) takeMedianTimings(frame, warm);
+        if (countFill) {  // untimed: the counting passes would add to the frame time
+            FrameSettings counted = settings;
+            counted.countFill = true;
+            const FrameResult c = renderFrame(gpu.renderer(), sceneGpu, counted);
+            for (size_t l = 0; l < frame.lights.size(); ++l) frame.lights[l].stencilFragments = c.lights[l].stencilFragments;
+            frame.fill = c.fill;
+        }
     } catch (...) {
         destroyScene(gpu.context().dev, sceneGpu);
         throw;
@@ -117,6 +169,7 @@ int runRender(const RenderOptions& o) {
     writeImage(o.out, frame.color);
     if (!o.mask.empty())
         for (size_t l = 0; l < frame.masks.size(); ++l) writeImage(maskPath(o.mask, l, frame.masks.size()), frame.masks[l]);
+    if (!o.fillMap.empty()) writeImage(o.fillMap, fillHeatMap(frame.fill, settings.width, settings.height));
     if (!o.stats.empty()) {
         std::ofstream f(o.stats);
         f << statsJson(o, mesh, settings, frame, gpu.deviceName()).dump(2) << "\n";

@@ -17,6 +17,11 @@ struct RenderOptions {
     float slopeBias = 2.0f;
     bool pcf = false;
     bool detectOverflow = false;
+    int repeat = 0;            // warm frames after the first; timings are their median
+    bool countFill = false;    // stencil-pass fragments per light in the stats
+    std::string fillMap;       // heat map of stencil-pass fragments per pixel (PNG)
+    bool noVolumeScissor = false;
+    bool noDepthClip = false;
 };
 
 void addRenderCommand(CLI::App& app, RenderOptions& options);

@@ -44,6 +44,10 @@ SVGEN_CONST uint SVGEN_MAX_LIGHTS = 16u;
 // reversed range (Pinf gives them exactly 0, on the clip boundary, which clippers need not keep;
 // only surfaces farther than 2^30 near distances compare as beyond them).
 SVGEN_CONST uint SVGEN_RASTER_PIN_FAR = 1u;
+// Fill cuts (raster/fill_cuts.h): clip volume geometry farther / nearer than RasterParams.clipDepth
+// along the view direction (gl_ClipDistance in volume.vert), where no fragment can change a count.
+SVGEN_CONST uint SVGEN_RASTER_CLIP_FAR = 2u;
+SVGEN_CONST uint SVGEN_RASTER_CLIP_NEAR = 4u;
 
 struct GpuEdge {
     uint v0;         // canonical: v0 < v1
@@ -137,7 +141,7 @@ struct RasterParams {
     vec4 eye;          // world-space eye position, w = 1 (subtracted from positions first)
     uint positionStride;
     uint rasterFlags;  // SVGEN_RASTER_*
-    uint pad1;
+    float clipDepth;   // with SVGEN_RASTER_CLIP_FAR / _NEAR: the clip plane's view depth
     uint pad2;
 };
 

@@ -11,6 +11,7 @@
 layout(std430, binding = 0) readonly buffer Positions { float positions[]; };
 
 invariant gl_Position;
+out float gl_ClipDistance[1];
 layout(location = 0) out vec3 worldPos;
 
 void main() {
@@ -24,4 +25,10 @@ void main() {
     precise vec4 clip = params.viewProj * h;
     if (h.w == 0.0 && (params.rasterFlags & SVGEN_RASTER_PIN_FAR) != 0u) clip.z = clip.w * (1.0 / 1073741824.0);
     gl_Position = clip;
+    // Fill cuts (raster/fill_cuts.h): clip.w is the view depth (times h.w), so these planes are
+    // linear in h and clip finite and infinite vertices alike. Without a flag nothing is clipped.
+    float clipDistance = 1.0;
+    if ((params.rasterFlags & SVGEN_RASTER_CLIP_FAR) != 0u) clipDistance = params.clipDepth * h.w - clip.w;
+    else if ((params.rasterFlags & SVGEN_RASTER_CLIP_NEAR) != 0u) clipDistance = clip.w - params.clipDepth * h.w;
+    gl_ClipDistance[0] = clipDistance;
 }

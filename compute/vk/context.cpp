@@ -70,6 +70,7 @@ std::string unsuitableReason(VkPhysicalDevice pd) {
     if (!f13.dynamicRendering || !f13.synchronization2) return "lacks dynamicRendering/synchronization2";
     if (!f2.features.geometryShader || !f2.features.independentBlend) return "lacks geometryShader/independentBlend";
     if (!f2.features.fullDrawIndexUint32) return "lacks fullDrawIndexUint32 (far vertices use index bit 31)";
+    if (!f2.features.shaderClipDistance) return "lacks shaderClipDistance (volume depth clip)";
     VkPhysicalDeviceSubgroupProperties sub{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
     VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &sub};
     vkGetPhysicalDeviceProperties2(pd, &p2);
@@ -170,6 +171,7 @@ void createDevice(Context& ctx) {
     f2.features.geometryShader = VK_TRUE;
     f2.features.independentBlend = VK_TRUE;
     f2.features.fullDrawIndexUint32 = VK_TRUE;
+    f2.features.shaderClipDistance = VK_TRUE;
     const char* extensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};
     info.queueCreateInfoCount = 1;

@@ -14,7 +14,7 @@ namespace svgen::vk {
 
 // What the svgen modules need from a device they do not own. Required: Vulkan 1.3 with
 // dynamicRendering, synchronization2; features geometryShader (gl_PrimitiveID in fragments) and
-// independentBlend, fullDrawIndexUint32; compute-stage subgroup basic/arithmetic/ballot;
+// independentBlend, fullDrawIndexUint32, shaderClipDistance (volume depth clip); compute-stage subgroup basic/arithmetic/ballot;
 // VK_KHR_push_descriptor; a queue with graphics and compute.
 struct Device {
     VkPhysicalDevice physical = VK_NULL_HANDLE;

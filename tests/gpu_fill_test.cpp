@@ -1,0 +1,134 @@
+// The stencil pass's fill, measured (FrameSettings::countFill), and the fill cuts that must leave
+// every mask unchanged (scissorVolumes, clipVolumeDepth).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../raster/fill_cuts.h"
+#include "../samples/procedural.h"
+#include "gpu_test_util.h"
+
+namespace svgen::test {
+namespace {
+
+class GpuFill : public GpuTest {
+protected:
+    // Every cut must leave every mask bit-identical, and only ever remove fragments.
+    void expectCutsExact(const TriangleMesh& m, FrameSettings s, const char* what);
+};
+
+Camera topDown(float height, float fov) {
+    Camera c;
+    c.eye = glm::vec3(0.0f, height, 0.0f);
+    c.target = glm::vec3(0.0f);
+    c.up = glm::vec3(0.0f, 0.0f, -1.0f);
+    c.fovYDegrees = fov;
+    c.nearDist = 0.5f;
+    return c;
+}
+
+// A horizontal square caster under a sun straight down, seen from straight above. Every far vertex
+// is the same direction, which projects to the image centre, so each of the four side quads covers
+// the triangle between one projected edge and the centre: together exactly the caster's projected
+// square, each pixel once. Its half-size is s = 40.3 pixels, so 2 * 40 pixel centres per side.
+struct SquareUnderSun {
+    const float camH = 10.0f, fov = 30.0f, h = 2.0f, s = 40.3f;
+    const int size = 128;
+    float halfSize() const { return float(double(s) / (0.5 * size) * std::tan(glm::radians(double(fov)) / 2.0) * (camH - h)); }
+    int64_t pixels() const { return int64_t(2 * 40) * (2 * 40); }
+    FrameSettings settings(ShadowMethod m) const {
+        FrameSettings f = settingsFor(topDown(camH, fov), {Light::directional(glm::vec3(0.0f, -1.0f, 0.0f))}, size, size);
+        f.method = m;
+        f.countFill = true;
+        return f;
+    }
+};
+
+TEST_F(GpuFill, FragmentsOfASquareUnderTheSunAreItsProjectedPixels) {
+    const SquareUnderSun c;
+    const TriangleMesh square = procedural::quad(glm::vec2(0.0f), c.halfSize(), c.halfSize(), c.h);
+    for (bool cuts : {false, true}) {
+        FrameSettings zpass = c.settings(ShadowMethod::Auto);
+        // Alone in the scene the square is the only receiver: the depth clip would (rightly) cut its
+        // sides just below it, so the exact count is taken without it.
+        zpass.clipVolumeDepth = false;
+        zpass.scissorVolumes = cuts;
+        const FrameResult a = render(square, zpass);
+        ASSERT_EQ(a.lights[0].zpassParts, 1u);
+        EXPECT_EQ(a.lights[0].stencilFragments, c.pixels()) << "scissor " << cuts;
+        // z-fail adds the near caps (the square again); the far caps all project to the centre.
+        FrameSettings zfail = zpass;
+        zfail.method = ShadowMethod::ZFail;
+        const FrameResult z = render(square, zfail);
+        EXPECT_EQ(z.lights[0].stencilFragments, 2 * c.pixels()) << "scissor " << cuts;
+        ASSERT_EQ(a.fill.size(), size_t(c.size) * c.size);
+        double sum = 0.0, peak = 0.0;
+        for (float v : a.fill) sum += v, peak = std::max(peak, double(v));
+        EXPECT_EQ(sum, double(c.pixels()));
+        EXPECT_EQ(peak, 1.0) << "each pixel of the square once";
+        EXPECT_EQ(a.fill[size_t(c.size / 2) * c.size + c.size / 2], 1.0f);
+        EXPECT_EQ(a.fill[0], 0.0f);
+    }
+}
+
+TEST_F(GpuFill, CountingChangesNoMaskAndIsOffByDefault) {
+    TriangleMesh m = procedural::quad(glm::vec2(0.0f), 6.0f, 6.0f, 0.0f);
+    m.append(procedural::box(glm::vec3(-0.5f, 0.5f, -0.5f), glm::vec3(0.5f, 1.5f, 0.5f)));
+    FrameSettings s = settingsFor(topDown(10.0f, 40.0f), {Light::point(glm::vec3(1.0f, 4.0f, 0.5f))}, 96, 96);
+    const FrameResult plain = render(m, s);
+    EXPECT_EQ(plain.lights[0].stencilFragments, -1);
+    EXPECT_TRUE(plain.fill.empty());
+    s.countFill = true;
+    const FrameResult counted = render(m, s);
+    EXPECT_EQ(counted.masks[0].pixels, plain.masks[0].pixels);
+    EXPECT_GT(counted.lights[0].stencilFragments, 0);
+    s.method = ShadowMethod::ShadowMap;
+    EXPECT_EQ(render(m, s).lights[0].stencilFragments, -1) << "no stencil pass";
+}
+
+void GpuFill::expectCutsExact(const TriangleMesh& m, FrameSettings s, const char* what) {
+    for (ShadowMethod method : {ShadowMethod::Auto, ShadowMethod::ZFail, ShadowMethod::ZPass}) {
+        s.method = method;
+        s.countFill = true;
+        s.scissorVolumes = s.clipVolumeDepth = false;
+        const FrameResult off = render(m, s);
+        for (int cut = 1; cut < 4; ++cut) {
+            s.scissorVolumes = cut & 1;
+            s.clipVolumeDepth = cut & 2;
+            const FrameResult on = render(m, s);
+            for (size_t l = 0; l < s.lights.size(); ++l) {
+                EXPECT_EQ(on.masks[l].pixels, off.masks[l].pixels) << what << ", " << methodName(method) << ", cuts " << cut << ", light " << l;
+                EXPECT_LE(on.lights[l].stencilFragments, off.lights[l].stencilFragments) << what << ", cuts " << cut;
+            }
+        }
+    }
+}
+
+TEST_F(GpuFill, CutsLeaveMasksIdenticalAndOnlyRemoveFragments) {
+    TriangleMesh scene = procedural::quad(glm::vec2(0.0f), 4.0f, 4.0f, 0.0f);
+    scene.append(procedural::box(glm::vec3(-0.5f, 0.0f, -0.5f), glm::vec3(0.5f, 1.0f, 0.5f)));
+    scene.append(procedural::uvSphere(glm::vec3(1.8f, 1.2f, 0.6f), 0.5f, 8, 12));
+    scene.append(procedural::nonManifoldFin());
+    Camera side;
+    side.eye = glm::vec3(1.0f, 4.0f, 7.0f);
+    side.target = glm::vec3(0.0f, 0.5f, 0.0f);
+    const std::vector<Light> lights = {Light::point(glm::vec3(-2.0f, 5.0f, 1.0f)), Light::directional(glm::vec3(0.4f, -1.0f, -0.3f)),
+                                       Light::point(glm::vec3(0.0f, 0.5f, 0.0f))};  // inside the box
+    expectCutsExact(scene, settingsFor(side, lights, 128, 96), "side view");
+    // The eye inside the box's volume (z-fail parts), and looking into the ground from close by.
+    Camera inShadow;
+    inShadow.eye = glm::vec3(0.2f, 0.4f, 1.2f);
+    inShadow.target = glm::vec3(0.0f, 0.0f, 3.0f);
+    inShadow.nearDist = 0.05f;
+    expectCutsExact(scene, settingsFor(inShadow, {Light::point(glm::vec3(0.0f, 3.0f, -2.0f))}, 96, 72), "eye in volume");
+    // The scissor cut must actually cut where the shadow covers little of the view.
+    FrameSettings s = settingsFor(side, {Light::point(glm::vec3(0.0f, 8.0f, 0.0f))}, 128, 96);
+    s.countFill = true;
+    s.scissorVolumes = s.clipVolumeDepth = false;
+    const int64_t off = render(scene, s).lights[0].stencilFragments;
+    s.scissorVolumes = s.clipVolumeDepth = true;
+    EXPECT_LT(render(scene, s).lights[0].stencilFragments, off);
+}
+
+}  // namespace
+}  // namespace svgen::test
