@@ -93,6 +93,34 @@ double sceneScale(const Bounds& s, const Camera& cam) {
     return glm::length(dvec3(s.max) - dvec3(s.min)) + glm::length(dvec3(s.center()) - dvec3(cam.eye)) + 1e-6;
 }
 
+// The clip-box faces of each stream (see fill_cuts.h): z-pass keeps the inner side of the faces
+// whose half-space holds the whole near-plane rectangle, z-fail of those it lies wholly outside.
+void addBoxClip(VolumeCuts& cuts, const Bounds& receivers, const Camera& cam, int width, int height) {
+    const CameraBasis b = cameraBasis(cam, width, height);
+    const double n = cam.nearDist, hx = 1.02 * n * b.tanHalfX, hy = 1.02 * n * b.tanHalfY;
+    const dvec3 c = dvec3(cam.eye) + n * dvec3(b.forward);
+    std::array<dvec3, 4> rect;
+    for (int i = 0; i < 4; ++i) rect[i] = c + ((i & 1) ? hx : -hx) * dvec3(b.right) + ((i & 2) ? hy : -hy) * dvec3(b.up);
+    // Generous (1% of the diagonal): a clip plane close to a receiver's rim re-rasterizes the
+    // slivers of volume that leave the rim, and ties there could then fall the other way.
+    const double pad = 1e-2 * glm::length(dvec3(receivers.max) - dvec3(receivers.min)) + 1e-6 * glm::length(dvec3(cam.eye));
+    Bounds box = receivers;
+    for (int a = 0; a < 3; ++a) {
+        // Rounded outward to float, so the box the shader clips against holds the padded one.
+        box.min[a] = std::nextafter(float(double(receivers.min[a]) - pad), -INFINITY);
+        box.max[a] = std::nextafter(float(double(receivers.max[a]) + pad), INFINITY);
+    }
+    cuts.zpass.clipBox = cuts.zfail.clipBox = box;
+    for (int a = 0; a < 3; ++a)
+        for (int side = 0; side < 2; ++side) {
+            int inside = 0;  // near-rectangle corners on the inner side of this face
+            for (const dvec3& p : rect) inside += side == 0 ? p[a] > double(box.min[a]) : p[a] < double(box.max[a]);
+            const uint32_t bit = 1u << (gpu::SVGEN_RASTER_CLIP_BOX_SHIFT + 2 * a + side);
+            if (inside == 4) cuts.zpass.clipFlags |= bit;
+            if (inside == 0) cuts.zfail.clipFlags |= bit;
+        }
+}
+
 }  // namespace
 
 void viewDepthRange(const Bounds& box, const Camera& cam, float& minDepth, float& maxDepth) {
@@ -163,18 +191,19 @@ VolumeCuts volumeCuts(const std::vector<Bounds>& partBounds, const std::vector<u
             if (any[s]) streams[s]->scissor = {{u[s].x0, u[s].y0}, {uint32_t(u[s].x1 - u[s].x0), uint32_t(u[s].y1 - u[s].y0)}};
         }
     }
+    if (options.boxClip && !receivers.empty()) addBoxClip(cuts, receivers, cam, width, height);
     if (options.depthClip && !receivers.empty()) {
         float lo = 0.0f, hi = 0.0f;
         viewDepthRange(receivers, cam, lo, hi);
         const float margin = 1e-3f * (hi - lo) + 1e-5f * std::max(std::abs(lo), std::abs(hi));
         if (hi + margin > cam.nearDist) {
-            cuts.zpass.clipFlags = gpu::SVGEN_RASTER_CLIP_FAR;
+            cuts.zpass.clipFlags |= gpu::SVGEN_RASTER_CLIP_FAR;
             cuts.zpass.clipDepth = hi + margin;
         } else {
             cuts.zpass.draw = false;  // every receiver lies before the near plane: nothing is visible
         }
         if (lo - margin > cam.nearDist) {
-            cuts.zfail.clipFlags = gpu::SVGEN_RASTER_CLIP_NEAR;
+            cuts.zfail.clipFlags |= gpu::SVGEN_RASTER_CLIP_NEAR;
             cuts.zfail.clipDepth = lo - margin;
         }
     }

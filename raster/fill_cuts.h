@@ -1,6 +1,6 @@
 // Fill cuts: the stencil pass may skip volume fragments that can never change a count a visible
-// pixel reads, and stay exact. Two cuts, each switchable (FrameSettings::scissorVolumes,
-// FrameSettings::clipVolumeDepth), both only for GPU volumes (auto, zfail, zpass).
+// pixel reads, and stay exact. Three cuts, each switchable (FrameSettings::scissorVolumes,
+// clipVolumeDepth, clipVolumeBox), all only for GPU volumes (auto, zfail, zpass).
 //
 // Why they are exact. A visible pixel reads the stencil count of its visible point p, and p lies
 // in the receivers' bounds S (the scene bounds): nothing else is ever drawn in the light pass.
@@ -27,6 +27,15 @@
 // visible surface (or behind nothing: the background's depth is infinitely far), so nothing nearer
 // than Dmin ever does: the z-fail stream is clipped just before Dmin (only when Dmin lies beyond
 // the near plane). The fragments left are rasterised from the same planes.
+//
+// Box clip (gl_ClipDistance too). The same argument with the faces of S (padded): a z-pass
+// fragment matters only on the segment from the ray's near-plane point to the visible point p.
+// Where the near-plane rectangle lies inside a face's half-space, so does that whole segment
+// (p is in S; half-spaces are convex): z-pass volumes keep only the inner side of every such
+// face. A z-fail fragment matters only behind p; where the near-plane rectangle lies outside a
+// face's half-space, the ray crosses that face once, before p, so everything on the outer side is
+// in front of p: z-fail volumes keep only the inner side of every such face. With the eye above a
+// ground plane this removes every z-pass fragment under the ground.
 #pragma once
 #include <vulkan/vulkan.h>
 
@@ -40,8 +49,9 @@ namespace svgen {
 struct StreamCut {
     bool draw = true;          // false: no fragment of this stream can change a visible count
     VkRect2D scissor{};        // the whole image without the scissor cut
-    uint32_t clipFlags = 0;    // gpu::SVGEN_RASTER_CLIP_NEAR / _FAR, or 0
+    uint32_t clipFlags = 0;    // gpu::SVGEN_RASTER_CLIP_NEAR / _FAR and clip-box face bits, or 0
     float clipDepth = 0.0f;    // view depth (distance along the view direction) of the clip plane
+    Bounds clipBox;            // world space; the faces named by the clip-box bits are kept inside
 };
 
 struct VolumeCuts {
@@ -51,6 +61,7 @@ struct VolumeCuts {
 struct FillCutOptions {
     bool scissor = true;
     bool depthClip = true;
+    bool boxClip = true;
 };
 
 // partModes: one SVGEN_PART_* word per part (as partModesFor gives them): SKIP parts draw nothing,

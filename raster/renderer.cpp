@@ -224,6 +224,12 @@ void applyCut(const FrameContext& f, VkCommandBuffer cmd, size_t l, const Stream
     gpu::RasterParams p = rasterParams(f, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
     const VkRect2D whole{{0, 0}, f.extent};
     if (cut) p.rasterFlags |= cut->clipFlags, p.clipDepth = cut->clipDepth;
+    if (cut && (cut->clipFlags & gpu::SVGEN_RASTER_CLIP_BOX_MASK)) {  // eye-relative, in lightColor (unused by volume draws)
+        const glm::dvec3 eye(f.settings.camera.eye), lo = glm::dvec3(cut->clipBox.min) - eye, hi = glm::dvec3(cut->clipBox.max) - eye;
+        p.lightColor = {float(lo.x), float(lo.y), float(lo.z), float(hi.x)};
+        p.eye.w = float(hi.y);
+        p.clipBoxMaxZ = float(hi.z);
+    }
     vkCmdSetScissor(cmd, 0, 1, cut ? &cut->scissor : &whole);
     vkCmdPushConstants(cmd, f.r.pipelines.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(p), &p);
 }
@@ -528,7 +534,7 @@ void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, F
         const std::vector<uint32_t> modes = partModesFor(scene, s, s.lights[l]);
         t.plans.push_back(planLight(scene.mesh, s.lights[l].position, modes));
         t.cuts.push_back(volumeCuts(scene.edges->partBounds, modes, scene.bounds, s.lights[l].position, s.camera, s.width, s.height,
-                                    {s.scissorVolumes, s.clipVolumeDepth}));
+                                    {s.scissorVolumes, s.clipVolumeDepth, s.clipVolumeBox}));
         for (size_t p = 0; p < scene.mesh.partCount; ++p) {
             LightStats& st = out.lights[l];
             ++((modes[p] & gpu::SVGEN_PART_SKIP) ? st.culledParts : (modes[p] & gpu::SVGEN_PART_ZFAIL) ? st.zfailParts : st.zpassParts);

@@ -54,6 +54,7 @@ struct FrameSettings {
     // GPU volumes: fill cuts that drop only fragments no visible count depends on (raster/fill_cuts.h).
     bool scissorVolumes = true;   // per light and stream, the screen rectangle where shadows can fall on the scene
     bool clipVolumeDepth = true;  // z-pass clipped just beyond the scene's farthest depth, z-fail just before its nearest
+    bool clipVolumeBox = true;    // z-pass / z-fail clipped to the scene box's faces on the eye's / the far side
 };
 
 struct LightStats {

@@ -14,6 +14,7 @@
 
 #include "../compute/mask_metric.h"
 #include "../compute/raycast.h"
+#include "../raster/fill_map.h"
 #include "bench_scenes.h"
 #include "cli_options.h"
 #include "gpu_session.h"
@@ -186,8 +187,10 @@ void addBenchAccuracyCommand(CLI::App& app, BenchAccuracyOptions& o) {
     app.add_option("--warmup", o.warmup, "untimed frames first")->check(CLI::Range(0, 100));
     app.add_option("--scene", o.scenes, "only these scenes (repeatable)");
     app.add_option("--method", o.methods, "only these methods, e.g. zfail or shadowmap-2048 (repeatable)");
+    app.add_flag("--fill-maps", o.fillMaps, "write fill-<scene>-<method>.png heat maps of the stencil pass's fragments");
     app.add_flag("--no-volume-scissor", o.noVolumeScissor, "fill cut off: no per-light scissor for the volumes");
     app.add_flag("--no-depth-clip", o.noDepthClip, "fill cut off: no depth clip of z-pass / z-fail volumes");
+    app.add_flag("--no-box-clip", o.noBoxClip, "fill cut off: no clip of z-pass / z-fail volumes to the scene box");
     addDeviceOptions(app, o.device, o.validate);
 }
 
@@ -233,6 +236,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             fs.shadowMap = c.shadowMap;
             fs.scissorVolumes = !o.noVolumeScissor;
             fs.clipVolumeDepth = !o.noDepthClip;
+            fs.clipVolumeBox = !o.noBoxClip;
             FrameResult frame;
             for (int i = 0; i < o.warmup; ++i) frame = renderFrame(gpu.renderer(), sceneGpu, fs);
             std::vector<double> ms, gen, stencil, shade;
@@ -257,6 +261,9 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
                 const FrameResult counted = renderFrame(gpu.renderer(), sceneGpu, fs);
                 r.stencilFragments = 0;
                 for (const LightStats& l : counted.lights) r.stencilFragments += std::max<int64_t>(0, l.stencilFragments);
+                std::string error;
+                const std::string map = o.outDir + "/fill-" + scene.name + "-" + c.label + ".png";
+                if (o.fillMaps && !writePng(map, fillHeatMap(counted.fill, o.width, o.height), error)) throw UsageError(error);
             }
             std::cout << std::left << std::setw(18) << scene.name << std::setw(20) << c.label << std::right << std::fixed
                       << std::setprecision(2) << std::setw(10) << r.medianMs << " ms  interior error " << std::setprecision(4)

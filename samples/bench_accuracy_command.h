@@ -18,6 +18,8 @@ struct BenchAccuracyOptions {
     bool validate = false;
     bool noVolumeScissor = false;  // fill cuts off (raster/fill_cuts.h), for on/off comparisons
     bool noDepthClip = false;
+    bool noBoxClip = false;
+    bool fillMaps = false;  // also write fill-<scene>-<method>.png (raster/fill_map.h) from the counting frame
 };
 
 // `svgen bench-accuracy`: every method and setting on every benchmark scene, timed (warm-up,

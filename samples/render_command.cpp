@@ -50,7 +50,7 @@ void takeMedianTimings(FrameResult& timed, const std::vector<FrameResult>& warm)
 nlohmann::json countOrNull(int64_t n) { return n < 0 ? nlohmann::json(nullptr) : nlohmann::json(n); }
 
 nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const FrameSettings& settings,
-                         const FrameResult& frame, const std::string& device) {
+                         const FrameResult& frame, const std::vector<double>& warmFrameMs, const std::string& device) {
     nlohmann::json j;
     j["scene"] = o.view.scene;
     j["device"] = device;
@@ -69,8 +69,10 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
     j["prepass_ms"] = timing(frame.prepassMs);
     j["frame_ms"] = timing(frame.frameMs);
     j["repeats"] = o.repeat;  // 0: timings of the first (cold) frame; N: median of N warm frames after it
+    j["frame_ms_repeats"] = warmFrameMs;
     j["volume_scissor"] = settings.scissorVolumes;
     j["volume_depth_clip"] = settings.clipVolumeDepth;
+    j["volume_box_clip"] = settings.clipVolumeBox;
     nlohmann::json lights = nlohmann::json::array();
     for (size_t l = 0; l < frame.lights.size(); ++l) {
         const LightStats& s = frame.lights[l];
@@ -116,6 +118,7 @@ void addRenderCommand(CLI::App& app, RenderOptions& o) {
     app.add_option("--fill-map", o.fillMap, "heat map of stencil-pass fragments per pixel, summed over lights (PNG, log scale)");
     app.add_flag("--no-volume-scissor", o.noVolumeScissor, "fill cut off: no per-light scissor for the volumes");
     app.add_flag("--no-depth-clip", o.noDepthClip, "fill cut off: no depth clip of z-pass / z-fail volumes at the scene's depth range");
+    app.add_flag("--no-box-clip", o.noBoxClip, "fill cut off: no clip of z-pass / z-fail volumes to the scene box's faces");
     addDeviceOptions(app, o.view.device, o.validate);
     app.add_option("--index-capacity", o.indexCapacity, "initial volume index buffer size (testing the overflow path)")
         ->check(CLI::Range(0u, 1u << 24));
@@ -134,6 +137,7 @@ int runRender(const RenderOptions& o) {
         throw UsageError("--fill-map needs a shadow-volume method (shadowmap has no stencil pass)");
     settings.scissorVolumes = !o.noVolumeScissor;
     settings.clipVolumeDepth = !o.noDepthClip;
+    settings.clipVolumeBox = !o.noBoxClip;
     settings.width = o.view.width;
     settings.height = o.view.height;
     const Scene scene = loadScene(o.view.scene, sceneBudget(o.view));
@@ -148,11 +152,13 @@ int runRender(const RenderOptions& o) {
     SceneGPU sceneGpu = uploadScene(gpu.context(), mesh.welded, mesh.edges);
     FrameResult frame;
     const bool countFill = o.countFill || !o.fillMap.empty();
+    std::vector<double> warmFrameMs;
     try {
         frame = renderFrame(gpu.renderer(), sceneGpu, settings);
         std::vector<FrameResult> warm;
         for (int i = 0; i < o.repeat; ++i) warm.push_back(renderFrame(gpu.renderer(), sceneGpu, settings));
         if (!warm.empty()) takeMedianTimings(frame, warm);
+        for (const FrameResult& w : warm) warmFrameMs.push_back(w.frameMs);
         if (countFill) {  // untimed: the counting passes would add to the frame time
             FrameSettings counted = settings;
             counted.countFill = true;
@@ -172,7 +178,7 @@ int runRender(const RenderOptions& o) {
     if (!o.fillMap.empty()) writeImage(o.fillMap, fillHeatMap(frame.fill, settings.width, settings.height));
     if (!o.stats.empty()) {
         std::ofstream f(o.stats);
-        f << statsJson(o, mesh, settings, frame, gpu.deviceName()).dump(2) << "\n";
+        f << statsJson(o, mesh, settings, frame, warmFrameMs, gpu.deviceName()).dump(2) << "\n";
         if (!f) throw UsageError("cannot write '" + o.stats + "'");
     }
     std::cout << "rendered " << o.out << " (" << settings.width << "x" << settings.height << ", "

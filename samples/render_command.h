@@ -22,6 +22,7 @@ struct RenderOptions {
     std::string fillMap;       // heat map of stencil-pass fragments per pixel (PNG)
     bool noVolumeScissor = false;
     bool noDepthClip = false;
+    bool noBoxClip = false;
 };
 
 void addRenderCommand(CLI::App& app, RenderOptions& options);

@@ -48,6 +48,9 @@ SVGEN_CONST uint SVGEN_RASTER_PIN_FAR = 1u;
 // along the view direction (gl_ClipDistance in volume.vert), where no fragment can change a count.
 SVGEN_CONST uint SVGEN_RASTER_CLIP_FAR = 2u;
 SVGEN_CONST uint SVGEN_RASTER_CLIP_NEAR = 4u;
+// ... and keep only the inner side of these faces of the clip box (RasterParams: volume draws).
+SVGEN_CONST uint SVGEN_RASTER_CLIP_BOX_SHIFT = 3u;  // bit SHIFT + 2 * axis + (0: min face, 1: max face)
+SVGEN_CONST uint SVGEN_RASTER_CLIP_BOX_MASK = 63u << 3u;
 
 struct GpuEdge {
     uint v0;         // canonical: v0 < v1
@@ -137,12 +140,14 @@ struct GenParams {
 struct RasterParams {
     mat4 viewProj;     // eye-relative: projection * rotation of the view (no translation)
     vec4 light;        // homogeneous light position relative to the eye: (L.xyz - eye * L.w, L.w)
-    vec4 lightColor;   // rgb, a = ambient factor in the depth pre-pass
-    vec4 eye;          // world-space eye position, w = 1 (subtracted from positions first)
+    // rgb, a = ambient factor in the depth pre-pass. Volume draws (no shading) with clip-box bits
+    // reuse it: the clip box relative to the eye, (min.x, min.y, min.z, max.x).
+    vec4 lightColor;
+    vec4 eye;          // world-space eye position (subtracted from positions first); w: clip box max.y - eye.y
     uint positionStride;
     uint rasterFlags;  // SVGEN_RASTER_*
     float clipDepth;   // with SVGEN_RASTER_CLIP_FAR / _NEAR: the clip plane's view depth
-    uint pad2;
+    float clipBoxMaxZ; // with clip-box bits: max.z - eye.z
 };
 
 #ifdef __cplusplus

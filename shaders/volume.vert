@@ -11,7 +11,7 @@
 layout(std430, binding = 0) readonly buffer Positions { float positions[]; };
 
 invariant gl_Position;
-out float gl_ClipDistance[1];
+out float gl_ClipDistance[7];
 layout(location = 0) out vec3 worldPos;
 
 void main() {
@@ -25,10 +25,18 @@ void main() {
     precise vec4 clip = params.viewProj * h;
     if (h.w == 0.0 && (params.rasterFlags & SVGEN_RASTER_PIN_FAR) != 0u) clip.z = clip.w * (1.0 / 1073741824.0);
     gl_Position = clip;
-    // Fill cuts (raster/fill_cuts.h): clip.w is the view depth (times h.w), so these planes are
-    // linear in h and clip finite and infinite vertices alike. Without a flag nothing is clipped.
-    float clipDistance = 1.0;
-    if ((params.rasterFlags & SVGEN_RASTER_CLIP_FAR) != 0u) clipDistance = params.clipDepth * h.w - clip.w;
-    else if ((params.rasterFlags & SVGEN_RASTER_CLIP_NEAR) != 0u) clipDistance = clip.w - params.clipDepth * h.w;
-    gl_ClipDistance[0] = clipDistance;
+    // Fill cuts (raster/fill_cuts.h): clip.w is the view depth (times h.w), and h is eye-relative,
+    // so every plane is linear in h and clips finite and infinite vertices alike. Without flags
+    // nothing is clipped.
+    float depthDistance = 1.0;
+    if ((params.rasterFlags & SVGEN_RASTER_CLIP_FAR) != 0u) depthDistance = params.clipDepth * h.w - clip.w;
+    else if ((params.rasterFlags & SVGEN_RASTER_CLIP_NEAR) != 0u) depthDistance = clip.w - params.clipDepth * h.w;
+    gl_ClipDistance[0] = depthDistance;
+    // The clip box's faces (volume draws only: lightColor holds the box there).
+    vec3 boxMin = params.lightColor.xyz, boxMax = vec3(params.lightColor.w, params.eye.w, params.clipBoxMaxZ);
+    for (uint axis = 0u; axis < 3u; ++axis) {
+        uint bit = SVGEN_RASTER_CLIP_BOX_SHIFT + 2u * axis;
+        gl_ClipDistance[1u + 2u * axis] = (params.rasterFlags & (1u << bit)) != 0u ? h[axis] - boxMin[axis] * h.w : 1.0;
+        gl_ClipDistance[2u + 2u * axis] = (params.rasterFlags & (2u << bit)) != 0u ? boxMax[axis] * h.w - h[axis] : 1.0;
+    }
 }

@@ -2,6 +2,7 @@
 // contract on real meshes that nothing was tuned for.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -90,6 +91,41 @@ TEST(Cli, RendersDefaultSceneWithMaskAndStats) {
     EXPECT_EQ(l["zfail_parts"], 0);
     EXPECT_EQ(l["cap_triangles"], 0);
     for (const char* key : {"generation_ms", "stencil_ms", "shading_ms"}) EXPECT_TRUE(l[key].is_number()) << key;
+}
+
+TEST(Cli, RepeatReportsTheMedianOfTheWarmFrames) {
+    const std::string d = outDir();
+    const CliRun r = svgen("render builtin:cube-on-plane --width 96 --height 64 --validate --repeat 5 --out " + d +
+                           "/rep.png --stats " + d + "/rep.json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::ifstream f(d + "/rep.json");
+    const nlohmann::json j = nlohmann::json::parse(f);
+    EXPECT_EQ(j["repeats"], 5);
+    std::vector<double> ms = j["frame_ms_repeats"].get<std::vector<double>>();
+    ASSERT_EQ(ms.size(), 5u);
+    std::sort(ms.begin(), ms.end());
+    EXPECT_EQ(j["frame_ms"].get<double>(), ms[2]);
+    EXPECT_TRUE(j["lights"][0]["stencil_fragments"].is_null()) << "not counted unless asked";
+}
+
+TEST(Cli, FillMapAndStencilFragments) {
+    const std::string d = outDir();
+    const CliRun r = svgen("render builtin:cube-on-plane --width 96 --height 64 --validate --light point:2,4,1 --light dir:0.3,-1,0.2 "
+                           "--out " + d + "/fill.png --fill-map " + d + "/fill_map.png --stats " + d + "/fill.json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const svgen::Image8 map = png(d + "/fill_map.png");
+    EXPECT_EQ(map.width, 96);
+    EXPECT_EQ(map.height, 64);
+    size_t lit = 0;
+    for (size_t i = 0; i + 3 < map.pixels.size(); i += size_t(map.channels)) lit += map.pixels[i] + map.pixels[i + 1] + map.pixels[i + 2] > 0;
+    EXPECT_GT(lit, 100u);
+    std::ifstream f(d + "/fill.json");
+    const nlohmann::json j = nlohmann::json::parse(f);
+    ASSERT_EQ(j["lights"].size(), 2u);
+    int64_t fragments = 0;
+    for (const auto& l : j["lights"]) fragments += l["stencil_fragments"].get<int64_t>();
+    EXPECT_GE(fragments, int64_t(lit)) << "every coloured pixel holds a fragment";
+    expectUsageError("render builtin:cube-on-plane --method shadowmap --fill-map " + d + "/x.png --out " + d + "/x.png", "--fill-map");
 }
 
 TEST(Cli, SeveralLightsWriteSuffixedMasks) {

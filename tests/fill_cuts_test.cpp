@@ -62,15 +62,20 @@ TEST(FillCuts, StreamsGetTheirOwnRectanglesAndDepthClips) {
     EXPECT_FALSE(zpassOnly.zfail.draw) << "no z-fail part";
     ASSERT_TRUE(zpassOnly.zpass.draw);
     EXPECT_LT(zpassOnly.zpass.scissor.extent.width, 128u);
-    EXPECT_EQ(zpassOnly.zpass.clipFlags, gpu::SVGEN_RASTER_CLIP_FAR);
+    EXPECT_EQ(zpassOnly.zpass.clipFlags & ~gpu::SVGEN_RASTER_CLIP_BOX_MASK, gpu::SVGEN_RASTER_CLIP_FAR);
+    // The eye is above the scene box and within its x and z range: z-pass keeps the inside of
+    // every face but the top, z-fail only the inside of the top.
+    const uint32_t top = 1u << (gpu::SVGEN_RASTER_CLIP_BOX_SHIFT + 3);
+    EXPECT_EQ(zpassOnly.zpass.clipFlags & gpu::SVGEN_RASTER_CLIP_BOX_MASK, gpu::SVGEN_RASTER_CLIP_BOX_MASK & ~top);
+    EXPECT_EQ(zpassOnly.zfail.clipFlags & gpu::SVGEN_RASTER_CLIP_BOX_MASK, top);
     EXPECT_GE(zpassOnly.zpass.clipDepth, 10.0f);  // the ground's depth
     EXPECT_LE(zpassOnly.zpass.clipDepth, 10.1f);
     const VolumeCuts zfail = volumeCuts(parts, {gpu::SVGEN_PART_ZFAIL, gpu::SVGEN_PART_ZFAIL}, scene, sun, topDown(), 128, 128, {});
     EXPECT_TRUE(zfail.zfail.draw);
-    EXPECT_EQ(zfail.zfail.clipFlags, gpu::SVGEN_RASTER_CLIP_NEAR);
+    EXPECT_EQ(zfail.zfail.clipFlags & ~gpu::SVGEN_RASTER_CLIP_BOX_MASK, gpu::SVGEN_RASTER_CLIP_NEAR);
     EXPECT_LE(zfail.zfail.clipDepth, 7.0f);  // the scene's top
     EXPECT_GE(zfail.zfail.clipDepth, 6.9f);
-    const VolumeCuts off = volumeCuts(parts, {0u, 0u}, scene, sun, topDown(), 128, 128, {false, false});
+    const VolumeCuts off = volumeCuts(parts, {0u, 0u}, scene, sun, topDown(), 128, 128, {false, false, false});
     EXPECT_TRUE(off.zfail.draw && off.zpass.draw);
     EXPECT_EQ(off.zpass.scissor.extent.width, 128u);
     EXPECT_EQ(off.zpass.clipFlags, 0u);

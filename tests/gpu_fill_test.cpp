@@ -51,7 +51,7 @@ TEST_F(GpuFill, FragmentsOfASquareUnderTheSunAreItsProjectedPixels) {
         FrameSettings zpass = c.settings(ShadowMethod::Auto);
         // Alone in the scene the square is the only receiver: the depth clip would (rightly) cut its
         // sides just below it, so the exact count is taken without it.
-        zpass.clipVolumeDepth = false;
+        zpass.clipVolumeDepth = zpass.clipVolumeBox = false;
         zpass.scissorVolumes = cuts;
         const FrameResult a = render(square, zpass);
         ASSERT_EQ(a.lights[0].zpassParts, 1u);
@@ -90,14 +90,17 @@ void GpuFill::expectCutsExact(const TriangleMesh& m, FrameSettings s, const char
     for (ShadowMethod method : {ShadowMethod::Auto, ShadowMethod::ZFail, ShadowMethod::ZPass}) {
         s.method = method;
         s.countFill = true;
-        s.scissorVolumes = s.clipVolumeDepth = false;
+        s.scissorVolumes = s.clipVolumeDepth = s.clipVolumeBox = false;
         const FrameResult off = render(m, s);
-        for (int cut = 1; cut < 4; ++cut) {
+        for (int cut = 1; cut < 8; ++cut) {
             s.scissorVolumes = cut & 1;
             s.clipVolumeDepth = cut & 2;
+            s.clipVolumeBox = cut & 4;
             const FrameResult on = render(m, s);
             for (size_t l = 0; l < s.lights.size(); ++l) {
-                EXPECT_EQ(on.masks[l].pixels, off.masks[l].pixels) << what << ", " << methodName(method) << ", cuts " << cut << ", light " << l;
+                size_t differ = 0;
+                for (size_t i = 0; i < on.masks[l].pixels.size(); ++i) differ += on.masks[l].pixels[i] != off.masks[l].pixels[i];
+                EXPECT_EQ(differ, 0u) << what << ", " << methodName(method) << ", cuts " << cut << ", light " << l;
                 EXPECT_LE(on.lights[l].stencilFragments, off.lights[l].stencilFragments) << what << ", cuts " << cut;
             }
         }
@@ -124,9 +127,9 @@ TEST_F(GpuFill, CutsLeaveMasksIdenticalAndOnlyRemoveFragments) {
     // The scissor cut must actually cut where the shadow covers little of the view.
     FrameSettings s = settingsFor(side, {Light::point(glm::vec3(0.0f, 8.0f, 0.0f))}, 128, 96);
     s.countFill = true;
-    s.scissorVolumes = s.clipVolumeDepth = false;
+    s.scissorVolumes = s.clipVolumeDepth = s.clipVolumeBox = false;
     const int64_t off = render(scene, s).lights[0].stencilFragments;
-    s.scissorVolumes = s.clipVolumeDepth = true;
+    s.scissorVolumes = s.clipVolumeDepth = s.clipVolumeBox = true;
     EXPECT_LT(render(scene, s).lights[0].stencilFragments, off);
 }
 
