@@ -175,15 +175,33 @@ VolumeCuts volumeCuts(const std::vector<Bounds>& partBounds, const std::vector<u
     if (options.scissor) {
         std::array<PixelRect, 2> u;  // z-fail, z-pass
         std::array<bool, 2> any{false, false};
+        // Past kMaxParts parts per stream, one box around them all stands for every part (E of a
+        // bigger box holds E of each part inside it), so the cost per light stays bounded.
+        constexpr size_t kMaxParts = 512;
+        std::array<size_t, 2> drawn{0, 0};
+        std::array<Bounds, 2> merged{Bounds{glm::vec3(INFINITY), glm::vec3(-INFINITY)}, Bounds{glm::vec3(INFINITY), glm::vec3(-INFINITY)}};
         for (size_t p = 0; p < partBounds.size() && p < modes.size(); ++p) {
             if (modes[p] & gpu::SVGEN_PART_SKIP) continue;
             const int s = (modes[p] & gpu::SVGEN_PART_ZFAIL) ? 0 : 1;
-            PixelRect& acc = u[s];
-            if (any[s] && acc.x0 == 0 && acc.y0 == 0 && acc.x1 == width && acc.y1 == height) continue;  // already whole
-            const PixelRect r = shadowScreenRect(partBounds[p], receivers, light, cam, width, height);
-            if (r.empty()) continue;
-            acc = any[s] ? PixelRect{std::min(acc.x0, r.x0), std::min(acc.y0, r.y0), std::max(acc.x1, r.x1), std::max(acc.y1, r.y1)} : r;
-            any[s] = true;
+            ++drawn[s];
+            merged[s].min = glm::min(merged[s].min, partBounds[p].min);
+            merged[s].max = glm::max(merged[s].max, partBounds[p].max);
+        }
+        const auto add = [&](int stream, const Bounds& caster) {
+            const PixelRect r = shadowScreenRect(caster, receivers, light, cam, width, height);
+            if (r.empty()) return;
+            PixelRect& acc = u[stream];
+            acc = any[stream] ? PixelRect{std::min(acc.x0, r.x0), std::min(acc.y0, r.y0), std::max(acc.x1, r.x1), std::max(acc.y1, r.y1)} : r;
+            any[stream] = true;
+        };
+        for (int st = 0; st < 2; ++st)
+            if (drawn[st] > kMaxParts) add(st, merged[st]);
+        for (size_t p = 0; p < partBounds.size() && p < modes.size(); ++p) {
+            if (modes[p] & gpu::SVGEN_PART_SKIP) continue;
+            const int st = (modes[p] & gpu::SVGEN_PART_ZFAIL) ? 0 : 1;
+            const PixelRect& acc = u[st];
+            if (drawn[st] > kMaxParts || (any[st] && acc.x0 == 0 && acc.y0 == 0 && acc.x1 == width && acc.y1 == height)) continue;
+            add(st, partBounds[p]);
         }
         StreamCut* streams[2] = {&cuts.zfail, &cuts.zpass};
         for (int s = 0; s < 2; ++s) {
