@@ -118,7 +118,7 @@ std::string chartScript(const std::vector<Row>& rows, const std::vector<std::str
       << gnuplotString("svgen speed vs accuracy (" + device + ", " + std::to_string(width) + "x" + std::to_string(height) + ")")
       << "\n";
     s << "set logscale x\nset logscale y\nset xlabel 'frame time on this device, ms (log)'\nset grid\n";
-    s << "set yrange [0.0005:*]\nset rmargin 2\n";
+    s << "set yrange [0.0005:*]\n";
     const auto panel = [&](int column, const char* title, const char* ylabel, bool key) {
         s << "set title '" << title << "'\nset ylabel '" << ylabel << "'\n";
         s << (key ? "set key outside right top\n" : "unset key\n");
