@@ -64,18 +64,10 @@ enum Kernel : uint32_t { kTriangles, kEdges, kArgs, kSides, kFinalize };
 
 VkPipeline createVariant(const vk::Device& dev, VkPipelineLayout layout, const char* shader, uint32_t lights, uint32_t mixed,
                          uint32_t cap6, uint32_t fans) {
-    VkShaderModule module = vk::createShaderModule(dev, shader);
     const uint32_t values[4] = {lights, mixed, cap6, fans};
     const VkSpecializationMapEntry entries[4] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}};
-    VkSpecializationInfo spec{4, entries, sizeof(values), values};
-    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module, "main", &spec};
-    info.layout = layout;
-    VkPipeline pipeline;
-    VkResult r = vkCreateComputePipelines(dev.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
-    vkDestroyShaderModule(dev.device, module, nullptr);
-    VK_CHECK(r);
-    return pipeline;
+    const VkSpecializationInfo spec{4, entries, sizeof(values), values};
+    return vk::createComputePipeline(dev, layout, shader, &spec);
 }
 
 // A 2D grid covering n items in groups of SVGEN_GROUP_SIZE (maxComputeWorkGroupCount[0] >= 65535);

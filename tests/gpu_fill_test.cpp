@@ -17,16 +17,6 @@ protected:
     void expectCutsExact(const TriangleMesh& m, FrameSettings s, const char* what);
 };
 
-Camera topDown(float height, float fov) {
-    Camera c;
-    c.eye = glm::vec3(0.0f, height, 0.0f);
-    c.target = glm::vec3(0.0f);
-    c.up = glm::vec3(0.0f, 0.0f, -1.0f);
-    c.fovYDegrees = fov;
-    c.nearDist = 0.5f;
-    return c;
-}
-
 // A horizontal square caster under a sun straight down, seen from straight above. Every far vertex
 // is the same direction, which projects to the image centre, so each of the four side quads covers
 // the triangle between one projected edge and the centre: together exactly the caster's projected

@@ -17,16 +17,6 @@ TriangleMesh cubeOverPlane(float bottom) {
     return m;
 }
 
-Camera topDown(float height, float fov) {
-    Camera c;
-    c.eye = glm::vec3(0.0f, height, 0.0f);
-    c.target = glm::vec3(0.0f);
-    c.up = glm::vec3(0.0f, 0.0f, -1.0f);
-    c.fovYDegrees = fov;
-    c.nearDist = 0.5f;
-    return c;
-}
-
 TEST_F(GpuRender, CubeShadowAreaMatchesAnalyticProjection) {
     // Unit cube on the ground, point light straight above at height 4, camera straight down from
     // height 10: the shadow is the top face projected from the light (half-size 0.5 * 4/3) minus

@@ -61,4 +61,14 @@ size_t countValue(const Image8& img, uint8_t value) {
     return size_t(std::count(img.pixels.begin(), img.pixels.end(), value));
 }
 
+Camera topDown(float height, float fov) {
+    Camera c;
+    c.eye = glm::vec3(0.0f, height, 0.0f);
+    c.target = glm::vec3(0.0f);
+    c.up = glm::vec3(0.0f, 0.0f, -1.0f);
+    c.fovYDegrees = fov;
+    c.nearDist = 0.5f;
+    return c;
+}
+
 }  // namespace svgen::test

@@ -32,6 +32,8 @@ protected:
 };
 
 FrameSettings settingsFor(Camera camera, std::vector<Light> lights, int width = 160, int height = 120);
+// Looking straight down the -Y axis at the origin from (0, height, 0), -Z up in the image.
+Camera topDown(float height, float fov);
 size_t countValue(const Image8& img, uint8_t value);
 
 }  // namespace svgen::test

@@ -42,10 +42,12 @@ VkPipelineLayout createPipelineLayout(const Device& dev, VkDescriptorSetLayout s
     return layout;
 }
 
-VkPipeline createComputePipeline(const Device& dev, VkPipelineLayout layout, const char* shader) {
+VkPipeline createComputePipeline(const Device& dev, VkPipelineLayout layout, const char* shader,
+                                 const VkSpecializationInfo* specialization) {
     VkShaderModule module = createShaderModule(dev, shader);
     VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module, "main", nullptr};
+    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module, "main",
+                  specialization};
     info.layout = layout;
     VkPipeline pipeline;
     VkResult r = vkCreateComputePipelines(dev.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);

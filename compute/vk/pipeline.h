@@ -15,7 +15,8 @@ VkDescriptorSetLayout createStorageSetLayout(const Device& dev, uint32_t count, 
 VkPipelineLayout createPipelineLayout(const Device& dev, VkDescriptorSetLayout set, uint32_t pushSize,
                                       VkShaderStageFlags pushStages);
 
-VkPipeline createComputePipeline(const Device& dev, VkPipelineLayout layout, const char* shader);
+VkPipeline createComputePipeline(const Device& dev, VkPipelineLayout layout, const char* shader,
+                                 const VkSpecializationInfo* specialization = nullptr);
 
 // What differs between svgen's graphics pipelines. Fixed for all: triangle lists, fill, no culling
 // (open meshes are seen and cast from both sides), counter-clockwise front faces, depth clamp off
