@@ -31,14 +31,6 @@ VkDescriptorBufferInfo whole(const vk::Buffer& b) { return {b.buffer, 0, VK_WHOL
 // The silhouette list: a 16-byte header entry, then at most one 16-byte entry per edge.
 VkDeviceSize silhouetteBytes(const GeneratorMesh& mesh) { return 16ull * (1ull + mesh.edgeCount); }
 
-vk::Buffer storageWith(vk::Context& ctx, const void* data, size_t bytes, VkBufferUsageFlags extra = 0) {
-    // A zero-sized buffer is invalid; 16 bytes keep empty meshes (no edges) legal and hold one texel.
-    const VkDeviceSize size = std::max<VkDeviceSize>(bytes, 16);
-    vk::Buffer b = vk::createBuffer(ctx.dev, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | extra, vk::MemoryUse::DeviceLocal);
-    if (bytes) vk::uploadBuffer(ctx, b, data, bytes);
-    return b;
-}
-
 VkDescriptorSetLayout createSetLayout(const vk::Device& dev) {
     std::vector<VkDescriptorSetLayoutBinding> b;
     b.push_back({0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
@@ -152,21 +144,21 @@ GeneratorMesh uploadGeneratorMesh(vk::Context& ctx, const TriangleMesh& welded, 
     m.partStart = g.partStart;
     m.partClosed = g.partClosed;
     const VkBufferUsageFlags texel = VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
-    m.positions = storageWith(ctx, welded.positions.data(), welded.positions.size() * sizeof(glm::vec3), texel);
-    m.triangles = storageWith(ctx, welded.indices.data(), welded.indices.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    m.positions = vk::createStorageBuffer(ctx, welded.positions.data(), welded.positions.size() * sizeof(glm::vec3), texel);
+    m.triangles = vk::createStorageBuffer(ctx, welded.indices.data(), welded.indices.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     std::vector<glm::uvec4> tris(m.triangleCount);
     for (uint32_t t = 0; t < m.triangleCount; ++t)
         tris[t] = glm::uvec4(g.triangles[3 * size_t(t)], g.triangles[3 * size_t(t) + 1], g.triangles[3 * size_t(t) + 2], g.triPart[t]);
-    m.genTriangles = storageWith(ctx, tris.data(), tris.size() * 16, texel);
+    m.genTriangles = vk::createStorageBuffer(ctx, tris.data(), tris.size() * 16, texel);
     std::vector<glm::vec4> pos4(m.vertexCount);
     for (uint32_t v = 0; v < m.vertexCount; ++v) pos4[v] = glm::vec4(welded.positions[v], 0.0f);
-    m.genPositions = storageWith(ctx, pos4.data(), pos4.size() * 16, texel);
-    m.adjacency = storageWith(ctx, g.triAdjacency.data(), g.triAdjacency.size() * sizeof(glm::uvec4), texel);
+    m.genPositions = vk::createStorageBuffer(ctx, pos4.data(), pos4.size() * 16, texel);
+    m.adjacency = vk::createStorageBuffer(ctx, g.triAdjacency.data(), g.triAdjacency.size() * sizeof(glm::uvec4), texel);
     m.positionView = texelView(ctx.dev, m.genPositions, VK_FORMAT_R32G32B32A32_SFLOAT, 16, m.vertexCount);
     m.triangleView = texelView(ctx.dev, m.genTriangles, VK_FORMAT_R32G32B32A32_UINT, 16, m.triangleCount);
     m.adjacencyView = texelView(ctx.dev, m.adjacency, VK_FORMAT_R32G32B32A32_UINT, 16, m.triangleCount);
-    m.fanEdges = storageWith(ctx, g.fanEdges.data(), g.fanEdges.size() * sizeof(gpu::GpuEdge));
-    m.fanRefs = storageWith(ctx, g.fanRefs.data(), g.fanRefs.size() * 4);
+    m.fanEdges = vk::createStorageBuffer(ctx, g.fanEdges.data(), g.fanEdges.size() * sizeof(gpu::GpuEdge));
+    m.fanRefs = vk::createStorageBuffer(ctx, g.fanRefs.data(), g.fanRefs.size() * 4);
     return m;
 }
 

@@ -8,17 +8,17 @@
 #include <exception>
 #include <memory>
 
+#include "../compute/text.h"
 #include "image_io.h"
 
 namespace svgen {
 
 namespace {
 
-std::string oneLine(std::string text) {
-    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
-    for (char& c : text)
-        if (c == '\n' || c == '\r') c = ' ';
-    return text.empty() ? "unknown error" : text;
+// OpenImageIO's error text on one line; its errors can be empty.
+std::string errorText(const std::string& text) {
+    const std::string line = oneLine(text);
+    return line.empty() ? "unknown error" : line;
 }
 
 bool validImage(const Image8& image, std::string& error) {
@@ -42,13 +42,13 @@ bool validImage(const Image8& image, std::string& error) {
 bool writeImpl(const std::string& path, const Image8& image, std::string& error) {
     auto out = OIIO::ImageOutput::create("png");
     if (!out) {
-        error = oneLine(OIIO::geterror());
+        error = errorText(OIIO::geterror());
         return false;
     }
     OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::UINT8);
     spec.attribute("oiio:UnassociatedAlpha", 1);
     if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::UINT8, image.pixels.data()) || !out->close()) {
-        error = oneLine(out->geterror());
+        error = errorText(out->geterror());
         return false;
     }
     return true;
@@ -59,7 +59,7 @@ bool readImpl(const std::string& path, Image8& image, std::string& error) {
     config.attribute("oiio:UnassociatedAlpha", 1);
     auto in = OIIO::ImageInput::open(path, &config);
     if (!in) {
-        error = oneLine(OIIO::geterror());
+        error = errorText(OIIO::geterror());
         return false;
     }
     const OIIO::ImageSpec& spec = in->spec();
@@ -74,7 +74,7 @@ bool readImpl(const std::string& path, Image8& image, std::string& error) {
     result.channels = spec.nchannels;
     result.pixels.resize(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
     if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, result.pixels.data())) {
-        error = oneLine(in->geterror());
+        error = errorText(in->geterror());
         return false;
     }
     in->close();
@@ -93,7 +93,7 @@ bool writePng(const std::string& path, const Image8& image, std::string& error) 
     try {
         if (writeImpl(path, image, why)) return true;
     } catch (const std::exception& e) {
-        why = oneLine(e.what());
+        why = errorText(e.what());
     } catch (...) {
         why = "unknown exception";
     }
@@ -106,7 +106,7 @@ bool readPng(const std::string& path, Image8& image, std::string& error) {
     try {
         if (readImpl(path, image, why)) return true;
     } catch (const std::exception& e) {
-        why = oneLine(e.what());
+        why = errorText(e.what());
     } catch (...) {
         why = "unknown exception";
     }

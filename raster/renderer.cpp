@@ -572,13 +572,6 @@ std::vector<float> areaWeightedNormals(const TriangleMesh& m) {
     return out;
 }
 
-vk::Buffer storageFrom(vk::Context& ctx, const void* data, size_t bytes, VkBufferUsageFlags extra = 0) {
-    vk::Buffer b = vk::createBuffer(ctx.dev, std::max<size_t>(bytes, 4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | extra,
-                                    vk::MemoryUse::DeviceLocal);
-    vk::uploadBuffer(ctx, b, data, bytes);
-    return b;
-}
-
 }  // namespace
 
 SceneGPU uploadScene(vk::Context& ctx, const TriangleMesh& welded, const EdgeBuffer& edges) {
@@ -590,14 +583,14 @@ SceneGPU uploadScene(vk::Context& ctx, const TriangleMesh& welded, const EdgeBuf
     std::vector<float> colors(3 * size_t(welded.triangleCount()), 0.7f);
     for (size_t t = 0; t < welded.triangleColors.size() && t < welded.triangleCount(); ++t)
         std::memcpy(&colors[3 * t], &welded.triangleColors[t], 12);
-    s.colors = storageFrom(ctx, colors.data(), colors.size() * 4);
+    s.colors = vk::createStorageBuffer(ctx, colors.data(), colors.size() * 4);
     const std::vector<float> normals = areaWeightedNormals(welded);
-    s.vertexNormals = storageFrom(ctx, normals.data(), normals.size() * 4);
+    s.vertexNormals = vk::createStorageBuffer(ctx, normals.data(), normals.size() * 4);
     std::vector<uint32_t> closed;
     for (uint32_t t = 0; t < welded.triangleCount(); ++t)
         if (edges.triFlags[t] & gpu::SVGEN_TRI_CLOSED) closed.insert(closed.end(), &welded.indices[3 * t], &welded.indices[3 * t] + 3);
     s.closedIndexCount = uint32_t(closed.size());
-    s.closedTriangles = storageFrom(ctx, closed.data(), closed.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    s.closedTriangles = vk::createStorageBuffer(ctx, closed.data(), closed.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     return s;
 }
 

@@ -290,11 +290,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
     if (rc == 0) rc = runGnuplot(fillGp);
     std::cout << "wrote " << csv << (rc == 0 ? ", " + png + " and " + fillPng : " (gnuplot failed; chart scripts in " + o.outDir + ")")
               << "\n";
-    if (gpu.reportValidation() > 0) {
-        std::cerr << "svgen: error: Vulkan validation reported problems\n";
-        return 4;
-    }
-    return rc == 0 ? 0 : 3;
+    return gpu.exitStatus(rc == 0 ? 0 : 3);
 }
 
 }  // namespace svgen::cli

@@ -340,7 +340,7 @@ int runBenchGeneration(const BenchGenerationOptions& o) {
     writeCsv(o.csv, rows, bw, device, o.repeats);
     std::cout << "wrote " << o.csv << "\n";
     if (!o.plot.empty()) writePlot(o.plot, rows, lights, bw, device);
-    return gpu.reportValidation() ? 4 : 0;
+    return gpu.exitStatus(0);
 }
 
 }  // namespace svgen::cli

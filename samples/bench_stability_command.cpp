@@ -324,11 +324,7 @@ int runBenchStability(const BenchStabilityOptions& o) {
     const int rc = runGnuplot(gp);
     std::cout << "wrote " << csv << ", " << md << (rc == 0 ? " and " + png : " (gnuplot failed; chart script in " + gp + ")")
               << "\n";
-    if (gpu.reportValidation() > 0) {
-        std::cerr << "svgen: error: Vulkan validation reported problems\n";
-        return 4;
-    }
-    return rc == 0 ? 0 : 3;
+    return gpu.exitStatus(rc == 0 ? 0 : 3);
 }
 
 }  // namespace svgen::cli

@@ -41,6 +41,12 @@ uint32_t GpuSession::reportValidation() {
     return n;
 }
 
+int GpuSession::exitStatus(int status) {
+    if (reportValidation() == 0) return status;
+    std::cerr << "svgen: error: Vulkan validation reported problems\n";
+    return 4;
+}
+
 PreparedMesh prepareMesh(const TriangleMesh& mesh) {
     PreparedMesh p;
     p.welded = weldPositions(mesh);

@@ -23,6 +23,8 @@ public:
     std::string deviceName() const { return ctx_.dev.properties.deviceName; }
     // Validation messages so far; prints them to stderr.
     uint32_t reportValidation();
+    // The command's exit status: 4 (with an error line) when validation reported anything, else status.
+    int exitStatus(int status);
 
 private:
     vk::Context ctx_;

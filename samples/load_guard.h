@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "../compute/text.h"
 #include "scene.h"
 
 namespace svgen {
@@ -16,8 +17,8 @@ struct LoadError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// Whitespace runs (newlines included) collapsed to single spaces, trimmed.
-std::string oneLine(const std::string& text);
+// The file's extension, lower case, with its dot ("" when it has none).
+std::string lowerExtension(const std::string& path);
 
 // "1 triangle", "2 triangles".
 std::string plural(uint64_t n, const std::string& one, const std::string& many);

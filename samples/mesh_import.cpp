@@ -36,12 +36,6 @@ constexpr uint64_t kMaxPolygon = uint64_t(1) << 20;   // vertices in one polygon
 constexpr uint64_t kMaxFileBytes = uint64_t(1) << 32;
 const glm::vec3 kNeutralColor(0.8f);
 
-std::string lowerExtension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return ext;
-}
-
 std::string readFile(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) fail("cannot read '" + path + "': no such file");

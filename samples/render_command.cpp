@@ -189,11 +189,7 @@ int runRender(const RenderOptions& o) {
         if (frame.lights[l].stencilOverflowPixels > 0)
             std::cerr << "warning: light " << l << ": " << frame.lights[l].stencilOverflowPixels
                       << " pixels have 256 or more volume crossings; 8-bit stencil counts may wrap there\n";
-    if (gpu.reportValidation() > 0) {
-        std::cerr << "svgen: error: Vulkan validation reported problems\n";
-        return 4;
-    }
-    return 0;
+    return gpu.exitStatus(0);
 }
 
 }  // namespace svgen::cli

@@ -1,6 +1,7 @@
 // One allocation per buffer or image: svgen allocates a handful per mesh, so no sub-allocator.
 #include "buffer.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace svgen::vk {
@@ -103,6 +104,13 @@ void uploadBuffer(Context& ctx, Buffer& dst, const void* data, VkDeviceSize size
         throw;
     }
     destroyBuffer(ctx.dev, staging);
+}
+
+Buffer createStorageBuffer(Context& ctx, const void* data, size_t bytes, VkBufferUsageFlags extra) {
+    const VkDeviceSize size = std::max<VkDeviceSize>(bytes, 16);
+    Buffer b = createBuffer(ctx.dev, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | extra, MemoryUse::DeviceLocal);
+    uploadBuffer(ctx, b, data, bytes);
+    return b;
 }
 
 namespace {

@@ -23,6 +23,10 @@ uint32_t findMemoryType(const Device& dev, uint32_t typeBits, VkMemoryPropertyFl
 // Copies bytes into a device-local buffer through a staging buffer (or directly when mapped).
 void uploadBuffer(Context& ctx, Buffer& dst, const void* data, VkDeviceSize size);
 
+// A device-local storage buffer (plus the extra usage) holding a copy of bytes; at least 16 bytes,
+// so empty inputs still make a valid buffer (and one whole texel).
+Buffer createStorageBuffer(Context& ctx, const void* data, size_t bytes, VkBufferUsageFlags extra = 0);
+
 struct Image {
     VkImage image = VK_NULL_HANDLE;
     VkDeviceMemory memory = VK_NULL_HANDLE;
