@@ -69,10 +69,7 @@ void beginFillPass(VkCommandBuffer cmd, const FillCounter& f) {
     info.pColorAttachments = &color;
     vkCmdBeginRendering(cmd, &info);
     // The stencil pass's viewport and full scissor; the volume draws set their own scissor.
-    VkViewport viewport{0.0f, 0.0f, float(f.extent.width), float(f.extent.height), 0.0f, 1.0f};
-    VkRect2D scissor{{0, 0}, f.extent};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vk::setFullViewport(cmd, f.extent);
 }
 
 void endFillPass(VkCommandBuffer cmd, const FillCounter& f, size_t light) {

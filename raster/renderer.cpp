@@ -126,10 +126,7 @@ void beginRendering(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, Re
     info.pDepthAttachment = &depth;
     info.pStencilAttachment = &stencil;
     vkCmdBeginRendering(cmd, &info);
-    VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-    VkRect2D scissor{{0, 0}, extent};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vk::setFullViewport(cmd, extent);
 }
 
 void copyImageToBuffer(VkCommandBuffer cmd, const vk::Image& img, const vk::Buffer& dst, VkDeviceSize offset) {
@@ -300,10 +297,7 @@ void recordCrossingCount(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     info.pDepthAttachment = &depth;
     info.pStencilAttachment = &depth;
     vkCmdBeginRendering(cmd, &info);
-    VkViewport viewport{0.0f, 0.0f, float(f.extent.width), float(f.extent.height), 0.0f, 1.0f};
-    VkRect2D scissor{{0, 0}, f.extent};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vk::setFullViewport(cmd, f.extent);
     pushRaster(f, cmd, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
     recordVolumes(f, cmd, l, VolumePass::Crossings);
     vkCmdEndRendering(cmd);

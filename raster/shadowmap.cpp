@@ -401,10 +401,7 @@ void recordShadowMap(VkCommandBuffer cmd, const vk::Device& dev, ShadowMapPass& 
         info.layerCount = 1;
         info.pDepthAttachment = &depth;
         vkCmdBeginRendering(cmd, &info);
-        const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-        const VkRect2D scissor{{0, 0}, extent};
-        vkCmdSetViewport(cmd, 0, 1, &viewport);
-        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        vk::setFullViewport(cmd, extent);
         if (scene.mesh.triangleCount) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.depth);
             std::memcpy(params.viewProj.m, &m.viewProj[f][0][0], sizeof(params.viewProj.m));

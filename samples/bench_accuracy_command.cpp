@@ -189,9 +189,7 @@ void addBenchAccuracyCommand(CLI::App& app, BenchAccuracyOptions& o) {
     app.add_option("--scene", o.scenes, "only these scenes (repeatable)");
     app.add_option("--method", o.methods, "only these methods, e.g. zfail or shadowmap-2048 (repeatable)");
     app.add_flag("--fill-maps", o.fillMaps, "write fill-<scene>-<method>.png heat maps of the stencil pass's fragments");
-    app.add_flag("--no-volume-scissor", o.noVolumeScissor, "fill cut off: no per-light scissor for the volumes");
-    app.add_flag("--no-depth-clip", o.noDepthClip, "fill cut off: no depth clip of z-pass / z-fail volumes");
-    app.add_flag("--no-box-clip", o.noBoxClip, "fill cut off: no clip of z-pass / z-fail volumes to the scene box");
+    addFillCutFlags(app, o.fillCuts);
     addDeviceOptions(app, o.device, o.validate);
 }
 
@@ -235,9 +233,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             fs.lights = scene.lights;
             fs.method = c.method;
             fs.shadowMap = c.shadowMap;
-            fs.scissorVolumes = !o.noVolumeScissor;
-            fs.clipVolumeDepth = !o.noDepthClip;
-            fs.clipVolumeBox = !o.noBoxClip;
+            applyFillCutFlags(o.fillCuts, fs);
             FrameResult frame;
             for (int i = 0; i < o.warmup; ++i) frame = renderFrame(gpu.renderer(), sceneGpu, fs);
             std::vector<double> ms, gen, stencil, shade;

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "cli_options.h"
+
 namespace svgen::cli {
 
 struct BenchAccuracyOptions {
@@ -16,9 +18,7 @@ struct BenchAccuracyOptions {
     std::vector<std::string> methods;  // empty: all
     std::string device;
     bool validate = false;
-    bool noVolumeScissor = false;  // fill cuts off (raster/fill_cuts.h), for on/off comparisons
-    bool noDepthClip = false;
-    bool noBoxClip = false;
+    FillCutFlags fillCuts;
     bool fillMaps = false;  // also write fill-<scene>-<method>.png (raster/fill_map.h) from the counting frame
 };
 

@@ -77,6 +77,18 @@ void addDeviceOptions(CLI::App& app, std::string& device, bool& validate) {
     app.add_flag("--validate", validate, "enable Vulkan validation; any message fails the run (also SVGEN_VALIDATION=1)");
 }
 
+void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
+    app.add_flag("--no-volume-scissor", f.noVolumeScissor, "fill cut off: no per-light scissor for the volumes");
+    app.add_flag("--no-depth-clip", f.noDepthClip, "fill cut off: no depth clip of z-pass / z-fail volumes at the scene's depth range");
+    app.add_flag("--no-box-clip", f.noBoxClip, "fill cut off: no clip of z-pass / z-fail volumes to the scene box's faces");
+}
+
+void applyFillCutFlags(const FillCutFlags& f, FrameSettings& s) {
+    s.scissorVolumes = !f.noVolumeScissor;
+    s.clipVolumeDepth = !f.noDepthClip;
+    s.clipVolumeBox = !f.noBoxClip;
+}
+
 glm::vec3 parseVec3(const std::string& text, const std::string& flag) {
     glm::vec3 v;
     std::istringstream in(text);

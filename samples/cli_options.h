@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "../raster/renderer.h"
 #include "scene.h"
 
 namespace svgen::cli {
@@ -35,6 +36,16 @@ struct UsageError : std::runtime_error {
 void addViewOptions(CLI::App& app, ViewOptions& options);
 // --device and --validate, for the commands that run on a Vulkan device.
 void addDeviceOptions(CLI::App& app, std::string& device, bool& validate);
+
+// The fill cuts' off switches (raster/fill_cuts.h), for on/off comparisons: render and
+// bench-accuracy take the same flags.
+struct FillCutFlags {
+    bool noVolumeScissor = false;
+    bool noDepthClip = false;
+    bool noBoxClip = false;
+};
+void addFillCutFlags(CLI::App& app, FillCutFlags& flags);
+void applyFillCutFlags(const FillCutFlags& flags, FrameSettings& settings);
 
 glm::vec3 parseVec3(const std::string& text, const std::string& flag);
 Light parseLight(const std::string& text);

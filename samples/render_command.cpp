@@ -117,9 +117,7 @@ void addRenderCommand(CLI::App& app, RenderOptions& o) {
     app.add_option("--repeat", o.repeat, "render N more warm frames; stats give their median timings")->check(CLI::Range(0, 10000));
     app.add_flag("--count-fill", o.countFill, "count the stencil pass's fragments per light (stats: stencil_fragments), in an extra untimed frame");
     app.add_option("--fill-map", o.fillMap, "heat map of stencil-pass fragments per pixel, summed over lights (PNG, log scale)");
-    app.add_flag("--no-volume-scissor", o.noVolumeScissor, "fill cut off: no per-light scissor for the volumes");
-    app.add_flag("--no-depth-clip", o.noDepthClip, "fill cut off: no depth clip of z-pass / z-fail volumes at the scene's depth range");
-    app.add_flag("--no-box-clip", o.noBoxClip, "fill cut off: no clip of z-pass / z-fail volumes to the scene box's faces");
+    addFillCutFlags(app, o.fillCuts);
     addDeviceOptions(app, o.view.device, o.validate);
     app.add_option("--index-capacity", o.indexCapacity, "initial volume index buffer size (testing the overflow path)")
         ->check(CLI::Range(0u, 1u << 24));
@@ -136,9 +134,7 @@ int runRender(const RenderOptions& o) {
     settings.detectStencilOverflow = o.detectOverflow;
     if (!o.fillMap.empty() && settings.method == ShadowMethod::ShadowMap)
         throw UsageError("--fill-map needs a shadow-volume method (shadowmap has no stencil pass)");
-    settings.scissorVolumes = !o.noVolumeScissor;
-    settings.clipVolumeDepth = !o.noDepthClip;
-    settings.clipVolumeBox = !o.noBoxClip;
+    applyFillCutFlags(o.fillCuts, settings);
     settings.width = o.view.width;
     settings.height = o.view.height;
     const Scene scene = loadScene(o.view.scene, sceneBudget(o.view));

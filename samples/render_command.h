@@ -20,9 +20,7 @@ struct RenderOptions {
     int repeat = 0;            // warm frames after the first; timings are their median
     bool countFill = false;    // stencil-pass fragments per light in the stats
     std::string fillMap;       // heat map of stencil-pass fragments per pixel (PNG)
-    bool noVolumeScissor = false;
-    bool noDepthClip = false;
-    bool noBoxClip = false;
+    FillCutFlags fillCuts;
 };
 
 void addRenderCommand(CLI::App& app, RenderOptions& options);

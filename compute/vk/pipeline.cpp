@@ -42,6 +42,13 @@ VkPipelineLayout createPipelineLayout(const Device& dev, VkDescriptorSetLayout s
     return layout;
 }
 
+void setFullViewport(VkCommandBuffer cmd, VkExtent2D extent) {
+    const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
 VkPipeline createComputePipeline(const Device& dev, VkPipelineLayout layout, const char* shader,
                                  const VkSpecializationInfo* specialization) {
     VkShaderModule module = createShaderModule(dev, shader);

@@ -15,6 +15,9 @@ VkDescriptorSetLayout createStorageSetLayout(const Device& dev, uint32_t count, 
 VkPipelineLayout createPipelineLayout(const Device& dev, VkDescriptorSetLayout set, uint32_t pushSize,
                                       VkShaderStageFlags pushStages);
 
+// A viewport (depth 0..1) and a scissor covering the whole extent.
+void setFullViewport(VkCommandBuffer cmd, VkExtent2D extent);
+
 VkPipeline createComputePipeline(const Device& dev, VkPipelineLayout layout, const char* shader,
                                  const VkSpecializationInfo* specialization = nullptr);
 
