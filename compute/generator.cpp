@@ -130,6 +130,12 @@ uint64_t worstCaseIndices(const TriangleMesh& welded, const EdgeBuffer& edges) {
 }
 
 GeneratorMesh uploadGeneratorMesh(vk::Context& ctx, const TriangleMesh& welded, const EdgeBuffer& edges) {
+    vk::Uploader up = vk::immediateUploader(ctx);
+    return uploadGeneratorMesh(up, welded, edges);
+}
+
+GeneratorMesh uploadGeneratorMesh(vk::Uploader& up, const TriangleMesh& welded, const EdgeBuffer& edges) {
+    const vk::Device& dev = *up.dev;
     assert(edges.triFlags.size() == welded.triangleCount());
     const GenerationLayout g = buildGenerationLayout(welded, edges);
     GeneratorMesh m;
@@ -144,21 +150,21 @@ GeneratorMesh uploadGeneratorMesh(vk::Context& ctx, const TriangleMesh& welded, 
     m.partStart = g.partStart;
     m.partClosed = g.partClosed;
     const VkBufferUsageFlags texel = VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
-    m.positions = vk::createStorageBuffer(ctx, welded.positions.data(), welded.positions.size() * sizeof(glm::vec3), texel);
-    m.triangles = vk::createStorageBuffer(ctx, welded.indices.data(), welded.indices.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    m.positions = vk::createStorageBuffer(up, welded.positions.data(), welded.positions.size() * sizeof(glm::vec3), texel);
+    m.triangles = vk::createStorageBuffer(up, welded.indices.data(), welded.indices.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     std::vector<glm::uvec4> tris(m.triangleCount);
     for (uint32_t t = 0; t < m.triangleCount; ++t)
         tris[t] = glm::uvec4(g.triangles[3 * size_t(t)], g.triangles[3 * size_t(t) + 1], g.triangles[3 * size_t(t) + 2], g.triPart[t]);
-    m.genTriangles = vk::createStorageBuffer(ctx, tris.data(), tris.size() * 16, texel);
+    m.genTriangles = vk::createStorageBuffer(up, tris.data(), tris.size() * 16, texel);
     std::vector<glm::vec4> pos4(m.vertexCount);
     for (uint32_t v = 0; v < m.vertexCount; ++v) pos4[v] = glm::vec4(welded.positions[v], 0.0f);
-    m.genPositions = vk::createStorageBuffer(ctx, pos4.data(), pos4.size() * 16, texel);
-    m.adjacency = vk::createStorageBuffer(ctx, g.triAdjacency.data(), g.triAdjacency.size() * sizeof(glm::uvec4), texel);
-    m.positionView = texelView(ctx.dev, m.genPositions, VK_FORMAT_R32G32B32A32_SFLOAT, 16, m.vertexCount);
-    m.triangleView = texelView(ctx.dev, m.genTriangles, VK_FORMAT_R32G32B32A32_UINT, 16, m.triangleCount);
-    m.adjacencyView = texelView(ctx.dev, m.adjacency, VK_FORMAT_R32G32B32A32_UINT, 16, m.triangleCount);
-    m.fanEdges = vk::createStorageBuffer(ctx, g.fanEdges.data(), g.fanEdges.size() * sizeof(gpu::GpuEdge));
-    m.fanRefs = vk::createStorageBuffer(ctx, g.fanRefs.data(), g.fanRefs.size() * 4);
+    m.genPositions = vk::createStorageBuffer(up, pos4.data(), pos4.size() * 16, texel);
+    m.adjacency = vk::createStorageBuffer(up, g.triAdjacency.data(), g.triAdjacency.size() * sizeof(glm::uvec4), texel);
+    m.positionView = texelView(dev, m.genPositions, VK_FORMAT_R32G32B32A32_SFLOAT, 16, m.vertexCount);
+    m.triangleView = texelView(dev, m.genTriangles, VK_FORMAT_R32G32B32A32_UINT, 16, m.triangleCount);
+    m.adjacencyView = texelView(dev, m.adjacency, VK_FORMAT_R32G32B32A32_UINT, 16, m.triangleCount);
+    m.fanEdges = vk::createStorageBuffer(up, g.fanEdges.data(), g.fanEdges.size() * sizeof(gpu::GpuEdge));
+    m.fanRefs = vk::createStorageBuffer(up, g.fanRefs.data(), g.fanRefs.size() * 4);
     return m;
 }
 

@@ -98,6 +98,8 @@ VolumeGenerator createVolumeGenerator(const vk::Device& dev);
 void destroyVolumeGenerator(const vk::Device& dev, VolumeGenerator& gen);
 
 // welded and edges must come from weldPositions / buildEdgeBuffer of the same mesh.
+// Through up (vk::Uploader: recorded into the caller's command buffer, or immediate).
+GeneratorMesh uploadGeneratorMesh(vk::Uploader& up, const TriangleMesh& welded, const EdgeBuffer& edges);
 GeneratorMesh uploadGeneratorMesh(vk::Context& ctx, const TriangleMesh& welded, const EdgeBuffer& edges);
 void destroyGeneratorMesh(const vk::Device& dev, GeneratorMesh& mesh);
 

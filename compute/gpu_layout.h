@@ -25,4 +25,6 @@ static_assert(sizeof(RasterParams) == 128, "push constants must stay within the 
 static_assert(offsetof(RasterParams, light) == 64);
 static_assert(offsetof(RasterParams, eye) == 96);
 static_assert(offsetof(RasterParams, positionStride) == 112);
+static_assert(sizeof(GatherParams) == 16);
+static_assert(sizeof(InstanceRasterParams) == 80 && offsetof(InstanceRasterParams, light) == 64);
 }  // namespace svgen::gpu

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "../compute/near_plane_test.h"
+#include "../compute/part_policy.h"
 #include "../compute/reference_generator.h"
 
 #include "../compute/vk/barrier.h"
@@ -152,23 +152,11 @@ void toTransferSource(VkCommandBuffer cmd, const vk::Image& img) {
 
 // Per part, for one light: z-fail (with caps) or z-pass, and whether every triangle must cast.
 std::vector<uint32_t> partModesFor(const SceneGPU& scene, const FrameSettings& s, const Light& light) {
-    const EdgeBuffer& e = *scene.edges;
-    std::vector<uint32_t> modes(std::max<size_t>(1, e.partBounds.size()), 0u);
-    const float aspect = float(s.width) / float(s.height);
-    for (size_t p = 0; p < e.partBounds.size(); ++p) {
-        uint32_t m = 0;
-        switch (s.method) {
-            case ShadowMethod::ZPass: break;
-            case ShadowMethod::Auto:
-                if (volumeMayCrossNearPlane(e.partBounds[p], light.position, s.camera, aspect)) m = gpu::SVGEN_PART_ZFAIL;
-                break;
-            default: m = gpu::SVGEN_PART_ZFAIL;
-        }
-        if (s.openForm || (e.partClosed[p] && lightInsideBounds(e.partBounds[p], light.position))) m |= gpu::SVGEN_PART_OPEN;
-        if (s.cullVolumes && !volumeMayIntersectView(e.partBounds[p], light.position, s.camera, aspect)) m |= gpu::SVGEN_PART_SKIP;
-        modes[p] = m;
-    }
-    return modes;
+    PartPolicy policy;
+    policy.rule = s.method == ShadowMethod::Auto ? VolumeRule::Auto : s.method == ShadowMethod::ZPass ? VolumeRule::ZPass : VolumeRule::ZFail;
+    policy.openForm = s.openForm;
+    policy.cullVolumes = s.cullVolumes;
+    return partModes(*scene.edges, policy, light.position, s.camera, float(s.width) / float(s.height));
 }
 
 struct FrameContext {

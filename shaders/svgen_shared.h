@@ -152,6 +152,20 @@ struct GenParams {
     uint pad2;
 };
 
+// Push constants of shaders/gather_positions.comp (public API, per-frame positions).
+struct GatherParams {
+    uint wordOffset;   // of vertex 0 in the bound range, in 4-byte words
+    uint strideWords;
+    uint vertexCount;  // welded vertices
+    uint pad0;
+};
+
+// Push constants of shaders/instance_volume.vert (public API stencil helper).
+struct InstanceRasterParams {
+    mat4 mvp;    // object space to clip space
+    vec4 light;  // homogeneous, object space
+};
+
 // Push constants of the raster passes.
 struct RasterParams {
     mat4 viewProj;     // eye-relative: projection * rotation of the view (no translation)

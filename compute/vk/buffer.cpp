@@ -106,11 +106,57 @@ void uploadBuffer(Context& ctx, Buffer& dst, const void* data, VkDeviceSize size
     destroyBuffer(ctx.dev, staging);
 }
 
-Buffer createStorageBuffer(Context& ctx, const void* data, size_t bytes, VkBufferUsageFlags extra) {
+Uploader immediateUploader(Context& ctx) {
+    Uploader up;
+    up.dev = &ctx.dev;
+    up.ctx = &ctx;
+    return up;
+}
+
+Uploader recordedUploader(const Device& dev, VkCommandBuffer cmd) {
+    Uploader up;
+    up.dev = &dev;
+    up.cmd = cmd;
+    return up;
+}
+
+void upload(Uploader& up, Buffer& dst, const void* data, VkDeviceSize size) {
+    if (size == 0) return;
+    if (dst.mapped) {
+        std::memcpy(dst.mapped, data, size);
+        return;
+    }
+    if (up.ctx) {
+        uploadBuffer(*up.ctx, dst, data, size);
+        return;
+    }
+    Buffer staging = createBuffer(*up.dev, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::HostVisible);
+    std::memcpy(staging.mapped, data, size);
+    up.staging.push_back(staging);
+    const VkBufferCopy region{0, 0, size};
+    vkCmdCopyBuffer(up.cmd, staging.buffer, dst.buffer, 1, &region);
+}
+
+void releaseStaging(Uploader& up) {
+    for (Buffer& b : up.staging) destroyBuffer(*up.dev, b);
+    up.staging.clear();
+}
+
+Buffer createStorageBuffer(Uploader& up, const void* data, size_t bytes, VkBufferUsageFlags extra) {
     const VkDeviceSize size = std::max<VkDeviceSize>(bytes, 16);
-    Buffer b = createBuffer(ctx.dev, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | extra, MemoryUse::DeviceLocal);
-    uploadBuffer(ctx, b, data, bytes);
+    Buffer b = createBuffer(*up.dev, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | extra, MemoryUse::DeviceLocal);
+    try {
+        upload(up, b, data, bytes);
+    } catch (...) {
+        destroyBuffer(*up.dev, b);
+        throw;
+    }
     return b;
+}
+
+Buffer createStorageBuffer(Context& ctx, const void* data, size_t bytes, VkBufferUsageFlags extra) {
+    Uploader up = immediateUploader(ctx);
+    return createStorageBuffer(up, data, bytes, extra);
 }
 
 namespace {

@@ -3,6 +3,8 @@
 // else a CPU implementation (lavapipe).
 #include "context.h"
 
+#include "requirements.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cstring>
@@ -37,14 +39,6 @@ bool hasLayer(const char* name) {
     return std::any_of(layers.begin(), layers.end(), [&](const VkLayerProperties& l) { return std::strcmp(l.layerName, name) == 0; });
 }
 
-bool hasDeviceExtension(VkPhysicalDevice pd, const char* name) {
-    uint32_t n = 0;
-    vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, nullptr);
-    std::vector<VkExtensionProperties> exts(n);
-    vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, exts.data());
-    return std::any_of(exts.begin(), exts.end(), [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
-}
-
 // Returns the queue family with graphics + compute, or UINT32_MAX.
 uint32_t findQueueFamily(VkPhysicalDevice pd) {
     uint32_t n = 0;
@@ -59,25 +53,20 @@ uint32_t findQueueFamily(VkPhysicalDevice pd) {
 }
 
 std::string unsuitableReason(VkPhysicalDevice pd) {
-    VkPhysicalDeviceProperties props;
-    vkGetPhysicalDeviceProperties(pd, &props);
-    if (props.apiVersion < VK_API_VERSION_1_3) return "needs Vulkan 1.3";
-    if (!hasDeviceExtension(pd, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME)) return "lacks VK_KHR_push_descriptor";
-    if (findQueueFamily(pd) == UINT32_MAX) return "has no graphics+compute queue";
     VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
     vkGetPhysicalDeviceFeatures2(pd, &f2);
-    if (!f13.dynamicRendering || !f13.synchronization2) return "lacks dynamicRendering/synchronization2";
-    if (!f2.features.geometryShader || !f2.features.independentBlend) return "lacks geometryShader/independentBlend";
-    if (!f2.features.fullDrawIndexUint32) return "lacks fullDrawIndexUint32 (far vertices use index bit 31)";
-    if (!f2.features.shaderClipDistance) return "lacks shaderClipDistance (volume depth clip)";
-    VkPhysicalDeviceSubgroupProperties sub{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
-    VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &sub};
-    vkGetPhysicalDeviceProperties2(pd, &p2);
-    const VkSubgroupFeatureFlags ops = VK_SUBGROUP_FEATURE_BASIC_BIT | VK_SUBGROUP_FEATURE_ARITHMETIC_BIT | VK_SUBGROUP_FEATURE_BALLOT_BIT;
-    if (!(sub.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) || (sub.supportedOperations & ops) != ops)
-        return "lacks compute subgroup arithmetic/ballot";
-    return "";
+    uint32_t n = 0;
+    vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, nullptr);
+    std::vector<VkExtensionProperties> props(n);
+    vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, props.data());
+    std::vector<std::string> extensions;
+    for (const VkExtensionProperties& e : props) extensions.emplace_back(e.extensionName);
+    const uint32_t family = findQueueFamily(pd);
+    const std::vector<std::string> missing = missingRequirements(pd, family == UINT32_MAX ? 0 : family, f2.features, f13, extensions);
+    std::string reason;
+    for (const std::string& m : missing) reason += (reason.empty() ? "lacks " : ", ") + m;
+    return reason;
 }
 
 int typeRank(VkPhysicalDeviceType t) {
@@ -165,19 +154,14 @@ void createDevice(Context& ctx) {
     q.queueCount = 1;
     q.pQueuePriorities = &priority;
     VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-    f13.dynamicRendering = VK_TRUE;
-    f13.synchronization2 = VK_TRUE;
     VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
-    f2.features.geometryShader = VK_TRUE;
-    f2.features.independentBlend = VK_TRUE;
-    f2.features.fullDrawIndexUint32 = VK_TRUE;
-    f2.features.shaderClipDistance = VK_TRUE;
-    const char* extensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+    requireFeatures(f2, f13);
+    const std::vector<const char*> extensions = requiredDeviceExtensions();
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};
     info.queueCreateInfoCount = 1;
     info.pQueueCreateInfos = &q;
-    info.enabledExtensionCount = 1;
-    info.ppEnabledExtensionNames = extensions;
+    info.enabledExtensionCount = uint32_t(extensions.size());
+    info.ppEnabledExtensionNames = extensions.data();
     VK_CHECK(vkCreateDevice(d.physical, &info, nullptr, &d.device));
     vkGetDeviceQueue(d.device, d.queueFamily, 0, &d.queue);
     d.cmdPushDescriptorSet = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(

@@ -1,0 +1,47 @@
+// The public API's objects (compute/svgen.h), shared by its implementation files only.
+#pragma once
+#include <array>
+
+#include "adjacency.h"
+#include "generator.h"
+#include "svgen.h"
+#include "vk/buffer.h"
+
+namespace svgen {
+
+struct Context {
+    vk::Device dev;
+    VolumeGenerator generator;
+    VkDescriptorSetLayout gatherSetLayout = VK_NULL_HANDLE;
+    VkPipelineLayout gatherLayout = VK_NULL_HANDLE;
+    VkPipeline gather = VK_NULL_HANDLE;
+};
+
+struct Mesh {
+    TriangleMesh welded;
+    EdgeBuffer edges;
+    GeneratorMesh gpu;
+    vk::Buffer weldMap;  // per welded vertex: one caller vertex with its position
+    uint32_t callerVertices = 0;
+    vk::Uploader upload;
+};
+
+// Counters of up to kReadbackFrames frames in flight, kMaxSlots each.
+constexpr uint32_t kReadbackFrames = 4;
+
+struct Volumes {
+    GeneratorOutput out;
+    const Mesh* sizedFor = nullptr;
+    StreamCapacity grow;  // non-zero after an overflow was collected: the capacity the next record makes
+    uint32_t initialIndices = 0;
+    vk::Buffer readback;
+    std::array<uint64_t, kReadbackFrames> frame{};
+    std::array<uint32_t, kReadbackFrames> slots{};  // 0: nothing recorded there (or collected)
+};
+
+// Throws Error(message) when cond is false.
+inline void require(bool cond, const std::string& message) {
+    if (!cond) throw Error(message);
+}
+
+}  // namespace svgen

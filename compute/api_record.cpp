@@ -1,0 +1,200 @@
+// Public API (compute/svgen.h): per-frame generation for instances and lights, and the overflow
+// read-back a frame later.
+#include <algorithm>
+#include <cstring>
+#include <glm/gtc/matrix_transform.hpp>
+#include <limits>
+
+#include "api_internal.h"
+#include "vk/barrier.h"
+#include "vk/pipeline.h"
+
+namespace svgen {
+namespace {
+
+Bounds transformed(const Bounds& b, const glm::dmat4& m) {
+    Bounds out;
+    out.min = glm::vec3(std::numeric_limits<float>::max());
+    out.max = glm::vec3(-std::numeric_limits<float>::max());
+    for (int c = 0; c < 8; ++c) {
+        const glm::dvec3 corner((c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y, (c & 4) ? b.max.z : b.min.z);
+        const glm::dvec3 w = glm::dvec3(m * glm::dvec4(corner, 1.0));
+        out.min = glm::min(out.min, glm::vec3(w));
+        out.max = glm::max(out.max, glm::vec3(w));
+    }
+    return out;
+}
+
+void validate(const RecordParams& p) {
+    require(p.mesh != nullptr, "svgen::record: mesh is null");
+    require(p.lightCount >= 1 && p.lights, "svgen::record: at least one light is needed");
+    require(p.instanceCount >= 1 && (p.instances || p.instanceCount == 1), "svgen::record: instances is null");
+    require(uint64_t(p.instanceCount) * p.lightCount <= kMaxSlots,
+            "svgen::record: instances x lights is " + std::to_string(uint64_t(p.instanceCount) * p.lightCount) + ", more than the " +
+                std::to_string(kMaxSlots) + " slots of one record (record again into other Volumes)");
+    require(p.view.width > 0 && p.view.height > 0, "svgen::record: the view has no pixels");
+    const Camera& c = p.view.camera;
+    require(c.nearDist > 0.0f, "svgen::record: the camera's near distance must be positive");
+    require(glm::length(glm::cross(c.target - c.eye, c.up)) > 0.0f, "svgen::record: the camera's eye, target and up define no view");
+    if (p.positions) {
+        require(p.positions->buffer != VK_NULL_HANDLE, "svgen::record: the position buffer is null");
+        require(p.positions->stride >= 12 && p.positions->stride % 4 == 0 && p.positions->offset % 4 == 0,
+                "svgen::record: position offset and stride must be multiples of 4, stride at least 12");
+    }
+}
+
+VkDescriptorBufferInfo positionRange(const Context& ctx, const Mesh& m, const PositionBuffer& pb, uint32_t& wordOffset) {
+    const VkDeviceSize align = std::max<VkDeviceSize>(4, ctx.dev.properties.limits.minStorageBufferOffsetAlignment);
+    const VkDeviceSize start = pb.offset - pb.offset % align;
+    const VkDeviceSize end = pb.offset + VkDeviceSize(m.callerVertices - 1) * pb.stride + 12;
+    require(end - start <= ctx.dev.properties.limits.maxStorageBufferRange,
+            "svgen::record: the mesh's positions span " + std::to_string(end - start) + " bytes, more than one storage binding (" +
+                std::to_string(ctx.dev.properties.limits.maxStorageBufferRange) + ")");
+    wordOffset = uint32_t((pb.offset - start) / 4);
+    return {pb.buffer, start, end - start};
+}
+
+void recordGather(const Context& ctx, const Mesh& m, VkCommandBuffer cmd, const PositionBuffer& pb) {
+    uint32_t wordOffset = 0;
+    const VkDescriptorBufferInfo src = positionRange(ctx, m, pb, wordOffset);
+    const VkPipelineStageFlags2 cs = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+    // The previous frame's readers of the two position streams (generation, volume draws).
+    vk::memoryBarrier(cmd, cs | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_READ_BIT, cs, VK_ACCESS_2_SHADER_WRITE_BIT);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, ctx.gather);
+    vk::pushStorageBuffers(ctx.dev, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, ctx.gatherLayout,
+                           {src, {m.weldMap.buffer, 0, VK_WHOLE_SIZE}, {m.gpu.genPositions.buffer, 0, VK_WHOLE_SIZE},
+                            {m.gpu.positions.buffer, 0, VK_WHOLE_SIZE}});
+    gpu::GatherParams g{};
+    g.wordOffset = wordOffset;
+    g.strideWords = pb.stride / 4;
+    g.vertexCount = m.gpu.vertexCount;
+    vkCmdPushConstants(cmd, ctx.gatherLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(g), &g);
+    const uint32_t groups = (g.vertexCount + gpu::SVGEN_GROUP_SIZE - 1) / gpu::SVGEN_GROUP_SIZE;
+    const uint32_t x = std::min<uint32_t>(groups, 65535u);
+    vkCmdDispatch(cmd, x, (groups + x - 1) / x, 1);
+    vk::memoryBarrier(cmd, cs, VK_ACCESS_2_SHADER_WRITE_BIT, cs | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_READ_BIT);
+}
+
+// Whether the output serves this mesh and slot count; a stream that is too short overflows
+// safely and grows after collect.
+bool fits(const Volumes& v, const Mesh& m, uint32_t slots) {
+    const GeneratorOutput& o = v.out;
+    return !o.indices.empty() && v.sizedFor == &m && o.codesCapacity >= m.gpu.triangleCount && o.lightSlots >= slots &&
+           o.partLightCapacity >= std::max<uint32_t>(1, m.gpu.partCount) * slots;
+}
+
+}  // namespace
+
+glm::dmat4 viewProjection(const View& view) {
+    const Camera& c = view.camera;
+    const glm::dvec3 f = glm::normalize(glm::dvec3(c.target) - glm::dvec3(c.eye));
+    Camera origin = c;  // the rotation alone, then the translation in double
+    origin.eye = glm::vec3(0.0f);
+    origin.target = glm::vec3(f);
+    const glm::dmat4 rotation(viewMatrix(origin));
+    const glm::dmat4 translation = glm::translate(glm::dmat4(1.0), -glm::dvec3(c.eye));
+    const glm::dmat4 proj(infiniteProjection(c.fovYDegrees, float(view.width) / float(view.height), c.nearDist));
+    return proj * rotation * translation;
+}
+
+Volumes* createVolumes(Context* ctx, uint32_t initialIndices) {
+    require(ctx != nullptr, "svgen::createVolumes: context is null");
+    auto* v = new Volumes;
+    v->initialIndices = initialIndices;
+    v->readback = vk::createBuffer(ctx->dev, sizeof(gpu::GenCounters) * kMaxSlots * kReadbackFrames, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                   vk::MemoryUse::Readback);
+    return v;
+}
+
+void destroyVolumes(Context* ctx, Volumes* v) {
+    if (!v) return;
+    if (!v->out.indices.empty()) destroyGeneratorOutput(ctx->dev, v->out);
+    vk::destroyBuffer(ctx->dev, v->readback);
+    delete v;
+}
+
+std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, const RecordParams& p) {
+    require(ctx && vol && cmd, "svgen::record: context, volumes and command buffer are required");
+    validate(p);
+    const Mesh& m = *p.mesh;
+    const float aspect = float(p.view.width) / float(p.view.height);
+    std::vector<LightPlan> plans;
+    std::vector<VolumeDraw> draws;
+    for (uint32_t i = 0; i < p.instanceCount; ++i) {
+        const glm::dmat4 model = p.instances ? glm::dmat4(p.instances[i].model) : glm::dmat4(1.0);
+        const double det = glm::determinant(glm::dmat3(model));
+        require(det > 0.0 && model[0][3] == 0.0 && model[1][3] == 0.0 && model[2][3] == 0.0 && model[3][3] == 1.0,
+                "svgen::record: instance " + std::to_string(i) + "'s model matrix must be affine with a positive determinant");
+        const glm::dmat4 inverse = glm::inverse(model);
+        std::vector<Bounds> world;
+        for (const Bounds& b : m.edges.partBounds) world.push_back(transformed(b, model));
+        for (uint32_t l = 0; l < p.lightCount; ++l) {
+            const glm::vec4 light = p.lights[l].position;
+            const glm::vec4 object(inverse * glm::dvec4(light));
+            const std::vector<uint32_t> modes = partModes(world, m.edges.partClosed, p.policy, light, p.view.camera, aspect);
+            plans.push_back(planLight(m.gpu, object, modes));
+            VolumeDraw d;
+            d.instance = i;
+            d.light = l;
+            d.model = model;
+            d.objectLight = object;
+            draws.push_back(d);
+        }
+    }
+    const uint32_t slots = uint32_t(plans.size());
+    uint32_t capSlots = 0;  // caps are known exactly: a stream short of them would overflow for sure
+    for (const LightPlan& plan : plans) capSlots = std::max(capSlots, plan.capSlots);
+    if (fits(*vol, m, slots) && capSlots > vol->out.zfailCapacity && !vol->grow.zfail)
+        vol->grow = {capSlots + std::max<uint32_t>(vol->out.zfailCapacity, 3), std::max<uint32_t>(vol->out.zpassCapacity, 3)};
+    if (vol->grow.zfail || !fits(*vol, m, slots)) {
+        StreamCapacity want = vol->grow.zfail ? vol->grow : initialCapacity(ctx->dev, m.gpu, plans);
+        if (!vol->grow.zfail && vol->initialIndices) want = {vol->initialIndices, vol->initialIndices};
+        if (!vol->out.indices.empty()) destroyGeneratorOutput(ctx->dev, vol->out);
+        vol->out = createGeneratorOutput(ctx->dev, m.gpu, want, std::max<uint32_t>(slots, vol->out.lightSlots));
+        vol->sizedFor = &m;
+        vol->grow = StreamCapacity{};
+    }
+    if (p.positions) recordGather(*ctx, m, cmd, *p.positions);
+    recordGenerate(cmd, ctx->dev, ctx->generator, m.gpu, vol->out, plans);
+    const uint32_t ring = uint32_t(p.frame % kReadbackFrames);
+    const VkBufferCopy copy{0, VkDeviceSize(ring) * kMaxSlots * sizeof(gpu::GenCounters), slots * sizeof(gpu::GenCounters)};
+    vkCmdCopyBuffer(cmd, vol->out.counters.buffer, vol->readback.buffer, 1, &copy);
+    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+    vol->frame[ring] = p.frame;
+    vol->slots[ring] = slots;
+    for (uint32_t s = 0; s < slots; ++s) {
+        draws[s].indexBuffer = vol->out.indices[s].buffer;
+        draws[s].indirectBuffer = vol->out.counters.buffer;
+        draws[s].zfailDrawOffset = zfailDrawOffset(s);
+        draws[s].zpassDrawOffset = zpassDrawOffset(s);
+    }
+    return draws;
+}
+
+FrameStatus collect(Context* ctx, Volumes* vol, uint64_t frame) {
+    require(ctx && vol, "svgen::collect: context and volumes are required");
+    FrameStatus st;
+    const uint32_t ring = uint32_t(frame % kReadbackFrames);
+    if (vol->slots[ring] == 0 || vol->frame[ring] != frame) return st;
+    st.recorded = true;
+    const auto* c = static_cast<const gpu::GenCounters*>(vol->readback.mapped) + size_t(ring) * kMaxSlots;
+    StreamCapacity required;
+    for (uint32_t s = 0; s < vol->slots[ring]; ++s) {
+        st.overflowed |= c[s].overflow != 0;
+        required.zfail = std::max(required.zfail, c[s].requiredZFail);
+        required.zpass = std::max(required.zpass, c[s].requiredZPass);
+    }
+    st.requiredIndices = required.zfail + required.zpass;
+    vol->slots[ring] = 0;
+    if (st.overflowed && vol->sizedFor) {
+        const uint64_t worst = vol->sizedFor->gpu.worstCaseIndices;
+        const auto grown = [worst](uint32_t need, uint32_t have) {
+            return uint32_t(std::max<uint64_t>(have, std::min<uint64_t>(uint64_t(need) + need / 4, std::max<uint64_t>(worst, need))));
+        };
+        vol->grow.zfail = std::max(grown(required.zfail, vol->out.zfailCapacity), 3u);
+        vol->grow.zpass = std::max(grown(required.zpass, vol->out.zpassCapacity), 3u);
+    }
+    return st;
+}
+
+}  // namespace svgen

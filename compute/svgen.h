@@ -1,0 +1,202 @@
+// svgen's public API: exact shadow volumes generated on the caller's Vulkan device, recorded into
+// the caller's command buffers. svgen never creates, owns or destroys the instance, the device or a
+// queue, and never submits: everything below records, and the caller submits and synchronises.
+//
+//   Context   one per VkDevice: svgen's pipelines and the function pointers it was given.
+//   Mesh      a triangle mesh registered from CPU arrays: welded and given its edge buffer
+//             (compute/adjacency.h) once; its per-frame positions may come from the caller's own
+//             VkBuffer.
+//   Volumes   the output of record(): per (instance, light) slot an index stream and two indirect
+//             draws (z-fail with caps, z-pass), grown on demand, plus a read-back ring for overflow.
+//   StencilPass  pipelines that count the volumes into the stencil buffer of the caller's
+//             dynamic-rendering pass (two-sided, wrapping; Everitt & Kilgard 2002, Pinf).
+//
+// Conventions the caller's frame must follow (Kilgard's robustness requirements):
+//  - Depth is reversed with an infinite far plane: depth = near / distance, 1 at the near plane, 0 at
+//    infinity, cleared to 0, tested GREATER. viewProjection() makes that matrix. The volumes' far
+//    vertices (w = 0) are pinned just inside depth 0, so no far plane clips them; the caller's
+//    rasterizer must keep depth clipping on (depthClampEnable = VK_FALSE).
+//  - Caps (z-fail) must rasterise to exactly the depths of the depth pre-pass: draw the pre-pass with
+//    recordDepthPrepass, or with the same vertex transform (clip = MVP * vec4(p, 1), precise,
+//    MVP = viewProj * model composed in double as recordDepthPrepass does).
+//  - The stencil attachment has 8 bits and is cleared to 0 before recordStencilVolumes; afterwards a
+//    pixel is lit by a light exactly where its count for that light is 0 (modulo 256).
+//
+// Errors: every function throws svgen::Error (with what went wrong and what to do) on bad input or a
+// device that lacks something; it never prints or aborts. Preconditions are also asserted in debug
+// builds.
+#pragma once
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <stdexcept>
+#include <vector>
+
+#include "camera.h"
+#include "mesh.h"
+#include "part_policy.h"
+
+namespace svgen {
+
+struct Error : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// The caller's device, as it was created.
+struct DeviceInfo {
+    VkInstance instance = VK_NULL_HANDLE;
+    VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+    VkDevice device = VK_NULL_HANDLE;
+    uint32_t queueFamily = 0;  // the family whose command buffers svgen records into: graphics + compute
+    PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
+    PFN_vkGetDeviceProcAddr getDeviceProcAddr = nullptr;
+    // What vkCreateDevice was given: the VkPhysicalDeviceFeatures2 chain (VkPhysicalDeviceVulkan13Features
+    // in it) and the enabled extension names. createContext checks them against what svgen needs.
+    const VkPhysicalDeviceFeatures2* enabledFeatures = nullptr;
+    const char* const* enabledExtensions = nullptr;
+    uint32_t enabledExtensionCount = 0;
+};
+
+// What the device must enable: these extensions, and the features requireFeatures sets (Vulkan 1.3:
+// dynamicRendering, synchronization2; geometryShader, independentBlend, fullDrawIndexUint32,
+// shaderClipDistance), on a physical device with compute-stage subgroup basic, vote, arithmetic and
+// ballot operations.
+std::vector<const char*> requiredDeviceExtensions();
+void requireFeatures(VkPhysicalDeviceFeatures2& features, VkPhysicalDeviceVulkan13Features& features13);
+
+struct Context;
+// Throws Error naming every missing extension, feature or property.
+Context* createContext(const DeviceInfo& info);
+// The caller first makes sure no command buffer recorded with ctx is still pending.
+void destroyContext(Context* ctx);
+
+enum class IndexType { Uint16, Uint32 };
+
+// A mesh from CPU arrays, copied at registration. positions: vertexCount float3 at positionStride
+// bytes apart (>= 12, a multiple of 4); indices: indexCount (a multiple of 3) of indexType, each
+// < vertexCount. Vertices with bit-identical positions are welded (compute/adjacency.h); positions
+// given per frame must keep them coincident.
+struct MeshDesc {
+    const float* positions = nullptr;
+    uint32_t vertexCount = 0;
+    uint32_t positionStride = 12;
+    const void* indices = nullptr;
+    uint32_t indexCount = 0;
+    IndexType indexType = IndexType::Uint32;
+};
+
+struct Mesh;
+// Records the uploads into uploadCmd (a primary command buffer in the recording state, of the
+// context's queue family) and a barrier after them that makes the mesh visible to compute, vertex
+// and index reads. Call finishMeshUpload once that submission has completed (frees the staging).
+Mesh* createMesh(Context* ctx, const MeshDesc& desc, VkCommandBuffer uploadCmd);
+void finishMeshUpload(Context* ctx, Mesh* mesh);
+void destroyMesh(Context* ctx, Mesh* mesh);
+
+struct MeshInfo {
+    uint32_t vertices = 0;  // after welding
+    uint32_t triangles = 0;
+    uint32_t edges = 0;
+    uint32_t parts = 0;
+    uint32_t closedParts = 0;
+};
+MeshInfo meshInfo(const Mesh* mesh);
+
+// Per-frame positions in the caller's buffer: float3 of caller vertex v at offset + v * stride bytes
+// (offset and stride multiples of 4, stride >= 12), for every vertex of the MeshDesc. The buffer
+// needs VK_BUFFER_USAGE_STORAGE_BUFFER_BIT; writes to it must be made visible to compute-shader
+// reads before the command buffer record() recorded into runs.
+struct PositionBuffer {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceSize offset = 0;
+    uint32_t stride = 12;
+};
+
+// One placement of the mesh: an affine model matrix with a positive determinant.
+struct Instance {
+    glm::mat4 model{1.0f};
+};
+
+// The view the volumes are made for (the policy's near-plane test and culling use it).
+struct View {
+    Camera camera;
+    uint32_t width = 0, height = 0;
+};
+// World to clip space, reversed depth with an infinite far plane (compute/camera.h conventions).
+glm::dmat4 viewProjection(const View& view);
+
+struct Volumes;
+// initialIndices: 0 sizes each slot's streams from the mesh at the first record; otherwise both
+// streams start with that many indices (a small value exercises the overflow path).
+Volumes* createVolumes(Context* ctx, uint32_t initialIndices = 0);
+// The caller makes sure no submitted frame that used the volumes is still pending.
+void destroyVolumes(Context* ctx, Volumes* volumes);
+
+// Each (instance, light) pair is one slot: instanceCount * lightCount <= kMaxSlots per record.
+constexpr uint32_t kMaxSlots = 16;
+
+struct RecordParams {
+    Mesh* mesh = nullptr;
+    const PositionBuffer* positions = nullptr;  // null: the positions given at registration
+    const Instance* instances = nullptr;        // null with instanceCount 1: the identity
+    uint32_t instanceCount = 1;
+    const Light* lights = nullptr;               // world space
+    uint32_t lightCount = 0;
+    View view;
+    PartPolicy policy;
+    uint64_t frame = 0;  // the caller's frame number; collect(frame) reads this frame's counters
+};
+
+// One slot's draws. Indices are uint32 in indexBuffer, bound at offset 0 (the draw commands carry
+// firstIndex); the VkDrawIndexedIndirectCommands sit in indirectBuffer at the two offsets.
+struct VolumeDraw {
+    uint32_t instance = 0, light = 0;
+    VkBuffer indexBuffer = VK_NULL_HANDLE;
+    VkBuffer indirectBuffer = VK_NULL_HANDLE;
+    VkDeviceSize zfailDrawOffset = 0, zpassDrawOffset = 0;
+    glm::dmat4 model{1.0};
+    glm::vec4 objectLight{0.0f};  // the light in the instance's object space
+};
+
+// Records, into cmd (outside any rendering pass): the position gather (when positions is set), the
+// generation kernels for every slot, and a copy of the counters into the read-back ring. Barriers:
+// before, it waits for the previous frame's volume draws and copies (index, indirect, vertex,
+// transfer reads); after, the streams and draw commands are visible to index input, indirect and
+// vertex-shader reads. record (re)allocates the streams on first use, for another mesh, for more
+// slots than before, when the caps alone need more than a z-fail stream holds, and after a
+// collected overflow; then every frame recorded before with these volumes must have completed
+// (one frame in flight, or collect before record).
+std::vector<VolumeDraw> record(Context* ctx, Volumes* volumes, VkCommandBuffer cmd, const RecordParams& params);
+
+struct FrameStatus {
+    bool recorded = false;    // frame was recorded by these volumes and not yet collected
+    bool overflowed = false;  // some slot's stream overflowed: its draws were emptied (no wrong
+                              // shadow, but missing volumes); the next record() grows the streams
+    uint32_t requiredIndices = 0;  // the most one slot's streams asked for
+};
+// Reads frame's counters; call it after the submission of the command buffer frame was recorded
+// into has completed (the caller's fence). No stall: nothing is read before it is asked for.
+FrameStatus collect(Context* ctx, Volumes* volumes, uint64_t frame);
+
+// Pipelines for the caller's dynamic-rendering pass: its depth/stencil format (8 stencil bits) and
+// colour formats (written by neither helper).
+struct StencilTarget {
+    VkFormat depthStencilFormat = VK_FORMAT_D32_SFLOAT_S8_UINT;
+    std::vector<VkFormat> colorFormats;
+};
+struct StencilPass;
+StencilPass* createStencilPass(Context* ctx, const StencilTarget& target);
+void destroyStencilPass(Context* ctx, StencilPass* pass);
+
+// Inside the caller's rendering pass, with viewport and scissor set by the caller.
+// Depth pre-pass of the mesh (depth writes, GREATER), the transform the caps repeat exactly.
+void recordDepthPrepass(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, const Mesh* mesh, const Instance& instance,
+                        const glm::dmat4& viewProj);
+// Counts draws (from one record) into the stencil: z-fail streams with depth-fail ops, z-pass
+// streams with depth-pass ops, two-sided, wrapping. Draw one light's slots per stencil clear to
+// get that light's shadow.
+void recordStencilVolumes(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, const Mesh* mesh,
+                          const std::vector<VolumeDraw>& draws, const glm::dmat4& viewProj);
+
+}  // namespace svgen

@@ -1,0 +1,502 @@
+// The public API (compute/svgen.h) on a device the test creates itself, as an embedding renderer
+// would: its own instance, device, command pool and position buffer. Its stencil counts must give
+// the shadows the CLI's renderer gives for the same scene.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "../compute/svgen.h"
+#include "../compute/vk/barrier.h"
+#include "../samples/procedural.h"
+#include "gpu_test_util.h"
+
+namespace svgen::test {
+namespace {
+
+// The caller's side: a Vulkan 1.3 device on lavapipe (or the first device), made without svgen.
+struct CallerDevice {
+    VkInstance instance = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    VkPhysicalDevice physical = VK_NULL_HANDLE;
+    VkDevice device = VK_NULL_HANDLE;
+    VkQueue queue = VK_NULL_HANDLE;
+    uint32_t family = 0;
+    VkCommandPool pool = VK_NULL_HANDLE;
+    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
+    std::vector<const char*> extensions;
+    uint32_t validationMessages = 0;
+
+    static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT type,
+                                                    const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+        if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT && (type & VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT)) {
+            ++static_cast<CallerDevice*>(user)->validationMessages;
+            ADD_FAILURE() << "validation: " << (data->pMessage ? data->pMessage : "");
+        }
+        return VK_FALSE;
+    }
+
+    void create() {
+        const bool validate = std::getenv("SVGEN_VALIDATION") && std::string(std::getenv("SVGEN_VALIDATION")) == "1";
+        VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+        app.apiVersion = VK_API_VERSION_1_3;
+        const char* layer = "VK_LAYER_KHRONOS_validation";
+        const char* debug = VK_EXT_DEBUG_UTILS_EXTENSION_NAME;
+        VkInstanceCreateInfo ii{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+        ii.pApplicationInfo = &app;
+        if (validate) ii.enabledLayerCount = 1, ii.ppEnabledLayerNames = &layer, ii.enabledExtensionCount = 1, ii.ppEnabledExtensionNames = &debug;
+        ASSERT_EQ(vkCreateInstance(&ii, nullptr, &instance), VK_SUCCESS);
+        if (validate) {
+            VkDebugUtilsMessengerCreateInfoEXT mi{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+            mi.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+            mi.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT;
+            mi.pfnUserCallback = onMessage;
+            mi.pUserData = this;
+            auto make = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+            ASSERT_TRUE(make);
+            ASSERT_EQ(make(instance, &mi, nullptr, &messenger), VK_SUCCESS);
+        }
+        uint32_t n = 0;
+        vkEnumeratePhysicalDevices(instance, &n, nullptr);
+        std::vector<VkPhysicalDevice> all(n);
+        vkEnumeratePhysicalDevices(instance, &n, all.data());
+        ASSERT_GT(n, 0u);
+        physical = all[0];
+        for (VkPhysicalDevice pd : all) {
+            VkPhysicalDeviceProperties p;
+            vkGetPhysicalDeviceProperties(pd, &p);
+            if (std::string(p.deviceName).find("llvmpipe") != std::string::npos) physical = pd;
+        }
+        vkGetPhysicalDeviceQueueFamilyProperties(physical, &n, nullptr);
+        std::vector<VkQueueFamilyProperties> families(n);
+        vkGetPhysicalDeviceQueueFamilyProperties(physical, &n, families.data());
+        for (family = 0; family < n; ++family)
+            if ((families[family].queueFlags & (VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT)) == (VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT)) break;
+        ASSERT_LT(family, n);
+        requireFeatures(f2, f13);
+        extensions = requiredDeviceExtensions();
+        const float priority = 1.0f;
+        VkDeviceQueueCreateInfo q{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+        q.queueFamilyIndex = family;
+        q.queueCount = 1;
+        q.pQueuePriorities = &priority;
+        VkDeviceCreateInfo di{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};
+        di.queueCreateInfoCount = 1;
+        di.pQueueCreateInfos = &q;
+        di.enabledExtensionCount = uint32_t(extensions.size());
+        di.ppEnabledExtensionNames = extensions.data();
+        ASSERT_EQ(vkCreateDevice(physical, &di, nullptr, &device), VK_SUCCESS);
+        vkGetDeviceQueue(device, family, 0, &queue);
+        VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+        pi.queueFamilyIndex = family;
+        ASSERT_EQ(vkCreateCommandPool(device, &pi, nullptr, &pool), VK_SUCCESS);
+    }
+
+    DeviceInfo info() const {
+        DeviceInfo d;
+        d.instance = instance;
+        d.physicalDevice = physical;
+        d.device = device;
+        d.queueFamily = family;
+        d.getInstanceProcAddr = vkGetInstanceProcAddr;
+        d.getDeviceProcAddr = vkGetDeviceProcAddr;
+        d.enabledFeatures = &f2;
+        d.enabledExtensions = extensions.data();
+        d.enabledExtensionCount = uint32_t(extensions.size());
+        return d;
+    }
+
+    VkCommandBuffer begin() const {
+        VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        ai.commandPool = pool;
+        ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        ai.commandBufferCount = 1;
+        VkCommandBuffer cmd = VK_NULL_HANDLE;
+        vkAllocateCommandBuffers(device, &ai, &cmd);
+        VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+        bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+        vkBeginCommandBuffer(cmd, &bi);
+        return cmd;
+    }
+
+    void submitAndWait(VkCommandBuffer cmd) const {
+        vkEndCommandBuffer(cmd);
+        VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+        VkFence fence;
+        vkCreateFence(device, &fi, nullptr, &fence);
+        VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+        si.commandBufferCount = 1;
+        si.pCommandBuffers = &cmd;
+        vkQueueSubmit(queue, 1, &si, fence);
+        vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX);
+        vkDestroyFence(device, fence, nullptr);
+        vkFreeCommandBuffers(device, pool, 1, &cmd);
+    }
+
+    uint32_t memoryType(uint32_t bits, VkMemoryPropertyFlags flags) const {
+        VkPhysicalDeviceMemoryProperties mp;
+        vkGetPhysicalDeviceMemoryProperties(physical, &mp);
+        for (uint32_t i = 0; i < mp.memoryTypeCount; ++i)
+            if ((bits & (1u << i)) && (mp.memoryTypes[i].propertyFlags & flags) == flags) return i;
+        return UINT32_MAX;
+    }
+
+    void destroy() {
+        if (device) vkDeviceWaitIdle(device);
+        if (pool) vkDestroyCommandPool(device, pool, nullptr);
+        if (device) vkDestroyDevice(device, nullptr);
+        if (messenger) {
+            auto kill = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
+            kill(instance, messenger, nullptr);
+        }
+        if (instance) vkDestroyInstance(instance, nullptr);
+    }
+};
+
+// A host-visible buffer of the caller's, or an image with its memory.
+struct HostBuffer {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    void* mapped = nullptr;
+};
+HostBuffer hostBuffer(const CallerDevice& d, VkDeviceSize size, VkBufferUsageFlags usage) {
+    HostBuffer b;
+    VkBufferCreateInfo bi{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    bi.size = size;
+    bi.usage = usage;
+    vkCreateBuffer(d.device, &bi, nullptr, &b.buffer);
+    VkMemoryRequirements req;
+    vkGetBufferMemoryRequirements(d.device, b.buffer, &req);
+    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    ai.allocationSize = req.size;
+    ai.memoryTypeIndex = d.memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    vkAllocateMemory(d.device, &ai, nullptr, &b.memory);
+    vkBindBufferMemory(d.device, b.buffer, b.memory, 0);
+    vkMapMemory(d.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped);
+    return b;
+}
+void destroy(const CallerDevice& d, HostBuffer& b) {
+    vkDestroyBuffer(d.device, b.buffer, nullptr);
+    vkFreeMemory(d.device, b.memory, nullptr);
+}
+
+struct DepthStencil {
+    VkImage image = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;
+};
+DepthStencil depthStencil(const CallerDevice& d, uint32_t w, uint32_t h) {
+    DepthStencil t;
+    VkImageCreateInfo ii{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+    ii.imageType = VK_IMAGE_TYPE_2D;
+    ii.format = VK_FORMAT_D32_SFLOAT_S8_UINT;
+    ii.extent = {w, h, 1};
+    ii.mipLevels = ii.arrayLayers = 1;
+    ii.samples = VK_SAMPLE_COUNT_1_BIT;
+    ii.tiling = VK_IMAGE_TILING_OPTIMAL;
+    ii.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    vkCreateImage(d.device, &ii, nullptr, &t.image);
+    VkMemoryRequirements req;
+    vkGetImageMemoryRequirements(d.device, t.image, &req);
+    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    ai.allocationSize = req.size;
+    ai.memoryTypeIndex = d.memoryType(req.memoryTypeBits, 0);
+    vkAllocateMemory(d.device, &ai, nullptr, &t.memory);
+    vkBindImageMemory(d.device, t.image, t.memory, 0);
+    VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    vi.image = t.image;
+    vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    vi.format = ii.format;
+    vi.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT, 0, 1, 0, 1};
+    vkCreateImageView(d.device, &vi, nullptr, &t.view);
+    return t;
+}
+void destroy(const CallerDevice& d, DepthStencil& t) {
+    vkDestroyImageView(d.device, t.view, nullptr);
+    vkDestroyImage(d.device, t.image, nullptr);
+    vkFreeMemory(d.device, t.memory, nullptr);
+}
+
+void barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, VkPipelineStageFlags2 src, VkAccessFlags2 srcAccess,
+             VkPipelineStageFlags2 dst, VkAccessFlags2 dstAccess) {
+    vk::imageBarrier(cmd, image, VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT, from, to, src, srcAccess, dst, dstAccess);
+}
+
+// The scene: a ground, a box and a sphere, closed parts that face the light wherever they are lit
+// (so "count != 0" and the renderer's mask contract agree on every geometry pixel).
+TriangleMesh scene() {
+    TriangleMesh m = procedural::quad(glm::vec2(0.0f), 4.0f, 4.0f, 0.0f);
+    m.append(procedural::box(glm::vec3(-0.6f, 0.0f, -0.4f), glm::vec3(0.4f, 1.2f, 0.5f)));
+    m.append(procedural::uvSphere(glm::vec3(1.5f, 0.9f, 0.8f), 0.55f, 12, 16));
+    return m;
+}
+
+class Api : public GpuTest {
+protected:
+    void SetUp() override {
+        GpuTest::SetUp();
+        dev.create();
+        ASSERT_FALSE(HasFatalFailure());
+        ctx = createContext(dev.info());
+    }
+    void TearDown() override {
+        destroyContext(ctx);
+        dev.destroy();
+        EXPECT_EQ(dev.validationMessages, 0u);
+        GpuTest::TearDown();
+    }
+
+    Mesh* registerMesh(const TriangleMesh& m) {
+        std::vector<uint16_t> idx(m.indices.begin(), m.indices.end());
+        MeshDesc d;
+        d.positions = &m.positions[0].x;
+        d.vertexCount = uint32_t(m.positions.size());
+        d.indices = idx.data();
+        d.indexCount = uint32_t(idx.size());
+        d.indexType = IndexType::Uint16;
+        VkCommandBuffer cmd = dev.begin();
+        Mesh* mesh = createMesh(ctx, d, cmd);
+        dev.submitAndWait(cmd);
+        finishMeshUpload(ctx, mesh);
+        return mesh;
+    }
+
+    struct Frame {
+        std::vector<uint8_t> stencil;  // per light: count modulo 256 per pixel
+        std::vector<float> depth;
+        FrameStatus status;
+    };
+    // Per light: pre-pass of every instance, then that light's slots counted into a cleared stencil.
+    Frame draw(Volumes* volumes, RecordParams p, uint64_t frame) {
+        const uint32_t w = p.view.width, h = p.view.height;
+        DepthStencil target = depthStencil(dev, w, h);
+        HostBuffer stencil = hostBuffer(dev, VkDeviceSize(w) * h * p.lightCount, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        HostBuffer depth = hostBuffer(dev, VkDeviceSize(w) * h * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        StencilTarget st;
+        StencilPass* pass = createStencilPass(ctx, st);
+        p.frame = frame;
+        VkCommandBuffer cmd = dev.begin();
+        const std::vector<VolumeDraw> draws = record(ctx, volumes, cmd, p);
+        const glm::dmat4 vp = viewProjection(p.view);
+        const VkPipelineStageFlags2 tests = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+        const VkAccessFlags2 rw = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+        for (uint32_t l = 0; l < p.lightCount; ++l) {
+            barrier(cmd, target.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                    VK_ACCESS_2_TRANSFER_READ_BIT, tests, rw);
+            VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+            a.imageView = target.view;
+            a.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+            a.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+            a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+            a.clearValue.depthStencil = {0.0f, 0};
+            VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+            ri.renderArea = {{0, 0}, {w, h}};
+            ri.layerCount = 1;
+            ri.pDepthAttachment = ri.pStencilAttachment = &a;
+            vkCmdBeginRendering(cmd, &ri);
+            const VkViewport viewport{0.0f, 0.0f, float(w), float(h), 0.0f, 1.0f};
+            const VkRect2D scissor{{0, 0}, {w, h}};
+            vkCmdSetViewport(cmd, 0, 1, &viewport);
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            for (uint32_t i = 0; i < p.instanceCount; ++i)
+                recordDepthPrepass(ctx, pass, cmd, p.mesh, p.instances ? p.instances[i] : Instance{}, vp);
+            std::vector<VolumeDraw> mine;
+            for (const VolumeDraw& d : draws)
+                if (d.light == l) mine.push_back(d);
+            recordStencilVolumes(ctx, pass, cmd, p.mesh, mine, vp);
+            vkCmdEndRendering(cmd);
+            barrier(cmd, target.image, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                    VK_ACCESS_2_TRANSFER_READ_BIT);
+            VkBufferImageCopy region{};
+            region.bufferOffset = VkDeviceSize(w) * h * l;
+            region.imageSubresource = {VK_IMAGE_ASPECT_STENCIL_BIT, 0, 0, 1};
+            region.imageExtent = {w, h, 1};
+            vkCmdCopyImageToBuffer(cmd, target.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, stencil.buffer, 1, &region);
+            region.bufferOffset = 0;
+            region.imageSubresource.aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT;
+            vkCmdCopyImageToBuffer(cmd, target.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, depth.buffer, 1, &region);
+        }
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                          VK_ACCESS_2_HOST_READ_BIT);
+        dev.submitAndWait(cmd);
+        Frame f;
+        f.status = collect(ctx, volumes, frame);
+        const auto* s = static_cast<const uint8_t*>(stencil.mapped);
+        f.stencil.assign(s, s + size_t(w) * h * p.lightCount);
+        const auto* z = static_cast<const float*>(depth.mapped);
+        f.depth.assign(z, z + size_t(w) * h);
+        destroyStencilPass(ctx, pass);
+        destroy(dev, stencil);
+        destroy(dev, depth);
+        destroy(dev, target);
+        return f;
+    }
+
+    // Geometry pixels where the API's count (light l) and the renderer's mask disagree on shadow.
+    static size_t mismatches(const Frame& f, const Image8& mask, size_t l, size_t* shadowed = nullptr) {
+        size_t differ = 0, shadow = 0;
+        const size_t pixels = mask.pixels.size();
+        for (size_t i = 0; i < pixels; ++i) {
+            if (mask.pixels[i] == kMaskEmpty) continue;
+            const bool apiShadow = f.stencil[l * pixels + i] != 0;
+            shadow += apiShadow;
+            differ += apiShadow != (mask.pixels[i] == kMaskShadow);
+        }
+        if (shadowed) *shadowed = shadow;
+        return differ;
+    }
+
+    CallerDevice dev;
+    Context* ctx = nullptr;
+};
+
+Camera oblique() {
+    Camera c;
+    c.eye = glm::vec3(2.5f, 5.0f, 6.0f);
+    c.target = glm::vec3(0.3f, 0.4f, 0.2f);
+    return c;
+}
+
+TEST_F(Api, CountsMatchTheRenderersMasksOnTheCallersDevice) {
+    const TriangleMesh m = scene();
+    Mesh* mesh = registerMesh(m);
+    const MeshInfo info = meshInfo(mesh);
+    EXPECT_EQ(info.triangles, m.triangleCount());
+    EXPECT_EQ(info.closedParts, 2u);
+    const std::vector<Light> lights = {Light::point(glm::vec3(-2.0f, 4.5f, 1.0f)), Light::directional(glm::vec3(0.35f, -1.0f, -0.25f))};
+    Volumes* volumes = createVolumes(ctx);
+    for (VolumeRule rule : {VolumeRule::Auto, VolumeRule::ZFail, VolumeRule::ZPass}) {
+        RecordParams p;
+        p.mesh = mesh;
+        p.lights = lights.data();
+        p.lightCount = uint32_t(lights.size());
+        p.view = {oblique(), 128, 96};
+        p.policy.rule = rule;
+        // Switching rule may outgrow a stream the previous rule never used: that frame is flagged
+        // and the next one, recorded with grown streams, must not be.
+        Frame f = draw(volumes, p, 2 * uint64_t(rule));
+        EXPECT_TRUE(f.status.recorded);
+        if (f.status.overflowed) f = draw(volumes, p, 2 * uint64_t(rule) + 1);
+        EXPECT_FALSE(f.status.overflowed);
+        FrameSettings s = settingsFor(oblique(), lights, 128, 96);
+        s.method = rule == VolumeRule::Auto ? ShadowMethod::Auto : rule == VolumeRule::ZFail ? ShadowMethod::ZFail : ShadowMethod::ZPass;
+        const FrameResult ref = render(m, s);
+        for (size_t l = 0; l < lights.size(); ++l) {
+            size_t shadowed = 0;
+            EXPECT_LE(mismatches(f, ref.masks[l], l, &shadowed), 3u) << "rule " << int(rule) << ", light " << l;
+            EXPECT_GT(shadowed, 200u) << "the scene has shadows to get right";
+        }
+    }
+    destroyVolumes(ctx, volumes);
+    destroyMesh(ctx, mesh);
+}
+
+// Positions from the caller's own buffer (offset, stride), instances with model matrices, and a
+// first frame whose streams overflow: flagged, never a wrong count, grown for the next frame.
+TEST_F(Api, CallerPositionsInstancesAndOverflow) {
+    const TriangleMesh box = procedural::box(glm::vec3(-0.4f, 0.0f, -0.4f), glm::vec3(0.4f, 1.0f, 0.4f));
+    TriangleMesh ground = procedural::quad(glm::vec2(0.0f), 4.0f, 4.0f, 0.0f);
+    // The caller's frame: the box moved by +0.5 in x, written at stride 32 after 64 bytes.
+    const glm::vec3 moved(0.5f, 0.0f, 0.0f);
+    TriangleMesh boxAndGround = box;
+    boxAndGround.append(ground);
+    Mesh* mesh = registerMesh(boxAndGround);
+    HostBuffer positions = hostBuffer(dev, 64 + 32 * boxAndGround.positions.size(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    for (size_t v = 0; v < boxAndGround.positions.size(); ++v) {
+        const glm::vec3 p = boxAndGround.positions[v] + (v < box.positions.size() ? moved : glm::vec3(0.0f));
+        std::memcpy(static_cast<uint8_t*>(positions.mapped) + 64 + 32 * v, &p, 12);
+    }
+    const PositionBuffer pb{positions.buffer, 64, 32};
+    // Two instances, the second turned a quarter and shifted: the renderer sees both copies baked.
+    const glm::mat4 second = glm::translate(glm::mat4(1.0f), glm::vec3(-1.6f, 0.0f, -1.2f)) *
+                             glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(0.0f, 1.0f, 0.0f)) *
+                             glm::scale(glm::mat4(1.0f), glm::vec3(0.8f));
+    const Instance instances[2] = {Instance{}, Instance{second}};
+    TriangleMesh baked;
+    for (const glm::mat4& model : {glm::mat4(1.0f), second}) {
+        TriangleMesh copy = boxAndGround;
+        for (size_t v = 0; v < copy.positions.size(); ++v) {
+            const glm::vec3 p = copy.positions[v] + (v < box.positions.size() ? moved : glm::vec3(0.0f));
+            copy.positions[v] = glm::vec3(model * glm::vec4(p, 1.0f));
+        }
+        baked.append(copy);
+    }
+    const std::vector<Light> lights = {Light::point(glm::vec3(2.5f, 2.5f, 1.5f))};
+    Volumes* volumes = createVolumes(ctx, 16);  // far too small: the first frame overflows
+    RecordParams p;
+    p.mesh = mesh;
+    p.positions = &pb;
+    p.instances = instances;
+    p.instanceCount = 2;
+    p.lights = lights.data();
+    p.lightCount = 1;
+    p.view = {oblique(), 128, 96};
+    const Frame first = draw(volumes, p, 7);
+    EXPECT_TRUE(first.status.overflowed);
+    EXPECT_GT(first.status.requiredIndices, 16u);
+    size_t anyCount = 0;
+    for (uint8_t s : first.stencil) anyCount += s != 0;
+    EXPECT_EQ(anyCount, 0u) << "an overflowed frame draws no volume (no half-drawn counts)";
+    const Frame second_ = draw(volumes, p, 8);
+    EXPECT_FALSE(second_.status.overflowed);
+    const FrameResult ref = render(baked, settingsFor(oblique(), lights, 128, 96));
+    size_t shadowed = 0;
+    EXPECT_LE(mismatches(second_, ref.masks[0], 0, &shadowed), 3u);
+    EXPECT_GT(shadowed, 200u);
+    EXPECT_FALSE(collect(ctx, volumes, 8).recorded) << "a frame is collected once";
+    destroyVolumes(ctx, volumes);
+    destroy(dev, positions);
+    destroyMesh(ctx, mesh);
+}
+
+TEST_F(Api, ErrorsNameWhatIsWrong) {
+    // A device that (as far as its creation info says) lacks a feature and the extension.
+    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
+    requireFeatures(f2, f13);
+    f2.features.shaderClipDistance = VK_FALSE;
+    DeviceInfo bad = dev.info();
+    bad.enabledFeatures = &f2;
+    bad.enabledExtensionCount = 0;
+    try {
+        createContext(bad);
+        FAIL() << "expected an error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("shaderClipDistance"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("VK_KHR_push_descriptor"), std::string::npos) << e.what();
+    }
+    const uint32_t indices[3] = {0, 1, 7};
+    const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    MeshDesc d;
+    d.positions = positions;
+    d.vertexCount = 3;
+    d.indices = indices;
+    d.indexCount = 3;
+    VkCommandBuffer cmd = dev.begin();
+    EXPECT_THROW(createMesh(ctx, d, cmd), Error);
+    d.indexCount = 2;
+    EXPECT_THROW(createMesh(ctx, d, cmd), Error);
+    dev.submitAndWait(cmd);
+    Mesh* mesh = registerMesh(procedural::box(glm::vec3(0.0f), glm::vec3(1.0f)));
+    Volumes* volumes = createVolumes(ctx);
+    std::vector<Light> lights(17, Light::point(glm::vec3(0.0f, 5.0f, 0.0f)));
+    RecordParams p;
+    p.mesh = mesh;
+    p.lights = lights.data();
+    p.lightCount = 17;
+    p.view = {oblique(), 64, 48};
+    cmd = dev.begin();
+    EXPECT_THROW(record(ctx, volumes, cmd, p), Error);
+    p.lightCount = 1;
+    const Instance mirrored{glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f))};
+    p.instances = &mirrored;
+    EXPECT_THROW(record(ctx, volumes, cmd, p), Error);
+    dev.submitAndWait(cmd);
+    destroyVolumes(ctx, volumes);
+    destroyMesh(ctx, mesh);
+}
+
+}  // namespace
+}  // namespace svgen::test
