@@ -26,5 +26,6 @@ static_assert(offsetof(RasterParams, light) == 64);
 static_assert(offsetof(RasterParams, eye) == 96);
 static_assert(offsetof(RasterParams, positionStride) == 112);
 static_assert(sizeof(GatherParams) == 16);
-static_assert(sizeof(InstanceRasterParams) == 80 && offsetof(InstanceRasterParams, light) == 64);
+static_assert(sizeof(InstanceRasterParams) == 112 && offsetof(InstanceRasterParams, light) == 64);
+static_assert(offsetof(InstanceRasterParams, eye) == 80 && offsetof(InstanceRasterParams, maskLight) == 96);
 }  // namespace svgen::gpu

@@ -21,6 +21,8 @@
 //    MVP = viewProj * model composed in double as recordDepthPrepass does).
 //  - The stencil attachment has 8 bits and is cleared to 0 before recordStencilVolumes; afterwards a
 //    pixel is lit by a light exactly where its count for that light is 0 (modulo 256).
+//  - The shadow mask (recordShadowMask) follows `svgen render --mask`'s contract (raster/image.h):
+//    255 lit, 0 in shadow or facing away from the light, 128 (the caller's clear) no geometry.
 //
 // Errors: every function throws svgen::Error (with what went wrong and what to do) on bad input or a
 // device that lacks something; it never prints or aborts. Preconditions are also asserted in debug
@@ -180,10 +182,13 @@ struct FrameStatus {
 FrameStatus collect(Context* ctx, Volumes* volumes, uint64_t frame);
 
 // Pipelines for the caller's dynamic-rendering pass: its depth/stencil format (8 stencil bits) and
-// colour formats (written by neither helper).
+// colour formats (written by none of the helpers but recordShadowMask). shadowMask: also make the
+// mask pipelines; colorFormats[0] must then be VK_FORMAT_R8_UNORM, the attachment recordShadowMask
+// writes (its red channel only; the other attachments are left alone).
 struct StencilTarget {
     VkFormat depthStencilFormat = VK_FORMAT_D32_SFLOAT_S8_UINT;
     std::vector<VkFormat> colorFormats;
+    bool shadowMask = false;
 };
 struct StencilPass;
 StencilPass* createStencilPass(Context* ctx, const StencilTarget& target);
@@ -198,5 +203,15 @@ void recordDepthPrepass(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, co
 // get that light's shadow.
 void recordStencilVolumes(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, const Mesh* mesh,
                           const std::vector<VolumeDraw>& draws, const glm::dmat4& viewProj);
+// The light's shadow mask of one instance, into colour attachment 0 (pass made with shadowMask),
+// after recordDepthPrepass (every instance) and recordStencilVolumes (this light's slots) in the
+// same pass, same viewProj. On the pixels where this instance is the visible surface (depth EQUAL
+// the pre-pass; same transform as recordDepthPrepass): 1.0 (255) where the stencil is 0 and the
+// triangle faces the light (its geometric normal turned toward eye, the camera position in world
+// space, has a positive dot product with the direction to the light), else 0.0. Other pixels keep
+// their value: clear the attachment to 128/255 (kMaskEmpty) for the contract's "no geometry".
+// Draw each instance once per light; the mask of another light needs a fresh stencil count.
+void recordShadowMask(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, const Mesh* mesh, const Instance& instance,
+                      const glm::dmat4& viewProj, const glm::vec3& eye, const Light& light);
 
 }  // namespace svgen

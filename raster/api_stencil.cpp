@@ -3,6 +3,8 @@
 // fragment fails the depth test (Carmack's reverse), z-pass streams where it passes; back faces
 // increment and front faces decrement for z-fail, the reverse for z-pass, wrapping, so the count
 // is the volume's winding number (Everitt & Kilgard 2002). Depth is reversed: GREATER is nearer.
+// The shadow mask draws the mesh again with depth EQUAL into colour attachment 0: 0 where the
+// stencil is not 0, the light-facing test of instance_mask.frag where it is.
 #include "../compute/api_internal.h"
 #include "../compute/vk/pipeline.h"
 
@@ -14,6 +16,10 @@ struct StencilPass {
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkPipeline prepass = VK_NULL_HANDLE, zfail = VK_NULL_HANDLE, zpass = VK_NULL_HANDLE;
+    // StencilTarget::shadowMask only: positions and triangles for the fragment stage too.
+    VkDescriptorSetLayout maskSetLayout = VK_NULL_HANDLE;
+    VkPipelineLayout maskLayout = VK_NULL_HANDLE;
+    VkPipeline maskShadowed = VK_NULL_HANDLE, maskTested = VK_NULL_HANDLE;
 };
 
 namespace {
@@ -28,7 +34,16 @@ VkStencilOpState ops(VkStencilOp pass, VkStencilOp depthFail) {
     return s;
 }
 
-enum class Kind { Prepass, ZFail, ZPass };
+// The mask's stencil test against reference 0, writing nothing.
+VkStencilOpState testZero(VkCompareOp compare) {
+    VkStencilOpState s = ops(VK_STENCIL_OP_KEEP, VK_STENCIL_OP_KEEP);
+    s.compareOp = compare;
+    s.writeMask = 0;
+    s.reference = 0;
+    return s;
+}
+
+enum class Kind { Prepass, ZFail, ZPass, MaskShadowed, MaskTested };
 
 VkPipeline createPipeline(const vk::Device& dev, const StencilPass& p, const StencilTarget& t, Kind kind) {
     vk::GraphicsPipelineDesc d;
@@ -44,24 +59,49 @@ VkPipeline createPipeline(const vk::Device& dev, const StencilPass& p, const Ste
     const VkStencilOp keep = VK_STENCIL_OP_KEEP, inc = VK_STENCIL_OP_INCREMENT_AND_WRAP, dec = VK_STENCIL_OP_DECREMENT_AND_WRAP;
     if (kind == Kind::ZFail) ds.stencilTestEnable = VK_TRUE, ds.front = ops(keep, dec), ds.back = ops(keep, inc);
     if (kind == Kind::ZPass) ds.stencilTestEnable = VK_TRUE, ds.front = ops(inc, keep), ds.back = ops(dec, keep);
+    if (kind == Kind::MaskShadowed || kind == Kind::MaskTested) {
+        // Visible surfaces only (the pre-pass's own depths), each pixel written by exactly one of
+        // the two: stencil != 0 gets 0 (the blend multiplies the shader's value by zero), stencil
+        // == 0 the shader's light-facing test.
+        d.layout = p.maskLayout;
+        d.fragmentShader = "instance_mask.frag";
+        ds.depthCompareOp = VK_COMPARE_OP_EQUAL;
+        ds.stencilTestEnable = VK_TRUE;
+        ds.front = ds.back = testZero(kind == Kind::MaskShadowed ? VK_COMPARE_OP_NOT_EQUAL : VK_COMPARE_OP_EQUAL);
+        d.blend[0] = vk::overwrite(VK_COLOR_COMPONENT_R_BIT);
+        if (kind == Kind::MaskShadowed) {
+            VkPipelineColorBlendAttachmentState& b = d.blend[0];
+            b.blendEnable = VK_TRUE;
+            b.srcColorBlendFactor = b.dstColorBlendFactor = b.srcAlphaBlendFactor = b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+            b.colorBlendOp = b.alphaBlendOp = VK_BLEND_OP_ADD;
+        }
+    }
     return vk::createGraphicsPipeline(dev, d);
 }
 
-void push(const Context& ctx, const StencilPass& p, VkCommandBuffer cmd, const Mesh& m, const glm::dmat4& mvp, glm::vec4 light) {
+gpu::InstanceRasterParams rasterParams(const glm::dmat4& mvp, glm::vec4 light) {
     gpu::InstanceRasterParams params{};
     const glm::mat4 f(mvp);
     std::memcpy(params.mvp.m, &f[0][0], sizeof(params.mvp.m));
     params.light = {light.x, light.y, light.z, light.w};
+    params.eye = {0.0f, 0.0f, 0.0f, 1.0f};
+    return params;
+}
+
+void push(const Context& ctx, const StencilPass& p, VkCommandBuffer cmd, const Mesh& m, const glm::dmat4& mvp, glm::vec4 light) {
+    const gpu::InstanceRasterParams params = rasterParams(mvp, light);
     vkCmdPushConstants(cmd, p.layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(params), &params);
     vk::pushStorageBuffers(ctx.dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, {{m.gpu.positions.buffer, 0, VK_WHOLE_SIZE}});
 }
 
 void destroyPartial(const Context& ctx, StencilPass* p) {
     const VkDevice d = ctx.dev.device;
-    for (VkPipeline x : {p->prepass, p->zfail, p->zpass})
+    for (VkPipeline x : {p->prepass, p->zfail, p->zpass, p->maskShadowed, p->maskTested})
         if (x) vkDestroyPipeline(d, x, nullptr);
-    if (p->layout) vkDestroyPipelineLayout(d, p->layout, nullptr);
-    if (p->setLayout) vkDestroyDescriptorSetLayout(d, p->setLayout, nullptr);
+    for (VkPipelineLayout x : {p->layout, p->maskLayout})
+        if (x) vkDestroyPipelineLayout(d, x, nullptr);
+    for (VkDescriptorSetLayout x : {p->setLayout, p->maskSetLayout})
+        if (x) vkDestroyDescriptorSetLayout(d, x, nullptr);
     delete p;
 }
 
@@ -76,6 +116,8 @@ StencilPass* createStencilPass(Context* ctx, const StencilTarget& target) {
             "svgen::createStencilPass: the depth/stencil format needs depth and 8 stencil bits");
     require(props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT,
             "svgen::createStencilPass: the device cannot render to that depth/stencil format");
+    require(!target.shadowMask || (!target.colorFormats.empty() && target.colorFormats[0] == VK_FORMAT_R8_UNORM),
+            "svgen::createStencilPass: shadowMask needs colour attachment 0 in VK_FORMAT_R8_UNORM");
     auto* p = new StencilPass;
     try {
         p->setLayout = vk::createStorageSetLayout(ctx->dev, 1, VK_SHADER_STAGE_VERTEX_BIT);
@@ -83,6 +125,13 @@ StencilPass* createStencilPass(Context* ctx, const StencilTarget& target) {
         p->prepass = createPipeline(ctx->dev, *p, target, Kind::Prepass);
         p->zfail = createPipeline(ctx->dev, *p, target, Kind::ZFail);
         p->zpass = createPipeline(ctx->dev, *p, target, Kind::ZPass);
+        if (target.shadowMask) {
+            const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+            p->maskSetLayout = vk::createStorageSetLayout(ctx->dev, 2, stages);
+            p->maskLayout = vk::createPipelineLayout(ctx->dev, p->maskSetLayout, sizeof(gpu::InstanceRasterParams), stages);
+            p->maskShadowed = createPipeline(ctx->dev, *p, target, Kind::MaskShadowed);
+            p->maskTested = createPipeline(ctx->dev, *p, target, Kind::MaskTested);
+        }
     } catch (const std::exception& e) {
         destroyPartial(*ctx, p);
         throw Error(std::string("svgen::createStencilPass: ") + e.what());
@@ -114,6 +163,28 @@ void recordStencilVolumes(Context* ctx, StencilPass* p, VkCommandBuffer cmd, con
         vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, d.zfailDrawOffset, 1, sizeof(VkDrawIndexedIndirectCommand));
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p->zpass);
         vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, d.zpassDrawOffset, 1, sizeof(VkDrawIndexedIndirectCommand));
+    }
+}
+
+void recordShadowMask(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const Mesh* m, const Instance& instance,
+                      const glm::dmat4& viewProj, const glm::vec3& eye, const Light& light) {
+    require(ctx && p && cmd && m, "svgen::recordShadowMask: context, pass, command buffer and mesh are required");
+    require(p->maskTested != VK_NULL_HANDLE, "svgen::recordShadowMask: the stencil pass was created without StencilTarget::shadowMask");
+    const glm::dmat4 model(instance.model);
+    const glm::dmat4 inverse = glm::inverse(model);
+    const glm::dvec3 objectEye(inverse * glm::dvec4(glm::dvec3(eye), 1.0));
+    const glm::dvec4 objectLight = inverse * glm::dvec4(light.position);
+    const glm::dvec3 relative = glm::dvec3(objectLight) - objectEye * objectLight.w;
+    gpu::InstanceRasterParams params = rasterParams(viewProj * model, glm::vec4(0.0f));
+    params.eye = {float(objectEye.x), float(objectEye.y), float(objectEye.z), 1.0f};
+    params.maskLight = {float(relative.x), float(relative.y), float(relative.z), float(objectLight.w)};
+    vkCmdPushConstants(cmd, p->maskLayout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(params), &params);
+    vk::pushStorageBuffers(ctx->dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p->maskLayout,
+                           {{m->gpu.positions.buffer, 0, VK_WHOLE_SIZE}, {m->gpu.triangles.buffer, 0, VK_WHOLE_SIZE}});
+    vkCmdBindIndexBuffer(cmd, m->gpu.triangles.buffer, 0, VK_INDEX_TYPE_UINT32);
+    for (VkPipeline pipeline : {p->maskShadowed, p->maskTested}) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+        vkCmdDrawIndexed(cmd, m->gpu.triangleCount * 3, 1, 0, 0, 0);
     }
 }
 

@@ -160,10 +160,12 @@ struct GatherParams {
     uint pad0;
 };
 
-// Push constants of shaders/instance_volume.vert (public API stencil helper).
+// Push constants of shaders/instance_volume.vert and instance_mask.frag (public API helpers).
 struct InstanceRasterParams {
-    mat4 mvp;    // object space to clip space
-    vec4 light;  // homogeneous, object space
+    mat4 mvp;        // object space to clip space
+    vec4 light;      // homogeneous, object space (extrusion of SVGEN_FAR_BIT vertices)
+    vec4 eye;        // object-space eye (w = 1); positions reach the fragments relative to it
+    vec4 maskLight;  // shadow mask: the object-space light relative to the eye, (L.xyz - eye * L.w, L.w)
 };
 
 // Push constants of the raster passes.

@@ -1,6 +1,6 @@
 // The public API (compute/svgen.h) on a device the test creates itself, as an embedding renderer
-// would: its own instance, device, command pool and position buffer. Its stencil counts must give
-// the shadows the CLI's renderer gives for the same scene.
+// would: its own instance, device, command pool and position buffer. Its stencil counts and its
+// shadow masks (recordShadowMask) must give the shadows the CLI's renderer gives for the same scene.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -181,21 +181,22 @@ void destroy(const CallerDevice& d, HostBuffer& b) {
     vkFreeMemory(d.device, b.memory, nullptr);
 }
 
+// A depth/stencil (or R8 mask) attachment of the caller's.
 struct DepthStencil {
     VkImage image = VK_NULL_HANDLE;
     VkDeviceMemory memory = VK_NULL_HANDLE;
     VkImageView view = VK_NULL_HANDLE;
 };
-DepthStencil depthStencil(const CallerDevice& d, uint32_t w, uint32_t h) {
+DepthStencil depthStencil(const CallerDevice& d, uint32_t w, uint32_t h, bool mask = false) {
     DepthStencil t;
     VkImageCreateInfo ii{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     ii.imageType = VK_IMAGE_TYPE_2D;
-    ii.format = VK_FORMAT_D32_SFLOAT_S8_UINT;
+    ii.format = mask ? VK_FORMAT_R8_UNORM : VK_FORMAT_D32_SFLOAT_S8_UINT;
     ii.extent = {w, h, 1};
     ii.mipLevels = ii.arrayLayers = 1;
     ii.samples = VK_SAMPLE_COUNT_1_BIT;
     ii.tiling = VK_IMAGE_TILING_OPTIMAL;
-    ii.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    ii.usage = (mask ? VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT : VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT) | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     vkCreateImage(d.device, &ii, nullptr, &t.image);
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(d.device, t.image, &req);
@@ -208,7 +209,8 @@ DepthStencil depthStencil(const CallerDevice& d, uint32_t w, uint32_t h) {
     vi.image = t.image;
     vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
     vi.format = ii.format;
-    vi.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT, 0, 1, 0, 1};
+    vi.subresourceRange = {mask ? VkImageAspectFlags(VK_IMAGE_ASPECT_COLOR_BIT) : VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT, 0, 1,
+                           0, 1};
     vkCreateImageView(d.device, &vi, nullptr, &t.view);
     return t;
 }
@@ -264,16 +266,23 @@ protected:
 
     struct Frame {
         std::vector<uint8_t> stencil;  // per light: count modulo 256 per pixel
+        std::vector<uint8_t> mask;     // per light: recordShadowMask's mask
         std::vector<float> depth;
         FrameStatus status;
     };
-    // Per light: pre-pass of every instance, then that light's slots counted into a cleared stencil.
-    Frame draw(Volumes* volumes, RecordParams p, uint64_t frame) {
+    // Per light: pre-pass of every instance, then that light's slots counted into a cleared stencil,
+    // then every instance's shadow mask into an R8 attachment cleared to 128. countVolumes false
+    // leaves the stencil at 0: the mask is then the light-facing test alone.
+    Frame draw(Volumes* volumes, RecordParams p, uint64_t frame, bool countVolumes = true) {
         const uint32_t w = p.view.width, h = p.view.height;
         DepthStencil target = depthStencil(dev, w, h);
+        DepthStencil maskTarget = depthStencil(dev, w, h, true);
         HostBuffer stencil = hostBuffer(dev, VkDeviceSize(w) * h * p.lightCount, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        HostBuffer masks = hostBuffer(dev, VkDeviceSize(w) * h * p.lightCount, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
         HostBuffer depth = hostBuffer(dev, VkDeviceSize(w) * h * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
         StencilTarget st;
+        st.colorFormats = {VK_FORMAT_R8_UNORM};
+        st.shadowMask = true;
         StencilPass* pass = createStencilPass(ctx, st);
         p.frame = frame;
         VkCommandBuffer cmd = dev.begin();
@@ -284,6 +293,15 @@ protected:
         for (uint32_t l = 0; l < p.lightCount; ++l) {
             barrier(cmd, target.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
                     VK_ACCESS_2_TRANSFER_READ_BIT, tests, rw);
+            vk::imageBarrier(cmd, maskTarget.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                             VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                             VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+            VkRenderingAttachmentInfo c{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+            c.imageView = maskTarget.view;
+            c.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+            c.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+            c.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+            c.clearValue.color.float32[0] = float(kMaskEmpty) / 255.0f;
             VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
             a.imageView = target.view;
             a.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
@@ -294,6 +312,8 @@ protected:
             ri.renderArea = {{0, 0}, {w, h}};
             ri.layerCount = 1;
             ri.pDepthAttachment = ri.pStencilAttachment = &a;
+            ri.colorAttachmentCount = 1;
+            ri.pColorAttachments = &c;
             vkCmdBeginRendering(cmd, &ri);
             const VkViewport viewport{0.0f, 0.0f, float(w), float(h), 0.0f, 1.0f};
             const VkRect2D scissor{{0, 0}, {w, h}};
@@ -304,8 +324,13 @@ protected:
             std::vector<VolumeDraw> mine;
             for (const VolumeDraw& d : draws)
                 if (d.light == l) mine.push_back(d);
-            recordStencilVolumes(ctx, pass, cmd, p.mesh, mine, vp);
+            if (countVolumes) recordStencilVolumes(ctx, pass, cmd, p.mesh, mine, vp);
+            for (uint32_t i = 0; i < p.instanceCount; ++i)
+                recordShadowMask(ctx, pass, cmd, p.mesh, p.instances ? p.instances[i] : Instance{}, vp, p.view.camera.eye, p.lights[l]);
             vkCmdEndRendering(cmd);
+            vk::imageBarrier(cmd, maskTarget.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                             VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                             VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
             barrier(cmd, target.image, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                     VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
                     VK_ACCESS_2_TRANSFER_READ_BIT);
@@ -314,6 +339,8 @@ protected:
             region.imageSubresource = {VK_IMAGE_ASPECT_STENCIL_BIT, 0, 0, 1};
             region.imageExtent = {w, h, 1};
             vkCmdCopyImageToBuffer(cmd, target.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, stencil.buffer, 1, &region);
+            region.imageSubresource.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
+            vkCmdCopyImageToBuffer(cmd, maskTarget.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, masks.buffer, 1, &region);
             region.bufferOffset = 0;
             region.imageSubresource.aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT;
             vkCmdCopyImageToBuffer(cmd, target.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, depth.buffer, 1, &region);
@@ -325,12 +352,16 @@ protected:
         f.status = collect(ctx, volumes, frame);
         const auto* s = static_cast<const uint8_t*>(stencil.mapped);
         f.stencil.assign(s, s + size_t(w) * h * p.lightCount);
+        const auto* mk = static_cast<const uint8_t*>(masks.mapped);
+        f.mask.assign(mk, mk + size_t(w) * h * p.lightCount);
         const auto* z = static_cast<const float*>(depth.mapped);
         f.depth.assign(z, z + size_t(w) * h);
         destroyStencilPass(ctx, pass);
         destroy(dev, stencil);
+        destroy(dev, masks);
         destroy(dev, depth);
         destroy(dev, target);
+        destroy(dev, maskTarget);
         return f;
     }
 
@@ -345,6 +376,13 @@ protected:
             differ += apiShadow != (mask.pixels[i] == kMaskShadow);
         }
         if (shadowed) *shadowed = shadow;
+        return differ;
+    }
+    // Pixels where recordShadowMask's mask (light l) and the renderer's mask differ at all.
+    static size_t maskMismatches(const Frame& f, const Image8& mask, size_t l) {
+        size_t differ = 0;
+        const size_t pixels = mask.pixels.size();
+        for (size_t i = 0; i < pixels; ++i) differ += f.mask[l * pixels + i] != mask.pixels[i];
         return differ;
     }
 
@@ -386,6 +424,7 @@ TEST_F(Api, CountsMatchTheRenderersMasksOnTheCallersDevice) {
         for (size_t l = 0; l < lights.size(); ++l) {
             size_t shadowed = 0;
             EXPECT_LE(mismatches(f, ref.masks[l], l, &shadowed), 3u) << "rule " << int(rule) << ", light " << l;
+            EXPECT_LE(maskMismatches(f, ref.masks[l], l), 3u) << "rule " << int(rule) << ", light " << l;
             EXPECT_GT(shadowed, 200u) << "the scene has shadows to get right";
         }
     }
@@ -444,11 +483,101 @@ TEST_F(Api, CallerPositionsInstancesAndOverflow) {
     const FrameResult ref = render(baked, settingsFor(oblique(), lights, 128, 96));
     size_t shadowed = 0;
     EXPECT_LE(mismatches(second_, ref.masks[0], 0, &shadowed), 3u);
+    EXPECT_LE(maskMismatches(second_, ref.masks[0], 0), 3u);
     EXPECT_GT(shadowed, 200u);
     EXPECT_FALSE(collect(ctx, volumes, 8).recorded) << "a frame is collected once";
     destroyVolumes(ctx, volumes);
     destroy(dev, positions);
     destroyMesh(ctx, mesh);
+}
+
+// recordShadowMask against the renderer's masks on open and non-manifold geometry (an open box,
+// a fin), under both rules, and its light-facing rule on its own: with no volumes counted, a
+// ground seen from above is lit by a light above it and 0 under a light below it, and seen from
+// below (its normal turned toward the eye) the other way round. Values are only 0, 128 and 255.
+TEST_F(Api, ShadowMaskFollowsTheRenderersContract) {
+    TriangleMesh m = procedural::sampleScene("open-box");
+    TriangleMesh fin = procedural::nonManifoldFin();
+    for (glm::vec3& p : fin.positions) p += glm::vec3(1.6f, 0.25f, 1.2f);
+    m.append(fin);
+    Mesh* mesh = registerMesh(m);
+    const std::vector<Light> lights = {Light::point(glm::vec3(2.0f, 3.0f, -1.5f)), Light::directional(glm::vec3(-0.4f, -1.0f, 0.3f))};
+    Volumes* volumes = createVolumes(ctx);
+    for (VolumeRule rule : {VolumeRule::Auto, VolumeRule::ZPass}) {
+        RecordParams p;
+        p.mesh = mesh;
+        p.lights = lights.data();
+        p.lightCount = uint32_t(lights.size());
+        p.view = {oblique(), 128, 96};
+        p.policy.rule = rule;
+        Frame f = draw(volumes, p, 2 * uint64_t(rule));
+        if (f.status.overflowed) f = draw(volumes, p, 2 * uint64_t(rule) + 1);
+        ASSERT_FALSE(f.status.overflowed);
+        FrameSettings settings = settingsFor(oblique(), lights, 128, 96);
+        settings.method = rule == VolumeRule::Auto ? ShadowMethod::Auto : ShadowMethod::ZPass;
+        const FrameResult ref = render(m, settings);
+        for (size_t l = 0; l < lights.size(); ++l) {
+            size_t lit = 0, empty = 0, shadow = 0, other = 0;
+            const size_t pixels = ref.masks[l].pixels.size();
+            for (size_t i = 0; i < pixels; ++i) {
+                const uint8_t v = f.mask[l * pixels + i];
+                lit += v == kMaskLit;
+                empty += v == kMaskEmpty;
+                shadow += v == kMaskShadow;
+                other += v != kMaskShadow && v != kMaskLit && v != kMaskEmpty;
+                if (f.stencil[l * pixels + i] != 0) {
+                    EXPECT_NE(v, kMaskLit) << "pixel " << i << " is in a volume";
+                }
+            }
+            EXPECT_EQ(other, 0u);
+            EXPECT_GT(lit, 500u);
+            EXPECT_GT(shadow, 500u);
+            EXPECT_GT(empty, 500u);
+            EXPECT_LE(maskMismatches(f, ref.masks[l], l), 3u) << "rule " << int(rule) << ", light " << l;
+        }
+    }
+    destroyVolumes(ctx, volumes);
+    destroyMesh(ctx, mesh);
+
+    Mesh* ground = registerMesh(procedural::quad(glm::vec2(0.0f), 2.0f, 2.0f, 0.0f));
+    volumes = createVolumes(ctx);
+    Camera below = oblique();
+    below.eye.y = -below.eye.y;
+    uint64_t frame = 10;
+    for (const Camera& camera : {oblique(), below}) {
+        const std::vector<Light> upDown = {Light::point(glm::vec3(0.3f, 3.0f, 0.2f)), Light::point(glm::vec3(0.3f, -3.0f, 0.2f))};
+        RecordParams p;
+        p.mesh = ground;
+        p.lights = upDown.data();
+        p.lightCount = 2;
+        p.view = {camera, 64, 48};
+        const Frame f = draw(volumes, p, frame++, false);
+        const bool fromAbove = camera.eye.y > 0.0f;
+        const size_t pixels = size_t(64) * 48;
+        for (size_t l = 0; l < 2; ++l) {
+            const uint8_t expected = (l == 0) == fromAbove ? kMaskLit : kMaskShadow;
+            size_t geometry = 0, wrong = 0;
+            for (size_t i = 0; i < pixels; ++i) {
+                const uint8_t v = f.mask[l * pixels + i];
+                geometry += v != kMaskEmpty;
+                wrong += v != kMaskEmpty && v != expected;
+            }
+            EXPECT_GT(geometry, 300u);
+            EXPECT_EQ(wrong, 0u) << (fromAbove ? "from above" : "from below") << ", light " << (l == 0 ? "above" : "below");
+        }
+    }
+    // Without StencilTarget::shadowMask there are no mask pipelines: a clear error.
+    StencilPass* plain = createStencilPass(ctx, StencilTarget{});
+    VkCommandBuffer cmd = dev.begin();
+    EXPECT_THROW(recordShadowMask(ctx, plain, cmd, ground, Instance{}, glm::dmat4(1.0), glm::vec3(0.0f), lights[0]), Error);
+    dev.submitAndWait(cmd);
+    destroyStencilPass(ctx, plain);
+    StencilTarget wrong;
+    wrong.colorFormats = {VK_FORMAT_R8G8B8A8_UNORM};
+    wrong.shadowMask = true;
+    EXPECT_THROW(createStencilPass(ctx, wrong), Error);
+    destroyVolumes(ctx, volumes);
+    destroyMesh(ctx, ground);
 }
 
 TEST_F(Api, ErrorsNameWhatIsWrong) {

@@ -1,0 +1,28 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Public API shadow mask (compute/svgen.h recordShadowMask): 1 (lit, 255 in R8_UNORM) where the
+// pipeline's tests pass (depth EQUAL the pre-pass, stencil == 0) and the triangle faces the light,
+// else 0. The facing rule is shaders/shading.glsl's shadeLit: the geometric normal, turned toward
+// the eye, against the direction to the light, both relative to the eye. The draw for the
+// stencil != 0 pixels uses the same shader with a blend that writes 0.
+#include "svgen_shared.h"
+
+layout(push_constant) uniform Push { InstanceRasterParams params; };
+layout(std430, binding = 0) readonly buffer Positions { float positions[]; };
+layout(std430, binding = 1) readonly buffer Triangles { uint triangles[]; };
+
+layout(location = 0) in vec3 relPos;
+layout(location = 0) out float outMask;
+
+vec3 fetchPosition(uint v) { return vec3(positions[3u * v], positions[3u * v + 1u], positions[3u * v + 2u]); }
+
+void main() {
+    uint t = uint(gl_PrimitiveID);
+    vec3 a = fetchPosition(triangles[3u * t]);
+    vec3 b = fetchPosition(triangles[3u * t + 1u]);
+    vec3 c = fetchPosition(triangles[3u * t + 2u]);
+    vec3 n = cross(b - a, c - a);
+    n = dot(n, -relPos) < 0.0 ? -n : n;
+    vec3 l = params.maskLight.xyz - relPos * params.maskLight.w;
+    outMask = dot(normalize(n), normalize(l)) > 0.0 ? 1.0 : 0.0;
+}
