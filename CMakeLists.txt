@@ -14,7 +14,11 @@ endif()
 
 option(SVGEN_BUILD_TESTS "Build the test suite" ${SVGEN_TOP_LEVEL})
 option(SVGEN_BUILD_CLI "Build the svgen CLI, scene loaders and the ray-traced reference" ${SVGEN_TOP_LEVEL})
+option(SVGEN_BUILD_SCENE "Build svgen::scene (scene loading, view options) and svgen::view_flags (their CLI11 flags)" ${SVGEN_TOP_LEVEL})
 option(SVGEN_INSTALL "Install the svgen library, headers and CMake package" ${SVGEN_TOP_LEVEL})
+if(SVGEN_BUILD_CLI OR SVGEN_BUILD_TESTS)
+  set(SVGEN_BUILD_SCENE ON)
+endif()
 
 find_package(Vulkan REQUIRED)
 find_package(glm REQUIRED)
@@ -79,8 +83,39 @@ target_include_directories(svgen
   PRIVATE ${SVGEN_SPV_DIR})
 target_link_libraries(svgen PUBLIC Vulkan::Vulkan glm::glm PRIVATE Threads::Threads)
 
-if(SVGEN_BUILD_CLI OR SVGEN_BUILD_TESTS)
+# --- svgen::scene: what `svgen render` loads (glTF via tinygltf, OBJ/OFF/STL/PLY, builtin:NAME), the
+# view options with the default camera and light, mask naming. svgen::svgen plus tinygltf's
+# implementation compiled into scene.cpp (header only, images off), so nothing else to link.
+# svgen::view_flags: the same command-line flags, parsed with CLI11 (svgenConfig.cmake looks for it).
+set(SVGEN_SCENE_SOURCES
+  ${SVGEN_DIR}/samples/scene.cpp ${SVGEN_DIR}/samples/mesh_import.cpp ${SVGEN_DIR}/samples/load_guard.cpp
+  ${SVGEN_DIR}/samples/procedural.cpp ${SVGEN_DIR}/samples/scene_spec.cpp ${SVGEN_DIR}/samples/view_options.cpp
+  ${SVGEN_DIR}/samples/mask_path.cpp)
+set(SVGEN_SCENE_HEADERS
+  ${SVGEN_DIR}/samples/scene.h ${SVGEN_DIR}/samples/mesh_import.h ${SVGEN_DIR}/samples/load_guard.h
+  ${SVGEN_DIR}/samples/procedural.h ${SVGEN_DIR}/samples/scene_spec.h ${SVGEN_DIR}/samples/view_options.h
+  ${SVGEN_DIR}/samples/mask_path.h ${SVGEN_DIR}/samples/usage_error.h ${SVGEN_DIR}/samples/view_flags.h)
+if(SVGEN_BUILD_SCENE)
   find_package(TinyGLTF REQUIRED)
+  find_package(nlohmann_json REQUIRED)
+  find_package(CLI11 REQUIRED)
+  add_library(svgen_scene STATIC ${SVGEN_SCENE_SOURCES})
+  add_library(svgen::scene ALIAS svgen_scene)
+  set_target_properties(svgen_scene PROPERTIES EXPORT_NAME scene)
+  svgen_target_defaults(svgen_scene)
+  # Header-only use: tinygltf's and nlohmann_json's include paths at build time only.
+  target_include_directories(svgen_scene SYSTEM PRIVATE $<TARGET_PROPERTY:TinyGLTF::TinyGLTF,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_include_directories(svgen_scene SYSTEM PRIVATE $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_link_libraries(svgen_scene PUBLIC svgen)
+
+  add_library(svgen_view_flags STATIC ${SVGEN_DIR}/samples/view_flags.cpp)
+  add_library(svgen::view_flags ALIAS svgen_view_flags)
+  set_target_properties(svgen_view_flags PROPERTIES EXPORT_NAME view_flags)
+  svgen_target_defaults(svgen_view_flags)
+  target_link_libraries(svgen_view_flags PUBLIC svgen_scene CLI11::CLI11)
+endif()
+
+if(SVGEN_BUILD_CLI OR SVGEN_BUILD_TESTS)
   # Debian 12's OpenImageIOConfig.cmake names /usr/include/opencv4 even when OpenCV is absent, so
   # the library is found directly.
   find_path(OIIO_INCLUDE_DIR OpenImageIO/imageio.h REQUIRED)
@@ -90,8 +125,6 @@ if(SVGEN_BUILD_CLI OR SVGEN_BUILD_TESTS)
   target_include_directories(svgen_oiio INTERFACE ${OIIO_INCLUDE_DIR})
   target_link_libraries(svgen_oiio INTERFACE ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY})
   find_package(embree 3 REQUIRED)
-  find_package(CLI11 REQUIRED)
-  find_package(nlohmann_json REQUIRED)
 
   # --- svgen_eval: the Embree reference, the mask metric and PNG I/O (CLI and tests only) --------
   add_library(svgen_eval STATIC ${SVGEN_EVAL_SOURCES})
@@ -99,11 +132,13 @@ if(SVGEN_BUILD_CLI OR SVGEN_BUILD_TESTS)
   target_link_libraries(svgen_eval PUBLIC svgen PRIVATE embree svgen_oiio Threads::Threads)
 
   # --- Scenes and the CLI -----------------------------------------------------------------------
-  file(GLOB SVGEN_SCENE_SOURCES CONFIGURE_DEPENDS ${SVGEN_DIR}/samples/*.cpp)
-  list(FILTER SVGEN_SCENE_SOURCES EXCLUDE REGEX ".*/samples/main\\.cpp$")
-  add_library(svgen_app STATIC ${SVGEN_SCENE_SOURCES})
+  file(GLOB SVGEN_APP_SOURCES CONFIGURE_DEPENDS ${SVGEN_DIR}/samples/*.cpp)
+  list(FILTER SVGEN_APP_SOURCES EXCLUDE REGEX ".*/samples/(main|view_flags)\\.cpp$")
+  list(REMOVE_ITEM SVGEN_APP_SOURCES ${SVGEN_SCENE_SOURCES})
+  add_library(svgen_app STATIC ${SVGEN_APP_SOURCES})
   svgen_target_defaults(svgen_app)
-  target_link_libraries(svgen_app PUBLIC svgen svgen_eval CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+  target_link_libraries(svgen_app PUBLIC svgen svgen_scene svgen_view_flags svgen_eval CLI11::CLI11 nlohmann_json::nlohmann_json
+                        Threads::Threads)
   target_compile_definitions(svgen_app PUBLIC SVGEN_SOURCE_DIR="${SVGEN_DIR}")
 
   add_executable(svgen_cli ${SVGEN_DIR}/samples/main.cpp)
@@ -123,6 +158,11 @@ if(SVGEN_INSTALL)
     install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/${dir})
   endforeach()
   install(FILES ${SVGEN_DIR}/shaders/svgen_shared.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/shaders)
+  set(SVGEN_PACKAGE_SCENE ${SVGEN_BUILD_SCENE})  # svgenConfig.cmake: look for CLI11 for svgen::view_flags
+  if(SVGEN_BUILD_SCENE)
+    install(TARGETS svgen_scene svgen_view_flags EXPORT svgenTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    install(FILES ${SVGEN_SCENE_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/samples)
+  endif()
   install(EXPORT svgenTargets NAMESPACE svgen:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/svgen)
   configure_package_config_file(${SVGEN_DIR}/cmake/svgenConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/svgenConfig.cmake
     INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/svgen)

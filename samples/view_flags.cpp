@@ -1,0 +1,35 @@
+#include "view_flags.h"
+
+namespace svgen::cli {
+namespace {
+
+constexpr uint64_t kMaxTriangleBudget = uint64_t(1) << 26;  // what the loaders can hold at all
+constexpr uint64_t kMaxSceneMiB = uint64_t(1) << 16;
+
+}  // namespace
+
+void addViewOptions(CLI::App& app, ViewOptions& o) {
+    app.add_option("scene", o.scene, "glTF 2.0 scene (.gltf/.glb), a mesh (.obj/.off/.stl/.ply), or builtin:NAME")->required();
+    app.add_option("--width", o.width, "image width in pixels")->check(CLI::Range(1, 16384));
+    app.add_option("--height", o.height, "image height in pixels")->check(CLI::Range(1, 16384));
+    app.add_option("--eye", o.eye, "camera position X,Y,Z");
+    app.add_option("--target", o.target, "point the camera looks at X,Y,Z");
+    app.add_option("--up", o.up, "camera up vector X,Y,Z");
+    app.add_option("--fov", o.fov, "vertical field of view in degrees");
+    app.add_option("--near", o.nearDist, "near plane distance");
+    app.add_option("--light", o.lights, "point:X,Y,Z (position) or dir:X,Y,Z (direction the rays travel); repeatable");
+    app.add_option("--max-triangles", o.maxTriangles, "scene budget: triangles after node instancing (default 4000000)")
+        ->check(CLI::Range(uint64_t(1), kMaxTriangleBudget));
+    app.add_option("--max-scene-mb", o.maxSceneMiB, "scene budget: MiB of expanded vertices, indices and colours (default 256)")
+        ->check(CLI::Range(uint64_t(1), kMaxSceneMiB));
+    // Thrown while CLI11 parses, so it must be one of its errors to come out as a usage error.
+    app.callback([&o] {
+        try {
+            checkImageBudget(o);
+        } catch (const UsageError& e) {
+            throw CLI::ValidationError(e.what());
+        }
+    });
+}
+
+}  // namespace svgen::cli

@@ -1,0 +1,87 @@
+#include "view_options.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "../compute/gpu_layout.h"
+
+namespace svgen::cli {
+
+void checkImageBudget(const ViewOptions& o) {
+    if (o.lights.size() > gpu::SVGEN_MAX_LIGHTS) throw UsageError("at most " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " --light flags");
+    const uint64_t lights = std::max<uint64_t>(1, o.lights.size());
+    const uint64_t pixels = uint64_t(o.width) * uint64_t(o.height) * lights;
+    if (pixels > kMaxPixels)
+        throw UsageError("--width " + std::to_string(o.width) + " x --height " + std::to_string(o.height) + " x " + std::to_string(lights) +
+                         (lights == 1 ? " light = " : " lights = ") + std::to_string(pixels) + " pixels, over the budget of " +
+                         std::to_string(kMaxPixels) + " (width x height x lights)");
+}
+
+glm::vec3 parseVec3(const std::string& text, const std::string& flag) {
+    glm::vec3 v;
+    std::istringstream in(text);
+    char c1 = 0, c2 = 0;
+    std::string rest;
+    if (!(in >> v.x >> c1 >> v.y >> c2 >> v.z) || c1 != ',' || c2 != ',' || (in >> rest))
+        throw UsageError(flag + " expects X,Y,Z (three comma-separated numbers), got '" + text + "'");
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+        throw UsageError(flag + " has a non-finite component: '" + text + "'");
+    // Bounded so that squared lengths (normalisation, shading) stay finite in float.
+    const float limit = kMaxSceneCoordinate;
+    if (std::abs(v.x) > limit || std::abs(v.y) > limit || std::abs(v.z) > limit)
+        throw UsageError(flag + " components must lie within +-1e15, got '" + text + "'");
+    return v;
+}
+
+Light parseLight(const std::string& text) {
+    const size_t colon = text.find(':');
+    const std::string kind = colon == std::string::npos ? "" : text.substr(0, colon);
+    if (kind != "point" && kind != "dir")
+        throw UsageError("--light expects point:X,Y,Z or dir:X,Y,Z, got '" + text + "'");
+    const glm::vec3 v = parseVec3(text.substr(colon + 1), "--light " + kind);
+    if (kind == "point") return Light::point(v);
+    if (glm::length(v) == 0.0f) throw UsageError("--light dir: direction must not be zero");
+    return Light::directional(v);
+}
+
+SceneBudget sceneBudget(const ViewOptions& o) {
+    SceneBudget budget;
+    budget.maxTriangles = o.maxTriangles;
+    budget.maxBytes = o.maxSceneMiB << 20;
+    return budget;
+}
+
+// Bounds within +-kMaxSceneCoordinate (loadScene checks), so float squares stay finite here.
+Camera resolveCamera(const ViewOptions& o, const Bounds& bounds) {
+    Camera cam = frameBounds(bounds, float(o.width) / float(o.height));
+    const bool placed = o.eye || o.target;
+    if (o.eye) cam.eye = parseVec3(*o.eye, "--eye");
+    if (o.target) cam.target = parseVec3(*o.target, "--target");
+    if (o.up) cam.up = parseVec3(*o.up, "--up");
+    if (o.fov) cam.fovYDegrees = *o.fov;
+    if (placed && !o.nearDist) {
+        // Near plane from the scene's extent along the new view: the default framing's choice no longer holds.
+        const float dist = glm::length(bounds.center() - cam.eye);
+        cam.nearDist = std::max(1e-4f * std::max(dist, bounds.radius()), std::min(0.05f * bounds.radius(), dist - bounds.radius()));
+        if (!(cam.nearDist > 0.0f)) cam.nearDist = 1e-3f * std::max(1.0f, bounds.radius());
+    }
+    if (o.nearDist) cam.nearDist = *o.nearDist;
+    if (!(cam.fovYDegrees > 0.0f && cam.fovYDegrees < 180.0f)) throw UsageError("--fov must be between 0 and 180 degrees");
+    if (!(cam.nearDist > 0.0f) || !std::isfinite(cam.nearDist)) throw UsageError("--near must be a positive distance");
+    const glm::vec3 view = cam.target - cam.eye;
+    if (glm::length(view) == 0.0f) throw UsageError("--eye and --target must differ");
+    if (glm::length(glm::cross(glm::normalize(view), cam.up)) < 1e-6f) throw UsageError("--up must not be parallel to the view direction");
+    return cam;
+}
+
+std::vector<Light> resolveLights(const ViewOptions& o, const Bounds& bounds) {
+    std::vector<Light> lights;
+    if (o.lights.size() > gpu::SVGEN_MAX_LIGHTS)
+        throw UsageError("at most " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " --light flags");
+    for (const std::string& l : o.lights) lights.push_back(parseLight(l));
+    if (lights.empty()) lights.push_back(defaultLight(bounds));
+    return lights;
+}
+
+}  // namespace svgen::cli
