@@ -22,3 +22,16 @@ gtest_discover_tests(svgen_tests PROPERTIES ENVIRONMENT "${SVGEN_TEST_ENV}" DISC
 add_test(NAME Package.InstallAndFindPackage
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/package-test
           -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run.cmake)
+
+# samples/embed against the installed package: built with find_package(svgen) only, run on a few
+# scenes (several lights included) next to `svgen render` with the same arguments; the masks must
+# match (tests/embed/run.cmake; at most SVGEN_EMBED_MAX_DIFF differing pixels per mask).
+set(SVGEN_EMBED_MAX_DIFF 0)
+add_executable(svgen_mask_diff ${CMAKE_CURRENT_SOURCE_DIR}/embed/mask_diff.cpp)
+target_link_libraries(svgen_mask_diff PRIVATE svgen_eval)
+add_test(NAME Embed.MasksMatchSvgenRender
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/embed-test
+          -DEMBED_DIR=${SVGEN_DIR}/samples/embed -DSOURCE_DIR=${SVGEN_DIR}
+          -DSVGEN=$<TARGET_FILE:svgen_cli> -DMASK_DIFF=$<TARGET_FILE:svgen_mask_diff> -DMAX_DIFF=${SVGEN_EMBED_MAX_DIFF}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed/run.cmake)
+set_tests_properties(Embed.MasksMatchSvgenRender PROPERTIES ENVIRONMENT "${SVGEN_TEST_ENV}" TIMEOUT 300)

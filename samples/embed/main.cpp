@@ -1,0 +1,100 @@
+// svgen_embed: shadow masks drawn with svgen's public API on a Vulkan device of its own, as an
+// embedding renderer would: its instance, device, queue, vertex buffer, depth/stencil and mask
+// images; svgen records into its command buffers.
+//
+//   svgen_embed SCENE --mask MASK.png [--width 640] [--height 480] [--eye X,Y,Z --target X,Y,Z
+//               --up X,Y,Z --fov DEGREES --near DIST] [--light point:X,Y,Z | --light dir:X,Y,Z]...
+//               [--method auto|zfail|zpass] [--max-triangles N] [--max-scene-mb MB]
+//               [--device NAME] [--validate]
+//
+// The scene, camera, light and size flags are svgen render's (svgen::view_flags), the scene is
+// loaded as svgen render loads it (svgen::scene), and the masks follow its contract and naming
+// (MASK_L<i>.png with several lights): 0 in shadow or facing away, 255 lit, 128 no geometry.
+// Exit status: 0 success, 2 bad arguments or unreadable input, 3 device failure, 4 validation
+// messages (--validate or SVGEN_VALIDATION=1).
+#include <CLI/CLI.hpp>
+
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#include <svgen/samples/mask_path.h>
+#include <svgen/samples/scene_spec.h>
+#include <svgen/samples/view_flags.h>
+
+#include "caller_device.h"
+#include "mask_png.h"
+#include "shadow_masks.h"
+
+namespace {
+
+int report(const std::exception& e, int status) {
+    std::string line = e.what();
+    for (char& c : line)
+        if (c == '\n' || c == '\r') c = ' ';
+    std::cerr << "svgen_embed: error: " << line << "\n";
+    return status;
+}
+
+svgen::PartPolicy policyFor(const std::string& method) {
+    svgen::PartPolicy policy;
+    if (method == "auto") policy.rule = svgen::VolumeRule::Auto;
+    else if (method == "zfail") policy.rule = svgen::VolumeRule::ZFail;
+    else if (method == "zpass") policy.rule = svgen::VolumeRule::ZPass;
+    else throw svgen::cli::UsageError("--method must be auto, zfail or zpass (the API's volume rules), got '" + method + "'");
+    return policy;
+}
+
+bool validationRequested(bool flag) {
+    const char* env = std::getenv("SVGEN_VALIDATION");
+    return flag || (env && std::string(env) == "1");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    setenv("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1", 0);  // lavapipe's banner is not an error
+    CLI::App app{"svgen_embed: shadow masks with svgen's public API on a device of its own"};
+    svgen::cli::ViewOptions view;
+    std::string mask, method = "auto";
+    bool validate = false;
+    svgen::cli::addViewOptions(app, view);
+    app.add_option("--mask", mask, "per-light shadow mask (PNG; MASK_L<i>.png with several lights)")->required();
+    app.add_option("--method", method, "auto (default), zfail or zpass");
+    app.add_option("--device", view.device, "Vulkan device name (substring); default: a discrete GPU, else integrated, else any");
+    app.add_flag("--validate", validate, "enable Vulkan validation; any message fails the run (also SVGEN_VALIDATION=1)");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        return report(e, 2);
+    }
+    try {
+        const svgen::PartPolicy policy = policyFor(method);
+        const svgen::Scene scene = svgen::cli::loadScene(view.scene, svgen::cli::sceneBudget(view));
+        for (const std::string& note : scene.notes) std::cerr << "note: " << note << "\n";
+        if (scene.mesh.triangleCount() == 0) throw svgen::cli::UsageError("'" + view.scene + "' has no triangles");
+        const svgen::Bounds bounds = scene.mesh.bounds();
+        const svgen::View v{svgen::cli::resolveCamera(view, bounds), uint32_t(view.width), uint32_t(view.height)};
+        const std::vector<svgen::Light> lights = svgen::cli::resolveLights(view, bounds);
+
+        embed::CallerDevice dev(view.device, validationRequested(validate));
+        const std::vector<std::vector<uint8_t>> masks = embed::drawShadowMasks(dev, scene.mesh, v, lights, policy);
+        for (size_t l = 0; l < masks.size(); ++l)
+            embed::writeMaskPng(svgen::cli::maskPath(mask, l, masks.size()), masks[l], v.width, v.height);
+        std::cout << "wrote " << masks.size() << " mask(s) to " << mask << " (" << v.width << "x" << v.height << ", "
+                  << scene.mesh.triangleCount() << " triangles, " << method << ", " << dev.name() << ")\n";
+        if (dev.validationMessages()) {
+            std::cerr << "svgen_embed: error: " << dev.validationMessages() << " validation message(s)\n";
+            return 4;
+        }
+        return 0;
+    } catch (const svgen::cli::UsageError& e) {
+        return report(e, 2);
+    } catch (const embed::NoSuitableDevice& e) {
+        return report(e, 2);
+    } catch (const std::exception& e) {  // svgen::Error, embed::DeviceError
+        return report(e, 3);
+    }
+}

@@ -1,0 +1,196 @@
+#include "shadow_masks.h"
+
+#include <cstring>
+
+namespace embed {
+namespace {
+
+// svgen objects, destroyed in reverse order on every path out.
+struct SvgenObjects {
+    svgen::Context* ctx = nullptr;
+    svgen::Mesh* mesh = nullptr;
+    svgen::Volumes* volumes = nullptr;
+    svgen::StencilPass* pass = nullptr;
+    ~SvgenObjects() {
+        svgen::destroyStencilPass(ctx, pass);
+        svgen::destroyVolumes(ctx, volumes);
+        svgen::destroyMesh(ctx, mesh);
+        svgen::destroyContext(ctx);
+    }
+};
+
+// The caller's own buffers and images, likewise.
+struct Resources {
+    const CallerDevice& dev;
+    HostBuffer positions, readback;
+    Image depthStencil, mask;
+    ~Resources() {
+        vkDeviceWaitIdle(dev.device());
+        destroy(dev, positions);
+        destroy(dev, readback);
+        destroy(dev, depthStencil);
+        destroy(dev, mask);
+    }
+};
+
+void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
+                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+    VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    b.srcStageMask = srcStage, b.srcAccessMask = srcAccess, b.dstStageMask = dstStage, b.dstAccessMask = dstAccess;
+    b.oldLayout = from, b.newLayout = to;
+    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.image = image;
+    b.subresourceRange = {aspect, 0, 1, 0, 1};
+    VkDependencyInfo d{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    d.imageMemoryBarrierCount = 1;
+    d.pImageMemoryBarriers = &b;
+    vkCmdPipelineBarrier2(cmd, &d);
+}
+
+VkFormat depthStencilFormat(const CallerDevice& dev) {
+    for (VkFormat f : {VK_FORMAT_D32_SFLOAT_S8_UINT, VK_FORMAT_D24_UNORM_S8_UINT}) {
+        VkFormatProperties p;
+        vkGetPhysicalDeviceFormatProperties(dev.physical(), f, &p);
+        if (p.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) return f;
+    }
+    throw DeviceError("the device has no depth format with 8 stencil bits");
+}
+
+// The light's pass: depth and stencil cleared, the mask cleared to 128 (no geometry), pre-pass,
+// stencil count of this light's slots, mask; then the mask is copied to readback at offset.
+void recordLight(VkCommandBuffer cmd, const SvgenObjects& s, const Resources& r, const std::vector<svgen::VolumeDraw>& draws,
+                 const svgen::View& view, const svgen::Light& light, uint32_t index, VkDeviceSize offset) {
+    const uint32_t w = view.width, h = view.height;
+    const VkPipelineStageFlags2 tests = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    imageBarrier(cmd, r.depthStencil.image, VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                 VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, tests,
+                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+    imageBarrier(cmd, r.mask.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_COPY_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = r.mask.view;
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    color.clearValue.color.float32[0] = 128.0f / 255.0f;  // kMaskEmpty
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = r.depthStencil.view;
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil = {0.0f, 0};  // reversed depth: 0 is infinitely far
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {w, h}};
+    ri.layerCount = 1;
+    ri.colorAttachmentCount = 1;
+    ri.pColorAttachments = &color;
+    ri.pDepthAttachment = ri.pStencilAttachment = &depth;
+    vkCmdBeginRendering(cmd, &ri);
+    const VkViewport viewport{0.0f, 0.0f, float(w), float(h), 0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, {w, h}};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    const glm::dmat4 viewProj = svgen::viewProjection(view);
+    const svgen::Instance identity;
+    svgen::recordDepthPrepass(s.ctx, s.pass, cmd, s.mesh, identity, viewProj);
+    std::vector<svgen::VolumeDraw> mine;
+    for (const svgen::VolumeDraw& d : draws)
+        if (d.light == index) mine.push_back(d);
+    svgen::recordStencilVolumes(s.ctx, s.pass, cmd, s.mesh, mine, viewProj);
+    svgen::recordShadowMask(s.ctx, s.pass, cmd, s.mesh, identity, viewProj, view.camera.eye, light);
+    vkCmdEndRendering(cmd);
+    imageBarrier(cmd, r.mask.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                 VK_ACCESS_2_TRANSFER_READ_BIT);
+    VkBufferImageCopy region{};
+    region.bufferOffset = offset;
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {w, h, 1};
+    vkCmdCopyImageToBuffer(cmd, r.mask.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.readback.buffer, 1, &region);
+}
+
+}  // namespace
+
+std::vector<std::vector<uint8_t>> drawShadowMasks(const CallerDevice& dev, const svgen::TriangleMesh& scene, const svgen::View& view,
+                                                  const std::vector<svgen::Light>& lights, const svgen::PartPolicy& policy) {
+    const uint32_t w = view.width, h = view.height;
+    const VkDeviceSize pixels = VkDeviceSize(w) * h;
+    SvgenObjects s;
+    s.ctx = svgen::createContext(dev.info());
+
+    // The mesh from CPU arrays: svgen welds it and builds its edge buffer once.
+    svgen::MeshDesc desc;
+    desc.positions = &scene.positions[0].x;
+    desc.vertexCount = uint32_t(scene.positions.size());
+    desc.positionStride = sizeof(glm::vec3);
+    desc.indices = scene.indices.data();
+    desc.indexCount = uint32_t(scene.indices.size());
+    desc.indexType = svgen::IndexType::Uint32;
+    VkCommandBuffer upload = dev.begin();
+    try {
+        s.mesh = svgen::createMesh(s.ctx, desc, upload);
+    } catch (...) {
+        dev.discard(upload);
+        throw;
+    }
+    dev.submitAndWait(upload);
+    svgen::finishMeshUpload(s.ctx, s.mesh);
+
+    // This renderer's own vertex buffer (host-visible here; host writes before the submit are
+    // visible to it): what svgen reads the frame's positions from.
+    Resources r{dev};
+    r.positions = createHostBuffer(dev, scene.positions.size() * sizeof(glm::vec3), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    std::memcpy(r.positions.mapped, scene.positions.data(), scene.positions.size() * sizeof(glm::vec3));
+    const svgen::PositionBuffer positions{r.positions.buffer, 0, sizeof(glm::vec3)};
+    r.readback = createHostBuffer(dev, pixels * lights.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    const VkFormat dsFormat = depthStencilFormat(dev);
+    r.depthStencil = createImage(dev, dsFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT,
+                                 w, h);
+    r.mask = createImage(dev, VK_FORMAT_R8_UNORM, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                         VK_IMAGE_ASPECT_COLOR_BIT, w, h);
+
+    svgen::StencilTarget target;
+    target.depthStencilFormat = dsFormat;
+    target.colorFormats = {VK_FORMAT_R8_UNORM};
+    target.shadowMask = true;
+    s.pass = svgen::createStencilPass(s.ctx, target);
+    s.volumes = svgen::createVolumes(s.ctx);
+
+    svgen::RecordParams p;
+    p.mesh = s.mesh;
+    p.positions = &positions;
+    p.lights = lights.data();
+    p.lightCount = uint32_t(lights.size());
+    p.view = view;
+    p.policy = policy;
+    // An overflowed frame draws no volumes (flagged, never wrong); record grows the streams, so
+    // the next frame fits. A few tries are plenty: growth takes what the kernels asked for.
+    constexpr uint64_t kTries = 4;
+    for (uint64_t frame = 0; frame < kTries; ++frame) {
+        p.frame = frame;
+        VkCommandBuffer cmd = dev.begin();
+        try {
+            const std::vector<svgen::VolumeDraw> draws = svgen::record(s.ctx, s.volumes, cmd, p);
+            for (uint32_t l = 0; l < p.lightCount; ++l) recordLight(cmd, s, r, draws, view, lights[l], l, pixels * l);
+        } catch (...) {
+            dev.discard(cmd);
+            throw;
+        }
+        VkMemoryBarrier2 toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+        toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT, toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT, toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+        VkDependencyInfo d{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+        d.memoryBarrierCount = 1;
+        d.pMemoryBarriers = &toHost;
+        vkCmdPipelineBarrier2(cmd, &d);
+        dev.submitAndWait(cmd);
+        if (svgen::collect(s.ctx, s.volumes, frame).overflowed) continue;
+        std::vector<std::vector<uint8_t>> masks(lights.size());
+        const auto* bytes = static_cast<const uint8_t*>(r.readback.mapped);
+        for (size_t l = 0; l < lights.size(); ++l) masks[l].assign(bytes + pixels * l, bytes + pixels * (l + 1));
+        return masks;
+    }
+    throw DeviceError("the volume streams still overflowed after " + std::to_string(kTries) + " frames");
+}
+
+}  // namespace embed
