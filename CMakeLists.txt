@@ -77,7 +77,10 @@ file(CREATE_LINK ${SVGEN_DIR} ${SVGEN_BUILD_INCLUDE}/svgen SYMBOLIC)
 target_include_directories(svgen
   PUBLIC $<BUILD_INTERFACE:${SVGEN_DIR}> $<BUILD_INTERFACE:${SVGEN_BUILD_INCLUDE}> $<INSTALL_INTERFACE:include>
   PRIVATE ${SVGEN_SPV_DIR})
-target_link_libraries(svgen PUBLIC Vulkan::Vulkan glm::glm PRIVATE Threads::Threads)
+# Vulkan headers only: every entry point is loaded through the caller's vkGetInstanceProcAddr
+# (compute/vk/dispatch.h), and VK_NO_PROTOTYPES keeps the library off the loader's symbols.
+target_link_libraries(svgen PUBLIC Vulkan::Headers glm::glm PRIVATE Threads::Threads)
+target_compile_definitions(svgen PRIVATE VK_NO_PROTOTYPES)
 
 if(SVGEN_BUILD_CLI OR SVGEN_BUILD_TESTS)
   find_package(TinyGLTF REQUIRED)
@@ -103,7 +106,7 @@ if(SVGEN_BUILD_CLI OR SVGEN_BUILD_TESTS)
   list(FILTER SVGEN_SCENE_SOURCES EXCLUDE REGEX ".*/samples/main\\.cpp$")
   add_library(svgen_app STATIC ${SVGEN_SCENE_SOURCES})
   svgen_target_defaults(svgen_app)
-  target_link_libraries(svgen_app PUBLIC svgen svgen_eval CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+  target_link_libraries(svgen_app PUBLIC svgen svgen_eval Vulkan::Vulkan CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
   target_compile_definitions(svgen_app PUBLIC SVGEN_SOURCE_DIR="${SVGEN_DIR}")
 
   add_executable(svgen_cli ${SVGEN_DIR}/samples/main.cpp)

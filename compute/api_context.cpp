@@ -4,6 +4,7 @@
 #include "api_internal.h"
 #include "vk/pipeline.h"
 #include "vk/requirements.h"
+#include "vk/calls.h"
 
 namespace svgen {
 namespace {
@@ -15,13 +16,14 @@ const VkPhysicalDeviceVulkan13Features* findVulkan13(const VkPhysicalDeviceFeatu
     return nullptr;
 }
 
-void destroyPartial(Context* c) {
+void destroyPartial(Context* c, VkInstance instance) {
     const VkDevice d = c->dev.device;
     if (c->gather) vkDestroyPipeline(d, c->gather, nullptr);
     if (c->gatherLayout) vkDestroyPipelineLayout(d, c->gatherLayout, nullptr);
     if (c->gatherSetLayout) vkDestroyDescriptorSetLayout(d, c->gatherSetLayout, nullptr);
     destroyVolumeGenerator(c->dev, c->generator);
     delete c;
+    vk::releaseInstanceFunctions(instance);
 }
 
 }  // namespace
@@ -36,6 +38,16 @@ Context* createContext(const DeviceInfo& info) {
     require(info.enabledFeatures && info.enabledFeatures->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2,
             "svgen::createContext: enabledFeatures must be the VkPhysicalDeviceFeatures2 chain the device was created with");
     require(info.enabledExtensionCount == 0 || info.enabledExtensions, "svgen::createContext: enabledExtensions is null");
+    try {
+        vk::acquireInstanceFunctions(info.getInstanceProcAddr, info.instance);
+    } catch (const std::exception& e) {
+        throw Error(std::string("svgen::createContext: ") + e.what());
+    }
+    struct Release {  // until the context owns the acquisition
+        VkInstance instance;
+        bool armed = true;
+        ~Release() { if (armed) vk::releaseInstanceFunctions(instance); }
+    } release{info.instance};
     VkPhysicalDeviceVulkan13Features none{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     const VkPhysicalDeviceVulkan13Features* f13 = findVulkan13(info.enabledFeatures);
     std::vector<std::string> extensions;
@@ -49,6 +61,8 @@ Context* createContext(const DeviceInfo& info) {
                     " (enable what svgen::requiredDeviceExtensions and svgen::requireFeatures name)");
     }
     auto* c = new Context;
+    c->instance = info.instance;
+    release.armed = false;
     c->dev.physical = info.physicalDevice;
     c->dev.device = info.device;
     c->dev.queueFamily = info.queueFamily;
@@ -64,17 +78,17 @@ Context* createContext(const DeviceInfo& info) {
         c->gatherLayout = vk::createPipelineLayout(c->dev, c->gatherSetLayout, sizeof(gpu::GatherParams), VK_SHADER_STAGE_COMPUTE_BIT);
         c->gather = vk::createComputePipeline(c->dev, c->gatherLayout, "gather_positions.comp");
     } catch (const Error&) {
-        destroyPartial(c);
+        destroyPartial(c, c->instance);
         throw;
     } catch (const std::exception& e) {
-        destroyPartial(c);
+        destroyPartial(c, c->instance);
         throw Error(std::string("svgen::createContext: ") + e.what());
     }
     return c;
 }
 
 void destroyContext(Context* c) {
-    if (c) destroyPartial(c);
+    if (c) destroyPartial(c, c->instance);
 }
 
 }  // namespace svgen

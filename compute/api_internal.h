@@ -10,6 +10,7 @@
 namespace svgen {
 
 struct Context {
+    VkInstance instance = VK_NULL_HANDLE;  // its entry points are acquired (vk/dispatch.h)
     vk::Device dev;
     VolumeGenerator generator;
     VkDescriptorSetLayout gatherSetLayout = VK_NULL_HANDLE;

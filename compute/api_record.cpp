@@ -8,6 +8,7 @@
 #include "api_internal.h"
 #include "vk/barrier.h"
 #include "vk/pipeline.h"
+#include "vk/calls.h"
 
 namespace svgen {
 namespace {

@@ -12,6 +12,7 @@
 
 #include "vk/barrier.h"
 #include "vk/pipeline.h"
+#include "vk/calls.h"
 
 namespace svgen {
 namespace {

@@ -7,6 +7,7 @@
 #include "../compute/vk/pipeline.h"
 
 #include <cstring>
+#include "../compute/vk/calls.h"
 
 namespace svgen {
 

@@ -2,6 +2,7 @@
 
 #include "../compute/gpu_layout.h"
 #include "../compute/vk/pipeline.h"
+#include "../compute/vk/calls.h"
 
 namespace svgen {
 namespace {

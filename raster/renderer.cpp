@@ -13,6 +13,7 @@
 #include "../compute/vk/pipeline.h"
 #include "fill_count.h"
 #include "fill_cuts.h"
+#include "../compute/vk/calls.h"
 
 namespace svgen {
 namespace {

@@ -52,6 +52,7 @@
 #include "../compute/vk/buffer.h"
 #include "../compute/vk/pipeline.h"
 #include "renderer.h"
+#include "../compute/vk/calls.h"
 
 namespace svgen {
 namespace {

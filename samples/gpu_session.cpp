@@ -17,6 +17,7 @@ bool validationRequested(bool flag) {
 
 GpuSession::GpuSession(const std::string& device, bool validation) {
     vk::ContextOptions options;
+    options.getInstanceProcAddr = vkGetInstanceProcAddr;
     options.validation = validation;
     options.deviceName = device;
     try {

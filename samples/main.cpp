@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
         addBenchGenerationCommand, runBenchGeneration);
     add("write-scene", "write a built-in scene as glTF", writeScene, addWriteSceneCommand, runWriteScene);
     commands.emplace_back(app.add_subcommand("devices", "list Vulkan devices"), [] {
-        for (const std::string& d : svgen::vk::listDevices()) std::cout << d << "\n";
+        for (const std::string& d : svgen::vk::listDevices(vkGetInstanceProcAddr)) std::cout << d << "\n";
         return 0;
     });
 

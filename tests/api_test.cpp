@@ -232,19 +232,42 @@ TriangleMesh scene() {
     return m;
 }
 
-class Api : public GpuTest {
+// The CLI's renderer on its own (owning) context, for the reference masks. svgen serves one
+// VkInstance at a time, so it runs after the caller's device is gone.
+FrameResult cliRender(const TriangleMesh& mesh, const FrameSettings& settings) {
+    vk::Context owning;
+    vk::ContextOptions options;
+    options.getInstanceProcAddr = vkGetInstanceProcAddr;
+    options.validation = true;
+    vk::createContext(owning, options);
+    Renderer renderer = createRenderer(owning);
+    const TriangleMesh welded = weldPositions(mesh);
+    const EdgeBuffer edges = buildEdgeBuffer(welded);
+    SceneGPU scene = uploadScene(owning, welded, edges);
+    FrameResult out = renderFrame(renderer, scene, settings);
+    destroyScene(owning.dev, scene);
+    destroyRenderer(renderer);
+    EXPECT_EQ(owning.validationMessages.load(), 0u);
+    vk::destroyContext(owning);
+    return out;
+}
+
+class Api : public ::testing::Test {
 protected:
     void SetUp() override {
-        GpuTest::SetUp();
         dev.create();
         ASSERT_FALSE(HasFatalFailure());
         ctx = createContext(dev.info());
     }
-    void TearDown() override {
-        destroyContext(ctx);
-        dev.destroy();
-        EXPECT_EQ(dev.validationMessages, 0u);
-        GpuTest::TearDown();
+    void TearDown() override { closeCaller(); }
+    void closeCaller() {
+        if (ctx) destroyContext(ctx);
+        ctx = nullptr;
+        if (dev.instance) {
+            dev.destroy();
+            EXPECT_EQ(dev.validationMessages, 0u);
+            dev = CallerDevice{};
+        }
     }
 
     Mesh* registerMesh(const TriangleMesh& m) {
@@ -366,8 +389,10 @@ TEST_F(Api, CountsMatchTheRenderersMasksOnTheCallersDevice) {
     EXPECT_EQ(info.triangles, m.triangleCount());
     EXPECT_EQ(info.closedParts, 2u);
     const std::vector<Light> lights = {Light::point(glm::vec3(-2.0f, 4.5f, 1.0f)), Light::directional(glm::vec3(0.35f, -1.0f, -0.25f))};
+    const VolumeRule rules[3] = {VolumeRule::Auto, VolumeRule::ZFail, VolumeRule::ZPass};
+    std::vector<Frame> frames;
     Volumes* volumes = createVolumes(ctx);
-    for (VolumeRule rule : {VolumeRule::Auto, VolumeRule::ZFail, VolumeRule::ZPass}) {
+    for (VolumeRule rule : rules) {
         RecordParams p;
         p.mesh = mesh;
         p.lights = lights.data();
@@ -380,17 +405,21 @@ TEST_F(Api, CountsMatchTheRenderersMasksOnTheCallersDevice) {
         EXPECT_TRUE(f.status.recorded);
         if (f.status.overflowed) f = draw(volumes, p, 2 * uint64_t(rule) + 1);
         EXPECT_FALSE(f.status.overflowed);
-        FrameSettings s = settingsFor(oblique(), lights, 128, 96);
-        s.method = rule == VolumeRule::Auto ? ShadowMethod::Auto : rule == VolumeRule::ZFail ? ShadowMethod::ZFail : ShadowMethod::ZPass;
-        const FrameResult ref = render(m, s);
-        for (size_t l = 0; l < lights.size(); ++l) {
-            size_t shadowed = 0;
-            EXPECT_LE(mismatches(f, ref.masks[l], l, &shadowed), 3u) << "rule " << int(rule) << ", light " << l;
-            EXPECT_GT(shadowed, 200u) << "the scene has shadows to get right";
-        }
+        frames.push_back(f);
     }
     destroyVolumes(ctx, volumes);
     destroyMesh(ctx, mesh);
+    closeCaller();
+    for (size_t r = 0; r < 3; ++r) {
+        FrameSettings s = settingsFor(oblique(), lights, 128, 96);
+        s.method = rules[r] == VolumeRule::Auto ? ShadowMethod::Auto : rules[r] == VolumeRule::ZFail ? ShadowMethod::ZFail : ShadowMethod::ZPass;
+        const FrameResult ref = cliRender(m, s);
+        for (size_t l = 0; l < lights.size(); ++l) {
+            size_t shadowed = 0;
+            EXPECT_LE(mismatches(frames[r], ref.masks[l], l, &shadowed), 3u) << "rule " << r << ", light " << l;
+            EXPECT_GT(shadowed, 200u) << "the scene has shadows to get right";
+        }
+    }
 }
 
 // Positions from the caller's own buffer (offset, stride), instances with model matrices, and a
@@ -441,14 +470,15 @@ TEST_F(Api, CallerPositionsInstancesAndOverflow) {
     EXPECT_EQ(anyCount, 0u) << "an overflowed frame draws no volume (no half-drawn counts)";
     const Frame second_ = draw(volumes, p, 8);
     EXPECT_FALSE(second_.status.overflowed);
-    const FrameResult ref = render(baked, settingsFor(oblique(), lights, 128, 96));
-    size_t shadowed = 0;
-    EXPECT_LE(mismatches(second_, ref.masks[0], 0, &shadowed), 3u);
-    EXPECT_GT(shadowed, 200u);
     EXPECT_FALSE(collect(ctx, volumes, 8).recorded) << "a frame is collected once";
     destroyVolumes(ctx, volumes);
     destroy(dev, positions);
     destroyMesh(ctx, mesh);
+    closeCaller();
+    const FrameResult ref = cliRender(baked, settingsFor(oblique(), lights, 128, 96));
+    size_t shadowed = 0;
+    EXPECT_LE(mismatches(second_, ref.masks[0], 0, &shadowed), 3u);
+    EXPECT_GT(shadowed, 200u);
 }
 
 TEST_F(Api, ErrorsNameWhatIsWrong) {
@@ -496,6 +526,16 @@ TEST_F(Api, ErrorsNameWhatIsWrong) {
     dev.submitAndWait(cmd);
     destroyVolumes(ctx, volumes);
     destroyMesh(ctx, mesh);
+    // One VkInstance at a time: the CLI's own context on a second instance is refused, clearly.
+    vk::Context owning;
+    vk::ContextOptions options;
+    options.getInstanceProcAddr = vkGetInstanceProcAddr;
+    try {
+        vk::createContext(owning, options);
+        FAIL() << "a second live instance was accepted";
+    } catch (const vk::VulkanError& e) {
+        EXPECT_NE(std::string(e.what()).find("one VkInstance at a time"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace

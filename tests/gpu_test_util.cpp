@@ -6,6 +6,7 @@ namespace svgen::test {
 
 void GpuTest::SetUp() {
     vk::ContextOptions options;
+    options.getInstanceProcAddr = vkGetInstanceProcAddr;
     options.validation = true;
     vk::createContext(ctx, options);
     renderer = createRenderer(ctx);

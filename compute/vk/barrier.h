@@ -1,6 +1,8 @@
 #pragma once
 #include <vulkan/vulkan.h>
 
+#include "dispatch.h"
+
 namespace svgen::vk {
 
 inline void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
@@ -13,7 +15,7 @@ inline void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, V
     VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
     dep.memoryBarrierCount = 1;
     dep.pMemoryBarriers = &b;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    fn::vkCmdPipelineBarrier2(cmd, &dep);
 }
 
 inline void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
@@ -33,7 +35,7 @@ inline void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags 
     VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
     dep.imageMemoryBarrierCount = 1;
     dep.pImageMemoryBarriers = &b;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    fn::vkCmdPipelineBarrier2(cmd, &dep);
 }
 
 }  // namespace svgen::vk

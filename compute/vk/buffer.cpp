@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include "calls.h"
 
 namespace svgen::vk {
 

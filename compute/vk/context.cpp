@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstring>
+#include "calls.h"
 
 namespace svgen::vk {
 namespace {
@@ -84,7 +85,8 @@ std::string lower(std::string s) {
     return s;
 }
 
-void createInstance(Context& ctx, bool validation) {
+void createInstance(Context& ctx, bool validation, PFN_vkGetInstanceProcAddr gipa) {
+    loadGlobalFunctions(gipa);
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
     app.pApplicationName = "svgen";
     app.apiVersion = VK_API_VERSION_1_3;
@@ -102,6 +104,13 @@ void createInstance(Context& ctx, bool validation) {
     info.enabledExtensionCount = uint32_t(extensions.size());
     info.ppEnabledExtensionNames = extensions.data();
     VK_CHECK(vkCreateInstance(&info, nullptr, &ctx.instance));
+    try {
+        acquireInstanceFunctions(gipa, ctx.instance);
+    } catch (...) {  // another instance is in use: this one is not svgen's to keep
+        reinterpret_cast<PFN_vkDestroyInstance>(gipa(ctx.instance, "vkDestroyInstance"))(ctx.instance, nullptr);
+        ctx.instance = VK_NULL_HANDLE;
+        throw;
+    }
     if (!validation) return;
     VkDebugUtilsMessengerCreateInfoEXT m{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
     m.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
@@ -109,10 +118,8 @@ void createInstance(Context& ctx, bool validation) {
                     VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
     m.pfnUserCallback = onDebugMessage;
     m.pUserData = &ctx;
-    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(ctx.instance, "vkCreateDebugUtilsMessengerEXT"));
-    if (!create) throw VulkanError("vkCreateDebugUtilsMessengerEXT unavailable");
-    VK_CHECK(create(ctx.instance, &m, nullptr, &ctx.messenger));
+    if (!vkCreateDebugUtilsMessengerEXT) throw VulkanError("vkCreateDebugUtilsMessengerEXT unavailable");
+    VK_CHECK(vkCreateDebugUtilsMessengerEXT(ctx.instance, &m, nullptr, &ctx.messenger));
 }
 
 VkPhysicalDevice pickDevice(VkInstance instance, const std::string& wanted) {
@@ -172,7 +179,7 @@ void createDevice(Context& ctx) {
 }  // namespace
 
 void createContext(Context& ctx, const ContextOptions& options) {
-    createInstance(ctx, options.validation);
+    createInstance(ctx, options.validation, options.getInstanceProcAddr);
     ctx.dev.physical = pickDevice(ctx.instance, options.deviceName);
     createDevice(ctx);
     VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
@@ -187,19 +194,19 @@ void destroyContext(Context& ctx) {
         if (ctx.commandPool) vkDestroyCommandPool(ctx.dev.device, ctx.commandPool, nullptr);
         vkDestroyDevice(ctx.dev.device, nullptr);
     }
-    if (ctx.messenger) {
-        auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-            vkGetInstanceProcAddr(ctx.instance, "vkDestroyDebugUtilsMessengerEXT"));
-        if (destroy) destroy(ctx.instance, ctx.messenger, nullptr);
+    if (ctx.messenger && vkDestroyDebugUtilsMessengerEXT) vkDestroyDebugUtilsMessengerEXT(ctx.instance, ctx.messenger, nullptr);
+    if (ctx.instance) {
+        vkDestroyInstance(ctx.instance, nullptr);
+        releaseInstanceFunctions(ctx.instance);
     }
-    if (ctx.instance) vkDestroyInstance(ctx.instance, nullptr);
     ctx.commandPool = VK_NULL_HANDLE;
     ctx.dev = Device{};
     ctx.messenger = VK_NULL_HANDLE;
     ctx.instance = VK_NULL_HANDLE;
 }
 
-std::vector<std::string> listDevices() {
+std::vector<std::string> listDevices(PFN_vkGetInstanceProcAddr gipa) {
+    loadGlobalFunctions(gipa);
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
     app.apiVersion = VK_API_VERSION_1_3;
     VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
@@ -207,6 +214,7 @@ std::vector<std::string> listDevices() {
     VkInstance instance;
     std::vector<std::string> names;
     if (vkCreateInstance(&info, nullptr, &instance) != VK_SUCCESS) return names;
+    acquireInstanceFunctions(gipa, instance);
     uint32_t n = 0;
     vkEnumeratePhysicalDevices(instance, &n, nullptr);
     std::vector<VkPhysicalDevice> devices(n);
@@ -218,6 +226,7 @@ std::vector<std::string> listDevices() {
         names.push_back(std::string(props.deviceName) + (why.empty() ? "" : " (unsuitable: " + why + ")"));
     }
     vkDestroyInstance(instance, nullptr);
+    releaseInstanceFunctions(instance);
     return names;
 }
 

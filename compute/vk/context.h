@@ -27,6 +27,9 @@ struct Device {
 };
 
 struct ContextOptions {
+    // The Vulkan loader's vkGetInstanceProcAddr (the caller links the loader; svgen does not):
+    // every entry point svgen calls is loaded through it (dispatch.h).
+    PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
     bool validation = false;  // VK_LAYER_KHRONOS_validation + a messenger that counts messages
     std::string deviceName;   // substring of the device name; empty: a real GPU if any, else lavapipe
 };
@@ -46,7 +49,7 @@ struct Context {
 void createContext(Context& ctx, const ContextOptions& options);
 void destroyContext(Context& ctx);
 
-std::vector<std::string> listDevices();
+std::vector<std::string> listDevices(PFN_vkGetInstanceProcAddr getInstanceProcAddr);
 
 // One-shot command buffer: record, submit, wait.
 VkCommandBuffer beginOneShot(Context& ctx);

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "shaders.h"
+#include "calls.h"
 
 namespace svgen::vk {
 

@@ -1,6 +1,7 @@
 #include "requirements.h"
 
 #include <algorithm>
+#include "calls.h"
 
 namespace svgen::vk {
 
