@@ -15,6 +15,16 @@ endif()
 option(SVGEN_BUILD_TESTS "Build the test suite" ${SVGEN_TOP_LEVEL})
 option(SVGEN_BUILD_CLI "Build the svgen CLI, scene loaders and the ray-traced reference" ${SVGEN_TOP_LEVEL})
 option(SVGEN_INSTALL "Install the svgen library, headers and CMake package" ${SVGEN_TOP_LEVEL})
+option(SVGEN_SANITIZE "Build svgen's own targets with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(SVGEN_FUZZ_DEFAULT OFF)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND SVGEN_BUILD_TESTS)
+  set(SVGEN_FUZZ_DEFAULT ON)
+endif()
+option(SVGEN_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; instruments svgen's own targets for coverage)"
+       ${SVGEN_FUZZ_DEFAULT})
+if(SVGEN_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "SVGEN_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+endif()
 
 find_package(Vulkan REQUIRED)
 find_package(glm REQUIRED)
@@ -23,12 +33,33 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 set(SVGEN_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+# SVGEN_SANITIZE: ASan + UBSan, every UBSan finding fatal. SVGEN_FUZZ: libFuzzer's coverage
+# instrumentation, so the fuzz targets see inside the loaders and adjacency they call. Both are
+# compile options of svgen's own targets; the link options are PUBLIC because whatever links an
+# instrumented library needs the sanitizer runtimes.
+function(svgen_instrument target)
+  set(sanitizers)
+  if(SVGEN_SANITIZE)
+    list(APPEND sanitizers address undefined)
+    target_compile_options(${target} PRIVATE -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  endif()
+  if(SVGEN_FUZZ AND SVGEN_BUILD_TESTS)
+    list(APPEND sanitizers fuzzer-no-link)
+  endif()
+  if(sanitizers)
+    list(JOIN sanitizers "," joined)
+    target_compile_options(${target} PRIVATE -fsanitize=${joined})
+    target_link_options(${target} PUBLIC -fsanitize=${joined})
+  endif()
+endfunction()
+
 # Warnings and strict float contraction (bit-identical transforms between passes) for svgen's
 # own targets only.
 function(svgen_target_defaults target)
   target_compile_features(${target} PUBLIC cxx_std_17)
   set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-missing-field-initializers -ffp-contract=off)
+  svgen_instrument(${target})
 endfunction()
 
 # --- Shaders: GLSL compiled to SPIR-V at build time and embedded as uint32_t arrays -------------

@@ -34,9 +34,10 @@
 #include <limits>
 
 #include <algorithm>
-#include <cassert>
 #include <cstring>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "../shaders/svgen_shared.h"
@@ -88,11 +89,21 @@ private:
     size_t mask_ = 0;
 };
 
-void checkMesh(const TriangleMesh& mesh) {
-    assert(mesh.indices.size() % 3 == 0);
-    assert(mesh.positions.size() < gpu::SVGEN_FAR_BIT);
-    assert(mesh.indices.size() < (uint64_t(1) << 32));
-    for ([[maybe_unused]] uint32_t i : mesh.indices) assert(i < mesh.positions.size());
+// The mesh contract (compute/mesh.h), checked in every build: an index past the positions would
+// otherwise read and write out of bounds here and in every kernel fed from the edge buffer.
+void checkMesh(const TriangleMesh& mesh, const char* who) {
+    const std::string prefix = std::string(who) + ": ";
+    if (mesh.indices.size() % 3 != 0)
+        throw std::invalid_argument(prefix + std::to_string(mesh.indices.size()) + " indices, not a multiple of 3");
+    if (mesh.positions.size() >= gpu::SVGEN_FAR_BIT)
+        throw std::invalid_argument(prefix + std::to_string(mesh.positions.size()) + " vertices, at most 2^31 - 1");
+    if (mesh.indices.size() >= (uint64_t(1) << 32))
+        throw std::invalid_argument(prefix + std::to_string(mesh.indices.size()) + " indices, fewer than 2^32 needed");
+    const size_t vertices = mesh.positions.size();
+    for (size_t i = 0; i < mesh.indices.size(); ++i)
+        if (mesh.indices[i] >= vertices)
+            throw std::invalid_argument(prefix + "index " + std::to_string(i) + " is " + std::to_string(mesh.indices[i]) +
+                                        ", past the " + std::to_string(vertices) + " vertices");
 }
 
 bool isIndexDegenerate(const uint32_t* t) { return t[0] == t[1] || t[1] == t[2] || t[2] == t[0]; }
@@ -222,7 +233,7 @@ void classifyParts(const TriangleMesh& mesh, EdgeBuffer& out) {
 }  // namespace
 
 TriangleMesh weldPositions(const TriangleMesh& mesh) {
-    checkMesh(mesh);
+    checkMesh(mesh, "weldPositions");
     TriangleMesh out;
     out.triangleColors = mesh.triangleColors;
     std::vector<uint32_t> remap(mesh.positions.size());
@@ -234,7 +245,7 @@ TriangleMesh weldPositions(const TriangleMesh& mesh) {
 }
 
 EdgeBuffer buildEdgeBuffer(const TriangleMesh& welded) {
-    checkMesh(welded);
+    checkMesh(welded, "buildEdgeBuffer");
     EdgeBuffer out;
     fillEdges(collectEdgeRefs(welded), out);
     classifyParts(welded, out);

@@ -35,6 +35,11 @@ struct EdgeBuffer {
     uint32_t openParts = 0;
 };
 
+// Both functions check the mesh contract (compute/mesh.h) in every build and throw
+// std::invalid_argument, naming the first problem, when the index count is not a multiple of 3, an
+// index is not below positions.size(), there are 2^31 vertices or more, or 2^32 indices or more.
+// Positions may be anything, NaN and infinities included (they are compared by their bits).
+
 // Returns the welded mesh (positions deduplicated, indices remapped; colours kept).
 TriangleMesh weldPositions(const TriangleMesh& mesh);
 

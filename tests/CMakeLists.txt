@@ -5,6 +5,7 @@ file(GLOB SVGEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 add_executable(svgen_tests ${SVGEN_TEST_SOURCES})
 target_link_libraries(svgen_tests PRIVATE svgen_app GTest::gtest GTest::gtest_main)
 target_compile_options(svgen_tests PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
+svgen_instrument(svgen_tests)
 target_compile_definitions(svgen_tests PRIVATE
   SVGEN_CLI_PATH="$<TARGET_FILE:svgen_cli>" SVGEN_TEST_OUT="${PROJECT_BINARY_DIR}/test-out")
 add_dependencies(svgen_tests svgen_cli)
@@ -15,7 +16,38 @@ set(SVGEN_TEST_ENV
   "MESA_VK_IGNORE_CONFORMANCE_WARNING=1"
   "SVGEN_VALIDATION=1"
   "LP_NUM_THREADS=2")
+if(SVGEN_SANITIZE)
+  # Every finding fails its test: UBSan aborts (-fno-sanitize-recover), ASan too. Leaks are
+  # suppressed only inside the Vulkan loader and Mesa (lsan_suppressions.txt); ours still fail.
+  list(APPEND SVGEN_TEST_ENV
+    "ASAN_OPTIONS=abort_on_error=1:detect_stack_use_after_return=1:strict_string_checks=1"
+    "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt:print_suppressions=0")
+endif()
 gtest_discover_tests(svgen_tests PROPERTIES ENVIRONMENT "${SVGEN_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+
+# The sanitizer stage's subset (ctest -L sanitize): the CPU-heavy suites whole, and a few GPU and
+# CLI tests on lavapipe. The label is set on the discovered tests by a script ctest runs after
+# gtest_discover_tests' own.
+set(SVGEN_SANITIZE_TESTS
+  "^(AdjacencyWeld|AdjacencyEdges|GenerationLayout|CpuGenerator|ReferenceGenerator[A-Za-z]*|MaskMetric|Raycast|LowLights/RaycastEdges|FillCuts|FillMap|ProceduralTest|ImageIo)[.]"
+  "^(MeshImport[A-Za-z]*|SceneLoader|SceneLoaderHostile|SceneBudget|SceneRoundTrip|SceneFraming|SceneRealFiles|HostileInput)[.]"
+  "^GpuGenerator[.](ClosedMesh|OpenMesh|NonManifoldMesh|MixedPartModes)MatchesReference$"
+  "^GpuGenerator[.]RenderRegeneratesAfterOverflowWithTheSameResult$"
+  "^GpuRender[.](MasksMatchRayTracedReferenceOnClosedOpenAndNonManifoldScenes|ZFailSurvivesEyeInsideShadowVolumeWhereZPassInverts)$"
+  "^Cli[.](RendersDefaultSceneWithMaskAndStats|BadInputGivesOneLineErrorAndStatus2)$")
+list(JOIN SVGEN_SANITIZE_TESTS "|" SVGEN_SANITIZE_REGEX)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sanitize_labels.cmake
+  "foreach(t IN LISTS svgen_tests_TESTS)\n"
+  "  if(t MATCHES \"${SVGEN_SANITIZE_REGEX}\")\n"
+  "    set_tests_properties(\"\${t}\" PROPERTIES LABELS sanitize)\n"
+  "  endif()\n"
+  "endforeach()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/sanitize_labels.cmake)
+
+if(SVGEN_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # The installed package: cmake --install into a scratch prefix, a find_package(svgen) consumer
 # built against it and run.

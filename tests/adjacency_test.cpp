@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <set>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "shaders/svgen_shared.h"
@@ -296,6 +298,27 @@ TEST(AdjacencyEdges, EmptyMesh) {
     EXPECT_TRUE(eb.edgeTris.empty());
     EXPECT_TRUE(eb.triFlags.empty());
     EXPECT_EQ(eb.closedParts + eb.openParts, 0u);
+}
+
+// Found while writing the adjacency fuzz target (seed corpus/adjacency/index_past_vertices): the
+// contract was only asserted, so a Release build read and wrote out of bounds on a bad index.
+TEST(AdjacencyContract, IndexPastTheVerticesIsRejected) {
+    const TriangleMesh mesh = makeMesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1, 2, 0, 1, 7});
+    for (const auto& call : {+[](const TriangleMesh& m) { weldPositions(m); },
+                             +[](const TriangleMesh& m) { buildEdgeBuffer(m); }}) {
+        try {
+            call(mesh);
+            ADD_FAILURE() << "accepted index 7 of 3 vertices";
+        } catch (const std::invalid_argument& e) {
+            EXPECT_NE(std::string(e.what()).find("index 5 is 7, past the 3 vertices"), std::string::npos) << e.what();
+        }
+    }
+}
+
+TEST(AdjacencyContract, IndexCountNotAMultipleOfThreeIsRejected) {
+    const TriangleMesh mesh = makeMesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1, 2, 0});
+    EXPECT_THROW(weldPositions(mesh), std::invalid_argument);
+    EXPECT_THROW(buildEdgeBuffer(mesh), std::invalid_argument);
 }
 
 }  // namespace
