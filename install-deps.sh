@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package svgen needs to build, run, test and chart.
+# Installs every Debian 12 package svgen needs to build, run, test and chart (clang, its sanitizer
+# and libFuzzer runtimes and llvm-symbolizer for test.sh's sanitizer stage).
 set -euo pipefail
 pkgs=(
   build-essential cmake pkg-config
+  clang libclang-rt-14-dev llvm
   mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools glslang-tools
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libopenimageio-dev openimageio-tools

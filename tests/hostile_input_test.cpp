@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <set>
 #include <string>
 #include <vector>
@@ -30,6 +31,13 @@ constexpr long kSlackKiB = 16 * 1024;
 // Hard limits on every rejected-file child, so a regression fails fast instead of thrashing.
 constexpr rlim_t kChildDataLimit = rlim_t(1) << 30;
 constexpr rlim_t kChildCpuSeconds = 60;
+// Under ASan (SVGEN_SANITIZE) the CLI maps terabytes of shadow memory at start and keeps freed
+// blocks in quarantine: no data limit, and its peak is not the loader's, so no memory bounds.
+#ifdef SVGEN_SANITIZED
+constexpr bool kMemoryBounds = false;
+#else
+constexpr bool kMemoryBounds = true;
+#endif
 
 fs::path hostileDir() { return fs::path(__FILE__).parent_path() / "data" / "hostile"; }
 std::string hostile(const std::string& name) { return (hostileDir() / name).string(); }
@@ -48,7 +56,7 @@ struct ChildRun {
 
 void limitChild() {
     const rlimit data{kChildDataLimit, kChildDataLimit}, cpu{kChildCpuSeconds, kChildCpuSeconds};
-    setrlimit(RLIMIT_DATA, &data);
+    if (kMemoryBounds) setrlimit(RLIMIT_DATA, &data);
     setrlimit(RLIMIT_CPU, &cpu);
 }
 
@@ -98,7 +106,10 @@ long bareProcessKiB() {
     return peak;
 }
 
-long allowedKiB(uint64_t fileBytes) { return bareProcessKiB() + long(kBytesPerFileByte * fileBytes / 1024) + kSlackKiB; }
+long allowedKiB(uint64_t fileBytes) {
+    if (!kMemoryBounds) return std::numeric_limits<long>::max();
+    return bareProcessKiB() + long(kBytesPerFileByte * fileBytes / 1024) + kSlackKiB;
+}
 
 void expectOneLineError(const ChildRun& r, const std::vector<std::string>& mentions,
                         const std::vector<std::string>& absent = {}) {
