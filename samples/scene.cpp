@@ -129,6 +129,9 @@ constexpr MemberRule kMemberRules[] = {
     {"scenes[].nodes", JsonKind::Array},
 };
 constexpr size_t kMaxRuleDepth = 5;  // JSON containers above the deepest rule's value
+// Nesting a document may have (real files stay under 10): tinygltf copies "extras" and
+// "extensions" recursively, so a deeper document would overflow the stack (found while fuzzing).
+constexpr size_t kMaxJsonDepth = 64;
 
 // Collections that glTF 1.0 writes as objects keyed by id and glTF 2.0 as arrays.
 constexpr const char* kCollections[] = {"accessors", "buffers", "bufferViews", "materials", "meshes", "nodes", "scenes"};
@@ -149,6 +152,7 @@ public:
     std::string collectionAsObject;      // a top-level collection written glTF 1.0 style
     std::string typeProblem;             // the first member of the wrong type
     std::vector<std::string> required;   // extensionsRequired
+    bool tooDeep = false;                // nested deeper than kMaxJsonDepth: the scan stopped there
 
     bool null() override { return scalar(JsonKind::Null); }
     bool boolean(bool) override { return scalar(JsonKind::Boolean); }
@@ -194,6 +198,10 @@ private:
     bool open(JsonKind kind) {
         const std::string pattern = begin(kind);
         if (pattern == "asset") sawAsset = kind == JsonKind::Object;
+        if (stack_.size() >= kMaxJsonDepth) {
+            tooDeep = true;
+            return false;
+        }
         stack_.push_back({kind == JsonKind::Array, {}, 0});
         return true;
     }
@@ -307,11 +315,14 @@ void judgeExtensions(const DocumentScan& scan, const std::string& where) {
 
 void preflight(const std::string& path, bool binary) {
     DocumentScan scan;
+    const std::string where = "cannot read '" + path + "': ";
     {
         const std::string text = documentText(path, binary);
-        if (text.empty() || !nlohmann::json::sax_parse(text, &scan) || !scan.rootIsObject) return;
+        const bool parsed = !text.empty() && nlohmann::json::sax_parse(text, &scan);
+        if (scan.tooDeep)
+            fail(where + "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels (arrays and objects)");
+        if (!parsed || !scan.rootIsObject) return;
     }
-    const std::string where = "cannot read '" + path + "': ";
     judgeVersion(scan, where);
     judgeExtensions(scan, where);
     if (!scan.typeProblem.empty()) fail(where + scan.typeProblem);

@@ -159,6 +159,7 @@ const std::vector<Rejected>& rejectedFiles() {
         {"primitives_object.gltf", {"meshes[0].primitives is an object; glTF 2.0 requires an array"}, {"no triangles"}},
         {"default_scene_without_scenes.gltf", {"default scene 0 does not exist (the file has no scenes)"}, {}},
         {"default_scene_without_scenes_with_nodes.gltf", {"default scene 0 does not exist (the file has no scenes)"}, {}},
+        {"json_nested_too_deep.gltf", {"JSON nested deeper than 64 levels"}, {}},
     };
     return files;
 }
@@ -193,6 +194,23 @@ TEST(HostileInput, GlbVersionOneIsNamed) {
     const std::string path = (outDir() / "version1.glb").string();
     std::ofstream(path, std::ios::binary) << glb;
     expectRejectedWithinBound(path, {"glTF 1.0 is not supported (GLB version 1)"}, {"Invalid glTF binary"});
+}
+
+// Found while fuzzing (by a hand-made input longer than the fuzzer makes): tinygltf copies "extras"
+// and "extensions" recursively, so 100,000 nested arrays
+// overflowed the stack (SIGSEGV). The preflight scan now stops at 64 levels, before tinygltf.
+TEST(HostileInput, DeeplyNestedJsonIsRejectedBeforeTinygltf) {
+    constexpr size_t kDepth = 100000;
+    for (const char* open : {"[", "{\"a\":"}) {
+        const bool array = open[0] == '[';
+        std::string json = R"({"asset":{"version":"2.0"},"extras":)";
+        for (size_t i = 0; i < kDepth; ++i) json += open;
+        json += array ? "" : "1";
+        json += std::string(kDepth, array ? ']' : '}') + "}";
+        const std::string path = (outDir() / (array ? "nested_arrays.gltf" : "nested_objects.gltf")).string();
+        std::ofstream(path, std::ios::binary) << json;
+        expectRejectedWithinBound(path, {"JSON nested deeper than 64 levels"});
+    }
 }
 
 // Point 2: the flags raise the budget, and each budget is checked before the expansion.
