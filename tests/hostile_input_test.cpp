@@ -196,9 +196,9 @@ TEST(HostileInput, GlbVersionOneIsNamed) {
     expectRejectedWithinBound(path, {"glTF 1.0 is not supported (GLB version 1)"}, {"Invalid glTF binary"});
 }
 
-// Found while fuzzing (by a hand-made input longer than the fuzzer makes): tinygltf copies "extras"
-// and "extensions" recursively, so 100,000 nested arrays
-// overflowed the stack (SIGSEGV). The preflight scan now stops at 64 levels, before tinygltf.
+// Found while fuzzing (by a hand-made input longer than the fuzzer makes): tinygltf copies
+// "extras" and "extensions" recursively, so 100,000 nested arrays overflowed the stack (SIGSEGV).
+// The preflight scan now stops at 64 levels, before tinygltf.
 TEST(HostileInput, DeeplyNestedJsonIsRejectedBeforeTinygltf) {
     constexpr size_t kDepth = 100000;
     for (const char* open : {"[", "{\"a\":"}) {
