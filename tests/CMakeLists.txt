@@ -41,8 +41,9 @@ set(SVGEN_SANITIZE_TESTS
   "^GpuGenerator[.](ClosedMesh|OpenMesh|NonManifoldMesh|MixedPartModes)MatchesReference$"
   "^GpuGenerator[.]RenderRegeneratesAfterOverflowWithTheSameResult$"
   "^GpuRender[.](MasksMatchRayTracedReferenceOnClosedOpenAndNonManifoldScenes|ZFailSurvivesEyeInsideShadowVolumeWhereZPassInverts)$"
-  "^Cli[.](RendersDefaultSceneWithMaskAndStats|BadInputGivesOneLineErrorAndStatus2)$")
-set(SVGEN_VULKAN_TESTS "^(Gpu[A-Za-z]*|Cli|HostileInput)[.]")
+  "^Cli[.](RendersDefaultSceneWithMaskAndStats|BadInputGivesOneLineErrorAndStatus2)$"
+  "^Api[.]")
+set(SVGEN_VULKAN_TESTS "^(Gpu[A-Za-z]*|Cli|HostileInput|Api)[.]")
 list(JOIN SVGEN_SANITIZE_TESTS "|" SVGEN_SANITIZE_REGEX)
 configure_file(sanitize_labels.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sanitize_labels.cmake @ONLY)
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/sanitize_labels.cmake)
