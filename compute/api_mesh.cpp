@@ -27,7 +27,6 @@ TriangleMesh meshFrom(const MeshDesc& d) {
     require(d.positionStride >= 12 && d.positionStride % 4 == 0, "svgen::createMesh: positionStride must be a multiple of 4, at least 12");
     require(d.indexCount % 3 == 0, "svgen::createMesh: indexCount " + std::to_string(d.indexCount) + " is not a multiple of 3");
     require(d.indexCount == 0 || d.indices, "svgen::createMesh: indices is null");
-    require(d.indexCount > 0, "svgen::createMesh: the mesh has no triangles");
     TriangleMesh m;
     m.positions.resize(d.vertexCount);
     const auto* bytes = reinterpret_cast<const uint8_t*>(d.positions);
@@ -103,6 +102,16 @@ MeshInfo meshInfo(const Mesh* m) {
     i.parts = uint32_t(m->edges.partBounds.size());
     i.closedParts = m->edges.closedParts;
     return i;
+}
+
+MeshBuffers meshBuffers(const Mesh* m) {
+    MeshBuffers b;
+    if (!m) return b;
+    b.positions = m->gpu.positions.buffer;
+    b.triangles = m->gpu.triangles.buffer;
+    b.vertexCount = m->gpu.vertexCount;
+    b.triangleCount = m->gpu.triangleCount;
+    return b;
 }
 
 }  // namespace svgen

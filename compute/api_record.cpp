@@ -184,8 +184,15 @@ FrameStatus collect(Context* ctx, Volumes* vol, uint64_t frame) {
         st.overflowed |= c[s].overflow != 0;
         required.zfail = std::max(required.zfail, c[s].requiredZFail);
         required.zpass = std::max(required.zpass, c[s].requiredZPass);
+        SlotCounters k;
+        k.silhouetteEdges = c[s].silhouetteEdges;
+        k.sideTriangles = c[s].sideTriangles;
+        k.capTriangles = c[s].capTriangles;
+        k.indices = c[s].zfail.indexCount + c[s].zpass.indexCount;
+        st.slots.push_back(k);
     }
     st.requiredIndices = required.zfail + required.zpass;
+    st.capacity = vol->out.zfailCapacity + vol->out.zpassCapacity;
     vol->slots[ring] = 0;
     if (st.overflowed && vol->sizedFor) {
         const uint64_t worst = vol->sizedFor->gpu.worstCaseIndices;

@@ -103,6 +103,19 @@ struct MeshInfo {
 };
 MeshInfo meshInfo(const Mesh* mesh);
 
+// For callers that draw the mesh or the volumes with their own pipelines: the welded positions
+// (float3, tightly packed; record writes a frame's PositionBuffer into it) and the triangles
+// (uint32, welded indices, in MeshDesc order), both storage buffers, the triangles also an index
+// buffer. VolumeDraw indices name these vertices; bit 31 (0x80000000) marks a vertex extruded
+// away from the light to w = 0. Valid until destroyMesh.
+struct MeshBuffers {
+    VkBuffer positions = VK_NULL_HANDLE;
+    VkBuffer triangles = VK_NULL_HANDLE;
+    uint32_t vertexCount = 0;
+    uint32_t triangleCount = 0;
+};
+MeshBuffers meshBuffers(const Mesh* mesh);
+
 // Per-frame positions in the caller's buffer: float3 of caller vertex v at offset + v * stride bytes
 // (offset and stride multiples of 4, stride >= 12), for every vertex of the MeshDesc. The buffer
 // needs VK_BUFFER_USAGE_STORAGE_BUFFER_BIT; writes to it must be made visible to compute-shader
@@ -169,11 +182,19 @@ struct VolumeDraw {
 // (one frame in flight, or collect before record).
 std::vector<VolumeDraw> record(Context* ctx, Volumes* volumes, VkCommandBuffer cmd, const RecordParams& params);
 
+struct SlotCounters {
+    uint32_t silhouetteEdges = 0;  // edges that cast for this slot's light
+    uint32_t sideTriangles = 0;
+    uint32_t capTriangles = 0;
+    uint32_t indices = 0;          // drawn (both streams)
+};
 struct FrameStatus {
     bool recorded = false;    // frame was recorded by these volumes and not yet collected
     bool overflowed = false;  // some slot's stream overflowed: its draws were emptied (no wrong
                               // shadow, but missing volumes); the next record() grows the streams
     uint32_t requiredIndices = 0;  // the most one slot's streams asked for
+    uint32_t capacity = 0;         // indices each slot's two streams held for the frame
+    std::vector<SlotCounters> slots;  // in the order of record()'s draws
 };
 // Reads frame's counters; call it after the submission of the command buffer frame was recorded
 // into has completed (the caller's fence). No stall: nothing is read before it is asked for.

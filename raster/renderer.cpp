@@ -6,6 +6,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "../compute/api_internal.h"
 #include "../compute/part_policy.h"
 #include "../compute/reference_generator.h"
 
@@ -24,8 +25,7 @@ struct Targets {
     vk::Image color, mask, depth;
     vk::Image count;          // stencil-overflow detection only
     vk::Buffer countReadback;
-    vk::Buffer colorReadback, maskReadback, counterReadback;
-    std::vector<LightPlan> plans;          // GPU volumes: per light, what each part casts
+    vk::Buffer colorReadback, maskReadback;
     std::vector<VolumeCuts> cuts;          // GPU volumes: per light, the fill cuts of its two streams
     vk::Buffer cpuIndices;                 // cpu-zfail: every light's uploaded volume
     std::vector<uint32_t> cpuFirst, cpuCount;  // per light: first index and count in cpuIndices
@@ -47,15 +47,12 @@ Targets createTargets(const vk::Device& dev, const RasterFormats& f, VkExtent2D 
     const VkDeviceSize pixels = VkDeviceSize(extent.width) * extent.height;
     t.colorReadback = vk::createBuffer(dev, pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
     t.maskReadback = vk::createBuffer(dev, pixels * lights, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
-    t.counterReadback = vk::createBuffer(dev, sizeof(gpu::GenCounters) * lights, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                         vk::MemoryUse::Readback);
     return t;
 }
 
 // The per-frame buffers (part modes, CPU-generated indices); images and read-back buffers stay.
 void releaseFrameBuffers(const vk::Device& dev, Targets& t) {
     vk::destroyBuffer(dev, t.cpuIndices);
-    t.plans.clear();
     t.cuts.clear();
     t.cpuFirst.clear();
     t.cpuCount.clear();
@@ -64,7 +61,7 @@ void releaseFrameBuffers(const vk::Device& dev, Targets& t) {
 void destroyTargets(const vk::Device& dev, Targets& t) {
     for (vk::Image* i : {&t.color, &t.mask, &t.depth, &t.count}) vk::destroyImage(dev, *i);
     vk::destroyBuffer(dev, t.countReadback);
-    for (vk::Buffer* b : {&t.colorReadback, &t.maskReadback, &t.counterReadback, &t.cpuIndices}) vk::destroyBuffer(dev, *b);
+    for (vk::Buffer* b : {&t.colorReadback, &t.maskReadback, &t.cpuIndices}) vk::destroyBuffer(dev, *b);
 }
 
 }  // namespace
@@ -152,12 +149,18 @@ void toTransferSource(VkCommandBuffer cmd, const vk::Image& img) {
 }
 
 // Per part, for one light: z-fail (with caps) or z-pass, and whether every triangle must cast.
-std::vector<uint32_t> partModesFor(const SceneGPU& scene, const FrameSettings& s, const Light& light) {
+PartPolicy partPolicyFor(const FrameSettings& s) {
     PartPolicy policy;
     policy.rule = s.method == ShadowMethod::Auto ? VolumeRule::Auto : s.method == ShadowMethod::ZPass ? VolumeRule::ZPass : VolumeRule::ZFail;
     policy.openForm = s.openForm;
     policy.cullVolumes = s.cullVolumes;
-    return partModes(*scene.edges, policy, light.position, s.camera, float(s.width) / float(s.height));
+    return policy;
+}
+
+// What svgen::record decides for each part (the same call on the same bounds), for the fill cuts
+// and the stats.
+std::vector<uint32_t> partModesFor(const SceneGPU& scene, const FrameSettings& s, const Light& light) {
+    return partModes(*scene.edges, partPolicyFor(s), light.position, s.camera, float(s.width) / float(s.height));
 }
 
 struct FrameContext {
@@ -167,6 +170,7 @@ struct FrameContext {
     const Targets& targets;
     VkExtent2D extent;
     glm::mat4 viewProj;
+    std::vector<VolumeDraw>* draws;  // GPU volumes: svgen::record's draws, one per light
 };
 
 gpu::RasterParams rasterParams(const FrameContext& f, glm::vec4 light, glm::vec4 lightColor) {
@@ -176,7 +180,7 @@ gpu::RasterParams rasterParams(const FrameContext& f, glm::vec4 light, glm::vec4
     p.light = {float(rel.x), float(rel.y), float(rel.z), light.w};
     p.lightColor = {lightColor.x, lightColor.y, lightColor.z, lightColor.w};
     p.eye = {f.settings.camera.eye.x, f.settings.camera.eye.y, f.settings.camera.eye.z, 1.0f};
-    p.positionStride = f.scene.mesh.positionStride;
+    p.positionStride = 3;  // svgen::meshBuffers: tightly packed float3
     p.rasterFlags = f.settings.farPlane > 0.0f ? 0u : gpu::SVGEN_RASTER_PIN_FAR;
     return p;
 }
@@ -185,16 +189,16 @@ void pushRaster(const FrameContext& f, VkCommandBuffer cmd, glm::vec4 light, glm
     const gpu::RasterParams p = rasterParams(f, light, lightColor);
     const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     vkCmdPushConstants(cmd, f.r.pipelines.layout, stages, 0, sizeof(p), &p);
-    const auto whole = [](const vk::Buffer& b) { return VkDescriptorBufferInfo{b.buffer, 0, VK_WHOLE_SIZE}; };
+    const auto whole = [](VkBuffer b) { return VkDescriptorBufferInfo{b, 0, VK_WHOLE_SIZE}; };
     vk::pushStorageBuffers(f.r.ctx->dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, f.r.pipelines.layout,
-                           {whole(f.scene.mesh.positions), whole(f.scene.mesh.triangles), whole(f.scene.colors),
-                            whole(f.scene.vertexNormals)});
+                           {whole(f.scene.buffers.positions), whole(f.scene.buffers.triangles), whole(f.scene.colors.buffer),
+                            whole(f.scene.vertexNormals.buffer)});
 }
 
 void drawMesh(const FrameContext& f, VkCommandBuffer cmd, VkPipeline pipeline) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    vkCmdBindIndexBuffer(cmd, f.scene.mesh.triangles.buffer, 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cmd, f.scene.mesh.triangleCount * 3, 1, 0, 0, 0);
+    vkCmdBindIndexBuffer(cmd, f.scene.buffers.triangles, 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, f.scene.buffers.triangleCount * 3, 1, 0, 0, 0);
 }
 
 void timestamp(const FrameContext& f, VkCommandBuffer cmd, uint32_t query) {
@@ -237,18 +241,18 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
         // Both streams of this light's range, each with its own counting rule, add into one
         // stencil count. The index buffer is bound at 0 (indirect draws ignore bind offsets on
         // lavapipe); the draw commands carry firstIndex.
-        const uint32_t light = uint32_t(l);
+        const VolumeDraw& d = (*f.draws)[l];
         const VolumeCuts& cuts = f.targets.cuts[l];
-        vkCmdBindIndexBuffer(cmd, f.r.output.indices[light].buffer, 0, VK_INDEX_TYPE_UINT32);
+        vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
         if (cuts.zfail.draw) {
             applyCut(f, cmd, l, &cuts.zfail);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZFail);
-            vkCmdDrawIndexedIndirect(cmd, f.r.output.counters.buffer, zfailDrawOffset(light), 1, sizeof(VkDrawIndexedIndirectCommand));
+            vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, d.zfailDrawOffset, 1, sizeof(VkDrawIndexedIndirectCommand));
         }
         if (cuts.zpass.draw) {
             applyCut(f, cmd, l, &cuts.zpass);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZPass);
-            vkCmdDrawIndexedIndirect(cmd, f.r.output.counters.buffer, zpassDrawOffset(light), 1, sizeof(VkDrawIndexedIndirectCommand));
+            vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, d.zpassDrawOffset, 1, sizeof(VkDrawIndexedIndirectCommand));
         }
         applyCut(f, cmd, l, nullptr);  // the passes after the volumes: whole image, no clip
     } else if (m == ShadowMethod::CpuZFail) {
@@ -389,10 +393,16 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
     timestamp(f, cmd, 1);
 
     if (usesGpuVolumes(f.settings.method)) {
-        // All lights at once: the mesh is read once, each light gets its own range and draws.
-        recordGenerate(cmd, f.r.ctx->dev, f.r.generator, f.scene.mesh, f.r.output, f.targets.plans);
-        VkBufferCopy counters{0, 0, sizeof(gpu::GenCounters) * f.targets.plans.size()};
-        vkCmdCopyBuffer(cmd, f.r.output.counters.buffer, f.targets.counterReadback.buffer, 1, &counters);
+        // All lights at once, through the public API: the mesh is read once, each light gets its
+        // own slot and draws.
+        RecordParams p;
+        p.mesh = f.scene.mesh;
+        p.lights = f.settings.lights.data();
+        p.lightCount = uint32_t(f.settings.lights.size());
+        p.view = {f.settings.camera, uint32_t(f.settings.width), uint32_t(f.settings.height)};
+        p.policy = partPolicyFor(f.settings);
+        p.frame = f.r.frame;
+        *f.draws = record(f.r.api, f.r.volumes, cmd, p);
     }
     for (size_t l = 0; l < f.settings.lights.size(); ++l) {
         // The next rendering loads depth/colour the previous one stored.
@@ -407,29 +417,6 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
     copyImageToBuffer(cmd, f.targets.color, f.targets.colorReadback, 0);
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
                       VK_ACCESS_2_HOST_READ_BIT);
-}
-
-// Grows (never shrinks) the shared output to fit mesh and capacity; an explicitly requested
-// capacity is honoured exactly, so tests can force the overflow path.
-void ensureOutput(Renderer& r, const GeneratorMesh& mesh, StreamCapacity c, bool exact, uint32_t lights) {
-    const GeneratorOutput& o = r.output;
-    const bool fits = !o.indices.empty() && o.codesCapacity >= mesh.triangleCount && o.lightSlots >= lights &&
-                      o.partLightCapacity >= std::max<uint32_t>(1, mesh.partCount) * lights &&
-                      (exact ? o.zfailCapacity == std::max<uint32_t>(c.zfail, 3) && o.zpassCapacity == std::max<uint32_t>(c.zpass, 3)
-                             : o.zfailCapacity >= c.zfail && o.zpassCapacity >= c.zpass);
-    if (fits) return;
-    if (!r.output.indices.empty()) destroyGeneratorOutput(r.ctx->dev, r.output);
-    r.output = createGeneratorOutput(r.ctx->dev, mesh, c, std::max<uint32_t>(lights, std::max<uint32_t>(1, o.lightSlots)));
-}
-
-StreamCapacity firstCapacity(const Renderer& r, const GeneratorMesh& mesh, const std::vector<LightPlan>& plans) {
-    if (r.requestedCapacity) return {r.requestedCapacity, r.requestedCapacity};
-    return initialCapacity(r.ctx->dev, mesh, plans);
-}
-
-uint32_t grow(uint32_t required, uint32_t current, uint64_t worst) {
-    if (required <= current) return current;
-    return uint32_t(std::max<uint64_t>(std::min<uint64_t>(uint64_t(required) + required / 4, worst), required));
 }
 
 void ensureTimestamps(Renderer& r, uint32_t count) {
@@ -512,13 +499,11 @@ void countOverflows(const Targets& t, const FrameSettings& s, FrameResult& out) 
 void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, FrameResult& out) {
     if (!scene.edges) throw std::invalid_argument("GPU volumes need the scene's edge buffer");
     out.lights.resize(s.lights.size());
-    t.plans.clear();
     for (size_t l = 0; l < s.lights.size(); ++l) {
         const std::vector<uint32_t> modes = partModesFor(scene, s, s.lights[l]);
-        t.plans.push_back(planLight(scene.mesh, s.lights[l].position, modes));
         t.cuts.push_back(volumeCuts(scene.edges->partBounds, modes, scene.bounds, s.lights[l].position, s.camera, s.width, s.height,
                                     {s.scissorVolumes, s.clipVolumeDepth, s.clipVolumeBox}));
-        for (size_t p = 0; p < scene.mesh.partCount; ++p) {
+        for (size_t p = 0; p < scene.edges->partBounds.size(); ++p) {
             LightStats& st = out.lights[l];
             ++((modes[p] & gpu::SVGEN_PART_SKIP) ? st.culledParts : (modes[p] & gpu::SVGEN_PART_ZFAIL) ? st.zfailParts : st.zpassParts);
         }
@@ -557,9 +542,24 @@ std::vector<float> areaWeightedNormals(const TriangleMesh& m) {
 
 }  // namespace
 
-SceneGPU uploadScene(vk::Context& ctx, const TriangleMesh& welded, const EdgeBuffer& edges) {
+SceneGPU uploadScene(Renderer& r, const TriangleMesh& welded, const EdgeBuffer& edges) {
+    vk::Context& ctx = *r.ctx;
     SceneGPU s;
-    s.mesh = uploadGeneratorMesh(ctx, welded, edges);
+    MeshDesc desc;
+    desc.positions = welded.positions.empty() ? nullptr : &welded.positions[0].x;
+    desc.vertexCount = uint32_t(welded.positions.size());
+    desc.indices = welded.indices.data();
+    desc.indexCount = uint32_t(welded.indices.size());
+    VkCommandBuffer cmd = vk::beginOneShot(ctx);
+    try {
+        s.mesh = createMesh(r.api, desc, cmd);
+    } catch (...) {
+        vkFreeCommandBuffers(ctx.dev.device, ctx.commandPool, 1, &cmd);
+        throw;
+    }
+    vk::submitAndWait(ctx, cmd);
+    finishMeshUpload(r.api, s.mesh);
+    s.buffers = meshBuffers(s.mesh);
     s.bounds = welded.bounds();
     s.welded = &welded;
     s.edges = &edges;
@@ -577,9 +577,9 @@ SceneGPU uploadScene(vk::Context& ctx, const TriangleMesh& welded, const EdgeBuf
     return s;
 }
 
-void destroyScene(const vk::Device& dev, SceneGPU& s) {
-    destroyGeneratorMesh(dev, s.mesh);
-    for (vk::Buffer* b : {&s.colors, &s.vertexNormals, &s.closedTriangles}) vk::destroyBuffer(dev, *b);
+void destroyScene(Renderer& r, SceneGPU& s) {
+    destroyMesh(r.api, s.mesh);
+    for (vk::Buffer* b : {&s.colors, &s.vertexNormals, &s.closedTriangles}) vk::destroyBuffer(r.ctx->dev, *b);
     s = SceneGPU{};
 }
 
@@ -606,7 +606,28 @@ Renderer createRenderer(vk::Context& ctx) {
     Renderer r;
     r.ctx = &ctx;
     r.pipelines = createRasterPipelines(ctx.dev);
-    r.generator = createVolumeGenerator(ctx.dev);
+    // The CLI's owning context is one caller of the public API: its device enabled exactly what
+    // svgen asks for (vk/requirements.h).
+    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
+    requireFeatures(f2, f13);
+    const std::vector<const char*> extensions = requiredDeviceExtensions();
+    DeviceInfo info;
+    info.instance = ctx.instance;
+    info.physicalDevice = ctx.dev.physical;
+    info.device = ctx.dev.device;
+    info.queueFamily = ctx.dev.queueFamily;
+    info.getInstanceProcAddr = ctx.getInstanceProcAddr;
+    info.getDeviceProcAddr = vkGetDeviceProcAddr;
+    info.enabledFeatures = &f2;
+    info.enabledExtensions = extensions.data();
+    info.enabledExtensionCount = uint32_t(extensions.size());
+    try {
+        r.api = createContext(info);
+    } catch (...) {
+        destroyRasterPipelines(ctx.dev, r.pipelines);
+        throw;
+    }
     return r;
 }
 
@@ -614,7 +635,7 @@ void destroyRenderer(Renderer& r) {
     if (!r.ctx) return;
     const vk::Device& dev = r.ctx->dev;
     vkDeviceWaitIdle(dev.device);
-    if (!r.output.indices.empty()) destroyGeneratorOutput(dev, r.output);
+    destroyVolumes(r.api, r.volumes);
     if (r.timestamps) vkDestroyQueryPool(dev.device, r.timestamps, nullptr);
     if (r.shadowMap) destroyShadowMapPass(dev, r.shadowMap);
     destroyFillCounter(dev, r.fill);
@@ -622,7 +643,7 @@ void destroyRenderer(Renderer& r) {
         destroyTargets(dev, r.targets->targets);
         delete r.targets;
     }
-    destroyVolumeGenerator(dev, r.generator);
+    destroyContext(r.api);
     destroyRasterPipelines(dev, r.pipelines);
     r = Renderer{};
 }
@@ -632,24 +653,28 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
     const VkExtent2D extent{uint32_t(settings.width), uint32_t(settings.height)};
     const size_t lights = settings.lights.size();
     ensureTimestamps(r, 2 + 3 * uint32_t(lights));
-    bool exact = r.requestedCapacity != 0;
     const bool counting = settings.detectStencilOverflow && settings.method != ShadowMethod::ShadowMap;
     Targets& targets = acquireTargets(r, extent, lights, counting);
     FrameResult out;
     const bool gpuVolumes = usesGpuVolumes(settings.method);
     try {
         if (gpuVolumes) writePartModes(scene, settings, targets, out);
-        StreamCapacity capacity = gpuVolumes ? firstCapacity(r, scene.mesh, targets.plans) : StreamCapacity{3, 3};
+        if (gpuVolumes && (!r.volumes || r.volumesCapacity != r.requestedCapacity)) {
+            // An explicitly requested capacity is honoured exactly, so tests can force the overflow path.
+            destroyVolumes(r.api, r.volumes);
+            r.volumes = nullptr;
+            r.volumes = createVolumes(r.api, r.requestedCapacity);
+            r.volumesCapacity = r.requestedCapacity;
+        }
         if (settings.method == ShadowMethod::CpuZFail) generateOnCpu(r, scene, settings, targets, out);
         if (settings.method == ShadowMethod::ShadowMap && !r.shadowMap)
             r.shadowMap = createShadowMapPass(r.ctx->dev, r.pipelines.formats);
-        if (!gpuVolumes) std::memset(targets.counterReadback.mapped, 0, sizeof(gpu::GenCounters) * lights);
         const bool countFill = settings.countFill && settings.method != ShadowMethod::ShadowMap;
         if (countFill && !r.fill) r.fill = createFillCounter(r.ctx->dev, r.pipelines);
         if (countFill) prepareFillTargets(r.ctx->dev, *r.fill, r.pipelines.formats, extent, lights);
+        std::vector<VolumeDraw> draws;
         for (;;) {
-            ensureOutput(r, scene.mesh, capacity, exact, uint32_t(lights));
-            FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings)};
+            FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings), &draws};
             VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
             try {
                 recordFrame(f, cmd);
@@ -658,29 +683,24 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
                 throw;
             }
             vk::submitAndWait(*r.ctx, cmd);
-            const auto* counters = static_cast<const gpu::GenCounters*>(targets.counterReadback.mapped);
-            StreamCapacity required;
-            bool overflow = false;
-            for (size_t l = 0; l < lights; ++l) {
-                overflow |= counters[l].overflow != 0;
-                required.zfail = std::max(required.zfail, counters[l].requiredZFail);
-                required.zpass = std::max(required.zpass, counters[l].requiredZPass);
-            }
-            if (!overflow || out.regenerations >= kMaxRegenerations) {
-                if (overflow) throw vk::VulkanError("shadow volume buffer still overflowing after regeneration");
-                out.lights.resize(lights);
-                for (size_t l = 0; l < lights && gpuVolumes; ++l) {
-                    out.lights[l].silhouetteEdges = counters[l].silhouetteEdges;
-                    out.lights[l].sideTriangles = counters[l].sideTriangles;
-                    out.lights[l].capTriangles = counters[l].capTriangles;
-                    out.lights[l].indices = counters[l].zfail.indexCount + counters[l].zpass.indexCount;
+            const uint64_t frame = r.frame++;
+            out.lights.resize(lights);
+            if (!gpuVolumes) break;
+            // The API's way: the frame's counters are read after its fence, and an overflowed
+            // frame (which drew no volume of the light) is drawn again with grown streams.
+            const FrameStatus st = collect(r.api, r.volumes, frame);
+            if (!st.overflowed || out.regenerations >= kMaxRegenerations) {
+                if (st.overflowed) throw vk::VulkanError("shadow volume buffer still overflowing after regeneration");
+                for (size_t l = 0; l < lights && l < st.slots.size(); ++l) {
+                    out.lights[l].silhouetteEdges = st.slots[l].silhouetteEdges;
+                    out.lights[l].sideTriangles = st.slots[l].sideTriangles;
+                    out.lights[l].capTriangles = st.slots[l].capTriangles;
+                    out.lights[l].indices = st.slots[l].indices;
                 }
+                out.indexCapacity = st.capacity;
                 break;
             }
             ++out.regenerations;
-            capacity.zfail = grow(required.zfail, r.output.zfailCapacity, scene.mesh.worstCaseIndices);
-            capacity.zpass = grow(required.zpass, r.output.zpassCapacity, scene.mesh.worstCaseIndices);
-            exact = false;
         }
         readTimings(r, out, settings.method == ShadowMethod::CpuZFail, gpuVolumes);
         if (counting) countOverflows(targets, settings, out);
@@ -689,7 +709,6 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
             readFillCounts(*r.fill, lights, perLight, out.fill);
             for (size_t l = 0; l < lights; ++l) out.lights[l].stencilFragments = perLight[l];
         }
-        out.indexCapacity = r.output.zfailCapacity + r.output.zpassCapacity;
         out.color = imageFrom(targets.colorReadback, 0, settings.width, settings.height, 4);
         for (size_t l = 0; l < lights; ++l)
             out.masks.push_back(imageFrom(targets.maskReadback, VkDeviceSize(settings.width) * settings.height * l,
@@ -721,22 +740,26 @@ std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneG
                                                        std::vector<gpu::GenCounters>& counters) {
     if (lights.empty() || lights.size() > gpu::SVGEN_MAX_LIGHTS || modes.size() != lights.size())
         throw std::invalid_argument("generateAndReadBack: 1 to SVGEN_MAX_LIGHTS lights, one mode list each");
+    // The kernels themselves, with explicit part modes (the public API chooses them by policy).
+    const GeneratorMesh& mesh = scene.mesh->gpu;
     std::vector<LightPlan> plans;
-    for (size_t l = 0; l < lights.size(); ++l) plans.push_back(planLight(scene.mesh, lights[l], modes[l]));
+    for (size_t l = 0; l < lights.size(); ++l) plans.push_back(planLight(mesh, lights[l], modes[l]));
     const uint32_t n = uint32_t(lights.size());
-    ensureOutput(r, scene.mesh, firstCapacity(r, scene.mesh, plans), r.requestedCapacity != 0, n);
-    const VkDeviceSize bytes = 4ull * (r.output.zfailCapacity + r.output.zpassCapacity);
+    const StreamCapacity capacity = r.requestedCapacity ? StreamCapacity{r.requestedCapacity, r.requestedCapacity}
+                                                        : initialCapacity(r.ctx->dev, mesh, plans);
+    GeneratorOutput output = createGeneratorOutput(r.ctx->dev, mesh, capacity, n);
+    const VkDeviceSize bytes = 4ull * (output.zfailCapacity + output.zpassCapacity);
     std::vector<vk::Buffer> indices;
     for (uint32_t l = 0; l < n; ++l)
         indices.push_back(vk::createBuffer(r.ctx->dev, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback));
     vk::Buffer counterBuf =
         vk::createBuffer(r.ctx->dev, sizeof(gpu::GenCounters) * n, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
     VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
-    recordGenerate(cmd, r.ctx->dev, r.generator, scene.mesh, r.output, plans);
+    recordGenerate(cmd, r.ctx->dev, r.api->generator, mesh, output, plans);
     VkBufferCopy all{0, 0, bytes};
-    for (uint32_t l = 0; l < n; ++l) vkCmdCopyBuffer(cmd, r.output.indices[l].buffer, indices[l].buffer, 1, &all);
+    for (uint32_t l = 0; l < n; ++l) vkCmdCopyBuffer(cmd, output.indices[l].buffer, indices[l].buffer, 1, &all);
     VkBufferCopy c{0, 0, sizeof(gpu::GenCounters) * n};
-    vkCmdCopyBuffer(cmd, r.output.counters.buffer, counterBuf.buffer, 1, &c);
+    vkCmdCopyBuffer(cmd, output.counters.buffer, counterBuf.buffer, 1, &c);
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
                       VK_ACCESS_2_HOST_READ_BIT);
     vk::submitAndWait(*r.ctx, cmd);
@@ -750,6 +773,7 @@ std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneG
         vk::destroyBuffer(r.ctx->dev, indices[l]);
     }
     vk::destroyBuffer(r.ctx->dev, counterBuf);
+    destroyGeneratorOutput(r.ctx->dev, output);
     return out;
 }
 

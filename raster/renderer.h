@@ -13,6 +13,7 @@
 
 #include "../compute/camera.h"
 #include "../compute/generator.h"
+#include "../compute/svgen.h"
 #include "image.h"
 #include "passes.h"
 #include "shadowmap.h"
@@ -87,8 +88,12 @@ struct FrameResult {
     std::vector<float> fill;     // with countFill: stencil-pass fragments per pixel, summed over the lights
 };
 
+// The CLI's renderer is one caller of the public API (compute/svgen.h): its scene is a
+// svgen::Mesh on the renderer's svgen::Context, its volumes come from svgen::record, and its own
+// passes (pre-pass, shading, counting, shadow maps) draw the mesh's buffers (svgen::meshBuffers).
 struct SceneGPU {
-    GeneratorMesh mesh;
+    Mesh* mesh = nullptr;
+    MeshBuffers buffers;
     vk::Buffer colors;          // 3 floats per triangle
     vk::Buffer vertexNormals;   // 3 floats per vertex, area-weighted (vertex-normal extrusion)
     vk::Buffer closedTriangles; // indices of the triangles in closed parts (vertex-normal extrusion)
@@ -99,8 +104,9 @@ struct SceneGPU {
     const EdgeBuffer* edges = nullptr;
 };
 
-SceneGPU uploadScene(vk::Context& ctx, const TriangleMesh& welded, const EdgeBuffer& edges);
-void destroyScene(const vk::Device& dev, SceneGPU& scene);
+struct Renderer;
+SceneGPU uploadScene(Renderer& r, const TriangleMesh& welded, const EdgeBuffer& edges);
+void destroyScene(Renderer& r, SceneGPU& scene);
 
 struct RenderTargetsCache;  // renderer.cpp: images and read-back buffers reused between frames
 struct FillCounter;         // fill_count.h
@@ -108,9 +114,11 @@ struct FillCounter;         // fill_count.h
 struct Renderer {
     vk::Context* ctx = nullptr;
     RasterPipelines pipelines;
-    VolumeGenerator generator;
-    GeneratorOutput output;          // one range per light, shared by every mesh; grows on demand
+    Context* api = nullptr;          // svgen's public API on ctx's device
+    Volumes* volumes = nullptr;      // one slot per light, shared by every mesh; grows on demand
     uint32_t requestedCapacity = 0;  // 0: sized from the mesh; else each stream exactly this at first
+    uint32_t volumesCapacity = 0;    // the requestedCapacity volumes was made with
+    uint64_t frame = 0;              // frames recorded, for svgen::collect
     ShadowMapPass* shadowMap = nullptr;  // created on first use
     FillCounter* fill = nullptr;         // created on first use (countFill)
     RenderTargetsCache* targets = nullptr;  // created on first frame, rebuilt when size or light count changes

@@ -388,8 +388,8 @@ void recordShadowMap(VkCommandBuffer cmd, const vk::Device& dev, ShadowMapPass& 
     gpu::RasterParams params{};
     params.light = {light.position.x, light.position.y, light.position.z, light.position.w};
     params.lightColor = {m.invFar, 0.0f, 0.0f, 0.0f};  // shadowmap_depth.frag: 1 / far
-    params.positionStride = scene.mesh.positionStride;
-    const VkDescriptorBufferInfo positions{scene.mesh.positions.buffer, 0, VK_WHOLE_SIZE};
+    params.positionStride = 3;  // svgen::meshBuffers: tightly packed float3
+    const VkDescriptorBufferInfo positions{scene.buffers.positions, 0, VK_WHOLE_SIZE};
     for (uint32_t f = 0; f < m.faces; ++f) {
         VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
         depth.imageView = map.faces[f];
@@ -403,14 +403,14 @@ void recordShadowMap(VkCommandBuffer cmd, const vk::Device& dev, ShadowMapPass& 
         info.pDepthAttachment = &depth;
         vkCmdBeginRendering(cmd, &info);
         vk::setFullViewport(cmd, extent);
-        if (scene.mesh.triangleCount) {
+        if (scene.buffers.triangleCount) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.depth);
             std::memcpy(params.viewProj.m, &m.viewProj[f][0][0], sizeof(params.viewProj.m));
             vkCmdPushConstants(cmd, pass.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                sizeof(params), &params);
             vk::pushStorageBuffers(dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.layout, {positions});
-            vkCmdBindIndexBuffer(cmd, scene.mesh.triangles.buffer, 0, VK_INDEX_TYPE_UINT32);
-            vkCmdDrawIndexed(cmd, scene.mesh.triangleCount * 3, 1, 0, 0, 0);
+            vkCmdBindIndexBuffer(cmd, scene.buffers.triangles, 0, VK_INDEX_TYPE_UINT32);
+            vkCmdDrawIndexed(cmd, scene.buffers.triangleCount * 3, 1, 0, 0, 0);
         }
         vkCmdEndRendering(cmd);
     }
@@ -445,12 +445,12 @@ void recordShadowMapLighting(VkCommandBuffer cmd, const vk::Device& dev, ShadowM
     const MapImage& map = point ? pass.cube : pass.sun;
     if (!map.image || map.size != settings.size)
         throw std::logic_error("recordShadowMapLighting without recordShadowMap for this light");
-    if (!scene.mesh.triangleCount) return;
+    if (!scene.buffers.triangleCount) return;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.light);
     vkCmdPushConstants(cmd, pass.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(params),
                        &params);
-    const VkDescriptorBufferInfo buffers[3] = {{scene.mesh.positions.buffer, 0, VK_WHOLE_SIZE},
-                                               {scene.mesh.triangles.buffer, 0, VK_WHOLE_SIZE},
+    const VkDescriptorBufferInfo buffers[3] = {{scene.buffers.positions, 0, VK_WHOLE_SIZE},
+                                               {scene.buffers.triangles, 0, VK_WHOLE_SIZE},
                                                {scene.colors.buffer, 0, VK_WHOLE_SIZE}};
     const VkDescriptorImageInfo cube{pass.sampler, point ? pass.cube.sampled : pass.cubePlaceholder.sampled,
                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
@@ -473,8 +473,8 @@ void recordShadowMapLighting(VkCommandBuffer cmd, const vk::Device& dev, ShadowM
     writes[kShadowData].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     writes[kShadowData].pBufferInfo = &data;
     dev.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.layout, 0, 6, writes);
-    vkCmdBindIndexBuffer(cmd, scene.mesh.triangles.buffer, 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cmd, scene.mesh.triangleCount * 3, 1, 0, 0, 0);
+    vkCmdBindIndexBuffer(cmd, scene.buffers.triangles, 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, scene.buffers.triangleCount * 3, 1, 0, 0, 0);
 }
 
 }  // namespace svgen

@@ -223,7 +223,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
         if (!rt) throw std::runtime_error(error);
         std::vector<ReferenceMask> refs;
         for (const Light& l : scene.lights) refs.push_back(raycastMask(*rt, scene.camera, o.width, o.height, l));
-        SceneGPU sceneGpu = uploadScene(gpu.context(), mesh.welded, mesh.edges);
+        SceneGPU sceneGpu = uploadScene(gpu.renderer(), mesh.welded, mesh.edges);
         for (const Config& c : allConfigs()) {
             if (!selected(o.methods, c.label, methodName(c.method))) continue;
             FrameSettings fs;
@@ -271,7 +271,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             std::cout << "\n";
             rows.push_back(r);
         }
-        destroyScene(gpu.context().dev, sceneGpu);
+        destroyScene(gpu.renderer(), sceneGpu);
     }
     const std::string csv = o.outDir + "/accuracy.csv", gp = o.outDir + "/accuracy.gp", png = o.outDir + "/accuracy.png";
     const std::string fillGp = o.outDir + "/fill.gp", fillPng = o.outDir + "/fill.png";

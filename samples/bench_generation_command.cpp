@@ -1,7 +1,8 @@
 // Generation at the memory-bandwidth floor. For every mesh and light count, three methods do the
 // same work — facing, caps and silhouette sides of z-fail volumes (caps on every part) for L point
 // lights in one pass over the mesh:
-//   gpu   recordGenerate (all lights in one dispatch), GPU time between two timestamps around it;
+//   gpu   svgen::record (the public API; all lights in one dispatch), GPU time between two
+//         timestamps around it;
 //   cpu1  compute/cpu_generator.cpp on one thread;
 //   cpuN  the same split across all hardware threads.
 // Warm: one untimed run, then the median (and minimum) of --repeats runs.
@@ -111,14 +112,22 @@ void prepare(BenchMesh& m, const TriangleMesh& mesh) {
 }
 
 // L point lights around and above the mesh, outside its bounds (closed parts use the closed form).
-std::vector<LightPlan> plansFor(const BenchMesh& m, int lights) {
-    const std::vector<uint32_t> modes = uniformPartModes(m.edges, gpu::SVGEN_GEN_CAPS);
-    std::vector<LightPlan> plans;
+// Point lights around and above the mesh, outside every part's box.
+std::vector<Light> lightsFor(const BenchMesh& m, int lights) {
+    std::vector<Light> out;
     for (int l = 0; l < lights; ++l) {
         const float a = 6.2831853f * (float(l) + 0.25f) / float(lights);
-        const glm::vec3 p = m.center + m.radius * glm::vec3(2.5f * std::cos(a), 1.5f + 0.1f * float(l), 2.5f * std::sin(a));
-        plans.push_back(planLight(m.layout, glm::vec4(p, 1.0f), modes));
+        out.push_back(Light::point(m.center + m.radius * glm::vec3(2.5f * std::cos(a), 1.5f + 0.1f * float(l), 2.5f * std::sin(a))));
     }
+    return out;
+}
+
+// The CPU loops' plans: caps on every part (what svgen::record makes of the z-fail rule without
+// culling for lights outside every part).
+std::vector<LightPlan> plansFor(const BenchMesh& m, const std::vector<Light>& lights) {
+    const std::vector<uint32_t> modes = uniformPartModes(m.edges, gpu::SVGEN_GEN_CAPS);
+    std::vector<LightPlan> plans;
+    for (const Light& l : lights) plans.push_back(planLight(m.layout, l.position, modes));
     return plans;
 }
 
@@ -133,56 +142,48 @@ struct Timing {
     uint64_t indices = 0;  // emitted over all lights
 };
 
-// GPU: every light in one recordGenerate, timed by timestamps; the output is resized to what the
-// first run needed, so the timed runs never overflow.
-Timing timeGpu(GpuSession& gpu, const GeneratorMesh& mesh, const std::vector<LightPlan>& plans, int repeats) {
+// GPU: every light in one svgen::record (the public API: z-fail rule, no culling), timed by
+// timestamps around it. The first runs may overflow and grow the streams; the timed runs never do.
+Timing timeGpu(GpuSession& gpu, Mesh* mesh, const std::vector<Light>& lights, int repeats) {
     vk::Context& ctx = gpu.context();
     Renderer& r = gpu.renderer();
-    const uint32_t lights = uint32_t(plans.size());
     VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
     qi.queryCount = 2;
     VkQueryPool pool;
     VK_CHECK(vkCreateQueryPool(ctx.dev.device, &qi, nullptr, &pool));
-    vk::Buffer readback = vk::createBuffer(ctx.dev, sizeof(gpu::GenCounters) * lights, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                           vk::MemoryUse::Readback);
-    GeneratorOutput out = createGeneratorOutput(ctx.dev, mesh, initialCapacity(ctx.dev, mesh, plans), lights);
+    Volumes* volumes = createVolumes(r.api);
+    RecordParams p;
+    p.mesh = mesh;
+    p.lights = lights.data();
+    p.lightCount = uint32_t(lights.size());
+    p.view = {Camera{}, 64, 64};
+    p.policy.rule = VolumeRule::ZFail;
+    p.policy.cullVolumes = false;
+    FrameStatus last;
     const auto run = [&]() {
         VkCommandBuffer cmd = vk::beginOneShot(ctx);
         vkCmdResetQueryPool(cmd, pool, 0, 2);
         vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool, 0);
-        recordGenerate(cmd, ctx.dev, r.generator, mesh, out, plans);
+        record(r.api, volumes, cmd, p);
         vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool, 1);
-        VkBufferCopy c{0, 0, sizeof(gpu::GenCounters) * lights};
-        vkCmdCopyBuffer(cmd, out.counters.buffer, readback.buffer, 1, &c);
-        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
-                          VK_ACCESS_2_HOST_READ_BIT);
         vk::submitAndWait(ctx, cmd);
+        last = collect(r.api, volumes, p.frame++);
         uint64_t t[2];
         VK_CHECK(vkGetQueryPoolResults(ctx.dev.device, pool, 0, 2, sizeof(t), t, 8, VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
         return double(t[1] - t[0]) * ctx.dev.properties.limits.timestampPeriod * 1e-6;
     };
-    const auto counters = [&]() { return static_cast<const gpu::GenCounters*>(readback.mapped); };
     run();
-    StreamCapacity need;
-    for (uint32_t l = 0; l < lights; ++l) {
-        need.zfail = std::max(need.zfail, counters()[l].requiredZFail + 3);
-        need.zpass = std::max(need.zpass, counters()[l].requiredZPass + 3);
-    }
-    destroyGeneratorOutput(ctx.dev, out);
-    out = createGeneratorOutput(ctx.dev, mesh, need, lights);
+    for (int grow = 0; last.overflowed && grow < 4; ++grow) run();
     run();  // warm-up at the final size
     std::vector<double> ms;
     for (int i = 0; i < repeats; ++i) ms.push_back(run());
+    if (last.overflowed) throw std::runtime_error("bench-generation: GPU output overflowed after resizing");
     Timing t;
-    for (uint32_t l = 0; l < lights; ++l) {
-        if (counters()[l].overflow) throw std::runtime_error("bench-generation: GPU output overflowed after resizing");
-        t.indices += counters()[l].zfail.indexCount + counters()[l].zpass.indexCount;
-    }
+    for (const SlotCounters& c : last.slots) t.indices += c.indices;
     t.medianMs = median(ms);
     t.minMs = *std::min_element(ms.begin(), ms.end());
-    destroyGeneratorOutput(ctx.dev, out);
-    vk::destroyBuffer(ctx.dev, readback);
+    destroyVolumes(r.api, volumes);
     vkDestroyQueryPool(ctx.dev.device, pool, nullptr);
     return t;
 }
@@ -315,10 +316,11 @@ int runBenchGeneration(const BenchGenerationOptions& o) {
         BenchMesh m;
         m.name = name;
         prepare(m, name == "torus" ? torusOf(std::stoull(source)) : loadScene(source).mesh);
-        SceneGPU scene = uploadScene(gpu.context(), m.welded, m.edges);
+        SceneGPU scene = uploadScene(gpu.renderer(), m.welded, m.edges);
         for (int l : lights) {
-            const std::vector<LightPlan> plans = plansFor(m, l);
-            const Timing g = timeGpu(gpu, scene.mesh, plans, o.repeats);
+            const std::vector<Light> lightSet = lightsFor(m, l);
+            const std::vector<LightPlan> plans = plansFor(m, lightSet);
+            const Timing g = timeGpu(gpu, scene.mesh, lightSet, o.repeats);
             const Timing c1 = timeCpu(m, plans, 1, o.repeats);
             const Timing cn = timeCpu(m, plans, bw.threads, o.repeats);
             if (g.indices != c1.indices || cn.indices != c1.indices)
@@ -335,7 +337,7 @@ int runBenchGeneration(const BenchGenerationOptions& o) {
                           << std::setw(11) << bw.all / gbps << std::endl;
             }
         }
-        destroyScene(gpu.context().dev, scene);
+        destroyScene(gpu.renderer(), scene);
     }
     writeCsv(o.csv, rows, bw, device, o.repeats);
     std::cout << "wrote " << o.csv << "\n";

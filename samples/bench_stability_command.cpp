@@ -275,7 +275,7 @@ void runCase(GpuSession& gpu, Table& t, size_t ci) {
     bench::StabilityCase& c = t.cases[ci];
     const bench::CaseReference ref = bench::stabilityReference(c);
     const PreparedMesh mesh = prepareMesh(c.mesh);
-    SceneGPU scene = uploadScene(gpu.context(), mesh.welded, mesh.edges);
+    SceneGPU scene = uploadScene(gpu.renderer(), mesh.welded, mesh.edges);
     for (size_t mi = 0; mi < t.methods.size(); ++mi) {
         Cell& cell = t.cells[ci][mi];
         cell.ran = true;
@@ -286,7 +286,7 @@ void runCase(GpuSession& gpu, Table& t, size_t ci) {
         }
         printCell(c, t.methods[mi], cell);
     }
-    destroyScene(gpu.context().dev, scene);
+    destroyScene(gpu.renderer(), scene);
     c.mesh = {};  // keep the metadata only
 }
 

@@ -146,7 +146,7 @@ int runRender(const RenderOptions& o) {
 
     GpuSession gpu(o.view.device, validationRequested(o.validate));
     gpu.renderer().requestedCapacity = o.indexCapacity;
-    SceneGPU sceneGpu = uploadScene(gpu.context(), mesh.welded, mesh.edges);
+    SceneGPU sceneGpu = uploadScene(gpu.renderer(), mesh.welded, mesh.edges);
     FrameResult frame;
     const bool countFill = o.countFill || !o.fillMap.empty();
     std::vector<double> warmFrameMs;
@@ -164,10 +164,10 @@ int runRender(const RenderOptions& o) {
             frame.fill = c.fill;
         }
     } catch (...) {
-        destroyScene(gpu.context().dev, sceneGpu);
+        destroyScene(gpu.renderer(), sceneGpu);
         throw;
     }
-    destroyScene(gpu.context().dev, sceneGpu);
+    destroyScene(gpu.renderer(), sceneGpu);
 
     writeImage(o.out, frame.color);
     if (!o.mask.empty())

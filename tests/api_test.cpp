@@ -243,9 +243,9 @@ FrameResult cliRender(const TriangleMesh& mesh, const FrameSettings& settings) {
     Renderer renderer = createRenderer(owning);
     const TriangleMesh welded = weldPositions(mesh);
     const EdgeBuffer edges = buildEdgeBuffer(welded);
-    SceneGPU scene = uploadScene(owning, welded, edges);
+    SceneGPU scene = uploadScene(renderer, welded, edges);
     FrameResult out = renderFrame(renderer, scene, settings);
-    destroyScene(owning.dev, scene);
+    destroyScene(renderer, scene);
     destroyRenderer(renderer);
     EXPECT_EQ(owning.validationMessages.load(), 0u);
     vk::destroyContext(owning);

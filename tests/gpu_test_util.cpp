@@ -13,7 +13,7 @@ void GpuTest::SetUp() {
 }
 
 void GpuTest::TearDown() {
-    for (auto& u : uploads) destroyScene(ctx.dev, u->gpu);
+    for (auto& u : uploads) destroyScene(renderer, u->gpu);
     uploads.clear();
     destroyRenderer(renderer);
     std::vector<std::string> messages;
@@ -30,7 +30,7 @@ GpuTest::Uploaded& GpuTest::upload(const TriangleMesh& mesh) {
     auto u = std::make_unique<Uploaded>();
     u->welded = weldPositions(mesh);
     u->edges = buildEdgeBuffer(u->welded);
-    u->gpu = uploadScene(ctx, u->welded, u->edges);
+    u->gpu = uploadScene(renderer, u->welded, u->edges);
     uploads.push_back(std::move(u));
     return *uploads.back();
 }

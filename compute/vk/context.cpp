@@ -179,6 +179,7 @@ void createDevice(Context& ctx) {
 }  // namespace
 
 void createContext(Context& ctx, const ContextOptions& options) {
+    ctx.getInstanceProcAddr = options.getInstanceProcAddr;
     createInstance(ctx, options.validation, options.getInstanceProcAddr);
     ctx.dev.physical = pickDevice(ctx.instance, options.deviceName);
     createDevice(ctx);

@@ -36,6 +36,7 @@ struct ContextOptions {
 
 struct Context {
     VkInstance instance = VK_NULL_HANDLE;
+    PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;  // what the instance was loaded through
     VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
     Device dev;
     VkCommandPool commandPool = VK_NULL_HANDLE;
