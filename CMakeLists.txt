@@ -19,6 +19,16 @@ option(SVGEN_INSTALL "Install the svgen library, headers and CMake package" ${SV
 if(SVGEN_BUILD_CLI OR SVGEN_BUILD_TESTS)
   set(SVGEN_BUILD_SCENE ON)
 endif()
+option(SVGEN_SANITIZE "Build svgen's own targets with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(SVGEN_FUZZ_DEFAULT OFF)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND SVGEN_BUILD_TESTS)
+  set(SVGEN_FUZZ_DEFAULT ON)
+endif()
+option(SVGEN_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; instruments svgen's own targets for coverage)"
+       ${SVGEN_FUZZ_DEFAULT})
+if(SVGEN_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "SVGEN_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+endif()
 
 find_package(Vulkan REQUIRED)
 find_package(glm REQUIRED)
@@ -27,12 +37,33 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 set(SVGEN_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+# SVGEN_SANITIZE: ASan + UBSan, every UBSan finding fatal. SVGEN_FUZZ: libFuzzer's coverage
+# instrumentation, so the fuzz targets see inside the loaders and adjacency they call. Both are
+# compile options of svgen's own targets; the link options are PUBLIC because whatever links an
+# instrumented library needs the sanitizer runtimes.
+function(svgen_instrument target)
+  set(sanitizers)
+  if(SVGEN_SANITIZE)
+    list(APPEND sanitizers address undefined)
+    target_compile_options(${target} PRIVATE -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  endif()
+  if(SVGEN_FUZZ AND SVGEN_BUILD_TESTS)
+    list(APPEND sanitizers fuzzer-no-link)
+  endif()
+  if(sanitizers)
+    list(JOIN sanitizers "," joined)
+    target_compile_options(${target} PRIVATE -fsanitize=${joined})
+    target_link_options(${target} PUBLIC -fsanitize=${joined})
+  endif()
+endfunction()
+
 # Warnings and strict float contraction (bit-identical transforms between passes) for svgen's
 # own targets only.
 function(svgen_target_defaults target)
   target_compile_features(${target} PUBLIC cxx_std_17)
   set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-missing-field-initializers -ffp-contract=off)
+  svgen_instrument(${target})
 endfunction()
 
 # --- Shaders: GLSL compiled to SPIR-V at build time and embedded as uint32_t arrays -------------
@@ -81,7 +112,10 @@ file(CREATE_LINK ${SVGEN_DIR} ${SVGEN_BUILD_INCLUDE}/svgen SYMBOLIC)
 target_include_directories(svgen
   PUBLIC $<BUILD_INTERFACE:${SVGEN_DIR}> $<BUILD_INTERFACE:${SVGEN_BUILD_INCLUDE}> $<INSTALL_INTERFACE:include>
   PRIVATE ${SVGEN_SPV_DIR})
-target_link_libraries(svgen PUBLIC Vulkan::Vulkan glm::glm PRIVATE Threads::Threads)
+# Vulkan headers only: every entry point is loaded through the caller's vkGetInstanceProcAddr
+# (compute/vk/dispatch.h), and VK_NO_PROTOTYPES keeps the library off the loader's symbols.
+target_link_libraries(svgen PUBLIC Vulkan::Headers glm::glm PRIVATE Threads::Threads)
+target_compile_definitions(svgen PRIVATE VK_NO_PROTOTYPES)
 
 # --- svgen::scene: what `svgen render` loads (glTF via tinygltf, OBJ/OFF/STL/PLY, builtin:NAME), the
 # view options with the default camera and light, mask naming. svgen::svgen plus tinygltf's
@@ -137,8 +171,8 @@ if(SVGEN_BUILD_CLI OR SVGEN_BUILD_TESTS)
   list(REMOVE_ITEM SVGEN_APP_SOURCES ${SVGEN_SCENE_SOURCES})
   add_library(svgen_app STATIC ${SVGEN_APP_SOURCES})
   svgen_target_defaults(svgen_app)
-  target_link_libraries(svgen_app PUBLIC svgen svgen_scene svgen_view_flags svgen_eval CLI11::CLI11 nlohmann_json::nlohmann_json
-                        Threads::Threads)
+  target_link_libraries(svgen_app PUBLIC svgen svgen_scene svgen_view_flags svgen_eval Vulkan::Vulkan CLI11::CLI11
+                        nlohmann_json::nlohmann_json Threads::Threads)
   target_compile_definitions(svgen_app PUBLIC SVGEN_SOURCE_DIR="${SVGEN_DIR}")
 
   add_executable(svgen_cli ${SVGEN_DIR}/samples/main.cpp)

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <set>
 #include <string>
 #include <vector>
@@ -30,6 +31,13 @@ constexpr long kSlackKiB = 16 * 1024;
 // Hard limits on every rejected-file child, so a regression fails fast instead of thrashing.
 constexpr rlim_t kChildDataLimit = rlim_t(1) << 30;
 constexpr rlim_t kChildCpuSeconds = 60;
+// Under ASan (SVGEN_SANITIZE) the CLI maps terabytes of shadow memory at start and keeps freed
+// blocks in quarantine: no data limit, and its peak is not the loader's, so no memory bounds.
+#ifdef SVGEN_SANITIZED
+constexpr bool kMemoryBounds = false;
+#else
+constexpr bool kMemoryBounds = true;
+#endif
 
 fs::path hostileDir() { return fs::path(__FILE__).parent_path() / "data" / "hostile"; }
 std::string hostile(const std::string& name) { return (hostileDir() / name).string(); }
@@ -48,7 +56,7 @@ struct ChildRun {
 
 void limitChild() {
     const rlimit data{kChildDataLimit, kChildDataLimit}, cpu{kChildCpuSeconds, kChildCpuSeconds};
-    setrlimit(RLIMIT_DATA, &data);
+    if (kMemoryBounds) setrlimit(RLIMIT_DATA, &data);
     setrlimit(RLIMIT_CPU, &cpu);
 }
 
@@ -98,7 +106,10 @@ long bareProcessKiB() {
     return peak;
 }
 
-long allowedKiB(uint64_t fileBytes) { return bareProcessKiB() + long(kBytesPerFileByte * fileBytes / 1024) + kSlackKiB; }
+long allowedKiB(uint64_t fileBytes) {
+    if (!kMemoryBounds) return std::numeric_limits<long>::max();
+    return bareProcessKiB() + long(kBytesPerFileByte * fileBytes / 1024) + kSlackKiB;
+}
 
 void expectOneLineError(const ChildRun& r, const std::vector<std::string>& mentions,
                         const std::vector<std::string>& absent = {}) {
@@ -148,6 +159,7 @@ const std::vector<Rejected>& rejectedFiles() {
         {"primitives_object.gltf", {"meshes[0].primitives is an object; glTF 2.0 requires an array"}, {"no triangles"}},
         {"default_scene_without_scenes.gltf", {"default scene 0 does not exist (the file has no scenes)"}, {}},
         {"default_scene_without_scenes_with_nodes.gltf", {"default scene 0 does not exist (the file has no scenes)"}, {}},
+        {"json_nested_too_deep.gltf", {"JSON nested deeper than 64 levels"}, {}},
     };
     return files;
 }
@@ -182,6 +194,23 @@ TEST(HostileInput, GlbVersionOneIsNamed) {
     const std::string path = (outDir() / "version1.glb").string();
     std::ofstream(path, std::ios::binary) << glb;
     expectRejectedWithinBound(path, {"glTF 1.0 is not supported (GLB version 1)"}, {"Invalid glTF binary"});
+}
+
+// Found while fuzzing (by a hand-made input longer than the fuzzer makes): tinygltf copies
+// "extras" and "extensions" recursively, so 100,000 nested arrays overflowed the stack (SIGSEGV).
+// The preflight scan now stops at 64 levels, before tinygltf.
+TEST(HostileInput, DeeplyNestedJsonIsRejectedBeforeTinygltf) {
+    constexpr size_t kDepth = 100000;
+    for (const char* open : {"[", "{\"a\":"}) {
+        const bool array = open[0] == '[';
+        std::string json = R"({"asset":{"version":"2.0"},"extras":)";
+        for (size_t i = 0; i < kDepth; ++i) json += open;
+        json += array ? "" : "1";
+        json += std::string(kDepth, array ? ']' : '}') + "}";
+        const std::string path = (outDir() / (array ? "nested_arrays.gltf" : "nested_objects.gltf")).string();
+        std::ofstream(path, std::ios::binary) << json;
+        expectRejectedWithinBound(path, {"JSON nested deeper than 64 levels"});
+    }
 }
 
 // Point 2: the flags raise the budget, and each budget is checked before the expansion.
