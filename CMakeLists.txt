@@ -152,7 +152,7 @@ if(SVGEN_INSTALL)
   include(CMakePackageConfigHelpers)
   install(TARGETS svgen EXPORT svgenTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   foreach(dir compute compute/vk raster)
-    file(GLOB headers ${SVGEN_DIR}/${dir}/*.h)
+    file(GLOB headers CONFIGURE_DEPENDS ${SVGEN_DIR}/${dir}/*.h)
     list(FILTER headers EXCLUDE REGEX "/(raycast|mask_metric|image_io)\\.h$")  # svgen_eval's
     install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/${dir})
   endforeach()

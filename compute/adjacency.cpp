@@ -41,6 +41,7 @@
 #include <utility>
 
 #include "../shaders/svgen_shared.h"
+#include "error.h"
 
 namespace svgen {
 namespace {
@@ -94,15 +95,15 @@ private:
 void checkMesh(const TriangleMesh& mesh, const char* who) {
     const std::string prefix = std::string(who) + ": ";
     if (mesh.indices.size() % 3 != 0)
-        throw std::invalid_argument(prefix + std::to_string(mesh.indices.size()) + " indices, not a multiple of 3");
+        throw InvalidInput(prefix + std::to_string(mesh.indices.size()) + " indices, not a multiple of 3");
     if (mesh.positions.size() >= gpu::SVGEN_FAR_BIT)
-        throw std::invalid_argument(prefix + std::to_string(mesh.positions.size()) + " vertices, at most 2^31 - 1");
+        throw InvalidInput(prefix + std::to_string(mesh.positions.size()) + " vertices, at most 2^31 - 1");
     if (mesh.indices.size() >= (uint64_t(1) << 32))
-        throw std::invalid_argument(prefix + std::to_string(mesh.indices.size()) + " indices, fewer than 2^32 needed");
+        throw InvalidInput(prefix + std::to_string(mesh.indices.size()) + " indices, fewer than 2^32 needed");
     const size_t vertices = mesh.positions.size();
     for (size_t i = 0; i < mesh.indices.size(); ++i)
         if (mesh.indices[i] >= vertices)
-            throw std::invalid_argument(prefix + "index " + std::to_string(i) + " is " + std::to_string(mesh.indices[i]) +
+            throw InvalidInput(prefix + "index " + std::to_string(i) + " is " + std::to_string(mesh.indices[i]) +
                                         ", past the " + std::to_string(vertices) + " vertices");
 }
 

@@ -40,9 +40,9 @@ struct Volumes {
     std::array<uint32_t, kReadbackFrames> slots{};  // 0: nothing recorded there (or collected)
 };
 
-// Throws Error(message) when cond is false.
+// Throws InvalidInput(message) when cond is false.
 inline void require(bool cond, const std::string& message) {
-    if (!cond) throw Error(message);
+    if (!cond) throw InvalidInput(message);
 }
 
 }  // namespace svgen

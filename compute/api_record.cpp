@@ -34,9 +34,8 @@ void validate(const RecordParams& p) {
             "svgen::record: instances x lights is " + std::to_string(uint64_t(p.instanceCount) * p.lightCount) + ", more than the " +
                 std::to_string(kMaxSlots) + " slots of one record (record again into other Volumes)");
     require(p.view.width > 0 && p.view.height > 0, "svgen::record: the view has no pixels");
-    const Camera& c = p.view.camera;
-    require(c.nearDist > 0.0f, "svgen::record: the camera's near distance must be positive");
-    require(glm::length(glm::cross(c.target - c.eye, c.up)) > 0.0f, "svgen::record: the camera's eye, target and up define no view");
+    const std::string camera = cameraProblem(p.view.camera);
+    require(camera.empty(), "svgen::record: the camera's " + camera);
     if (p.positions) {
         require(p.positions->buffer != VK_NULL_HANDLE, "svgen::record: the position buffer is null");
         require(p.positions->stride >= 12 && p.positions->stride % 4 == 0 && p.positions->offset % 4 == 0,

@@ -20,6 +20,14 @@ glm::vec3 pixelRayDirection(const CameraBasis& b, int i, int j, int width, int h
     return b.forward + sx * b.right + sy * b.up;
 }
 
+std::string cameraProblem(const Camera& c) {
+    if (!(c.nearDist > 0.0f)) return "near distance must be positive";
+    if (!(glm::length(c.target - c.eye) > 0.0f)) return "eye and target coincide";
+    if (!(glm::length(glm::cross(c.target - c.eye, c.up)) > 0.0f)) return "up is parallel to the view direction";
+    if (!(c.fovYDegrees > 0.0f && c.fovYDegrees < 180.0f)) return "fov must be between 0 and 180 degrees";
+    return "";
+}
+
 glm::mat4 viewMatrix(const Camera& cam) {
     const glm::vec3 f = glm::normalize(cam.target - cam.eye);
     const glm::vec3 r = glm::normalize(glm::cross(f, cam.up));

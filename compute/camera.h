@@ -2,6 +2,7 @@
 // same rays: pixel (i, j), row 0 at the top, samples the ray through (i + 0.5, j + 0.5).
 #pragma once
 #include <glm/glm.hpp>
+#include <string>
 
 namespace svgen {
 
@@ -19,6 +20,10 @@ struct CameraBasis {
 };
 
 CameraBasis cameraBasis(const Camera& cam, int width, int height);
+
+// What makes the camera unusable (a positive near distance, distinct eye and target, up not along
+// the view, fov in (0, 180) degrees), or empty when it is fine.
+std::string cameraProblem(const Camera& cam);
 
 // Unnormalised world-space direction of the primary ray through pixel (i, j)'s centre.
 glm::vec3 pixelRayDirection(const CameraBasis& basis, int i, int j, int width, int height);

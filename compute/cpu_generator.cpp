@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "facing.h"
+#include "error.h"
 
 namespace svgen {
 namespace {
@@ -166,7 +167,7 @@ std::vector<uint32_t> CpuLightOutput::zpassStream() const {
 
 void generateOnCpu(CpuGeneration& out, const GenerationLayout& g, const std::vector<glm::vec3>& positions,
                    const std::vector<LightPlan>& plans, unsigned threads) {
-    if (plans.size() > gpu::SVGEN_MAX_LIGHTS) throw std::invalid_argument("at most SVGEN_MAX_LIGHTS lights per pass");
+    if (plans.size() > gpu::SVGEN_MAX_LIGHTS) throw InvalidInput("at most SVGEN_MAX_LIGHTS lights per pass");
     threads = std::max(1u, threads);
     const uint32_t n = g.triangleCount();
     static const gpu::PartLight kNone{0, 0};

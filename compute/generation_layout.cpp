@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "../shaders/svgen_shared.h"
+#include "error.h"
 
 namespace svgen {
 namespace {
@@ -12,14 +13,14 @@ namespace {
 uint32_t edgeNumber(const uint32_t* v, uint32_t a, uint32_t b) {
     for (uint32_t k = 0; k < 3; ++k)
         if (v[k] == a && v[(k + 1) % 3] == b) return k;
-    throw std::logic_error("edge buffer names an edge its triangle does not have");
+    throw Error("edge buffer names an edge its triangle does not have");
 }
 
 }  // namespace
 
 GenerationLayout buildGenerationLayout(const TriangleMesh& welded, const EdgeBuffer& edges) {
     const uint32_t n = welded.triangleCount();
-    if (n >= (1u << 30)) throw std::length_error("the generator handles fewer than 2^30 triangles");
+    if (n >= (1u << 30)) throw InvalidInput("the generator handles fewer than 2^30 triangles");
     GenerationLayout g;
     g.vertexCount = uint32_t(welded.positions.size());
     const uint32_t parts = uint32_t(edges.partBounds.size());
@@ -59,7 +60,7 @@ GenerationLayout buildGenerationLayout(const TriangleMesh& welded, const EdgeBuf
                 adj[k0] = w[(k1 + 2) % 3];
                 bits |= gpu::SVGEN_ADJ_PAIR | (same ? gpu::SVGEN_ADJ_SAME : 0u) | (k1 << gpu::SVGEN_ADJ_K1_SHIFT);
             }
-            if ((adj.w >> (gpu::SVGEN_ADJ_EDGE_BITS * k0)) & 0xffu) throw std::logic_error("two edges name one triangle edge");
+            if ((adj.w >> (gpu::SVGEN_ADJ_EDGE_BITS * k0)) & 0xffu) throw Error("two edges name one triangle edge");
             adj.w |= bits << (gpu::SVGEN_ADJ_EDGE_BITS * k0);
             g.pairEdges.push_back(rec);
         } else {
@@ -78,7 +79,7 @@ LightPlan planLight(const std::vector<uint32_t>& partStart, const std::vector<ui
     LightPlan plan;
     plan.position = position;
     const size_t parts = partClosed.size();
-    if (partModes.size() < parts) throw std::invalid_argument("one part mode per part is needed");
+    if (partModes.size() < parts) throw InvalidInput("one part mode per part is needed");
     plan.parts.resize(parts);
     uint64_t slots = 0;
     for (size_t p = 0; p < parts; ++p) {
@@ -93,7 +94,7 @@ LightPlan planLight(const std::vector<uint32_t>& partStart, const std::vector<ui
         if (p > 0 && (plan.parts[p].capBase != plan.parts[0].capBase || plan.parts[p].flags != plan.parts[0].flags))
             plan.uniform = false;
     }
-    if (slots >= (uint64_t(1) << 31)) throw std::length_error("cap slots of one light exceed 2^31 indices");
+    if (slots >= (uint64_t(1) << 31)) throw InvalidInput("cap slots of one light exceed 2^31 indices");
     plan.capSlots = uint32_t(slots);
     return plan;
 }

@@ -13,6 +13,7 @@
 #include "vk/barrier.h"
 #include "vk/pipeline.h"
 #include "vk/calls.h"
+#include "error.h"
 
 namespace svgen {
 namespace {
@@ -199,7 +200,7 @@ StreamCapacity initialCapacity(const vk::Device& dev, const GeneratorMesh& mesh,
 GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh& mesh, StreamCapacity capacity,
                                       uint32_t lightSlots) {
     if (lightSlots == 0 || lightSlots > gpu::SVGEN_MAX_LIGHTS)
-        throw std::invalid_argument("between 1 and " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " light slots");
+        throw InvalidInput("between 1 and " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " light slots");
     const uint64_t limit = dev.properties.limits.maxStorageBufferRange / 4;
     const uint64_t total = uint64_t(std::max<uint32_t>(capacity.zfail, 3)) + std::max<uint32_t>(capacity.zpass, 3);
     if (total > limit)
@@ -250,12 +251,12 @@ VkDeviceSize zpassDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) *
 void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
                     const GeneratorOutput& out, const std::vector<LightPlan>& plans) {
     const uint32_t lights = uint32_t(plans.size());
-    if (mesh.positionStride != 3) throw std::invalid_argument("recordGenerate: the position view needs 3 floats a vertex");
-    if (lights == 0 || lights > out.lightSlots) throw std::invalid_argument("recordGenerate: 1 to lightSlots lights");
-    if (out.codesCapacity < mesh.triangleCount || out.silhouettes.size < silhouetteBytes(mesh)) throw std::invalid_argument("recordGenerate: output made for a smaller mesh");
+    if (mesh.positionStride != 3) throw InvalidInput("recordGenerate: the position view needs 3 floats a vertex");
+    if (lights == 0 || lights > out.lightSlots) throw InvalidInput("recordGenerate: 1 to lightSlots lights");
+    if (out.codesCapacity < mesh.triangleCount || out.silhouettes.size < silhouetteBytes(mesh)) throw InvalidInput("recordGenerate: output made for a smaller mesh");
     bool mixed = false;
     for (const LightPlan& p : plans) mixed |= !p.uniform;
-    if (mixed && mesh.partCount * lights > out.partLightCapacity) throw std::invalid_argument("recordGenerate: part table too small");
+    if (mixed && mesh.partCount * lights > out.partLightCapacity) throw InvalidInput("recordGenerate: part table too small");
     uint32_t cap6 = 0;
     for (const LightPlan& p : plans)
         for (const gpu::PartLight& pl : p.parts) cap6 |= capStride(pl.flags) == 6 ? 1u : 0u;

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include "error.h"
 
 namespace svgen {
 
@@ -22,13 +23,13 @@ std::string describe(const Image8& img) {
 void requireMask(const Image8& img, const char* what) {
     if (img.channels != 1 || img.width <= 0 || img.height <= 0 ||
         img.pixels.size() != size_t(img.width) * size_t(img.height))
-        throw std::invalid_argument(std::string("mask comparison: ") + what + " is not a 1-channel mask (" +
+        throw InvalidInput(std::string("mask comparison: ") + what + " is not a 1-channel mask (" +
                                     describe(img) + ", " + std::to_string(img.pixels.size()) + " bytes)");
 }
 
 void requireSameSize(const Image8& a, const Image8& ref, const char* what) {
     if (a.width != ref.width || a.height != ref.height)
-        throw std::invalid_argument(std::string("mask comparison: ") + what + " is " + describe(a) +
+        throw InvalidInput(std::string("mask comparison: ") + what + " is " + describe(a) +
                                     " but the reference is " + describe(ref));
 }
 

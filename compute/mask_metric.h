@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "../raster/image.h"
+#include "error.h"
 
 namespace svgen {
 

@@ -3,9 +3,11 @@
 // front face is counter-clockwise (glTF convention). Triangles may be open, non-manifold or
 // degenerate; nothing here assumes a closed mesh.
 #pragma once
-#include <glm/glm.hpp>
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <vector>
+
+#include "error.h"
 
 namespace svgen {
 

@@ -38,6 +38,7 @@
 #include <stdexcept>
 #include <thread>
 #include <vector>
+#include "error.h"
 
 namespace svgen {
 
@@ -321,7 +322,7 @@ void countPixels(ReferenceMask& m) {
 ReferenceMask raycastMask(const RaycastScene& scene, const Camera& camera, int width, int height, const Light& light,
                           float grazingDegrees) {
     if (width <= 0 || height <= 0)
-        throw std::invalid_argument("raycastMask: image size " + std::to_string(width) + "x" +
+        throw InvalidInput("raycastMask: image size " + std::to_string(width) + "x" +
                                     std::to_string(height) + " is not positive");
     ReferenceMask m;
     m.mask = blankMask(width, height, kMaskEmpty);

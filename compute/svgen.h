@@ -22,8 +22,8 @@
 //  - The stencil attachment has 8 bits and is cleared to 0 before recordStencilVolumes; afterwards a
 //    pixel is lit by a light exactly where its count for that light is 0 (modulo 256).
 //
-// Errors: every function throws svgen::Error (with what went wrong and what to do) on bad input or a
-// device that lacks something; it never prints or aborts. Preconditions are also asserted in debug
+// Errors: every function throws svgen::Error (compute/error.h: InvalidInput for bad arguments,
+// vk::VulkanError for the device) with what went wrong and what to do; it never prints or aborts. Preconditions are also asserted in debug
 // builds.
 #pragma once
 #include <vulkan/vulkan.h>
@@ -34,14 +34,11 @@
 #include <vector>
 
 #include "camera.h"
+#include "error.h"
 #include "mesh.h"
 #include "part_policy.h"
 
 namespace svgen {
-
-struct Error : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
 
 // The caller's device, as it was created.
 struct DeviceInfo {

@@ -15,6 +15,7 @@
 #include "fill_count.h"
 #include "fill_cuts.h"
 #include "../compute/vk/calls.h"
+#include "../compute/error.h"
 
 namespace svgen {
 namespace {
@@ -343,7 +344,7 @@ void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
 // Doom 3 style: the CPU finds every light's silhouettes and caps (the reference generator's rules)
 // and writes them straight into a host-visible index buffer the GPU reads.
 void generateOnCpu(const Renderer& r, const SceneGPU& scene, const FrameSettings& s, Targets& t, FrameResult& out) {
-    if (!scene.welded || !scene.edges) throw std::invalid_argument("cpu-zfail needs the scene's CPU mesh");
+    if (!scene.welded || !scene.edges) throw InvalidInput("cpu-zfail needs the scene's CPU mesh");
     std::vector<ReferenceVolume> volumes;
     std::vector<double> ms;
     size_t total = 0;
@@ -468,20 +469,16 @@ Image8 imageFrom(const vk::Buffer& b, VkDeviceSize offset, int w, int h, int cha
 
 void validate(const FrameSettings& s) {
     if (s.width <= 0 || s.height <= 0 || s.width > 16384 || s.height > 16384)
-        throw std::invalid_argument("image size must be between 1 and 16384 pixels");
-    if (s.lights.empty()) throw std::invalid_argument("at least one light is needed");
+        throw InvalidInput("image size must be between 1 and 16384 pixels");
+    if (s.lights.empty()) throw InvalidInput("at least one light is needed");
     // Read-back buffers hold every light's mask (and, when detecting overflow, an R32F count).
     if (uint64_t(s.width) * uint64_t(s.height) * s.lights.size() > (uint64_t(1) << 27))
-        throw std::invalid_argument("width x height x lights must stay within 134M pixels");
+        throw InvalidInput("width x height x lights must stay within 134M pixels");
     if (s.lights.size() > gpu::SVGEN_MAX_LIGHTS)
-        throw std::invalid_argument("at most " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " lights");
-    if (!(s.camera.nearDist > 0.0f)) throw std::invalid_argument("near distance must be positive");
-    if (s.farPlane != 0.0f && !(s.farPlane > s.camera.nearDist)) throw std::invalid_argument("far plane must lie beyond the near plane");
-    if (glm::length(s.camera.target - s.camera.eye) <= 0.0f) throw std::invalid_argument("eye and target coincide");
-    if (glm::length(glm::cross(s.camera.target - s.camera.eye, s.camera.up)) <= 0.0f)
-        throw std::invalid_argument("up is parallel to the view direction");
-    if (!(s.camera.fovYDegrees > 0.0f && s.camera.fovYDegrees < 180.0f))
-        throw std::invalid_argument("fov must be between 0 and 180 degrees");
+        throw InvalidInput("at most " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " lights");
+    if (s.farPlane != 0.0f && !(s.farPlane > s.camera.nearDist)) throw InvalidInput("far plane must lie beyond the near plane");
+    const std::string camera = cameraProblem(s.camera);
+    if (!camera.empty()) throw InvalidInput(camera);
 }
 
 // Wrapping 8-bit stencil arithmetic keeps the count modulo 256, so it is exact while the true
@@ -497,7 +494,7 @@ void countOverflows(const Targets& t, const FrameSettings& s, FrameResult& out) 
 }
 
 void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, FrameResult& out) {
-    if (!scene.edges) throw std::invalid_argument("GPU volumes need the scene's edge buffer");
+    if (!scene.edges) throw InvalidInput("GPU volumes need the scene's edge buffer");
     out.lights.resize(s.lights.size());
     for (size_t l = 0; l < s.lights.size(); ++l) {
         const std::vector<uint32_t> modes = partModesFor(scene, s, s.lights[l]);
@@ -739,7 +736,7 @@ std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneG
                                                        const std::vector<std::vector<uint32_t>>& modes,
                                                        std::vector<gpu::GenCounters>& counters) {
     if (lights.empty() || lights.size() > gpu::SVGEN_MAX_LIGHTS || modes.size() != lights.size())
-        throw std::invalid_argument("generateAndReadBack: 1 to SVGEN_MAX_LIGHTS lights, one mode list each");
+        throw InvalidInput("generateAndReadBack: 1 to SVGEN_MAX_LIGHTS lights, one mode list each");
     // The kernels themselves, with explicit part modes (the public API chooses them by policy).
     const GeneratorMesh& mesh = scene.mesh->gpu;
     std::vector<LightPlan> plans;

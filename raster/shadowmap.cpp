@@ -53,6 +53,7 @@
 #include "../compute/vk/pipeline.h"
 #include "renderer.h"
 #include "../compute/vk/calls.h"
+#include "../compute/error.h"
 
 namespace svgen {
 namespace {
@@ -337,9 +338,9 @@ void recordShadowMap(VkCommandBuffer cmd, const vk::Device& dev, ShadowMapPass& 
     const bool point = light.position.w != 0.0f;
     const uint32_t maxSize = point ? limits.maxImageDimensionCube : limits.maxImageDimension2D;
     if (settings.size == 0 || settings.size > maxSize)
-        throw std::invalid_argument("shadow map size must be between 1 and " + std::to_string(maxSize));
+        throw InvalidInput("shadow map size must be between 1 and " + std::to_string(maxSize));
     if (!std::isfinite(settings.depthBias) || !std::isfinite(settings.slopeBias))
-        throw std::invalid_argument("shadow map biases must be finite");
+        throw InvalidInput("shadow map biases must be finite");
     MapImage& map = point ? pass.cube : pass.sun;
     ensureMap(dev, pass, map, settings.size, point);
     const LightMatrices m = fitLight(scene.bounds, light, settings);
@@ -444,7 +445,7 @@ void recordShadowMapLighting(VkCommandBuffer cmd, const vk::Device& dev, ShadowM
     const bool point = params.light.w != 0.0f;
     const MapImage& map = point ? pass.cube : pass.sun;
     if (!map.image || map.size != settings.size)
-        throw std::logic_error("recordShadowMapLighting without recordShadowMap for this light");
+        throw Error("recordShadowMapLighting without recordShadowMap for this light");
     if (!scene.buffers.triangleCount) return;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.light);
     vkCmdPushConstants(cmd, pass.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(params),

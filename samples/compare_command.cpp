@@ -36,7 +36,7 @@ int runCompare(const CompareOptions& o) {
     MaskComparison c;
     try {
         c = compareMasks(mask, ref, o.grazing.empty() ? nullptr : &grazing);
-    } catch (const std::invalid_argument& e) {
+    } catch (const InvalidInput& e) {
         throw UsageError(e.what());
     }
     nlohmann::json j{{"interior_pixels", c.interiorPixels},       {"interior_mismatches", c.interiorMismatches},

@@ -88,6 +88,8 @@ int main(int argc, char** argv) {
         return report(e, 2);
     } catch (const svgen::vk::NoSuitableDevice& e) {
         return report(e, 2);
+    } catch (const svgen::InvalidInput& e) {
+        return report(e, 2);
     } catch (const std::invalid_argument& e) {
         return report(e, 2);
     } catch (const std::exception& e) {

@@ -309,7 +309,7 @@ TEST(AdjacencyContract, IndexPastTheVerticesIsRejected) {
         try {
             call(mesh);
             ADD_FAILURE() << "accepted index 7 of 3 vertices";
-        } catch (const std::invalid_argument& e) {
+        } catch (const svgen::InvalidInput& e) {
             EXPECT_NE(std::string(e.what()).find("index 5 is 7, past the 3 vertices"), std::string::npos) << e.what();
         }
     }
@@ -317,8 +317,8 @@ TEST(AdjacencyContract, IndexPastTheVerticesIsRejected) {
 
 TEST(AdjacencyContract, IndexCountNotAMultipleOfThreeIsRejected) {
     const TriangleMesh mesh = makeMesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1, 2, 0});
-    EXPECT_THROW(weldPositions(mesh), std::invalid_argument);
-    EXPECT_THROW(buildEdgeBuffer(mesh), std::invalid_argument);
+    EXPECT_THROW(weldPositions(mesh), svgen::InvalidInput);
+    EXPECT_THROW(buildEdgeBuffer(mesh), svgen::InvalidInput);
 }
 
 }  // namespace

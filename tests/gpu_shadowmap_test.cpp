@@ -163,7 +163,7 @@ TEST_F(GpuShadowMap, BiasesRemoveAcne) {
 TEST_F(GpuShadowMap, InvalidMapSizeThrows) {
     const TriangleMesh m = procedural::sampleScene("cube-on-plane");
     FrameSettings s = shadowMapSettings(m, {sunFor()}, 0);
-    EXPECT_THROW(render(m, s), std::invalid_argument);
+    EXPECT_THROW(render(m, s), svgen::InvalidInput);
 }
 
 

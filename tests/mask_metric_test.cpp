@@ -95,17 +95,17 @@ TEST(MaskMetric, GrazingPixelsAreExcluded) {
 
 TEST(MaskMetric, SizeAndChannelMismatchesThrow) {
     const Image8 ref = uniformMask(6, 6, kMaskLit);
-    EXPECT_THROW(compareMasks(uniformMask(6, 5, kMaskLit), ref, nullptr), std::invalid_argument);
+    EXPECT_THROW(compareMasks(uniformMask(6, 5, kMaskLit), ref, nullptr), svgen::InvalidInput);
     Image8 rgba = ref;
     rgba.channels = 4;
     rgba.pixels.resize(6 * 6 * 4);
-    EXPECT_THROW(compareMasks(rgba, ref, nullptr), std::invalid_argument);
+    EXPECT_THROW(compareMasks(rgba, ref, nullptr), svgen::InvalidInput);
     const Image8 smallGrazing = uniformMask(5, 6, 0);
-    EXPECT_THROW(compareMasks(ref, ref, &smallGrazing), std::invalid_argument);
+    EXPECT_THROW(compareMasks(ref, ref, &smallGrazing), svgen::InvalidInput);
     Image8 shortBuffer = ref;
     shortBuffer.pixels.pop_back();
-    EXPECT_THROW(compareMasks(shortBuffer, ref, nullptr), std::invalid_argument);
-    EXPECT_THROW(diffImage(uniformMask(7, 6, kMaskLit), ref, nullptr), std::invalid_argument);
+    EXPECT_THROW(compareMasks(shortBuffer, ref, nullptr), svgen::InvalidInput);
+    EXPECT_THROW(diffImage(uniformMask(7, 6, kMaskLit), ref, nullptr), svgen::InvalidInput);
 }
 
 TEST(MaskMetric, DiffImageColoursMismatches) {

@@ -381,7 +381,7 @@ TEST(Raycast, InvalidMeshesAreRejectedAndEmptyMeshIsEmpty) {
     const RaycastScenePtr empty = build(TriangleMesh{});
     ASSERT_TRUE(empty);
     EXPECT_EQ(raycastMask(*empty, Camera{}, 16, 16, Light{}).emptyPixels, 256u);
-    EXPECT_THROW(raycastMask(*empty, Camera{}, 0, 16, Light{}), std::invalid_argument);
+    EXPECT_THROW(raycastMask(*empty, Camera{}, 0, 16, Light{}), svgen::InvalidInput);
 }
 
 // ---- shadow edges sit where the geometry puts them -------------------------------------------

@@ -1,13 +1,14 @@
 #pragma once
 #include <vulkan/vulkan.h>
 
-#include <stdexcept>
 #include <string>
+
+#include "../error.h"
 
 namespace svgen::vk {
 
-struct VulkanError : std::runtime_error {
-    using std::runtime_error::runtime_error;
+struct VulkanError : Error {
+    using Error::Error;
 };
 
 // No device matches what was asked for (a usage problem rather than a device failure).

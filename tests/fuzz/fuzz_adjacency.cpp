@@ -7,7 +7,7 @@
 //    signed zeros) instead of one byte a coordinate on a small grid (many welds; -128 is -0.0).
 //  - mode bit 1: index bytes are taken as they are, so some may be >= V; otherwise modulo V.
 //  - mode bit 2: the index count is kept as it is, not cut to a multiple of 3.
-// Invalid meshes (bits 1 and 2) must be rejected with std::invalid_argument; valid ones must not be.
+// Invalid meshes (bits 1 and 2) must be rejected with svgen::InvalidInput; valid ones must not be.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -120,11 +120,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     TriangleMesh welded;
     try {
         welded = weldPositions(in.mesh);
-    } catch (const std::invalid_argument&) {
+    } catch (const svgen::InvalidInput&) {
         expect(!in.valid, "weldPositions rejected a valid mesh");
         try {
             buildEdgeBuffer(in.mesh);
-        } catch (const std::invalid_argument&) {
+        } catch (const svgen::InvalidInput&) {
             return 0;
         }
         fail("buildEdgeBuffer accepted an invalid mesh");
