@@ -24,8 +24,8 @@
 //  - The shadow mask (recordShadowMask) follows `svgen render --mask`'s contract (raster/image.h):
 //    255 lit, 0 in shadow or facing away from the light, 128 (the caller's clear) no geometry.
 //
-// Errors: every function throws svgen::Error (with what went wrong and what to do) on bad input or a
-// device that lacks something; it never prints or aborts. Preconditions are also asserted in debug
+// Errors: every function throws svgen::Error (compute/error.h: InvalidInput for bad arguments,
+// vk::VulkanError for the device) with what went wrong and what to do; it never prints or aborts. Preconditions are also asserted in debug
 // builds.
 #pragma once
 #include <vulkan/vulkan.h>
@@ -36,14 +36,11 @@
 #include <vector>
 
 #include "camera.h"
+#include "error.h"
 #include "mesh.h"
 #include "part_policy.h"
 
 namespace svgen {
-
-struct Error : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
 
 // The caller's device, as it was created.
 struct DeviceInfo {
