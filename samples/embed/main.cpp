@@ -10,8 +10,8 @@
 // The scene, camera, light and size flags are svgen render's (svgen::view_flags), the scene is
 // loaded as svgen render loads it (svgen::scene), and the masks follow its contract and naming
 // (MASK_L<i>.png with several lights): 0 in shadow or facing away, 255 lit, 128 no geometry.
-// Exit status: 0 success, 2 bad arguments or unreadable input, 3 device failure, 4 validation
-// messages (--validate or SVGEN_VALIDATION=1).
+// Exit status: 0 success, 2 bad arguments or unreadable input (svgen::InvalidInput included), 3
+// device failure, 4 validation messages (--validate or SVGEN_VALIDATION=1).
 #include <CLI/CLI.hpp>
 
 #include <cstdlib>
@@ -92,9 +92,11 @@ int main(int argc, char** argv) {
         return 0;
     } catch (const svgen::cli::UsageError& e) {
         return report(e, 2);
+    } catch (const svgen::InvalidInput& e) {  // what was passed to svgen breaks its contract
+        return report(e, 2);
     } catch (const embed::NoSuitableDevice& e) {
         return report(e, 2);
-    } catch (const std::exception& e) {  // svgen::Error, embed::DeviceError
+    } catch (const std::exception& e) {  // svgen::Error (vk::VulkanError: the device), embed::DeviceError
         return report(e, 3);
     }
 }
