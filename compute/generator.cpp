@@ -18,14 +18,24 @@
 namespace svgen {
 namespace {
 
-constexpr uint32_t kStorageBindings = 9;  // bindings 1..9: storage buffers, except the texel views below
-constexpr uint32_t kOutBinding = 10;
-constexpr uint32_t kSilhouetteBinding = 11;
-constexpr uint32_t kCodeTexelBinding = 12;
-constexpr uint32_t kSilhouetteTexelBinding = 13;
-// Bindings read through uniform texel buffers (shaders/generator_common.glsl says why).
-bool isTexelBinding(uint32_t b) { return b == 1 || b == 2 || b == 5 || b >= kCodeTexelBinding; }
-constexpr uint32_t kFreeBinding = 3;  // was the per-triangle part: it now rides with the triangle
+// Every binding of the generation kernels (named in svgen_shared.h): its descriptor type and
+// count. Mesh streams are texel views (shaders/generator_common.glsl says why).
+struct BindingKind {
+    uint32_t binding;
+    VkDescriptorType type;
+    uint32_t count;
+};
+constexpr VkDescriptorType kUniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                           kTexel = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+constexpr BindingKind kBindings[] = {
+    {gpu::SVGEN_GEN_LIGHTS, kUniform, 1},          {gpu::SVGEN_GEN_POSITIONS, kTexel, 1},
+    {gpu::SVGEN_GEN_TRIANGLES, kTexel, 1},         {gpu::SVGEN_GEN_PART_LIGHTS, kStorage, 1},
+    {gpu::SVGEN_GEN_ADJACENCY, kTexel, 1},         {gpu::SVGEN_GEN_FAN_EDGES, kStorage, 1},
+    {gpu::SVGEN_GEN_FAN_REFS, kStorage, 1},        {gpu::SVGEN_GEN_CODES, kStorage, 1},
+    {gpu::SVGEN_GEN_COUNTERS, kStorage, 1},        {gpu::SVGEN_GEN_OUT_INDICES, kStorage, gpu::SVGEN_MAX_LIGHTS},
+    {gpu::SVGEN_GEN_SILHOUETTES, kStorage, 1},     {gpu::SVGEN_GEN_CODE_TEXELS, kTexel, 1},
+    {gpu::SVGEN_GEN_SILHOUETTE_TEXELS, kTexel, 1},
+};
 static_assert(sizeof(gpu::DrawIndexed) == sizeof(VkDrawIndexedIndirectCommand));
 
 VkDescriptorBufferInfo whole(const vk::Buffer& b) { return {b.buffer, 0, VK_WHOLE_SIZE}; }
@@ -35,14 +45,7 @@ VkDeviceSize silhouetteBytes(const GeneratorMesh& mesh) { return 16ull * (1ull +
 
 VkDescriptorSetLayout createSetLayout(const vk::Device& dev) {
     std::vector<VkDescriptorSetLayoutBinding> b;
-    b.push_back({0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
-    for (uint32_t i = 1; i <= kStorageBindings; ++i)
-        if (i != kFreeBinding) b.push_back({i, isTexelBinding(i) ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
-                     VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
-    b.push_back({kOutBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, gpu::SVGEN_MAX_LIGHTS, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
-    b.push_back({kSilhouetteBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
-    for (uint32_t i : {kCodeTexelBinding, kSilhouetteTexelBinding})
-        b.push_back({i, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
+    for (const BindingKind& k : kBindings) b.push_back({k.binding, k.type, k.count, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
     VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     info.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
     info.bindingCount = uint32_t(b.size());
@@ -290,51 +293,33 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                       VK_ACCESS_2_UNIFORM_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
 
-    std::vector<VkDescriptorBufferInfo> infos = {whole(out.lights),     whole(mesh.positions), whole(mesh.genTriangles),
-                                                 VkDescriptorBufferInfo{}, whole(out.partLights), whole(mesh.adjacency),
-                                                 whole(mesh.fanEdges),  whole(mesh.fanRefs),   whole(out.codes),
-                                                 whole(out.counters)};
+    VkDescriptorBufferInfo buffers[gpu::SVGEN_GEN_BINDINGS] = {};
+    VkBufferView views[gpu::SVGEN_GEN_BINDINGS] = {};
+    buffers[gpu::SVGEN_GEN_LIGHTS] = whole(out.lights);
+    buffers[gpu::SVGEN_GEN_PART_LIGHTS] = whole(out.partLights);
+    buffers[gpu::SVGEN_GEN_FAN_EDGES] = whole(mesh.fanEdges);
+    buffers[gpu::SVGEN_GEN_FAN_REFS] = whole(mesh.fanRefs);
+    buffers[gpu::SVGEN_GEN_CODES] = whole(out.codes);
+    buffers[gpu::SVGEN_GEN_COUNTERS] = whole(out.counters);
+    buffers[gpu::SVGEN_GEN_SILHOUETTES] = whole(out.silhouettes);
+    views[gpu::SVGEN_GEN_POSITIONS] = mesh.positionView;
+    views[gpu::SVGEN_GEN_TRIANGLES] = mesh.triangleView;
+    views[gpu::SVGEN_GEN_ADJACENCY] = mesh.adjacencyView;
+    views[gpu::SVGEN_GEN_CODE_TEXELS] = out.codeView;
+    views[gpu::SVGEN_GEN_SILHOUETTE_TEXELS] = out.silhouetteView;
     // Unused output slots name light 0's buffer: the pipeline variant never writes them.
-    for (uint32_t l = 0; l < gpu::SVGEN_MAX_LIGHTS; ++l) infos.push_back(whole(out.indices[l < out.lightSlots ? l : 0]));
-    const VkBufferView views[kSilhouetteTexelBinding + 1] = {
-        VK_NULL_HANDLE, mesh.positionView, mesh.triangleView, VK_NULL_HANDLE, VK_NULL_HANDLE, mesh.adjacencyView, VK_NULL_HANDLE,
-        VK_NULL_HANDLE, VK_NULL_HANDLE,  VK_NULL_HANDLE,  VK_NULL_HANDLE,   VK_NULL_HANDLE,     out.codeView,   out.silhouetteView};
+    VkDescriptorBufferInfo outIndices[gpu::SVGEN_MAX_LIGHTS];
+    for (uint32_t l = 0; l < gpu::SVGEN_MAX_LIGHTS; ++l) outIndices[l] = whole(out.indices[l < out.lightSlots ? l : 0]);
     std::vector<VkWriteDescriptorSet> writes;
-    for (uint32_t i = 0; i <= kStorageBindings; ++i) {
-        if (i == kFreeBinding) continue;
+    for (const BindingKind& k : kBindings) {
         VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w.dstBinding = i;
-        w.descriptorCount = 1;
-        if (isTexelBinding(i)) {
-            w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
-            w.pTexelBufferView = &views[i];
-        } else {
-            w.descriptorType = i == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-            w.pBufferInfo = &infos[i];
-        }
+        w.dstBinding = k.binding;
+        w.descriptorCount = k.count;
+        w.descriptorType = k.type;
+        if (k.type == kTexel) w.pTexelBufferView = &views[k.binding];
+        else w.pBufferInfo = k.binding == gpu::SVGEN_GEN_OUT_INDICES ? outIndices : &buffers[k.binding];
         writes.push_back(w);
     }
-    for (uint32_t i : {kCodeTexelBinding, kSilhouetteTexelBinding}) {
-        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w.dstBinding = i;
-        w.descriptorCount = 1;
-        w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
-        w.pTexelBufferView = &views[i];
-        writes.push_back(w);
-    }
-    VkWriteDescriptorSet outs{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    outs.dstBinding = kOutBinding;
-    outs.descriptorCount = gpu::SVGEN_MAX_LIGHTS;
-    outs.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    outs.pBufferInfo = &infos[kStorageBindings + 1];
-    writes.push_back(outs);
-    const VkDescriptorBufferInfo silhouettes = whole(out.silhouettes);
-    VkWriteDescriptorSet sil{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    sil.dstBinding = kSilhouetteBinding;
-    sil.descriptorCount = 1;
-    sil.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    sil.pBufferInfo = &silhouettes;
-    writes.push_back(sil);
     dev.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, gen.layout, 0, uint32_t(writes.size()), writes.data());
 
     gpu::GenParams params{};

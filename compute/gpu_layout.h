@@ -26,5 +26,6 @@ static_assert(offsetof(RasterParams, light) == 64);
 static_assert(offsetof(RasterParams, eye) == 96);
 static_assert(offsetof(RasterParams, positionStride) == 112);
 static_assert(sizeof(GatherParams) == 16);
+static_assert(SVGEN_GEN_SILHOUETTE_TEXELS + 1 == SVGEN_GEN_BINDINGS && SVGEN_RASTER_NORMALS + 1 == SVGEN_RASTER_BUFFERS);
 static_assert(sizeof(InstanceRasterParams) == 80 && offsetof(InstanceRasterParams, light) == 64);
 }  // namespace svgen::gpu

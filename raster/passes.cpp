@@ -99,7 +99,7 @@ RasterPipelines createRasterPipelines(const vk::Device& dev) {
     RasterPipelines p;
     p.formats = chooseFormats(dev);
     const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    p.setLayout = vk::createStorageSetLayout(dev, 4, stages);
+    p.setLayout = vk::createStorageSetLayout(dev, gpu::SVGEN_RASTER_BUFFERS, stages);
     p.layout = vk::createPipelineLayout(dev, p.setLayout, sizeof(gpu::RasterParams), stages);
     p.prepass = createPass(dev, p, Pass::Prepass, "ambient.frag");
     p.stencilZFail = createPass(dev, p, Pass::StencilZFail, nullptr);

@@ -61,7 +61,14 @@ namespace {
 constexpr float kMaxSlope = 10.0f;  // cap on tan(theta) in the slope bias
 
 // Bindings of the one push-descriptor set both pipelines share.
-enum Binding : uint32_t { kPositions = 0, kTriangles = 1, kColors = 2, kCubeMap = 3, kSunMap = 4, kShadowData = 5 };
+enum Binding : uint32_t {
+    kPositions = gpu::SVGEN_RASTER_POSITIONS,
+    kTriangles = gpu::SVGEN_RASTER_TRIANGLES,
+    kColors = gpu::SVGEN_RASTER_COLORS,
+    kCubeMap = gpu::SVGEN_SHADOW_CUBE_MAP,
+    kSunMap = gpu::SVGEN_SHADOW_SUN_MAP,
+    kShadowData = gpu::SVGEN_SHADOW_DATA
+};
 
 // std140 block ShadowData in shaders/shadowmap_light.frag.
 struct ShadowData {

@@ -2,7 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 // Depth pre-pass colour: ambient term only.
 #include "raster_common.glsl"
-layout(std430, binding = 0) readonly buffer Positions { float positions[]; };
+layout(std430, binding = SVGEN_RASTER_POSITIONS) readonly buffer Positions { float positions[]; };
 #include "surface.glsl"
 
 layout(location = 0) in vec3 worldPos;

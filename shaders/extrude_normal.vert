@@ -6,8 +6,8 @@
 // where the smooth normals disagree with the faces (coarse meshes, hard edges).
 #include "raster_common.glsl"
 
-layout(std430, binding = 0) readonly buffer Positions { float positions[]; };
-layout(std430, binding = 3) readonly buffer Normals { float normals[]; };
+layout(std430, binding = SVGEN_RASTER_POSITIONS) readonly buffer Positions { float positions[]; };
+layout(std430, binding = SVGEN_RASTER_NORMALS) readonly buffer Normals { float normals[]; };
 
 invariant gl_Position;
 layout(location = 0) out vec3 worldPos;

@@ -20,27 +20,27 @@
 layout(push_constant) uniform Push { GenParams params; };
 
 // Lights sit in a uniform buffer: constant indices after unrolling, read once per invocation.
-layout(std140, binding = 0) uniform Lights { GenLight lights[SVGEN_MAX_LIGHTS]; };
+layout(std140, binding = SVGEN_GEN_LIGHTS) uniform Lights { GenLight lights[SVGEN_MAX_LIGHTS]; };
 // Mesh streams are read through uniform texel buffers: llvmpipe fetches a texel for all 8 lanes of
 // a subgroup as one straight-line gather, where a divergent SSBO load is a loop over the lanes
 // with a bounds check and an exec-mask branch per lane and component (measured: see
 // samples/charts/generation-README-section.md).
 // 16-byte texels: RGB32 ones fetch measurably slower.
-layout(binding = 1) uniform samplerBuffer positions;   // RGBA32F: one vertex a texel, w unused
-layout(binding = 2) uniform usamplerBuffer triangles;  // RGBA32UI: (a, b, c, part), generator order
-layout(std430, binding = 4) readonly buffer PartLights { PartLight partLights[]; };
-layout(binding = 5) uniform usamplerBuffer adjacency;  // RGBA32UI: one triangle's SVGEN_ADJ_* record a texel
-layout(std430, binding = 6) readonly buffer FanEdges { GpuEdge fanEdges[]; };
-layout(std430, binding = 7) readonly buffer FanRefs { uint fanRefs[]; };
-layout(std430, binding = 8) buffer Codes { uint codes[]; };
-layout(std430, binding = 9) buffer Counters { GenCounters counters[]; };
-layout(std430, binding = 10) writeonly buffer OutIndices { uint v[]; } outIndices[SVGEN_MAX_LIGHTS];
+layout(binding = SVGEN_GEN_POSITIONS) uniform samplerBuffer positions;   // RGBA32F: one vertex a texel, w unused
+layout(binding = SVGEN_GEN_TRIANGLES) uniform usamplerBuffer triangles;  // RGBA32UI: (a, b, c, part), generator order
+layout(std430, binding = SVGEN_GEN_PART_LIGHTS) readonly buffer PartLights { PartLight partLights[]; };
+layout(binding = SVGEN_GEN_ADJACENCY) uniform usamplerBuffer adjacency;  // RGBA32UI: one triangle's SVGEN_ADJ_* record a texel
+layout(std430, binding = SVGEN_GEN_FAN_EDGES) readonly buffer FanEdges { GpuEdge fanEdges[]; };
+layout(std430, binding = SVGEN_GEN_FAN_REFS) readonly buffer FanRefs { uint fanRefs[]; };
+layout(std430, binding = SVGEN_GEN_CODES) buffer Codes { uint codes[]; };
+layout(std430, binding = SVGEN_GEN_COUNTERS) buffer Counters { GenCounters counters[]; };
+layout(std430, binding = SVGEN_GEN_OUT_INDICES) writeonly buffer OutIndices { uint v[]; } outIndices[SVGEN_MAX_LIGHTS];
 // Silhouette list: entry 0 = (count, side-kernel dispatch x, y, z); entry 1 + i = silhouette edge i.
-layout(std430, binding = 11) buffer Silhouettes { uvec4 silhouettes[]; };
+layout(std430, binding = SVGEN_GEN_SILHOUETTES) buffer Silhouettes { uvec4 silhouettes[]; };
 // R32UI view of the code words, for the kernels after the triangle kernel (which writes them).
-layout(binding = 12) uniform usamplerBuffer codeTexels;
+layout(binding = SVGEN_GEN_CODE_TEXELS) uniform usamplerBuffer codeTexels;
 // RGBA32UI view of the silhouette list, for the side kernel.
-layout(binding = 13) uniform usamplerBuffer silhouetteTexels;
+layout(binding = SVGEN_GEN_SILHOUETTE_TEXELS) uniform usamplerBuffer silhouetteTexels;
 
 // Number of lights of this pipeline variant (the loops over lights unroll, so every outIndices
 // index below is a constant).

@@ -4,7 +4,7 @@
 // depth EQUAL). Also marks the light's mask: attachment 1 was cleared to 128 (no geometry) and
 // set to 0 on every visible surface by maskbase.frag; lit surfaces facing the light become 255.
 #include "raster_common.glsl"
-layout(std430, binding = 0) readonly buffer Positions { float positions[]; };
+layout(std430, binding = SVGEN_RASTER_POSITIONS) readonly buffer Positions { float positions[]; };
 #include "surface.glsl"
 #include "shading.glsl"
 

@@ -6,14 +6,14 @@
 // Lit: additive Lambert and mask 1 (attachment 1). With PCF (3x3 texels) the colour is scaled by
 // the visibility and the mask stays binary: 1 iff visibility > 0.5.
 #include "raster_common.glsl"
-layout(std430, binding = 0) readonly buffer Positions { float positions[]; };
+layout(std430, binding = SVGEN_RASTER_POSITIONS) readonly buffer Positions { float positions[]; };
 #include "surface.glsl"
 #include "shading.glsl"
 
 // Exactly one of the two maps is the light's; the other is a 1x1 placeholder (never sampled).
-layout(binding = 3) uniform samplerCubeShadow cubeMap;  // point: distance / far, compare LESS_OR_EQUAL
-layout(binding = 4) uniform sampler2DShadow sunMap;     // directional: orthographic depth
-layout(std140, binding = 5) uniform ShadowData {
+layout(binding = SVGEN_SHADOW_CUBE_MAP) uniform samplerCubeShadow cubeMap;  // point: distance / far, compare LESS_OR_EQUAL
+layout(binding = SVGEN_SHADOW_SUN_MAP) uniform sampler2DShadow sunMap;     // directional: orthographic depth
+layout(std140, binding = SVGEN_SHADOW_DATA) uniform ShadowData {
     mat4 lightViewProj;  // directional: world -> light clip space (orthographic, depth 0..1)
     vec4 map;            // x: 1 point / 0 directional; y: map depth per world unit (1/far or 1/zRange);
                          // z: world size of one texel (directional) or 2/size (point, times the

@@ -1,6 +1,6 @@
 // Per-triangle surface data for the raster fragment shaders (gl_PrimitiveID = triangle index).
-layout(std430, binding = 1) readonly buffer Triangles { uint triangles[]; };
-layout(std430, binding = 2) readonly buffer Colors { float colors[]; };
+layout(std430, binding = SVGEN_RASTER_TRIANGLES) readonly buffer Triangles { uint triangles[]; };
+layout(std430, binding = SVGEN_RASTER_COLORS) readonly buffer Colors { float colors[]; };
 
 vec3 fetchPosition(uint v) {
     uint base = v * params.positionStride;

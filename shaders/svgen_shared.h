@@ -52,6 +52,34 @@ SVGEN_CONST uint SVGEN_RASTER_CLIP_NEAR = 4u;
 SVGEN_CONST uint SVGEN_RASTER_CLIP_BOX_SHIFT = 3u;  // bit SHIFT + 2 * axis + (0: min face, 1: max face)
 SVGEN_CONST uint SVGEN_RASTER_CLIP_BOX_MASK = 63u << 3u;
 
+// Descriptor bindings, named once for GLSL (layout(binding = ...)) and C++ (the set layouts).
+// Generation kernels (shaders/generator_common.glsl, compute/generator.cpp):
+SVGEN_CONST uint SVGEN_GEN_LIGHTS = 0u;           // uniform GenLight[SVGEN_MAX_LIGHTS]
+SVGEN_CONST uint SVGEN_GEN_POSITIONS = 1u;        // uniform texel buffer, RGBA32F
+SVGEN_CONST uint SVGEN_GEN_TRIANGLES = 2u;        // uniform texel buffer, RGBA32UI (a, b, c, part)
+SVGEN_CONST uint SVGEN_GEN_UNUSED = 3u;           // free
+SVGEN_CONST uint SVGEN_GEN_PART_LIGHTS = 4u;      // storage PartLight[]
+SVGEN_CONST uint SVGEN_GEN_ADJACENCY = 5u;        // uniform texel buffer, RGBA32UI
+SVGEN_CONST uint SVGEN_GEN_FAN_EDGES = 6u;        // storage GpuEdge[]
+SVGEN_CONST uint SVGEN_GEN_FAN_REFS = 7u;         // storage uint[]
+SVGEN_CONST uint SVGEN_GEN_CODES = 8u;            // storage uint[] (written by the triangle kernel)
+SVGEN_CONST uint SVGEN_GEN_COUNTERS = 9u;         // storage GenCounters[]
+SVGEN_CONST uint SVGEN_GEN_OUT_INDICES = 10u;     // storage, an array of SVGEN_MAX_LIGHTS index streams
+SVGEN_CONST uint SVGEN_GEN_SILHOUETTES = 11u;     // storage uvec4[] (the silhouette list)
+SVGEN_CONST uint SVGEN_GEN_CODE_TEXELS = 12u;     // uniform texel buffer, R32UI view of the codes
+SVGEN_CONST uint SVGEN_GEN_SILHOUETTE_TEXELS = 13u;  // uniform texel buffer, RGBA32UI view of the list
+SVGEN_CONST uint SVGEN_GEN_BINDINGS = 14u;
+// Raster passes (shaders/*.vert, *.frag; raster/passes.cpp, raster/shadowmap.cpp), storage buffers:
+SVGEN_CONST uint SVGEN_RASTER_POSITIONS = 0u;     // float3 per vertex
+SVGEN_CONST uint SVGEN_RASTER_TRIANGLES = 1u;     // uint3 per triangle
+SVGEN_CONST uint SVGEN_RASTER_COLORS = 2u;        // float3 per triangle
+SVGEN_CONST uint SVGEN_RASTER_NORMALS = 3u;       // float3 per vertex (vertex-normal extrusion)
+SVGEN_CONST uint SVGEN_RASTER_BUFFERS = 4u;
+// ... and the shadow-map light pass adds:
+SVGEN_CONST uint SVGEN_SHADOW_CUBE_MAP = 3u;
+SVGEN_CONST uint SVGEN_SHADOW_SUN_MAP = 4u;
+SVGEN_CONST uint SVGEN_SHADOW_DATA = 5u;
+
 struct GpuEdge {
     uint v0;         // canonical: v0 < v1
     uint v1;

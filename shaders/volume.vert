@@ -8,7 +8,7 @@
 // worldPos carries the eye-relative position to the fragment shaders.
 #include "raster_common.glsl"
 
-layout(std430, binding = 0) readonly buffer Positions { float positions[]; };
+layout(std430, binding = SVGEN_RASTER_POSITIONS) readonly buffer Positions { float positions[]; };
 
 invariant gl_Position;
 out float gl_ClipDistance[7];
