@@ -13,6 +13,7 @@
 #include "../compute/vk/barrier.h"
 #include "../compute/vk/pipeline.h"
 #include "fill_count.h"
+#include "frame_targets.h"
 #include "fill_cuts.h"
 #include "../compute/vk/calls.h"
 #include "../compute/error.h"
@@ -21,133 +22,6 @@ namespace svgen {
 namespace {
 
 constexpr uint32_t kMaxRegenerations = 4;
-
-struct Targets {
-    vk::Image color, mask, depth;
-    vk::Image count;          // stencil-overflow detection only
-    vk::Buffer countReadback;
-    vk::Buffer colorReadback, maskReadback;
-    std::vector<VolumeCuts> cuts;          // GPU volumes: per light, the fill cuts of its two streams
-    vk::Buffer cpuIndices;                 // cpu-zfail: every light's uploaded volume
-    std::vector<uint32_t> cpuFirst, cpuCount;  // per light: first index and count in cpuIndices
-};
-
-Targets createTargets(const vk::Device& dev, const RasterFormats& f, VkExtent2D extent, size_t lights, bool counting) {
-    Targets t;
-    if (counting) {
-        t.count = vk::createImage(dev, extent, f.count, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                                  VK_IMAGE_ASPECT_COLOR_BIT);
-        t.countReadback = vk::createBuffer(dev, VkDeviceSize(extent.width) * extent.height * 4 * lights,
-                                           VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
-    }
-    const VkImageUsageFlags att = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    t.color = vk::createImage(dev, extent, f.color, att, VK_IMAGE_ASPECT_COLOR_BIT);
-    t.mask = vk::createImage(dev, extent, f.mask, att, VK_IMAGE_ASPECT_COLOR_BIT);
-    t.depth = vk::createImage(dev, extent, f.depthStencil, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                              VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT);
-    const VkDeviceSize pixels = VkDeviceSize(extent.width) * extent.height;
-    t.colorReadback = vk::createBuffer(dev, pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
-    t.maskReadback = vk::createBuffer(dev, pixels * lights, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
-    return t;
-}
-
-// The per-frame buffers (part modes, CPU-generated indices); images and read-back buffers stay.
-void releaseFrameBuffers(const vk::Device& dev, Targets& t) {
-    vk::destroyBuffer(dev, t.cpuIndices);
-    t.cuts.clear();
-    t.cpuFirst.clear();
-    t.cpuCount.clear();
-}
-
-void destroyTargets(const vk::Device& dev, Targets& t) {
-    for (vk::Image* i : {&t.color, &t.mask, &t.depth, &t.count}) vk::destroyImage(dev, *i);
-    vk::destroyBuffer(dev, t.countReadback);
-    for (vk::Buffer* b : {&t.colorReadback, &t.maskReadback, &t.cpuIndices}) vk::destroyBuffer(dev, *b);
-}
-
-}  // namespace
-
-// Render targets and read-back buffers, kept between frames of the same size and light count.
-struct RenderTargetsCache {
-    Targets targets;
-    VkExtent2D extent{};
-    size_t lights = 0;
-    bool counting = false;
-};
-
-namespace {
-
-Targets& acquireTargets(Renderer& r, VkExtent2D extent, size_t lights, bool counting) {
-    if (!r.targets) r.targets = new RenderTargetsCache;
-    RenderTargetsCache& c = *r.targets;
-    const bool fits = c.targets.color.image && c.extent.width == extent.width && c.extent.height == extent.height &&
-                      c.lights == lights && c.counting == counting;
-    if (fits) return c.targets;
-    destroyTargets(r.ctx->dev, c.targets);
-    c.targets = Targets{};
-    c.targets = createTargets(r.ctx->dev, r.pipelines.formats, extent, lights, counting);
-    c.extent = extent, c.lights = lights, c.counting = counting;
-    return c.targets;
-}
-
-VkRenderingAttachmentInfo attachment(VkImageView view, VkImageLayout layout, VkAttachmentLoadOp load,
-                                     VkClearValue clear) {
-    VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    a.imageView = view;
-    a.imageLayout = layout;
-    a.loadOp = load;
-    a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    a.clearValue = clear;
-    return a;
-}
-
-struct RenderingLoads {
-    VkAttachmentLoadOp color, mask, depth, stencil;
-};
-
-void beginRendering(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, RenderingLoads loads) {
-    VkClearValue background{}, maskEmpty{}, depthFar{};
-    background.color = {{0.02f, 0.022f, 0.028f, 1.0f}};
-    maskEmpty.color.float32[0] = float(kMaskEmpty) / 255.0f;
-    depthFar.depthStencil = {0.0f, 0};  // reversed Z: 0 is infinitely far
-    VkRenderingAttachmentInfo colors[2] = {
-        attachment(t.color.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, loads.color, background),
-        attachment(t.mask.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, loads.mask, maskEmpty)};
-    VkRenderingAttachmentInfo depth =
-        attachment(t.depth.view, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, loads.depth, depthFar);
-    VkRenderingAttachmentInfo stencil =
-        attachment(t.depth.view, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, loads.stencil, depthFar);
-    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    info.renderArea = {{0, 0}, extent};
-    info.layerCount = 1;
-    info.colorAttachmentCount = 2;
-    info.pColorAttachments = colors;
-    info.pDepthAttachment = &depth;
-    info.pStencilAttachment = &stencil;
-    vkCmdBeginRendering(cmd, &info);
-    vk::setFullViewport(cmd, extent);
-}
-
-void copyImageToBuffer(VkCommandBuffer cmd, const vk::Image& img, const vk::Buffer& dst, VkDeviceSize offset) {
-    VkBufferImageCopy region{};
-    region.bufferOffset = offset;
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {img.extent.width, img.extent.height, 1};
-    vkCmdCopyImageToBuffer(cmd, img.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst.buffer, 1, &region);
-}
-
-void toAttachment(VkCommandBuffer cmd, const vk::Image& img, VkImageLayout from) {
-    vk::imageBarrier(cmd, img.image, VK_IMAGE_ASPECT_COLOR_BIT, from, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
-                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
-}
-
-void toTransferSource(VkCommandBuffer cmd, const vk::Image& img) {
-    vk::imageBarrier(cmd, img.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-}
 
 // Per part, for one light: z-fail (with caps) or z-pass, and whether every triangle must cast.
 PartPolicy partPolicyFor(const FrameSettings& s) {
@@ -457,16 +331,6 @@ void readTimings(const Renderer& r, FrameResult& out, bool cpuGeneration, bool s
     }
 }
 
-Image8 imageFrom(const vk::Buffer& b, VkDeviceSize offset, int w, int h, int channels) {
-    Image8 img;
-    img.width = w;
-    img.height = h;
-    img.channels = channels;
-    img.pixels.resize(size_t(w) * h * channels);
-    std::memcpy(img.pixels.data(), static_cast<const uint8_t*>(b.mapped) + offset, img.pixels.size());
-    return img;
-}
-
 void validate(const FrameSettings& s) {
     if (s.width <= 0 || s.height <= 0 || s.width > 16384 || s.height > 16384)
         throw InvalidInput("image size must be between 1 and 16384 pixels");
@@ -517,86 +381,6 @@ glm::mat4 frameViewProjection(const FrameSettings& s) {
     const glm::mat4 proj = s.farPlane > 0.0f ? finiteProjection(s.camera.fovYDegrees, aspect, s.camera.nearDist, s.farPlane)
                                              : infiniteProjection(s.camera.fovYDegrees, aspect, s.camera.nearDist);
     return proj * viewMatrix(relative);
-}
-
-namespace {
-
-std::vector<float> areaWeightedNormals(const TriangleMesh& m) {
-    std::vector<glm::vec3> n(m.positions.size(), glm::vec3(0.0f));
-    for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
-        const uint32_t a = m.indices[t], b = m.indices[t + 1], c = m.indices[t + 2];
-        const glm::vec3 face = glm::cross(m.positions[b] - m.positions[a], m.positions[c] - m.positions[a]);
-        n[a] += face, n[b] += face, n[c] += face;
-    }
-    std::vector<float> out(3 * n.size());
-    for (size_t v = 0; v < n.size(); ++v) {
-        const float len = glm::length(n[v]);
-        const glm::vec3 u = len > 0.0f ? n[v] / len : glm::vec3(0.0f);
-        out[3 * v] = u.x, out[3 * v + 1] = u.y, out[3 * v + 2] = u.z;
-    }
-    return out;
-}
-
-}  // namespace
-
-SceneGPU uploadScene(Renderer& r, const TriangleMesh& welded, const EdgeBuffer& edges) {
-    vk::Context& ctx = *r.ctx;
-    SceneGPU s;
-    MeshDesc desc;
-    desc.positions = welded.positions.empty() ? nullptr : &welded.positions[0].x;
-    desc.vertexCount = uint32_t(welded.positions.size());
-    desc.indices = welded.indices.data();
-    desc.indexCount = uint32_t(welded.indices.size());
-    VkCommandBuffer cmd = vk::beginOneShot(ctx);
-    try {
-        s.mesh = createMesh(r.api, desc, cmd);
-    } catch (...) {
-        vkFreeCommandBuffers(ctx.dev.device, ctx.commandPool, 1, &cmd);
-        throw;
-    }
-    vk::submitAndWait(ctx, cmd);
-    finishMeshUpload(r.api, s.mesh);
-    s.buffers = meshBuffers(s.mesh);
-    s.bounds = welded.bounds();
-    s.welded = &welded;
-    s.edges = &edges;
-    std::vector<float> colors(3 * size_t(welded.triangleCount()), 0.7f);
-    for (size_t t = 0; t < welded.triangleColors.size() && t < welded.triangleCount(); ++t)
-        std::memcpy(&colors[3 * t], &welded.triangleColors[t], 12);
-    s.colors = vk::createStorageBuffer(ctx, colors.data(), colors.size() * 4);
-    const std::vector<float> normals = areaWeightedNormals(welded);
-    s.vertexNormals = vk::createStorageBuffer(ctx, normals.data(), normals.size() * 4);
-    std::vector<uint32_t> closed;
-    for (uint32_t t = 0; t < welded.triangleCount(); ++t)
-        if (edges.triFlags[t] & gpu::SVGEN_TRI_CLOSED) closed.insert(closed.end(), &welded.indices[3 * t], &welded.indices[3 * t] + 3);
-    s.closedIndexCount = uint32_t(closed.size());
-    s.closedTriangles = vk::createStorageBuffer(ctx, closed.data(), closed.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-    return s;
-}
-
-void destroyScene(Renderer& r, SceneGPU& s) {
-    destroyMesh(r.api, s.mesh);
-    for (vk::Buffer* b : {&s.colors, &s.vertexNormals, &s.closedTriangles}) vk::destroyBuffer(r.ctx->dev, *b);
-    s = SceneGPU{};
-}
-
-const char* methodName(ShadowMethod m) {
-    switch (m) {
-        case ShadowMethod::Auto: return "auto";
-        case ShadowMethod::ZFail: return "zfail";
-        case ShadowMethod::ZPass: return "zpass";
-        case ShadowMethod::CpuZFail: return "cpu-zfail";
-        case ShadowMethod::VertexNormal: return "vertex-normal";
-        case ShadowMethod::ShadowMap: return "shadowmap";
-    }
-    return "?";
-}
-
-bool parseMethodName(const std::string& name, ShadowMethod& out) {
-    for (ShadowMethod m : {ShadowMethod::Auto, ShadowMethod::ZFail, ShadowMethod::ZPass, ShadowMethod::CpuZFail, ShadowMethod::VertexNormal,
-                           ShadowMethod::ShadowMap})
-        if (name == methodName(m)) return out = m, true;
-    return false;
 }
 
 Renderer createRenderer(vk::Context& ctx) {
@@ -716,61 +500,6 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
         throw;
     }
     releaseFrameBuffers(r.ctx->dev, targets);
-    return out;
-}
-
-std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, glm::vec4 light, uint32_t flags,
-                                          gpu::GenCounters& counters) {
-    return generateAndReadBack(r, scene, light, uniformPartModes(*scene.edges, flags), counters);
-}
-
-std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, glm::vec4 light,
-                                          const std::vector<uint32_t>& modes, gpu::GenCounters& counters) {
-    std::vector<gpu::GenCounters> c;
-    std::vector<std::vector<uint32_t>> out = generateAndReadBack(r, scene, {light}, {modes}, c);
-    counters = c[0];
-    return out[0];
-}
-
-std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneGPU& scene, const std::vector<glm::vec4>& lights,
-                                                       const std::vector<std::vector<uint32_t>>& modes,
-                                                       std::vector<gpu::GenCounters>& counters) {
-    if (lights.empty() || lights.size() > gpu::SVGEN_MAX_LIGHTS || modes.size() != lights.size())
-        throw InvalidInput("generateAndReadBack: 1 to SVGEN_MAX_LIGHTS lights, one mode list each");
-    // The kernels themselves, with explicit part modes (the public API chooses them by policy).
-    const GeneratorMesh& mesh = scene.mesh->gpu;
-    std::vector<LightPlan> plans;
-    for (size_t l = 0; l < lights.size(); ++l) plans.push_back(planLight(mesh, lights[l], modes[l]));
-    const uint32_t n = uint32_t(lights.size());
-    const StreamCapacity capacity = r.requestedCapacity ? StreamCapacity{r.requestedCapacity, r.requestedCapacity}
-                                                        : initialCapacity(r.ctx->dev, mesh, plans);
-    GeneratorOutput output = createGeneratorOutput(r.ctx->dev, mesh, capacity, n);
-    const VkDeviceSize bytes = 4ull * (output.zfailCapacity + output.zpassCapacity);
-    std::vector<vk::Buffer> indices;
-    for (uint32_t l = 0; l < n; ++l)
-        indices.push_back(vk::createBuffer(r.ctx->dev, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback));
-    vk::Buffer counterBuf =
-        vk::createBuffer(r.ctx->dev, sizeof(gpu::GenCounters) * n, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
-    VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
-    recordGenerate(cmd, r.ctx->dev, r.api->generator, mesh, output, plans);
-    VkBufferCopy all{0, 0, bytes};
-    for (uint32_t l = 0; l < n; ++l) vkCmdCopyBuffer(cmd, output.indices[l].buffer, indices[l].buffer, 1, &all);
-    VkBufferCopy c{0, 0, sizeof(gpu::GenCounters) * n};
-    vkCmdCopyBuffer(cmd, output.counters.buffer, counterBuf.buffer, 1, &c);
-    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
-                      VK_ACCESS_2_HOST_READ_BIT);
-    vk::submitAndWait(*r.ctx, cmd);
-    counters.assign(static_cast<const gpu::GenCounters*>(counterBuf.mapped), static_cast<const gpu::GenCounters*>(counterBuf.mapped) + n);
-    std::vector<std::vector<uint32_t>> out(n);
-    for (uint32_t l = 0; l < n; ++l) {
-        const uint32_t* data = static_cast<const uint32_t*>(indices[l].mapped);
-        const gpu::GenCounters& k = counters[l];
-        out[l].assign(data + k.zfail.firstIndex, data + k.zfail.firstIndex + k.zfail.indexCount);
-        out[l].insert(out[l].end(), data + k.zpass.firstIndex, data + k.zpass.firstIndex + k.zpass.indexCount);
-        vk::destroyBuffer(r.ctx->dev, indices[l]);
-    }
-    vk::destroyBuffer(r.ctx->dev, counterBuf);
-    destroyGeneratorOutput(r.ctx->dev, output);
     return out;
 }
 

@@ -1,0 +1,48 @@
+// The CLI renderer's render targets (colour, mask, depth/stencil, overflow count), their read-back
+// buffers and the per-frame pieces (fill cuts, CPU-generated indices), kept between frames of the
+// same size and light count; and the rendering / copy helpers its passes share.
+#pragma once
+#include <vector>
+
+#include "../compute/vk/buffer.h"
+#include "fill_cuts.h"
+#include "image.h"
+#include "passes.h"
+#include "renderer.h"
+
+namespace svgen {
+
+struct Targets {
+    vk::Image color, mask, depth;
+    vk::Image count;          // stencil-overflow detection only
+    vk::Buffer countReadback;
+    vk::Buffer colorReadback, maskReadback;
+    std::vector<VolumeCuts> cuts;          // GPU volumes: per light, the fill cuts of its two streams
+    vk::Buffer cpuIndices;                 // cpu-zfail: every light's uploaded volume
+    std::vector<uint32_t> cpuFirst, cpuCount;  // per light: first index and count in cpuIndices
+};
+
+// Render targets and read-back buffers, kept between frames of the same size and light count.
+struct RenderTargetsCache {
+    Targets targets;
+    VkExtent2D extent{};
+    size_t lights = 0;
+    bool counting = false;
+};
+
+struct RenderingLoads {
+    VkAttachmentLoadOp color, mask, depth, stencil;
+};
+
+Targets createTargets(const vk::Device& dev, const RasterFormats& f, VkExtent2D extent, size_t lights, bool counting);
+void releaseFrameBuffers(const vk::Device& dev, Targets& t);
+void destroyTargets(const vk::Device& dev, Targets& t);
+Targets& acquireTargets(Renderer& r, VkExtent2D extent, size_t lights, bool counting);
+VkRenderingAttachmentInfo attachment(VkImageView view, VkImageLayout layout, VkAttachmentLoadOp load, VkClearValue clear);
+void beginRendering(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, RenderingLoads loads);
+void copyImageToBuffer(VkCommandBuffer cmd, const vk::Image& img, const vk::Buffer& dst, VkDeviceSize offset);
+void toAttachment(VkCommandBuffer cmd, const vk::Image& img, VkImageLayout from);
+void toTransferSource(VkCommandBuffer cmd, const vk::Image& img);
+Image8 imageFrom(const vk::Buffer& b, VkDeviceSize offset, int w, int h, int channels);
+
+}  // namespace svgen

@@ -1,0 +1,66 @@
+// generateAndReadBack (renderer.h): the generation kernels alone, with explicit part modes, and
+// their streams copied back to the CPU, for the tests that compare them with the CPU reference.
+#include "renderer.h"
+#include "../compute/api_internal.h"
+#include "../compute/reference_generator.h"
+#include "../compute/vk/barrier.h"
+#include "../compute/vk/calls.h"
+
+namespace svgen {
+
+std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, glm::vec4 light, uint32_t flags,
+                                          gpu::GenCounters& counters) {
+    return generateAndReadBack(r, scene, light, uniformPartModes(*scene.edges, flags), counters);
+}
+
+std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, glm::vec4 light,
+                                          const std::vector<uint32_t>& modes, gpu::GenCounters& counters) {
+    std::vector<gpu::GenCounters> c;
+    std::vector<std::vector<uint32_t>> out = generateAndReadBack(r, scene, {light}, {modes}, c);
+    counters = c[0];
+    return out[0];
+}
+
+std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneGPU& scene, const std::vector<glm::vec4>& lights,
+                                                       const std::vector<std::vector<uint32_t>>& modes,
+                                                       std::vector<gpu::GenCounters>& counters) {
+    if (lights.empty() || lights.size() > gpu::SVGEN_MAX_LIGHTS || modes.size() != lights.size())
+        throw InvalidInput("generateAndReadBack: 1 to SVGEN_MAX_LIGHTS lights, one mode list each");
+    // The kernels themselves, with explicit part modes (the public API chooses them by policy).
+    const GeneratorMesh& mesh = scene.mesh->gpu;
+    std::vector<LightPlan> plans;
+    for (size_t l = 0; l < lights.size(); ++l) plans.push_back(planLight(mesh, lights[l], modes[l]));
+    const uint32_t n = uint32_t(lights.size());
+    const StreamCapacity capacity = r.requestedCapacity ? StreamCapacity{r.requestedCapacity, r.requestedCapacity}
+                                                        : initialCapacity(r.ctx->dev, mesh, plans);
+    GeneratorOutput output = createGeneratorOutput(r.ctx->dev, mesh, capacity, n);
+    const VkDeviceSize bytes = 4ull * (output.zfailCapacity + output.zpassCapacity);
+    std::vector<vk::Buffer> indices;
+    for (uint32_t l = 0; l < n; ++l)
+        indices.push_back(vk::createBuffer(r.ctx->dev, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback));
+    vk::Buffer counterBuf =
+        vk::createBuffer(r.ctx->dev, sizeof(gpu::GenCounters) * n, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
+    VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
+    recordGenerate(cmd, r.ctx->dev, r.api->generator, mesh, output, plans);
+    VkBufferCopy all{0, 0, bytes};
+    for (uint32_t l = 0; l < n; ++l) vkCmdCopyBuffer(cmd, output.indices[l].buffer, indices[l].buffer, 1, &all);
+    VkBufferCopy c{0, 0, sizeof(gpu::GenCounters) * n};
+    vkCmdCopyBuffer(cmd, output.counters.buffer, counterBuf.buffer, 1, &c);
+    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                      VK_ACCESS_2_HOST_READ_BIT);
+    vk::submitAndWait(*r.ctx, cmd);
+    counters.assign(static_cast<const gpu::GenCounters*>(counterBuf.mapped), static_cast<const gpu::GenCounters*>(counterBuf.mapped) + n);
+    std::vector<std::vector<uint32_t>> out(n);
+    for (uint32_t l = 0; l < n; ++l) {
+        const uint32_t* data = static_cast<const uint32_t*>(indices[l].mapped);
+        const gpu::GenCounters& k = counters[l];
+        out[l].assign(data + k.zfail.firstIndex, data + k.zfail.firstIndex + k.zfail.indexCount);
+        out[l].insert(out[l].end(), data + k.zpass.firstIndex, data + k.zpass.firstIndex + k.zpass.indexCount);
+        vk::destroyBuffer(r.ctx->dev, indices[l]);
+    }
+    vk::destroyBuffer(r.ctx->dev, counterBuf);
+    destroyGeneratorOutput(r.ctx->dev, output);
+    return out;
+}
+
+}  // namespace svgen
