@@ -8,8 +8,8 @@
 #include "svgen_shared.h"
 
 layout(push_constant) uniform Push { InstanceRasterParams params; };
-layout(std430, binding = 0) readonly buffer Positions { float positions[]; };
-layout(std430, binding = 1) readonly buffer Triangles { uint triangles[]; };
+layout(std430, binding = SVGEN_RASTER_POSITIONS) readonly buffer Positions { float positions[]; };
+layout(std430, binding = SVGEN_RASTER_TRIANGLES) readonly buffer Triangles { uint triangles[]; };
 
 layout(location = 0) in vec3 relPos;
 layout(location = 0) out float outMask;

@@ -9,7 +9,7 @@
 #include "svgen_shared.h"
 
 layout(push_constant) uniform Push { InstanceRasterParams params; };
-layout(std430, binding = 0) readonly buffer Positions { float positions[]; };
+layout(std430, binding = SVGEN_RASTER_POSITIONS) readonly buffer Positions { float positions[]; };
 
 invariant gl_Position;
 layout(location = 0) out vec3 relPos;
