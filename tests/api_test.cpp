@@ -8,216 +8,23 @@
 
 #include "../compute/svgen.h"
 #include "../compute/vk/barrier.h"
+#include "../samples/embed/caller_device.h"
 #include "../samples/procedural.h"
 #include "gpu_test_util.h"
 
 namespace svgen::test {
 namespace {
 
-// The caller's side: a Vulkan 1.3 device on lavapipe (or the first device), made without svgen.
-struct CallerDevice {
-    VkInstance instance = VK_NULL_HANDLE;
-    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
-    VkPhysicalDevice physical = VK_NULL_HANDLE;
-    VkDevice device = VK_NULL_HANDLE;
-    VkQueue queue = VK_NULL_HANDLE;
-    uint32_t family = 0;
-    VkCommandPool pool = VK_NULL_HANDLE;
-    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
-    std::vector<const char*> extensions;
-    uint32_t validationMessages = 0;
+// The caller's side is samples/embed's own: an instance, device, command pool, buffers and images
+// made without svgen (samples/embed/caller_device.h).
+using embed::CallerDevice;
+using embed::HostBuffer;
 
-    static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT type,
-                                                    const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
-        if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT && (type & VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT)) {
-            ++static_cast<CallerDevice*>(user)->validationMessages;
-            ADD_FAILURE() << "validation: " << (data->pMessage ? data->pMessage : "");
-        }
-        return VK_FALSE;
-    }
-
-    void create() {
-        const bool validate = std::getenv("SVGEN_VALIDATION") && std::string(std::getenv("SVGEN_VALIDATION")) == "1";
-        VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
-        app.apiVersion = VK_API_VERSION_1_3;
-        const char* layer = "VK_LAYER_KHRONOS_validation";
-        const char* debug = VK_EXT_DEBUG_UTILS_EXTENSION_NAME;
-        VkInstanceCreateInfo ii{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
-        ii.pApplicationInfo = &app;
-        if (validate) ii.enabledLayerCount = 1, ii.ppEnabledLayerNames = &layer, ii.enabledExtensionCount = 1, ii.ppEnabledExtensionNames = &debug;
-        ASSERT_EQ(vkCreateInstance(&ii, nullptr, &instance), VK_SUCCESS);
-        if (validate) {
-            VkDebugUtilsMessengerCreateInfoEXT mi{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-            mi.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-            mi.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT;
-            mi.pfnUserCallback = onMessage;
-            mi.pUserData = this;
-            auto make = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
-            ASSERT_TRUE(make);
-            ASSERT_EQ(make(instance, &mi, nullptr, &messenger), VK_SUCCESS);
-        }
-        uint32_t n = 0;
-        vkEnumeratePhysicalDevices(instance, &n, nullptr);
-        std::vector<VkPhysicalDevice> all(n);
-        vkEnumeratePhysicalDevices(instance, &n, all.data());
-        ASSERT_GT(n, 0u);
-        physical = all[0];
-        for (VkPhysicalDevice pd : all) {
-            VkPhysicalDeviceProperties p;
-            vkGetPhysicalDeviceProperties(pd, &p);
-            if (std::string(p.deviceName).find("llvmpipe") != std::string::npos) physical = pd;
-        }
-        vkGetPhysicalDeviceQueueFamilyProperties(physical, &n, nullptr);
-        std::vector<VkQueueFamilyProperties> families(n);
-        vkGetPhysicalDeviceQueueFamilyProperties(physical, &n, families.data());
-        for (family = 0; family < n; ++family)
-            if ((families[family].queueFlags & (VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT)) == (VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT)) break;
-        ASSERT_LT(family, n);
-        requireFeatures(f2, f13);
-        extensions = requiredDeviceExtensions();
-        const float priority = 1.0f;
-        VkDeviceQueueCreateInfo q{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
-        q.queueFamilyIndex = family;
-        q.queueCount = 1;
-        q.pQueuePriorities = &priority;
-        VkDeviceCreateInfo di{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};
-        di.queueCreateInfoCount = 1;
-        di.pQueueCreateInfos = &q;
-        di.enabledExtensionCount = uint32_t(extensions.size());
-        di.ppEnabledExtensionNames = extensions.data();
-        ASSERT_EQ(vkCreateDevice(physical, &di, nullptr, &device), VK_SUCCESS);
-        vkGetDeviceQueue(device, family, 0, &queue);
-        VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-        pi.queueFamilyIndex = family;
-        ASSERT_EQ(vkCreateCommandPool(device, &pi, nullptr, &pool), VK_SUCCESS);
-    }
-
-    DeviceInfo info() const {
-        DeviceInfo d;
-        d.instance = instance;
-        d.physicalDevice = physical;
-        d.device = device;
-        d.queueFamily = family;
-        d.getInstanceProcAddr = vkGetInstanceProcAddr;
-        d.getDeviceProcAddr = vkGetDeviceProcAddr;
-        d.enabledFeatures = &f2;
-        d.enabledExtensions = extensions.data();
-        d.enabledExtensionCount = uint32_t(extensions.size());
-        return d;
-    }
-
-    VkCommandBuffer begin() const {
-        VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-        ai.commandPool = pool;
-        ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-        ai.commandBufferCount = 1;
-        VkCommandBuffer cmd = VK_NULL_HANDLE;
-        vkAllocateCommandBuffers(device, &ai, &cmd);
-        VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-        bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-        vkBeginCommandBuffer(cmd, &bi);
-        return cmd;
-    }
-
-    void submitAndWait(VkCommandBuffer cmd) const {
-        vkEndCommandBuffer(cmd);
-        VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        VkFence fence;
-        vkCreateFence(device, &fi, nullptr, &fence);
-        VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-        si.commandBufferCount = 1;
-        si.pCommandBuffers = &cmd;
-        vkQueueSubmit(queue, 1, &si, fence);
-        vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX);
-        vkDestroyFence(device, fence, nullptr);
-        vkFreeCommandBuffers(device, pool, 1, &cmd);
-    }
-
-    uint32_t memoryType(uint32_t bits, VkMemoryPropertyFlags flags) const {
-        VkPhysicalDeviceMemoryProperties mp;
-        vkGetPhysicalDeviceMemoryProperties(physical, &mp);
-        for (uint32_t i = 0; i < mp.memoryTypeCount; ++i)
-            if ((bits & (1u << i)) && (mp.memoryTypes[i].propertyFlags & flags) == flags) return i;
-        return UINT32_MAX;
-    }
-
-    void destroy() {
-        if (device) vkDeviceWaitIdle(device);
-        if (pool) vkDestroyCommandPool(device, pool, nullptr);
-        if (device) vkDestroyDevice(device, nullptr);
-        if (messenger) {
-            auto kill = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
-            kill(instance, messenger, nullptr);
-        }
-        if (instance) vkDestroyInstance(instance, nullptr);
-    }
-};
-
-// A host-visible buffer of the caller's, or an image with its memory.
-struct HostBuffer {
-    VkBuffer buffer = VK_NULL_HANDLE;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    void* mapped = nullptr;
-};
-HostBuffer hostBuffer(const CallerDevice& d, VkDeviceSize size, VkBufferUsageFlags usage) {
-    HostBuffer b;
-    VkBufferCreateInfo bi{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-    bi.size = size;
-    bi.usage = usage;
-    vkCreateBuffer(d.device, &bi, nullptr, &b.buffer);
-    VkMemoryRequirements req;
-    vkGetBufferMemoryRequirements(d.device, b.buffer, &req);
-    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    ai.allocationSize = req.size;
-    ai.memoryTypeIndex = d.memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-    vkAllocateMemory(d.device, &ai, nullptr, &b.memory);
-    vkBindBufferMemory(d.device, b.buffer, b.memory, 0);
-    vkMapMemory(d.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped);
-    return b;
-}
-void destroy(const CallerDevice& d, HostBuffer& b) {
-    vkDestroyBuffer(d.device, b.buffer, nullptr);
-    vkFreeMemory(d.device, b.memory, nullptr);
-}
-
-// A depth/stencil (or R8 mask) attachment of the caller's.
-struct DepthStencil {
-    VkImage image = VK_NULL_HANDLE;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    VkImageView view = VK_NULL_HANDLE;
-};
-DepthStencil depthStencil(const CallerDevice& d, uint32_t w, uint32_t h, bool mask = false) {
-    DepthStencil t;
-    VkImageCreateInfo ii{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-    ii.imageType = VK_IMAGE_TYPE_2D;
-    ii.format = mask ? VK_FORMAT_R8_UNORM : VK_FORMAT_D32_SFLOAT_S8_UINT;
-    ii.extent = {w, h, 1};
-    ii.mipLevels = ii.arrayLayers = 1;
-    ii.samples = VK_SAMPLE_COUNT_1_BIT;
-    ii.tiling = VK_IMAGE_TILING_OPTIMAL;
-    ii.usage = (mask ? VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT : VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT) | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    vkCreateImage(d.device, &ii, nullptr, &t.image);
-    VkMemoryRequirements req;
-    vkGetImageMemoryRequirements(d.device, t.image, &req);
-    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    ai.allocationSize = req.size;
-    ai.memoryTypeIndex = d.memoryType(req.memoryTypeBits, 0);
-    vkAllocateMemory(d.device, &ai, nullptr, &t.memory);
-    vkBindImageMemory(d.device, t.image, t.memory, 0);
-    VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    vi.image = t.image;
-    vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    vi.format = ii.format;
-    vi.subresourceRange = {mask ? VkImageAspectFlags(VK_IMAGE_ASPECT_COLOR_BIT) : VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT, 0, 1,
-                           0, 1};
-    vkCreateImageView(d.device, &vi, nullptr, &t.view);
-    return t;
-}
-void destroy(const CallerDevice& d, DepthStencil& t) {
-    vkDestroyImageView(d.device, t.view, nullptr);
-    vkDestroyImage(d.device, t.image, nullptr);
-    vkFreeMemory(d.device, t.memory, nullptr);
+embed::Image depthStencil(const CallerDevice& d, uint32_t w, uint32_t h, bool mask = false) {
+    if (mask) return embed::createImage(d, VK_FORMAT_R8_UNORM, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                        VK_IMAGE_ASPECT_COLOR_BIT, w, h);
+    return embed::createImage(d, VK_FORMAT_D32_SFLOAT_S8_UINT, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                              VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT, w, h);
 }
 
 void barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, VkPipelineStageFlags2 src, VkAccessFlags2 srcAccess,
@@ -257,18 +64,18 @@ FrameResult cliRender(const TriangleMesh& mesh, const FrameSettings& settings) {
 class Api : public ::testing::Test {
 protected:
     void SetUp() override {
-        dev.create();
-        ASSERT_FALSE(HasFatalFailure());
-        ctx = createContext(dev.info());
+        const char* v = std::getenv("SVGEN_VALIDATION");
+        device = std::make_unique<CallerDevice>("", v && std::string(v) == "1");
+        ctx = createContext(dev().info());
     }
     void TearDown() override { closeCaller(); }
     void closeCaller() {
         if (ctx) destroyContext(ctx);
         ctx = nullptr;
-        if (dev.instance) {
-            dev.destroy();
-            EXPECT_EQ(dev.validationMessages, 0u);
-            dev = CallerDevice{};
+        if (device) {
+            const uint32_t messages = device->validationMessages();
+            device.reset();
+            EXPECT_EQ(messages, 0u) << "Vulkan validation messages on the caller's device";
         }
     }
 
@@ -280,9 +87,9 @@ protected:
         d.indices = idx.data();
         d.indexCount = uint32_t(idx.size());
         d.indexType = IndexType::Uint16;
-        VkCommandBuffer cmd = dev.begin();
+        VkCommandBuffer cmd = dev().begin();
         Mesh* mesh = createMesh(ctx, d, cmd);
-        dev.submitAndWait(cmd);
+        dev().submitAndWait(cmd);
         finishMeshUpload(ctx, mesh);
         return mesh;
     }
@@ -298,17 +105,17 @@ protected:
     // leaves the stencil at 0: the mask is then the light-facing test alone.
     Frame draw(Volumes* volumes, RecordParams p, uint64_t frame, bool countVolumes = true) {
         const uint32_t w = p.view.width, h = p.view.height;
-        DepthStencil target = depthStencil(dev, w, h);
-        DepthStencil maskTarget = depthStencil(dev, w, h, true);
-        HostBuffer stencil = hostBuffer(dev, VkDeviceSize(w) * h * p.lightCount, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-        HostBuffer masks = hostBuffer(dev, VkDeviceSize(w) * h * p.lightCount, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-        HostBuffer depth = hostBuffer(dev, VkDeviceSize(w) * h * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        embed::Image target = depthStencil(dev(), w, h);
+        embed::Image maskTarget = depthStencil(dev(), w, h, true);
+        HostBuffer stencil = embed::createHostBuffer(dev(), VkDeviceSize(w) * h * p.lightCount, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        HostBuffer masks = embed::createHostBuffer(dev(), VkDeviceSize(w) * h * p.lightCount, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        HostBuffer depth = embed::createHostBuffer(dev(), VkDeviceSize(w) * h * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
         StencilTarget st;
         st.colorFormats = {VK_FORMAT_R8_UNORM};
         st.shadowMask = true;
         StencilPass* pass = createStencilPass(ctx, st);
         p.frame = frame;
-        VkCommandBuffer cmd = dev.begin();
+        VkCommandBuffer cmd = dev().begin();
         const std::vector<VolumeDraw> draws = record(ctx, volumes, cmd, p);
         const glm::dmat4 vp = viewProjection(p.view);
         const VkPipelineStageFlags2 tests = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
@@ -370,7 +177,7 @@ protected:
         }
         vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
                           VK_ACCESS_2_HOST_READ_BIT);
-        dev.submitAndWait(cmd);
+        dev().submitAndWait(cmd);
         Frame f;
         f.status = collect(ctx, volumes, frame);
         const auto* s = static_cast<const uint8_t*>(stencil.mapped);
@@ -380,11 +187,11 @@ protected:
         const auto* z = static_cast<const float*>(depth.mapped);
         f.depth.assign(z, z + size_t(w) * h);
         destroyStencilPass(ctx, pass);
-        destroy(dev, stencil);
-        destroy(dev, masks);
-        destroy(dev, depth);
-        destroy(dev, target);
-        destroy(dev, maskTarget);
+        embed::destroy(dev(), stencil);
+        embed::destroy(dev(), masks);
+        embed::destroy(dev(), depth);
+        embed::destroy(dev(), target);
+        embed::destroy(dev(), maskTarget);
         return f;
     }
 
@@ -409,7 +216,8 @@ protected:
         return differ;
     }
 
-    CallerDevice dev;
+    std::unique_ptr<CallerDevice> device;
+    CallerDevice& dev() { return *device; }
     Context* ctx = nullptr;
 };
 
@@ -471,7 +279,7 @@ TEST_F(Api, CallerPositionsInstancesAndOverflow) {
     TriangleMesh boxAndGround = box;
     boxAndGround.append(ground);
     Mesh* mesh = registerMesh(boxAndGround);
-    HostBuffer positions = hostBuffer(dev, 64 + 32 * boxAndGround.positions.size(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    HostBuffer positions = embed::createHostBuffer(dev(), 64 + 32 * boxAndGround.positions.size(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     for (size_t v = 0; v < boxAndGround.positions.size(); ++v) {
         const glm::vec3 p = boxAndGround.positions[v] + (v < box.positions.size() ? moved : glm::vec3(0.0f));
         std::memcpy(static_cast<uint8_t*>(positions.mapped) + 64 + 32 * v, &p, 12);
@@ -511,7 +319,7 @@ TEST_F(Api, CallerPositionsInstancesAndOverflow) {
     EXPECT_FALSE(second_.status.overflowed);
     EXPECT_FALSE(collect(ctx, volumes, 8).recorded) << "a frame is collected once";
     destroyVolumes(ctx, volumes);
-    destroy(dev, positions);
+    embed::destroy(dev(), positions);
     destroyMesh(ctx, mesh);
     closeCaller();
     const FrameResult ref = cliRender(baked, settingsFor(oblique(), lights, 128, 96));
@@ -579,9 +387,9 @@ TEST_F(Api, ShadowMaskFollowsTheRenderersContract) {
     }
     // Without StencilTarget::shadowMask there are no mask pipelines: a clear error.
     StencilPass* plain = createStencilPass(ctx, StencilTarget{});
-    VkCommandBuffer cmd = dev.begin();
+    VkCommandBuffer cmd = dev().begin();
     EXPECT_THROW(recordShadowMask(ctx, plain, cmd, ground, Instance{}, glm::dmat4(1.0), glm::vec3(0.0f), lights[0]), Error);
-    dev.submitAndWait(cmd);
+    dev().submitAndWait(cmd);
     destroyStencilPass(ctx, plain);
     StencilTarget wrong;
     wrong.colorFormats = {VK_FORMAT_R8G8B8A8_UNORM};
@@ -624,7 +432,7 @@ TEST_F(Api, ErrorsNameWhatIsWrong) {
     VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
     requireFeatures(f2, f13);
     f2.features.shaderClipDistance = VK_FALSE;
-    DeviceInfo bad = dev.info();
+    DeviceInfo bad = dev().info();
     bad.enabledFeatures = &f2;
     bad.enabledExtensionCount = 0;
     try {
@@ -641,11 +449,11 @@ TEST_F(Api, ErrorsNameWhatIsWrong) {
     d.vertexCount = 3;
     d.indices = indices;
     d.indexCount = 3;
-    VkCommandBuffer cmd = dev.begin();
+    VkCommandBuffer cmd = dev().begin();
     EXPECT_THROW(createMesh(ctx, d, cmd), Error);
     d.indexCount = 2;
     EXPECT_THROW(createMesh(ctx, d, cmd), Error);
-    dev.submitAndWait(cmd);
+    dev().submitAndWait(cmd);
     Mesh* mesh = registerMesh(procedural::box(glm::vec3(0.0f), glm::vec3(1.0f)));
     Volumes* volumes = createVolumes(ctx);
     std::vector<Light> lights(17, Light::point(glm::vec3(0.0f, 5.0f, 0.0f)));
@@ -654,13 +462,13 @@ TEST_F(Api, ErrorsNameWhatIsWrong) {
     p.lights = lights.data();
     p.lightCount = 17;
     p.view = {oblique(), 64, 48};
-    cmd = dev.begin();
+    cmd = dev().begin();
     EXPECT_THROW(record(ctx, volumes, cmd, p), Error);
     p.lightCount = 1;
     const Instance mirrored{glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f))};
     p.instances = &mirrored;
     EXPECT_THROW(record(ctx, volumes, cmd, p), Error);
-    dev.submitAndWait(cmd);
+    dev().submitAndWait(cmd);
     destroyVolumes(ctx, volumes);
     destroyMesh(ctx, mesh);
     // One VkInstance at a time: the CLI's own context on a second instance is refused, clearly.
