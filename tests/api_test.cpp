@@ -228,6 +228,17 @@ Camera oblique() {
     return c;
 }
 
+// One frame of every light at 128 x 96 from oblique(), under rule.
+RecordParams frameOf(Mesh* mesh, const std::vector<Light>& lights, VolumeRule rule) {
+    RecordParams p;
+    p.mesh = mesh;
+    p.lights = lights.data();
+    p.lightCount = uint32_t(lights.size());
+    p.view = {oblique(), 128, 96};
+    p.policy.rule = rule;
+    return p;
+}
+
 TEST_F(Api, CountsMatchTheRenderersMasksOnTheCallersDevice) {
     const TriangleMesh m = scene();
     Mesh* mesh = registerMesh(m);
@@ -239,12 +250,7 @@ TEST_F(Api, CountsMatchTheRenderersMasksOnTheCallersDevice) {
     std::vector<Frame> frames;
     Volumes* volumes = createVolumes(ctx);
     for (VolumeRule rule : rules) {
-        RecordParams p;
-        p.mesh = mesh;
-        p.lights = lights.data();
-        p.lightCount = uint32_t(lights.size());
-        p.view = {oblique(), 128, 96};
-        p.policy.rule = rule;
+        const RecordParams p = frameOf(mesh, lights, rule);
         // Switching rule may outgrow a stream the previous rule never used: that frame is flagged
         // and the next one, recorded with grown streams, must not be.
         Frame f = draw(volumes, p, 2 * uint64_t(rule));
@@ -344,12 +350,7 @@ TEST_F(Api, ShadowMaskFollowsTheRenderersContract) {
     std::vector<Frame> frames;
     Volumes* volumes = createVolumes(ctx);
     for (VolumeRule rule : rules) {
-        RecordParams p;
-        p.mesh = mesh;
-        p.lights = lights.data();
-        p.lightCount = uint32_t(lights.size());
-        p.view = {oblique(), 128, 96};
-        p.policy.rule = rule;
+        const RecordParams p = frameOf(mesh, lights, rule);
         Frame f = draw(volumes, p, 2 * uint64_t(rule));
         if (f.status.overflowed) f = draw(volumes, p, 2 * uint64_t(rule) + 1);
         ASSERT_FALSE(f.status.overflowed);

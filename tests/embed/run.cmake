@@ -3,17 +3,8 @@
 # a few scenes, and hold the masks to at most MAX_DIFF differing pixels per mask.
 #   -DBUILD_DIR (the svgen build) -DWORK_DIR (scratch) -DEMBED_DIR (samples/embed) -DSVGEN (the CLI)
 #   -DMASK_DIFF (svgen_mask_diff) -DSOURCE_DIR (svgen's source root) -DMAX_DIFF
-file(REMOVE_RECURSE ${WORK_DIR})
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
-  endif()
-  set(run_out "${out}" PARENT_SCOPE)
-endfunction()
-run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)
-run(${CMAKE_COMMAND} -S ${EMBED_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
-run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+include(${CMAKE_CURRENT_LIST_DIR}/../install_consumer.cmake)
+build_against_install(${EMBED_DIR})
 set(EMBED ${WORK_DIR}/build/svgen_embed)
 
 # What an embedding renderer never links.

@@ -1,14 +1,6 @@
 # ctest driver: install the svgen build into a fresh prefix, configure and build the consumer
 # against it, run it. -DBUILD_DIR (the svgen build), -DWORK_DIR (scratch), -DCONSUMER_DIR.
-file(REMOVE_RECURSE ${WORK_DIR})
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
-  endif()
-  message("${out}")
-endfunction()
-run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)
-run(${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
-run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+include(${CMAKE_CURRENT_LIST_DIR}/../install_consumer.cmake)
+build_against_install(${CONSUMER_DIR})
 run(${WORK_DIR}/build/consumer)
+message("${run_out}")
