@@ -71,3 +71,10 @@ add_test(NAME Embed.MasksMatchSvgenRender
           -DSVGEN=$<TARGET_FILE:svgen_cli> -DMASK_DIFF=$<TARGET_FILE:svgen_mask_diff> -DMAX_DIFF=${SVGEN_EMBED_MAX_DIFF}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed/run.cmake)
 set_tests_properties(Embed.MasksMatchSvgenRender PROPERTIES ENVIRONMENT "${SVGEN_TEST_ENV}" TIMEOUT 300)
+
+# svgen taken in with add_subdirectory by a host project: svgen::svgen alone, the host's build
+# type, none of svgen's CLI or tests, no Vulkan loader on the host's link line.
+add_test(NAME Package.AddSubdirectory
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${SVGEN_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/subdirectory-test
+          -DHOST_DIR=${CMAKE_CURRENT_SOURCE_DIR}/subdirectory -P ${CMAKE_CURRENT_SOURCE_DIR}/subdirectory/run.cmake)
+set_tests_properties(Package.AddSubdirectory PROPERTIES TIMEOUT 900)

@@ -1,0 +1,13 @@
+# ctest driver: configure and build tests/subdirectory (add_subdirectory of svgen's source) in a
+# scratch dir, check that the host's link line has no Vulkan loader, run it.
+#   -DSOURCE_DIR (svgen's source root) -DWORK_DIR (scratch) -DHOST_DIR (tests/subdirectory)
+include(${CMAKE_CURRENT_LIST_DIR}/../install_consumer.cmake)
+file(REMOVE_RECURSE ${WORK_DIR})
+run(${CMAKE_COMMAND} -S ${HOST_DIR} -B ${WORK_DIR} -DSVGEN_SOURCE=${SOURCE_DIR} -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build ${WORK_DIR} --target host --parallel 2)
+file(READ ${WORK_DIR}/CMakeFiles/host.dir/link.txt link_line)
+if(link_line MATCHES "libvulkan")
+  message(FATAL_ERROR "the host links the Vulkan loader through svgen::svgen: ${link_line}")
+endif()
+run(${WORK_DIR}/host)
+message("${run_out}")
