@@ -53,8 +53,8 @@ uint32_t floatKeyBits(float f) {
     return bits;
 }
 
-uint64_t hashPosition(const glm::vec3& p) {
-    uint64_t h = uint64_t(floatKeyBits(p.x)) * 0x9E3779B97F4A7C15ull;
+uint64_t hashPosition(const glm::vec3& p, uint32_t weldClass) {
+    uint64_t h = (uint64_t(floatKeyBits(p.x)) ^ (uint64_t(weldClass) << 32)) * 0x9E3779B97F4A7C15ull;
     h = (h ^ (h >> 29) ^ floatKeyBits(p.y)) * 0xBF58476D1CE4E5B9ull;
     h = (h ^ (h >> 32) ^ floatKeyBits(p.z)) * 0x94D049BB133111EBull;
     return h ^ (h >> 31);
@@ -65,7 +65,8 @@ bool samePosition(const glm::vec3& a, const glm::vec3& b) {
            floatKeyBits(a.z) == floatKeyBits(b.z);
 }
 
-// Open-addressing table from position to its first index in `unique` (slots hold index + 1).
+// Open-addressing table from (position, weld class) to its first index in `unique` (slots hold
+// index + 1; uniqueClasses runs beside unique).
 class PositionTable {
 public:
     explicit PositionTable(size_t expected) {
@@ -74,19 +75,22 @@ public:
         slots_.assign(size, 0u);
         mask_ = size - 1;
     }
-    uint32_t findOrInsert(const glm::vec3& p, std::vector<glm::vec3>& unique) {
-        for (size_t i = hashPosition(p) & mask_;; i = (i + 1) & mask_) {
+    uint32_t findOrInsert(const glm::vec3& p, uint32_t weldClass, std::vector<glm::vec3>& unique) {
+        for (size_t i = hashPosition(p, weldClass) & mask_;; i = (i + 1) & mask_) {
             if (slots_[i] == 0) {
                 unique.push_back(p);
+                classes_.push_back(weldClass);
                 slots_[i] = uint32_t(unique.size());
                 return slots_[i] - 1;
             }
-            if (samePosition(unique[slots_[i] - 1], p)) return slots_[i] - 1;
+            const uint32_t at = slots_[i] - 1;
+            if (classes_[at] == weldClass && samePosition(unique[at], p)) return at;
         }
     }
 
 private:
     std::vector<uint32_t> slots_;
+    std::vector<uint32_t> classes_;
     size_t mask_ = 0;
 };
 
@@ -233,13 +237,19 @@ void classifyParts(const TriangleMesh& mesh, EdgeBuffer& out) {
 
 }  // namespace
 
-TriangleMesh weldPositions(const TriangleMesh& mesh) {
+TriangleMesh weldPositions(const TriangleMesh& mesh, const std::vector<uint32_t>* weldClasses, std::vector<uint32_t>* remapOut) {
     checkMesh(mesh, "weldPositions");
+    if (weldClasses && weldClasses->size() != mesh.positions.size())
+        throw InvalidInput("weldPositions: " + std::to_string(weldClasses->size()) + " weld classes for " +
+                           std::to_string(mesh.positions.size()) + " vertices");
     TriangleMesh out;
     out.triangleColors = mesh.triangleColors;
-    std::vector<uint32_t> remap(mesh.positions.size());
+    std::vector<uint32_t> local;
+    std::vector<uint32_t>& remap = remapOut ? *remapOut : local;
+    remap.resize(mesh.positions.size());
     PositionTable table(mesh.positions.size());
-    for (size_t i = 0; i < mesh.positions.size(); ++i) remap[i] = table.findOrInsert(mesh.positions[i], out.positions);
+    for (size_t i = 0; i < mesh.positions.size(); ++i)
+        remap[i] = table.findOrInsert(mesh.positions[i], weldClasses ? (*weldClasses)[i] : 0u, out.positions);
     out.indices.resize(mesh.indices.size());
     for (size_t i = 0; i < mesh.indices.size(); ++i) out.indices[i] = remap[mesh.indices[i]];
     return out;

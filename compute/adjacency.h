@@ -40,8 +40,12 @@ struct EdgeBuffer {
 // index is not below positions.size(), there are 2^31 vertices or more, or 2^32 indices or more.
 // Positions may be anything, NaN and infinities included (they are compared by their bits).
 
-// Returns the welded mesh (positions deduplicated, indices remapped; colours kept).
-TriangleMesh weldPositions(const TriangleMesh& mesh);
+// Returns the welded mesh (positions deduplicated, indices remapped; colours kept). weldClasses,
+// when given, holds one class per vertex: vertices weld only when their positions and classes
+// both match (vertices that coincide in a bind pose but deform differently). remap, when given,
+// receives each input vertex's welded index; a welded vertex keeps its first input vertex's order.
+TriangleMesh weldPositions(const TriangleMesh& mesh, const std::vector<uint32_t>* weldClasses = nullptr,
+                           std::vector<uint32_t>* remap = nullptr);
 
 EdgeBuffer buildEdgeBuffer(const TriangleMesh& welded);
 

@@ -1,26 +1,12 @@
 // Public API (compute/svgen.h): meshes registered from CPU arrays.
 #include <cmath>
 #include <cstring>
-#include <unordered_map>
 
 #include "api_internal.h"
 #include "vk/barrier.h"
 
 namespace svgen {
 namespace {
-
-struct PositionKey {
-    uint32_t x, y, z;
-    bool operator==(const PositionKey& o) const { return x == o.x && y == o.y && z == o.z; }
-};
-struct PositionHash {
-    size_t operator()(const PositionKey& k) const { return (size_t(k.x) * 73856093u) ^ (size_t(k.y) * 19349663u) ^ (size_t(k.z) * 83492791u); }
-};
-PositionKey keyOf(const glm::vec3& p) {
-    PositionKey k;
-    std::memcpy(&k, &p, sizeof(k));
-    return k;
-}
 
 TriangleMesh meshFrom(const MeshDesc& d) {
     require(d.vertexCount == 0 || d.positions, "svgen::createMesh: positions is null");
@@ -55,16 +41,16 @@ Mesh* createMesh(Context* ctx, const MeshDesc& desc, VkCommandBuffer cmd) {
     const TriangleMesh input = meshFrom(desc);
     auto* m = new Mesh;
     try {
-        m->welded = weldPositions(input);
+        std::vector<uint32_t> classes, remap;
+        if (desc.weldClasses) classes.assign(desc.weldClasses, desc.weldClasses + desc.vertexCount);
+        m->welded = weldPositions(input, desc.weldClasses ? &classes : nullptr, &remap);
         m->edges = buildEdgeBuffer(m->welded);
         m->callerVertices = desc.vertexCount;
         m->upload = vk::recordedUploader(ctx->dev, cmd);
         m->gpu = uploadGeneratorMesh(m->upload, m->welded, m->edges);
-        std::unordered_map<PositionKey, uint32_t, PositionHash> welded;
-        for (uint32_t v = 0; v < m->welded.positions.size(); ++v) welded.emplace(keyOf(m->welded.positions[v]), v);
         std::vector<uint32_t> map(m->welded.positions.size(), UINT32_MAX);
         for (uint32_t v = 0; v < desc.vertexCount; ++v) {
-            uint32_t& slot = map[welded.at(keyOf(input.positions[v]))];
+            uint32_t& slot = map[remap[v]];
             if (slot == UINT32_MAX) slot = v;
         }
         m->weldMap = vk::createStorageBuffer(m->upload, map.data(), map.size() * 4);
@@ -102,6 +88,11 @@ MeshInfo meshInfo(const Mesh* m) {
     i.parts = uint32_t(m->edges.partBounds.size());
     i.closedParts = m->edges.closedParts;
     return i;
+}
+
+std::vector<uint32_t> triangleParts(const Mesh* m) {
+    require(m != nullptr, "svgen::triangleParts: mesh is null");
+    return m->edges.triPart;
 }
 
 MeshBuffers meshBuffers(const Mesh* m) {

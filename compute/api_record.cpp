@@ -1,6 +1,7 @@
 // Public API (compute/svgen.h): per-frame generation for instances and lights, and the overflow
 // read-back a frame later.
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
 #include <limits>
@@ -26,6 +27,14 @@ Bounds transformed(const Bounds& b, const glm::dmat4& m) {
     return out;
 }
 
+void validatePositions(const RecordParams& p) {
+    if (p.positions) {
+        require(p.positions->buffer != VK_NULL_HANDLE, "svgen::record: the position buffer is null");
+        require(p.positions->stride >= 12 && p.positions->stride % 4 == 0 && p.positions->offset % 4 == 0,
+                "svgen::record: position offset and stride must be multiples of 4, stride at least 12");
+    }
+}
+
 void validate(const RecordParams& p) {
     require(p.mesh != nullptr, "svgen::record: mesh is null");
     require(p.lightCount >= 1 && p.lights, "svgen::record: at least one light is needed");
@@ -36,11 +45,14 @@ void validate(const RecordParams& p) {
     require(p.view.width > 0 && p.view.height > 0, "svgen::record: the view has no pixels");
     const std::string camera = cameraProblem(p.view.camera);
     require(camera.empty(), "svgen::record: the camera's " + camera);
-    if (p.positions) {
-        require(p.positions->buffer != VK_NULL_HANDLE, "svgen::record: the position buffer is null");
-        require(p.positions->stride >= 12 && p.positions->stride % 4 == 0 && p.positions->offset % 4 == 0,
-                "svgen::record: position offset and stride must be multiples of 4, stride at least 12");
-    }
+    if (p.partBounds)
+        for (uint32_t part = 0; part < p.mesh->edges.partBounds.size(); ++part) {
+            const Bounds& b = p.partBounds[part];
+            require(std::isfinite(b.min.x) && std::isfinite(b.min.y) && std::isfinite(b.min.z) && std::isfinite(b.max.x) &&
+                        std::isfinite(b.max.y) && std::isfinite(b.max.z),
+                    "svgen::record: partBounds[" + std::to_string(part) + "] is not finite");
+        }
+    validatePositions(p);
 }
 
 VkDescriptorBufferInfo positionRange(const Context& ctx, const Mesh& m, const PositionBuffer& pb, uint32_t& wordOffset) {
@@ -85,6 +97,14 @@ bool fits(const Volumes& v, const Mesh& m, uint32_t slots) {
 
 }  // namespace
 
+void updatePositions(Context* ctx, Mesh* mesh, VkCommandBuffer cmd, const PositionBuffer& positions) {
+    require(ctx && mesh && cmd, "svgen::updatePositions: context, mesh and command buffer are required");
+    RecordParams p;
+    p.positions = &positions;
+    validatePositions(p);
+    recordGather(*ctx, *mesh, cmd, positions);
+}
+
 glm::dmat4 viewProjection(const View& view) {
     const Camera& c = view.camera;
     const glm::dvec3 f = glm::normalize(glm::dvec3(c.target) - glm::dvec3(c.eye));
@@ -127,7 +147,8 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
                 "svgen::record: instance " + std::to_string(i) + "'s model matrix must be affine with a positive determinant");
         const glm::dmat4 inverse = glm::inverse(model);
         std::vector<Bounds> world;
-        for (const Bounds& b : m.edges.partBounds) world.push_back(transformed(b, model));
+        for (size_t part = 0; part < m.edges.partBounds.size(); ++part)
+            world.push_back(transformed(p.partBounds ? p.partBounds[part] : m.edges.partBounds[part], model));
         for (uint32_t l = 0; l < p.lightCount; ++l) {
             const glm::vec4 light = p.lights[l].position;
             const glm::vec4 object(inverse * glm::dvec4(light));

@@ -26,6 +26,9 @@ static_assert(offsetof(RasterParams, light) == 64);
 static_assert(offsetof(RasterParams, eye) == 96);
 static_assert(offsetof(RasterParams, positionStride) == 112);
 static_assert(sizeof(GatherParams) == 16);
+static_assert(sizeof(DeformVertex) == 80 && offsetof(DeformVertex, jointPairs0) == 16 && offsetof(DeformVertex, weights0) == 32 &&
+              offsetof(DeformVertex, morphFirst) == 64, "std430 layout of shaders/deform.comp's DeformVertex");
+static_assert(sizeof(DeformParams) == 16);
 static_assert(SVGEN_GEN_SILHOUETTE_TEXELS + 1 == SVGEN_GEN_BINDINGS && SVGEN_RASTER_NORMALS + 1 == SVGEN_RASTER_BUFFERS);
 static_assert(sizeof(InstanceRasterParams) == 112 && offsetof(InstanceRasterParams, light) == 64);
 static_assert(offsetof(InstanceRasterParams, eye) == 80 && offsetof(InstanceRasterParams, maskLight) == 96);

@@ -75,7 +75,9 @@ enum class IndexType { Uint16, Uint32 };
 // A mesh from CPU arrays, copied at registration. positions: vertexCount float3 at positionStride
 // bytes apart (>= 12, a multiple of 4); indices: indexCount (a multiple of 3) of indexType, each
 // < vertexCount. Vertices with bit-identical positions are welded (compute/adjacency.h); positions
-// given per frame must keep them coincident.
+// given per frame must keep them coincident. weldClasses (optional, vertexCount entries): vertices
+// weld only when their classes match too; give vertices that coincide here but move apart later
+// (other joints, weights or morph deltas) different classes.
 struct MeshDesc {
     const float* positions = nullptr;
     uint32_t vertexCount = 0;
@@ -83,6 +85,7 @@ struct MeshDesc {
     const void* indices = nullptr;
     uint32_t indexCount = 0;
     IndexType indexType = IndexType::Uint32;
+    const uint32_t* weldClasses = nullptr;
 };
 
 struct Mesh;
@@ -101,6 +104,9 @@ struct MeshInfo {
     uint32_t closedParts = 0;
 };
 MeshInfo meshInfo(const Mesh* mesh);
+// The part (0 .. parts - 1) of every triangle, in MeshDesc order: a part is the set of triangles
+// connected through shared edges, the unit the policy decides on (RecordParams::partBounds).
+std::vector<uint32_t> triangleParts(const Mesh* mesh);
 
 // For callers that draw the mesh or the volumes with their own pipelines: the welded positions
 // (float3, tightly packed; record writes a frame's PositionBuffer into it) and the triangles
@@ -138,6 +144,13 @@ struct View {
 // World to clip space, reversed depth with an infinite far plane (compute/camera.h conventions).
 glm::dmat4 viewProjection(const View& view);
 
+// Records, into cmd (outside any rendering pass), the copy of the caller's positions into the
+// mesh's position streams (what record does first when RecordParams::positions is set), for frames
+// whose raster passes read meshBuffers(mesh).positions before, or without, a record. Barriers: it
+// waits for earlier compute and vertex-shader reads of the streams; after it, the streams are
+// visible to compute and vertex-shader reads.
+void updatePositions(Context* ctx, Mesh* mesh, VkCommandBuffer cmd, const PositionBuffer& positions);
+
 struct Volumes;
 // initialIndices: 0 sizes each slot's streams from the mesh at the first record; otherwise both
 // streams start with that many indices (a small value exercises the overflow path).
@@ -150,7 +163,11 @@ constexpr uint32_t kMaxSlots = 16;
 
 struct RecordParams {
     Mesh* mesh = nullptr;
-    const PositionBuffer* positions = nullptr;  // null: the positions given at registration
+    const PositionBuffer* positions = nullptr;  // null: the positions the mesh holds (registration's, or the last update)
+    // Deforming meshes: meshInfo(mesh).parts boxes in object space (triangleParts) that hold this
+    // frame's positions; the policy's near-plane test, culling and light-inside rule use them.
+    // Null: the registration's boxes (rigid meshes).
+    const Bounds* partBounds = nullptr;
     const Instance* instances = nullptr;        // null with instanceCount 1: the identity
     uint32_t instanceCount = 1;
     const Light* lights = nullptr;               // world space

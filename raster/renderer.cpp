@@ -34,8 +34,11 @@ PartPolicy partPolicyFor(const FrameSettings& s) {
 
 // What svgen::record decides for each part (the same call on the same bounds), for the fill cuts
 // and the stats.
+const std::vector<Bounds>& partBoundsOf(const SceneGPU& scene) { return scene.partBounds ? *scene.partBounds : scene.edges->partBounds; }
+
 std::vector<uint32_t> partModesFor(const SceneGPU& scene, const FrameSettings& s, const Light& light) {
-    return partModes(*scene.edges, partPolicyFor(s), light.position, s.camera, float(s.width) / float(s.height));
+    return partModes(partBoundsOf(scene), scene.edges->partClosed, partPolicyFor(s), light.position, s.camera,
+                     float(s.width) / float(s.height));
 }
 
 struct FrameContext {
@@ -46,6 +49,7 @@ struct FrameContext {
     VkExtent2D extent;
     glm::mat4 viewProj;
     std::vector<VolumeDraw>* draws;  // GPU volumes: svgen::record's draws, one per light
+    const ScenePose* pose;           // deforming scenes
 };
 
 gpu::RasterParams rasterParams(const FrameContext& f, glm::vec4 light, glm::vec4 lightColor) {
@@ -259,6 +263,13 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
                      VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, none, 0,
                      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+    if (f.pose) {
+        const uint32_t d = 2 + 3 * uint32_t(f.settings.lights.size());
+        timestamp(f, cmd, d);
+        recordDeform(cmd, f.r.ctx->dev, *f.pose->deform);
+        updatePositions(f.r.api, f.scene.mesh, cmd, PositionBuffer{f.pose->deform->positions.buffer, 0, 12});
+        timestamp(f, cmd, d + 1);
+    }
     timestamp(f, cmd, 0);
     beginRendering(cmd, f.targets, f.extent,
                    {VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR});
@@ -276,6 +287,7 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
         p.lightCount = uint32_t(f.settings.lights.size());
         p.view = {f.settings.camera, uint32_t(f.settings.width), uint32_t(f.settings.height)};
         p.policy = partPolicyFor(f.settings);
+        p.partBounds = f.scene.partBounds ? f.scene.partBounds->data() : nullptr;
         p.frame = f.r.frame;
         *f.draws = record(f.r.api, f.r.volumes, cmd, p);
     }
@@ -313,13 +325,14 @@ void ensureTimestamps(Renderer& r, uint32_t count) {
 
 // GPU volumes: every light is generated in one dispatch before the first light's stencil pass,
 // so each light reports an equal share of that dispatch's time.
-void readTimings(const Renderer& r, FrameResult& out, bool cpuGeneration, bool sharedGeneration) {
+void readTimings(const Renderer& r, FrameResult& out, bool cpuGeneration, bool sharedGeneration, bool deformed) {
     if (!r.timestamps) return;
     const uint32_t count = 2 + 3 * uint32_t(out.lights.size());
-    std::vector<uint64_t> t(count);
-    VK_CHECK(vkGetQueryPoolResults(r.ctx->dev.device, r.timestamps, 0, count, count * 8, t.data(), 8,
+    std::vector<uint64_t> t(count + 2);
+    VK_CHECK(vkGetQueryPoolResults(r.ctx->dev.device, r.timestamps, 0, count + (deformed ? 2 : 0), (count + 2) * 8, t.data(), 8,
                                    VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
     const double ms = r.ctx->dev.properties.limits.timestampPeriod * 1e-6;
+    if (deformed) out.deformMs = double(t[count + 1] - t[count]) * ms;
     out.prepassMs = double(t[1] - t[0]) * ms;
     out.frameMs = double(t[count - 1] - t[0]) * ms;
     for (size_t l = 0; l < out.lights.size(); ++l) {
@@ -362,9 +375,9 @@ void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, F
     out.lights.resize(s.lights.size());
     for (size_t l = 0; l < s.lights.size(); ++l) {
         const std::vector<uint32_t> modes = partModesFor(scene, s, s.lights[l]);
-        t.cuts.push_back(volumeCuts(scene.edges->partBounds, modes, scene.bounds, s.lights[l].position, s.camera, s.width, s.height,
+        t.cuts.push_back(volumeCuts(partBoundsOf(scene), modes, scene.bounds, s.lights[l].position, s.camera, s.width, s.height,
                                     {s.scissorVolumes, s.clipVolumeDepth, s.clipVolumeBox}));
-        for (size_t p = 0; p < scene.edges->partBounds.size(); ++p) {
+        for (size_t p = 0; p < modes.size() && p < scene.edges->partBounds.size(); ++p) {
             LightStats& st = out.lights[l];
             ++((modes[p] & gpu::SVGEN_PART_SKIP) ? st.culledParts : (modes[p] & gpu::SVGEN_PART_ZFAIL) ? st.zfailParts : st.zpassParts);
         }
@@ -429,11 +442,22 @@ void destroyRenderer(Renderer& r) {
     r = Renderer{};
 }
 
-FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings& settings) {
+FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSettings& settings, const ScenePose* pose) {
     validate(settings);
+    SceneGPU scene = bindScene;
+    if (pose) {
+        if (!pose->deform) throw InvalidInput("a deforming frame needs its deform pass");
+        if (settings.method == ShadowMethod::VertexNormal)
+            throw InvalidInput("vertex-normal extrudes the bind pose's vertex normals; it cannot shadow a deforming scene");
+        if (!scene.edges || pose->partBounds.size() != scene.edges->partBounds.size())
+            throw InvalidInput("a deforming frame needs one box per part of the scene");
+        scene.bounds = pose->bounds;
+        scene.partBounds = &pose->partBounds;
+        scene.welded = pose->welded;
+    }
     const VkExtent2D extent{uint32_t(settings.width), uint32_t(settings.height)};
     const size_t lights = settings.lights.size();
-    ensureTimestamps(r, 2 + 3 * uint32_t(lights));
+    ensureTimestamps(r, 2 + 3 * uint32_t(lights) + 2);
     const bool counting = settings.detectStencilOverflow && settings.method != ShadowMethod::ShadowMap;
     Targets& targets = acquireTargets(r, extent, lights, counting);
     FrameResult out;
@@ -455,7 +479,7 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
         if (countFill) prepareFillTargets(r.ctx->dev, *r.fill, r.pipelines.formats, extent, lights);
         std::vector<VolumeDraw> draws;
         for (;;) {
-            FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings), &draws};
+            FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings), &draws, pose};
             VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
             try {
                 recordFrame(f, cmd);
@@ -483,7 +507,7 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
             }
             ++out.regenerations;
         }
-        readTimings(r, out, settings.method == ShadowMethod::CpuZFail, gpuVolumes);
+        readTimings(r, out, settings.method == ShadowMethod::CpuZFail, gpuVolumes, pose != nullptr);
         if (counting) countOverflows(targets, settings, out);
         if (countFill) {
             std::vector<int64_t> perLight;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../compute/camera.h"
+#include "../compute/deform_pass.h"
 #include "../compute/generator.h"
 #include "../compute/svgen.h"
 #include "image.h"
@@ -83,6 +84,7 @@ struct FrameResult {
     // Whole frame on the GPU (pre-pass to the last light's shading). On lavapipe rasterization is
     // deferred, so time moves between the per-pass numbers; this total is the robust figure.
     double frameMs = -1.0;
+    double deformMs = -1.0;      // a deforming scene's deform dispatch and position update (not in frameMs)
     uint32_t regenerations = 0;  // frames re-recorded after an index-buffer overflow
     uint32_t indexCapacity = 0;  // capacity the final frame ran with
     std::vector<float> fill;     // with countFill: stencil-pass fragments per pixel, summed over the lights
@@ -99,13 +101,15 @@ struct SceneGPU {
     vk::Buffer closedTriangles; // indices of the triangles in closed parts (vertex-normal extrusion)
     uint32_t closedIndexCount = 0;
     Bounds bounds;
+    const std::vector<Bounds>* partBounds = nullptr;  // null: edges->partBounds (a deforming scene's frame sets them)
     // The CPU copies the scene was uploaded from (cpu-zfail); they must outlive the SceneGPU.
     const TriangleMesh* welded = nullptr;
     const EdgeBuffer* edges = nullptr;
 };
 
 struct Renderer;
-SceneGPU uploadScene(Renderer& r, const TriangleMesh& welded, const EdgeBuffer& edges);
+// weldClasses (optional, one per vertex of welded): how the mesh was welded (MeshDesc::weldClasses).
+SceneGPU uploadScene(Renderer& r, const TriangleMesh& welded, const EdgeBuffer& edges, const std::vector<uint32_t>* weldClasses = nullptr);
 void destroyScene(Renderer& r, SceneGPU& scene);
 
 struct RenderTargetsCache;  // renderer.cpp: images and read-back buffers reused between frames
@@ -129,9 +133,20 @@ struct Renderer {
 Renderer createRenderer(vk::Context& ctx);
 void destroyRenderer(Renderer& r);
 
+// One frame of a deforming scene: `deform` (its positions in the uploaded mesh's vertex order) runs
+// first and becomes the mesh's positions (svgen::updatePositions); partBounds (one per part of the
+// scene's edge buffer) and bounds hold the pose. welded: the posed mesh on the CPU, for cpu-zfail.
+// vertex-normal (bind-pose normals) is refused.
+struct ScenePose {
+    const DeformPass* deform = nullptr;
+    std::vector<Bounds> partBounds;
+    Bounds bounds;
+    const TriangleMesh* welded = nullptr;
+};
+
 // Throws VulkanError on device failures; invalid settings (no lights, zero size) throw
-// std::invalid_argument.
-FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings& settings);
+// InvalidInput.
+FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings& settings, const ScenePose* pose = nullptr);
 
 // Generation alone, once, read back for tests: the index stream (z-fail then z-pass; cap slots
 // that cast nothing hold placeholders (a, a, a)) and the counters (no regeneration: on overflow

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "renderer.h"
+#include "../compute/error.h"
 #include "../compute/vk/calls.h"
 
 namespace svgen {
@@ -27,7 +28,7 @@ std::vector<float> areaWeightedNormals(const TriangleMesh& m) {
 
 }  // namespace
 
-SceneGPU uploadScene(Renderer& r, const TriangleMesh& welded, const EdgeBuffer& edges) {
+SceneGPU uploadScene(Renderer& r, const TriangleMesh& welded, const EdgeBuffer& edges, const std::vector<uint32_t>* weldClasses) {
     vk::Context& ctx = *r.ctx;
     SceneGPU s;
     MeshDesc desc;
@@ -35,6 +36,8 @@ SceneGPU uploadScene(Renderer& r, const TriangleMesh& welded, const EdgeBuffer& 
     desc.vertexCount = uint32_t(welded.positions.size());
     desc.indices = welded.indices.data();
     desc.indexCount = uint32_t(welded.indices.size());
+    if (weldClasses && weldClasses->size() != welded.positions.size()) throw InvalidInput("uploadScene: one weld class per vertex is needed");
+    desc.weldClasses = weldClasses ? weldClasses->data() : nullptr;
     VkCommandBuffer cmd = vk::beginOneShot(ctx);
     try {
         s.mesh = createMesh(r.api, desc, cmd);

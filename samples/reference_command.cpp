@@ -16,7 +16,7 @@ void addReferenceCommand(CLI::App& app, ReferenceOptions& o) {
 }
 
 int runReference(const ReferenceOptions& o) {
-    const Scene scene = loadScene(o.view.scene, sceneBudget(o.view));
+    const Scene scene = loadPosedScene(o.view);
     const Bounds bounds = scene.mesh.bounds();
     const Camera camera = resolveCamera(o.view, bounds);
     const std::vector<Light> lights = resolveLights(o.view, bounds);

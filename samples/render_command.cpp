@@ -12,6 +12,7 @@
 #include "../raster/fill_map.h"
 #include "../raster/image_io.h"
 #include "gpu_session.h"
+#include "scene_motion.h"
 
 namespace svgen::cli {
 namespace {
@@ -102,11 +103,7 @@ void writeImage(const std::string& path, const Image8& image) {
 
 }  // namespace
 
-void addRenderCommand(CLI::App& app, RenderOptions& o) {
-    addViewOptions(app, o.view);
-    app.add_option("--out", o.out, "colour image (PNG)")->required();
-    app.add_option("--mask", o.mask, "per-light shadow mask (PNG; MASK_L<i>.png with several lights)");
-    app.add_option("--stats", o.stats, "statistics and GPU timings (JSON)");
+void addShadowFlags(CLI::App& app, RenderOptions& o) {
     app.add_option("--method", o.method, "auto (default), zfail, zpass, cpu-zfail, vertex-normal or shadowmap");
     app.add_option("--shadowmap-size", o.shadowMapSize, "shadow map texels per side (per cube face)")->check(CLI::Range(16, 8192));
     app.add_option("--depth-bias", o.depthBias, "shadow map constant bias, in texels")->check(CLI::Range(0.0f, 1000.0f));
@@ -114,16 +111,24 @@ void addRenderCommand(CLI::App& app, RenderOptions& o) {
     app.add_flag("--pcf", o.pcf, "3x3 percentage-closer filtering for shadow maps");
     app.add_flag("--detect-overflow", o.detectOverflow, "count volume crossings unwrapped; report pixels past the 8-bit stencil");
     app.add_flag("--open-form", o.openForm, "every triangle casts, also in closed parts");
-    app.add_option("--repeat", o.repeat, "render N more warm frames; stats give their median timings")->check(CLI::Range(0, 10000));
-    app.add_flag("--count-fill", o.countFill, "count the stencil pass's fragments per light (stats: stencil_fragments), in an extra untimed frame");
-    app.add_option("--fill-map", o.fillMap, "heat map of stencil-pass fragments per pixel, summed over lights (PNG, log scale)");
     addFillCutFlags(app, o.fillCuts);
     addDeviceOptions(app, o.view.device, o.validate);
     app.add_option("--index-capacity", o.indexCapacity, "initial volume index buffer size (testing the overflow path)")
         ->check(CLI::Range(0u, 1u << 24));
 }
 
-int runRender(const RenderOptions& o) {
+void addRenderCommand(CLI::App& app, RenderOptions& o) {
+    addViewOptions(app, o.view);
+    app.add_option("--out", o.out, "colour image (PNG)")->required();
+    app.add_option("--mask", o.mask, "per-light shadow mask (PNG; MASK_L<i>.png with several lights)");
+    app.add_option("--stats", o.stats, "statistics and GPU timings (JSON)");
+    addShadowFlags(app, o);
+    app.add_option("--repeat", o.repeat, "render N more warm frames; stats give their median timings")->check(CLI::Range(0, 10000));
+    app.add_flag("--count-fill", o.countFill, "count the stencil pass's fragments per light (stats: stencil_fragments), in an extra untimed frame");
+    app.add_option("--fill-map", o.fillMap, "heat map of stencil-pass fragments per pixel, summed over lights (PNG, log scale)");
+}
+
+FrameSettings frameSettings(const RenderOptions& o) {
     FrameSettings settings;
     settings.method = parseMethod(o.method);
     settings.openForm = o.openForm;
@@ -137,37 +142,66 @@ int runRender(const RenderOptions& o) {
     applyFillCutFlags(o.fillCuts, settings);
     settings.width = o.view.width;
     settings.height = o.view.height;
-    const Scene scene = loadScene(o.view.scene, sceneBudget(o.view));
+    return settings;
+}
+
+GpuScene::GpuScene(Renderer& r, const Scene& scene) : renderer_(r) {
+    if (scene.animation) {
+        motion_.emplace(r, scene);
+        try {
+            gpu_ = uploadScene(r, motion_->mesh().welded, motion_->mesh().edges, &motion_->weldClasses());
+        } catch (...) {
+            motion_->destroy(r);
+            throw;
+        }
+    } else {
+        static_ = prepareMesh(scene.mesh);
+        gpu_ = uploadScene(r, static_.welded, static_.edges);
+    }
+}
+
+GpuScene::~GpuScene() {
+    destroyScene(renderer_, gpu_);
+    if (motion_) motion_->destroy(renderer_);
+}
+
+const PreparedMesh& GpuScene::mesh() const { return motion_ ? motion_->mesh() : static_; }
+
+FrameResult GpuScene::render(const FrameSettings& settings, const SceneTime& time) {
+    const ScenePose* pose = motion_ ? &motion_->pose(time, settings.method == ShadowMethod::CpuZFail) : nullptr;
+    return renderFrame(renderer_, gpu_, settings, pose);
+}
+
+int runRender(const RenderOptions& o) {
+    FrameSettings settings = frameSettings(o);
+    SceneTime time;
+    const Scene scene = loadPosedScene(o.view, &time);
     for (const std::string& note : scene.notes) std::cerr << "note: " << note << "\n";
     const Bounds bounds = scene.mesh.bounds();
     settings.camera = resolveCamera(o.view, bounds);
     settings.lights = resolveLights(o.view, bounds);
-    const PreparedMesh mesh = prepareMesh(scene.mesh);
 
     GpuSession gpu(o.view.device, validationRequested(o.validate));
     gpu.renderer().requestedCapacity = o.indexCapacity;
-    SceneGPU sceneGpu = uploadScene(gpu.renderer(), mesh.welded, mesh.edges);
+    GpuScene sceneGpu(gpu.renderer(), scene);
+    const PreparedMesh& mesh = sceneGpu.mesh();
     FrameResult frame;
     const bool countFill = o.countFill || !o.fillMap.empty();
     std::vector<double> warmFrameMs;
-    try {
-        frame = renderFrame(gpu.renderer(), sceneGpu, settings);
+    {
+        frame = sceneGpu.render(settings, time);
         std::vector<FrameResult> warm;
-        for (int i = 0; i < o.repeat; ++i) warm.push_back(renderFrame(gpu.renderer(), sceneGpu, settings));
+        for (int i = 0; i < o.repeat; ++i) warm.push_back(sceneGpu.render(settings, time));
         if (!warm.empty()) takeMedianTimings(frame, warm);
         for (const FrameResult& w : warm) warmFrameMs.push_back(w.frameMs);
         if (countFill) {  // untimed: the counting passes would add to the frame time
             FrameSettings counted = settings;
             counted.countFill = true;
-            const FrameResult c = renderFrame(gpu.renderer(), sceneGpu, counted);
+            const FrameResult c = sceneGpu.render(counted, time);
             for (size_t l = 0; l < frame.lights.size(); ++l) frame.lights[l].stencilFragments = c.lights[l].stencilFragments;
             frame.fill = c.fill;
         }
-    } catch (...) {
-        destroyScene(gpu.renderer(), sceneGpu);
-        throw;
     }
-    destroyScene(gpu.renderer(), sceneGpu);
 
     writeImage(o.out, frame.color);
     if (!o.mask.empty())

@@ -19,9 +19,11 @@
 #define TINYGLTF_NO_STB_IMAGE_WRITE
 #define TINYGLTF_NO_EXTERNAL_IMAGE
 #include <tiny_gltf.h>
+#undef TINYGLTF_IMPLEMENTATION  // later includes of tiny_gltf.h (gltf_read.h) take the declarations only
 
 #include "scene.h"
 
+#include "gltf_animation.h"
 #include "load_guard.h"
 
 #include <algorithm>
@@ -528,6 +530,67 @@ std::vector<uint32_t> readIndices(const Model& model, int index, uint64_t vertex
     return indices;
 }
 
+}  // namespace
+
+namespace gltf {
+
+uint64_t accessorCount(const Model& model, int index, const std::string& what) {
+    if (index < 0 || size_t(index) >= model.accessors.size()) fail(what + ": missing accessor " + std::to_string(index));
+    return model.accessors[size_t(index)].count;
+}
+
+std::vector<float> readFloats(const Model& model, int index, int type, bool allowNormalized, const std::string& what) {
+    accessorCount(model, index, what);
+    const Accessor& accessor = model.accessors[size_t(index)];
+    const int c = accessor.componentType;
+    const bool normalizedOk = allowNormalized && accessor.normalized &&
+                              (c == TINYGLTF_COMPONENT_TYPE_BYTE || c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                               c == TINYGLTF_COMPONENT_TYPE_SHORT || c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+    if (accessor.type != type || (c != TINYGLTF_COMPONENT_TYPE_FLOAT && !normalizedOk))
+        fail(what + ": accessor " + std::to_string(index) + " has the wrong type or component type");
+    const AccessorLayout layout = accessorLayout(model, index);
+    std::vector<unsigned char> bytes(layout.count * layout.elem, 0);
+    decodeInto(layout, index, bytes.data());
+    const uint64_t components = uint64_t(tinygltf::GetNumComponentsInType(uint32_t(type)));
+    std::vector<float> out(layout.count * components);
+    for (size_t i = 0; i < out.size(); ++i) {
+        const unsigned char* p = bytes.data() + i * (layout.elem / components);
+        float v = 0.0f;
+        switch (c) {
+            case TINYGLTF_COMPONENT_TYPE_FLOAT: std::memcpy(&v, p, 4); break;
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: v = float(*p) / 255.0f; break;
+            case TINYGLTF_COMPONENT_TYPE_BYTE: v = std::max(float(int8_t(*p)) / 127.0f, -1.0f); break;
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: v = float(svgen::readUnsigned(p, c)) / 65535.0f; break;
+            default: {
+                int16_t s;
+                std::memcpy(&s, p, 2);
+                v = std::max(float(s) / 32767.0f, -1.0f);
+            }
+        }
+        if (!std::isfinite(v)) fail(what + ": accessor " + std::to_string(index) + " has non-finite values");
+        out[i] = v;
+    }
+    return out;
+}
+
+std::vector<uint32_t> readUnsigned(const Model& model, int index, int type, const std::string& what) {
+    accessorCount(model, index, what);
+    const Accessor& accessor = model.accessors[size_t(index)];
+    if (accessor.type != type || unsignedSize(accessor.componentType) == 0)
+        fail(what + ": accessor " + std::to_string(index) + " is not of unsigned integers of the expected type");
+    const AccessorLayout layout = accessorLayout(model, index);
+    std::vector<unsigned char> bytes(layout.count * layout.elem, 0);
+    decodeInto(layout, index, bytes.data());
+    const uint64_t size = unsignedSize(accessor.componentType);
+    std::vector<uint32_t> out(bytes.size() / size);
+    for (size_t i = 0; i < out.size(); ++i) out[i] = svgen::readUnsigned(bytes.data() + i * size, accessor.componentType);
+    return out;
+}
+
+}  // namespace gltf
+
+namespace {
+
 // --- Primitives --------------------------------------------------------------------------------
 
 int primitiveMode(const tinygltf::Primitive& prim) { return prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode; }
@@ -641,7 +704,7 @@ std::vector<int> rootNodes(const Model& model) {
     return roots;
 }
 
-using MeshVisit = std::function<void(int mesh, const glm::dmat4& world)>;
+using MeshVisit = std::function<void(int node, int mesh, const glm::dmat4& world)>;
 
 // Calls onMesh for every node of the scene that has a mesh, with its world matrix.
 struct NodeWalk {
@@ -657,7 +720,7 @@ struct NodeWalk {
         if (++visits > kMaxNodeVisits) fail("node hierarchy has too many node instances");
         const tinygltf::Node& n = model.nodes[size_t(node)];
         const glm::dmat4 world = parent * localMatrix(n, node);
-        if (n.mesh >= 0) onMesh(n.mesh, world);
+        if (n.mesh >= 0) onMesh(node, n.mesh, world);
         onPath[size_t(node)] = true;
         for (int child : n.children) visit(child, world, depth + 1);
         onPath[size_t(node)] = false;
@@ -754,7 +817,7 @@ Expansion planScene(const Model& model, const SceneBudget& budget, Scene& scene)
     NoteList notes{scene.notes, {}, 0};
     std::vector<std::optional<Expansion>> perMesh(model.meshes.size());
     Expansion total;
-    forEachMeshInstance(model, [&](int mesh, const glm::dmat4&) {
+    forEachMeshInstance(model, [&](int, int mesh, const glm::dmat4&) {
         if (size_t(mesh) >= perMesh.size()) fail("node references missing mesh " + std::to_string(mesh));
         if (!perMesh[size_t(mesh)]) perMesh[size_t(mesh)] = meshExpansion(model, mesh, notes);
         total.add(*perMesh[size_t(mesh)]);
@@ -770,10 +833,15 @@ Expansion planScene(const Model& model, const SceneBudget& budget, Scene& scene)
 struct SceneBuilder {
     const Model& model;
     TriangleMesh& out;
+    gltf::AnimationBuild* animation = nullptr;  // animated models: every vertex also deforms
 
-    uint32_t appendPositions(int accessor, const glm::dmat4& world) {
+    uint32_t appendPositions(int node, int meshIndex, size_t primitive, int accessor, const glm::dmat4& world) {
         const std::vector<glm::vec3> local = readPositions(model, accessor);
         const uint32_t base = uint32_t(out.positions.size());
+        if (animation) {  // positions at rest are filled in once the whole soup is built
+            animation->appendPrimitive(node, meshIndex, primitive, world, animation->moving(node), local, out.positions);
+            return base;
+        }
         for (const glm::vec3& p : local) {
             const glm::vec3 w(world * glm::dvec4(glm::dvec3(p), 1.0));
             if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z))
@@ -783,14 +851,29 @@ struct SceneBuilder {
         return base;
     }
 
-    void addPrimitive(const tinygltf::Mesh& mesh, int meshIndex, size_t p, const glm::dmat4& world, bool flip,
-                      std::map<int, uint32_t>& positionBase) {
+    // Primitives of one mesh instance share vertices when they share POSITION and, in animated
+    // models, every attribute and target that deforms them.
+    static std::string vertexKey(const tinygltf::Primitive& prim, int position, bool animated) {
+        std::string key = std::to_string(position);
+        if (!animated) return key;
+        for (const auto& [name, accessor] : prim.attributes)
+            if (name.rfind("JOINTS_", 0) == 0 || name.rfind("WEIGHTS_", 0) == 0) key += "," + name + "=" + std::to_string(accessor);
+        for (const auto& target : prim.targets) {
+            const auto it = target.find("POSITION");
+            key += ";t" + (it == target.end() ? std::string("-") : std::to_string(it->second));
+        }
+        return key;
+    }
+
+    void addPrimitive(int node, const tinygltf::Mesh& mesh, int meshIndex, size_t p, const glm::dmat4& world, bool flip,
+                      std::map<std::string, uint32_t>& positionBase) {
         const tinygltf::Primitive& prim = mesh.primitives[p];
         const int mode = primitiveMode(prim);
         if (!isTriangleMode(mode)) return;
         const int accessor = positionAccessor(mesh, meshIndex, p);
-        auto base = positionBase.find(accessor);
-        if (base == positionBase.end()) base = positionBase.emplace(accessor, appendPositions(accessor, world)).first;
+        const std::string key = vertexKey(prim, accessor, animation != nullptr);
+        auto base = positionBase.find(key);
+        if (base == positionBase.end()) base = positionBase.emplace(key, appendPositions(node, meshIndex, p, accessor, world)).first;
         const uint64_t vertexCount = model.accessors[size_t(accessor)].count;
         const std::vector<uint32_t> tris = toTriangleList(readIndices(model, prim.indices, vertexCount), mode);
         for (size_t t = 0; t < tris.size(); t += 3) {
@@ -800,20 +883,32 @@ struct SceneBuilder {
         out.triangleColors.resize(out.triangleCount(), materialColor(model, prim.material));
     }
 
-    void addMesh(int meshIndex, const glm::dmat4& world) {
+    void addMesh(int node, int meshIndex, const glm::dmat4& world) {
         const tinygltf::Mesh& mesh = meshAt(model, meshIndex);
         const bool flip = glm::determinant(glm::dmat3(world)) < 0.0;
-        std::map<int, uint32_t> positionBase;
-        for (size_t p = 0; p < mesh.primitives.size(); ++p) addPrimitive(mesh, meshIndex, p, world, flip, positionBase);
+        std::map<std::string, uint32_t> positionBase;
+        for (size_t p = 0; p < mesh.primitives.size(); ++p) addPrimitive(node, mesh, meshIndex, p, world, flip, positionBase);
     }
 };
 
-void buildScene(const Model& model, const Expansion& plan, TriangleMesh& mesh) {
+void buildScene(const Model& model, const Expansion& plan, const SceneBudget& budget, Scene& scene) {
+    TriangleMesh& mesh = scene.mesh;
     mesh.positions.reserve(plan.vertices);
     mesh.indices.reserve(3 * plan.triangles);
     mesh.triangleColors.reserve(plan.triangles);
-    SceneBuilder builder{model, mesh};
-    forEachMeshInstance(model, [&](int index, const glm::dmat4& world) { builder.addMesh(index, world); });
+    std::optional<gltf::AnimationBuild> animation;
+    if (gltf::isAnimated(model)) animation.emplace(model, scene.notes);
+    SceneBuilder builder{model, mesh, animation ? &*animation : nullptr};
+    forEachMeshInstance(model, [&](int node, int index, const glm::dmat4& world) { builder.addMesh(node, index, world); });
+    if (!animation) return;
+    auto motion = std::make_shared<SceneAnimation>(animation->finish());
+    const uint64_t bytes = saturatingAdd(saturatingMul(motion->deform.vertices.size(), sizeof(gpu::DeformVertex)),
+                                         saturatingMul(motion->deform.deltas.size(), 12));
+    if (bytes > budget.maxBytes)
+        fail("the scene's deforming vertices and morph targets take " + std::to_string(bytes >> 20) + " MiB, over the budget of " +
+             std::to_string(budget.maxBytes >> 20) + " MiB (--max-scene-mb raises it)");
+    mesh.positions = deformOnCpu(motion->deform, evaluatePose(*motion, -1, 0.0));
+    scene.animation = std::move(motion);
 }
 
 }  // namespace
@@ -832,8 +927,13 @@ bool loadGltf(const std::string& path, Scene& scene, std::string& error, const S
     return guardedLoad(path, scene, error, [&](Scene& loaded) {
         Model model;
         parseFile(path, model, loaded.notes);
-        buildScene(model, planScene(model, budget, loaded), loaded.mesh);
+        buildScene(model, planScene(model, budget, loaded), budget, loaded);
     });
+}
+
+void poseScene(Scene& scene, const SceneTime& time) {
+    if (!scene.animation) return;
+    scene.mesh.positions = deformOnCpu(scene.animation->deform, evaluatePose(*scene.animation, time.clip, time.seconds));
 }
 
 // Three-quarter view from above, pulled back just far enough that all eight corners of the

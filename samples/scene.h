@@ -2,18 +2,32 @@
 // camera. Loaded from glTF 2.0 or built procedurally.
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "../compute/camera.h"
 #include "../compute/mesh.h"
+#include "animation.h"
 
 namespace svgen {
 
 struct Scene {
-    TriangleMesh mesh;
+    TriangleMesh mesh;               // world space; an animated scene's at the pose it was last posed at (rest when loaded)
     std::vector<std::string> notes;  // things skipped while loading (unsupported modes, ...)
+    // glTF files with skins, morph targets or animations: how every vertex of mesh deforms, and the
+    // clips (null for static scenes).
+    std::shared_ptr<const SceneAnimation> animation;
 };
+
+// The clip and time a scene is shown at: clip -1 is the rest pose.
+struct SceneTime {
+    int clip = -1;
+    double seconds = 0.0;
+};
+// Poses an animated scene's mesh at the time on the CPU (the reference's deformation); a static
+// scene is left as it is.
+void poseScene(Scene& scene, const SceneTime& time);
 
 // What a scene file may expand to, counted after node instancing and enforced before anything
 // is expanded: a file of a few hundred bytes can describe millions of triangles.

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <sstream>
 
+#include <iostream>
+
 #include "../compute/gpu_layout.h"
+#include "scene_spec.h"
 
 namespace svgen::cli {
 
@@ -50,6 +53,31 @@ SceneBudget sceneBudget(const ViewOptions& o) {
     budget.maxTriangles = o.maxTriangles;
     budget.maxBytes = o.maxSceneMiB << 20;
     return budget;
+}
+
+SceneTime resolveSceneTime(const ViewOptions& o, const Scene& scene) {
+    SceneTime t;
+    if (!scene.animation) {
+        if (!o.animation.empty()) throw UsageError("--animation: '" + o.scene + "' has no animation");
+        if (o.time) std::cerr << "note: '" << o.scene << "' has no animation; --time ignored\n";
+        return t;
+    }
+    try {
+        if (!o.animation.empty()) t.clip = findClip(*scene.animation, o.animation);
+        else if (!scene.animation->clips.empty()) t.clip = 0;
+    } catch (const InvalidInput& e) {
+        throw UsageError(std::string("--animation: ") + e.what());
+    }
+    t.seconds = o.time.value_or(0.0);
+    return t;
+}
+
+Scene loadPosedScene(const ViewOptions& o, SceneTime* time) {
+    Scene scene = loadScene(o.scene, sceneBudget(o));
+    const SceneTime t = resolveSceneTime(o, scene);
+    poseScene(scene, t);
+    if (time) *time = t;
+    return scene;
 }
 
 // Bounds within +-kMaxSceneCoordinate (loadScene checks), so float squares stay finite here.

@@ -22,6 +22,8 @@ struct ViewOptions {
     std::optional<float> fov, nearDist;
     std::vector<std::string> lights;  // "point:X,Y,Z" or "dir:X,Y,Z"
     std::string device;               // registered by addDeviceOptions where a device is used
+    std::optional<double> time;   // seconds on the animation's timeline
+    std::string animation;        // index or name; empty: the first
     uint64_t maxTriangles = SceneBudget::kDefaultTriangles;
     uint64_t maxSceneMiB = SceneBudget::kDefaultBytes >> 20;
 };
@@ -37,6 +39,12 @@ glm::vec3 parseVec3(const std::string& text, const std::string& flag);
 Light parseLight(const std::string& text);
 
 SceneBudget sceneBudget(const ViewOptions& options);
+
+// The clip and time the flags pick (--animation, default the first clip; --time, default 0). A
+// static scene ignores --time (with a note on stderr); --animation on it is a UsageError.
+SceneTime resolveSceneTime(const ViewOptions& options, const Scene& scene);
+// loadScene, then poseScene at resolveSceneTime: the world-space mesh the flags ask to see.
+Scene loadPosedScene(const ViewOptions& options, SceneTime* time = nullptr);
 
 // The camera and lights the flags ask for, framing the scene where they are absent.
 Camera resolveCamera(const ViewOptions& options, const Bounds& bounds);
