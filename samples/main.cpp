@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../compute/vk/context.h"
+#include "animate_command.h"
 #include "bench_accuracy_command.h"
 #include "bench_generation_command.h"
 #include "bench_stability_command.h"
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
     CLI::App app{"svgen: shadow volumes generated on the GPU"};
     app.require_subcommand(1);
     RenderOptions render;
+    AnimateOptions animate;
     ReferenceOptions reference;
     CompareOptions compare;
     BenchAccuracyOptions benchAccuracy;
@@ -46,6 +48,7 @@ int main(int argc, char** argv) {
         commands.emplace_back(sub, [&options, run] { return run(options); });
     };
     add("render", "render a scene with shadow volumes", render, addRenderCommand, runRender);
+    add("animate", "render an animated glTF frame by frame (GPU deformation)", animate, addAnimateCommand, runAnimate);
     add("reference", "ray-traced reference mask (Embree)", reference, addReferenceCommand, runReference);
     add("compare", "score a mask against a reference mask", compare, addCompareCommand, runCompare);
     add("bench-accuracy", "speed-versus-accuracy benchmark and chart", benchAccuracy, addBenchAccuracyCommand,

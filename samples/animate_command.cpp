@@ -1,0 +1,142 @@
+// `svgen animate`: frames at start + i / fps on the animation's timeline. The camera and default
+// lights frame the union of every frame's pose bounds, so the view stays still while the scene
+// moves. Per frame the CPU evaluates only the clip (node matrices, palette, morph weights and part
+// boxes); positions are deformed, volumes generated and shadows drawn on the GPU.
+#include "animate_command.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "../raster/image_io.h"
+#include "mask_path.h"
+
+namespace svgen::cli {
+namespace {
+
+double median(std::vector<double> v) {
+    v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return x < 0.0; }), v.end());
+    if (v.empty()) return -1.0;
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string ms(double v) {
+    if (v < 0.0) return "n/a";
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3f ms", v);
+    return text;
+}
+
+void progress(int done, int total) {
+    constexpr int kWidth = 40;
+    const int filled = total ? done * kWidth / total : kWidth;
+    std::cerr << "\r[" << std::string(size_t(filled), '#') << std::string(size_t(kWidth - filled), ' ') << "] " << done << "/" << total
+              << std::flush;
+    if (done == total) std::cerr << "\n";
+}
+
+void write(const std::string& path, const Image8& image) {
+    std::string error;
+    if (!writePng(path, image, error)) throw UsageError(error);
+}
+
+}  // namespace
+
+std::string framePath(const std::string& pattern, int frame, const std::string& flag) {
+    std::string out;
+    int conversions = 0;
+    for (size_t i = 0; i < pattern.size(); ++i) {
+        if (pattern[i] != '%') {
+            out += pattern[i];
+            continue;
+        }
+        if (i + 1 < pattern.size() && pattern[i + 1] == '%') {
+            out += '%';
+            ++i;
+            continue;
+        }
+        size_t j = i + 1;
+        const bool zero = j < pattern.size() && pattern[j] == '0';
+        int width = 0;
+        while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j])) && width < 100) width = width * 10 + (pattern[j++] - '0');
+        if (j >= pattern.size() || pattern[j] != 'd' || width > 16)
+            throw UsageError(flag + " '" + pattern + "': only %d or %0Nd (N <= 16) and %% may follow a percent sign");
+        std::string digits = std::to_string(frame);
+        if (int(digits.size()) < width) digits.insert(0, size_t(width) - digits.size(), zero ? '0' : ' ');
+        out += digits;
+        ++conversions;
+        i = j;
+    }
+    if (conversions != 1) throw UsageError(flag + " '" + pattern + "' needs exactly one frame number (%d or %04d)");
+    return out;
+}
+
+void addAnimateCommand(CLI::App& app, AnimateOptions& o) {
+    RenderOptions& r = o.render;
+    addViewOptions(app, r.view);
+    app.add_option("--out", r.out, "colour frames, a pattern with one %d or %0Nd (e.g. DIR/frame_%04d.png)")->required();
+    app.add_option("--mask", r.mask, "shadow-mask frames, a pattern like --out's (MASK_L<i> per light with several lights)");
+    app.add_option("--fps", o.fps, "frames per second of animation time (default 24)")->check(CLI::Range(0.001, 1000.0));
+    auto* frames = app.add_option("--frames", o.frames, "number of frames (default: the clip's length at --fps)")->check(CLI::Range(1, 100000));
+    app.add_option("--duration", o.duration, "seconds of animation to render")->check(CLI::Range(0.0, 1e6))->excludes(frames);
+    addShadowFlags(app, r);
+}
+
+int runAnimate(const AnimateOptions& o) {
+    const RenderOptions& r = o.render;
+    framePath(r.out, 0, "--out");
+    if (!r.mask.empty()) framePath(r.mask, 0, "--mask");
+    FrameSettings settings = frameSettings(r);
+    SceneTime time;
+    Scene scene = loadPosedScene(r.view, &time);
+    for (const std::string& note : scene.notes) std::cerr << "note: " << note << "\n";
+    if (!scene.animation) throw UsageError("'" + r.view.scene + "' has no skins, morph targets or animations to play");
+    const AnimationClip* clip = time.clip >= 0 ? &scene.animation->clips[size_t(time.clip)] : nullptr;
+    const double start = r.view.time.value_or(clip ? double(clip->start) : 0.0);
+    const double length = o.duration.value_or(clip ? std::max(0.0, double(clip->end) - start) : 0.0);
+    const int count = o.frames.value_or(int(std::floor(length * o.fps + 1e-9)) + 1);
+    if (count > 100000) throw UsageError("the sequence would have " + std::to_string(count) + " frames, more than 100000");
+
+    GpuSession gpu(r.view.device, validationRequested(r.validate));
+    gpu.renderer().requestedCapacity = r.indexCapacity;
+    GpuScene sceneGpu(gpu.renderer(), scene);
+    const auto timeOf = [&](int i) { return SceneTime{time.clip, start + double(i) / o.fps}; };
+    Bounds all = sceneGpu.motion()->bounds(timeOf(0));
+    for (int i = 1; i < count; ++i) {
+        const Bounds b = sceneGpu.motion()->bounds(timeOf(i));
+        all.min = glm::min(all.min, b.min);
+        all.max = glm::max(all.max, b.max);
+    }
+    settings.camera = resolveCamera(r.view, all);
+    settings.lights = resolveLights(r.view, all);
+
+    const bool terminal = isatty(STDERR_FILENO);
+    std::vector<double> deform, generate, stencil, shade, frame;
+    for (int i = 0; i < count; ++i) {
+        const FrameResult f = sceneGpu.render(settings, timeOf(i));
+        write(framePath(r.out, i, "--out"), f.color);
+        if (!r.mask.empty())
+            for (size_t l = 0; l < f.masks.size(); ++l) write(maskPath(framePath(r.mask, i, "--mask"), l, f.masks.size()), f.masks[l]);
+        deform.push_back(f.deformMs);
+        frame.push_back(f.frameMs);
+        double g = 0.0, s = 0.0, h = 0.0;
+        for (const LightStats& l : f.lights) g += l.generateMs, s += l.stencilMs, h += l.shadeMs;
+        generate.push_back(f.lights.empty() || f.lights[0].generateMs < 0.0 ? -1.0 : g);
+        stencil.push_back(s);
+        shade.push_back(h);
+        if (terminal) progress(i + 1, count);
+    }
+    std::cout << "animated " << count << " frames of '" << r.view.scene << "' (" << (clip && !clip->name.empty() ? clip->name : "clip " + std::to_string(time.clip))
+              << ", t = " << start << " .. " << start + double(count - 1) / o.fps << " s, " << settings.width << "x" << settings.height << ", "
+              << settings.lights.size() << " light(s), " << r.method << ", " << gpu.deviceName() << ")\n";
+    std::cout << "median per frame (all lights): deform " << ms(median(deform)) << ", generation " << ms(median(generate)) << ", stencil "
+              << ms(median(stencil)) << ", shading " << ms(median(shade)) << ", frame " << ms(median(frame)) << "\n";
+    return gpu.exitStatus(0);
+}
+
+}  // namespace svgen::cli
