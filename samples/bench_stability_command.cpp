@@ -7,6 +7,8 @@
 // an error cell, not an abort, so one broken combination does not hide the rest of the table.
 #include "bench_stability_command.h"
 
+#include "gpu_scene.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -274,19 +276,21 @@ std::vector<bench::StabilityCase> selectedCases(const BenchStabilityOptions& o) 
 void runCase(GpuSession& gpu, Table& t, size_t ci) {
     bench::StabilityCase& c = t.cases[ci];
     const bench::CaseReference ref = bench::stabilityReference(c);
-    const PreparedMesh mesh = prepareMesh(c.mesh);
-    SceneGPU scene = uploadScene(gpu.renderer(), mesh.welded, mesh.edges);
+    Scene scene;
+    scene.mesh = c.mesh;
+    scene.animation = c.animation;
+    GpuScene gpuScene(gpu.renderer(), scene);
+    const bench::RenderCall render = [&](const FrameSettings& s) { return gpuScene.render(s, c.time); };
     for (size_t mi = 0; mi < t.methods.size(); ++mi) {
         Cell& cell = t.cells[ci][mi];
         cell.ran = true;
         try {
-            cell.score = bench::scoreStabilityCase(gpu.renderer(), scene, c, ref, t.methods[mi]);
+            cell.score = bench::scoreStabilityCase(render, c, ref, t.methods[mi]);
         } catch (const std::exception& e) {
             cell.error = e.what();
         }
         printCell(c, t.methods[mi], cell);
     }
-    destroyScene(gpu.renderer(), scene);
     c.mesh = {};  // keep the metadata only
 }
 

@@ -12,7 +12,6 @@
 #include "../raster/fill_map.h"
 #include "../raster/image_io.h"
 #include "gpu_session.h"
-#include "scene_motion.h"
 
 namespace svgen::cli {
 namespace {
@@ -143,33 +142,6 @@ FrameSettings frameSettings(const RenderOptions& o) {
     settings.width = o.view.width;
     settings.height = o.view.height;
     return settings;
-}
-
-GpuScene::GpuScene(Renderer& r, const Scene& scene) : renderer_(r) {
-    if (scene.animation) {
-        motion_.emplace(r, scene);
-        try {
-            gpu_ = uploadScene(r, motion_->mesh().welded, motion_->mesh().edges, &motion_->weldClasses());
-        } catch (...) {
-            motion_->destroy(r);
-            throw;
-        }
-    } else {
-        static_ = prepareMesh(scene.mesh);
-        gpu_ = uploadScene(r, static_.welded, static_.edges);
-    }
-}
-
-GpuScene::~GpuScene() {
-    destroyScene(renderer_, gpu_);
-    if (motion_) motion_->destroy(renderer_);
-}
-
-const PreparedMesh& GpuScene::mesh() const { return motion_ ? motion_->mesh() : static_; }
-
-FrameResult GpuScene::render(const FrameSettings& settings, const SceneTime& time) {
-    const ScenePose* pose = motion_ ? &motion_->pose(time, settings.method == ShadowMethod::CpuZFail) : nullptr;
-    return renderFrame(renderer_, gpu_, settings, pose);
 }
 
 int runRender(const RenderOptions& o) {

@@ -1,9 +1,6 @@
 #pragma once
-#include <optional>
-
 #include "cli_options.h"
-#include "gpu_session.h"
-#include "scene_motion.h"
+#include "gpu_scene.h"
 
 namespace svgen::cli {
 
@@ -34,25 +31,6 @@ void addShadowFlags(CLI::App& app, RenderOptions& options);
 // Those flags and the image size as FrameSettings (camera and lights still to be resolved).
 FrameSettings frameSettings(const RenderOptions& options);
 
-// A scene on the renderer's device: static scenes welded as they are, animated ones through
-// SceneMotion (deformed on the GPU every frame).
-class GpuScene {
-public:
-    GpuScene(Renderer& r, const Scene& scene);
-    ~GpuScene();
-    GpuScene(const GpuScene&) = delete;
-    GpuScene& operator=(const GpuScene&) = delete;
-
-    const PreparedMesh& mesh() const;
-    SceneMotion* motion() { return motion_ ? &*motion_ : nullptr; }
-    FrameResult render(const FrameSettings& settings, const SceneTime& time);
-
-private:
-    Renderer& renderer_;
-    PreparedMesh static_;
-    std::optional<SceneMotion> motion_;
-    SceneGPU gpu_;
-};
 // Returns the process exit status; throws UsageError for bad input.
 int runRender(const RenderOptions& options);
 

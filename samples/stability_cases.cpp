@@ -405,6 +405,25 @@ StabilityCase lowLightCase(bool quick, int variant) {
     return c;
 }
 
+// 11: a closed square tube skinned to two joints (samples/scenes/fold.gltf), its far half turned
+// 170 degrees back through its near half: the triangles fold over and pass through each other.
+// The closed-part silhouette rule still holds (the count's last crossing toward the light exits the
+// surface), so auto and z-fail must stay exact; the deformation runs on the GPU every frame.
+const std::string kFold = std::string(SVGEN_SOURCE_DIR) + "/samples/scenes/fold.gltf";
+
+StabilityCase skinnedFoldCase(bool quick) {
+    StabilityCase c = base(11, "11-skinned-fold", "skinned tube folded through itself (170 degrees)",
+                           "a skinned deformation makes the closed mesh self-intersecting; volumes built from the GPU pose", quick, true);
+    Scene scene = cli::loadScene(kFold);
+    c.time = {0, 2.0};
+    poseScene(scene, c.time);
+    c.mesh = scene.mesh;
+    c.animation = scene.animation;
+    c.lights = {Light::point({1.0f, 5.0f, 1.5f}), Light::directional({0.4f, -1.0f, -0.3f})};
+    c.camera = look({1.5f, 3.2f, 4.5f}, {1.2f, 1.2f, 0.0f});
+    return c;
+}
+
 struct Builder {
     std::string id;
     std::string model;  // a model file it needs, or empty
@@ -440,6 +459,7 @@ std::vector<Builder> builders() {
         {"10-rails-sun-5", "", [](bool q) { return lowLightCase(q, 0); }},
         {"10-rails-sun-20", "", [](bool q) { return lowLightCase(q, 1); }},
         {"10-slats-point-12", "", [](bool q) { return lowLightCase(q, 2); }},
+        {"11-skinned-fold", kFold, skinnedFoldCase},
     };
 }
 
@@ -580,11 +600,10 @@ int64_t countReferenceFlicker(const std::vector<ReferenceMask>& reference) {
     return n;
 }
 
-CaseScore scoreStabilityCase(Renderer& r, const SceneGPU& scene, const StabilityCase& c, const CaseReference& ref,
-                             const StabilityMethod& m) {
+CaseScore scoreStabilityCase(const RenderCall& render, const StabilityCase& c, const CaseReference& ref, const StabilityMethod& m) {
     CaseScore score;
     if (c.lightPath.empty()) {
-        const FrameResult f = renderFrame(r, scene, stabilitySettings(c, m, c.lights));
+        const FrameResult f = render(stabilitySettings(c, m, c.lights));
         addFrame(score, f);
         for (size_t l = 0; l < c.lights.size(); ++l)
             addComparison(score, compareMasks(f.masks[l], ref.masks[l].mask, &ref.masks[l].grazing));
@@ -592,7 +611,7 @@ CaseScore scoreStabilityCase(Renderer& r, const SceneGPU& scene, const Stability
     }
     std::vector<Image8> frames;
     for (size_t k = 0; k < c.lightPath.size(); ++k) {
-        const FrameResult f = renderFrame(r, scene, stabilitySettings(c, m, {c.lightPath[k]}));
+        const FrameResult f = render(stabilitySettings(c, m, {c.lightPath[k]}));
         addFrame(score, f);
         addComparison(score, compareMasks(f.masks[0], ref.masks[k].mask, &ref.masks[k].grazing));
         frames.push_back(f.masks[0]);

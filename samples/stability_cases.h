@@ -4,6 +4,8 @@
 // overflow detection, flicker along a moving light).
 #pragma once
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,6 +13,7 @@
 #include "../compute/mesh.h"
 #include "../compute/raycast.h"
 #include "../raster/renderer.h"
+#include "scene.h"
 
 namespace svgen::bench {
 
@@ -38,6 +41,10 @@ struct StabilityCase {
     // Group 10: judged on total error (shadow edges included), since what breaks there is where
     // the edges sit, not the shadows' interiors.
     bool judgeTotalError = false;
+    // Group 11: a deforming scene, shown at `time`: mesh is its pose there on the CPU (what the
+    // reference traces); the methods deform it on the GPU (GpuScene).
+    std::shared_ptr<const SceneAnimation> animation;
+    SceneTime time;
 };
 
 // Every case id, in table order, without building any mesh.
@@ -86,7 +93,8 @@ struct CaseScore {
 
 // Renders the case with the method (scene: uploaded from the case mesh, welded, with edges) and
 // scores it against the reference. Throws what renderFrame throws.
-CaseScore scoreStabilityCase(Renderer& r, const SceneGPU& scene, const StabilityCase& c, const CaseReference& ref,
+using RenderCall = std::function<FrameResult(const FrameSettings&)>;
+CaseScore scoreStabilityCase(const RenderCall& render, const StabilityCase& c, const CaseReference& ref,
                              const StabilityMethod& m);
 
 // Case 9's flicker count (see CaseScore::flicker); frames and reference of equal length and size.

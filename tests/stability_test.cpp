@@ -4,10 +4,12 @@
 // known failures of the other methods are asserted too, with margin below what was measured
 // (z-pass 55% on case 1, finite-far z-fail 84% on case 2, vertex-normal 0.96% on the coarse torus,
 // a 512 shadow map 0.88% under the grazing sun), so the cases cannot silently stop breaking them.
+// Case 11 (a skinned tube folded through itself, deformed on the GPU) is held to the same bar.
 #include <gtest/gtest.h>
 
 #include <cctype>
 
+#include "../samples/gpu_scene.h"
 #include "../samples/stability_cases.h"
 #include "gpu_test_util.h"
 
@@ -24,17 +26,26 @@ protected:
         cases_ = bench::stabilityCases(true, {id}, &skipped);
         if (cases_.empty()) return nullptr;
         reference_ = bench::stabilityReference(cases_[0]);
-        scene_ = &upload(cases_[0].mesh).gpu;
+        Scene scene;
+        scene.mesh = cases_[0].mesh;
+        scene.animation = cases_[0].animation;
+        scene_ = std::make_unique<cli::GpuScene>(renderer, scene);
         return &cases_[0];
     }
     bench::CaseScore score(const std::string& method) {
-        return bench::scoreStabilityCase(renderer, *scene_, cases_[0], reference_, bench::stabilityMethod(method));
+        const SceneTime time = cases_[0].time;
+        return bench::scoreStabilityCase([&](const FrameSettings& s) { return scene_->render(s, time); }, cases_[0], reference_,
+                                         bench::stabilityMethod(method));
+    }
+    void TearDown() override {
+        scene_.reset();
+        GpuTest::TearDown();
     }
 
 private:
     std::vector<bench::StabilityCase> cases_;
     bench::CaseReference reference_;
-    const SceneGPU* scene_ = nullptr;
+    std::unique_ptr<cli::GpuScene> scene_;
 };
 
 std::string describe(const bench::CaseScore& s) {
@@ -62,7 +73,7 @@ TEST_P(StabilityRobust, AutoAndZFailMatchTheReference) {
 std::vector<std::string> robustCaseIds() {
     std::vector<std::string> ids;
     for (const std::string& id : bench::stabilityCaseIds())
-        if (const int group = std::stoi(id); group >= 1 && group <= 7 && id != "6-depth-300") ids.push_back(id);
+        if (const int group = std::stoi(id); (group >= 1 && group <= 7 && id != "6-depth-300") || group == 11) ids.push_back(id);
     return ids;
 }
 
