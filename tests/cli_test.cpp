@@ -235,3 +235,63 @@ TEST(Cli, BenchAccuracyWritesCsvAndChart) {
 }
 
 }  // namespace
+
+namespace {
+
+// ---- Animated glTF: render --time, reference --time, animate -----------------------------------
+
+TEST(CliAnimation, RenderAtTimeMatchesTheReferenceAndMoves) {
+    const std::string d = outDir(), scene = sceneFile("orbit.gltf");
+    for (const char* t : {"0", "1.5"}) {
+        const std::string mask = d + "/orbit_mask_" + t + ".png", ref = d + "/orbit_ref_" + t + ".png";
+        ASSERT_EQ(svgen("render " + scene + " --time " + t + " --animation orbit --width 200 --height 150 --out " + d + "/orbit.png --mask " + mask).status, 0);
+        ASSERT_EQ(svgen("reference " + scene + " --time " + t + " --width 200 --height 150 --mask " + ref).status, 0);
+        const CliRun cmp = svgen("compare " + mask + " " + ref);
+        ASSERT_EQ(cmp.status, 0) << cmp.err;
+        EXPECT_NE(cmp.out.find("\"interior_mismatches\":0"), std::string::npos) << cmp.out;
+    }
+    const svgen::Image8 a = png(d + "/orbit_mask_0.png"), b = png(d + "/orbit_mask_1.5.png");
+    EXPECT_NE(a.pixels, b.pixels);
+}
+
+TEST(CliAnimation, AnimateWritesEveryFrameAndItsTimings) {
+    const std::string d = outDir() + "/animate";
+    fs::remove_all(d);
+    fs::create_directories(d);
+    const CliRun r = svgen("animate " + sceneFile("fold.gltf") + " --out " + d + "/frame_%03d.png --mask " + d +
+                           "/mask_%03d.png --fps 2 --width 96 --height 72 --validate");
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (int i = 0; i < 5; ++i) {  // 0 .. 2 s at 2 fps
+        char name[32];
+        std::snprintf(name, sizeof name, "/frame_%03d.png", i);
+        EXPECT_TRUE(fs::exists(d + name)) << name;
+        std::snprintf(name, sizeof name, "/mask_%03d.png", i);
+        EXPECT_TRUE(fs::exists(d + name)) << name;
+    }
+    EXPECT_FALSE(fs::exists(d + "/frame_005.png"));
+    EXPECT_NE(r.out.find("animated 5 frames"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("deform "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("generation "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("stencil "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("shading "), std::string::npos) << r.out;
+    EXPECT_EQ(r.err.find('\r'), std::string::npos) << "no progress bar when stderr is not a terminal";
+    EXPECT_NE(png(d + "/mask_000.png").pixels, png(d + "/mask_004.png").pixels);
+    const CliRun n = svgen("animate " + sceneFile("orbit.gltf") + " --out " + d + "/o_%d.png --frames 3 --width 64 --height 48");
+    ASSERT_EQ(n.status, 0) << n.err;
+    EXPECT_TRUE(fs::exists(d + "/o_2.png"));
+    EXPECT_FALSE(fs::exists(d + "/o_3.png"));
+}
+
+TEST(CliAnimation, BadAnimationInputIsAUsageError) {
+    const std::string d = outDir();
+    expectUsageError("animate " + sceneFile("orbit.gltf") + " --out " + d + "/x.png", "exactly one frame number");
+    expectUsageError("animate " + sceneFile("orbit.gltf") + " --out " + d + "/x_%s.png", "only %d or %0Nd");
+    expectUsageError("animate " + sceneFile("orbit.gltf") + " --out " + d + "/x_%d_%d.png", "exactly one frame number");
+    expectUsageError("animate " + sceneFile("default.gltf") + " --out " + d + "/x_%d.png", "no skins, morph targets or animations");
+    expectUsageError("render " + sceneFile("orbit.gltf") + " --animation walk --out " + d + "/x.png", "no animation 'walk'");
+    expectUsageError("render " + sceneFile("default.gltf") + " --animation 0 --out " + d + "/x.png", "has no animation");
+    expectUsageError("animate " + sceneFile("orbit.gltf") + " --out " + d + "/x_%d.png --frames 3 --duration 1", "excludes");
+    expectUsageError("render " + sceneFile("fold.gltf") + " --method vertex-normal --out " + d + "/x.png", "deforming scene");
+}
+
+}  // namespace

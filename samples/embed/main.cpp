@@ -72,7 +72,8 @@ int main(int argc, char** argv) {
     }
     try {
         const svgen::PartPolicy policy = policyFor(method);
-        const svgen::Scene scene = svgen::cli::loadScene(view.scene, svgen::cli::sceneBudget(view));
+        // An animated glTF is posed on the CPU at --time: the positions this caller writes into its buffer.
+        const svgen::Scene scene = svgen::cli::loadPosedScene(view);
         for (const std::string& note : scene.notes) std::cerr << "note: " << note << "\n";
         if (scene.mesh.triangleCount() == 0) throw svgen::cli::UsageError("'" + view.scene + "' has no triangles");
         const svgen::Bounds bounds = scene.mesh.bounds();
