@@ -217,3 +217,86 @@ TEST(AnimatedGltf, BrokenAnimationDataIsRefused) {
 
 }  // namespace
 }  // namespace svgen
+
+namespace svgen {
+namespace {
+
+// Two skins in one file: fold.gltf's tube instanced by a second node with its own skin, whose
+// joints are a translated copy of the first skeleton turned the other way. Each tube follows its
+// own skin.
+TEST(AnimatedGltf, SeveralSkinsPerFile) {
+    std::ifstream in(sceneFile("fold.gltf"));
+    nlohmann::json j = nlohmann::json::parse(in);
+    const size_t root2 = j["nodes"].size(), hinge2 = root2 + 1, tube2 = root2 + 2;
+    j["nodes"].push_back({{"translation", {0.0, 1.5, 3.0}}, {"children", {hinge2}}});
+    j["nodes"].push_back({{"translation", {2.0, 0.0, 0.0}}, {"rotation", {0.0, 0.0, -0.7071068, 0.7071068}}});
+    j["nodes"].push_back({{"mesh", 1}, {"skin", 1}});
+    j["skins"].push_back({{"joints", {root2, hinge2}}, {"inverseBindMatrices", j["skins"][0]["inverseBindMatrices"]}});
+    j["scenes"][0]["nodes"].push_back(root2);
+    j["scenes"][0]["nodes"].push_back(tube2);
+    const std::string path = ::testing::TempDir() + "svgen_two_skins.gltf";
+    std::ofstream(path) << j.dump();
+    Scene s = mustLoad(path);
+    ASSERT_TRUE(s.animation);
+    EXPECT_EQ(s.animation->skins, 2u);
+    poseScene(s, {0, 2.0});
+    // First tube: its far end folded back up (joint turned +170 degrees about z, y above 1.5);
+    // second: turned -90 degrees (static rotation on its hinge), its far end hangs below, at z = 3.
+    const size_t perTube = 17 * 4, first = 4, second = 4 + perTube;
+    const glm::vec3 farFirst = s.mesh.positions[first + perTube - 2], farSecond = s.mesh.positions[second + perTube - 2];
+    EXPECT_GT(farFirst.y, 1.5f);
+    EXPECT_NEAR(farSecond.x, 2.0f + 0.25f, 0.3f);
+    EXPECT_LT(farSecond.y, 0.0f);
+    EXPECT_NEAR(farSecond.z, 3.25f, 0.3f);
+}
+
+}  // namespace
+}  // namespace svgen
+
+#include "../samples/gltf_read.h"
+
+namespace svgen {
+namespace {
+
+// WEIGHTS_n may be normalized u8 or u16, rotations and morph weights normalized (u)byte/(u)short:
+// decoded as glTF's normalisation rules say; unnormalized integers and wrong types are refused.
+TEST(AnimatedGltf, NormalizedAccessorsDecode) {
+    tinygltf::Model model;
+    model.buffers.resize(1);
+    const unsigned char bytes[] = {255, 0, 51, 204, 0xFF, 0xFF, 0x00, 0x80, 0x81, 0x7F, 0, 0};
+    model.buffers[0].data.assign(bytes, bytes + sizeof bytes);
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteLength = sizeof bytes;
+    model.bufferViews.push_back(view);
+    tinygltf::Accessor u8;
+    u8.bufferView = 0;
+    u8.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+    u8.type = TINYGLTF_TYPE_VEC4;
+    u8.count = 1;
+    u8.normalized = true;
+    model.accessors.push_back(u8);
+    tinygltf::Accessor u16 = u8;
+    u16.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+    u16.type = TINYGLTF_TYPE_SCALAR;
+    u16.byteOffset = 4;
+    model.accessors.push_back(u16);
+    tinygltf::Accessor s8 = u8;
+    s8.componentType = TINYGLTF_COMPONENT_TYPE_BYTE;
+    s8.type = TINYGLTF_TYPE_SCALAR;
+    s8.byteOffset = 8;
+    s8.count = 2;
+    model.accessors.push_back(s8);
+    EXPECT_EQ(gltf::readFloats(model, 0, TINYGLTF_TYPE_VEC4, true, "w"), (std::vector<float>{1.0f, 0.0f, 0.2f, 0.8f}));
+    EXPECT_EQ(gltf::readFloats(model, 1, TINYGLTF_TYPE_SCALAR, true, "w"), (std::vector<float>{1.0f}));
+    EXPECT_EQ(gltf::readFloats(model, 2, TINYGLTF_TYPE_SCALAR, true, "w"), (std::vector<float>{-1.0f, 1.0f}));  // -127 and 127
+    EXPECT_THROW(gltf::readFloats(model, 0, TINYGLTF_TYPE_VEC4, false, "w"), std::exception);   // integers where floats are required
+    EXPECT_THROW(gltf::readFloats(model, 0, TINYGLTF_TYPE_VEC3, true, "w"), std::exception);    // wrong type
+    model.accessors[0].normalized = false;
+    EXPECT_THROW(gltf::readFloats(model, 0, TINYGLTF_TYPE_VEC4, true, "w"), std::exception);    // not normalized
+    model.accessors[1].count = 5;
+    EXPECT_THROW(gltf::readFloats(model, 1, TINYGLTF_TYPE_SCALAR, true, "w"), std::exception);  // past the buffer view
+}
+
+}  // namespace
+}  // namespace svgen
