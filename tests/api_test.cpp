@@ -3,6 +3,8 @@
 // shadow masks (recordShadowMask) must give the shadows the CLI's renderer gives for the same scene.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -424,6 +426,51 @@ TEST_F(Api, ShadowMaskFollowsTheRenderersContract) {
             EXPECT_GT(empty, 500u);
             EXPECT_LE(maskMismatches(f, ref.masks[l], l), 3u) << "rule " << r << ", light " << l;
         }
+    }
+}
+
+// Deforming meshes: weld classes keep coincident vertices apart (and so their triangles in
+// separate parts), triangleParts names each triangle's part, and bad part bounds or a missing
+// position buffer are refused.
+TEST_F(Api, WeldClassesPartsAndPositionUpdates) {
+    const float apart[18] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 1, 0, 0, 1, 1, 0};  // the shared edge given twice
+    const uint32_t split[6] = {0, 1, 2, 3, 4, 5};
+    const uint32_t sameClass[6] = {0, 0, 0, 0, 0, 0}, twoClasses[6] = {0, 0, 0, 1, 1, 1};
+    MeshDesc d;
+    d.positions = apart;
+    d.vertexCount = 6;
+    d.indices = split;
+    d.indexCount = 6;
+    VkCommandBuffer cmd = dev().begin();
+    d.weldClasses = sameClass;
+    Mesh* welded = createMesh(ctx, d, cmd);
+    d.weldClasses = twoClasses;
+    Mesh* separate = createMesh(ctx, d, cmd);
+    dev().submitAndWait(cmd);
+    EXPECT_EQ(meshInfo(welded).vertices, 4u);
+    EXPECT_EQ(meshInfo(welded).parts, 1u);
+    EXPECT_EQ(meshInfo(separate).vertices, 6u);
+    EXPECT_EQ(meshInfo(separate).parts, 2u);
+    EXPECT_EQ(triangleParts(separate), (std::vector<uint32_t>{0, 1}));
+    EXPECT_EQ(triangleParts(welded), (std::vector<uint32_t>{0, 0}));
+    Volumes* volumes = createVolumes(ctx);
+    const Light light = Light::point(glm::vec3(0.5f, 0.5f, 3.0f));
+    Bounds boxes[2];
+    boxes[1].max.x = std::numeric_limits<float>::quiet_NaN();
+    RecordParams p;
+    p.mesh = separate;
+    p.lights = &light;
+    p.lightCount = 1;
+    p.view = {oblique(), 64, 48};
+    p.partBounds = boxes;
+    cmd = dev().begin();
+    EXPECT_THROW(record(ctx, volumes, cmd, p), Error);
+    EXPECT_THROW(updatePositions(ctx, separate, cmd, PositionBuffer{}), Error);
+    dev().submitAndWait(cmd);
+    destroyVolumes(ctx, volumes);
+    for (Mesh* m : {welded, separate}) {
+        finishMeshUpload(ctx, m);
+        destroyMesh(ctx, m);
     }
 }
 
