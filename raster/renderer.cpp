@@ -15,6 +15,9 @@
 #include "fill_count.h"
 #include "frame_targets.h"
 #include "fill_cuts.h"
+#include "count_view.h"
+#include "stencil_readback.h"
+#include "volume_view.h"
 #include "../compute/vk/calls.h"
 #include "../compute/error.h"
 
@@ -213,6 +216,7 @@ void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     toAttachment(cmd, f.targets.mask, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
     if (f.targets.count.image) recordCrossingCount(f, cmd, l);
     if (f.settings.countFill && f.r.fill && method != ShadowMethod::ShadowMap) recordFillCount(f, cmd, l);
+    if (f.settings.show == FrameShow::Counts) recordStencilCopy(cmd, *f.r.stencilReadback, f.targets.depth.image, l);
 }
 
 // Doom 3 style: the CPU finds every light's silhouettes and caps (the reference generator's rules)
@@ -288,6 +292,9 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
                               VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
         recordLight(f, cmd, l);
     }
+    if (f.settings.show == FrameShow::Volumes)
+        recordVolumeView(cmd, f.r.ctx->dev, *f.r.volumeView, f.targets, f.extent, f.scene, *f.draws, f.settings.lights,
+                         [&](size_t l) { return rasterParams(f, f.settings.lights[l].position, glm::vec4(0.0f)); });
     toTransferSource(cmd, f.targets.color);
     copyImageToBuffer(cmd, f.targets.color, f.targets.colorReadback, 0);
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
@@ -341,6 +348,10 @@ void validate(const FrameSettings& s) {
     if (s.lights.size() > gpu::SVGEN_MAX_LIGHTS)
         throw InvalidInput("at most " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " lights");
     if (s.farPlane != 0.0f && !(s.farPlane > s.camera.nearDist)) throw InvalidInput("far plane must lie beyond the near plane");
+    if (s.show != FrameShow::Shaded && s.method == ShadowMethod::ShadowMap)
+        throw InvalidInput("showing volumes or stencil counts needs a shadow-volume method, not shadowmap");
+    if (s.show == FrameShow::Volumes && s.method == ShadowMethod::VertexNormal)
+        throw InvalidInput("showing volumes needs generated volumes; vertex-normal extrudes in its vertex shader");
     const std::string camera = cameraProblem(s.camera);
     if (!camera.empty()) throw InvalidInput(camera);
 }
@@ -420,6 +431,8 @@ void destroyRenderer(Renderer& r) {
     if (r.timestamps) vkDestroyQueryPool(dev.device, r.timestamps, nullptr);
     if (r.shadowMap) destroyShadowMapPass(dev, r.shadowMap);
     destroyFillCounter(dev, r.fill);
+    destroyVolumeView(dev, r.volumeView);
+    destroyStencilReadback(dev, r.stencilReadback);
     if (r.targets) {
         destroyTargets(dev, r.targets->targets);
         delete r.targets;
@@ -453,6 +466,8 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
         const bool countFill = settings.countFill && settings.method != ShadowMethod::ShadowMap;
         if (countFill && !r.fill) r.fill = createFillCounter(r.ctx->dev, r.pipelines);
         if (countFill) prepareFillTargets(r.ctx->dev, *r.fill, r.pipelines.formats, extent, lights);
+        if (settings.show == FrameShow::Volumes && !r.volumeView) r.volumeView = createVolumeView(r.ctx->dev, r.pipelines);
+        if (settings.show == FrameShow::Counts) r.stencilReadback = prepareStencilReadback(r.ctx->dev, r.stencilReadback, extent, lights);
         std::vector<VolumeDraw> draws;
         for (;;) {
             FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings), &draws};
@@ -494,6 +509,10 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
         for (size_t l = 0; l < lights; ++l)
             out.masks.push_back(imageFrom(targets.maskReadback, VkDeviceSize(settings.width) * settings.height * l,
                                           settings.width, settings.height, 1));
+        if (settings.show == FrameShow::Counts) {
+            out.stencilCounts = sumStencilCounts(*r.stencilReadback);
+            out.color = countView(out.color, out.stencilCounts);
+        }
     } catch (...) {
         vkDeviceWaitIdle(r.ctx->dev.device);
         releaseFrameBuffers(r.ctx->dev, targets);

@@ -33,6 +33,13 @@ enum class ShadowMethod {
 const char* methodName(ShadowMethod m);
 bool parseMethodName(const std::string& name, ShadowMethod& out);
 
+// What the colour image shows (svgen render --show).
+enum class FrameShow {
+    Shaded,   // the shaded scene
+    Volumes,  // the shaded scene with every light's volumes drawn translucent over it (raster/volume_view.h)
+    Counts,   // the stencil counts of all lights, summed per pixel, on a discrete ramp (raster/count_view.h)
+};
+
 struct FrameSettings {
     int width = 640;
     int height = 480;
@@ -56,6 +63,7 @@ struct FrameSettings {
     bool scissorVolumes = true;   // per light and stream, the screen rectangle where shadows can fall on the scene
     bool clipVolumeDepth = true;  // z-pass clipped just beyond the scene's farthest depth, z-fail just before its nearest
     bool clipVolumeBox = true;    // z-pass / z-fail clipped to the scene box's faces on the eye's / the far side
+    FrameShow show = FrameShow::Shaded;  // Volumes: not for shadowmap or vertex-normal; Counts: not for shadowmap
 };
 
 struct LightStats {
@@ -86,6 +94,7 @@ struct FrameResult {
     uint32_t regenerations = 0;  // frames re-recorded after an index-buffer overflow
     uint32_t indexCapacity = 0;  // capacity the final frame ran with
     std::vector<float> fill;     // with countFill: stencil-pass fragments per pixel, summed over the lights
+    std::vector<uint16_t> stencilCounts;  // with FrameShow::Counts: per pixel, the lights' 8-bit stencil values summed
 };
 
 // The CLI's renderer is one caller of the public API (compute/svgen.h): its scene is a
@@ -110,6 +119,8 @@ void destroyScene(Renderer& r, SceneGPU& scene);
 
 struct RenderTargetsCache;  // renderer.cpp: images and read-back buffers reused between frames
 struct FillCounter;         // fill_count.h
+struct VolumeView;          // volume_view.h
+struct StencilReadback;     // stencil_readback.h
 
 struct Renderer {
     vk::Context* ctx = nullptr;
@@ -121,6 +132,8 @@ struct Renderer {
     uint64_t frame = 0;              // frames recorded, for svgen::collect
     ShadowMapPass* shadowMap = nullptr;  // created on first use
     FillCounter* fill = nullptr;         // created on first use (countFill)
+    VolumeView* volumeView = nullptr;    // created on first use (FrameShow::Volumes)
+    StencilReadback* stencilReadback = nullptr;  // created on first use (FrameShow::Counts)
     RenderTargetsCache* targets = nullptr;  // created on first frame, rebuilt when size or light count changes
     VkQueryPool timestamps = VK_NULL_HANDLE;
     uint32_t timestampCount = 0;

@@ -11,6 +11,7 @@
 
 #include "../raster/fill_map.h"
 #include "../raster/image_io.h"
+#include "area_light.h"
 #include "gpu_session.h"
 
 namespace svgen::cli {
@@ -118,6 +119,7 @@ void addRenderCommand(CLI::App& app, RenderOptions& o) {
     app.add_flag("--count-fill", o.countFill, "count the stencil pass's fragments per light (stats: stencil_fragments), in an extra untimed frame");
     app.add_option("--fill-map", o.fillMap, "heat map of stencil-pass fragments per pixel, summed over lights (PNG, log scale)");
     addFillCutFlags(app, o.fillCuts);
+    addPictureFlags(app, o.picture);
     addDeviceOptions(app, o.view.device, o.validate);
     app.add_option("--index-capacity", o.indexCapacity, "initial volume index buffer size (testing the overflow path)")
         ->check(CLI::Range(0u, 1u << 24));
@@ -135,13 +137,14 @@ int runRender(const RenderOptions& o) {
     if (!o.fillMap.empty() && settings.method == ShadowMethod::ShadowMap)
         throw UsageError("--fill-map needs a shadow-volume method (shadowmap has no stencil pass)");
     applyFillCutFlags(o.fillCuts, settings);
+    settings.show = parseShow(o.picture, settings.method);
     settings.width = o.view.width;
     settings.height = o.view.height;
     const Scene scene = loadScene(o.view.scene, sceneBudget(o.view));
     for (const std::string& note : scene.notes) std::cerr << "note: " << note << "\n";
     const Bounds bounds = scene.mesh.bounds();
     settings.camera = resolveCamera(o.view, bounds);
-    settings.lights = resolveLights(o.view, bounds);
+    settings.lights = pictureLights(o.picture, resolveLights(o.view, bounds), bounds, settings.width, settings.height);
     const PreparedMesh mesh = prepareMesh(scene.mesh);
 
     GpuSession gpu(o.view.device, validationRequested(o.validate));
@@ -170,8 +173,9 @@ int runRender(const RenderOptions& o) {
     destroyScene(gpu.renderer(), sceneGpu);
 
     writeImage(o.out, frame.color);
+    const std::vector<Image8> masks = clusterMasks(frame.masks, o.picture.areaLight);
     if (!o.mask.empty())
-        for (size_t l = 0; l < frame.masks.size(); ++l) writeImage(maskPath(o.mask, l, frame.masks.size()), frame.masks[l]);
+        for (size_t l = 0; l < masks.size(); ++l) writeImage(maskPath(o.mask, l, masks.size()), masks[l]);
     if (!o.fillMap.empty()) writeImage(o.fillMap, fillHeatMap(frame.fill, settings.width, settings.height));
     if (!o.stats.empty()) {
         std::ofstream f(o.stats);

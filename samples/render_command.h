@@ -1,5 +1,6 @@
 #pragma once
 #include "cli_options.h"
+#include "picture_flags.h"
 
 namespace svgen::cli {
 
@@ -21,6 +22,7 @@ struct RenderOptions {
     bool countFill = false;    // stencil-pass fragments per light in the stats
     std::string fillMap;       // heat map of stencil-pass fragments per pixel (PNG)
     FillCutFlags fillCuts;
+    PictureOptions picture;  // --show, --area-light, --area-radius
 };
 
 void addRenderCommand(CLI::App& app, RenderOptions& options);

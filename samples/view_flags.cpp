@@ -17,7 +17,7 @@ void addViewOptions(CLI::App& app, ViewOptions& o) {
     app.add_option("--up", o.up, "camera up vector X,Y,Z");
     app.add_option("--fov", o.fov, "vertical field of view in degrees");
     app.add_option("--near", o.nearDist, "near plane distance");
-    app.add_option("--light", o.lights, "point:X,Y,Z (position) or dir:X,Y,Z (direction the rays travel); repeatable");
+    app.add_option("--light", o.lights, "point:X,Y,Z (position) or dir:X,Y,Z (direction the rays travel), optionally @R,G,B (linear colour, default 1,1,1; lights add); repeatable");
     app.add_option("--max-triangles", o.maxTriangles, "scene budget: triangles after node instancing (default 4000000)")
         ->check(CLI::Range(uint64_t(1), kMaxTriangleBudget));
     app.add_option("--max-scene-mb", o.maxSceneMiB, "scene budget: MiB of expanded vertices, indices and colours (default 256)")

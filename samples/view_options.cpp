@@ -34,15 +34,33 @@ glm::vec3 parseVec3(const std::string& text, const std::string& flag) {
     return v;
 }
 
-Light parseLight(const std::string& text) {
+// "@R,G,B" after a light: its linear colour, each component in [0, kMaxLightColor].
+glm::vec3 parseLightColor(const std::string& text, const std::string& light) {
+    constexpr float kMaxLightColor = 1000.0f;
+    glm::vec3 c;
+    std::istringstream in(text);
+    char c1 = 0, c2 = 0;
+    std::string rest;
+    if (!(in >> c.r >> c1 >> c.g >> c2 >> c.b) || c1 != ',' || c2 != ',' || (in >> rest))
+        throw UsageError("--light colour expects @R,G,B (three comma-separated numbers), got '" + light + "'");
+    for (int i = 0; i < 3; ++i)
+        if (!(c[i] >= 0.0f && c[i] <= kMaxLightColor))
+            throw UsageError("--light colour components must lie within 0 and 1000, got '" + light + "'");
+    return c;
+}
+
+Light parseLight(const std::string& full) {
+    const size_t at = full.find('@');
+    const std::string text = full.substr(0, at);
     const size_t colon = text.find(':');
     const std::string kind = colon == std::string::npos ? "" : text.substr(0, colon);
     if (kind != "point" && kind != "dir")
-        throw UsageError("--light expects point:X,Y,Z or dir:X,Y,Z, got '" + text + "'");
+        throw UsageError("--light expects point:X,Y,Z or dir:X,Y,Z, optionally followed by @R,G,B, got '" + full + "'");
     const glm::vec3 v = parseVec3(text.substr(colon + 1), "--light " + kind);
-    if (kind == "point") return Light::point(v);
-    if (glm::length(v) == 0.0f) throw UsageError("--light dir: direction must not be zero");
-    return Light::directional(v);
+    if (kind == "dir" && glm::length(v) == 0.0f) throw UsageError("--light dir: direction must not be zero");
+    Light light = kind == "point" ? Light::point(v) : Light::directional(v);
+    if (at != std::string::npos) light.color = parseLightColor(full.substr(at + 1), full);
+    return light;
 }
 
 SceneBudget sceneBudget(const ViewOptions& o) {

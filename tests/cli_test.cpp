@@ -9,56 +9,18 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "../raster/image_io.h"
+#include "cli_util.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-    int status = -1;
-    std::string err;
-    std::string out;
-};
-
-std::string outDir() {
-    const fs::path dir = fs::path(SVGEN_TEST_OUT) / "cli";
-    fs::create_directories(dir);
-    return dir.string();
-}
-
-CliRun svgen(const std::string& args) {
-    const std::string errFile = outDir() + "/stderr-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                                ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
-    const std::string cmd = std::string(SVGEN_CLI_PATH) + " " + args + " 2>" + errFile;
-    CliRun r;
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    std::array<char, 512> buf;
-    while (fgets(buf.data(), int(buf.size()), p)) r.out += buf.data();
-    const int raw = pclose(p);
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    std::ifstream f(errFile);
-    r.err.assign(std::istreambuf_iterator<char>(f), {});
-    return r;
-}
-
-std::string sceneFile(const std::string& name) { return std::string(SVGEN_SOURCE_DIR) + "/samples/scenes/" + name; }
-
-svgen::Image8 png(const std::string& path) {
-    svgen::Image8 img;
-    std::string error;
-    EXPECT_TRUE(svgen::readPng(path, img, error)) << error;
-    return img;
-}
-
-void expectUsageError(const std::string& args, const std::string& mention) {
-    const CliRun r = svgen(args);
-    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line expected: " << r.err;
-    EXPECT_NE(r.err.find("svgen: error:"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find(mention), std::string::npos) << r.err;
-}
+using cli_test::CliRun;
+using cli_test::expectUsageError;
+using cli_test::outDir;
+using cli_test::png;
+using cli_test::sceneFile;
+using cli_test::svgen;
 
 TEST(Cli, RendersDefaultSceneWithMaskAndStats) {
     const std::string d = outDir();
