@@ -88,6 +88,20 @@ void beginRendering(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, Re
     vk::setFullViewport(cmd, extent);
 }
 
+void beginRenderingOnDepth(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, const VkRenderingAttachmentInfo& color) {
+    VkRenderingAttachmentInfo depth =
+        attachment(t.depth.view, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_LOAD, VkClearValue{});
+    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    info.renderArea = {{0, 0}, extent};
+    info.layerCount = 1;
+    info.colorAttachmentCount = 1;
+    info.pColorAttachments = &color;
+    info.pDepthAttachment = &depth;
+    info.pStencilAttachment = &depth;
+    vkCmdBeginRendering(cmd, &info);
+    vk::setFullViewport(cmd, extent);
+}
+
 void copyImageToBuffer(VkCommandBuffer cmd, const vk::Image& img, const vk::Buffer& dst, VkDeviceSize offset) {
     VkBufferImageCopy region{};
     region.bufferOffset = offset;

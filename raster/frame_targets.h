@@ -40,6 +40,9 @@ void destroyTargets(const vk::Device& dev, Targets& t);
 Targets& acquireTargets(Renderer& r, VkExtent2D extent, size_t lights, bool counting);
 VkRenderingAttachmentInfo attachment(VkImageView view, VkImageLayout layout, VkAttachmentLoadOp load, VkClearValue clear);
 void beginRendering(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, RenderingLoads loads);
+// A pass over the frame's depth/stencil (loaded) with one colour attachment of its own; viewport and
+// scissor cover the extent.
+void beginRenderingOnDepth(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, const VkRenderingAttachmentInfo& color);
 void copyImageToBuffer(VkCommandBuffer cmd, const vk::Image& img, const vk::Buffer& dst, VkDeviceSize offset);
 void toAttachment(VkCommandBuffer cmd, const vk::Image& img, VkImageLayout from);
 void toTransferSource(VkCommandBuffer cmd, const vk::Image& img);

@@ -156,19 +156,9 @@ void recordCrossingCount(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
-    VkClearValue zero{}, unused{};
-    VkRenderingAttachmentInfo color = attachment(img.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR, zero);
-    VkRenderingAttachmentInfo depth = attachment(f.targets.depth.view, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
-                                                 VK_ATTACHMENT_LOAD_OP_LOAD, unused);
-    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    info.renderArea = {{0, 0}, f.extent};
-    info.layerCount = 1;
-    info.colorAttachmentCount = 1;
-    info.pColorAttachments = &color;
-    info.pDepthAttachment = &depth;
-    info.pStencilAttachment = &depth;
-    vkCmdBeginRendering(cmd, &info);
-    vk::setFullViewport(cmd, f.extent);
+    const VkClearValue zero{};
+    beginRenderingOnDepth(cmd, f.targets, f.extent,
+                          attachment(img.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR, zero));
     pushRaster(f, cmd, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
     recordVolumes(f, cmd, l, VolumePass::Crossings);
     vkCmdEndRendering(cmd);

@@ -30,20 +30,8 @@ void beginOverlay(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent) {
                           VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                       VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
                           VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
-    const VkClearValue unused{};
-    VkRenderingAttachmentInfo color =
-        attachment(t.color.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_LOAD, unused);
-    VkRenderingAttachmentInfo depth =
-        attachment(t.depth.view, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_LOAD, unused);
-    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    info.renderArea = {{0, 0}, extent};
-    info.layerCount = 1;
-    info.colorAttachmentCount = 1;
-    info.pColorAttachments = &color;
-    info.pDepthAttachment = &depth;
-    info.pStencilAttachment = &depth;
-    vkCmdBeginRendering(cmd, &info);
-    vk::setFullViewport(cmd, extent);
+    beginRenderingOnDepth(cmd, t, extent,
+                          attachment(t.color.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_LOAD, VkClearValue{}));
 }
 
 // The scene's box grown by 1% of its diagonal, eye-relative, in the push constants' clip-box fields
