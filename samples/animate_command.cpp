@@ -12,6 +12,7 @@
 #include <iostream>
 
 #include "../raster/image_io.h"
+#include "area_light.h"
 #include "mask_path.h"
 
 namespace svgen::cli {
@@ -113,15 +114,17 @@ int runAnimate(const AnimateOptions& o) {
         all.max = glm::max(all.max, b.max);
     }
     settings.camera = resolveCamera(r.view, all);
-    settings.lights = resolveLights(r.view, all);
+    settings.lights = pictureLights(r.picture, resolveLights(r.view, all), all, settings.width, settings.height);
 
     const bool terminal = isatty(STDERR_FILENO);
     std::vector<double> deform, generate, stencil, shade, frame;
     for (int i = 0; i < count; ++i) {
         const FrameResult f = sceneGpu.render(settings, timeOf(i));
         write(framePath(r.out, i, "--out"), f.color);
-        if (!r.mask.empty())
-            for (size_t l = 0; l < f.masks.size(); ++l) write(maskPath(framePath(r.mask, i, "--mask"), l, f.masks.size()), f.masks[l]);
+        if (!r.mask.empty()) {
+            const std::vector<Image8> masks = clusterMasks(f.masks, r.picture.areaLight);
+            for (size_t l = 0; l < masks.size(); ++l) write(maskPath(framePath(r.mask, i, "--mask"), l, masks.size()), masks[l]);
+        }
         deform.push_back(f.deformMs);
         frame.push_back(f.frameMs);
         double g = 0.0, s = 0.0, h = 0.0;

@@ -11,6 +11,7 @@
 
 #include "../raster/fill_map.h"
 #include "../raster/image_io.h"
+#include "area_light.h"
 #include "gpu_session.h"
 
 namespace svgen::cli {
@@ -111,6 +112,7 @@ void addShadowFlags(CLI::App& app, RenderOptions& o) {
     app.add_flag("--detect-overflow", o.detectOverflow, "count volume crossings unwrapped; report pixels past the 8-bit stencil");
     app.add_flag("--open-form", o.openForm, "every triangle casts, also in closed parts");
     addFillCutFlags(app, o.fillCuts);
+    addPictureFlags(app, o.picture);
     addDeviceOptions(app, o.view.device, o.validate);
     app.add_option("--index-capacity", o.indexCapacity, "initial volume index buffer size (testing the overflow path)")
         ->check(CLI::Range(0u, 1u << 24));
@@ -139,6 +141,7 @@ FrameSettings frameSettings(const RenderOptions& o) {
     if (!o.fillMap.empty() && settings.method == ShadowMethod::ShadowMap)
         throw UsageError("--fill-map needs a shadow-volume method (shadowmap has no stencil pass)");
     applyFillCutFlags(o.fillCuts, settings);
+    settings.show = parseShow(o.picture, settings.method);
     settings.width = o.view.width;
     settings.height = o.view.height;
     return settings;
@@ -151,7 +154,7 @@ int runRender(const RenderOptions& o) {
     for (const std::string& note : scene.notes) std::cerr << "note: " << note << "\n";
     const Bounds bounds = scene.mesh.bounds();
     settings.camera = resolveCamera(o.view, bounds);
-    settings.lights = resolveLights(o.view, bounds);
+    settings.lights = pictureLights(o.picture, resolveLights(o.view, bounds), bounds, settings.width, settings.height);
 
     GpuSession gpu(o.view.device, validationRequested(o.validate));
     gpu.renderer().requestedCapacity = o.indexCapacity;
@@ -176,8 +179,9 @@ int runRender(const RenderOptions& o) {
     }
 
     writeImage(o.out, frame.color);
+    const std::vector<Image8> masks = clusterMasks(frame.masks, o.picture.areaLight);
     if (!o.mask.empty())
-        for (size_t l = 0; l < frame.masks.size(); ++l) writeImage(maskPath(o.mask, l, frame.masks.size()), frame.masks[l]);
+        for (size_t l = 0; l < masks.size(); ++l) writeImage(maskPath(o.mask, l, masks.size()), masks[l]);
     if (!o.fillMap.empty()) writeImage(o.fillMap, fillHeatMap(frame.fill, settings.width, settings.height));
     if (!o.stats.empty()) {
         std::ofstream f(o.stats);
