@@ -26,7 +26,7 @@ scenes() {
         render "$scene" $LIGHTS --width 240 --height 180 --out "$TMP/$name.png"
         tiles+=("$TMP/$name.png")
     done
-    oiiotool "${tiles[@]}" --mosaic 4x2 -o "$OUT/scenes.png"
+    oiiotool "${tiles[@]}" --mosaic 5x2 -o "$OUT/scenes.png"
 }
 
 # The shadow volumes of the three lights, translucent in each light's colour.
@@ -43,8 +43,20 @@ area_light() {
     oiiotool "$TMP/hard.png" "$TMP/soft.png" --mosaic 2x1 -o "$OUT/area-light.png"
 }
 
+# Animated glTF as contact sheets: the node-animated orbit scene with its volumes shown, and the
+# skinned tube folding through itself, eight frames each (svgen animate, deformed on the GPU).
+animation() {
+    "$SVGEN" animate samples/scenes/orbit.gltf $LIGHTS --width 240 --height 180 --fps 2 --frames 8 --show volumes \
+        --out "$TMP/orbit_%d.png" > /dev/null
+    oiiotool "$TMP"/orbit_{0..7}.png --mosaic 4x2 -o "$OUT/animation-orbit.png"
+    "$SVGEN" animate samples/scenes/fold.gltf $LIGHTS --width 240 --height 180 --fps 3.5 --frames 8 \
+        --out "$TMP/fold_%d.png" > /dev/null
+    oiiotool "$TMP"/fold_{0..7}.png --mosaic 4x2 -o "$OUT/animation-fold.png"
+}
+
 main() {
     scenes
+    animation
     volumes
     counts
     area_light
