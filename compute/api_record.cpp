@@ -131,7 +131,7 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
         for (uint32_t l = 0; l < p.lightCount; ++l) {
             const glm::vec4 light = p.lights[l].position;
             const glm::vec4 object(inverse * glm::dvec4(light));
-            const std::vector<uint32_t> modes = partModes(world, m.edges.partClosed, p.policy, light, p.view.camera, aspect);
+            const std::vector<uint32_t> modes = partModes(world, m.edges.partClosed, p.policy, p.lights[l], p.view.camera, aspect);
             plans.push_back(planLight(m.gpu, object, modes));
             VolumeDraw d;
             d.instance = i;

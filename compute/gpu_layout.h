@@ -26,7 +26,8 @@ static_assert(offsetof(RasterParams, light) == 64);
 static_assert(offsetof(RasterParams, eye) == 96);
 static_assert(offsetof(RasterParams, positionStride) == 112);
 static_assert(sizeof(GatherParams) == 16);
-static_assert(SVGEN_GEN_SILHOUETTE_TEXELS + 1 == SVGEN_GEN_BINDINGS && SVGEN_RASTER_NORMALS + 1 == SVGEN_RASTER_BUFFERS);
-static_assert(sizeof(InstanceRasterParams) == 112 && offsetof(InstanceRasterParams, light) == 64);
+static_assert(SVGEN_GEN_SILHOUETTE_TEXELS + 1 == SVGEN_GEN_BINDINGS && SVGEN_RASTER_LIGHT + 1 == SVGEN_RASTER_BUFFERS);
+static_assert(sizeof(LightShading) == 32, "two vec4 in std430");
+static_assert(sizeof(InstanceRasterParams) == 128 && offsetof(InstanceRasterParams, light) == 64);
 static_assert(offsetof(InstanceRasterParams, eye) == 80 && offsetof(InstanceRasterParams, maskLight) == 96);
 }  // namespace svgen::gpu

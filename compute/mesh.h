@@ -33,9 +33,18 @@ struct TriangleMesh {
 
 // A homogeneous light: point lights are (x, y, z, 1); a directional light whose rays travel
 // along d is the point at infinity it comes from, (-d, 0).
+// Point lights may be bounded and coned (glTF's KHR_lights_punctual):
+//  - range > 0: nothing farther than range from the light is lit (the mask reads 0 there), so
+//    parts wholly beyond it cast no volume; 0 means unbounded.
+//  - spotDirection (unit, the way the light shines; zero: no cone): full light within the inner
+//    cone, none outside the outer one, glTF's smooth falloff between. Shading only: the mask ignores
+//    the cone.
 struct Light {
     glm::vec4 position{0.0f, 10.0f, 0.0f, 1.0f};
     glm::vec3 color{1.0f};
+    float range = 0.0f;
+    glm::vec3 spotDirection{0.0f};
+    float spotCosInner = 1.0f, spotCosOuter = 0.0f;  // cosines of the cone half-angles, inner > outer
     static Light point(glm::vec3 p) { return {glm::vec4(p, 1.0f), glm::vec3(1.0f)}; }
     static Light directional(glm::vec3 travel) { return {glm::vec4(-glm::normalize(travel), 0.0f), glm::vec3(1.0f)}; }
 };

@@ -7,7 +7,8 @@
 namespace svgen {
 
 std::vector<uint32_t> partModes(const std::vector<Bounds>& partBounds, const std::vector<uint8_t>& partClosed,
-                                const PartPolicy& policy, glm::vec4 light, const Camera& camera, float aspect) {
+                                const PartPolicy& policy, const Light& lightSource, const Camera& camera, float aspect) {
+    const glm::vec4 light = lightSource.position;
     std::vector<uint32_t> modes(std::max<size_t>(1, partBounds.size()), 0u);
     for (size_t p = 0; p < partBounds.size(); ++p) {
         uint32_t m = 0;
@@ -20,9 +21,17 @@ std::vector<uint32_t> partModes(const std::vector<Bounds>& partBounds, const std
         }
         if (policy.openForm || (partClosed[p] && lightInsideBounds(partBounds[p], light))) m |= gpu::SVGEN_PART_OPEN;
         if (policy.cullVolumes && !volumeMayIntersectView(partBounds[p], light, camera, aspect)) m |= gpu::SVGEN_PART_SKIP;
+        if (policy.cullVolumes && beyondRange(partBounds[p], lightSource)) m |= gpu::SVGEN_PART_SKIP;
         modes[p] = m;
     }
     return modes;
+}
+
+bool beyondRange(const Bounds& box, const Light& light) {
+    if (!(light.range > 0.0f) || light.position.w == 0.0f) return false;
+    const glm::dvec3 l = glm::dvec3(light.position) / double(light.position.w);
+    const glm::dvec3 nearest = glm::clamp(l, glm::dvec3(box.min), glm::dvec3(box.max));
+    return glm::length(nearest - l) > double(light.range);
 }
 
 }  // namespace svgen

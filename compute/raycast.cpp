@@ -21,6 +21,10 @@
 //     delta / sin a when the float origin sits on its far side. That is ~1e-6 of |p|, far below a
 //     pixel, so contact shadows (a box on a floor, a post on the ground) stay right.
 //
+// Range (a point light's Light::range > 0): a hit farther than range from the light is unlit (mask
+// 0), as shaders/shading.glsl decides; lit pixels whose distance is within float rounding of the
+// range (1e-5 of range + eye distance) are flagged like grazing ones.
+//
 // Grazing: lit pixels with n.l < sin(grazingDegrees) are flagged, since there the rasterizer's
 // answer legitimately depends on precision (the surface nearly contains the volume's sides). So
 // are facing ties on either side, faces whose plane holds the light (|n.l| < 1e-5 |l|): a box
@@ -234,9 +238,14 @@ struct PixelResult {
     bool grazing = false;
 };
 
+// How near a point light's range a hit must lie for the rasterizer's float distance to decide
+// either way, relative to the range plus the hit's distance from the eye.
+constexpr double kRangeTie = 1e-5;
+
 struct ShadeParams {
     glm::vec4 light;
     double sinGrazing;
+    double range;  // 0: unbounded
 };
 
 PixelResult shadeHit(const RaycastScene& s, const ShadeParams& sp, glm::vec3 eye, glm::vec3 dir, const Hit& hit) {
@@ -250,6 +259,11 @@ PixelResult shadeHit(const RaycastScene& s, const ShadeParams& sp, glm::vec3 eye
     if (!(dist > 0.0)) return {kMaskLit, false};
     const double sinElevation = cosLight / dist;
     if (!(cosLight > 0.0)) return {kMaskShadow, std::abs(sinElevation) < kFacingTie};
+    bool rangeTie = false;
+    if (isPoint && sp.range > 0.0) {
+        rangeTie = std::abs(dist - sp.range) <= kRangeTie * (sp.range + glm::length(p - glm::dvec3(eye)));
+        if (dist > sp.range) return {kMaskShadow, rangeTie};
+    }
 
     const glm::vec3 origin(p);
     const double delta = originRounding(origin);
@@ -260,7 +274,7 @@ PixelResult shadeHit(const RaycastScene& s, const ShadeParams& sp, glm::vec3 eye
     const float tfar = isPoint ? float(rayLength * (1.0 - 1e-6)) : std::numeric_limits<float>::infinity();
     if (tfar > tnear && occluded(s, origin, glm::vec3(ray / rayLength), tnear, tfar, hit.primitive))
         return {kMaskShadow, false};
-    return {kMaskLit, sinElevation < sp.sinGrazing};
+    return {kMaskLit, sinElevation < sp.sinGrazing || rangeTie};
 }
 
 struct RowJob {
@@ -327,7 +341,7 @@ ReferenceMask raycastMask(const RaycastScene& scene, const Camera& camera, int w
     ReferenceMask m;
     m.mask = blankMask(width, height, kMaskEmpty);
     m.grazing = blankMask(width, height, 0);
-    const ShadeParams shade{light.position, std::sin(glm::radians(double(grazingDegrees)))};
+    const ShadeParams shade{light.position, std::sin(glm::radians(double(grazingDegrees))), double(light.range)};
     const RowJob job{&scene, &camera, cameraBasis(camera, width, height), shade, width, height, &m};
     traceRows(job);
     countPixels(m);

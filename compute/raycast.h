@@ -35,7 +35,8 @@ struct ReferenceMask {
     uint32_t grazingPixels = 0;
 };
 
-// Throws std::invalid_argument when width or height is not positive.
+// The light's range counts (beyond it: kMaskShadow, as the rasterizer's mask); its spot cone does
+// not. Throws std::invalid_argument when width or height is not positive.
 ReferenceMask raycastMask(const RaycastScene& scene, const Camera& camera, int width, int height,
                           const Light& light, float grazingDegrees = 2.0f);
 

@@ -153,7 +153,7 @@ struct RecordParams {
     const PositionBuffer* positions = nullptr;  // null: the positions given at registration
     const Instance* instances = nullptr;        // null with instanceCount 1: the identity
     uint32_t instanceCount = 1;
-    const Light* lights = nullptr;               // world space
+    const Light* lights = nullptr;               // world space; parts wholly beyond a light's range cast nothing
     uint32_t lightCount = 0;
     View view;
     PartPolicy policy;
@@ -226,7 +226,8 @@ void recordStencilVolumes(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, 
 // same pass, same viewProj. On the pixels where this instance is the visible surface (depth EQUAL
 // the pre-pass; same transform as recordDepthPrepass): 1.0 (255) where the stencil is 0 and the
 // triangle faces the light (its geometric normal turned toward eye, the camera position in world
-// space, has a positive dot product with the direction to the light), else 0.0. Other pixels keep
+// space, has a positive dot product with the direction to the light) and lies within the light's
+// range (Light::range; then the instance's model must scale uniformly), else 0.0. Other pixels keep
 // their value: clear the attachment to 128/255 (kMaskEmpty) for the contract's "no geometry".
 // Draw each instance once per light; the mask of another light needs a fresh stencil count.
 void recordShadowMask(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, const Mesh* mesh, const Instance& instance,

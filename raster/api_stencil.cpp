@@ -8,6 +8,7 @@
 #include "../compute/api_internal.h"
 #include "../compute/vk/pipeline.h"
 
+#include <cmath>
 #include <cstring>
 #include "../compute/vk/calls.h"
 
@@ -95,6 +96,19 @@ void push(const Context& ctx, const StencilPass& p, VkCommandBuffer cmd, const M
     vk::pushStorageBuffers(ctx.dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, {{m.gpu.positions.buffer, 0, VK_WHOLE_SIZE}});
 }
 
+// A point light's range in the instance's object space: the model must scale uniformly there.
+double objectRange(const glm::dmat4& model, const Light& light) {
+    if (!(light.range > 0.0f) || light.position.w == 0.0f) return 0.0;
+    const glm::dmat3 m(model);
+    const double scale = std::cbrt(glm::determinant(m));
+    const glm::dmat3 gram = glm::transpose(m) * m / (scale * scale);
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r)
+            require(std::abs(gram[c][r] - (c == r ? 1.0 : 0.0)) <= 1e-6,
+                    "svgen::recordShadowMask: a light with a range needs an instance model that scales uniformly");
+    return double(light.range) / scale;
+}
+
 void destroyPartial(const Context& ctx, StencilPass* p) {
     const VkDevice d = ctx.dev.device;
     for (VkPipeline x : {p->prepass, p->zfail, p->zpass, p->maskShadowed, p->maskTested})
@@ -179,6 +193,7 @@ void recordShadowMask(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const M
     gpu::InstanceRasterParams params = rasterParams(viewProj * model, glm::vec4(0.0f));
     params.eye = {float(objectEye.x), float(objectEye.y), float(objectEye.z), 1.0f};
     params.maskLight = {float(relative.x), float(relative.y), float(relative.z), float(objectLight.w)};
+    params.maskRange = {float(objectRange(model, light)), 0.0f, 0.0f, 0.0f};
     vkCmdPushConstants(cmd, p->maskLayout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(params), &params);
     vk::pushStorageBuffers(ctx->dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p->maskLayout,
                            {{m->gpu.positions.buffer, 0, VK_WHOLE_SIZE}, {m->gpu.triangles.buffer, 0, VK_WHOLE_SIZE}});

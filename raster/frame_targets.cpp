@@ -27,9 +27,10 @@ Targets createTargets(const vk::Device& dev, const RasterFormats& f, VkExtent2D 
     return t;
 }
 
-// The per-frame buffers (part modes, CPU-generated indices); images and read-back buffers stay.
+// The per-frame buffers (part modes, CPU-generated indices, light shading); images and read-back buffers stay.
 void releaseFrameBuffers(const vk::Device& dev, Targets& t) {
     vk::destroyBuffer(dev, t.cpuIndices);
+    vk::destroyBuffer(dev, t.lightShading);
     t.cuts.clear();
     t.cpuFirst.clear();
     t.cpuCount.clear();
@@ -38,7 +39,7 @@ void releaseFrameBuffers(const vk::Device& dev, Targets& t) {
 void destroyTargets(const vk::Device& dev, Targets& t) {
     for (vk::Image* i : {&t.color, &t.mask, &t.depth, &t.count}) vk::destroyImage(dev, *i);
     vk::destroyBuffer(dev, t.countReadback);
-    for (vk::Buffer* b : {&t.colorReadback, &t.maskReadback, &t.cpuIndices}) vk::destroyBuffer(dev, *b);
+    for (vk::Buffer* b : {&t.colorReadback, &t.maskReadback, &t.cpuIndices, &t.lightShading}) vk::destroyBuffer(dev, *b);
 }
 
 Targets& acquireTargets(Renderer& r, VkExtent2D extent, size_t lights, bool counting) {

@@ -19,6 +19,8 @@ struct Targets {
     vk::Buffer colorReadback, maskReadback;
     std::vector<VolumeCuts> cuts;          // GPU volumes: per light, the fill cuts of its two streams
     vk::Buffer cpuIndices;                 // cpu-zfail: every light's uploaded volume
+    vk::Buffer lightShading;               // per light a gpu::LightShading, lightShadingStride bytes apart
+    VkDeviceSize lightShadingStride = 0;
     std::vector<uint32_t> cpuFirst, cpuCount;  // per light: first index and count in cpuIndices
 };
 

@@ -35,7 +35,7 @@ PartPolicy partPolicyFor(const FrameSettings& s) {
 // What svgen::record decides for each part (the same call on the same bounds), for the fill cuts
 // and the stats.
 std::vector<uint32_t> partModesFor(const SceneGPU& scene, const FrameSettings& s, const Light& light) {
-    return partModes(*scene.edges, partPolicyFor(s), light.position, s.camera, float(s.width) / float(s.height));
+    return partModes(*scene.edges, partPolicyFor(s), light, s.camera, float(s.width) / float(s.height));
 }
 
 struct FrameContext {
@@ -60,14 +60,20 @@ gpu::RasterParams rasterParams(const FrameContext& f, glm::vec4 light, glm::vec4
     return p;
 }
 
-void pushRaster(const FrameContext& f, VkCommandBuffer cmd, glm::vec4 light, glm::vec4 lightColor) {
+// Light l's gpu::LightShading record in the frame's buffer.
+VkDescriptorBufferInfo lightShadingRange(const FrameContext& f, size_t l) {
+    return {f.targets.lightShading.buffer, f.targets.lightShadingStride * l, sizeof(gpu::LightShading)};
+}
+
+// shadingLight: the light whose LightShading record the light pass reads.
+void pushRaster(const FrameContext& f, VkCommandBuffer cmd, glm::vec4 light, glm::vec4 lightColor, size_t shadingLight = 0) {
     const gpu::RasterParams p = rasterParams(f, light, lightColor);
     const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     vkCmdPushConstants(cmd, f.r.pipelines.layout, stages, 0, sizeof(p), &p);
     const auto whole = [](VkBuffer b) { return VkDescriptorBufferInfo{b, 0, VK_WHOLE_SIZE}; };
     vk::pushStorageBuffers(f.r.ctx->dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, f.r.pipelines.layout,
                            {whole(f.scene.buffers.positions), whole(f.scene.buffers.triangles), whole(f.scene.colors.buffer),
-                            whole(f.scene.vertexNormals.buffer)});
+                            whole(f.scene.vertexNormals.buffer), lightShadingRange(f, shadingLight)});
 }
 
 void drawMesh(const FrameContext& f, VkCommandBuffer cmd, VkPipeline pipeline) {
@@ -196,13 +202,13 @@ void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
 
     beginRendering(cmd, f.targets, f.extent,
                    {VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_CLEAR});
-    pushRaster(f, cmd, light.position, glm::vec4(light.color, 0.0f));
+    pushRaster(f, cmd, light.position, glm::vec4(light.color, 0.0f), l);
     recordVolumes(f, cmd, l);
     timestamp(f, cmd, q + 1);
     drawMesh(f, cmd, f.r.pipelines.maskBase);
     if (method == ShadowMethod::ShadowMap)
         recordShadowMapLighting(cmd, f.r.ctx->dev, *f.r.shadowMap, f.scene, rasterParams(f, light.position, glm::vec4(light.color, 0.0f)),
-                                f.settings.shadowMap);
+                                lightShadingRange(f, l), f.settings.shadowMap);
     else
         drawMesh(f, cmd, f.r.pipelines.light);
     vkCmdEndRendering(cmd);
@@ -340,6 +346,9 @@ void validate(const FrameSettings& s) {
         throw InvalidInput("width x height x lights must stay within 134M pixels");
     if (s.lights.size() > gpu::SVGEN_MAX_LIGHTS)
         throw InvalidInput("at most " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " lights");
+    for (const Light& light : s.lights)
+        if (!(light.range >= 0.0f && std::isfinite(light.range)) || !(light.spotCosInner > light.spotCosOuter))
+            throw InvalidInput("a light's range must be finite and not negative, its spot's inner cone narrower than its outer");
     if (s.farPlane != 0.0f && !(s.farPlane > s.camera.nearDist)) throw InvalidInput("far plane must lie beyond the near plane");
     const std::string camera = cameraProblem(s.camera);
     if (!camera.empty()) throw InvalidInput(camera);
@@ -354,6 +363,32 @@ void countOverflows(const Targets& t, const FrameSettings& s, FrameResult& out) 
         int64_t n = 0;
         for (size_t i = 0; i < pixels; ++i) n += std::abs(counts[l * pixels + i]) >= 255.5f;
         out.lights[l].stencilOverflowPixels = n;
+    }
+}
+
+gpu::LightShading lightShading(const Light& light) {
+    gpu::LightShading s{{0.0f, 0.0f, 0.0f, 1.0f}, {0.0f, 0.0f, 0.0f, 0.0f}};
+    if (light.position.w == 0.0f) return s;
+    s.range.x = std::max(light.range, 0.0f);
+    const float axis = glm::length(light.spotDirection);
+    if (axis > 0.0f) {
+        // glTF's lightAngleScale and lightAngleOffset.
+        const float scale = 1.0f / std::max(1e-3f, light.spotCosInner - light.spotCosOuter);
+        const glm::vec3 d = light.spotDirection / axis * scale;
+        s.spot = {d.x, d.y, d.z, -light.spotCosOuter * scale};
+    }
+    return s;
+}
+
+// Every light's LightShading record, each at an offset a storage descriptor may start at.
+void writeLightShading(const Renderer& r, const FrameSettings& s, Targets& t) {
+    const VkDeviceSize align = std::max<VkDeviceSize>(16, r.ctx->dev.properties.limits.minStorageBufferOffsetAlignment);
+    t.lightShadingStride = (sizeof(gpu::LightShading) + align - 1) / align * align;
+    t.lightShading = vk::createBuffer(r.ctx->dev, t.lightShadingStride * s.lights.size(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                      vk::MemoryUse::HostVisible);
+    for (size_t l = 0; l < s.lights.size(); ++l) {
+        const gpu::LightShading record = lightShading(s.lights[l]);
+        std::memcpy(static_cast<char*>(t.lightShading.mapped) + t.lightShadingStride * l, &record, sizeof(record));
     }
 }
 
@@ -439,6 +474,7 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings&
     FrameResult out;
     const bool gpuVolumes = usesGpuVolumes(settings.method);
     try {
+        writeLightShading(r, settings, targets);
         if (gpuVolumes) writePartModes(scene, settings, targets, out);
         if (gpuVolumes && (!r.volumes || r.volumesCapacity != r.requestedCapacity)) {
             // An explicitly requested capacity is honoured exactly, so tests can force the overflow path.

@@ -65,7 +65,7 @@ struct LightStats {
     uint32_t indices = 0;
     uint32_t zfailParts = 0;  // auto: parts of the mesh whose volume needed z-fail (and caps) for this light
     uint32_t zpassParts = 0;
-    uint32_t culledParts = 0;  // parts whose volume misses the view frustum: nothing generated
+    uint32_t culledParts = 0;  // parts whose volume misses the view frustum or lies beyond the range: nothing generated
     int64_t stencilOverflowPixels = -1;  // with detectStencilOverflow; -1 when not measured
     int64_t stencilFragments = -1;       // with countFill: fragments the stencil pass rasterized; -1 when not measured
     // GPU timestamps (CPU time for cpu-zfail); negative when unavailable. GPU volumes of all lights

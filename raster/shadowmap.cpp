@@ -67,7 +67,8 @@ enum Binding : uint32_t {
     kColors = gpu::SVGEN_RASTER_COLORS,
     kCubeMap = gpu::SVGEN_SHADOW_CUBE_MAP,
     kSunMap = gpu::SVGEN_SHADOW_SUN_MAP,
-    kShadowData = gpu::SVGEN_SHADOW_DATA
+    kShadowData = gpu::SVGEN_SHADOW_DATA,
+    kLight = gpu::SVGEN_SHADOW_LIGHT
 };
 
 // std140 block ShadowData in shaders/shadowmap_light.frag.
@@ -178,7 +179,8 @@ VkDescriptorSetLayout createSetLayout(const vk::Device& dev) {
         {kColors, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vf, nullptr},
         {kCubeMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {kSunMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {kShadowData, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+        {kShadowData, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {kLight, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
     VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     info.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
     info.bindingCount = uint32_t(std::size(bindings));
@@ -448,7 +450,8 @@ void recordShadowMap(VkCommandBuffer cmd, const vk::Device& dev, ShadowMapPass& 
 }
 
 void recordShadowMapLighting(VkCommandBuffer cmd, const vk::Device& dev, ShadowMapPass& pass, const SceneGPU& scene,
-                             const gpu::RasterParams& params, const ShadowMapSettings& settings) {
+                             const gpu::RasterParams& params, const VkDescriptorBufferInfo& lightShading,
+                             const ShadowMapSettings& settings) {
     const bool point = params.light.w != 0.0f;
     const MapImage& map = point ? pass.cube : pass.sun;
     if (!map.image || map.size != settings.size)
@@ -465,8 +468,8 @@ void recordShadowMapLighting(VkCommandBuffer cmd, const vk::Device& dev, ShadowM
     const VkDescriptorImageInfo sun{pass.sampler, point ? pass.sunPlaceholder.sampled : pass.sun.sampled,
                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     const VkDescriptorBufferInfo data{pass.shadowData.buffer, 0, sizeof(ShadowData)};
-    VkWriteDescriptorSet writes[6]{};
-    for (uint32_t i = 0; i < 6; ++i) {
+    VkWriteDescriptorSet writes[7]{};
+    for (uint32_t i = 0; i < 7; ++i) {
         writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
         writes[i].dstBinding = i;
         writes[i].descriptorCount = 1;
@@ -480,7 +483,9 @@ void recordShadowMapLighting(VkCommandBuffer cmd, const vk::Device& dev, ShadowM
     writes[kSunMap].pImageInfo = &sun;
     writes[kShadowData].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     writes[kShadowData].pBufferInfo = &data;
-    dev.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.layout, 0, 6, writes);
+    writes[kLight].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[kLight].pBufferInfo = &lightShading;
+    dev.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.layout, 0, 7, writes);
     vkCmdBindIndexBuffer(cmd, scene.buffers.triangles, 0, VK_INDEX_TYPE_UINT32);
     vkCmdDrawIndexed(cmd, scene.buffers.triangleCount * 3, 1, 0, 0, 0);
 }

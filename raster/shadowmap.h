@@ -41,8 +41,9 @@ void recordShadowMap(VkCommandBuffer cmd, const vk::Device& dev, ShadowMapPass& 
 // Inside the light's rendering (colour + mask + depth/stencil attachments; the depth pre-pass and
 // maskbase already ran): additive Lambert + mask 255 where the map says lit (depth EQUAL, like
 // shaders/light.frag, whose shading it shares through shaders/shading.glsl). params holds the
-// frame's view-projection, the light and eye.
+// frame's view-projection, the light and eye; lightShading the light's gpu::LightShading record.
 void recordShadowMapLighting(VkCommandBuffer cmd, const vk::Device& dev, ShadowMapPass& pass, const SceneGPU& scene,
-                             const gpu::RasterParams& params, const ShadowMapSettings& settings);
+                             const gpu::RasterParams& params, const VkDescriptorBufferInfo& lightShading,
+                             const ShadowMapSettings& settings);
 
 }  // namespace svgen

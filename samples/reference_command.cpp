@@ -5,6 +5,7 @@
 
 #include "../compute/raycast.h"
 #include "../raster/image_io.h"
+#include "scene_view.h"
 
 namespace svgen::cli {
 
@@ -17,20 +18,19 @@ void addReferenceCommand(CLI::App& app, ReferenceOptions& o) {
 
 int runReference(const ReferenceOptions& o) {
     const Scene scene = loadScene(o.view.scene, sceneBudget(o.view));
-    const Bounds bounds = scene.mesh.bounds();
-    const Camera camera = resolveCamera(o.view, bounds);
-    const std::vector<Light> lights = resolveLights(o.view, bounds);
+    const ResolvedView view = resolveView(o.view, scene);
+    const std::vector<Light>& lights = view.lights;
     const auto start = std::chrono::steady_clock::now();
     std::string error;
     RaycastScenePtr rt = buildRaycastScene(scene.mesh, error);
     if (!rt) throw std::runtime_error(error);
     for (size_t l = 0; l < lights.size(); ++l) {
-        const ReferenceMask ref = raycastMask(*rt, camera, o.view.width, o.view.height, lights[l], o.grazingDegrees);
+        const ReferenceMask ref = raycastMask(*rt, view.camera, view.width, view.height, lights[l], o.grazingDegrees);
         if (!writePng(maskPath(o.mask, l, lights.size()), ref.mask, error)) throw UsageError(error);
         if (!o.grazing.empty() && !writePng(maskPath(o.grazing, l, lights.size()), ref.grazing, error)) throw UsageError(error);
     }
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    std::cout << "reference " << o.mask << " (" << o.view.width << "x" << o.view.height << ", "
+    std::cout << "reference " << o.mask << " (" << view.width << "x" << view.height << ", "
               << scene.mesh.triangleCount() << " triangles, " << lights.size() << " light(s), " << ms << " ms)\n";
     return 0;
 }

@@ -12,6 +12,7 @@
 #include "../raster/fill_map.h"
 #include "../raster/image_io.h"
 #include "gpu_session.h"
+#include "scene_view.h"
 
 namespace svgen::cli {
 namespace {
@@ -135,13 +136,14 @@ int runRender(const RenderOptions& o) {
     if (!o.fillMap.empty() && settings.method == ShadowMethod::ShadowMap)
         throw UsageError("--fill-map needs a shadow-volume method (shadowmap has no stencil pass)");
     applyFillCutFlags(o.fillCuts, settings);
-    settings.width = o.view.width;
-    settings.height = o.view.height;
     const Scene scene = loadScene(o.view.scene, sceneBudget(o.view));
     for (const std::string& note : scene.notes) std::cerr << "note: " << note << "\n";
-    const Bounds bounds = scene.mesh.bounds();
-    settings.camera = resolveCamera(o.view, bounds);
-    settings.lights = resolveLights(o.view, bounds);
+    const ResolvedView view = resolveView(o.view, scene);
+    for (const std::string& note : view.notes) std::cerr << "note: " << note << "\n";
+    settings.width = view.width;
+    settings.height = view.height;
+    settings.camera = view.camera;
+    settings.lights = view.lights;
     const PreparedMesh mesh = prepareMesh(scene.mesh);
 
     GpuSession gpu(o.view.device, validationRequested(o.validate));

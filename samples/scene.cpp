@@ -22,6 +22,7 @@
 
 #include "scene.h"
 
+#include "gltf_lights_cameras.h"
 #include "load_guard.h"
 
 #include <algorithm>
@@ -136,11 +137,11 @@ constexpr size_t kMaxJsonDepth = 64;
 // Collections that glTF 1.0 writes as objects keyed by id and glTF 2.0 as arrays.
 constexpr const char* kCollections[] = {"accessors", "buffers", "bufferViews", "materials", "meshes", "nodes", "scenes"};
 
-// Required extensions svgen honours by ignoring them: textures are never read, and these leave
-// geometry and the base colour factor as they are.
+// Required extensions svgen honours by ignoring them (textures are never read, and these leave
+// geometry and the base colour factor as they are) or reads (KHR_lights_punctual).
 constexpr const char* kIgnorableRequiredExtensions[] = {"KHR_texture_transform", "KHR_texture_basisu", "EXT_texture_webp",
                                                         "MSFT_texture_dds", "KHR_materials_unlit",
-                                                        "KHR_materials_emissive_strength"};
+                                                        "KHR_materials_emissive_strength", "KHR_lights_punctual"};
 
 // A SAX pass over the document that keeps only what the verdict needs: no DOM is built.
 class DocumentScan : public nlohmann::json_sax<nlohmann::json> {
@@ -643,10 +644,10 @@ std::vector<int> rootNodes(const Model& model) {
 
 using MeshVisit = std::function<void(int mesh, const glm::dmat4& world)>;
 
-// Calls onMesh for every node of the scene that has a mesh, with its world matrix.
+// Calls onNode for every node instance of the scene, depth first in scene order, with its world matrix.
 struct NodeWalk {
     const Model& model;
-    const MeshVisit& onMesh;
+    const NodeVisit& onNode;
     std::vector<bool> onPath;
     uint64_t visits = 0;
 
@@ -657,7 +658,7 @@ struct NodeWalk {
         if (++visits > kMaxNodeVisits) fail("node hierarchy has too many node instances");
         const tinygltf::Node& n = model.nodes[size_t(node)];
         const glm::dmat4 world = parent * localMatrix(n, node);
-        if (n.mesh >= 0) onMesh(n.mesh, world);
+        onNode(node, world);
         onPath[size_t(node)] = true;
         for (int child : n.children) visit(child, world, depth + 1);
         onPath[size_t(node)] = false;
@@ -665,8 +666,9 @@ struct NodeWalk {
 };
 
 void forEachMeshInstance(const Model& model, const MeshVisit& onMesh) {
-    NodeWalk walk{model, onMesh, std::vector<bool>(model.nodes.size(), false)};
-    for (int root : rootNodes(model)) walk.visit(root, glm::dmat4(1.0), 0);
+    forEachNodeInstance(model, [&](int node, const glm::dmat4& world) {
+        if (model.nodes[size_t(node)].mesh >= 0) onMesh(model.nodes[size_t(node)].mesh, world);
+    });
 }
 
 // --- Plan: what the scene expands to, validated and counted before anything is decoded --------
@@ -818,6 +820,11 @@ void buildScene(const Model& model, const Expansion& plan, TriangleMesh& mesh) {
 
 }  // namespace
 
+void forEachNodeInstance(const Model& model, const NodeVisit& onNode) {
+    NodeWalk walk{model, onNode, std::vector<bool>(model.nodes.size(), false)};
+    for (int root : rootNodes(model)) walk.visit(root, glm::dmat4(1.0), 0);
+}
+
 uint64_t sceneBytes(uint64_t vertices, uint64_t triangles) {
     return saturatingAdd(saturatingMul(vertices, 12), saturatingMul(triangles, 24));
 }
@@ -833,6 +840,7 @@ bool loadGltf(const std::string& path, Scene& scene, std::string& error, const S
         Model model;
         parseFile(path, model, loaded.notes);
         buildScene(model, planScene(model, budget, loaded), loaded.mesh);
+        addLightsAndCameras(model, nodePlacements(model), loaded);
     });
 }
 

@@ -7,12 +7,15 @@
 
 #include "../compute/camera.h"
 #include "../compute/mesh.h"
+#include "scene_lights_cameras.h"
 
 namespace svgen {
 
 struct Scene {
     TriangleMesh mesh;
     std::vector<std::string> notes;  // things skipped while loading (unsupported modes, ...)
+    std::vector<SceneLight> lights;    // glTF KHR_lights_punctual lights, in scene order
+    std::vector<SceneCamera> cameras;  // glTF cameras, in scene order
 };
 
 // What a scene file may expand to, counted after node instancing and enforced before anything
@@ -35,7 +38,8 @@ float largestCoordinate(const Bounds& bounds);
 // Loads .gltf or .glb: the default scene (else scene 0), node hierarchy with matrix or TRS,
 // primitives of mode TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN (others noted and skipped),
 // u8/u16/u32 or absent indices, any byteStride; every accessor/bufferView range is validated
-// before anything is allocated, and the expanded scene must fit the budget.
+// before anything is allocated, and the expanded scene must fit the budget. Lights and cameras
+// on the scene's nodes are read too (samples/gltf_lights_cameras.h).
 // On failure returns false with a one-line message in error.
 bool loadGltf(const std::string& path, Scene& scene, std::string& error, const SceneBudget& budget = {});
 

@@ -10,8 +10,10 @@ constexpr uint64_t kMaxSceneMiB = uint64_t(1) << 16;
 
 void addViewOptions(CLI::App& app, ViewOptions& o) {
     app.add_option("scene", o.scene, "glTF 2.0 scene (.gltf/.glb), a mesh (.obj/.off/.stl/.ply), or builtin:NAME")->required();
-    app.add_option("--width", o.width, "image width in pixels")->check(CLI::Range(1, 16384));
-    app.add_option("--height", o.height, "image height in pixels")->check(CLI::Range(1, 16384));
+    CLI::Option* width = app.add_option("--width", o.width, "image width in pixels")->check(CLI::Range(1, kMaxImageSide));
+    CLI::Option* height = app.add_option("--height", o.height, "image height in pixels")->check(CLI::Range(1, kMaxImageSide));
+    app.add_option("--camera", o.camera, "the scene's camera N (0-based, scene order; default: its first perspective camera)")
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--eye", o.eye, "camera position X,Y,Z");
     app.add_option("--target", o.target, "point the camera looks at X,Y,Z");
     app.add_option("--up", o.up, "camera up vector X,Y,Z");
@@ -23,7 +25,9 @@ void addViewOptions(CLI::App& app, ViewOptions& o) {
     app.add_option("--max-scene-mb", o.maxSceneMiB, "scene budget: MiB of expanded vertices, indices and colours (default 256)")
         ->check(CLI::Range(uint64_t(1), kMaxSceneMiB));
     // Thrown while CLI11 parses, so it must be one of its errors to come out as a usage error.
-    app.callback([&o] {
+    app.callback([&o, width, height] {
+        o.widthGiven = width->count() > 0;
+        o.heightGiven = height->count() > 0;
         try {
             checkImageBudget(o);
         } catch (const UsageError& e) {

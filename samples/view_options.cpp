@@ -10,10 +10,14 @@ namespace svgen::cli {
 
 void checkImageBudget(const ViewOptions& o) {
     if (o.lights.size() > gpu::SVGEN_MAX_LIGHTS) throw UsageError("at most " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " --light flags");
-    const uint64_t lights = std::max<uint64_t>(1, o.lights.size());
-    const uint64_t pixels = uint64_t(o.width) * uint64_t(o.height) * lights;
+    checkPixelBudget(o.width, o.height, o.lights.size());
+}
+
+void checkPixelBudget(int width, int height, size_t lightCount) {
+    const uint64_t lights = std::max<uint64_t>(1, lightCount);
+    const uint64_t pixels = uint64_t(width) * uint64_t(height) * lights;
     if (pixels > kMaxPixels)
-        throw UsageError("--width " + std::to_string(o.width) + " x --height " + std::to_string(o.height) + " x " + std::to_string(lights) +
+        throw UsageError("--width " + std::to_string(width) + " x --height " + std::to_string(height) + " x " + std::to_string(lights) +
                          (lights == 1 ? " light = " : " lights = ") + std::to_string(pixels) + " pixels, over the budget of " +
                          std::to_string(kMaxPixels) + " (width x height x lights)");
 }
@@ -54,7 +58,11 @@ SceneBudget sceneBudget(const ViewOptions& o) {
 
 // Bounds within +-kMaxSceneCoordinate (loadScene checks), so float squares stay finite here.
 Camera resolveCamera(const ViewOptions& o, const Bounds& bounds) {
-    Camera cam = frameBounds(bounds, float(o.width) / float(o.height));
+    return resolveCamera(o, bounds, frameBounds(bounds, float(o.width) / float(o.height)));
+}
+
+Camera resolveCamera(const ViewOptions& o, const Bounds& bounds, const Camera& start) {
+    Camera cam = start;
     const bool placed = o.eye || o.target;
     if (o.eye) cam.eye = parseVec3(*o.eye, "--eye");
     if (o.target) cam.target = parseVec3(*o.target, "--target");

@@ -20,18 +20,23 @@ struct ViewOptions {
     int height = 480;
     std::optional<std::string> eye, target, up;
     std::optional<float> fov, nearDist;
+    std::optional<int> camera;        // --camera N: the scene's camera N, in scene order
+    bool widthGiven = false, heightGiven = false;  // on the command line (else a scene camera's aspect may set one)
     std::vector<std::string> lights;  // "point:X,Y,Z" or "dir:X,Y,Z"
     std::string device;               // registered by addDeviceOptions where a device is used
     uint64_t maxTriangles = SceneBudget::kDefaultTriangles;
     uint64_t maxSceneMiB = SceneBudget::kDefaultBytes >> 20;
 };
 
-// The renderer's read-back budget: width x height x lights (raster/renderer.cpp).
+// The renderer's read-back budget: width x height x lights (raster/renderer.cpp), and its largest side.
 constexpr uint64_t kMaxPixels = uint64_t(1) << 27;
+constexpr int kMaxImageSide = 16384;
 
 // Throws UsageError when there are more --light flags than svgen's light limit or width x height x
 // lights exceeds kMaxPixels (checked when parsing ends, before any scene is loaded).
 void checkImageBudget(const ViewOptions& options);
+// The same pixel budget for an image size and light count known only once the scene is loaded.
+void checkPixelBudget(int width, int height, size_t lights);
 
 glm::vec3 parseVec3(const std::string& text, const std::string& flag);
 Light parseLight(const std::string& text);
@@ -40,6 +45,8 @@ SceneBudget sceneBudget(const ViewOptions& options);
 
 // The camera and lights the flags ask for, framing the scene where they are absent.
 Camera resolveCamera(const ViewOptions& options, const Bounds& bounds);
+// The camera flags applied over start (a scene's own camera): each flag given replaces its value.
+Camera resolveCamera(const ViewOptions& options, const Bounds& bounds, const Camera& start);
 std::vector<Light> resolveLights(const ViewOptions& options, const Bounds& bounds);
 
 }  // namespace svgen::cli

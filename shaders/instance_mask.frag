@@ -2,7 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 // Public API shadow mask (compute/svgen.h recordShadowMask): 1 (lit, 255 in R8_UNORM) where the
 // pipeline's tests pass (depth EQUAL the pre-pass, stencil == 0) and the triangle faces the light,
-// else 0. The facing rule is shaders/shading.glsl's shadeLit: the geometric normal, turned toward
+// else 0; 0 too beyond a point light's range. The facing and range rules are shaders/shading.glsl's shadeLit: the geometric normal, turned toward
 // the eye, against the direction to the light, both relative to the eye. The draw for the
 // stencil != 0 pixels uses the same shader with a blend that writes 0.
 #include "svgen_shared.h"
@@ -24,5 +24,6 @@ void main() {
     vec3 n = cross(b - a, c - a);
     n = dot(n, -relPos) < 0.0 ? -n : n;
     vec3 l = params.maskLight.xyz - relPos * params.maskLight.w;
-    outMask = dot(normalize(n), normalize(l)) > 0.0 ? 1.0 : 0.0;
+    bool inRange = !(params.maskRange.x > 0.0 && length(l) > params.maskRange.x * abs(params.maskLight.w));
+    outMask = dot(normalize(n), normalize(l)) > 0.0 && inRange ? 1.0 : 0.0;
 }

@@ -6,6 +6,7 @@
 #include "raster_common.glsl"
 layout(std430, binding = SVGEN_RASTER_POSITIONS) readonly buffer Positions { float positions[]; };
 #include "surface.glsl"
+layout(std430, binding = SVGEN_RASTER_LIGHT) readonly buffer Shading { LightShading shading; };
 #include "shading.glsl"
 
 layout(location = 0) in vec3 worldPos;

@@ -8,6 +8,7 @@
 #include "raster_common.glsl"
 layout(std430, binding = SVGEN_RASTER_POSITIONS) readonly buffer Positions { float positions[]; };
 #include "surface.glsl"
+layout(std430, binding = SVGEN_SHADOW_LIGHT) readonly buffer Shading { LightShading shading; };
 #include "shading.glsl"
 
 // Exactly one of the two maps is the light's; the other is a 1x1 placeholder (never sampled).

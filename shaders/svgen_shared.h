@@ -74,11 +74,13 @@ SVGEN_CONST uint SVGEN_RASTER_POSITIONS = 0u;     // float3 per vertex
 SVGEN_CONST uint SVGEN_RASTER_TRIANGLES = 1u;     // uint3 per triangle
 SVGEN_CONST uint SVGEN_RASTER_COLORS = 2u;        // float3 per triangle
 SVGEN_CONST uint SVGEN_RASTER_NORMALS = 3u;       // float3 per vertex (vertex-normal extrusion)
-SVGEN_CONST uint SVGEN_RASTER_BUFFERS = 4u;
+SVGEN_CONST uint SVGEN_RASTER_LIGHT = 4u;         // LightShading of the light being shaded (light pass)
+SVGEN_CONST uint SVGEN_RASTER_BUFFERS = 5u;
 // ... and the shadow-map light pass adds:
 SVGEN_CONST uint SVGEN_SHADOW_CUBE_MAP = 3u;
 SVGEN_CONST uint SVGEN_SHADOW_SUN_MAP = 4u;
 SVGEN_CONST uint SVGEN_SHADOW_DATA = 5u;
+SVGEN_CONST uint SVGEN_SHADOW_LIGHT = 6u;         // LightShading, as SVGEN_RASTER_LIGHT
 
 struct GpuEdge {
     uint v0;         // canonical: v0 < v1
@@ -194,6 +196,17 @@ struct InstanceRasterParams {
     vec4 light;      // homogeneous, object space (extrusion of SVGEN_FAR_BIT vertices)
     vec4 eye;        // object-space eye (w = 1); positions reach the fragments relative to it
     vec4 maskLight;  // shadow mask: the object-space light relative to the eye, (L.xyz - eye * L.w, L.w)
+    vec4 maskRange;  // shadow mask: x = the point light's range in object space (0: unbounded)
+};
+
+// What shading.glsl's shadeLit adds to the Lambert term of one light (std430, one record per light).
+// Cone (glTF KHR_lights_punctual): clamp(dot(spot.xyz, direction from the light) + spot.w, 0, 1)^2,
+// spot.xyz the spot's axis times 1 / (cos inner - cos outer), spot.w = -cos outer times the same;
+// (0, 0, 0, 1) for no cone. range.x > 0: unlit (mask 0) farther than that from the light, glTF's
+// window clamp(1 - (d / range)^4, 0, 1) nearer; 0: unbounded.
+struct LightShading {
+    vec4 spot;
+    vec4 range;
 };
 
 // Push constants of the raster passes.

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../raster/image_io.h"
+#include "lights_fixture.h"
 
 namespace {
 
@@ -211,6 +212,35 @@ TEST(Cli, MaskMatchesReferenceOnRealMeshes) {
         }
     }
     if (!tested) GTEST_SKIP() << "assimp-testmodels not installed";
+}
+
+// A glTF file's own camera and lights are the defaults of render and reference alike.
+TEST(Cli, SceneCameraAndLightsAreTheDefaultsOfRenderAndReference) {
+    const std::string d = outDir();
+    const std::string scene = svgen::test::writeLightsScene(d + "/lights.gltf");
+    const CliRun r = svgen("render " + scene + " --validate --out " + d + "/lights.png --mask " + d + "/lights.png --stats " + d + "/lights.json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const svgen::Image8 color = png(d + "/lights.png");
+    EXPECT_EQ(color.width, 720) << "the file camera's aspect 1.5 on the default height";
+    EXPECT_EQ(color.height, 480);
+    const nlohmann::json stats = nlohmann::json::parse(std::ifstream(d + "/lights.json"));
+    ASSERT_EQ(stats["lights"].size(), 3u);
+    EXPECT_GE(stats["lights"][2]["culled_parts"].get<int>(), 2) << "the spot's range culls both far boxes";
+    ASSERT_EQ(svgen("reference " + scene + " --mask " + d + "/lights_ref.png --grazing " + d + "/lights_graz.png").status, 0);
+    for (int l = 0; l < 3; ++l) {
+        const std::string L = "_L" + std::to_string(l) + ".png";
+        const CliRun c = svgen("compare " + d + "/lights" + L + " " + d + "/lights_ref" + L + " --grazing " + d + "/lights_graz" + L);
+        ASSERT_EQ(c.status, 0) << c.err;
+        const nlohmann::json j = nlohmann::json::parse(c.out);
+        EXPECT_EQ(j["interior_error_percent"].get<double>(), 0.0) << "light " << l << ": " << c.out;
+        EXPECT_GT(j["interior_pixels"].get<int>(), 50000);
+    }
+    const std::string out = " --out " + d + "/never.png";
+    expectUsageError("render " + scene + " --camera 5" + out, "--camera 5: the scene has 2 cameras (0 to 1, in scene order)");
+    expectUsageError("reference " + scene + " --camera 1 --mask " + d + "/never.png", "camera 1 is orthographic");
+    ASSERT_EQ(svgen("render " + scene + " --light point:0,3,0 --width 64 --out " + d + "/flag.png --stats " + d + "/flag.json").status, 0);
+    EXPECT_EQ(nlohmann::json::parse(std::ifstream(d + "/flag.json"))["lights"].size(), 1u) << "--light replaces the file's lights";
+    EXPECT_EQ(png(d + "/flag.png").height, 43) << "--width alone: the height follows the aspect";
 }
 
 }  // namespace

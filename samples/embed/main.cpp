@@ -20,6 +20,7 @@
 
 #include <svgen/samples/mask_path.h>
 #include <svgen/samples/scene_spec.h>
+#include <svgen/samples/scene_view.h>
 #include <svgen/samples/view_flags.h>
 
 #include "caller_device.h"
@@ -75,9 +76,10 @@ int main(int argc, char** argv) {
         const svgen::Scene scene = svgen::cli::loadScene(view.scene, svgen::cli::sceneBudget(view));
         for (const std::string& note : scene.notes) std::cerr << "note: " << note << "\n";
         if (scene.mesh.triangleCount() == 0) throw svgen::cli::UsageError("'" + view.scene + "' has no triangles");
-        const svgen::Bounds bounds = scene.mesh.bounds();
-        const svgen::View v{svgen::cli::resolveCamera(view, bounds), uint32_t(view.width), uint32_t(view.height)};
-        const std::vector<svgen::Light> lights = svgen::cli::resolveLights(view, bounds);
+        const svgen::cli::ResolvedView resolved = svgen::cli::resolveView(view, scene);
+        for (const std::string& note : resolved.notes) std::cerr << "note: " << note << "\n";
+        const svgen::View v{resolved.camera, uint32_t(resolved.width), uint32_t(resolved.height)};
+        const std::vector<svgen::Light>& lights = resolved.lights;
 
         embed::CallerDevice dev(view.device, validationRequested(validate));
         const std::vector<std::vector<uint8_t>> masks = embed::drawShadowMasks(dev, scene.mesh, v, lights, policy);
