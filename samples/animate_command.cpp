@@ -14,6 +14,7 @@
 #include "../raster/image_io.h"
 #include "area_light.h"
 #include "mask_path.h"
+#include "scene_view.h"
 
 namespace svgen::cli {
 namespace {
@@ -113,12 +114,23 @@ int runAnimate(const AnimateOptions& o) {
         all.min = glm::min(all.min, b.min);
         all.max = glm::max(all.max, b.max);
     }
-    settings.camera = resolveCamera(r.view, all);
-    settings.lights = pictureLights(r.picture, resolveLights(r.view, all), all, settings.width, settings.height);
+    // The file's camera and lights follow their nodes frame by frame; the framing and exposure hold
+    // the whole sequence.
+    const auto viewAt = [&](int i) {
+        poseViewpoints(scene, timeOf(i));
+        const ResolvedView view = resolveView(r.view, scene, &all);
+        settings.width = view.width;
+        settings.height = view.height;
+        settings.camera = view.camera;
+        settings.lights = pictureLights(r.picture, view.lights, all, settings.width, settings.height);
+        return view;
+    };
+    for (const std::string& note : viewAt(0).notes) std::cerr << "note: " << note << "\n";
 
     const bool terminal = isatty(STDERR_FILENO);
     std::vector<double> deform, generate, stencil, shade, frame;
     for (int i = 0; i < count; ++i) {
+        if (i > 0) viewAt(i);
         const FrameResult f = sceneGpu.render(settings, timeOf(i));
         write(framePath(r.out, i, "--out"), f.color);
         if (!r.mask.empty()) {

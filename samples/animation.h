@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "../compute/deform.h"
+#include "scene_lights_cameras.h"
 
 namespace svgen {
 
@@ -71,6 +72,10 @@ struct SceneAnimation {
     std::vector<AnimationClip> clips;
     DeformMesh deform;  // one vertex per vertex of the Scene's soup
     uint32_t skins = 0;
+    // The file's lights and cameras at rest (Scene::lights / cameras); poseScene moves each with
+    // its node.
+    std::vector<SceneLight> lights;
+    std::vector<SceneCamera> cameras;
 };
 
 // The clip named by text: an index ("0", "1", ...) or a clip name. Throws InvalidInput listing the

@@ -13,6 +13,7 @@
 #include "../raster/image_io.h"
 #include "area_light.h"
 #include "gpu_session.h"
+#include "scene_view.h"
 
 namespace svgen::cli {
 namespace {
@@ -152,9 +153,12 @@ int runRender(const RenderOptions& o) {
     SceneTime time;
     const Scene scene = loadPosedScene(o.view, &time);
     for (const std::string& note : scene.notes) std::cerr << "note: " << note << "\n";
-    const Bounds bounds = scene.mesh.bounds();
-    settings.camera = resolveCamera(o.view, bounds);
-    settings.lights = pictureLights(o.picture, resolveLights(o.view, bounds), bounds, settings.width, settings.height);
+    const ResolvedView view = resolveView(o.view, scene);
+    for (const std::string& note : view.notes) std::cerr << "note: " << note << "\n";
+    settings.width = view.width;
+    settings.height = view.height;
+    settings.camera = view.camera;
+    settings.lights = pictureLights(o.picture, view.lights, scene.mesh.bounds(), settings.width, settings.height);
 
     GpuSession gpu(o.view.device, validationRequested(o.validate));
     gpu.renderer().requestedCapacity = o.indexCapacity;

@@ -24,6 +24,7 @@
 #include "scene.h"
 
 #include "gltf_animation.h"
+#include "gltf_lights_cameras.h"
 #include "load_guard.h"
 
 #include <algorithm>
@@ -138,11 +139,11 @@ constexpr size_t kMaxJsonDepth = 64;
 // Collections that glTF 1.0 writes as objects keyed by id and glTF 2.0 as arrays.
 constexpr const char* kCollections[] = {"accessors", "buffers", "bufferViews", "materials", "meshes", "nodes", "scenes"};
 
-// Required extensions svgen honours by ignoring them: textures are never read, and these leave
-// geometry and the base colour factor as they are.
+// Required extensions svgen honours by ignoring them (textures are never read, and these leave
+// geometry and the base colour factor as they are) or reads (KHR_lights_punctual).
 constexpr const char* kIgnorableRequiredExtensions[] = {"KHR_texture_transform", "KHR_texture_basisu", "EXT_texture_webp",
                                                         "MSFT_texture_dds", "KHR_materials_unlit",
-                                                        "KHR_materials_emissive_strength"};
+                                                        "KHR_materials_emissive_strength", "KHR_lights_punctual"};
 
 // A SAX pass over the document that keeps only what the verdict needs: no DOM is built.
 class DocumentScan : public nlohmann::json_sax<nlohmann::json> {
@@ -706,10 +707,10 @@ std::vector<int> rootNodes(const Model& model) {
 
 using MeshVisit = std::function<void(int node, int mesh, const glm::dmat4& world)>;
 
-// Calls onMesh for every node of the scene that has a mesh, with its world matrix.
+// Calls onNode for every node instance of the scene, depth first in scene order, with its world matrix.
 struct NodeWalk {
     const Model& model;
-    const MeshVisit& onMesh;
+    const NodeVisit& onNode;
     std::vector<bool> onPath;
     uint64_t visits = 0;
 
@@ -720,7 +721,7 @@ struct NodeWalk {
         if (++visits > kMaxNodeVisits) fail("node hierarchy has too many node instances");
         const tinygltf::Node& n = model.nodes[size_t(node)];
         const glm::dmat4 world = parent * localMatrix(n, node);
-        if (n.mesh >= 0) onMesh(node, n.mesh, world);
+        onNode(node, world);
         onPath[size_t(node)] = true;
         for (int child : n.children) visit(child, world, depth + 1);
         onPath[size_t(node)] = false;
@@ -728,8 +729,9 @@ struct NodeWalk {
 };
 
 void forEachMeshInstance(const Model& model, const MeshVisit& onMesh) {
-    NodeWalk walk{model, onMesh, std::vector<bool>(model.nodes.size(), false)};
-    for (int root : rootNodes(model)) walk.visit(root, glm::dmat4(1.0), 0);
+    forEachNodeInstance(model, [&](int node, const glm::dmat4& world) {
+        if (model.nodes[size_t(node)].mesh >= 0) onMesh(node, model.nodes[size_t(node)].mesh, world);
+    });
 }
 
 // --- Plan: what the scene expands to, validated and counted before anything is decoded --------
@@ -891,7 +893,8 @@ struct SceneBuilder {
     }
 };
 
-void buildScene(const Model& model, const Expansion& plan, const SceneBudget& budget, Scene& scene) {
+// The scene's motion, when the model has any (null otherwise).
+std::shared_ptr<SceneAnimation> buildScene(const Model& model, const Expansion& plan, const SceneBudget& budget, Scene& scene) {
     TriangleMesh& mesh = scene.mesh;
     mesh.positions.reserve(plan.vertices);
     mesh.indices.reserve(3 * plan.triangles);
@@ -900,7 +903,7 @@ void buildScene(const Model& model, const Expansion& plan, const SceneBudget& bu
     if (gltf::isAnimated(model)) animation.emplace(model, scene.notes);
     SceneBuilder builder{model, mesh, animation ? &*animation : nullptr};
     forEachMeshInstance(model, [&](int node, int index, const glm::dmat4& world) { builder.addMesh(node, index, world); });
-    if (!animation) return;
+    if (!animation) return nullptr;
     auto motion = std::make_shared<SceneAnimation>(animation->finish());
     const uint64_t bytes = saturatingAdd(saturatingMul(motion->deform.vertices.size(), sizeof(gpu::DeformVertex)),
                                          saturatingMul(motion->deform.deltas.size(), 12));
@@ -908,10 +911,28 @@ void buildScene(const Model& model, const Expansion& plan, const SceneBudget& bu
         fail("the scene's deforming vertices and morph targets take " + std::to_string(bytes >> 20) + " MiB, over the budget of " +
              std::to_string(budget.maxBytes >> 20) + " MiB (--max-scene-mb raises it)");
     mesh.positions = deformOnCpu(motion->deform, evaluatePose(*motion, -1, 0.0));
-    scene.animation = std::move(motion);
+    return motion;
+}
+
+// What a node's motion does to what it carries: world(t) * world(rest)^-1.
+glm::dmat4 nodeMotion(const std::vector<glm::dmat4>& rest, const std::vector<glm::dmat4>& now, int node) {
+    if (node < 0 || size_t(node) >= rest.size() || std::abs(glm::determinant(rest[size_t(node)])) < 1e-300) return glm::dmat4(1.0);
+    return now[size_t(node)] * glm::inverse(rest[size_t(node)]);
+}
+
+glm::vec3 movedPoint(const glm::dmat4& m, const glm::vec3& p) { return glm::vec3(m * glm::dvec4(glm::dvec3(p), 1.0)); }
+glm::vec3 movedDirection(const glm::dmat4& m, const glm::vec3& d) {
+    const glm::dvec3 v = glm::dmat3(m) * glm::dvec3(d);
+    const double length = glm::length(v);
+    return length > 0.0 ? glm::vec3(v / length) : d;
 }
 
 }  // namespace
+
+void forEachNodeInstance(const Model& model, const NodeVisit& onNode) {
+    NodeWalk walk{model, onNode, std::vector<bool>(model.nodes.size(), false)};
+    for (int root : rootNodes(model)) walk.visit(root, glm::dmat4(1.0), 0);
+}
 
 uint64_t sceneBytes(uint64_t vertices, uint64_t triangles) {
     return saturatingAdd(saturatingMul(vertices, 12), saturatingMul(triangles, 24));
@@ -927,13 +948,42 @@ bool loadGltf(const std::string& path, Scene& scene, std::string& error, const S
     return guardedLoad(path, scene, error, [&](Scene& loaded) {
         Model model;
         parseFile(path, model, loaded.notes);
-        buildScene(model, planScene(model, budget, loaded), budget, loaded);
+        std::shared_ptr<SceneAnimation> motion = buildScene(model, planScene(model, budget, loaded), budget, loaded);
+        addLightsAndCameras(model, nodePlacements(model), loaded);
+        if (motion) {  // their rest placements, which poseScene moves with their nodes
+            motion->lights = loaded.lights;
+            motion->cameras = loaded.cameras;
+            loaded.animation = std::move(motion);
+        }
     });
 }
 
 void poseScene(Scene& scene, const SceneTime& time) {
     if (!scene.animation) return;
-    scene.mesh.positions = deformOnCpu(scene.animation->deform, evaluatePose(*scene.animation, time.clip, time.seconds));
+    const SceneAnimation& a = *scene.animation;
+    scene.mesh.positions = deformOnCpu(a.deform, evaluatePose(a, time.clip, time.seconds));
+    poseViewpoints(scene, time);
+}
+
+void poseViewpoints(Scene& scene, const SceneTime& time) {
+    if (!scene.animation) return;
+    const SceneAnimation& a = *scene.animation;
+    if (a.lights.empty() && a.cameras.empty()) return;
+    const std::vector<glm::dmat4> rest = nodeWorlds(a, -1, 0.0), now = nodeWorlds(a, time.clip, time.seconds);
+    scene.lights = a.lights;
+    for (SceneLight& l : scene.lights) {
+        const glm::dmat4 m = nodeMotion(rest, now, l.node);
+        if (l.light.position.w != 0.0f) l.light.position = glm::vec4(movedPoint(m, glm::vec3(l.light.position)), 1.0f);
+        else l.light.position = glm::vec4(movedDirection(m, glm::vec3(l.light.position)), 0.0f);
+        if (l.light.spotDirection != glm::vec3(0.0f)) l.light.spotDirection = movedDirection(m, l.light.spotDirection);
+    }
+    scene.cameras = a.cameras;
+    for (SceneCamera& c : scene.cameras) {
+        const glm::dmat4 m = nodeMotion(rest, now, c.node);
+        c.camera.eye = movedPoint(m, c.camera.eye);
+        c.camera.target = movedPoint(m, c.camera.target);
+        c.camera.up = movedDirection(m, c.camera.up);
+    }
 }
 
 // Three-quarter view from above, pulled back just far enough that all eight corners of the

@@ -9,6 +9,7 @@
 #include "../compute/camera.h"
 #include "../compute/mesh.h"
 #include "animation.h"
+#include "scene_lights_cameras.h"
 
 namespace svgen {
 
@@ -18,6 +19,8 @@ struct Scene {
     // glTF files with skins, morph targets or animations: how every vertex of mesh deforms, and the
     // clips (null for static scenes).
     std::shared_ptr<const SceneAnimation> animation;
+    std::vector<SceneLight> lights;    // glTF KHR_lights_punctual lights, in scene order
+    std::vector<SceneCamera> cameras;  // glTF cameras, in scene order
 };
 
 // The clip and time a scene is shown at: clip -1 is the rest pose.
@@ -28,6 +31,8 @@ struct SceneTime {
 // Poses an animated scene's mesh at the time on the CPU (the reference's deformation); a static
 // scene is left as it is.
 void poseScene(Scene& scene, const SceneTime& time);
+// The lights and cameras alone (they move with their nodes): what poseScene does besides the mesh.
+void poseViewpoints(Scene& scene, const SceneTime& time);
 
 // What a scene file may expand to, counted after node instancing and enforced before anything
 // is expanded: a file of a few hundred bytes can describe millions of triangles.
@@ -49,7 +54,8 @@ float largestCoordinate(const Bounds& bounds);
 // Loads .gltf or .glb: the default scene (else scene 0), node hierarchy with matrix or TRS,
 // primitives of mode TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN (others noted and skipped),
 // u8/u16/u32 or absent indices, any byteStride; every accessor/bufferView range is validated
-// before anything is allocated, and the expanded scene must fit the budget.
+// before anything is allocated, and the expanded scene must fit the budget. Lights and cameras
+// on the scene's nodes are read too (samples/gltf_lights_cameras.h).
 // On failure returns false with a one-line message in error.
 bool loadGltf(const std::string& path, Scene& scene, std::string& error, const SceneBudget& budget = {});
 

@@ -300,3 +300,37 @@ TEST(AnimatedGltf, NormalizedAccessorsDecode) {
 
 }  // namespace
 }  // namespace svgen
+
+namespace svgen {
+namespace {
+
+// Cameras and KHR_lights_punctual lights on animated nodes move with them: orbit.gltf with a
+// camera on the cube's child and a point light on the cube.
+TEST(AnimatedGltf, CamerasAndLightsFollowTheirNodes) {
+    std::ifstream in(sceneFile("orbit.gltf"));
+    nlohmann::json j = nlohmann::json::parse(in);
+    j["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.05}}}}};
+    j["nodes"][2]["camera"] = 0;
+    j["extensionsUsed"] = {"KHR_lights_punctual"};
+    j["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}, {"intensity", 10.0}}};
+    j["nodes"][1]["extensions"]["KHR_lights_punctual"]["light"] = 0;
+    const std::string path = ::testing::TempDir() + "svgen_moving_viewpoints.gltf";
+    std::ofstream(path) << j.dump();
+    Scene s = mustLoad(path);
+    ASSERT_EQ(s.cameras.size(), 1u);
+    ASSERT_EQ(s.lights.size(), 1u);
+    for (double t : {0.0, 1.0, 2.5}) {
+        SCOPED_TRACE(t);
+        poseScene(s, {0, t});
+        const std::vector<glm::dmat4> world = nodeWorlds(*s.animation, 0, t);
+        const glm::vec3 cube(world[1][3]), moon(world[2][3]);
+        EXPECT_LT(glm::length(glm::vec3(s.lights[0].light.position) - cube), 1e-4f);
+        EXPECT_LT(glm::length(s.cameras[0].camera.eye - moon), 1e-4f);
+        const glm::vec3 forward = glm::normalize(s.cameras[0].camera.target - s.cameras[0].camera.eye);
+        const glm::vec3 expected = glm::normalize(glm::vec3(world[2] * glm::dvec4(0, 0, -1, 0)));
+        EXPECT_GT(glm::dot(forward, expected), 0.9999f);
+    }
+}
+
+}  // namespace
+}  // namespace svgen
