@@ -43,8 +43,11 @@ set(SVGEN_SANITIZE_TESTS
   "^GpuGenerator[.]RenderRegeneratesAfterOverflowWithTheSameResult$"
   "^GpuRender[.](MasksMatchRayTracedReferenceOnClosedOpenAndNonManifoldScenes|ZFailSurvivesEyeInsideShadowVolumeWhereZPassInverts)$"
   "^Cli[.](RendersDefaultSceneWithMaskAndStats|BadInputGivesOneLineErrorAndStatus2)$"
-  "^Api[.]")
-set(SVGEN_VULKAN_TESTS "^(Gpu[A-Za-z]*|Cli|HostileInput|Api)[.]")
+  "^Api[.]"
+  "^(AnimationChannels|Deform|AnimatedGltf)[.]"
+  "^GpuAnimation[.]DeformKernelMatchesTheCpuPose$"
+  "^CliAnimation[.]BadAnimationInputIsAUsageError$")
+set(SVGEN_VULKAN_TESTS "^(Gpu[A-Za-z]*|Cli|CliAnimation|HostileInput|Api)[.]")
 list(JOIN SVGEN_SANITIZE_TESTS "|" SVGEN_SANITIZE_REGEX)
 configure_file(sanitize_labels.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sanitize_labels.cmake @ONLY)
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/sanitize_labels.cmake)

@@ -1,10 +1,12 @@
 // libFuzzer target: loadGltf on arbitrary bytes. An input starting with 'g' (the GLB magic
 // "glTF") is loaded as .glb, anything else as .gltf (JSON). A successful load must then weld
-// and build its edge buffer, as the renderer does.
+// and build its edge buffer, as the renderer does; an animated one is also posed at a few times
+// of each clip (and at rest), with its pose bounds, as render and animate do.
 #include <cstddef>
 #include <cstdint>
 
 #include "compute/adjacency.h"
+#include "compute/deform.h"
 #include "fuzz_input_file.h"
 #include "samples/scene.h"
 
@@ -16,6 +18,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::string error;
     const bool ok = loadGltf(file.path(), scene, error, fuzz::fuzzBudget());
     fuzz::checkLoadResult(ok, scene, error);
-    if (ok) buildEdgeBuffer(weldPositions(scene.mesh));
+    if (!ok) return 0;
+    const EdgeBuffer edges = buildEdgeBuffer(weldPositions(scene.mesh));
+    if (!scene.animation) return 0;
+    const SceneAnimation& a = *scene.animation;
+    const EdgeBuffer soupEdges = buildEdgeBuffer(scene.mesh);
+    const PoseBounds table = poseBoundsTable(a.deform, scene.mesh.indices, soupEdges.triPart, uint32_t(soupEdges.partBounds.size()));
+    for (int clip = -1; clip < int(a.clips.size()) && clip < 4; ++clip)
+        for (double t : {-1.0, 0.0, 0.37, 1.0, 1e6}) {
+            poseScene(scene, {clip, t});
+            poseBounds(table, evaluatePose(a, clip, t));
+        }
+    (void)edges;
     return 0;
 }
