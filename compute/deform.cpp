@@ -193,17 +193,17 @@ std::vector<Bounds> poseBounds(const PoseBounds& table, const Pose& pose) {
             q.min += glm::min(a, b);
             q.max += glm::max(a, b);
         }
-        // A little slack for the kernel's rounding against these float corners.
-        const float slack = 1e-5f * std::max({1.0f, glm::length(q.min), glm::length(q.max)});
         const glm::mat4& M = pose.palette[g.joint];
         Bounds moved = emptyBounds();
         for (int c = 0; c < 8; ++c) {
             const glm::vec3 corner((c & 1) ? q.max.x : q.min.x, (c & 2) ? q.max.y : q.min.y, (c & 4) ? q.max.z : q.min.z);
             grow(moved, glm::vec3(M * glm::vec4(corner, 1.0f)));
         }
-        const float s = slack * std::max(1.0f, std::fabs(glm::determinant(glm::mat3(M))));
-        moved.min -= glm::vec3(s + 1e-6f * glm::length(moved.min));
-        moved.max += glm::vec3(s + 1e-6f * glm::length(moved.max));
+        // Slack for rounding: the kernel's sums and these corners round differently.
+        const glm::vec3 reach = glm::max(glm::abs(moved.min), glm::abs(moved.max));
+        const float pad = 1e-5f * (1.0f + std::max({reach.x, reach.y, reach.z}));
+        moved.min -= glm::vec3(pad);
+        moved.max += glm::vec3(pad);
         grow(out[g.part], moved);
     }
     return out;

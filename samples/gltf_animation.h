@@ -25,8 +25,8 @@ public:
     bool moving(int node) const;
 
     // The deforming vertices of one primitive of the mesh instance at node, whose local positions
-    // are `local`; appends the soup's world positions at rest to `soup` (the bind pose for static
-    // vertices, so scenes without motion come out as before).
+    // are `local`; appends their bind positions to `soup` (world space for static vertices, the
+    // mesh's own space for moving and skinned ones; the loader poses the soup once it is built).
     void appendPrimitive(int node, int meshIndex, size_t primitive, const glm::dmat4& world, bool moving,
                          const std::vector<glm::vec3>& local, std::vector<glm::vec3>& soup);
 
