@@ -130,8 +130,10 @@ AnimationBuild::AnimationBuild(const tinygltf::Model& model, std::vector<std::st
         clip.end = -std::numeric_limits<float>::max();
         for (size_t c = 0; c < anim.channels.size(); ++c) {
             const std::string where = "animation " + std::to_string(a) + " channel " + std::to_string(c);
-            if (anim.channels[c].target_node < 0) {
-                notes_.push_back(where + ": no target node; ignored");
+            const std::string& path = anim.channels[c].target_path;
+            if (anim.channels[c].target_node < 0 || (path != "translation" && path != "rotation" && path != "scale" && path != "weights")) {
+                notes_.push_back(where + (anim.channels[c].target_node < 0 ? ": no target node" : ": target path '" + path + "' is not supported") +
+                                 "; ignored");
                 continue;
             }
             clip.channels.push_back(readChannel(model, anim, anim.channels[c], where));

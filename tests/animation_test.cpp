@@ -213,6 +213,17 @@ TEST(AnimatedGltf, BrokenAnimationDataIsRefused) {
         EXPECT_NE(error.find(c.mention), std::string::npos) << error;
         EXPECT_EQ(error.find('\n'), std::string::npos) << error;
     }
+    // A channel svgen cannot play (another extension's target path) is skipped with a note.
+    nlohmann::json j = good;
+    j["animations"][0]["channels"][3]["target"]["path"] = "pointer";
+    const std::string path = ::testing::TempDir() + "svgen_pointer_anim.gltf";
+    std::ofstream(path) << j.dump();
+    const Scene s = mustLoad(path);
+    ASSERT_TRUE(s.animation);
+    EXPECT_EQ(s.animation->clips[0].channels.size(), 3u);
+    bool noted = false;
+    for (const std::string& n : s.notes) noted |= n.find("target path 'pointer' is not supported; ignored") != std::string::npos;
+    EXPECT_TRUE(noted);
 }
 
 }  // namespace
