@@ -52,7 +52,7 @@ void takeMedianTimings(FrameResult& timed, const std::vector<FrameResult>& warm)
 
 nlohmann::json countOrNull(int64_t n) { return n < 0 ? nlohmann::json(nullptr) : nlohmann::json(n); }
 
-nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const FrameSettings& settings,
+nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const SceneTime& time, const FrameSettings& settings,
                          const FrameResult& frame, const std::vector<double>& warmFrameMs, const std::string& device) {
     nlohmann::json j;
     j["scene"] = o.view.scene;
@@ -60,6 +60,9 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
     j["method"] = o.method;
     j["width"] = settings.width;
     j["height"] = settings.height;
+    j["animation"] = time.clip < 0 ? nlohmann::json(nullptr) : nlohmann::json(time.clip);  // null: a static scene or the rest pose
+    j["time"] = time.seconds;
+    j["deform_ms"] = timing(frame.deformMs);
     j["triangles"] = mesh.welded.triangleCount();
     j["vertices"] = mesh.welded.positions.size();
     j["edges"] = mesh.edges.edges.size();
@@ -189,7 +192,7 @@ int runRender(const RenderOptions& o) {
     if (!o.fillMap.empty()) writeImage(o.fillMap, fillHeatMap(frame.fill, settings.width, settings.height));
     if (!o.stats.empty()) {
         std::ofstream f(o.stats);
-        f << statsJson(o, mesh, settings, frame, warmFrameMs, gpu.deviceName()).dump(2) << "\n";
+        f << statsJson(o, mesh, time, settings, frame, warmFrameMs, gpu.deviceName()).dump(2) << "\n";
         if (!f) throw UsageError("cannot write '" + o.stats + "'");
     }
     std::cout << "rendered " << o.out << " (" << settings.width << "x" << settings.height << ", "

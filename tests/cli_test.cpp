@@ -237,7 +237,13 @@ TEST(CliAnimation, RenderAtTimeMatchesTheReferenceAndMoves) {
     const std::string d = outDir(), scene = sceneFile("orbit.gltf");
     for (const char* t : {"0", "1.5"}) {
         const std::string mask = d + "/orbit_mask_" + t + ".png", ref = d + "/orbit_ref_" + t + ".png";
-        ASSERT_EQ(svgen("render " + scene + " --time " + t + " --animation orbit --width 200 --height 150 --out " + d + "/orbit.png --mask " + mask).status, 0);
+        ASSERT_EQ(svgen("render " + scene + " --time " + t + " --animation orbit --width 200 --height 150 --out " + d + "/orbit.png --mask " + mask +
+                        " --stats " + d + "/orbit.json").status, 0);
+        std::ifstream stats(d + "/orbit.json");
+        const nlohmann::json j = nlohmann::json::parse(stats);
+        EXPECT_EQ(j["animation"], 0);
+        EXPECT_EQ(j["time"], std::stod(t));
+        EXPECT_GE(j["deform_ms"].get<double>(), 0.0);
         ASSERT_EQ(svgen("reference " + scene + " --time " + t + " --width 200 --height 150 --mask " + ref).status, 0);
         const CliRun cmp = svgen("compare " + mask + " " + ref);
         ASSERT_EQ(cmp.status, 0) << cmp.err;
