@@ -14,25 +14,10 @@
 namespace svgen {
 namespace {
 
-Bounds transformed(const Bounds& b, const glm::dmat4& m) {
-    Bounds out;
-    out.min = glm::vec3(std::numeric_limits<float>::max());
-    out.max = glm::vec3(-std::numeric_limits<float>::max());
-    for (int c = 0; c < 8; ++c) {
-        const glm::dvec3 corner((c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y, (c & 4) ? b.max.z : b.min.z);
-        const glm::dvec3 w = glm::dvec3(m * glm::dvec4(corner, 1.0));
-        out.min = glm::min(out.min, glm::vec3(w));
-        out.max = glm::max(out.max, glm::vec3(w));
-    }
-    return out;
-}
-
-void validatePositions(const RecordParams& p) {
-    if (p.positions) {
-        require(p.positions->buffer != VK_NULL_HANDLE, "svgen::record: the position buffer is null");
-        require(p.positions->stride >= 12 && p.positions->stride % 4 == 0 && p.positions->offset % 4 == 0,
-                "svgen::record: position offset and stride must be multiples of 4, stride at least 12");
-    }
+void validatePositions(const PositionBuffer& pb, const char* who) {
+    require(pb.buffer != VK_NULL_HANDLE, std::string(who) + ": the position buffer is null");
+    require(pb.stride >= 12 && pb.stride % 4 == 0 && pb.offset % 4 == 0,
+            std::string(who) + ": position offset and stride must be multiples of 4, stride at least 12");
 }
 
 void validate(const RecordParams& p) {
@@ -52,7 +37,7 @@ void validate(const RecordParams& p) {
                         std::isfinite(b.max.y) && std::isfinite(b.max.z),
                     "svgen::record: partBounds[" + std::to_string(part) + "] is not finite");
         }
-    validatePositions(p);
+    if (p.positions) validatePositions(*p.positions, "svgen::record");
 }
 
 VkDescriptorBufferInfo positionRange(const Context& ctx, const Mesh& m, const PositionBuffer& pb, uint32_t& wordOffset) {
@@ -81,9 +66,8 @@ void recordGather(const Context& ctx, const Mesh& m, VkCommandBuffer cmd, const 
     g.strideWords = pb.stride / 4;
     g.vertexCount = m.gpu.vertexCount;
     vkCmdPushConstants(cmd, ctx.gatherLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(g), &g);
-    const uint32_t groups = (g.vertexCount + gpu::SVGEN_GROUP_SIZE - 1) / gpu::SVGEN_GROUP_SIZE;
-    const uint32_t x = std::min<uint32_t>(groups, 65535u);
-    vkCmdDispatch(cmd, x, (groups + x - 1) / x, 1);
+    const Grid grid = gridFor(g.vertexCount);
+    vkCmdDispatch(cmd, grid.x, grid.y, 1);
     vk::memoryBarrier(cmd, cs, VK_ACCESS_2_SHADER_WRITE_BIT, cs | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_READ_BIT);
 }
 
@@ -99,9 +83,7 @@ bool fits(const Volumes& v, const Mesh& m, uint32_t slots) {
 
 void updatePositions(Context* ctx, Mesh* mesh, VkCommandBuffer cmd, const PositionBuffer& positions) {
     require(ctx && mesh && cmd, "svgen::updatePositions: context, mesh and command buffer are required");
-    RecordParams p;
-    p.positions = &positions;
-    validatePositions(p);
+    validatePositions(positions, "svgen::updatePositions");
     recordGather(*ctx, *mesh, cmd, positions);
 }
 

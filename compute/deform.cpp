@@ -13,24 +13,6 @@
 namespace svgen {
 namespace {
 
-Bounds emptyBounds() {
-    Bounds b;
-    b.min = glm::vec3(std::numeric_limits<float>::max());
-    b.max = glm::vec3(-std::numeric_limits<float>::max());
-    return b;
-}
-
-void grow(Bounds& b, const glm::vec3& p) {
-    b.min = glm::min(b.min, p);
-    b.max = glm::max(b.max, p);
-}
-
-void grow(Bounds& b, const Bounds& o) {
-    if (o.empty()) return;
-    grow(b, o.min);
-    grow(b, o.max);
-}
-
 bool finite(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 std::string vertexName(size_t v) { return "deforming vertex " + std::to_string(v); }
@@ -169,20 +151,20 @@ PoseBounds poseBoundsTable(const DeformMesh& m, const std::vector<uint32_t>& tri
                 g.part = part;
                 g.joint = jointOf(d, i);
                 g.weightBase = d.weightBase;
-                g.bind = emptyBounds();
-                g.deltas.assign(d.morphCount, emptyBounds());
+                g.bind = Bounds::none();
+                g.deltas.assign(d.morphCount, Bounds::none());
                 table.groups.push_back(g);
             }
             PoseBounds::Group& g = table.groups[it->second];
-            grow(g.bind, bind);
-            for (uint32_t k = 0; k < d.morphCount && k < g.deltas.size(); ++k) grow(g.deltas[k], m.deltas[d.morphFirst + k]);
+            g.bind.grow(bind);
+            for (uint32_t k = 0; k < d.morphCount && k < g.deltas.size(); ++k) g.deltas[k].grow(m.deltas[d.morphFirst + k]);
         }
     }
     return table;
 }
 
 std::vector<Bounds> poseBounds(const PoseBounds& table, const Pose& pose) {
-    std::vector<Bounds> out(table.parts, emptyBounds());
+    std::vector<Bounds> out(table.parts, Bounds::none());
     for (const PoseBounds::Group& g : table.groups) {
         if (g.joint >= pose.palette.size() || (!g.deltas.empty() && g.weightBase + g.deltas.size() > pose.morphWeights.size()))
             throw InvalidInput("poseBounds: the pose does not fit the table");
@@ -193,25 +175,20 @@ std::vector<Bounds> poseBounds(const PoseBounds& table, const Pose& pose) {
             q.min += glm::min(a, b);
             q.max += glm::max(a, b);
         }
-        const glm::mat4& M = pose.palette[g.joint];
-        Bounds moved = emptyBounds();
-        for (int c = 0; c < 8; ++c) {
-            const glm::vec3 corner((c & 1) ? q.max.x : q.min.x, (c & 2) ? q.max.y : q.min.y, (c & 4) ? q.max.z : q.min.z);
-            grow(moved, glm::vec3(M * glm::vec4(corner, 1.0f)));
-        }
+        Bounds moved = transformed(q, glm::dmat4(pose.palette[g.joint]));
         // Slack for rounding: the kernel's sums and these corners round differently.
         const glm::vec3 reach = glm::max(glm::abs(moved.min), glm::abs(moved.max));
         const float pad = 1e-5f * (1.0f + std::max({reach.x, reach.y, reach.z}));
         moved.min -= glm::vec3(pad);
         moved.max += glm::vec3(pad);
-        grow(out[g.part], moved);
+        out[g.part].grow(moved);
     }
     return out;
 }
 
 Bounds unionOf(const std::vector<Bounds>& boxes) {
-    Bounds u = emptyBounds();
-    for (const Bounds& b : boxes) grow(u, b);
+    Bounds u = Bounds::none();
+    for (const Bounds& b : boxes) u.grow(b);
     return u;
 }
 

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "error.h"
+#include "generator.h"
 #include "vk/barrier.h"
 #include "vk/pipeline.h"
 #include "vk/calls.h"
@@ -70,9 +71,8 @@ void recordDeform(VkCommandBuffer cmd, const vk::Device& dev, const DeformPass& 
     params.outWordOffset = 0;
     params.outStrideWords = 3;
     vkCmdPushConstants(cmd, p.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-    const uint32_t groups = (p.vertexCount + gpu::SVGEN_GROUP_SIZE - 1) / gpu::SVGEN_GROUP_SIZE;
-    const uint32_t x = std::min<uint32_t>(groups, 65535u);
-    vkCmdDispatch(cmd, x, (groups + x - 1) / x, 1);
+    const Grid grid = gridFor(p.vertexCount);
+    vkCmdDispatch(cmd, grid.x, grid.y, 1);
     vk::memoryBarrier(cmd, cs, VK_ACCESS_2_SHADER_WRITE_BIT, cs | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_READ_BIT);
 }
 

@@ -67,19 +67,6 @@ VkPipeline createVariant(const vk::Device& dev, VkPipelineLayout layout, const c
     return vk::createComputePipeline(dev, layout, shader, &spec);
 }
 
-// A 2D grid covering n items in groups of SVGEN_GROUP_SIZE (maxComputeWorkGroupCount[0] >= 65535);
-// the kernels number items row by row (itemIndex in shaders/generator_common.glsl).
-struct Grid {
-    uint32_t x = 0, y = 0;
-};
-Grid gridFor(uint32_t n) {
-    const uint32_t groups = (n + gpu::SVGEN_GROUP_SIZE - 1) / gpu::SVGEN_GROUP_SIZE;
-    Grid g;
-    g.x = std::min<uint32_t>(groups, 65535u);
-    g.y = g.x ? (groups + g.x - 1) / g.x : 0;
-    return g;
-}
-
 VkPipeline variant(const vk::Device& dev, VolumeGenerator& gen, Kernel k, uint32_t lights, uint32_t mixed, uint32_t cap6,
                    uint32_t fans) {
     const uint32_t key = (uint32_t(k) << 12) | (lights << 3) | (fans << 2) | (mixed << 1) | cap6;
@@ -112,6 +99,14 @@ void updateBuffer(VkCommandBuffer cmd, const vk::Buffer& dst, const void* data, 
 }
 
 }  // namespace
+
+Grid gridFor(uint32_t n) {
+    const uint32_t groups = (n + gpu::SVGEN_GROUP_SIZE - 1) / gpu::SVGEN_GROUP_SIZE;
+    Grid g;
+    g.x = std::min<uint32_t>(groups, 65535u);
+    g.y = g.x ? (groups + g.x - 1) / g.x : 0;
+    return g;
+}
 
 VolumeGenerator createVolumeGenerator(const vk::Device& dev) {
     VolumeGenerator g;

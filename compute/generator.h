@@ -40,6 +40,14 @@
 
 namespace svgen {
 
+// A 2D grid of workgroups covering n items in groups of SVGEN_GROUP_SIZE
+// (maxComputeWorkGroupCount[0] >= 65535); kernels number items row by row,
+// gl_WorkGroupID.y * gl_NumWorkGroups.x * SVGEN_GROUP_SIZE + gl_GlobalInvocationID.x.
+struct Grid {
+    uint32_t x = 0, y = 0;
+};
+Grid gridFor(uint32_t n);
+
 struct GeneratorMesh {
     vk::Buffer positions;
     vk::Buffer triangles;     // mesh order (index buffer of the raster passes)

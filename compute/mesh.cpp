@@ -4,14 +4,25 @@
 
 namespace svgen {
 
-Bounds TriangleMesh::bounds() const {
+Bounds Bounds::none() {
     Bounds b;
     b.min = glm::vec3(std::numeric_limits<float>::max());
     b.max = glm::vec3(-std::numeric_limits<float>::max());
-    for (uint32_t i : indices) {
-        b.min = glm::min(b.min, positions[i]);
-        b.max = glm::max(b.max, positions[i]);
+    return b;
+}
+
+Bounds transformed(const Bounds& b, const glm::dmat4& m) {
+    Bounds out = Bounds::none();
+    for (int c = 0; c < 8; ++c) {
+        const glm::dvec3 corner((c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y, (c & 4) ? b.max.z : b.min.z);
+        out.grow(glm::vec3(m * glm::dvec4(corner, 1.0)));
     }
+    return out;
+}
+
+Bounds TriangleMesh::bounds() const {
+    Bounds b = Bounds::none();
+    for (uint32_t i : indices) b.grow(positions[i]);
     return b;
 }
 

@@ -17,7 +17,19 @@ struct Bounds {
     bool empty() const { return max.x < min.x; }
     glm::vec3 center() const { return 0.5f * (min + max); }
     float radius() const { return 0.5f * glm::length(max - min); }
+    // The box that holds nothing (empty()), for growing.
+    static Bounds none();
+    void grow(const glm::vec3& p) {
+        min = glm::min(min, p);
+        max = glm::max(max, p);
+    }
+    void grow(const Bounds& b) {
+        if (!b.empty()) grow(b.min), grow(b.max);
+    }
 };
+
+// The box of an affine map of b's eight corners (in double).
+Bounds transformed(const Bounds& b, const glm::dmat4& m);
 
 struct TriangleMesh {
     std::vector<glm::vec3> positions;

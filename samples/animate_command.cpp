@@ -13,18 +13,17 @@
 
 #include "../raster/image_io.h"
 #include "area_light.h"
+#include "median.h"
 #include "mask_path.h"
 #include "scene_view.h"
 
 namespace svgen::cli {
 namespace {
 
-double median(std::vector<double> v) {
+// Over the frames that measured it (negative: unavailable); -1 when none did.
+double measuredMedian(std::vector<double> v) {
     v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return x < 0.0; }), v.end());
-    if (v.empty()) return -1.0;
-    std::sort(v.begin(), v.end());
-    const size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    return v.empty() ? -1.0 : median(v);
 }
 
 std::string ms(double v) {
@@ -149,8 +148,8 @@ int runAnimate(const AnimateOptions& o) {
     std::cout << "animated " << count << " frames of '" << r.view.scene << "' (" << (clip && !clip->name.empty() ? clip->name : "clip " + std::to_string(time.clip))
               << ", t = " << start << " .. " << start + double(count - 1) / o.fps << " s, " << settings.width << "x" << settings.height << ", "
               << settings.lights.size() << " light(s), " << r.method << ", " << gpu.deviceName() << ")\n";
-    std::cout << "median per frame (all lights): deform " << ms(median(deform)) << ", generation " << ms(median(generate)) << ", stencil "
-              << ms(median(stencil)) << ", shading " << ms(median(shade)) << ", frame " << ms(median(frame)) << "\n";
+    std::cout << "median per frame (all lights): deform " << ms(measuredMedian(deform)) << ", generation " << ms(measuredMedian(generate)) << ", stencil "
+              << ms(measuredMedian(stencil)) << ", shading " << ms(measuredMedian(shade)) << ", frame " << ms(measuredMedian(frame)) << "\n";
     return gpu.exitStatus(0);
 }
 

@@ -76,6 +76,7 @@ struct SceneAnimation {
     // its node.
     std::vector<SceneLight> lights;
     std::vector<SceneCamera> cameras;
+    std::vector<glm::dmat4> restWorlds;  // nodeWorlds at rest, where those placements were made
 };
 
 // The clip named by text: an index ("0", "1", ...) or a clip name. Throws InvalidInput listing the

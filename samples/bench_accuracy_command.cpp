@@ -2,6 +2,7 @@
 // for every method) + per light volume generation, stencil and shading, or shadow-map render and
 // lookup; cpu-zfail adds its CPU generation time. The per-pass columns are kept in the CSV, but on
 // lavapipe (deferred rasterization) they shift time between passes. Compare ratios within one run.
+#include "median.h"
 #include "bench_accuracy_command.h"
 
 #include <algorithm>
@@ -60,12 +61,6 @@ double methodMs(const FrameResult& f, ShadowMethod m) {
     if (m == ShadowMethod::CpuZFail)
         for (const LightStats& l : f.lights) ms += std::max(0.0, l.generateMs);
     return ms;
-}
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 struct Row {

@@ -11,6 +11,7 @@
 // references, Doom 3 BFG's silhouette record; non-manifold fans 16 B + 4 B a triangle), and every
 // emitted index written once (4 B each, per light). The floor is min_bytes at the streaming read
 // bandwidth measured in the same run (one thread, and all threads), over at least 256 MB.
+#include "median.h"
 #include "bench_generation_command.h"
 
 #include <algorithm>
@@ -35,12 +36,6 @@ namespace svgen::cli {
 namespace {
 
 const char* kEngine = "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // Streaming read bandwidth in GB/s: the best of several sums over `bytes`, split across threads.
 double streamReadGBps(const std::vector<uint64_t>& data, unsigned threads) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -23,12 +24,13 @@ int targetCount(const tinygltf::Model& model, int meshIndex) {
 
 int meshOfNode(const tinygltf::Model& model, int node) { return model.nodes[size_t(node)].mesh; }
 
-Channel::Path pathOf(const std::string& path, const std::string& where) {
+// The paths glTF 2.0 animates; others (an extension's) are skipped.
+std::optional<Channel::Path> pathOf(const std::string& path) {
     if (path == "translation") return Channel::Path::Translation;
     if (path == "rotation") return Channel::Path::Rotation;
     if (path == "scale") return Channel::Path::Scale;
     if (path == "weights") return Channel::Path::Weights;
-    fail(where + ": unknown target path '" + path + "'");
+    return std::nullopt;
 }
 
 Channel::Interpolation interpolationOf(const std::string& name, const std::string& where) {
@@ -45,7 +47,7 @@ Channel readChannel(const tinygltf::Model& model, const tinygltf::Animation& ani
     if (ch.sampler < 0 || size_t(ch.sampler) >= anim.samplers.size()) fail(where + ": missing sampler " + std::to_string(ch.sampler));
     const tinygltf::AnimationSampler& sampler = anim.samplers[size_t(ch.sampler)];
     c.node = ch.target_node;
-    c.path = pathOf(ch.target_path, where);
+    c.path = *pathOf(ch.target_path);
     c.interpolation = interpolationOf(sampler.interpolation, where);
     c.times = readFloats(model, sampler.input, TINYGLTF_TYPE_SCALAR, false, where + " input");
     if (c.times.empty()) fail(where + ": sampler input has no keyframes");
@@ -131,7 +133,7 @@ AnimationBuild::AnimationBuild(const tinygltf::Model& model, std::vector<std::st
         for (size_t c = 0; c < anim.channels.size(); ++c) {
             const std::string where = "animation " + std::to_string(a) + " channel " + std::to_string(c);
             const std::string& path = anim.channels[c].target_path;
-            if (anim.channels[c].target_node < 0 || (path != "translation" && path != "rotation" && path != "scale" && path != "weights")) {
+            if (anim.channels[c].target_node < 0 || !pathOf(path)) {
                 notes_.push_back(where + (anim.channels[c].target_node < 0 ? ": no target node" : ": target path '" + path + "' is not supported") +
                                  "; ignored");
                 continue;

@@ -1,6 +1,7 @@
 // `svgen render`: load, weld, build adjacency, render one frame on the GPU (then --repeat warm
 // frames for the timings, and one untimed frame that counts the stencil pass's fill when asked),
 // write colour, masks, statistics and the fill map.
+#include "median.h"
 #include "render_command.h"
 
 #include <algorithm>
@@ -26,12 +27,6 @@ ShadowMethod parseMethod(const std::string& m) {
 }
 
 nlohmann::json timing(double ms) { return ms < 0.0 ? nlohmann::json(nullptr) : nlohmann::json(ms); }
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // --repeat: the timings of `timed` become the median over warm, field by field (negative:
 // unavailable stays unavailable).

@@ -953,6 +953,7 @@ bool loadGltf(const std::string& path, Scene& scene, std::string& error, const S
         if (motion) {  // their rest placements, which poseScene moves with their nodes
             motion->lights = loaded.lights;
             motion->cameras = loaded.cameras;
+            motion->restWorlds = nodeWorlds(*motion, -1, 0.0);
             loaded.animation = std::move(motion);
         }
     });
@@ -969,7 +970,8 @@ void poseViewpoints(Scene& scene, const SceneTime& time) {
     if (!scene.animation) return;
     const SceneAnimation& a = *scene.animation;
     if (a.lights.empty() && a.cameras.empty()) return;
-    const std::vector<glm::dmat4> rest = nodeWorlds(a, -1, 0.0), now = nodeWorlds(a, time.clip, time.seconds);
+    const std::vector<glm::dmat4>& rest = a.restWorlds;
+    const std::vector<glm::dmat4> now = nodeWorlds(a, time.clip, time.seconds);
     scene.lights = a.lights;
     for (SceneLight& l : scene.lights) {
         const glm::dmat4 m = nodeMotion(rest, now, l.node);

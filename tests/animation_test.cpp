@@ -11,6 +11,7 @@
 #include "../compute/adjacency.h"
 #include "../samples/animation.h"
 #include "../samples/scene.h"
+#include "cli_util.h"
 
 namespace svgen {
 namespace {
@@ -29,7 +30,7 @@ AnimationChannel channel(Path path, Interp interp, std::vector<float> times, std
     return c;
 }
 
-std::string sceneFile(const std::string& name) { return std::string(SVGEN_SOURCE_DIR) + "/samples/scenes/" + name; }
+using cli_test::sceneFile;
 
 Scene mustLoad(const std::string& path) {
     Scene s;

@@ -8,12 +8,13 @@
 
 #include "../compute/vk/calls.h"
 #include "../samples/gpu_scene.h"
+#include "cli_util.h"
 #include "gpu_test_util.h"
 
 namespace svgen::test {
 namespace {
 
-std::string sceneFile(const std::string& name) { return std::string(SVGEN_SOURCE_DIR) + "/samples/scenes/" + name; }
+using cli_test::sceneFile;
 const std::string kSkin = "/usr/share/assimp/models/glTF2/simple_skin/simple_skin.gltf";
 const std::string kMorph = "/usr/share/assimp/models/glTF2/glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf";
 
@@ -92,7 +93,9 @@ TEST_F(GpuAnimation, MasksMatchTheReferenceOverTime) {
         size_t changed = 0;
         for (size_t i = 0; i < masks[0].pixels.size(); ++i) changed += masks[0].pixels[i] != masks.back().pixels[i];
         EXPECT_GT(changed, 100u) << "the mask does not change over time";
-        if (file != kSkin) EXPECT_GT(shadow, 200u) << "no shadow to compare";
+        if (file != kSkin) {
+            EXPECT_GT(shadow, 200u) << "no shadow to compare";
+        }
     }
 }
 
