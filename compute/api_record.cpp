@@ -158,7 +158,7 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
         vol->grow = StreamCapacity{};
     }
     if (p.positions) recordGather(*ctx, m, cmd, *p.positions);
-    recordGenerate(cmd, ctx->dev, ctx->generator, m.gpu, vol->out, plans);
+    recordGenerate(cmd, ctx->dev, ctx->generator, m.gpu, vol->out, plans, p.doubleSidesOnce);
     const uint32_t ring = uint32_t(p.frame % kReadbackFrames);
     const VkBufferCopy copy{0, VkDeviceSize(ring) * kMaxSlots * sizeof(gpu::GenCounters), slots * sizeof(gpu::GenCounters)};
     vkCmdCopyBuffer(cmd, vol->out.counters.buffer, vol->readback.buffer, 1, &copy);
@@ -170,6 +170,12 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
         draws[s].indirectBuffer = vol->out.counters.buffer;
         draws[s].zfailDrawOffset = zfailDrawOffset(s);
         draws[s].zpassDrawOffset = zpassDrawOffset(s);
+        draws[s].zfailDoubleDrawOffset = zfailDoubleDrawOffset(s);
+        draws[s].zpassDoubleDrawOffset = zpassDoubleDrawOffset(s);
+        // Only open-form casting yields multiplicity 2 (closed parts have no fan edges).
+        if (p.doubleSidesOnce)
+            for (const gpu::PartLight& pl : plans[s].parts)
+                draws[s].doubleSides |= (pl.flags & (gpu::SVGEN_LIGHT_CLOSED_FORM | gpu::SVGEN_LIGHT_SKIP)) == 0;
     }
     return draws;
 }
@@ -190,7 +196,7 @@ FrameStatus collect(Context* ctx, Volumes* vol, uint64_t frame) {
         k.silhouetteEdges = c[s].silhouetteEdges;
         k.sideTriangles = c[s].sideTriangles;
         k.capTriangles = c[s].capTriangles;
-        k.indices = c[s].zfail.indexCount + c[s].zpass.indexCount;
+        k.indices = c[s].zfail.indexCount + c[s].zpass.indexCount + c[s].zfailDouble.indexCount + c[s].zpassDouble.indexCount;
         st.slots.push_back(k);
     }
     st.requiredIndices = required.zfail + required.zpass;

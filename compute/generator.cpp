@@ -245,9 +245,11 @@ void destroyGeneratorOutput(const vk::Device& dev, GeneratorOutput& o) {
 
 VkDeviceSize zfailDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, zfail); }
 VkDeviceSize zpassDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, zpass); }
+VkDeviceSize zfailDoubleDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, zfailDouble); }
+VkDeviceSize zpassDoubleDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, zpassDouble); }
 
 void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
-                    const GeneratorOutput& out, const std::vector<LightPlan>& plans) {
+                    const GeneratorOutput& out, const std::vector<LightPlan>& plans, bool doubleSidesOnce) {
     const uint32_t lights = uint32_t(plans.size());
     if (mesh.positionStride != 3) throw InvalidInput("recordGenerate: the position view needs 3 floats a vertex");
     if (lights == 0 || lights > out.lightSlots) throw InvalidInput("recordGenerate: 1 to lightSlots lights");
@@ -326,6 +328,7 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
     params.positionStride = mesh.positionStride;
     params.lightCount = lights;
     params.mixedParts = mixed ? 1u : 0u;
+    params.doubleSidesOnce = doubleSidesOnce ? 1u : 0u;
     vkCmdPushConstants(cmd, gen.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
     const auto bind = [&](Kernel k) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, variant(dev, gen, k, lights, mix, cap6, mesh.fanEdgeCount ? 1u : 0u));

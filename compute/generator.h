@@ -129,11 +129,15 @@ void destroyGeneratorOutput(const vk::Device& dev, GeneratorOutput& out);
 // writes out.indices[l] and counters slot l. Before: waits for earlier draws / copies that read the
 // output. After: the index streams and draw commands are visible to index input, indirect and
 // copy reads. Creates the pipeline variant for this light count on first use.
+// doubleSidesOnce: a side of multiplicity 2 is written once, into the double draws (whose stencil
+// count the stencil pass doubles, raster/stencil_doubling.h); off, it is written twice.
 void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
-                    const GeneratorOutput& out, const std::vector<LightPlan>& plans);
+                    const GeneratorOutput& out, const std::vector<LightPlan>& plans, bool doubleSidesOnce);
 
-// Bytes of the indirect command of light l's z-fail / z-pass draw in out.counters.
+// Bytes of the indirect commands of light l's draws in out.counters.
 VkDeviceSize zfailDrawOffset(uint32_t light);
 VkDeviceSize zpassDrawOffset(uint32_t light);
+VkDeviceSize zfailDoubleDrawOffset(uint32_t light);
+VkDeviceSize zpassDoubleDrawOffset(uint32_t light);
 
 }  // namespace svgen

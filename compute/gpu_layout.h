@@ -9,13 +9,14 @@ namespace svgen::gpu {
 static_assert(sizeof(GpuEdge) == 16, "GpuEdge is four uints in std430");
 static_assert(offsetof(GpuEdge, triCount) == 12);
 static_assert(sizeof(DrawIndexed) == 20, "matches VkDrawIndexedIndirectCommand");
-static_assert(sizeof(GenCounters) == 72);
-static_assert(offsetof(GenCounters, zpass) == 20, "the two draw commands occupy the first 40 bytes");
-static_assert(offsetof(GenCounters, requiredZFail) == 40);
-static_assert(offsetof(GenCounters, overflow) == 60);
+static_assert(sizeof(GenCounters) == 112);
+static_assert(offsetof(GenCounters, zpass) == 20 && offsetof(GenCounters, zpassDouble) == 60,
+              "the four draw commands occupy the first 80 bytes");
+static_assert(offsetof(GenCounters, requiredZFail) == 80 && offsetof(GenCounters, doubleZPass) == 92);
+static_assert(offsetof(GenCounters, overflow) == 108);
 static_assert(sizeof(GenParams) == 48);
 static_assert(offsetof(GenParams, zfailCapacity) == 12);
-static_assert(offsetof(GenParams, positionStride) == 20);
+static_assert(offsetof(GenParams, positionStride) == 20 && offsetof(GenParams, doubleSidesOnce) == 32);
 static_assert(sizeof(PartLight) == 8, "two words in std430");
 static_assert(sizeof(GenLight) == 32, "a std140 array element: vec4 + four words");
 static_assert(offsetof(GenLight, capBase) == 16);

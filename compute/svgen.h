@@ -175,15 +175,25 @@ struct RecordParams {
     View view;
     PartPolicy policy;
     uint64_t frame = 0;  // the caller's frame number; collect(frame) reads this frame's counters
+    // A side of multiplicity 2 (an open part's edge between a light-facing and a back-facing
+    // triangle: both cast it) is written once into the double draws, and the stencil count is
+    // doubled after them (VolumeDraw::doubleSides); off, it is written twice into the others.
+    bool doubleSidesOnce = true;
 };
 
 // One slot's draws. Indices are uint32 in indexBuffer, bound at offset 0 (the draw commands carry
-// firstIndex); the VkDrawIndexedIndirectCommands sit in indirectBuffer at the two offsets.
+// firstIndex); the VkDrawIndexedIndirectCommands sit in indirectBuffer at the offsets. The count of
+// one light, over all its slots: first every slot's zfailDouble and zpassDouble draws, then, if
+// any slot has doubleSides, the stencil value doubled (s -> 2s mod 256, recordStencilVolumes does
+// it with eight full-screen stencil draws), then every slot's zfail and zpass draws. A caller that
+// draws the volumes itself must keep that order.
 struct VolumeDraw {
     uint32_t instance = 0, light = 0;
     VkBuffer indexBuffer = VK_NULL_HANDLE;
     VkBuffer indirectBuffer = VK_NULL_HANDLE;
     VkDeviceSize zfailDrawOffset = 0, zpassDrawOffset = 0;
+    VkDeviceSize zfailDoubleDrawOffset = 0, zpassDoubleDrawOffset = 0;  // sides counted twice, drawn once
+    bool doubleSides = false;  // the double draws may hold sides: the stencil must be doubled after them
     glm::dmat4 model{1.0};
     glm::vec4 objectLight{0.0f};  // the light in the instance's object space
 };
@@ -234,8 +244,10 @@ void destroyStencilPass(Context* ctx, StencilPass* pass);
 void recordDepthPrepass(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, const Mesh* mesh, const Instance& instance,
                         const glm::dmat4& viewProj);
 // Counts draws (from one record) into the stencil: z-fail streams with depth-fail ops, z-pass
-// streams with depth-pass ops, two-sided, wrapping. Draw one light's slots per stencil clear to
-// get that light's shadow.
+// streams with depth-pass ops, two-sided, wrapping; the double draws first, then (when a draw has
+// doubleSides) eight full-screen stencil draws that double the count within the caller's scissor,
+// then the rest. Draw one light's slots per stencil clear to get that light's shadow. It leaves the
+// stencil compare mask, write mask and reference dynamic state undefined.
 void recordStencilVolumes(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, const Mesh* mesh,
                           const std::vector<VolumeDraw>& draws, const glm::dmat4& viewProj);
 // The light's shadow mask of one instance, into colour attachment 0 (pass made with shadowMask),

@@ -11,13 +11,14 @@
 #include <cmath>
 #include <cstring>
 #include "../compute/vk/calls.h"
+#include "stencil_doubling.h"
 
 namespace svgen {
 
 struct StencilPass {
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
     VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkPipeline prepass = VK_NULL_HANDLE, zfail = VK_NULL_HANDLE, zpass = VK_NULL_HANDLE;
+    VkPipeline prepass = VK_NULL_HANDLE, zfail = VK_NULL_HANDLE, zpass = VK_NULL_HANDLE, doubling = VK_NULL_HANDLE;
     // StencilTarget::shadowMask only: positions and triangles for the fragment stage too.
     VkDescriptorSetLayout maskSetLayout = VK_NULL_HANDLE;
     VkPipelineLayout maskLayout = VK_NULL_HANDLE;
@@ -111,7 +112,7 @@ double objectRange(const glm::dmat4& model, const Light& light) {
 
 void destroyPartial(const Context& ctx, StencilPass* p) {
     const VkDevice d = ctx.dev.device;
-    for (VkPipeline x : {p->prepass, p->zfail, p->zpass, p->maskShadowed, p->maskTested})
+    for (VkPipeline x : {p->prepass, p->zfail, p->zpass, p->doubling, p->maskShadowed, p->maskTested})
         if (x) vkDestroyPipeline(d, x, nullptr);
     for (VkPipelineLayout x : {p->layout, p->maskLayout})
         if (x) vkDestroyPipelineLayout(d, x, nullptr);
@@ -140,6 +141,7 @@ StencilPass* createStencilPass(Context* ctx, const StencilTarget& target) {
         p->prepass = createPipeline(ctx->dev, *p, target, Kind::Prepass);
         p->zfail = createPipeline(ctx->dev, *p, target, Kind::ZFail);
         p->zpass = createPipeline(ctx->dev, *p, target, Kind::ZPass);
+        p->doubling = createStencilDoubling(ctx->dev, p->layout, target.depthStencilFormat, target.colorFormats);
         if (target.shadowMask) {
             const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
             p->maskSetLayout = vk::createStorageSetLayout(ctx->dev, 2, stages);
@@ -170,15 +172,31 @@ void recordDepthPrepass(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const
 void recordStencilVolumes(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const Mesh* m, const std::vector<VolumeDraw>& draws,
                           const glm::dmat4& viewProj) {
     require(ctx && p && cmd && m, "svgen::recordStencilVolumes: context, pass, command buffer and mesh are required");
+    // The double draws of every slot, the count doubled, then every slot's caps and single sides
+    // (VolumeDraw's order).
+    bool doubling = false;
     for (const VolumeDraw& d : draws) {
         require(d.indexBuffer && d.indirectBuffer, "svgen::recordStencilVolumes: a draw does not come from record()");
-        push(*ctx, *p, cmd, *m, viewProj * d.model, d.objectLight);
-        vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p->zfail);
-        vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, d.zfailDrawOffset, 1, sizeof(VkDrawIndexedIndirectCommand));
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p->zpass);
-        vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, d.zpassDrawOffset, 1, sizeof(VkDrawIndexedIndirectCommand));
+        doubling |= d.doubleSides;
     }
+    const auto drawAll = [&](bool doubles) {
+        for (const VolumeDraw& d : draws) {
+            if (doubles && !d.doubleSides) continue;
+            push(*ctx, *p, cmd, *m, viewProj * d.model, d.objectLight);
+            vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p->zfail);
+            vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, doubles ? d.zfailDoubleDrawOffset : d.zfailDrawOffset, 1,
+                                     sizeof(VkDrawIndexedIndirectCommand));
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p->zpass);
+            vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, doubles ? d.zpassDoubleDrawOffset : d.zpassDrawOffset, 1,
+                                     sizeof(VkDrawIndexedIndirectCommand));
+        }
+    };
+    if (doubling) {
+        drawAll(true);
+        recordStencilDoubling(cmd, p->doubling);
+    }
+    drawAll(false);
 }
 
 void recordShadowMask(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const Mesh* m, const Instance& instance,

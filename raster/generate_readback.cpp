@@ -23,7 +23,7 @@ std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, gl
 
 std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneGPU& scene, const std::vector<glm::vec4>& lights,
                                                        const std::vector<std::vector<uint32_t>>& modes,
-                                                       std::vector<gpu::GenCounters>& counters) {
+                                                       std::vector<gpu::GenCounters>& counters, bool doubleSidesOnce) {
     if (lights.empty() || lights.size() > gpu::SVGEN_MAX_LIGHTS || modes.size() != lights.size())
         throw InvalidInput("generateAndReadBack: 1 to SVGEN_MAX_LIGHTS lights, one mode list each");
     // The kernels themselves, with explicit part modes (the public API chooses them by policy).
@@ -41,7 +41,7 @@ std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneG
     vk::Buffer counterBuf =
         vk::createBuffer(r.ctx->dev, sizeof(gpu::GenCounters) * n, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
     VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
-    recordGenerate(cmd, r.ctx->dev, r.api->generator, mesh, output, plans);
+    recordGenerate(cmd, r.ctx->dev, r.api->generator, mesh, output, plans, doubleSidesOnce);
     VkBufferCopy all{0, 0, bytes};
     for (uint32_t l = 0; l < n; ++l) vkCmdCopyBuffer(cmd, output.indices[l].buffer, indices[l].buffer, 1, &all);
     VkBufferCopy c{0, 0, sizeof(gpu::GenCounters) * n};
@@ -54,8 +54,13 @@ std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneG
     for (uint32_t l = 0; l < n; ++l) {
         const uint32_t* data = static_cast<const uint32_t*>(indices[l].mapped);
         const gpu::GenCounters& k = counters[l];
-        out[l].assign(data + k.zfail.firstIndex, data + k.zfail.firstIndex + k.zfail.indexCount);
-        out[l].insert(out[l].end(), data + k.zpass.firstIndex, data + k.zpass.firstIndex + k.zpass.indexCount);
+        const auto append = [&](const gpu::DrawIndexed& d, int copies) {
+            for (int c = 0; c < copies; ++c) out[l].insert(out[l].end(), data + d.firstIndex, data + d.firstIndex + d.indexCount);
+        };
+        append(k.zfail, 1);
+        append(k.zfailDouble, 2);
+        append(k.zpass, 1);
+        append(k.zpassDouble, 2);
         vk::destroyBuffer(r.ctx->dev, indices[l]);
     }
     vk::destroyBuffer(r.ctx->dev, counterBuf);

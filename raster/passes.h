@@ -9,6 +9,7 @@
 //   maskBase    depth EQUAL: visible surface -> mask 0
 //   light       depth EQUAL, stencil == 0: additive Lambert, mask 255 where it faces the light
 //   count*      the stencil passes' signed increments, added up in R32F (stencil-overflow detection)
+//   stencilDoubling  s -> 2s mod 256 in the scissor, after a light's double draws (stencil_doubling.h)
 #pragma once
 #include <vulkan/vulkan.h>
 
@@ -39,6 +40,7 @@ struct RasterPipelines {
     VkPipeline countZFail = VK_NULL_HANDLE;
     VkPipeline countZPass = VK_NULL_HANDLE;
     VkPipeline countVertexNormal = VK_NULL_HANDLE;
+    VkPipeline stencilDoubling = VK_NULL_HANDLE;
 };
 
 RasterFormats chooseFormats(const vk::Device& dev);

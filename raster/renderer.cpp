@@ -1,4 +1,5 @@
 #include "renderer.h"
+#include "stencil_doubling.h"
 
 #include <algorithm>
 #include <chrono>
@@ -113,6 +114,17 @@ void applyCut(const FrameContext& f, VkCommandBuffer cmd, size_t l, const Stream
 
 enum class VolumePass { Stencil, Crossings, Fill };
 
+// The screen rectangle both streams of a light draw in (the stencil doubling's scissor).
+VkRect2D streamsRect(const VolumeCuts& c) {
+    if (!c.zfail.draw) return c.zpass.scissor;
+    if (!c.zpass.draw) return c.zfail.scissor;
+    const VkRect2D &a = c.zfail.scissor, &b = c.zpass.scissor;
+    const int32_t x0 = std::min(a.offset.x, b.offset.x), y0 = std::min(a.offset.y, b.offset.y);
+    const int64_t x1 = std::max<int64_t>(a.offset.x + int64_t(a.extent.width), b.offset.x + int64_t(b.extent.width));
+    const int64_t y1 = std::max<int64_t>(a.offset.y + int64_t(a.extent.height), b.offset.y + int64_t(b.extent.height));
+    return {{x0, y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
+}
+
 void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass = VolumePass::Stencil) {
     const ShadowMethod m = f.settings.method;
     RasterPipelines p = f.r.pipelines;
@@ -125,22 +137,32 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
         p.stencilVertexNormal = f.r.fill->vertexNormal;
     }
     if (usesGpuVolumes(m)) {
-        // Both streams of this light's range, each with its own counting rule, add into one
-        // stencil count. The index buffer is bound at 0 (indirect draws ignore bind offsets on
-        // lavapipe); the draw commands carry firstIndex.
+        // Every stream of this light's range, each with its own counting rule, adds into one
+        // stencil count: the double draws, the count doubled (stencil_doubling.h), then caps and
+        // single sides. The index buffer is bound at 0 (indirect draws ignore bind offsets on
+        // lavapipe); the draw commands carry firstIndex. The counting passes after the stencil
+        // pass have no doubling: crossings draw the double streams twice, fill counts each once.
         const VolumeDraw& d = (*f.draws)[l];
         const VolumeCuts& cuts = f.targets.cuts[l];
+        const auto draw = [&](const StreamCut& cut, VkPipeline pipeline, VkDeviceSize offset) {
+            if (!cut.draw) return;
+            applyCut(f, cmd, l, &cut);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+            vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, offset, 1, sizeof(VkDrawIndexedIndirectCommand));
+        };
         vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
-        if (cuts.zfail.draw) {
-            applyCut(f, cmd, l, &cuts.zfail);
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZFail);
-            vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, d.zfailDrawOffset, 1, sizeof(VkDrawIndexedIndirectCommand));
+        for (int copy = 0; copy < (pass == VolumePass::Crossings ? 2 : 1); ++copy) {
+            draw(cuts.zfail, p.stencilZFail, d.zfailDoubleDrawOffset);
+            draw(cuts.zpass, p.stencilZPass, d.zpassDoubleDrawOffset);
         }
-        if (cuts.zpass.draw) {
-            applyCut(f, cmd, l, &cuts.zpass);
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZPass);
-            vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, d.zpassDrawOffset, 1, sizeof(VkDrawIndexedIndirectCommand));
+        if (d.doubleSides && pass == VolumePass::Stencil && (cuts.zfail.draw || cuts.zpass.draw)) {
+            applyCut(f, cmd, l, nullptr);
+            const VkRect2D scissor = streamsRect(cuts);
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            recordStencilDoubling(cmd, f.r.pipelines.stencilDoubling);
         }
+        draw(cuts.zfail, p.stencilZFail, d.zfailDrawOffset);
+        draw(cuts.zpass, p.stencilZPass, d.zpassDrawOffset);
         applyCut(f, cmd, l, nullptr);  // the passes after the volumes: whole image, no clip
     } else if (m == ShadowMethod::CpuZFail) {
         if (!f.targets.cpuCount[l]) return;
@@ -288,6 +310,7 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
         p.policy = partPolicyFor(f.settings);
         p.partBounds = f.scene.partBounds ? f.scene.partBounds->data() : nullptr;
         p.frame = f.r.frame;
+        p.doubleSidesOnce = f.settings.doubleSidesOnce;
         *f.draws = record(f.r.api, f.r.volumes, cmd, p);
     }
     for (size_t l = 0; l < f.settings.lights.size(); ++l) {

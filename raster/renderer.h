@@ -64,6 +64,7 @@ struct FrameSettings {
     bool scissorVolumes = true;   // per light and stream, the screen rectangle where shadows can fall on the scene
     bool clipVolumeDepth = true;  // z-pass clipped just beyond the scene's farthest depth, z-fail just before its nearest
     bool clipVolumeBox = true;    // z-pass / z-fail clipped to the scene box's faces on the eye's / the far side
+    bool doubleSidesOnce = true;  // sides of multiplicity 2 drawn once, the stencil doubled after them (stencil_doubling.h)
     FrameShow show = FrameShow::Shaded;  // Volumes: not for shadowmap or vertex-normal; Counts: not for shadowmap
 };
 
@@ -171,10 +172,11 @@ std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, gl
                                           const std::vector<uint32_t>& partModes, gpu::GenCounters& counters);
 // Several lights in one dispatch (at most SVGEN_MAX_LIGHTS), one mode list per light; per light the
 // z-fail stream (its cap slots, placeholders (a, a, a) included, then sides) followed by the z-pass
-// stream.
+// stream, each double range after its stream listed twice (the volume as the CPU reference emits
+// it: a side drawn once for multiplicity 2 is two sides).
 std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneGPU& scene, const std::vector<glm::vec4>& lights,
                                                        const std::vector<std::vector<uint32_t>>& partModes,
-                                                       std::vector<gpu::GenCounters>& counters);
+                                                       std::vector<gpu::GenCounters>& counters, bool doubleSidesOnce = true);
 
 // Eye-relative view-projection (positions have the eye subtracted first; see shaders/volume.vert).
 glm::mat4 frameViewProjection(const FrameSettings& settings);

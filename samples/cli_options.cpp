@@ -11,12 +11,15 @@ void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
     app.add_flag("--no-volume-scissor", f.noVolumeScissor, "fill cut off: no per-light scissor for the volumes");
     app.add_flag("--no-depth-clip", f.noDepthClip, "fill cut off: no depth clip of z-pass / z-fail volumes at the scene's depth range");
     app.add_flag("--no-box-clip", f.noBoxClip, "fill cut off: no clip of z-pass / z-fail volumes to the scene box's faces");
+    app.add_flag("--no-doubles-once", f.noDoublesOnce,
+                 "fill cut off: sides of multiplicity 2 (open parts) drawn twice, not once with the stencil doubled after them");
 }
 
 void applyFillCutFlags(const FillCutFlags& f, FrameSettings& s) {
     s.scissorVolumes = !f.noVolumeScissor;
     s.clipVolumeDepth = !f.noDepthClip;
     s.clipVolumeBox = !f.noBoxClip;
+    s.doubleSidesOnce = !f.noDoublesOnce;
 }
 
 }  // namespace svgen::cli

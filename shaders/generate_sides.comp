@@ -4,8 +4,9 @@
 // generate_triangles.comp; fan entries recompute m from the code words): for every light with
 // m = c0 + c1 != 0, |m| side
 // quads from the edge to infinity, oriented by the sign of m, appended to the light's z-fail
-// stream (after its cap slots) or z-pass stream. Side triangles are counted by finalize from the
-// reserved totals.
+// stream (after its cap slots) or z-pass stream, pairs of them as one quad into the stream's
+// double range when GenParams::doubleSidesOnce is set. Side triangles are counted by finalize from
+// the reserved totals.
 #include "generator_common.glsl"
 
 layout(local_size_x = SVGEN_GROUP_SIZE) in;
@@ -16,35 +17,51 @@ layout(local_size_x = SVGEN_GROUP_SIZE) in;
 // Every lane makes every call (no early exit), so the scans see the whole subgroup.
 // Light l's quads of the edge (l is a constant at every call: each call's store3 and counter
 // indices fold, where a loop the compiler kept would run all 16 cases of store3).
+// One stream range's reservation for the subgroup: n indices this lane wants of the counter, the
+// returned first index of this lane's share (subgroup scan, one atomic by the elected lane).
+uint reserve(uint n, uint l, uint which) {
+    uint offset = subgroupExclusiveAdd(n), total = subgroupAdd(n);
+    uint base = 0u;
+    if (subgroupElect() && total != 0u) {
+        if (which == 0u) base = atomicAdd(counters[l].requiredZFail, total);
+        else if (which == 1u) base = atomicAdd(counters[l].requiredZPass, total);
+        else if (which == 2u) base = atomicAdd(counters[l].doubleZFail, total);
+        else base = atomicAdd(counters[l].doubleZPass, total);
+    }
+    return subgroupBroadcastFirst(base) + offset;
+}
+
 void emitLight(uint l, bool valid, int ml, uint a, uint b, uint part) {
     uint count = valid ? uint(abs(ml)) : 0u;
+    // With doubleSidesOnce, |m| = 2q + r: r single quads and q quads drawn once before the
+    // stencil is doubled, so each of those fragments counts twice (raster/stencil_doubling.h).
+    uint doubles = params.doubleSidesOnce != 0u ? count >> 1u : 0u;
+    uint singles = count - 2u * doubles;
     uint flags = MIXED != 0u ? partLights[part * LIGHTS + l].flags : lights[l].flags;
     bool zfail = (flags & SVGEN_LIGHT_ZFAIL) != 0u;
-    uint nf = zfail ? 6u * count : 0u, np = zfail ? 0u : 6u * count;
-    uint offF = subgroupExclusiveAdd(nf), offP = subgroupExclusiveAdd(np);
-    uint totF = subgroupAdd(nf), totP = subgroupAdd(np);
+    uint ns = 6u * singles, nd = 6u * doubles;
+    // Lanes of one subgroup may feed different streams (mixed parts): every stream its own scan.
+    uint sF = reserve(zfail ? ns : 0u, l, 0u), sP = reserve(zfail ? 0u : ns, l, 1u);
+    uint dF = reserve(zfail ? nd : 0u, l, 2u), dP = reserve(zfail ? 0u : nd, l, 3u);
     uint edges = subgroupAdd(count != 0u ? 1u : 0u);
-    uint baseF = 0u, baseP = 0u;
-    if (subgroupElect() && edges != 0u) {
-        atomicAdd(counters[l].silhouetteEdges, edges);
-        if (totF != 0u) baseF = atomicAdd(counters[l].requiredZFail, totF);
-        if (totP != 0u) baseP = atomicAdd(counters[l].requiredZPass, totP);
-    }
-    baseF = subgroupBroadcastFirst(baseF);
-    baseP = subgroupBroadcastFirst(baseP);
-    uint at = 0xffffffffu;
-    if (zfail) {
-        uint first = baseF + offF + lights[l].capSlots;
-        if (first + nf <= params.zfailCapacity) at = first;
-    } else {
-        uint first = baseP + offP;
-        if (first + np <= params.zpassCapacity) at = params.zfailCapacity + first;
-    }
+    if (subgroupElect() && edges != 0u) atomicAdd(counters[l].silhouetteEdges, edges);
+    // Singles go up from the stream's start (after the cap slots), doubles down from its end;
+    // finalize flags the light when the two meet.
+    uint streamStart = zfail ? lights[l].capSlots : params.zfailCapacity;
+    uint streamEnd = zfail ? params.zfailCapacity : params.zfailCapacity + params.zpassCapacity;
+    uint room = streamStart <= streamEnd ? streamEnd - streamStart : 0u;
+    uint s = zfail ? sF : sP, d = zfail ? dF : dP;
+    uint atS = s + ns <= room ? streamStart + s : 0xffffffffu;
+    uint atD = d + nd <= room ? streamEnd - (d + nd) : 0xffffffffu;
     uint p = ml > 0 ? a : b;
     uint q = ml > 0 ? b : a;
-    for (uint k = 0u; k < count && at != 0xffffffffu; ++k) {
-        store3(l, at + 6u * k, p, p | SVGEN_FAR_BIT, q | SVGEN_FAR_BIT);
-        store3(l, at + 6u * k + 3u, p, q | SVGEN_FAR_BIT, q);
+    for (uint k = 0u; k < singles + doubles; ++k) {
+        bool single = k < singles;
+        uint at = single ? atS : atD;
+        if (at == 0xffffffffu) continue;
+        at += 6u * (single ? k : k - singles);
+        store3(l, at, p, p | SVGEN_FAR_BIT, q | SVGEN_FAR_BIT);
+        store3(l, at + 3u, p, q | SVGEN_FAR_BIT, q);
     }
 }
 

@@ -97,22 +97,28 @@ struct DrawIndexed {  // VkDrawIndexedIndirectCommand
     uint firstInstance;
 };
 
-// Written by the kernels, one per light: two indexed draws the stencil pass consumes — z-fail volumes (with caps)
-// at [0, zfailCapacity) and z-pass volumes at [zfailCapacity, zfailCapacity + zpassCapacity) of the
-// light's index buffer; the z-fail stream starts with its fixed cap slots. required* count every index the kernels wanted. When either stream needs more
-// than its capacity, nothing was written out of bounds but that stream has holes, so both draws
-// are emptied and overflow is 1: the host regenerates the frame with bigger streams.
+// Written by the kernels, one per light: the indexed draws the stencil pass consumes — z-fail
+// volumes (with caps) at [0, zfailCapacity) and z-pass volumes at [zfailCapacity, zfailCapacity +
+// zpassCapacity) of the light's index buffer. The z-fail stream starts with its fixed cap slots and
+// appends single sides after them; with GenParams::doubleSidesOnce, a side of multiplicity 2 (an
+// open part's edge between a light-facing and a back-facing triangle) is written once, from the
+// stream's end downwards, and drawn by zfailDouble / zpassDouble before the stencil is doubled
+// (raster/stencil_doubling.h). required* count every index the kernels wanted. When a stream needs
+// more than its capacity, nothing was written out of bounds but it has holes, so every draw is
+// emptied and overflow is 1: the host regenerates the frame with bigger streams.
 struct GenCounters {
-    DrawIndexed zfail;
-    DrawIndexed zpass;
-    uint requiredZFail;
-    uint requiredZPass;
+    DrawIndexed zfail;        // caps and single sides
+    DrawIndexed zpass;        // single sides
+    DrawIndexed zfailDouble;  // sides counted twice, drawn once
+    DrawIndexed zpassDouble;
+    uint requiredZFail;    // single indices (after finalize: all the z-fail stream needs, caps and doubles included)
+    uint requiredZPass;    // single indices (after finalize: all the z-pass stream needs)
+    uint doubleZFail;      // indices of sides drawn once for multiplicity 2
+    uint doubleZPass;
     uint silhouetteEdges;  // edges with m != 0
-    uint sideTriangles;
+    uint sideTriangles;    // of the volume, multiplicity counted: a side drawn once for two counts twice
     uint capTriangles;     // cap slots / 3: placeholders (a, a, a) included
     uint overflow;
-    uint pad0;
-    uint pad1;
 };
 
 // Generation layout (compute/generation_layout.h). Triangles are reordered so that every part is
@@ -176,7 +182,7 @@ struct GenParams {
     uint positionStride;  // floats between consecutive vertices in the position buffer
     uint lightCount;
     uint mixedParts;      // 1: per-triangle part lookups in the PartLight table [part * lightCount + l]
-    uint pad3;
+    uint doubleSidesOnce; // 1: a side of multiplicity 2 is written once into the light's double range
     uint pad0;
     uint pad1;
     uint pad2;

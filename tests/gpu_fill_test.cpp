@@ -80,12 +80,13 @@ void GpuFill::expectCutsExact(const TriangleMesh& m, FrameSettings s, const char
     for (ShadowMethod method : {ShadowMethod::Auto, ShadowMethod::ZFail, ShadowMethod::ZPass}) {
         s.method = method;
         s.countFill = true;
-        s.scissorVolumes = s.clipVolumeDepth = s.clipVolumeBox = false;
+        s.scissorVolumes = s.clipVolumeDepth = s.clipVolumeBox = s.doubleSidesOnce = false;
         const FrameResult off = render(m, s);
-        for (int cut = 1; cut < 8; ++cut) {
+        for (int cut = 1; cut < 16; ++cut) {
             s.scissorVolumes = cut & 1;
             s.clipVolumeDepth = cut & 2;
             s.clipVolumeBox = cut & 4;
+            s.doubleSidesOnce = cut & 8;
             const FrameResult on = render(m, s);
             for (size_t l = 0; l < s.lights.size(); ++l) {
                 size_t differ = 0;

@@ -17,6 +17,10 @@ struct Case {
     TriangleMesh mesh;
 };
 
+// Indices of a stream as the read-back lists them: its own draw, then its double draw twice.
+size_t zfailIndices(const gpu::GenCounters& c) { return c.zfail.indexCount + 2ull * c.zfailDouble.indexCount; }
+size_t zpassIndices(const gpu::GenCounters& c) { return c.zpass.indexCount + 2ull * c.zpassDouble.indexCount; }
+
 std::vector<glm::vec4> testLights() {
     return {glm::vec4(0.3f, 4.0f, 0.7f, 1.0f), glm::vec4(-3.0f, 0.4f, 2.0f, 1.0f), glm::vec4(0.2f, 1.0f, -0.4f, 0.0f),
             glm::vec4(0.05f, 0.3f, 0.02f, 1.0f)};
@@ -36,9 +40,9 @@ protected:
             ASSERT_EQ(counters.overflow, 0u);
             const std::vector<uint32_t> real = withoutPlaceholders(gpuIndices);
             const uint32_t placeholders = uint32_t(gpuIndices.size() - real.size()) / 3;
-            EXPECT_EQ(counters.zfail.indexCount + counters.zpass.indexCount, gpuIndices.size());
+            EXPECT_EQ(zfailIndices(counters) + zpassIndices(counters), gpuIndices.size());
             EXPECT_EQ(real.size(), ref.indices.size());
-            EXPECT_EQ(counters.zpass.indexCount, ref.zpassIndexCount);
+            EXPECT_EQ(zpassIndices(counters), ref.zpassIndexCount);
             EXPECT_EQ(counters.silhouetteEdges, ref.silhouetteEdges);
             EXPECT_EQ(counters.sideTriangles, ref.sideTriangles);
             EXPECT_EQ(counters.capTriangles, ref.capTriangles + placeholders) << "cap slots, placeholders included";
@@ -105,8 +109,8 @@ TEST_F(GpuGenerator, MixedPartModesMatchReference) {
             const std::vector<uint32_t> gpuIndices = generateAndReadBack(renderer, u.gpu, light, modes, counters);
             const ReferenceVolume ref = generateReferenceVolume(u.welded, u.edges, light, modes);
             ASSERT_EQ(counters.overflow, 0u);
-            EXPECT_EQ(counters.zpass.indexCount, ref.zpassIndexCount);
-            const size_t zfailCount = counters.zfail.indexCount;
+            EXPECT_EQ(zpassIndices(counters), ref.zpassIndexCount);
+            const size_t zfailCount = zfailIndices(counters);
             const std::vector<uint32_t> gpuZFail(gpuIndices.begin(), gpuIndices.begin() + zfailCount);
             const std::vector<uint32_t> gpuZPass(gpuIndices.begin() + zfailCount, gpuIndices.end());
             const std::vector<uint32_t> refZFail(ref.indices.begin(), ref.indices.end() - ref.zpassIndexCount);
@@ -141,21 +145,27 @@ TEST_F(GpuGenerator, ManyLightsInOneDispatchMatchReferencePerLight) {
             if (l % 2 == 0) std::fill(mode.begin(), mode.end(), gpu::SVGEN_PART_ZFAIL);  // some lights uniform
             modes.push_back(mode);
         }
+        for (bool doublesOnce : {true, false}) {
         std::vector<gpu::GenCounters> counters;
-        const std::vector<std::vector<uint32_t>> gpuOut = generateAndReadBack(renderer, u.gpu, lights, modes, counters);
+        const std::vector<std::vector<uint32_t>> gpuOut = generateAndReadBack(renderer, u.gpu, lights, modes, counters, doublesOnce);
         ASSERT_EQ(gpuOut.size(), count);
+        uint32_t doubles = 0;
         for (size_t l = 0; l < count; ++l) {
-            SCOPED_TRACE(testing::Message() << count << " lights, light " << l);
+            SCOPED_TRACE(testing::Message() << count << " lights, light " << l << (doublesOnce ? "" : ", doubles drawn twice"));
+            doubles += counters[l].zfailDouble.indexCount + counters[l].zpassDouble.indexCount;
             const ReferenceVolume ref = generateReferenceVolume(u.welded, u.edges, lights[l], modes[l]);
             ASSERT_EQ(counters[l].overflow, 0u);
-            const std::vector<uint32_t> gpuZFail(gpuOut[l].begin(), gpuOut[l].begin() + counters[l].zfail.indexCount);
-            const std::vector<uint32_t> gpuZPass(gpuOut[l].begin() + counters[l].zfail.indexCount, gpuOut[l].end());
+            const std::vector<uint32_t> gpuZFail(gpuOut[l].begin(), gpuOut[l].begin() + zfailIndices(counters[l]));
+            const std::vector<uint32_t> gpuZPass(gpuOut[l].begin() + zfailIndices(counters[l]), gpuOut[l].end());
             const std::vector<uint32_t> refZFail(ref.indices.begin(), ref.indices.end() - ref.zpassIndexCount);
             const std::vector<uint32_t> refZPass(ref.indices.end() - ref.zpassIndexCount, ref.indices.end());
             EXPECT_EQ(canonicalTriangles(withoutPlaceholders(gpuZFail)), canonicalTriangles(refZFail));
             EXPECT_EQ(canonicalTriangles(gpuZPass), canonicalTriangles(refZPass));
             EXPECT_EQ(counters[l].silhouetteEdges, ref.silhouetteEdges);
             EXPECT_EQ(counters[l].sideTriangles, ref.sideTriangles);
+        }
+        if (doublesOnce) EXPECT_GT(doubles, 0u) << "open parts have sides of multiplicity 2";
+        else EXPECT_EQ(doubles, 0u);
         }
     }
 }
@@ -169,6 +179,9 @@ TEST_F(GpuGenerator, StackedTrianglesEmitDoubleMultiplicity) {
     generateAndReadBack(renderer, u.gpu, glm::vec4(0.2f, 3.0f, 0.2f, 1.0f), gpu::SVGEN_GEN_CAPS, counters);
     EXPECT_EQ(counters.silhouetteEdges, 3u);
     EXPECT_EQ(counters.sideTriangles, 12u);  // |m| = 2 on each edge
+    EXPECT_EQ(counters.zfailDouble.indexCount, 18u) << "each edge's quad drawn once, for two";
+    EXPECT_EQ(counters.zfail.indexCount, 12u) << "only the four caps";
+    EXPECT_EQ(counters.zfailDouble.firstIndex + counters.zfailDouble.indexCount, counters.zpass.firstIndex) << "at the stream's end";
     expectMatches(m, gpu::SVGEN_GEN_CAPS);
 }
 
