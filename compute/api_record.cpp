@@ -120,6 +120,7 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
     validate(p);
     const Mesh& m = *p.mesh;
     const float aspect = float(p.view.width) / float(p.view.height);
+    const glm::dmat4 viewProj = viewProjection(p.view);
     std::vector<LightPlan> plans;
     std::vector<VolumeDraw> draws;
     for (uint32_t i = 0; i < p.instanceCount; ++i) {
@@ -136,6 +137,10 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
             const glm::vec4 object(inverse * glm::dvec4(light));
             const std::vector<uint32_t> modes = partModes(world, m.edges.partClosed, p.policy, p.lights[l], p.view.camera, aspect);
             plans.push_back(planLight(m.gpu, object, modes));
+            // The doubling's bounds come from float clip coordinates: trusted near the origin only.
+            plans.back().viewKnown = glm::length(glm::dvec3(p.view.camera.eye)) < 1e4 && glm::length(glm::dvec3(model[3])) < 1e4;
+            plans.back().clipFromObject = glm::mat4(viewProj * model);
+            plans.back().group = l;  // every instance's slot of light l is counted into that light's stencil
             VolumeDraw d;
             d.instance = i;
             d.light = l;
@@ -158,7 +163,11 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
         vol->grow = StreamCapacity{};
     }
     if (p.positions) recordGather(*ctx, m, cmd, *p.positions);
-    recordGenerate(cmd, ctx->dev, ctx->generator, m.gpu, vol->out, plans, p.doubleSidesOnce);
+    GenerateOptions options;
+    options.sideDoubling = uint32_t(p.sideDoubling);
+    options.viewportWidth = p.view.width;
+    options.viewportHeight = p.view.height;
+    recordGenerate(cmd, ctx->dev, ctx->generator, m.gpu, vol->out, plans, options);
     const uint32_t ring = uint32_t(p.frame % kReadbackFrames);
     const VkBufferCopy copy{0, VkDeviceSize(ring) * kMaxSlots * sizeof(gpu::GenCounters), slots * sizeof(gpu::GenCounters)};
     vkCmdCopyBuffer(cmd, vol->out.counters.buffer, vol->readback.buffer, 1, &copy);
@@ -172,8 +181,10 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
         draws[s].zpassDrawOffset = zpassDrawOffset(s);
         draws[s].zfailDoubleDrawOffset = zfailDoubleDrawOffset(s);
         draws[s].zpassDoubleDrawOffset = zpassDoubleDrawOffset(s);
+        draws[s].doublingDrawOffset = doublingDrawOffset(s);
+        draws[s].slot = s;
         // Only open-form casting yields multiplicity 2 (closed parts have no fan edges).
-        if (p.doubleSidesOnce)
+        if (p.sideDoubling != SideDoubling::Off)
             for (const gpu::PartLight& pl : plans[s].parts)
                 draws[s].doubleSides |= (pl.flags & (gpu::SVGEN_LIGHT_CLOSED_FORM | gpu::SVGEN_LIGHT_SKIP)) == 0;
     }

@@ -54,6 +54,11 @@ struct LightPlan {
     std::vector<gpu::PartLight> parts;  // per part
     uint32_t capSlots = 0;              // cap indices at the start of the z-fail stream
     bool uniform = true;                // every part has the same PartLight: no per-triangle lookups
+    // The slot's view, for the stencil doubling's bounds (raster/stencil_doubling.h): object space
+    // to clip space. Unknown: the doubling covers the whole viewport.
+    bool viewKnown = false;
+    glm::mat4 clipFromObject{1.0f};
+    uint32_t group = 0;  // slots counted into one stencil (one light of the caller's) share it
 };
 
 LightPlan planLight(const std::vector<uint32_t>& partStart, const std::vector<uint8_t>& partClosed, glm::vec4 position,

@@ -247,9 +247,10 @@ VkDeviceSize zfailDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) *
 VkDeviceSize zpassDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, zpass); }
 VkDeviceSize zfailDoubleDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, zfailDouble); }
 VkDeviceSize zpassDoubleDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, zpassDouble); }
+VkDeviceSize doublingDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, doubling); }
 
 void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
-                    const GeneratorOutput& out, const std::vector<LightPlan>& plans, bool doubleSidesOnce) {
+                    const GeneratorOutput& out, const std::vector<LightPlan>& plans, const GenerateOptions& options) {
     const uint32_t lights = uint32_t(plans.size());
     if (mesh.positionStride != 3) throw InvalidInput("recordGenerate: the position view needs 3 floats a vertex");
     if (lights == 0 || lights > out.lightSlots) throw InvalidInput("recordGenerate: 1 to lightSlots lights");
@@ -276,6 +277,9 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
         gl[l].capBase = p.parts.empty() ? 0 : p.parts[0].capBase;
         gl[l].flags = p.parts.empty() ? 0u : p.parts[0].flags;
         gl[l].capSlots = p.capSlots;
+        gl[l].viewKnown = p.viewKnown ? 1u : 0u;
+        gl[l].group = p.group;
+        std::memcpy(gl[l].clipFromObject.m, &p.clipFromObject[0][0], sizeof(gl[l].clipFromObject.m));
     }
     updateBuffer(cmd, out.lights, gl.data(), gl.size() * sizeof(gpu::GenLight));
     if (mixed) {
@@ -328,7 +332,12 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
     params.positionStride = mesh.positionStride;
     params.lightCount = lights;
     params.mixedParts = mixed ? 1u : 0u;
-    params.doubleSidesOnce = doubleSidesOnce ? 1u : 0u;
+    params.sideDoubling = options.sideDoubling;
+    if (options.viewportWidth && options.viewportHeight) {
+        params.ndcMarginX = 4.0f / float(options.viewportWidth);
+        params.ndcMarginY = 4.0f / float(options.viewportHeight);
+        params.viewportPixels = std::min(options.viewportWidth, 0xffffu) | std::min(options.viewportHeight, 0xffffu) << 16;
+    }
     vkCmdPushConstants(cmd, gen.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
     const auto bind = [&](Kernel k) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, variant(dev, gen, k, lights, mix, cap6, mesh.fanEdgeCount ? 1u : 0u));

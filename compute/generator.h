@@ -129,15 +129,22 @@ void destroyGeneratorOutput(const vk::Device& dev, GeneratorOutput& out);
 // writes out.indices[l] and counters slot l. Before: waits for earlier draws / copies that read the
 // output. After: the index streams and draw commands are visible to index input, indirect and
 // copy reads. Creates the pipeline variant for this light count on first use.
-// doubleSidesOnce: a side of multiplicity 2 is written once, into the double draws (whose stencil
-// count the stencil pass doubles, raster/stencil_doubling.h); off, it is written twice.
+struct GenerateOptions {
+    // SVGEN_SIDES_*: a side of multiplicity 2 is written once, into the double draws (whose count
+    // the stencil pass doubles, raster/stencil_doubling.h, or draws as a second instance), or twice.
+    uint32_t sideDoubling = gpu::SVGEN_SIDES_AUTO;
+    // Where views are known (LightPlan::viewKnown): the viewport, for the doubling's margin (2
+    // pixels) and its cost estimate. 0: the double draws are drawn twice, never doubled.
+    uint32_t viewportWidth = 0, viewportHeight = 0;
+};
 void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
-                    const GeneratorOutput& out, const std::vector<LightPlan>& plans, bool doubleSidesOnce);
+                    const GeneratorOutput& out, const std::vector<LightPlan>& plans, const GenerateOptions& options);
 
 // Bytes of the indirect commands of light l's draws in out.counters.
 VkDeviceSize zfailDrawOffset(uint32_t light);
 VkDeviceSize zpassDrawOffset(uint32_t light);
 VkDeviceSize zfailDoubleDrawOffset(uint32_t light);
 VkDeviceSize zpassDoubleDrawOffset(uint32_t light);
+VkDeviceSize doublingDrawOffset(uint32_t light);  // the VkDrawIndirectCommand of light l's stencil doubling
 
 }  // namespace svgen

@@ -161,6 +161,14 @@ void destroyVolumes(Context* ctx, Volumes* volumes);
 // Each (instance, light) pair is one slot: instanceCount * lightCount <= kMaxSlots per record.
 constexpr uint32_t kMaxSlots = 16;
 
+// How a side of multiplicity 2 counts twice.
+enum class SideDoubling : uint32_t {
+    Off = 0,     // written twice, into the zfail / zpass draws
+    Auto = 1,    // written once, into the double draws; per light the GPU picks the cheaper of a
+                 // stencil doubling over those sides' screen box and drawing them a second time
+    Always = 2,  // written once, always the stencil doubling (tests and measurements)
+};
+
 struct RecordParams {
     Mesh* mesh = nullptr;
     const PositionBuffer* positions = nullptr;  // null: the positions the mesh holds (registration's, or the last update)
@@ -176,17 +184,16 @@ struct RecordParams {
     PartPolicy policy;
     uint64_t frame = 0;  // the caller's frame number; collect(frame) reads this frame's counters
     // A side of multiplicity 2 (an open part's edge between a light-facing and a back-facing
-    // triangle: both cast it) is written once into the double draws, and the stencil count is
-    // doubled after them (VolumeDraw::doubleSides); off, it is written twice into the others.
-    bool doubleSidesOnce = true;
+    // triangle: both cast it): see SideDoubling and VolumeDraw.
+    SideDoubling sideDoubling = SideDoubling::Auto;
 };
 
 // One slot's draws. Indices are uint32 in indexBuffer, bound at offset 0 (the draw commands carry
 // firstIndex); the VkDrawIndexedIndirectCommands sit in indirectBuffer at the offsets. The count of
 // one light, over all its slots: first every slot's zfailDouble and zpassDouble draws, then, if
 // any slot has doubleSides, the stencil value doubled (s -> 2s mod 256, recordStencilVolumes does
-// it with eight full-screen stencil draws), then every slot's zfail and zpass draws. A caller that
-// draws the volumes itself must keep that order.
+// it with eight stencil-only passes over each slot's doubling rectangle), then every slot's zfail
+// and zpass draws. A caller that draws the volumes itself must keep that order.
 struct VolumeDraw {
     uint32_t instance = 0, light = 0;
     VkBuffer indexBuffer = VK_NULL_HANDLE;
@@ -194,6 +201,10 @@ struct VolumeDraw {
     VkDeviceSize zfailDrawOffset = 0, zpassDrawOffset = 0;
     VkDeviceSize zfailDoubleDrawOffset = 0, zpassDoubleDrawOffset = 0;  // sides counted twice, drawn once
     bool doubleSides = false;  // the double draws may hold sides: the stencil must be doubled after them
+    // The doubling's indirect rectangle draw in indirectBuffer (6 vertices or none), and the slot
+    // whose GenCounters the doubling's vertex shader reads.
+    VkDeviceSize doublingDrawOffset = 0;
+    uint32_t slot = 0;
     glm::dmat4 model{1.0};
     glm::vec4 objectLight{0.0f};  // the light in the instance's object space
 };
@@ -245,8 +256,8 @@ void recordDepthPrepass(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, co
                         const glm::dmat4& viewProj);
 // Counts draws (from one record) into the stencil: z-fail streams with depth-fail ops, z-pass
 // streams with depth-pass ops, two-sided, wrapping; the double draws first, then (when a draw has
-// doubleSides) eight full-screen stencil draws that double the count within the caller's scissor,
-// then the rest. Draw one light's slots per stencil clear to get that light's shadow. It leaves the
+// doubleSides) eight stencil-only passes that double the count inside the screen bounds of the
+// sides drawn once for two (and the caller's scissor), then the rest. Draw one light's slots per stencil clear to get that light's shadow. It leaves the
 // stencil compare mask, write mask and reference dynamic state undefined.
 void recordStencilVolumes(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, const Mesh* mesh,
                           const std::vector<VolumeDraw>& draws, const glm::dmat4& viewProj);

@@ -194,7 +194,10 @@ void recordStencilVolumes(Context* ctx, StencilPass* p, VkCommandBuffer cmd, con
     };
     if (doubling) {
         drawAll(true);
-        recordStencilDoubling(cmd, p->doubling);
+        std::vector<DoublingRect> rects;
+        for (const VolumeDraw& d : draws)
+            if (d.doubleSides) rects.push_back({d.indirectBuffer, d.slot, d.doublingDrawOffset});
+        recordStencilDoubling(ctx->dev, cmd, p->doubling, p->layout, VK_SHADER_STAGE_VERTEX_BIT, rects);
     }
     drawAll(false);
 }

@@ -7,8 +7,9 @@
 namespace svgen {
 namespace {
 
-VkPipeline fillPipeline(const vk::Device& dev, const RasterPipelines& p, const char* vertex) {
+VkPipeline fillPipeline(const vk::Device& dev, const RasterPipelines& p, const char* vertex, bool dynamicStencilMasks = false) {
     vk::GraphicsPipelineDesc d;
+    d.dynamicStencilMasks = dynamicStencilMasks;  // the doubling's passes set them (they test nothing here)
     d.layout = p.layout;
     d.vertexShader = vertex;
     d.fragmentShader = "count_fill.frag";
@@ -26,6 +27,7 @@ FillCounter* createFillCounter(const vk::Device& dev, const RasterPipelines& p) 
     try {
         f->volumes = fillPipeline(dev, p, "volume.vert");
         f->vertexNormal = fillPipeline(dev, p, "extrude_normal.vert");
+        f->doubling = fillPipeline(dev, p, "doubling_rect.vert", true);
     } catch (...) {
         destroyFillCounter(dev, f);
         throw;
@@ -35,7 +37,7 @@ FillCounter* createFillCounter(const vk::Device& dev, const RasterPipelines& p) 
 
 void destroyFillCounter(const vk::Device& dev, FillCounter* f) {
     if (!f) return;
-    for (VkPipeline x : {f->volumes, f->vertexNormal})
+    for (VkPipeline x : {f->volumes, f->vertexNormal, f->doubling})
         if (x) vkDestroyPipeline(dev.device, x, nullptr);
     vk::destroyImage(dev, f->image);
     vk::destroyBuffer(dev, f->readback);

@@ -19,6 +19,7 @@ namespace svgen {
 struct FillCounter {
     VkPipeline volumes = VK_NULL_HANDLE;       // shaders/volume.vert (GPU volumes, cpu-zfail)
     VkPipeline vertexNormal = VK_NULL_HANDLE;  // shaders/extrude_normal.vert
+    VkPipeline doubling = VK_NULL_HANDLE;      // shaders/doubling_rect.vert: the stencil doubling's passes
     vk::Image image;                           // R32F (the count format), cleared per light
     vk::Buffer readback;                       // one image per light
     VkExtent2D extent{};

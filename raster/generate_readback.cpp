@@ -23,7 +23,7 @@ std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, gl
 
 std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneGPU& scene, const std::vector<glm::vec4>& lights,
                                                        const std::vector<std::vector<uint32_t>>& modes,
-                                                       std::vector<gpu::GenCounters>& counters, bool doubleSidesOnce) {
+                                                       std::vector<gpu::GenCounters>& counters, SideDoubling sideDoubling) {
     if (lights.empty() || lights.size() > gpu::SVGEN_MAX_LIGHTS || modes.size() != lights.size())
         throw InvalidInput("generateAndReadBack: 1 to SVGEN_MAX_LIGHTS lights, one mode list each");
     // The kernels themselves, with explicit part modes (the public API chooses them by policy).
@@ -41,7 +41,9 @@ std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneG
     vk::Buffer counterBuf =
         vk::createBuffer(r.ctx->dev, sizeof(gpu::GenCounters) * n, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
     VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
-    recordGenerate(cmd, r.ctx->dev, r.api->generator, mesh, output, plans, doubleSidesOnce);
+    GenerateOptions options;
+    options.sideDoubling = uint32_t(sideDoubling);
+    recordGenerate(cmd, r.ctx->dev, r.api->generator, mesh, output, plans, options);
     VkBufferCopy all{0, 0, bytes};
     for (uint32_t l = 0; l < n; ++l) vkCmdCopyBuffer(cmd, output.indices[l].buffer, indices[l].buffer, 1, &all);
     VkBufferCopy c{0, 0, sizeof(gpu::GenCounters) * n};

@@ -112,12 +112,13 @@ RasterPipelines createRasterPipelines(const vk::Device& dev) {
     p.countZPass = createPass(dev, p, Pass::CountZPass, "count_zpass.frag");
     p.countVertexNormal = createPass(dev, p, Pass::CountZFail, "count_zfail.frag", "extrude_normal.vert");
     p.stencilDoubling = createStencilDoubling(dev, p.layout, p.formats.depthStencil, {p.formats.color, p.formats.mask});
+    p.countDoubling = createCountDoubling(dev, p.layout, p.formats.depthStencil, p.formats.count);
     return p;
 }
 
 void destroyRasterPipelines(const vk::Device& dev, RasterPipelines& p) {
     for (VkPipeline x : {p.prepass, p.stencilZFail, p.stencilZPass, p.stencilVertexNormal, p.maskBase, p.light, p.countZFail,
-                         p.countZPass, p.countVertexNormal, p.stencilDoubling})
+                         p.countZPass, p.countVertexNormal, p.stencilDoubling, p.countDoubling})
         if (x) vkDestroyPipeline(dev.device, x, nullptr);
     if (p.layout) vkDestroyPipelineLayout(dev.device, p.layout, nullptr);
     if (p.setLayout) vkDestroyDescriptorSetLayout(dev.device, p.setLayout, nullptr);

@@ -41,6 +41,7 @@ struct RasterPipelines {
     VkPipeline countZPass = VK_NULL_HANDLE;
     VkPipeline countVertexNormal = VK_NULL_HANDLE;
     VkPipeline stencilDoubling = VK_NULL_HANDLE;
+    VkPipeline countDoubling = VK_NULL_HANDLE;  // the same on the R32F crossing count
 };
 
 RasterFormats chooseFormats(const vk::Device& dev);

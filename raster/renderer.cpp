@@ -140,8 +140,8 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
         // Every stream of this light's range, each with its own counting rule, adds into one
         // stencil count: the double draws, the count doubled (stencil_doubling.h), then caps and
         // single sides. The index buffer is bound at 0 (indirect draws ignore bind offsets on
-        // lavapipe); the draw commands carry firstIndex. The counting passes after the stencil
-        // pass have no doubling: crossings draw the double streams twice, fill counts each once.
+        // lavapipe); the draw commands carry firstIndex. The counting passes repeat it: crossings
+        // double their unwrapped count, the fill count adds the doubling's fragments.
         const VolumeDraw& d = (*f.draws)[l];
         const VolumeCuts& cuts = f.targets.cuts[l];
         const auto draw = [&](const StreamCut& cut, VkPipeline pipeline, VkDeviceSize offset) {
@@ -151,15 +151,21 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
             vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, offset, 1, sizeof(VkDrawIndexedIndirectCommand));
         };
         vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
-        for (int copy = 0; copy < (pass == VolumePass::Crossings ? 2 : 1); ++copy) {
-            draw(cuts.zfail, p.stencilZFail, d.zfailDoubleDrawOffset);
-            draw(cuts.zpass, p.stencilZPass, d.zpassDoubleDrawOffset);
-        }
-        if (d.doubleSides && pass == VolumePass::Stencil && (cuts.zfail.draw || cuts.zpass.draw)) {
+        draw(cuts.zfail, p.stencilZFail, d.zfailDoubleDrawOffset);
+        draw(cuts.zpass, p.stencilZPass, d.zpassDoubleDrawOffset);
+        if (d.doubleSides && (cuts.zfail.draw || cuts.zpass.draw)) {
+            // The doubling's rectangle (no vertices when finalize chose a second instance instead);
+            // the fill count counts its passes' fragments too.
             applyCut(f, cmd, l, nullptr);
             const VkRect2D scissor = streamsRect(cuts);
             vkCmdSetScissor(cmd, 0, 1, &scissor);
-            recordStencilDoubling(cmd, f.r.pipelines.stencilDoubling);
+            const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+            const std::vector<DoublingRect> rect = {{d.indirectBuffer, d.slot, d.doublingDrawOffset}};
+            if (pass == VolumePass::Crossings) recordCountDoubling(f.r.ctx->dev, cmd, f.r.pipelines.countDoubling, f.r.pipelines.layout, stages, rect);
+            else recordStencilDoubling(f.r.ctx->dev, cmd, pass == VolumePass::Fill ? f.r.fill->doubling : f.r.pipelines.stencilDoubling,
+                                       f.r.pipelines.layout, stages, rect);
+            pushRaster(f, cmd, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f), l);
+            vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
         }
         draw(cuts.zfail, p.stencilZFail, d.zfailDrawOffset);
         draw(cuts.zpass, p.stencilZPass, d.zpassDrawOffset);
@@ -310,7 +316,7 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
         p.policy = partPolicyFor(f.settings);
         p.partBounds = f.scene.partBounds ? f.scene.partBounds->data() : nullptr;
         p.frame = f.r.frame;
-        p.doubleSidesOnce = f.settings.doubleSidesOnce;
+        p.sideDoubling = f.settings.sideDoubling;
         *f.draws = record(f.r.api, f.r.volumes, cmd, p);
     }
     for (size_t l = 0; l < f.settings.lights.size(); ++l) {

@@ -64,7 +64,7 @@ struct FrameSettings {
     bool scissorVolumes = true;   // per light and stream, the screen rectangle where shadows can fall on the scene
     bool clipVolumeDepth = true;  // z-pass clipped just beyond the scene's farthest depth, z-fail just before its nearest
     bool clipVolumeBox = true;    // z-pass / z-fail clipped to the scene box's faces on the eye's / the far side
-    bool doubleSidesOnce = true;  // sides of multiplicity 2 drawn once, the stencil doubled after them (stencil_doubling.h)
+    SideDoubling sideDoubling = SideDoubling::Auto;  // sides of multiplicity 2 drawn once for two (stencil_doubling.h)
     FrameShow show = FrameShow::Shaded;  // Volumes: not for shadowmap or vertex-normal; Counts: not for shadowmap
 };
 
@@ -77,7 +77,7 @@ struct LightStats {
     uint32_t zpassParts = 0;
     uint32_t culledParts = 0;  // parts whose volume misses the view frustum or lies beyond the range: nothing generated
     int64_t stencilOverflowPixels = -1;  // with detectStencilOverflow; -1 when not measured
-    int64_t stencilFragments = -1;       // with countFill: fragments the stencil pass rasterized; -1 when not measured
+    int64_t stencilFragments = -1;       // with countFill: fragments the stencil pass rasterized (the doubling's included); -1 when not measured
     // GPU timestamps (CPU time for cpu-zfail); negative when unavailable. GPU volumes of all lights
     // are generated in one dispatch: each light reports an equal share of it.
     double generateMs = -1.0;
@@ -176,7 +176,7 @@ std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, gl
 // it: a side drawn once for multiplicity 2 is two sides).
 std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneGPU& scene, const std::vector<glm::vec4>& lights,
                                                        const std::vector<std::vector<uint32_t>>& partModes,
-                                                       std::vector<gpu::GenCounters>& counters, bool doubleSidesOnce = true);
+                                                       std::vector<gpu::GenCounters>& counters, SideDoubling sideDoubling = SideDoubling::Auto);
 
 // Eye-relative view-projection (positions have the eye subtracted first; see shaders/volume.vert).
 glm::mat4 frameViewProjection(const FrameSettings& settings);

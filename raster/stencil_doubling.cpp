@@ -9,7 +9,7 @@ VkPipeline createStencilDoubling(const vk::Device& dev, VkPipelineLayout layout,
                                  const std::vector<VkFormat>& colorFormats) {
     vk::GraphicsPipelineDesc d;
     d.layout = layout;
-    d.vertexShader = "fullscreen.vert";
+    d.vertexShader = "doubling_rect.vert";
     d.depthFormat = d.stencilFormat = depthStencilFormat;
     d.colorFormats = colorFormats;
     d.blend.assign(colorFormats.size(), vk::noColorWrites());
@@ -27,20 +27,61 @@ VkPipeline createStencilDoubling(const vk::Device& dev, VkPipelineLayout layout,
     return vk::createGraphicsPipeline(dev, d);
 }
 
-void recordStencilDoubling(VkCommandBuffer cmd, VkPipeline pipeline) {
-    const VkStencilFaceFlags both = VK_STENCIL_FACE_FRONT_AND_BACK;
+namespace {
+
+void bindRects(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
+               const std::vector<DoublingRect>& rects) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vk::pushStorageBuffers(dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, {{rects[0].counters, 0, VK_WHOLE_SIZE}});
+}
+
+void drawRects(VkCommandBuffer cmd, VkPipelineLayout layout, VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects) {
+    for (const DoublingRect& r : rects) {
+        vkCmdPushConstants(cmd, layout, pushStages, 0, sizeof(uint32_t), &r.slot);
+        vkCmdDrawIndirect(cmd, r.counters, r.drawOffset, 1, sizeof(VkDrawIndirectCommand));
+    }
+}
+
+}  // namespace
+
+VkPipeline createCountDoubling(const vk::Device& dev, VkPipelineLayout layout, VkFormat depthStencilFormat, VkFormat countFormat) {
+    vk::GraphicsPipelineDesc d;
+    d.layout = layout;
+    d.vertexShader = "doubling_rect.vert";
+    d.fragmentShader = "count_double.frag";
+    d.depthFormat = d.stencilFormat = depthStencilFormat;
+    d.colorFormats = {countFormat};
+    VkPipelineColorBlendAttachmentState b = vk::additiveRgb();
+    b.srcColorBlendFactor = VK_BLEND_FACTOR_DST_COLOR;
+    b.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
+    d.blend = {b};
+    d.depthStencil.depthTestEnable = VK_FALSE;
+    return vk::createGraphicsPipeline(dev, d);
+}
+
+void recordCountDoubling(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
+                         VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects) {
+    if (rects.empty()) return;
+    bindRects(dev, cmd, pipeline, layout, rects);
+    drawRects(cmd, layout, pushStages, rects);
+}
+
+void recordStencilDoubling(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
+                           VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects) {
+    if (rects.empty()) return;
+    const VkStencilFaceFlags both = VK_STENCIL_FACE_FRONT_AND_BACK;
+    bindRects(dev, cmd, pipeline, layout, rects);
     for (int k = 6; k >= 0; --k) {
         vkCmdSetStencilCompareMask(cmd, both, 1u << k);
         vkCmdSetStencilWriteMask(cmd, both, 1u << (k + 1));
         vkCmdSetStencilReference(cmd, both, (1u << k) | (1u << (k + 1)));
-        vkCmdDraw(cmd, 3, 1, 0, 0);
+        drawRects(cmd, layout, pushStages, rects);
     }
     // Bit 0: compare mask 0 always passes, REPLACE writes the reference's 0.
     vkCmdSetStencilCompareMask(cmd, both, 0);
     vkCmdSetStencilWriteMask(cmd, both, 1);
     vkCmdSetStencilReference(cmd, both, 0);
-    vkCmdDraw(cmd, 3, 1, 0, 0);
+    drawRects(cmd, layout, pushStages, rects);
 }
 
 }  // namespace svgen

@@ -14,6 +14,11 @@
 // set, REPLACE writes the reference's bit k + 1 (1) through the write mask 1 << (k + 1); where it is
 // clear, the failing test's ZERO writes 0 there. An eighth draw clears bit 0. Compare mask, write
 // mask and reference are dynamic state; recordStencilDoubling leaves them undefined.
+//
+// Where: each draw is an indirect rectangle (finalize.comp: the screen bounds of the sides drawn
+// once for two, plus 2 pixels; no vertices when a slot has none), so a light without such sides
+// pays nothing and one with few pays for their box only. A bit move is idempotent, so the
+// rectangles of several slots may overlap.
 #pragma once
 #include <vector>
 
@@ -25,10 +30,25 @@ namespace svgen {
 VkPipeline createStencilDoubling(const vk::Device& dev, VkPipelineLayout layout, VkFormat depthStencilFormat,
                                  const std::vector<VkFormat>& colorFormats);
 
-// Records the eight draws inside the caller's rendering pass, within its current scissor.
-void recordStencilDoubling(VkCommandBuffer cmd, VkPipeline pipeline);
+// One slot's doubling rectangle: its GenCounters' buffer, slot and draw command offset.
+struct DoublingRect {
+    VkBuffer counters = VK_NULL_HANDLE;
+    uint32_t slot = 0;
+    VkDeviceSize drawOffset = 0;
+};
 
-// The draws recordStencilDoubling makes (fill accounting: each touches every pixel in the scissor).
-constexpr uint32_t kStencilDoublingDraws = 8;
+// Records the eight passes over every rectangle inside the caller's rendering pass, within its
+// current scissor. It pushes the counters at storage binding 0 and the slot as the first push
+// constant word (pushStages: the layout's push-constant stages): the caller pushes its own again.
+// All rectangles must name the same counters buffer.
+void recordStencilDoubling(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
+                           VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects);
+
+
+// The same doubling for the unwrapped R32F crossing count (stencil-overflow detection): one pass
+// per rectangle, blended (DST_COLOR, ONE), so count -> 2 count.
+VkPipeline createCountDoubling(const vk::Device& dev, VkPipelineLayout layout, VkFormat depthStencilFormat, VkFormat countFormat);
+void recordCountDoubling(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
+                         VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects);
 
 }  // namespace svgen

@@ -11,15 +11,17 @@ void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
     app.add_flag("--no-volume-scissor", f.noVolumeScissor, "fill cut off: no per-light scissor for the volumes");
     app.add_flag("--no-depth-clip", f.noDepthClip, "fill cut off: no depth clip of z-pass / z-fail volumes at the scene's depth range");
     app.add_flag("--no-box-clip", f.noBoxClip, "fill cut off: no clip of z-pass / z-fail volumes to the scene box's faces");
-    app.add_flag("--no-doubles-once", f.noDoublesOnce,
-                 "fill cut off: sides of multiplicity 2 (open parts) drawn twice, not once with the stencil doubled after them");
+    app.add_option("--side-doubling", f.sideDoubling,
+                   "sides of multiplicity 2 (open parts): auto (default: drawn once, then per light the cheaper of a stencil "
+                   "doubling and a second instance), always (the doubling), off (fill cut off: written and drawn twice)")
+        ->check(CLI::IsMember({"auto", "always", "off"}));
 }
 
 void applyFillCutFlags(const FillCutFlags& f, FrameSettings& s) {
     s.scissorVolumes = !f.noVolumeScissor;
     s.clipVolumeDepth = !f.noDepthClip;
     s.clipVolumeBox = !f.noBoxClip;
-    s.doubleSidesOnce = !f.noDoublesOnce;
+    s.sideDoubling = f.sideDoubling == "off" ? SideDoubling::Off : f.sideDoubling == "always" ? SideDoubling::Always : SideDoubling::Auto;
 }
 
 }  // namespace svgen::cli

@@ -23,7 +23,7 @@ struct FillCutFlags {
     bool noVolumeScissor = false;
     bool noDepthClip = false;
     bool noBoxClip = false;
-    bool noDoublesOnce = false;
+    std::string sideDoubling = "auto";
 };
 void addFillCutFlags(CLI::App& app, FillCutFlags& flags);
 void applyFillCutFlags(const FillCutFlags& flags, FrameSettings& settings);

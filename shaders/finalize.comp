@@ -5,7 +5,8 @@
 // z-fail draw covers the fixed cap slots and the single sides appended after them; the double
 // draws cover the sides written once for multiplicity 2 at each stream's end. On overflow nothing
 // was written out of bounds, but what did not fit left holes, so every draw is emptied and the
-// overflow flag raised for the host to regenerate larger.
+// overflow flag raised for the host to regenerate larger. It also decides how the double draws
+// count twice: the stencil doubling's rectangle, or a second instance.
 #include "generator_common.glsl"
 
 layout(local_size_x = SVGEN_MAX_LIGHTS) in;
@@ -20,14 +21,46 @@ DrawIndexed drawOf(uint count, uint first) {
     return d;
 }
 
+shared float rectShare[SVGEN_MAX_LIGHTS], againShare[SVGEN_MAX_LIGHTS];
+shared uint groupShare[SVGEN_MAX_LIGHTS];
+
 void main() {
     uint l = gl_LocalInvocationID.x;
-    if (l >= params.lightCount) return;
-    uint capSlots = lights[l].capSlots;
-    uint zfail = capSlots + counters[l].requiredZFail, zfailDouble = counters[l].doubleZFail;
-    uint zpass = counters[l].requiredZPass, zpassDouble = counters[l].doubleZPass;
-    counters[l].sideTriangles = (counters[l].requiredZFail + zpass + 2u * (zfailDouble + zpassDouble)) / 3u;  // 3 indices a triangle
+    bool present = l < params.lightCount;
+    uint slot = present ? l : 0u;
+    uint capSlots = lights[slot].capSlots;
+    uint zfail = capSlots + counters[slot].requiredZFail, zfailDouble = counters[slot].doubleZFail;
+    uint zpass = counters[slot].requiredZPass, zpassDouble = counters[slot].doubleZPass;
     bool overflow = zfail + zfailDouble > params.zfailCapacity || zpass + zpassDouble > params.zpassCapacity;
+    // The double draws' sides count twice: drawn once and the stencil doubled over their bounds
+    // (raster/stencil_doubling.h), or drawn twice (instanceCount 2). On lavapipe (measured on the
+    // chart scenes) the doubling's eight stencil-only passes cost about one volume fragment per
+    // pixel of its rectangle, and drawing a side triangle again at least 100 fragments' worth
+    // (setup and binning; its fragments come on top, unknown here). The doubling is picked only
+    // where it is surely cheaper: rectangle pixels < 100 x those triangles. It doubles every slot
+    // of the light at once, so the slots of one light (GenLight::group) decide together.
+    uvec4 b = counters[slot].doublingBounds;
+    vec2 lo = vec2(uvec2(SVGEN_NDC_STEPS) - b.xy), hi = vec2(b.zw);
+    vec2 margin = vec2(params.ndcMarginX, params.ndcMarginY);
+    vec2 ndcLo = clamp(lo / float(SVGEN_NDC_STEPS) * 2.0 - 1.0 - margin, vec2(-1.0), vec2(1.0));
+    vec2 ndcHi = clamp(hi / float(SVGEN_NDC_STEPS) * 2.0 - 1.0 + margin, vec2(-1.0), vec2(1.0));
+    if (any(lessThan(hi, lo))) ndcLo = vec2(-1.0), ndcHi = vec2(1.0);  // no bounds kept: the whole viewport
+    float w = float(params.viewportPixels & 0xffffu), h = float(params.viewportPixels >> 16u);
+    bool doubles = present && !overflow && zfailDouble + zpassDouble != 0u;
+    rectShare[l] = doubles ? max(ndcHi.x - ndcLo.x, 0.0) * max(ndcHi.y - ndcLo.y, 0.0) * 0.25 * w * h : 0.0;
+    againShare[l] = doubles ? 100.0 * float(zfailDouble + zpassDouble) / 3.0 : 0.0;
+    groupShare[l] = lights[slot].group;
+    barrier();
+    if (!present) return;
+    float rectPixels = 0.0, againPixels = 0.0;
+    for (uint k = 0u; k < params.lightCount; ++k) {
+        if (groupShare[k] != groupShare[l]) continue;
+        rectPixels += rectShare[k];
+        againPixels += againShare[k];
+    }
+    bool doubling = params.sideDoubling == SVGEN_SIDES_DOUBLING || (params.viewportPixels != 0u && rectPixels < againPixels);
+
+    counters[l].sideTriangles = (counters[l].requiredZFail + zpass + 2u * (zfailDouble + zpassDouble)) / 3u;  // 3 indices a triangle
     counters[l].requiredZFail = zfail + zfailDouble;
     counters[l].requiredZPass = zpass + zpassDouble;
     uint zpassEnd = params.zfailCapacity + params.zpassCapacity;
@@ -37,4 +70,11 @@ void main() {
     counters[l].zpassDouble = drawOf(overflow ? 0u : zpassDouble, zpassEnd - (overflow ? 0u : zpassDouble));
     counters[l].capTriangles = capSlots / 3u;
     counters[l].overflow = overflow ? 1u : 0u;
+    counters[l].zfailDouble.instanceCount = doubling ? 1u : 2u;
+    counters[l].zpassDouble.instanceCount = doubling ? 1u : 2u;
+    counters[l].doublingRect = vec4(ndcLo, ndcHi);
+    counters[l].doubling.vertexCount = doubling && doubles ? 6u : 0u;
+    counters[l].doubling.instanceCount = 1u;
+    counters[l].doubling.firstVertex = 0u;
+    counters[l].doubling.firstInstance = 0u;
 }

@@ -5,7 +5,7 @@
 // m = c0 + c1 != 0, |m| side
 // quads from the edge to infinity, oriented by the sign of m, appended to the light's z-fail
 // stream (after its cap slots) or z-pass stream, pairs of them as one quad into the stream's
-// double range when GenParams::doubleSidesOnce is set. Side triangles are counted by finalize from
+// double range unless GenParams::sideDoubling is SVGEN_SIDES_TWICE. Side triangles are counted by finalize from
 // the reserved totals.
 #include "generator_common.glsl"
 
@@ -31,11 +31,35 @@ uint reserve(uint n, uint l, uint which) {
     return subgroupBroadcastFirst(base) + offset;
 }
 
+// Quantised NDC bounds (min x, min y, max x, max y) of the quad from edge (pa, pb) to infinity for
+// light l: with every corner in front of the eye the quad's pixels lie in its corners' projected
+// box; else the whole viewport. raster/stencil_doubling.h covers these bounds.
+uvec4 quadBounds(uint l, vec3 pa, vec3 pb) {
+    if (lights[l].viewKnown == 0u) return uvec4(0u, 0u, SVGEN_NDC_STEPS, SVGEN_NDC_STEPS);
+    mat4 m = lights[l].clipFromObject;
+    vec4 light = lights[l].position;
+    vec4 c[4] = vec4[4](m * vec4(pa, 1.0), m * vec4(pb, 1.0), m * vec4(pa * light.w - light.xyz, 0.0),
+                        m * vec4(pb * light.w - light.xyz, 0.0));
+    vec2 lo = vec2(1.0), hi = vec2(-1.0);
+    bool behind = false;
+    for (uint i = 0u; i < 4u; ++i) {
+        behind = behind || !(c[i].w > 0.0);
+        vec2 ndc = c[i].xy / c[i].w;
+        lo = min(lo, ndc);
+        hi = max(hi, ndc);
+    }
+    if (behind) return uvec4(0u, 0u, SVGEN_NDC_STEPS, SVGEN_NDC_STEPS);
+    vec2 steps = vec2(float(SVGEN_NDC_STEPS));
+    uvec2 qlo = uvec2(clamp(floor((lo * 0.5 + 0.5) * steps), vec2(0.0), steps));
+    uvec2 qhi = uvec2(clamp(ceil((hi * 0.5 + 0.5) * steps), vec2(0.0), steps));
+    return uvec4(qlo, qhi);
+}
+
 void emitLight(uint l, bool valid, int ml, uint a, uint b, uint part) {
     uint count = valid ? uint(abs(ml)) : 0u;
-    // With doubleSidesOnce, |m| = 2q + r: r single quads and q quads drawn once before the
+    // Unless sides are written twice, |m| = 2q + r: r single quads and q quads drawn once before the
     // stencil is doubled, so each of those fragments counts twice (raster/stencil_doubling.h).
-    uint doubles = params.doubleSidesOnce != 0u ? count >> 1u : 0u;
+    uint doubles = params.sideDoubling != SVGEN_SIDES_TWICE ? count >> 1u : 0u;
     uint singles = count - 2u * doubles;
     uint flags = MIXED != 0u ? partLights[part * LIGHTS + l].flags : lights[l].flags;
     bool zfail = (flags & SVGEN_LIGHT_ZFAIL) != 0u;
@@ -45,6 +69,17 @@ void emitLight(uint l, bool valid, int ml, uint a, uint b, uint part) {
     uint dF = reserve(zfail ? nd : 0u, l, 2u), dP = reserve(zfail ? 0u : nd, l, 3u);
     uint edges = subgroupAdd(count != 0u ? 1u : 0u);
     if (subgroupElect() && edges != 0u) atomicAdd(counters[l].silhouetteEdges, edges);
+    // The stencil doubling's bounds grow by the quads drawn once for two (min kept as
+    // SVGEN_NDC_STEPS - min, so every bound is an atomicMax from the zeroed counters).
+    uvec4 box = doubles != 0u ? quadBounds(l, vertexPosition(a), vertexPosition(b)) : uvec4(SVGEN_NDC_STEPS, SVGEN_NDC_STEPS, 0u, 0u);
+    uvec4 grown = uvec4(subgroupMax(SVGEN_NDC_STEPS - box.x), subgroupMax(SVGEN_NDC_STEPS - box.y), subgroupMax(box.z), subgroupMax(box.w));
+    bool anyDoubles = subgroupAny(doubles != 0u);  // every lane votes: outside the elected branch
+    if (subgroupElect() && anyDoubles) {
+        atomicMax(counters[l].doublingBounds.x, grown.x);
+        atomicMax(counters[l].doublingBounds.y, grown.y);
+        atomicMax(counters[l].doublingBounds.z, grown.z);
+        atomicMax(counters[l].doublingBounds.w, grown.w);
+    }
     // Singles go up from the stream's start (after the cap slots), doubles down from its end;
     // finalize flags the light when the two meet.
     uint streamStart = zfail ? lights[l].capSlots : params.zfailCapacity;

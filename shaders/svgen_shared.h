@@ -14,6 +14,7 @@
 namespace svgen::gpu {
 typedef uint32_t uint;
 struct vec4 { float x, y, z, w; };
+struct uvec4 { uint32_t x, y, z, w; };
 struct mat4 { float m[16]; };
 #define SVGEN_CONST static constexpr
 #else
@@ -39,6 +40,10 @@ SVGEN_CONST uint SVGEN_PART_ZFAIL = 1u;  // caps, and sides into the z-fail stre
 SVGEN_CONST uint SVGEN_PART_OPEN = 2u;   // every triangle casts even if the part is closed (light inside it)
 SVGEN_CONST uint SVGEN_PART_SKIP = 4u;   // its volume misses the view frustum: emits nothing
 SVGEN_CONST uint SVGEN_MAX_LIGHTS = 16u;
+// How a side of multiplicity 2 counts twice (GenParams::sideDoubling; svgen::SideDoubling).
+SVGEN_CONST uint SVGEN_SIDES_TWICE = 0u;     // written twice into the single draws
+SVGEN_CONST uint SVGEN_SIDES_AUTO = 1u;      // written once; per light a stencil doubling or a second instance, the cheaper
+SVGEN_CONST uint SVGEN_SIDES_DOUBLING = 2u;  // written once; always the stencil doubling
 // Raster flags (RasterParams.rasterFlags).
 // Vertices at infinity get z_clip = w_clip * 2^-30, a depth just inside the far end of the
 // reversed range (Pinf gives them exactly 0, on the clip boundary, which clippers need not keep;
@@ -100,12 +105,22 @@ struct DrawIndexed {  // VkDrawIndexedIndirectCommand
 // Written by the kernels, one per light: the indexed draws the stencil pass consumes — z-fail
 // volumes (with caps) at [0, zfailCapacity) and z-pass volumes at [zfailCapacity, zfailCapacity +
 // zpassCapacity) of the light's index buffer. The z-fail stream starts with its fixed cap slots and
-// appends single sides after them; with GenParams::doubleSidesOnce, a side of multiplicity 2 (an
+// appends single sides after them; unless GenParams::sideDoubling is SVGEN_SIDES_TWICE, a side of multiplicity 2 (an
 // open part's edge between a light-facing and a back-facing triangle) is written once, from the
 // stream's end downwards, and drawn by zfailDouble / zpassDouble before the stencil is doubled
 // (raster/stencil_doubling.h). required* count every index the kernels wanted. When a stream needs
 // more than its capacity, nothing was written out of bounds but it has holes, so every draw is
 // emptied and overflow is 1: the host regenerates the frame with bigger streams.
+struct DrawIndirect {  // VkDrawIndirectCommand
+    uint vertexCount;
+    uint instanceCount;
+    uint firstVertex;
+    uint firstInstance;
+};
+
+// Stencil doubling bounds: NDC in [-1, 1] quantised to 16 bits, SVGEN_NDC_STEPS steps.
+SVGEN_CONST uint SVGEN_NDC_STEPS = 65535u;
+
 struct GenCounters {
     DrawIndexed zfail;        // caps and single sides
     DrawIndexed zpass;        // single sides
@@ -119,6 +134,17 @@ struct GenCounters {
     uint sideTriangles;    // of the volume, multiplicity counted: a side drawn once for two counts twice
     uint capTriangles;     // cap slots / 3: placeholders (a, a, a) included
     uint overflow;
+    // The stencil doubling's rectangle draw: 6 vertices (two triangles over doublingRect) when the
+    // light has sides drawn once for two, else 0 (raster/stencil_doubling.h).
+    DrawIndirect doubling;
+    // Screen bounds of those sides while they are appended: (SVGEN_NDC_STEPS - min x, same for y,
+    // max x, max y) in quantised NDC, kept by atomicMax from the zeroed counters.
+    uvec4 doublingBounds;
+    vec4 doublingRect;  // NDC (x0, y0, x1, y1) the doubling covers, a superset of those sides' pixels
+    uint pad0;
+    uint pad3;
+    uint pad1;
+    uint pad2;
 };
 
 // Generation layout (compute/generation_layout.h). Triangles are reordered so that every part is
@@ -163,13 +189,18 @@ struct PartLight {
     uint flags;
 };
 
-// One light of a dispatch (uniform buffer, std140: 32 bytes).
+// One light of a dispatch (uniform buffer, std140: 112 bytes).
 struct GenLight {
     vec4 position;  // homogeneous
     int capBase;    // when GenParams.mixedParts == 0: every part's PartLight is (capBase, flags)
     uint flags;
     uint capSlots;  // indices of the fixed cap region at the start of the light's z-fail stream
+    uint viewKnown; // 1: clipFromObject and GenParams::ndcMargin* bound the stencil doubling; 0: it covers the viewport
+    mat4 clipFromObject;  // the slot's view-projection times model (object space to clip space)
+    uint group;     // slots counted into one stencil (the caller's light) share it: they double together
     uint pad0;
+    uint pad1;
+    uint pad2;
 };
 
 // Push constants of the generation kernels.
@@ -182,10 +213,10 @@ struct GenParams {
     uint positionStride;  // floats between consecutive vertices in the position buffer
     uint lightCount;
     uint mixedParts;      // 1: per-triangle part lookups in the PartLight table [part * lightCount + l]
-    uint doubleSidesOnce; // 1: a side of multiplicity 2 is written once into the light's double range
-    uint pad0;
-    uint pad1;
-    uint pad2;
+    uint sideDoubling;    // SVGEN_SIDES_*: how a side of multiplicity 2 counts twice
+    float ndcMarginX;     // the stencil doubling's safety margin around its bounds: 2 pixels, in NDC
+    float ndcMarginY;
+    uint viewportPixels;  // width | height << 16 where views are known, else 0
 };
 
 // Push constants of shaders/gather_positions.comp (public API, per-frame positions).

@@ -337,6 +337,52 @@ TEST_F(Api, CallerPositionsInstancesAndOverflow) {
     EXPECT_GT(shadowed, 200u);
 }
 
+// Open parts cast every triangle, so the silhouettes between their light-facing and back-facing
+// triangles have multiplicity 2: drawn once and doubled (the default), every stencil value equals
+// the one the sides drawn twice leave, with two instances, both rules and every light, whether the
+// cost rule picks the stencil doubling or a second instance, and with the doubling forced.
+TEST_F(Api, SidesDrawnOnceForTwoLeaveTheSameCounts) {
+    TriangleMesh m = procedural::quad(glm::vec2(0.0f), 4.0f, 4.0f, 0.0f);
+    m.append(procedural::openBox(glm::vec3(-0.6f, 0.2f, -0.4f), glm::vec3(0.4f, 1.2f, 0.5f)));
+    m.append(procedural::nonManifoldFin());
+    Mesh* mesh = registerMesh(m);
+    const Instance instances[2] = {Instance{}, Instance{glm::translate(glm::mat4(1.0f), glm::vec3(1.2f, 0.1f, 0.9f))}};
+    const std::vector<Light> lights = {Light::point(glm::vec3(-2.0f, 4.5f, 1.0f)), Light::directional(glm::vec3(0.35f, -1.0f, -0.25f))};
+    Volumes* volumes = createVolumes(ctx);
+    uint64_t frame = 0;
+    for (VolumeRule rule : {VolumeRule::ZPass, VolumeRule::ZFail}) {
+        RecordParams p = frameOf(mesh, lights, rule);
+        p.instances = instances;
+        p.instanceCount = 2;
+        p.sideDoubling = SideDoubling::Off;
+        Frame twice = draw(volumes, p, frame++);
+        if (twice.status.overflowed) twice = draw(volumes, p, frame++);
+        ASSERT_FALSE(twice.status.overflowed);
+        uint32_t drawnTwice = 0, drawnOnce = 0;
+        for (const SlotCounters& k : twice.status.slots) drawnTwice += k.indices;
+        size_t shadowed = 0;
+        for (uint8_t v : twice.stencil) shadowed += v != 0;
+        EXPECT_GT(shadowed, 200u);
+        // The cost rule's choice, and the stencil doubling forced.
+        for (SideDoubling mode : {SideDoubling::Auto, SideDoubling::Always}) {
+            p.sideDoubling = mode;
+            Frame once = draw(volumes, p, frame++);
+            if (once.status.overflowed) once = draw(volumes, p, frame++);
+            ASSERT_FALSE(once.status.overflowed);
+            EXPECT_EQ(once.stencil, twice.stencil) << "rule " << int(rule) << ", mode " << int(mode);
+            EXPECT_EQ(once.mask, twice.mask) << "rule " << int(rule) << ", mode " << int(mode);
+            drawnOnce = 0;
+            for (size_t k = 0; k < once.status.slots.size(); ++k) {
+                drawnOnce += once.status.slots[k].indices;
+                EXPECT_EQ(once.status.slots[k].sideTriangles, twice.status.slots[k].sideTriangles) << "the same volume";
+            }
+        }
+        EXPECT_LT(drawnOnce, drawnTwice) << "rule " << int(rule) << ": fewer indices written";
+    }
+    destroyVolumes(ctx, volumes);
+    destroyMesh(ctx, mesh);
+}
+
 // recordShadowMask against the renderer's masks on open and non-manifold geometry (an open box,
 // a fin), under both rules, and its light-facing rule on its own: with no volumes counted, a
 // ground seen from above is lit by a light above it and 0 under a light below it, and seen from

@@ -147,7 +147,7 @@ TEST_F(GpuGenerator, ManyLightsInOneDispatchMatchReferencePerLight) {
         }
         for (bool doublesOnce : {true, false}) {
         std::vector<gpu::GenCounters> counters;
-        const std::vector<std::vector<uint32_t>> gpuOut = generateAndReadBack(renderer, u.gpu, lights, modes, counters, doublesOnce);
+        const std::vector<std::vector<uint32_t>> gpuOut = generateAndReadBack(renderer, u.gpu, lights, modes, counters, doublesOnce ? SideDoubling::Auto : SideDoubling::Off);
         ASSERT_EQ(gpuOut.size(), count);
         uint32_t doubles = 0;
         for (size_t l = 0; l < count; ++l) {
