@@ -60,18 +60,18 @@ const char* const kKernels[] = {"generate_triangles.comp", "generate_edges.comp"
 enum Kernel : uint32_t { kTriangles, kEdges, kArgs, kSides, kFinalize };
 
 VkPipeline createVariant(const vk::Device& dev, VkPipelineLayout layout, const char* shader, uint32_t lights, uint32_t mixed,
-                         uint32_t cap6, uint32_t fans) {
-    const uint32_t values[4] = {lights, mixed, cap6, fans};
-    const VkSpecializationMapEntry entries[4] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}};
-    const VkSpecializationInfo spec{4, entries, sizeof(values), values};
+                         uint32_t cap6, uint32_t fans, uint32_t doubles) {
+    const uint32_t values[5] = {lights, mixed, cap6, fans, doubles};
+    const VkSpecializationMapEntry entries[5] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}, {4, 16, 4}};
+    const VkSpecializationInfo spec{5, entries, sizeof(values), values};
     return vk::createComputePipeline(dev, layout, shader, &spec);
 }
 
 VkPipeline variant(const vk::Device& dev, VolumeGenerator& gen, Kernel k, uint32_t lights, uint32_t mixed, uint32_t cap6,
-                   uint32_t fans) {
-    const uint32_t key = (uint32_t(k) << 12) | (lights << 3) | (fans << 2) | (mixed << 1) | cap6;
+                   uint32_t fans, uint32_t doubles) {
+    const uint32_t key = (uint32_t(k) << 12) | (doubles << 8) | (lights << 3) | (fans << 2) | (mixed << 1) | cap6;
     VkPipeline& p = gen.variants[key];
-    if (!p) p = createVariant(dev, gen.layout, kKernels[k], lights, mixed, cap6, fans);
+    if (!p) p = createVariant(dev, gen.layout, kKernels[k], lights, mixed, cap6, fans, doubles);
     return p;
 }
 
@@ -258,6 +258,12 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
     bool mixed = false;
     for (const LightPlan& p : plans) mixed |= !p.uniform;
     if (mixed && mesh.partCount * lights > out.partLightCapacity) throw InvalidInput("recordGenerate: part table too small");
+    // Sides drawn once for two happen only where a light casts a part in open form.
+    uint32_t doubles = 0;
+    if (options.sideDoubling != gpu::SVGEN_SIDES_TWICE)
+        for (const LightPlan& p : plans)
+            for (const gpu::PartLight& pl : p.parts)
+                doubles |= (pl.flags & (gpu::SVGEN_LIGHT_CLOSED_FORM | gpu::SVGEN_LIGHT_SKIP)) == 0 ? 1u : 0u;
     uint32_t cap6 = 0;
     for (const LightPlan& p : plans)
         for (const gpu::PartLight& pl : p.parts) cap6 |= capStride(pl.flags) == 6 ? 1u : 0u;
@@ -340,7 +346,8 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
     }
     vkCmdPushConstants(cmd, gen.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
     const auto bind = [&](Kernel k) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, variant(dev, gen, k, lights, mix, cap6, mesh.fanEdgeCount ? 1u : 0u));
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
+                          variant(dev, gen, k, lights, mix, cap6, mesh.fanEdgeCount ? 1u : 0u, doubles));
     };
     const auto dispatch = [&](Kernel k, uint32_t items) {
         const Grid g = gridFor(items);

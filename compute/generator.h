@@ -19,8 +19,10 @@
 //                           for fan edges and mixed parts, the two readers).
 //          silhouettes      one uvec4 per edge with m != 0 for some light (the side kernel's work).
 //   output indices[l]       per light: z-fail stream [0, zfailCapacity) — fixed cap slots, then
-//                           sides — and the z-pass stream after it.
-//          counters         GenCounters[l]: the two draw commands first.
+//                           single sides upwards, sides drawn once for two downwards from its end
+//                           — and the z-pass stream after it (singles up, doubles down).
+//          counters         GenCounters[l]: the four draw commands first, then the stencil
+//                           doubling's draw and rectangle (raster/stencil_doubling.h).
 // Capacity: caps need exactly LightPlan::capSlots; sides are appended. The worst case is known
 // from the mesh (caps: 6 indices per triangle; sides: 6 per edge-triangle reference), but the
 // streams start smaller; when the kernels need more they write nothing out of bounds, set the

@@ -223,7 +223,7 @@ struct SlotCounters {
     uint32_t silhouetteEdges = 0;  // edges that cast for this slot's light
     uint32_t sideTriangles = 0;
     uint32_t capTriangles = 0;
-    uint32_t indices = 0;          // drawn (both streams)
+    uint32_t indices = 0;          // written (every stream; a side drawn once for two counts once)
 };
 struct FrameStatus {
     bool recorded = false;    // frame was recorded by these volumes and not yet collected

@@ -134,7 +134,7 @@ uint64_t inputBytes(const BenchMesh& m) {
 
 struct Timing {
     double medianMs = 0, minMs = 0;
-    uint64_t indices = 0;  // emitted over all lights
+    uint64_t indices = 0;  // of the volumes over all lights (multiplicity counted)
 };
 
 // GPU: every light in one svgen::record (the public API: z-fail rule, no culling), timed by
@@ -175,7 +175,9 @@ Timing timeGpu(GpuSession& gpu, Mesh* mesh, const std::vector<Light>& lights, in
     for (int i = 0; i < repeats; ++i) ms.push_back(run());
     if (last.overflowed) throw std::runtime_error("bench-generation: GPU output overflowed after resizing");
     Timing t;
-    for (const SlotCounters& c : last.slots) t.indices += c.indices;
+    // The volume's indices, as the CPU loop emits them: a side the GPU writes once for two (open
+    // parts, SideDoubling) counts twice, so the check below compares the same volume.
+    for (const SlotCounters& c : last.slots) t.indices += 3ull * (c.sideTriangles + c.capTriangles);
     t.medianMs = median(ms);
     t.minMs = *std::min_element(ms.begin(), ms.end());
     destroyVolumes(r.api, volumes);

@@ -59,26 +59,29 @@ void emitLight(uint l, bool valid, int ml, uint a, uint b, uint part) {
     uint count = valid ? uint(abs(ml)) : 0u;
     // Unless sides are written twice, |m| = 2q + r: r single quads and q quads drawn once before the
     // stencil is doubled, so each of those fragments counts twice (raster/stencil_doubling.h).
-    uint doubles = params.sideDoubling != SVGEN_SIDES_TWICE ? count >> 1u : 0u;
+    uint doubles = DOUBLES != 0u ? count >> 1u : 0u;
     uint singles = count - 2u * doubles;
     uint flags = MIXED != 0u ? partLights[part * LIGHTS + l].flags : lights[l].flags;
     bool zfail = (flags & SVGEN_LIGHT_ZFAIL) != 0u;
     uint ns = 6u * singles, nd = 6u * doubles;
     // Lanes of one subgroup may feed different streams (mixed parts): every stream its own scan.
     uint sF = reserve(zfail ? ns : 0u, l, 0u), sP = reserve(zfail ? 0u : ns, l, 1u);
-    uint dF = reserve(zfail ? nd : 0u, l, 2u), dP = reserve(zfail ? 0u : nd, l, 3u);
+    uint dF = 0u, dP = 0u;
+    if (DOUBLES != 0u) dF = reserve(zfail ? nd : 0u, l, 2u), dP = reserve(zfail ? 0u : nd, l, 3u);
     uint edges = subgroupAdd(count != 0u ? 1u : 0u);
     if (subgroupElect() && edges != 0u) atomicAdd(counters[l].silhouetteEdges, edges);
     // The stencil doubling's bounds grow by the quads drawn once for two (min kept as
     // SVGEN_NDC_STEPS - min, so every bound is an atomicMax from the zeroed counters).
-    uvec4 box = doubles != 0u ? quadBounds(l, vertexPosition(a), vertexPosition(b)) : uvec4(SVGEN_NDC_STEPS, SVGEN_NDC_STEPS, 0u, 0u);
-    uvec4 grown = uvec4(subgroupMax(SVGEN_NDC_STEPS - box.x), subgroupMax(SVGEN_NDC_STEPS - box.y), subgroupMax(box.z), subgroupMax(box.w));
-    bool anyDoubles = subgroupAny(doubles != 0u);  // every lane votes: outside the elected branch
-    if (subgroupElect() && anyDoubles) {
-        atomicMax(counters[l].doublingBounds.x, grown.x);
-        atomicMax(counters[l].doublingBounds.y, grown.y);
-        atomicMax(counters[l].doublingBounds.z, grown.z);
-        atomicMax(counters[l].doublingBounds.w, grown.w);
+    if (DOUBLES != 0u) {
+        uvec4 box = doubles != 0u ? quadBounds(l, vertexPosition(a), vertexPosition(b)) : uvec4(SVGEN_NDC_STEPS, SVGEN_NDC_STEPS, 0u, 0u);
+        uvec4 grown = uvec4(subgroupMax(SVGEN_NDC_STEPS - box.x), subgroupMax(SVGEN_NDC_STEPS - box.y), subgroupMax(box.z), subgroupMax(box.w));
+        bool anyDoubles = subgroupAny(doubles != 0u);  // every lane votes: outside the elected branch
+        if (subgroupElect() && anyDoubles) {
+            atomicMax(counters[l].doublingBounds.x, grown.x);
+            atomicMax(counters[l].doublingBounds.y, grown.y);
+            atomicMax(counters[l].doublingBounds.z, grown.z);
+            atomicMax(counters[l].doublingBounds.w, grown.w);
+        }
     }
     // Singles go up from the stream's start (after the cap slots), doubles down from its end;
     // finalize flags the light when the two meet.

@@ -51,6 +51,9 @@ layout(constant_id = 1) const uint MIXED = 0u;
 layout(constant_id = 2) const uint CAP6 = 0u;
 // 1: the mesh has fan edges (three or more triangles); else their path is compiled out.
 layout(constant_id = 3) const uint FANS = 0u;
+// 1: some light casts a part in open form and sides of multiplicity 2 are written once (the side
+// kernel's double ranges and their screen bounds); else that code is compiled out.
+layout(constant_id = 4) const uint DOUBLES = 0u;
 
 // Item of a 2D dispatch (maxComputeWorkGroupCount[0] may be 65535).
 uint itemIndex() { return gl_WorkGroupID.y * gl_NumWorkGroups.x * SVGEN_GROUP_SIZE + gl_GlobalInvocationID.x; }
