@@ -2,11 +2,10 @@
 #extension GL_GOOGLE_include_directive : require
 // Kernel 4, one invocation per silhouette edge of the list (a, b, c0, c1) (see
 // generate_triangles.comp; fan entries recompute m from the code words): for every light with
-// m = c0 + c1 != 0, |m| side
-// quads from the edge to infinity, oriented by the sign of m, appended to the light's z-fail
-// stream (after its cap slots) or z-pass stream, pairs of them as one quad into the stream's
-// double range unless GenParams::sideDoubling is SVGEN_SIDES_TWICE. Side triangles are counted by finalize from
-// the reserved totals.
+// m = c0 + c1 != 0, |m| side quads from the edge to infinity, oriented by the sign of m, appended
+// to the light's z-fail stream (after its cap slots) or z-pass stream; pairs of them go as one
+// quad into the stream's double range unless GenParams::sideDoubling is SVGEN_SIDES_TWICE, and
+// grow the light's doubling bounds. Side triangles are counted by finalize from the reserved totals.
 #include "generator_common.glsl"
 
 layout(local_size_x = SVGEN_GROUP_SIZE) in;
@@ -15,8 +14,6 @@ layout(local_size_x = SVGEN_GROUP_SIZE) in;
 // offset; the elected lane reserves the subgroup's total), not one per edge and light: on
 // lavapipe each atomic costs about 18 ns, and with many lights most edges emit for several.
 // Every lane makes every call (no early exit), so the scans see the whole subgroup.
-// Light l's quads of the edge (l is a constant at every call: each call's store3 and counter
-// indices fold, where a loop the compiler kept would run all 16 cases of store3).
 // One stream range's reservation for the subgroup: n indices this lane wants of the counter, the
 // returned first index of this lane's share (subgroup scan, one atomic by the elected lane).
 uint reserve(uint n, uint l, uint which) {
@@ -55,6 +52,8 @@ uvec4 quadBounds(uint l, vec3 pa, vec3 pb) {
     return uvec4(qlo, qhi);
 }
 
+// Light l's quads of the edge (l is a constant at every call: each call's store3 and counter
+// indices fold, where a loop the compiler kept would run all 16 cases of store3).
 void emitLight(uint l, bool valid, int ml, uint a, uint b, uint part) {
     uint count = valid ? uint(abs(ml)) : 0u;
     // Unless sides are written twice, |m| = 2q + r: r single quads and q quads drawn once before the
