@@ -92,6 +92,25 @@ TEST(Cli, FillMapAndStencilFragments) {
     expectUsageError("render builtin:cube-on-plane --method shadowmap --fill-map " + d + "/x.png --out " + d + "/x.png", "--fill-map");
 }
 
+// --side-doubling: the open box's silhouettes have multiplicity 2; drawn twice, once with the
+// stencil doubled, or as the cost rule picks, the masks are the same bytes, and the stats say which.
+TEST(Cli, SideDoublingModesGiveTheSameMask) {
+    const std::string d = outDir();
+    std::vector<svgen::Image8> masks;
+    for (const char* mode : {"off", "always", "auto"}) {
+        const std::string base = d + "/sides_" + mode;
+        const CliRun r = svgen(std::string("render ") + sceneFile("open-box.gltf") + " --width 96 --height 64 --validate --side-doubling " +
+                               mode + " --out " + base + ".png --mask " + base + "_mask.png --stats " + base + ".json");
+        ASSERT_EQ(r.status, 0) << r.err;
+        masks.push_back(png(base + "_mask.png"));
+        std::ifstream f(base + ".json");
+        EXPECT_EQ(nlohmann::json::parse(f)["side_doubling"], mode);
+    }
+    EXPECT_EQ(masks[1].pixels, masks[0].pixels);
+    EXPECT_EQ(masks[2].pixels, masks[0].pixels);
+    expectUsageError("render builtin:cube-on-plane --side-doubling twice --out " + d + "/x.png", "--side-doubling");
+}
+
 TEST(Cli, SeveralLightsWriteSuffixedMasks) {
     const std::string d = outDir();
     const CliRun r = svgen("render builtin:torus-on-plane --out " + d + "/two.png --mask " + d +
