@@ -183,10 +183,7 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
         draws[s].zpassDoubleDrawOffset = zpassDoubleDrawOffset(s);
         draws[s].doublingDrawOffset = doublingDrawOffset(s);
         draws[s].slot = s;
-        // Only open-form casting yields multiplicity 2 (closed parts have no fan edges).
-        if (p.sideDoubling != SideDoubling::Off)
-            for (const gpu::PartLight& pl : plans[s].parts)
-                draws[s].doubleSides |= (pl.flags & (gpu::SVGEN_LIGHT_CLOSED_FORM | gpu::SVGEN_LIGHT_SKIP)) == 0;
+        draws[s].doubleSides = p.sideDoubling != SideDoubling::Off && castsOpenForm(plans[s]);
     }
     return draws;
 }

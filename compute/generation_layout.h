@@ -67,6 +67,14 @@ inline LightPlan planLight(const GenerationLayout& layout, glm::vec4 position, c
     return planLight(layout.partStart, layout.partClosed, position, partModes);
 }
 
+// Whether the light casts some part in open form (every triangle casting): only those parts have
+// sides of multiplicity 2 (closed parts have no fan edges), the side doubling's subject.
+inline bool castsOpenForm(const LightPlan& plan) {
+    for (const gpu::PartLight& pl : plan.parts)
+        if ((pl.flags & (gpu::SVGEN_LIGHT_CLOSED_FORM | gpu::SVGEN_LIGHT_SKIP)) == 0) return true;
+    return false;
+}
+
 // Cap stride of a part for a light (0, 3 or 6 indices per triangle).
 inline uint32_t capStride(uint32_t lightFlags) {
     if ((lightFlags & (gpu::SVGEN_LIGHT_ZFAIL | gpu::SVGEN_LIGHT_SKIP)) != gpu::SVGEN_LIGHT_ZFAIL) return 0;

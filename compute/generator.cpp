@@ -261,9 +261,7 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
     // Sides drawn once for two happen only where a light casts a part in open form.
     uint32_t doubles = 0;
     if (options.sideDoubling != gpu::SVGEN_SIDES_TWICE)
-        for (const LightPlan& p : plans)
-            for (const gpu::PartLight& pl : p.parts)
-                doubles |= (pl.flags & (gpu::SVGEN_LIGHT_CLOSED_FORM | gpu::SVGEN_LIGHT_SKIP)) == 0 ? 1u : 0u;
+        for (const LightPlan& p : plans) doubles |= castsOpenForm(p) ? 1u : 0u;
     uint32_t cap6 = 0;
     for (const LightPlan& p : plans)
         for (const gpu::PartLight& pl : p.parts) cap6 |= capStride(pl.flags) == 6 ? 1u : 0u;

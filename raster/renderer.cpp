@@ -73,14 +73,19 @@ VkDescriptorBufferInfo lightShadingRange(const FrameContext& f, size_t l) {
 }
 
 // shadingLight: the light whose LightShading record the light pass reads.
-void pushRaster(const FrameContext& f, VkCommandBuffer cmd, glm::vec4 light, glm::vec4 lightColor, size_t shadingLight = 0) {
-    const gpu::RasterParams p = rasterParams(f, light, lightColor);
-    const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    vkCmdPushConstants(cmd, f.r.pipelines.layout, stages, 0, sizeof(p), &p);
+// The frame's storage buffers (binding order of RasterPipelines::setLayout).
+void pushRasterBuffers(const FrameContext& f, VkCommandBuffer cmd, size_t shadingLight) {
     const auto whole = [](VkBuffer b) { return VkDescriptorBufferInfo{b, 0, VK_WHOLE_SIZE}; };
     vk::pushStorageBuffers(f.r.ctx->dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, f.r.pipelines.layout,
                            {whole(f.scene.buffers.positions), whole(f.scene.buffers.triangles), whole(f.scene.colors.buffer),
                             whole(f.scene.vertexNormals.buffer), lightShadingRange(f, shadingLight)});
+}
+
+void pushRaster(const FrameContext& f, VkCommandBuffer cmd, glm::vec4 light, glm::vec4 lightColor, size_t shadingLight = 0) {
+    const gpu::RasterParams p = rasterParams(f, light, lightColor);
+    const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    vkCmdPushConstants(cmd, f.r.pipelines.layout, stages, 0, sizeof(p), &p);
+    pushRasterBuffers(f, cmd, shadingLight);
 }
 
 void drawMesh(const FrameContext& f, VkCommandBuffer cmd, VkPipeline pipeline) {
@@ -164,7 +169,7 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
             if (pass == VolumePass::Crossings) recordCountDoubling(f.r.ctx->dev, cmd, f.r.pipelines.countDoubling, f.r.pipelines.layout, stages, rect);
             else recordStencilDoubling(f.r.ctx->dev, cmd, pass == VolumePass::Fill ? f.r.fill->doubling : f.r.pipelines.stencilDoubling,
                                        f.r.pipelines.layout, stages, rect);
-            pushRaster(f, cmd, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f), l);
+            pushRasterBuffers(f, cmd, l);  // the doubling took binding 0; the draws below push their constants
             vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
         }
         draw(cuts.zfail, p.stencilZFail, d.zfailDrawOffset);

@@ -4,19 +4,28 @@
 #include "../compute/vk/pipeline.h"
 
 namespace svgen {
+namespace {
 
-VkPipeline createStencilDoubling(const vk::Device& dev, VkPipelineLayout layout, VkFormat depthStencilFormat,
-                                 const std::vector<VkFormat>& colorFormats) {
+// The doubling rectangle's draw state both pipelines share: no depth test, no depth writes.
+vk::GraphicsPipelineDesc rectDesc(VkPipelineLayout layout, VkFormat depthStencilFormat) {
     vk::GraphicsPipelineDesc d;
     d.layout = layout;
     d.vertexShader = "doubling_rect.vert";
     d.depthFormat = d.stencilFormat = depthStencilFormat;
+    d.depthStencil.depthTestEnable = VK_FALSE;
+    d.depthStencil.depthWriteEnable = VK_FALSE;
+    return d;
+}
+
+}  // namespace
+
+VkPipeline createStencilDoubling(const vk::Device& dev, VkPipelineLayout layout, VkFormat depthStencilFormat,
+                                 const std::vector<VkFormat>& colorFormats) {
+    vk::GraphicsPipelineDesc d = rectDesc(layout, depthStencilFormat);
     d.colorFormats = colorFormats;
     d.blend.assign(colorFormats.size(), vk::noColorWrites());
     d.dynamicStencilMasks = true;
     VkPipelineDepthStencilStateCreateInfo& ds = d.depthStencil;
-    ds.depthTestEnable = VK_FALSE;
-    ds.depthWriteEnable = VK_FALSE;
     ds.stencilTestEnable = VK_TRUE;
     VkStencilOpState s{};
     s.failOp = VK_STENCIL_OP_ZERO;
@@ -45,17 +54,13 @@ void drawRects(VkCommandBuffer cmd, VkPipelineLayout layout, VkShaderStageFlags 
 }  // namespace
 
 VkPipeline createCountDoubling(const vk::Device& dev, VkPipelineLayout layout, VkFormat depthStencilFormat, VkFormat countFormat) {
-    vk::GraphicsPipelineDesc d;
-    d.layout = layout;
-    d.vertexShader = "doubling_rect.vert";
+    vk::GraphicsPipelineDesc d = rectDesc(layout, depthStencilFormat);
     d.fragmentShader = "count_double.frag";
-    d.depthFormat = d.stencilFormat = depthStencilFormat;
     d.colorFormats = {countFormat};
     VkPipelineColorBlendAttachmentState b = vk::additiveRgb();
     b.srcColorBlendFactor = VK_BLEND_FACTOR_DST_COLOR;
     b.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
     d.blend = {b};
-    d.depthStencil.depthTestEnable = VK_FALSE;
     return vk::createGraphicsPipeline(dev, d);
 }
 

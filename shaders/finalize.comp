@@ -11,10 +11,10 @@
 
 layout(local_size_x = SVGEN_MAX_LIGHTS) in;
 
-DrawIndexed drawOf(uint count, uint first) {
+DrawIndexed drawOf(uint count, uint first, uint instances) {
     DrawIndexed d;
     d.indexCount = count;
-    d.instanceCount = 1u;
+    d.instanceCount = instances;
     d.firstIndex = first;
     d.vertexOffset = 0;
     d.firstInstance = 0u;
@@ -64,14 +64,13 @@ void main() {
     counters[l].requiredZFail = zfail + zfailDouble;
     counters[l].requiredZPass = zpass + zpassDouble;
     uint zpassEnd = params.zfailCapacity + params.zpassCapacity;
-    counters[l].zfail = drawOf(overflow ? 0u : zfail, 0u);
-    counters[l].zpass = drawOf(overflow ? 0u : zpass, params.zfailCapacity);
-    counters[l].zfailDouble = drawOf(overflow ? 0u : zfailDouble, params.zfailCapacity - (overflow ? 0u : zfailDouble));
-    counters[l].zpassDouble = drawOf(overflow ? 0u : zpassDouble, zpassEnd - (overflow ? 0u : zpassDouble));
+    uint doubleInstances = doubling ? 1u : 2u;
+    counters[l].zfail = drawOf(overflow ? 0u : zfail, 0u, 1u);
+    counters[l].zpass = drawOf(overflow ? 0u : zpass, params.zfailCapacity, 1u);
+    counters[l].zfailDouble = drawOf(overflow ? 0u : zfailDouble, params.zfailCapacity - (overflow ? 0u : zfailDouble), doubleInstances);
+    counters[l].zpassDouble = drawOf(overflow ? 0u : zpassDouble, zpassEnd - (overflow ? 0u : zpassDouble), doubleInstances);
     counters[l].capTriangles = capSlots / 3u;
     counters[l].overflow = overflow ? 1u : 0u;
-    counters[l].zfailDouble.instanceCount = doubling ? 1u : 2u;
-    counters[l].zpassDouble.instanceCount = doubling ? 1u : 2u;
     counters[l].doublingRect = vec4(ndcLo, ndcHi);
     counters[l].doubling.vertexCount = doubling && doubles ? 6u : 0u;
     counters[l].doubling.instanceCount = 1u;
