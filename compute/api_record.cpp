@@ -153,10 +153,11 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
     uint32_t capSlots = 0;  // caps are known exactly: a stream short of them would overflow for sure
     for (const LightPlan& plan : plans) capSlots = std::max(capSlots, plan.capSlots);
     if (fits(*vol, m, slots) && capSlots > vol->out.zfailCapacity && !vol->grow.zfail)
-        vol->grow = {capSlots + std::max<uint32_t>(vol->out.zfailCapacity, 3), std::max<uint32_t>(vol->out.zpassCapacity, 3)};
+        vol->grow = {capSlots + std::max<uint32_t>(vol->out.zfailCapacity, 3), std::max<uint32_t>(vol->out.zpassCapacity, 3),
+                     vol->out.silhouetteCapacity};
     if (vol->grow.zfail || !fits(*vol, m, slots)) {
         StreamCapacity want = vol->grow.zfail ? vol->grow : initialCapacity(ctx->dev, m.gpu, plans);
-        if (!vol->grow.zfail && vol->initialIndices) want = {vol->initialIndices, vol->initialIndices};
+        if (!vol->grow.zfail && vol->initialIndices) want = {vol->initialIndices, vol->initialIndices, 0};  // list: every edge
         if (!vol->out.indices.empty()) destroyGeneratorOutput(ctx->dev, vol->out);
         vol->out = createGeneratorOutput(ctx->dev, m.gpu, want, std::max<uint32_t>(slots, vol->out.lightSlots));
         vol->sizedFor = &m;
@@ -195,11 +196,21 @@ FrameStatus collect(Context* ctx, Volumes* vol, uint64_t frame) {
     if (vol->slots[ring] == 0 || vol->frame[ring] != frame) return st;
     st.recorded = true;
     const auto* c = static_cast<const gpu::GenCounters*>(vol->readback.mapped) + size_t(ring) * kMaxSlots;
-    StreamCapacity required;
+    StreamCapacity required, estimated;
     for (uint32_t s = 0; s < vol->slots[ring]; ++s) {
         st.overflowed |= c[s].overflow != 0;
+        required.silhouettes = std::max(required.silhouettes, c[s].silhouettesRequired);
         required.zfail = std::max(required.zfail, c[s].requiredZFail);
         required.zpass = std::max(required.zpass, c[s].requiredZPass);
+        // A full silhouette list made the sides of the edges it listed only: the streams' needs
+        // are extrapolated from those (the caps are exact), so one regrowth usually suffices.
+        const uint64_t listed = std::max<uint64_t>(1, std::min(c[s].silhouettesRequired, vol->out.silhouetteCapacity));
+        const uint64_t caps = std::min<uint64_t>(3ull * c[s].capTriangles, c[s].requiredZFail);
+        const auto scaled = [&](uint64_t sides) {
+            return uint32_t(std::min<uint64_t>(UINT32_MAX, (sides * c[s].silhouettesRequired + listed - 1) / listed));
+        };
+        estimated.zfail = std::max(estimated.zfail, std::max(c[s].requiredZFail, uint32_t(caps) + scaled(c[s].requiredZFail - caps)));
+        estimated.zpass = std::max(estimated.zpass, std::max(c[s].requiredZPass, scaled(c[s].requiredZPass)));
         SlotCounters k;
         k.silhouetteEdges = c[s].silhouetteEdges;
         k.sideTriangles = c[s].sideTriangles;
@@ -215,8 +226,22 @@ FrameStatus collect(Context* ctx, Volumes* vol, uint64_t frame) {
         const auto grown = [worst](uint32_t need, uint32_t have) {
             return uint32_t(std::max<uint64_t>(have, std::min<uint64_t>(uint64_t(need) + need / 4, std::max<uint64_t>(worst, need))));
         };
-        vol->grow.zfail = std::max(grown(required.zfail, vol->out.zfailCapacity), 3u);
-        vol->grow.zpass = std::max(grown(required.zpass, vol->out.zpassCapacity), 3u);
+        uint64_t zfail = std::max(grown(estimated.zfail, vol->out.zfailCapacity), 3u);
+        uint64_t zpass = std::max(grown(estimated.zpass, vol->out.zpassCapacity), 3u);
+        // Both streams of a slot share one storage binding: headroom only where it fits (what is
+        // required and does not fit fails in record, with the figures).
+        const uint64_t binding = ctx->dev.properties.limits.maxStorageBufferRange / 4;
+        const uint64_t needZFail = std::max(required.zfail, 3u), needZPass = std::max(required.zpass, 3u);
+        if (zfail + zpass > binding && needZFail + needZPass <= binding) {
+            const uint64_t spare = binding - needZFail - needZPass, wanted = (zfail - needZFail) + (zpass - needZPass);
+            zfail = needZFail + spare * (zfail - needZFail) / wanted;
+            zpass = needZPass + spare * (zpass - needZPass) / wanted;
+        }
+        vol->grow.zfail = uint32_t(zfail);
+        vol->grow.zpass = uint32_t(zpass);
+        const uint32_t edges = std::max<uint32_t>(vol->sizedFor->gpu.edgeCount, 1);
+        vol->grow.silhouettes = std::max(vol->out.silhouetteCapacity,
+                                         std::min(edges, uint32_t(std::min<uint64_t>(uint64_t(required.silhouettes) * 5 / 4, edges))));
     }
     return st;
 }

@@ -40,8 +40,8 @@ static_assert(sizeof(gpu::DrawIndexed) == sizeof(VkDrawIndexedIndirectCommand));
 
 VkDescriptorBufferInfo whole(const vk::Buffer& b) { return {b.buffer, 0, VK_WHOLE_SIZE}; }
 
-// The silhouette list: a 16-byte header entry, then at most one 16-byte entry per edge.
-VkDeviceSize silhouetteBytes(const GeneratorMesh& mesh) { return 16ull * (1ull + mesh.edgeCount); }
+// The silhouette list: a 16-byte header entry, then one 16-byte entry per silhouette edge.
+VkDeviceSize silhouetteBytes(uint64_t entries) { return 16ull * (1ull + entries); }
 
 VkDescriptorSetLayout createSetLayout(const vk::Device& dev) {
     std::vector<VkDescriptorSetLayoutBinding> b;
@@ -188,10 +188,12 @@ StreamCapacity initialCapacity(const vk::Device& dev, const GeneratorMesh& mesh,
         for (const gpu::PartLight& pl : p.parts) ((pl.flags & gpu::SVGEN_LIGHT_ZFAIL) ? zfailUsed : zpassUsed) = true;
     }
     const uint64_t sides = 6ull * std::max<uint64_t>(8192, mesh.edgeCount / 8);
-    const uint64_t limit = dev.properties.limits.maxStorageBufferRange / 8;
+    const uint64_t binding = dev.properties.limits.maxStorageBufferRange / 4;  // both streams of a light share one
     StreamCapacity c;
-    c.zfail = zfailUsed ? uint32_t(std::max<uint64_t>(3, std::max(caps, std::min({caps + sides, mesh.worstCaseIndices, limit})))) : 3u;
-    c.zpass = zpassUsed ? uint32_t(std::max<uint64_t>(3, std::min({sides, mesh.worstCaseIndices, limit}))) : 3u;
+    c.silhouettes = uint32_t(std::min<uint64_t>(std::max<uint64_t>(16384, mesh.edgeCount / 4), std::max<uint32_t>(mesh.edgeCount, 1)));
+    c.zpass = zpassUsed ? uint32_t(std::max<uint64_t>(3, std::min({sides, mesh.worstCaseIndices, binding / 4}))) : 3u;
+    const uint64_t room = binding > c.zpass ? binding - c.zpass : 0;  // caps beyond it fail in createGeneratorOutput
+    c.zfail = zfailUsed ? uint32_t(std::max<uint64_t>(3, std::max(caps, std::min({caps + sides, mesh.worstCaseIndices, room})))) : 3u;
     return c;
 }
 
@@ -204,10 +206,14 @@ GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh
     if (total > limit)
         throw vk::VulkanError("one light's shadow volume needs " + std::to_string(total) + " indices, more than one " +
                               "storage buffer binding can hold (" + std::to_string(limit) + ")");
-    if (silhouetteBytes(mesh) > dev.properties.limits.maxStorageBufferRange)
-        throw vk::VulkanError("the silhouette list of " + std::to_string(mesh.edgeCount) + " edges (16 bytes each) exceeds one " +
-                              "storage buffer binding (" + std::to_string(dev.properties.limits.maxStorageBufferRange) + " bytes)");
+    const uint32_t silhouettes = std::max<uint32_t>(1, capacity.silhouettes ? std::min(capacity.silhouettes, mesh.edgeCount)
+                                                                                 : mesh.edgeCount);
+    if (silhouetteBytes(silhouettes) > dev.properties.limits.maxStorageBufferRange)
+        throw vk::VulkanError("the lights' silhouettes need a list of " + std::to_string(silhouettes) + " edges (16 bytes each), " +
+                              "more than one storage buffer binding holds (" +
+                              std::to_string(dev.properties.limits.maxStorageBufferRange) + " bytes)");
     GeneratorOutput o;
+    o.silhouetteCapacity = silhouettes;
     o.zfailCapacity = std::max<uint32_t>(capacity.zfail, 3);
     o.zpassCapacity = std::max<uint32_t>(capacity.zpass, 3);
     o.codesCapacity = mesh.triangleCount;
@@ -217,11 +223,11 @@ GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh
     o.codes = vk::createBuffer(dev, std::max<VkDeviceSize>(4ull * mesh.triangleCount, 4),
                                storage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, vk::MemoryUse::DeviceLocal);
     o.codeView = texelView(dev, o.codes, VK_FORMAT_R32_UINT, 4, mesh.triangleCount);
-    o.silhouettes = vk::createBuffer(dev, silhouetteBytes(mesh),
+    o.silhouettes = vk::createBuffer(dev, silhouetteBytes(silhouettes),
                                      storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
                                          VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
                                      vk::MemoryUse::DeviceLocal);
-    o.silhouetteView = texelView(dev, o.silhouettes, VK_FORMAT_R32G32B32A32_UINT, 16, 1ull + mesh.edgeCount);
+    o.silhouetteView = texelView(dev, o.silhouettes, VK_FORMAT_R32G32B32A32_UINT, 16, 1ull + silhouettes);
     for (uint32_t l = 0; l < lightSlots; ++l)
         o.indices.push_back(vk::createBuffer(dev, 4ull * total, storage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT, vk::MemoryUse::DeviceLocal));
     o.counters = vk::createBuffer(dev, sizeof(gpu::GenCounters) * lightSlots,
@@ -254,7 +260,7 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
     const uint32_t lights = uint32_t(plans.size());
     if (mesh.positionStride != 3) throw InvalidInput("recordGenerate: the position view needs 3 floats a vertex");
     if (lights == 0 || lights > out.lightSlots) throw InvalidInput("recordGenerate: 1 to lightSlots lights");
-    if (out.codesCapacity < mesh.triangleCount || out.silhouettes.size < silhouetteBytes(mesh)) throw InvalidInput("recordGenerate: output made for a smaller mesh");
+    if (out.codesCapacity < mesh.triangleCount) throw InvalidInput("recordGenerate: output made for a smaller mesh");
     bool mixed = false;
     for (const LightPlan& p : plans) mixed |= !p.uniform;
     if (mixed && mesh.partCount * lights > out.partLightCapacity) throw InvalidInput("recordGenerate: part table too small");
@@ -337,6 +343,7 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
     params.lightCount = lights;
     params.mixedParts = mixed ? 1u : 0u;
     params.sideDoubling = options.sideDoubling;
+    params.silhouetteCapacity = out.silhouetteCapacity;
     if (options.viewportWidth && options.viewportHeight) {
         params.ndcMarginX = 4.0f / float(options.viewportWidth);
         params.ndcMarginY = 4.0f / float(options.viewportHeight);

@@ -17,7 +17,8 @@
 //                           one PartLight per part and light; written into the command buffer.
 //   temp   codes            1 uint per triangle: 2 bits of casting weight per light (written only
 //                           for fan edges and mixed parts, the two readers).
-//          silhouettes      one uvec4 per edge with m != 0 for some light (the side kernel's work).
+//          silhouettes      one uvec4 per edge with m != 0 for some light (the side kernel's work),
+//                           up to its capacity.
 //   output indices[l]       per light: z-fail stream [0, zfailCapacity) — fixed cap slots, then
 //                           single sides upwards, sides drawn once for two downwards from its end
 //                           — and the z-pass stream after it (singles up, doubles down).
@@ -28,10 +29,12 @@
 // streams start smaller; when the kernels need more they write nothing out of bounds, set the
 // light's overflow and draw nothing, and the host grows the streams to counters.required* and
 // records the frame again. Each light's buffer is one storage-buffer binding, so it is limited to
-// maxStorageBufferRange (lavapipe: 128 MiB, 33M indices); the lights together are not. The mesh
-// streams are texel views (maxTexelBufferElements 16-byte texels: 2^27 on lavapipe); the
-// silhouette list (16 bytes an edge) is one storage binding, so lavapipe takes up to 8M edges
-// (about 5.5M closed-mesh triangles): createGeneratorOutput throws beyond that.
+// maxStorageBufferRange (lavapipe: 128 MiB, 33M indices: about 11M closed-mesh triangles with
+// z-fail caps); the lights together are not. The mesh streams are texel views
+// (maxTexelBufferElements 16-byte texels: 2^27 on lavapipe). The silhouette list holds what the
+// lights' silhouettes need, not one entry per edge: it starts at a quarter of the edges (at least
+// 16384) and grows the same way as the streams (an entry past its capacity is counted, not
+// written; every slot overflows). It is one storage binding: 8M silhouette edges on lavapipe.
 #pragma once
 #include <glm/glm.hpp>
 #include <map>
@@ -86,6 +89,7 @@ struct GeneratorOutput {
     vk::Buffer partLights;  // PartLight per part and light
     uint32_t zfailCapacity = 0;  // per light
     uint32_t zpassCapacity = 0;  // per light
+    uint32_t silhouetteCapacity = 0;  // entries after the list's header
     uint32_t codesCapacity = 0;  // triangles the codes buffer holds
     uint32_t lightSlots = 0;
     uint32_t partLightCapacity = 0;
@@ -94,6 +98,7 @@ struct GeneratorOutput {
 struct StreamCapacity {
     uint32_t zfail = 0;
     uint32_t zpass = 0;
+    uint32_t silhouettes = 0;  // entries of the silhouette list; 0: one per edge (the worst case)
 };
 
 struct VolumeGenerator {
@@ -120,9 +125,11 @@ uint64_t worstCaseIndices(const TriangleMesh& welded, const EdgeBuffer& edges);
 LightPlan planLight(const GeneratorMesh& mesh, glm::vec4 light, const std::vector<uint32_t>& partModes);
 
 // A first capacity per light: the cap slots of the largest plan plus room for a generous
-// silhouette; at most the worst case. A stream no plan uses gets a token size.
+// silhouette; at most the worst case. A stream no plan uses gets a token size. The silhouette
+// list: a quarter of the edges, at least 16384, at most one per edge.
 StreamCapacity initialCapacity(const vk::Device& dev, const GeneratorMesh& mesh, const std::vector<LightPlan>& plans);
-// Throws VulkanError when one light's streams exceed what one storage-buffer binding can address.
+// Throws VulkanError when one light's streams, or the silhouette list, exceed what one
+// storage-buffer binding can address.
 GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh& mesh, StreamCapacity capacity,
                                       uint32_t lightSlots);
 void destroyGeneratorOutput(const vk::Device& dev, GeneratorOutput& out);

@@ -16,7 +16,8 @@ static_assert(offsetof(GenCounters, zpass) == 20 && offsetof(GenCounters, zpassD
               "the four draw commands occupy the first 80 bytes");
 static_assert(offsetof(GenCounters, requiredZFail) == 80 && offsetof(GenCounters, doubleZPass) == 92);
 static_assert(offsetof(GenCounters, overflow) == 108);
-static_assert(sizeof(GenParams) == 48);
+static_assert(sizeof(GenParams) == 52 && offsetof(GenParams, silhouetteCapacity) == 48);
+static_assert(offsetof(GenCounters, silhouettesRequired) == 160);
 static_assert(offsetof(GenParams, zfailCapacity) == 12);
 static_assert(offsetof(GenParams, positionStride) == 20 && offsetof(GenParams, sideDoubling) == 32);
 static_assert(sizeof(PartLight) == 8, "two words in std430");

@@ -152,8 +152,9 @@ glm::dmat4 viewProjection(const View& view);
 void updatePositions(Context* ctx, Mesh* mesh, VkCommandBuffer cmd, const PositionBuffer& positions);
 
 struct Volumes;
-// initialIndices: 0 sizes each slot's streams from the mesh at the first record; otherwise both
-// streams start with that many indices (a small value exercises the overflow path).
+// initialIndices: 0 sizes each slot's streams and the silhouette list from the mesh at the first
+// record; otherwise both streams start with that many indices (a small value exercises the
+// overflow path) and the list with one entry per edge.
 Volumes* createVolumes(Context* ctx, uint32_t initialIndices = 0);
 // The caller makes sure no submitted frame that used the volumes is still pending.
 void destroyVolumes(Context* ctx, Volumes* volumes);

@@ -31,8 +31,9 @@ std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneG
     std::vector<LightPlan> plans;
     for (size_t l = 0; l < lights.size(); ++l) plans.push_back(planLight(mesh, lights[l], modes[l]));
     const uint32_t n = uint32_t(lights.size());
-    const StreamCapacity capacity = r.requestedCapacity ? StreamCapacity{r.requestedCapacity, r.requestedCapacity}
-                                                        : initialCapacity(r.ctx->dev, mesh, plans);
+    StreamCapacity capacity = initialCapacity(r.ctx->dev, mesh, plans);
+    if (r.requestedCapacity) capacity.zfail = capacity.zpass = r.requestedCapacity;
+    if (r.requestedSilhouettes) capacity.silhouettes = r.requestedSilhouettes;
     GeneratorOutput output = createGeneratorOutput(r.ctx->dev, mesh, capacity, n);
     const VkDeviceSize bytes = 4ull * (output.zfailCapacity + output.zpassCapacity);
     std::vector<vk::Buffer> indices;

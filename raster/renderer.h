@@ -133,6 +133,7 @@ struct Renderer {
     Context* api = nullptr;          // svgen's public API on ctx's device
     Volumes* volumes = nullptr;      // one slot per light, shared by every mesh; grows on demand
     uint32_t requestedCapacity = 0;  // 0: sized from the mesh; else each stream exactly this at first
+    uint32_t requestedSilhouettes = 0;  // generateAndReadBack: the silhouette list's entries (0: as record sizes it)
     uint32_t volumesCapacity = 0;    // the requestedCapacity volumes was made with
     uint64_t frame = 0;              // frames recorded, for svgen::collect
     ShadowMapPass* shadowMap = nullptr;  // created on first use

@@ -5,8 +5,9 @@
 // z-fail draw covers the fixed cap slots and the single sides appended after them; the double
 // draws cover the sides written once for multiplicity 2 at each stream's end. On overflow nothing
 // was written out of bounds, but what did not fit left holes, so every draw is emptied and the
-// overflow flag raised for the host to regenerate larger. It also decides how the double draws
-// count twice: the stencil doubling's rectangle, or a second instance.
+// overflow flag raised for the host to regenerate larger; a full silhouette list (its sides
+// missing for every light) overflows every slot. It also decides how the double draws count
+// twice: the stencil doubling's rectangle, or a second instance.
 #include "generator_common.glsl"
 
 layout(local_size_x = SVGEN_MAX_LIGHTS) in;
@@ -31,7 +32,9 @@ void main() {
     uint capSlots = lights[slot].capSlots;
     uint zfail = capSlots + counters[slot].requiredZFail, zfailDouble = counters[slot].doubleZFail;
     uint zpass = counters[slot].requiredZPass, zpassDouble = counters[slot].doubleZPass;
-    bool overflow = zfail + zfailDouble > params.zfailCapacity || zpass + zpassDouble > params.zpassCapacity;
+    uint listed = silhouettes[0].x;  // a silhouette past the list's capacity made no side anywhere
+    bool overflow = zfail + zfailDouble > params.zfailCapacity || zpass + zpassDouble > params.zpassCapacity ||
+                    listed > params.silhouetteCapacity;
     // The double draws' sides count twice: drawn once and the stencil doubled over their bounds
     // (raster/stencil_doubling.h), or drawn twice (instanceCount 2). On lavapipe (measured on the
     // chart scenes) the doubling's eight stencil-only passes cost about one volume fragment per
@@ -71,6 +74,7 @@ void main() {
     counters[l].zpassDouble = drawOf(overflow ? 0u : zpassDouble, zpassEnd - (overflow ? 0u : zpassDouble), doubleInstances);
     counters[l].capTriangles = capSlots / 3u;
     counters[l].overflow = overflow ? 1u : 0u;
+    counters[l].silhouettesRequired = listed;
     counters[l].doublingRect = vec4(ndcLo, ndcHi);
     counters[l].doubling.vertexCount = doubling && doubles ? 6u : 0u;
     counters[l].doubling.instanceCount = 1u;

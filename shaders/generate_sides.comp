@@ -106,7 +106,7 @@ void emitLight(uint l, bool valid, int ml, uint a, uint b, uint part) {
 
 void main() {
     uint item = itemIndex();
-    bool valid = item < texelFetch(silhouetteTexels, 0).x;
+    bool valid = item < min(texelFetch(silhouetteTexels, 0).x, params.silhouetteCapacity);
     uvec4 s = texelFetch(silhouetteTexels, int(1u + (valid ? item : 0u)));
     uint a = s.x, b = s.y;
     uint code0 = MIXED != 0u ? codeOf(s.z) : s.z;

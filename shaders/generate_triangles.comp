@@ -109,7 +109,7 @@ void main() {
         [[unroll]] for (uint l = 0u; l < LIGHTS; ++l) silhouette = silhouette || weightOf(code, l) + weightOf(code1, l) != 0;
         if (valid && (bits & SVGEN_ADJ_OWNED) != 0u && silhouette) {
             uint at = atomicAdd(silhouettes[0].x, 1u);
-            silhouettes[1u + at] = uvec4(vid[k], vid[(k + 1u) % 3u], MIXED != 0u ? t : code, code1);
+            if (at < params.silhouetteCapacity) silhouettes[1u + at] = uvec4(vid[k], vid[(k + 1u) % 3u], MIXED != 0u ? t : code, code1);
         }
     }
 }

@@ -141,7 +141,7 @@ struct GenCounters {
     // max x, max y) in quantised NDC, kept by atomicMax from the zeroed counters.
     uvec4 doublingBounds;
     vec4 doublingRect;  // NDC (x0, y0, x1, y1) the doubling covers, a superset of those sides' pixels
-    uint pad0;
+    uint silhouettesRequired;  // entries the silhouette list needed (all slots of the dispatch alike)
     uint pad3;
     uint pad1;
     uint pad2;
@@ -217,6 +217,7 @@ struct GenParams {
     float ndcMarginX;     // the stencil doubling's safety margin around its bounds: 2 pixels, in NDC
     float ndcMarginY;
     uint viewportPixels;  // width | height << 16 where views are known, else 0
+    uint silhouetteCapacity;  // entries the silhouette list holds after its header
 };
 
 // Push constants of shaders/gather_positions.comp (public API, per-frame positions).

@@ -6,6 +6,7 @@
 #include "../compute/reference_generator.h"
 #include "../samples/procedural.h"
 #include "gpu_test_util.h"
+#include "mesh_fixtures.h"
 
 namespace svgen::test {
 namespace {
@@ -202,6 +203,74 @@ TEST_F(GpuGenerator, OverflowWritesNothingAndReportsRequiredSize) {
     generateAndReadBack(renderer, u.gpu, light, gpu::SVGEN_GEN_CAPS, counters);
     EXPECT_EQ(counters.overflow, 0u);
     EXPECT_EQ(counters.zfail.indexCount, ref.indices.size());
+}
+
+// Disjoint triangles over a ground quad: every triangle edge is a boundary edge, so a silhouette
+// for every light (three per triangle), more than the list's first capacity (16384 entries).
+TriangleMesh triangleSoup(int perSide) {
+    TriangleMesh m = procedural::quad(glm::vec2(0.0f), 4.0f, 4.0f, 0.0f);
+    for (int i = 0; i < perSide; ++i)
+        for (int j = 0; j < perSide; ++j) {
+            const glm::vec3 c(-1.5f + 3.0f * float(i) / float(perSide), 0.8f + 0.01f * float((i + j) % 5), -1.5f + 3.0f * float(j) / float(perSide));
+            const float s = 1.2f / float(perSide);
+            m.append(makeMesh({c, c + glm::vec3(s, 0.0f, 0.1f * s), c + glm::vec3(0.2f * s, 0.05f * s, s)}, {0, 1, 2}));
+        }
+    return m;
+}
+
+TEST_F(GpuGenerator, FullSilhouetteListOverflowsEverySlotAndReportsItsSize) {
+    for (const bool fans : {false, true}) {
+        SCOPED_TRACE(fans ? "fan edges" : "pair edges");
+        TriangleMesh m = fans ? procedural::nonManifoldFin() : procedural::uvSphere(glm::vec3(0.0f), 1.0f, 8, 12);
+        Uploaded& u = upload(m);
+        const std::vector<glm::vec4> lights = {glm::vec4(2.0f, 3.0f, 1.0f, 1.0f), glm::vec4(-1.0f, 2.0f, 3.0f, 1.0f)};
+        const std::vector<std::vector<uint32_t>> modes(2, uniformPartModes(u.edges, gpu::SVGEN_GEN_CAPS));
+        std::vector<gpu::GenCounters> counters;
+        renderer.requestedSilhouettes = 2;
+        const std::vector<std::vector<uint32_t>> small = generateAndReadBack(renderer, u.gpu, lights, modes, counters);
+        uint32_t listed = 0;
+        for (size_t l = 0; l < lights.size(); ++l) {
+            EXPECT_EQ(counters[l].overflow, 1u) << "light " << l;
+            EXPECT_EQ(counters[l].zfail.indexCount + counters[l].zpass.indexCount, 0u) << "its sides are missing: nothing is drawn";
+            EXPECT_TRUE(small[l].empty());
+            listed = counters[l].silhouettesRequired;
+            EXPECT_EQ(listed, counters[0].silhouettesRequired) << "one list for every slot";
+        }
+        ASSERT_GT(listed, 2u);
+        renderer.requestedSilhouettes = listed;
+        const std::vector<std::vector<uint32_t>> full = generateAndReadBack(renderer, u.gpu, lights, modes, counters);
+        for (size_t l = 0; l < lights.size(); ++l) {
+            EXPECT_EQ(counters[l].overflow, 0u);
+            EXPECT_EQ(counters[l].silhouettesRequired, listed);
+            const ReferenceVolume ref = generateReferenceVolume(u.welded, u.edges, lights[l], gpu::SVGEN_GEN_CAPS);
+            EXPECT_EQ(canonicalTriangles(withoutPlaceholders(full[l])), canonicalTriangles(ref.indices));
+        }
+        renderer.requestedSilhouettes = 0;
+    }
+}
+
+TEST_F(GpuGenerator, SilhouetteListGrowsOnDemandWithTheSameResult) {
+    const TriangleMesh m = triangleSoup(104);  // 32,448 silhouette edges
+    Uploaded& u = upload(m);
+    const glm::vec4 light(0.4f, 5.0f, 0.3f, 1.0f);
+    gpu::GenCounters counters{};
+    const std::vector<uint32_t> first = generateAndReadBack(renderer, u.gpu, light, gpu::SVGEN_GEN_CAPS, counters);
+    EXPECT_EQ(counters.overflow, 1u) << "the first list holds a quarter of the edges, at least 16384";
+    EXPECT_GT(counters.silhouettesRequired, 16384u);
+    Camera cam;
+    cam.eye = glm::vec3(2.0f, 5.0f, 4.0f);
+    cam.target = glm::vec3(0.0f, 0.3f, 0.0f);
+    const FrameSettings s = settingsFor(cam, {Light::point(glm::vec3(light))});
+    const FrameResult grown = renderFrame(renderer, u.gpu, s);
+    EXPECT_EQ(grown.regenerations, 1u) << "the streams' needs, extrapolated from the listed edges, fit at once";
+    const FrameResult again = renderFrame(renderer, u.gpu, s);
+    EXPECT_EQ(again.regenerations, 0u) << "the list kept its size";
+    FrameSettings cpu = s;
+    cpu.method = ShadowMethod::CpuZFail;
+    const FrameResult reference = renderFrame(renderer, u.gpu, cpu);
+    EXPECT_EQ(grown.masks[0].pixels, reference.masks[0].pixels);
+    EXPECT_EQ(again.masks[0].pixels, reference.masks[0].pixels);
+    EXPECT_GT(countValue(grown.masks[0], kMaskShadow), 200u);
 }
 
 TEST_F(GpuGenerator, RenderRegeneratesAfterOverflowWithTheSameResult) {
