@@ -137,7 +137,7 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
             const glm::vec4 object(inverse * glm::dvec4(light));
             const std::vector<uint32_t> modes = partModes(world, m.edges.partClosed, p.policy, p.lights[l], p.view.camera, aspect);
             plans.push_back(planLight(m.gpu, object, modes));
-            // The doubling's bounds come from float clip coordinates: trusted near the origin only.
+            // The parity sides' facing and bounds come from float coordinates: trusted near the origin only.
             plans.back().viewKnown = glm::length(glm::dvec3(p.view.camera.eye)) < 1e4 && glm::length(glm::dvec3(model[3])) < 1e4;
             plans.back().clipFromObject = glm::mat4(viewProj * model);
             plans.back().group = l;  // every instance's slot of light l is counted into that light's stencil
@@ -180,8 +180,10 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
         draws[s].indirectBuffer = vol->out.counters.buffer;
         draws[s].zfailDrawOffset = zfailDrawOffset(s);
         draws[s].zpassDrawOffset = zpassDrawOffset(s);
-        draws[s].zfailDoubleDrawOffset = zfailDoubleDrawOffset(s);
-        draws[s].zpassDoubleDrawOffset = zpassDoubleDrawOffset(s);
+        draws[s].upParityDrawOffset = upParityDrawOffset(s);
+        draws[s].downParityDrawOffset = downParityDrawOffset(s);
+        draws[s].upTwiceDrawOffset = upTwiceDrawOffset(s);
+        draws[s].downTwiceDrawOffset = downTwiceDrawOffset(s);
         draws[s].doublingDrawOffset = doublingDrawOffset(s);
         draws[s].slot = s;
         draws[s].doubleSides = p.sideDoubling != SideDoubling::Off && castsOpenForm(plans[s]);
@@ -215,7 +217,7 @@ FrameStatus collect(Context* ctx, Volumes* vol, uint64_t frame) {
         k.silhouetteEdges = c[s].silhouetteEdges;
         k.sideTriangles = c[s].sideTriangles;
         k.capTriangles = c[s].capTriangles;
-        k.indices = c[s].zfail.indexCount + c[s].zpass.indexCount + c[s].zfailDouble.indexCount + c[s].zpassDouble.indexCount;
+        k.indices = c[s].zfail.indexCount + c[s].zpass.indexCount + c[s].upParity.indexCount + c[s].downParity.indexCount;
         st.slots.push_back(k);
     }
     st.requiredIndices = required.zfail + required.zpass;

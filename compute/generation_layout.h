@@ -54,8 +54,9 @@ struct LightPlan {
     std::vector<gpu::PartLight> parts;  // per part
     uint32_t capSlots = 0;              // cap indices at the start of the z-fail stream
     bool uniform = true;                // every part has the same PartLight: no per-triangle lookups
-    // The slot's view, for the stencil doubling's bounds (raster/stencil_doubling.h): object space
-    // to clip space. Unknown: the doubling covers the whole viewport.
+    // The slot's view (object space to clip space), for the facing and screen bounds of the sides
+    // written once for two (raster/stencil_doubling.h). Unknown: every side is written as often as
+    // it counts.
     bool viewKnown = false;
     glm::mat4 clipFromObject{1.0f};
     uint32_t group = 0;  // slots counted into one stencil (one light of the caller's) share it

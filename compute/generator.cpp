@@ -193,7 +193,10 @@ StreamCapacity initialCapacity(const vk::Device& dev, const GeneratorMesh& mesh,
     c.silhouettes = uint32_t(std::min<uint64_t>(std::max<uint64_t>(16384, mesh.edgeCount / 4), std::max<uint32_t>(mesh.edgeCount, 1)));
     c.zpass = zpassUsed ? uint32_t(std::max<uint64_t>(3, std::min({sides, mesh.worstCaseIndices, binding / 4}))) : 3u;
     const uint64_t room = binding > c.zpass ? binding - c.zpass : 0;  // caps beyond it fail in createGeneratorOutput
-    c.zfail = zfailUsed ? uint32_t(std::max<uint64_t>(3, std::max(caps, std::min({caps + sides, mesh.worstCaseIndices, room})))) : 3u;
+    // The z-fail stream's end also holds the z-pass sides written once for two that count down.
+    const uint64_t down = zpassUsed ? c.zpass / 2 : 0;
+    const uint64_t zfail = zfailUsed ? std::max(caps, std::min({caps + sides + down, mesh.worstCaseIndices, room})) : std::min(down, room);
+    c.zfail = uint32_t(std::max<uint64_t>(3, zfail));
     return c;
 }
 
@@ -251,8 +254,10 @@ void destroyGeneratorOutput(const vk::Device& dev, GeneratorOutput& o) {
 
 VkDeviceSize zfailDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, zfail); }
 VkDeviceSize zpassDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, zpass); }
-VkDeviceSize zfailDoubleDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, zfailDouble); }
-VkDeviceSize zpassDoubleDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, zpassDouble); }
+VkDeviceSize upParityDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, upParity); }
+VkDeviceSize downParityDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, downParity); }
+VkDeviceSize upTwiceDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, upTwice); }
+VkDeviceSize downTwiceDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, downTwice); }
 VkDeviceSize doublingDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, doubling); }
 
 void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
@@ -290,6 +295,10 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
         gl[l].viewKnown = p.viewKnown ? 1u : 0u;
         gl[l].group = p.group;
         std::memcpy(gl[l].clipFromObject.m, &p.clipFromObject[0][0], sizeof(gl[l].clipFromObject.m));
+        if (p.viewKnown) {  // a perspective projection takes the eye to (0, 0, z, 0)
+            const glm::dvec4 e = glm::inverse(glm::dmat4(p.clipFromObject)) * glm::dvec4(0.0, 0.0, 1.0, 0.0);
+            gl[l].eye = {float(e.x / e.w), float(e.y / e.w), float(e.z / e.w), 1.0f};
+        }
     }
     updateBuffer(cmd, out.lights, gl.data(), gl.size() * sizeof(gpu::GenLight));
     if (mixed) {

@@ -20,9 +20,10 @@
 //          silhouettes      one uvec4 per edge with m != 0 for some light (the side kernel's work),
 //                           up to its capacity.
 //   output indices[l]       per light: z-fail stream [0, zfailCapacity) — fixed cap slots, then
-//                           single sides upwards, sides drawn once for two downwards from its end
-//                           — and the z-pass stream after it (singles up, doubles down).
-//          counters         GenCounters[l]: the four draw commands first, then the stencil
+//                           single sides upwards, z-pass sides written once for two that count
+//                           down, downwards from its end — and the z-pass stream after it
+//                           (singles up, those written once for two that count up, down).
+//          counters         GenCounters[l]: the six draw commands first, then the stencil
 //                           doubling's draw and rectangle (raster/stencil_doubling.h).
 // Capacity: caps need exactly LightPlan::capSlots; sides are appended. The worst case is known
 // from the mesh (caps: 6 indices per triangle; sides: 6 per edge-triangle reference), but the
@@ -139,11 +140,12 @@ void destroyGeneratorOutput(const vk::Device& dev, GeneratorOutput& out);
 // output. After: the index streams and draw commands are visible to index input, indirect and
 // copy reads. Creates the pipeline variant for this light count on first use.
 struct GenerateOptions {
-    // SVGEN_SIDES_*: a side of multiplicity 2 is written once, into the double draws (whose count
-    // the stencil pass doubles, raster/stencil_doubling.h, or draws as a second instance), or twice.
+    // SVGEN_SIDES_*: a z-pass side of multiplicity 2 whose facing is clear is written once, into the
+    // up or down range (counted twice by parity, raster/stencil_doubling.h, or drawn twice), or
+    // every side as often as it counts.
     uint32_t sideDoubling = gpu::SVGEN_SIDES_AUTO;
-    // Where views are known (LightPlan::viewKnown): the viewport, for the doubling's margin (2
-    // pixels) and its cost estimate. 0: the double draws are drawn twice, never doubled.
+    // Where views are known (LightPlan::viewKnown): the viewport, for the bit passes' margin (2
+    // pixels) and their cost estimate. 0: the up / down ranges are drawn twice, never by parity.
     uint32_t viewportWidth = 0, viewportHeight = 0;
 };
 void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
@@ -152,8 +154,11 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
 // Bytes of the indirect commands of light l's draws in out.counters.
 VkDeviceSize zfailDrawOffset(uint32_t light);
 VkDeviceSize zpassDrawOffset(uint32_t light);
-VkDeviceSize zfailDoubleDrawOffset(uint32_t light);
-VkDeviceSize zpassDoubleDrawOffset(uint32_t light);
+// The sides written once for two (GenCounters): counting up / down, drawn by parity or twice.
+VkDeviceSize upParityDrawOffset(uint32_t light);
+VkDeviceSize downParityDrawOffset(uint32_t light);
+VkDeviceSize upTwiceDrawOffset(uint32_t light);
+VkDeviceSize downTwiceDrawOffset(uint32_t light);
 VkDeviceSize doublingDrawOffset(uint32_t light);  // the VkDrawIndirectCommand of light l's stencil doubling
 
 }  // namespace svgen

@@ -9,20 +9,21 @@ namespace svgen::gpu {
 static_assert(sizeof(GpuEdge) == 16, "GpuEdge is four uints in std430");
 static_assert(offsetof(GpuEdge, triCount) == 12);
 static_assert(sizeof(DrawIndexed) == 20, "matches VkDrawIndexedIndirectCommand");
-static_assert(sizeof(GenCounters) == 176 && offsetof(GenCounters, doubling) == 112);
-static_assert(offsetof(GenCounters, doublingBounds) == 128 && offsetof(GenCounters, doublingRect) == 144, "std430 vec4 alignment");
+static_assert(sizeof(GenCounters) == 224 && offsetof(GenCounters, doubling) == 152);
+static_assert(offsetof(GenCounters, doublingBounds) == 176 && offsetof(GenCounters, doublingRect) == 192, "std430 vec4 alignment");
 static_assert(sizeof(DrawIndirect) == 16, "matches VkDrawIndirectCommand");
-static_assert(offsetof(GenCounters, zpass) == 20 && offsetof(GenCounters, zpassDouble) == 60,
-              "the four draw commands occupy the first 80 bytes");
-static_assert(offsetof(GenCounters, requiredZFail) == 80 && offsetof(GenCounters, doubleZPass) == 92);
-static_assert(offsetof(GenCounters, overflow) == 108);
+static_assert(offsetof(GenCounters, zpass) == 20 && offsetof(GenCounters, downTwice) == 100,
+              "the six draw commands occupy the first 120 bytes");
+static_assert(offsetof(GenCounters, requiredZFail) == 120 && offsetof(GenCounters, doubleDown) == 132);
+static_assert(offsetof(GenCounters, overflow) == 148);
 static_assert(sizeof(GenParams) == 52 && offsetof(GenParams, silhouetteCapacity) == 48);
-static_assert(offsetof(GenCounters, silhouettesRequired) == 160);
+static_assert(offsetof(GenCounters, silhouettesRequired) == 208);
 static_assert(offsetof(GenParams, zfailCapacity) == 12);
 static_assert(offsetof(GenParams, positionStride) == 20 && offsetof(GenParams, sideDoubling) == 32);
 static_assert(sizeof(PartLight) == 8, "two words in std430");
-static_assert(sizeof(GenLight) == 112 && offsetof(GenLight, clipFromObject) == 32 && offsetof(GenLight, group) == 96,
-              "a std140 array element: vec4, four words, mat4, four words");
+static_assert(sizeof(GenLight) == 128 && offsetof(GenLight, clipFromObject) == 32 && offsetof(GenLight, group) == 96 &&
+                  offsetof(GenLight, eye) == 112,
+              "a std140 array element: vec4, four words, mat4, four words, vec4");
 static_assert(offsetof(GenLight, capBase) == 16);
 static_assert(offsetof(GenLight, capSlots) == 24);
 static_assert(SVGEN_MAX_LIGHTS * 2 <= 32, "a triangle's code word holds 2 bits per light");

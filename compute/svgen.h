@@ -165,9 +165,10 @@ constexpr uint32_t kMaxSlots = 16;
 // How a side of multiplicity 2 counts twice.
 enum class SideDoubling : uint32_t {
     Off = 0,     // written twice, into the zfail / zpass draws
-    Auto = 1,    // written once, into the double draws; per light the GPU picks the cheaper of a
-                 // stencil doubling over those sides' screen box and drawing them a second time
-    Always = 2,  // written once, always the stencil doubling (tests and measurements)
+    Auto = 1,    // z-pass ones of clear facing written once, into the up / down draws; per light the
+                 // GPU picks the cheaper of the parity passes over those sides' screen box and
+                 // drawing them twice (VolumeDraw); z-fail ones written twice
+    Always = 2,  // as Auto, always the parity passes (tests and measurements)
 };
 
 struct RecordParams {
@@ -190,20 +191,31 @@ struct RecordParams {
 };
 
 // One slot's draws. Indices are uint32 in indexBuffer, bound at offset 0 (the draw commands carry
-// firstIndex); the VkDrawIndexedIndirectCommands sit in indirectBuffer at the offsets. The count of
-// one light, over all its slots: first every slot's zfailDouble and zpassDouble draws, then, if
-// any slot has doubleSides, the stencil value doubled (s -> 2s mod 256, recordStencilVolumes does
-// it with eight stencil-only passes over each slot's doubling rectangle), then every slot's zfail
-// and zpass draws. A caller that draws the volumes itself must keep that order.
+// firstIndex); the VkDrawIndexedIndirectCommands sit in indirectBuffer at the offsets. z-fail draws
+// count with depth-fail ops, the others with depth-pass ops. The count of one light, over all its
+// slots, in this order (recordStencilVolumes keeps it; a caller that draws the volumes itself must
+// too), on a stencil cleared to 0:
+//   1. where some slot has doubleSides, a bit pass: its doubling rectangle draw (6 vertices or
+//      none) setting stencil bit 0 to 1 (compare mask 0, write mask 1, reference 1, REPLACE);
+//   2. every slot's upParity draw with the z-pass ops and write mask 0xfe (each fragment +2);
+//   3. the bit pass again with reference 0;
+//   4. every slot's downParity draw as in 2 (each fragment -2);
+//   5. every slot's upTwice and downTwice draws (z-pass; instanceCount 2 where a light draws them
+//      twice instead, else 0);
+//   6. every slot's zfail and zpass draws.
+// The parity draws hold z-pass sides of multiplicity 2 sorted by the facing record's view sees:
+// draw them with viewProjection(record's view) and a viewport of positive height.
 struct VolumeDraw {
     uint32_t instance = 0, light = 0;
     VkBuffer indexBuffer = VK_NULL_HANDLE;
     VkBuffer indirectBuffer = VK_NULL_HANDLE;
     VkDeviceSize zfailDrawOffset = 0, zpassDrawOffset = 0;
-    VkDeviceSize zfailDoubleDrawOffset = 0, zpassDoubleDrawOffset = 0;  // sides counted twice, drawn once
-    bool doubleSides = false;  // the double draws may hold sides: the stencil must be doubled after them
-    // The doubling's indirect rectangle draw in indirectBuffer (6 vertices or none), and the slot
-    // whose GenCounters the doubling's vertex shader reads.
+    // z-pass sides of multiplicity 2 written once: front-facing (up) and back-facing (down), drawn
+    // by parity (instanceCount 1 or 0) or twice (the twice draws: instanceCount 2 or 0).
+    VkDeviceSize upParityDrawOffset = 0, downParityDrawOffset = 0, upTwiceDrawOffset = 0, downTwiceDrawOffset = 0;
+    bool doubleSides = false;  // the up / down draws may hold sides: steps 1-5 above are needed
+    // The bit passes' indirect rectangle draw in indirectBuffer (6 vertices or none), and the slot
+    // whose GenCounters the rectangle's vertex shader reads.
     VkDeviceSize doublingDrawOffset = 0;
     uint32_t slot = 0;
     glm::dmat4 model{1.0};
@@ -256,10 +268,11 @@ void destroyStencilPass(Context* ctx, StencilPass* pass);
 void recordDepthPrepass(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, const Mesh* mesh, const Instance& instance,
                         const glm::dmat4& viewProj);
 // Counts draws (from one record) into the stencil: z-fail streams with depth-fail ops, z-pass
-// streams with depth-pass ops, two-sided, wrapping; the double draws first, then (when a draw has
-// doubleSides) eight stencil-only passes that double the count inside the screen bounds of the
-// sides drawn once for two (and the caller's scissor), then the rest. Draw one light's slots per stencil clear to get that light's shadow. It leaves the
-// stencil compare mask, write mask and reference dynamic state undefined.
+// streams with depth-pass ops, two-sided, wrapping, in VolumeDraw's order (the sides written once
+// for two around two stencil bit passes over their screen bounds, within the caller's scissor).
+// viewProj must be viewProjection(record's view), the viewport of positive height. Draw one
+// light's slots per stencil clear (to 0) to get that light's shadow. It leaves the stencil compare
+// mask, write mask and reference dynamic state undefined.
 void recordStencilVolumes(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, const Mesh* mesh,
                           const std::vector<VolumeDraw>& draws, const glm::dmat4& viewProj);
 // The light's shadow mask of one instance, into colour attachment 0 (pass made with shadowMask),

@@ -18,7 +18,7 @@ namespace svgen {
 struct StencilPass {
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
     VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkPipeline prepass = VK_NULL_HANDLE, zfail = VK_NULL_HANDLE, zpass = VK_NULL_HANDLE, doubling = VK_NULL_HANDLE;
+    VkPipeline prepass = VK_NULL_HANDLE, zfail = VK_NULL_HANDLE, zpass = VK_NULL_HANDLE, parity = VK_NULL_HANDLE, doubling = VK_NULL_HANDLE;
     // StencilTarget::shadowMask only: positions and triangles for the fragment stage too.
     VkDescriptorSetLayout maskSetLayout = VK_NULL_HANDLE;
     VkPipelineLayout maskLayout = VK_NULL_HANDLE;
@@ -46,7 +46,7 @@ VkStencilOpState testZero(VkCompareOp compare) {
     return s;
 }
 
-enum class Kind { Prepass, ZFail, ZPass, MaskShadowed, MaskTested };
+enum class Kind { Prepass, ZFail, ZPass, Parity, MaskShadowed, MaskTested };
 
 VkPipeline createPipeline(const vk::Device& dev, const StencilPass& p, const StencilTarget& t, Kind kind) {
     vk::GraphicsPipelineDesc d;
@@ -61,7 +61,8 @@ VkPipeline createPipeline(const vk::Device& dev, const StencilPass& p, const Ste
     ds.depthCompareOp = VK_COMPARE_OP_GREATER;
     const VkStencilOp keep = VK_STENCIL_OP_KEEP, inc = VK_STENCIL_OP_INCREMENT_AND_WRAP, dec = VK_STENCIL_OP_DECREMENT_AND_WRAP;
     if (kind == Kind::ZFail) ds.stencilTestEnable = VK_TRUE, ds.front = ops(keep, dec), ds.back = ops(keep, inc);
-    if (kind == Kind::ZPass) ds.stencilTestEnable = VK_TRUE, ds.front = ops(inc, keep), ds.back = ops(dec, keep);
+    if (kind == Kind::ZPass || kind == Kind::Parity) ds.stencilTestEnable = VK_TRUE, ds.front = ops(inc, keep), ds.back = ops(dec, keep);
+    if (kind == Kind::Parity) ds.front.writeMask = ds.back.writeMask = kParityWriteMask;  // stencil_doubling.h
     if (kind == Kind::MaskShadowed || kind == Kind::MaskTested) {
         // Visible surfaces only (the pre-pass's own depths), each pixel written by exactly one of
         // the two: stencil != 0 gets 0 (the blend multiplies the shader's value by zero), stencil
@@ -112,7 +113,7 @@ double objectRange(const glm::dmat4& model, const Light& light) {
 
 void destroyPartial(const Context& ctx, StencilPass* p) {
     const VkDevice d = ctx.dev.device;
-    for (VkPipeline x : {p->prepass, p->zfail, p->zpass, p->doubling, p->maskShadowed, p->maskTested})
+    for (VkPipeline x : {p->prepass, p->zfail, p->zpass, p->parity, p->doubling, p->maskShadowed, p->maskTested})
         if (x) vkDestroyPipeline(d, x, nullptr);
     for (VkPipelineLayout x : {p->layout, p->maskLayout})
         if (x) vkDestroyPipelineLayout(d, x, nullptr);
@@ -141,6 +142,7 @@ StencilPass* createStencilPass(Context* ctx, const StencilTarget& target) {
         p->prepass = createPipeline(ctx->dev, *p, target, Kind::Prepass);
         p->zfail = createPipeline(ctx->dev, *p, target, Kind::ZFail);
         p->zpass = createPipeline(ctx->dev, *p, target, Kind::ZPass);
+        p->parity = createPipeline(ctx->dev, *p, target, Kind::Parity);
         p->doubling = createStencilDoubling(ctx->dev, p->layout, target.depthStencilFormat, target.colorFormats);
         if (target.shadowMask) {
             const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
@@ -172,34 +174,34 @@ void recordDepthPrepass(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const
 void recordStencilVolumes(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const Mesh* m, const std::vector<VolumeDraw>& draws,
                           const glm::dmat4& viewProj) {
     require(ctx && p && cmd && m, "svgen::recordStencilVolumes: context, pass, command buffer and mesh are required");
-    // The double draws of every slot, the count doubled, then every slot's caps and single sides
-    // (VolumeDraw's order).
+    // VolumeDraw's order: the sides written once for two (the parity draws around the bit passes,
+    // then the twice draws), then every slot's caps and other sides.
     bool doubling = false;
+    std::vector<DoublingRect> rects;
     for (const VolumeDraw& d : draws) {
         require(d.indexBuffer && d.indirectBuffer, "svgen::recordStencilVolumes: a draw does not come from record()");
         doubling |= d.doubleSides;
+        if (d.doubleSides) rects.push_back({d.indirectBuffer, d.slot, d.doublingDrawOffset});
     }
-    const auto drawAll = [&](bool doubles) {
+    const auto drawAll = [&](VkPipeline pipeline, VkDeviceSize VolumeDraw::*first, VkDeviceSize VolumeDraw::*second, bool doublesOnly) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         for (const VolumeDraw& d : draws) {
-            if (doubles && !d.doubleSides) continue;
+            if (doublesOnly && !d.doubleSides) continue;
             push(*ctx, *p, cmd, *m, viewProj * d.model, d.objectLight);
             vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p->zfail);
-            vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, doubles ? d.zfailDoubleDrawOffset : d.zfailDrawOffset, 1,
-                                     sizeof(VkDrawIndexedIndirectCommand));
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p->zpass);
-            vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, doubles ? d.zpassDoubleDrawOffset : d.zpassDrawOffset, 1,
-                                     sizeof(VkDrawIndexedIndirectCommand));
+            for (VkDeviceSize VolumeDraw::*offset : {first, second})
+                if (offset) vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, d.*offset, 1, sizeof(VkDrawIndexedIndirectCommand));
         }
     };
     if (doubling) {
-        drawAll(true);
-        std::vector<DoublingRect> rects;
-        for (const VolumeDraw& d : draws)
-            if (d.doubleSides) rects.push_back({d.indirectBuffer, d.slot, d.doublingDrawOffset});
-        recordStencilDoubling(ctx->dev, cmd, p->doubling, p->layout, VK_SHADER_STAGE_VERTEX_BIT, rects);
+        recordParityBit(ctx->dev, cmd, p->doubling, p->layout, VK_SHADER_STAGE_VERTEX_BIT, rects, 1);
+        drawAll(p->parity, &VolumeDraw::upParityDrawOffset, nullptr, true);
+        recordParityBit(ctx->dev, cmd, p->doubling, p->layout, VK_SHADER_STAGE_VERTEX_BIT, rects, 0);
+        drawAll(p->parity, &VolumeDraw::downParityDrawOffset, nullptr, true);
+        drawAll(p->zpass, &VolumeDraw::upTwiceDrawOffset, &VolumeDraw::downTwiceDrawOffset, true);
     }
-    drawAll(false);
+    drawAll(p->zfail, &VolumeDraw::zfailDrawOffset, nullptr, false);
+    drawAll(p->zpass, &VolumeDraw::zpassDrawOffset, nullptr, false);
 }
 
 void recordShadowMask(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const Mesh* m, const Instance& instance,

@@ -23,13 +23,19 @@ std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, gl
 
 std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneGPU& scene, const std::vector<glm::vec4>& lights,
                                                        const std::vector<std::vector<uint32_t>>& modes,
-                                                       std::vector<gpu::GenCounters>& counters, SideDoubling sideDoubling) {
+                                                       std::vector<gpu::GenCounters>& counters, SideDoubling sideDoubling,
+                                                       const glm::mat4* clipFromObject) {
     if (lights.empty() || lights.size() > gpu::SVGEN_MAX_LIGHTS || modes.size() != lights.size())
         throw InvalidInput("generateAndReadBack: 1 to SVGEN_MAX_LIGHTS lights, one mode list each");
     // The kernels themselves, with explicit part modes (the public API chooses them by policy).
     const GeneratorMesh& mesh = scene.mesh->gpu;
     std::vector<LightPlan> plans;
-    for (size_t l = 0; l < lights.size(); ++l) plans.push_back(planLight(mesh, lights[l], modes[l]));
+    for (size_t l = 0; l < lights.size(); ++l) {
+        plans.push_back(planLight(mesh, lights[l], modes[l]));
+        plans.back().viewKnown = clipFromObject != nullptr;
+        if (clipFromObject) plans.back().clipFromObject = *clipFromObject;
+        plans.back().group = uint32_t(l);
+    }
     const uint32_t n = uint32_t(lights.size());
     StreamCapacity capacity = initialCapacity(r.ctx->dev, mesh, plans);
     if (r.requestedCapacity) capacity.zfail = capacity.zpass = r.requestedCapacity;
@@ -44,6 +50,7 @@ std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneG
     VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
     GenerateOptions options;
     options.sideDoubling = uint32_t(sideDoubling);
+    if (clipFromObject) options.viewportWidth = options.viewportHeight = 256;
     recordGenerate(cmd, r.ctx->dev, r.api->generator, mesh, output, plans, options);
     VkBufferCopy all{0, 0, bytes};
     for (uint32_t l = 0; l < n; ++l) vkCmdCopyBuffer(cmd, output.indices[l].buffer, indices[l].buffer, 1, &all);
@@ -61,9 +68,9 @@ std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneG
             for (int c = 0; c < copies; ++c) out[l].insert(out[l].end(), data + d.firstIndex, data + d.firstIndex + d.indexCount);
         };
         append(k.zfail, 1);
-        append(k.zfailDouble, 2);
         append(k.zpass, 1);
-        append(k.zpassDouble, 2);
+        append(k.upParity, 2);  // z-pass sides written once for two (the twice draws name the same ranges)
+        append(k.downParity, 2);
         vk::destroyBuffer(r.ctx->dev, indices[l]);
     }
     vk::destroyBuffer(r.ctx->dev, counterBuf);

@@ -8,7 +8,7 @@
 namespace svgen {
 namespace {
 
-enum class Pass { Prepass, StencilZFail, StencilZPass, MaskBase, Light, CountZFail, CountZPass };
+enum class Pass { Prepass, StencilZFail, StencilZPass, StencilParity, MaskBase, Light, CountZFail, CountZPass };
 
 bool isCount(Pass p) { return p == Pass::CountZFail || p == Pass::CountZPass; }
 
@@ -41,9 +41,11 @@ void setDepthStencil(Pass pass, VkPipelineDepthStencilStateCreateInfo& ds) {
             ds.back = stencilOps(keep, inc, VK_COMPARE_OP_ALWAYS);
             break;
         case Pass::StencilZPass:
+        case Pass::StencilParity:  // the sides written once for two: bits 1-7 only (stencil_doubling.h)
             ds.stencilTestEnable = VK_TRUE;
             ds.front = stencilOps(inc, keep, VK_COMPARE_OP_ALWAYS);
             ds.back = stencilOps(dec, keep, VK_COMPARE_OP_ALWAYS);
+            if (pass == Pass::StencilParity) ds.front.writeMask = ds.back.writeMask = kParityWriteMask;
             break;
         case Pass::Light:
             ds.stencilTestEnable = VK_TRUE;
@@ -105,6 +107,7 @@ RasterPipelines createRasterPipelines(const vk::Device& dev) {
     p.prepass = createPass(dev, p, Pass::Prepass, "ambient.frag");
     p.stencilZFail = createPass(dev, p, Pass::StencilZFail, nullptr);
     p.stencilZPass = createPass(dev, p, Pass::StencilZPass, nullptr);
+    p.stencilParity = createPass(dev, p, Pass::StencilParity, nullptr);
     p.stencilVertexNormal = createPass(dev, p, Pass::StencilZFail, nullptr, "extrude_normal.vert");
     p.maskBase = createPass(dev, p, Pass::MaskBase, "maskbase.frag");
     p.light = createPass(dev, p, Pass::Light, "light.frag");
@@ -117,7 +120,7 @@ RasterPipelines createRasterPipelines(const vk::Device& dev) {
 }
 
 void destroyRasterPipelines(const vk::Device& dev, RasterPipelines& p) {
-    for (VkPipeline x : {p.prepass, p.stencilZFail, p.stencilZPass, p.stencilVertexNormal, p.maskBase, p.light, p.countZFail,
+    for (VkPipeline x : {p.prepass, p.stencilZFail, p.stencilZPass, p.stencilParity, p.stencilVertexNormal, p.maskBase, p.light, p.countZFail,
                          p.countZPass, p.countVertexNormal, p.stencilDoubling, p.countDoubling})
         if (x) vkDestroyPipeline(dev.device, x, nullptr);
     if (p.layout) vkDestroyPipelineLayout(dev.device, p.layout, nullptr);

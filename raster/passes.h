@@ -5,11 +5,12 @@
 //   prepass     depth GREATER + write, ambient colour              (cull none: open meshes)
 //   stencilZFail  depth GREATER, no writes; depth fail: back +1, front -1 (wrapping, two-sided)
 //   stencilZPass  depth GREATER, no writes; depth pass: front +1, back -1
+//   stencilParity  as stencilZPass, writing bits 1-7 only: the sides written once for two
 //   stencilVertexNormal  as stencilZFail, with extrude_normal.vert (vertex-normal extrusion)
 //   maskBase    depth EQUAL: visible surface -> mask 0
 //   light       depth EQUAL, stencil == 0: additive Lambert, mask 255 where it faces the light
 //   count*      the stencil passes' signed increments, added up in R32F (stencil-overflow detection)
-//   stencilDoubling  s -> 2s mod 256 in the scissor, after a light's double draws (stencil_doubling.h)
+//   stencilDoubling  the bit passes around a light's up and down draws (stencil_doubling.h)
 #pragma once
 #include <vulkan/vulkan.h>
 
@@ -31,6 +32,7 @@ struct RasterPipelines {
     VkPipeline prepass = VK_NULL_HANDLE;
     VkPipeline stencilZFail = VK_NULL_HANDLE;
     VkPipeline stencilZPass = VK_NULL_HANDLE;
+    VkPipeline stencilParity = VK_NULL_HANDLE;
     VkPipeline stencilVertexNormal = VK_NULL_HANDLE;  // z-fail state, extrude_normal.vert
     VkPipeline maskBase = VK_NULL_HANDLE;
     VkPipeline light = VK_NULL_HANDLE;
@@ -40,8 +42,8 @@ struct RasterPipelines {
     VkPipeline countZFail = VK_NULL_HANDLE;
     VkPipeline countZPass = VK_NULL_HANDLE;
     VkPipeline countVertexNormal = VK_NULL_HANDLE;
-    VkPipeline stencilDoubling = VK_NULL_HANDLE;
-    VkPipeline countDoubling = VK_NULL_HANDLE;  // the same on the R32F crossing count
+    VkPipeline stencilDoubling = VK_NULL_HANDLE;  // bit passes
+    VkPipeline countDoubling = VK_NULL_HANDLE;    // count -> 2 count on the R32F crossing count
 };
 
 RasterFormats chooseFormats(const vk::Device& dev);

@@ -119,17 +119,6 @@ void applyCut(const FrameContext& f, VkCommandBuffer cmd, size_t l, const Stream
 
 enum class VolumePass { Stencil, Crossings, Fill };
 
-// The screen rectangle both streams of a light draw in (the stencil doubling's scissor).
-VkRect2D streamsRect(const VolumeCuts& c) {
-    if (!c.zfail.draw) return c.zpass.scissor;
-    if (!c.zpass.draw) return c.zfail.scissor;
-    const VkRect2D &a = c.zfail.scissor, &b = c.zpass.scissor;
-    const int32_t x0 = std::min(a.offset.x, b.offset.x), y0 = std::min(a.offset.y, b.offset.y);
-    const int64_t x1 = std::max<int64_t>(a.offset.x + int64_t(a.extent.width), b.offset.x + int64_t(b.extent.width));
-    const int64_t y1 = std::max<int64_t>(a.offset.y + int64_t(a.extent.height), b.offset.y + int64_t(b.extent.height));
-    return {{x0, y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
-}
-
 void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass = VolumePass::Stencil) {
     const ShadowMethod m = f.settings.method;
     RasterPipelines p = f.r.pipelines;
@@ -143,10 +132,11 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
     }
     if (usesGpuVolumes(m)) {
         // Every stream of this light's range, each with its own counting rule, adds into one
-        // stencil count: the double draws, the count doubled (stencil_doubling.h), then caps and
-        // single sides. The index buffer is bound at 0 (indirect draws ignore bind offsets on
-        // lavapipe); the draw commands carry firstIndex. The counting passes repeat it: crossings
-        // double their unwrapped count, the fill count adds the doubling's fragments.
+        // stencil count: the sides written once for two (z-pass; by parity around the bit passes,
+        // or drawn twice: stencil_doubling.h), then caps and the other sides. The index buffer is
+        // bound at 0 (indirect draws ignore bind offsets on lavapipe); the draw commands carry
+        // firstIndex. The counting passes repeat it: crossings double their unwrapped count after
+        // the parity draws, the fill count adds the bit passes' fragments.
         const VolumeDraw& d = (*f.draws)[l];
         const VolumeCuts& cuts = f.targets.cuts[l];
         const auto draw = [&](const StreamCut& cut, VkPipeline pipeline, VkDeviceSize offset) {
@@ -156,21 +146,30 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
             vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, offset, 1, sizeof(VkDrawIndexedIndirectCommand));
         };
         vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
-        draw(cuts.zfail, p.stencilZFail, d.zfailDoubleDrawOffset);
-        draw(cuts.zpass, p.stencilZPass, d.zpassDoubleDrawOffset);
-        if (d.doubleSides && (cuts.zfail.draw || cuts.zpass.draw)) {
-            // The doubling's rectangle (no vertices when finalize chose a second instance instead);
-            // the fill count counts its passes' fragments too.
-            applyCut(f, cmd, l, nullptr);
-            const VkRect2D scissor = streamsRect(cuts);
-            vkCmdSetScissor(cmd, 0, 1, &scissor);
+        if (d.doubleSides && cuts.zpass.draw) {
+            // A bit pass: the rectangle (no vertices when finalize chose to draw them twice), in
+            // the z-pass stream's scissor, which holds every fragment of its sides.
             const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
             const std::vector<DoublingRect> rect = {{d.indirectBuffer, d.slot, d.doublingDrawOffset}};
-            if (pass == VolumePass::Crossings) recordCountDoubling(f.r.ctx->dev, cmd, f.r.pipelines.countDoubling, f.r.pipelines.layout, stages, rect);
-            else recordStencilDoubling(f.r.ctx->dev, cmd, pass == VolumePass::Fill ? f.r.fill->doubling : f.r.pipelines.stencilDoubling,
-                                       f.r.pipelines.layout, stages, rect);
-            pushRasterBuffers(f, cmd, l);  // the doubling took binding 0; the draws below push their constants
-            vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
+            const auto rectPass = [&](uint32_t bit) {
+                applyCut(f, cmd, l, nullptr);
+                vkCmdSetScissor(cmd, 0, 1, &cuts.zpass.scissor);
+                if (pass == VolumePass::Crossings)
+                    recordCountDoubling(f.r.ctx->dev, cmd, f.r.pipelines.countDoubling, f.r.pipelines.layout, stages, rect);
+                else
+                    recordParityBit(f.r.ctx->dev, cmd, pass == VolumePass::Fill ? f.r.fill->doubling : f.r.pipelines.stencilDoubling,
+                                    f.r.pipelines.layout, stages, rect, bit);
+                pushRasterBuffers(f, cmd, l);  // the rectangle took binding 0; the draws push their constants
+                vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
+            };
+            const VkPipeline parity = pass == VolumePass::Stencil ? p.stencilParity : p.stencilZPass;
+            if (pass != VolumePass::Crossings) rectPass(1);
+            draw(cuts.zpass, parity, d.upParityDrawOffset);
+            if (pass != VolumePass::Crossings) rectPass(0);
+            draw(cuts.zpass, parity, d.downParityDrawOffset);
+            if (pass == VolumePass::Crossings) rectPass(0);  // count -> 2 count
+            draw(cuts.zpass, p.stencilZPass, d.upTwiceDrawOffset);
+            draw(cuts.zpass, p.stencilZPass, d.downTwiceDrawOffset);
         }
         draw(cuts.zfail, p.stencilZFail, d.zfailDrawOffset);
         draw(cuts.zpass, p.stencilZPass, d.zpassDrawOffset);

@@ -173,11 +173,13 @@ std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, gl
                                           const std::vector<uint32_t>& partModes, gpu::GenCounters& counters);
 // Several lights in one dispatch (at most SVGEN_MAX_LIGHTS), one mode list per light; per light the
 // z-fail stream (its cap slots, placeholders (a, a, a) included, then sides) followed by the z-pass
-// stream, each double range after its stream listed twice (the volume as the CPU reference emits
-// it: a side drawn once for multiplicity 2 is two sides).
+// stream, then the up and down ranges (z-pass sides written once for two) each listed twice (the
+// volume as the CPU reference emits it: a side drawn once for multiplicity 2 is two sides).
+// clipFromObject: a view (256 x 256 pixels), without which no side is written once for two.
 std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneGPU& scene, const std::vector<glm::vec4>& lights,
                                                        const std::vector<std::vector<uint32_t>>& partModes,
-                                                       std::vector<gpu::GenCounters>& counters, SideDoubling sideDoubling = SideDoubling::Auto);
+                                                       std::vector<gpu::GenCounters>& counters, SideDoubling sideDoubling = SideDoubling::Auto,
+                                                       const glm::mat4* clipFromObject = nullptr);
 
 // Eye-relative view-projection (positions have the eye subtracted first; see shaders/volume.vert).
 glm::mat4 frameViewProjection(const FrameSettings& settings);

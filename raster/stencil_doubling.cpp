@@ -71,21 +71,15 @@ void recordCountDoubling(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline 
     drawRects(cmd, layout, pushStages, rects);
 }
 
-void recordStencilDoubling(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
-                           VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects) {
+void recordParityBit(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
+                     VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects, uint32_t bit) {
     if (rects.empty()) return;
     const VkStencilFaceFlags both = VK_STENCIL_FACE_FRONT_AND_BACK;
     bindRects(dev, cmd, pipeline, layout, rects);
-    for (int k = 6; k >= 0; --k) {
-        vkCmdSetStencilCompareMask(cmd, both, 1u << k);
-        vkCmdSetStencilWriteMask(cmd, both, 1u << (k + 1));
-        vkCmdSetStencilReference(cmd, both, (1u << k) | (1u << (k + 1)));
-        drawRects(cmd, layout, pushStages, rects);
-    }
-    // Bit 0: compare mask 0 always passes, REPLACE writes the reference's 0.
+    // Compare mask 0: EQUAL always passes, REPLACE writes the reference's bit 0.
     vkCmdSetStencilCompareMask(cmd, both, 0);
     vkCmdSetStencilWriteMask(cmd, both, 1);
-    vkCmdSetStencilReference(cmd, both, 0);
+    vkCmdSetStencilReference(cmd, both, bit & 1u);
     drawRects(cmd, layout, pushStages, rects);
 }
 

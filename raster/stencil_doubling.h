@@ -1,24 +1,28 @@
-// Stencil doubling: s -> 2s mod 256 on every pixel inside the scissor, with stencil operations
-// only (no fragment shader, no read-back, no extension).
+// Stencil doubling: the sides written once for two (an open part casts in open form, every
+// triangle turned to face the light, so an edge between a light-facing and a back-facing triangle
+// is cast by both: its side quad has multiplicity 2) count twice, with stencil operations only
+// (no fragment shader, no read-back, no extension), each of their fragments rasterized once.
 //
-// Why: an open part casts in open form (every triangle turned to face the light), so an edge
-// between a light-facing and a back-facing triangle is cast by both and its side quad has
-// multiplicity 2. Drawing that quad twice doubles its fill; drawing it once and doubling the count
-// gives the same stencil value for half the fragments. The stencil pass draws, per light: the
-// double draws (each fragment +-1), then this, then the single draws (caps and multiplicity-1
-// sides). The result is c1 + 2 c2 mod 256, exactly the value the quads drawn twice would leave,
-// so masks, counts and the wrap behaviour do not change.
+// How (parity): z-pass fragments only change the stencil by +1 (front faces) or -1 (back faces).
+// With the write mask 0xfe, INCREMENT_AND_WRAP adds 2 to an odd value and leaves an even one
+// alone; DECREMENT_AND_WRAP subtracts 2 from an even value and leaves an odd one alone; bit 0
+// never changes. The generator sorts those quads by the facing the eye sees (det of their clip
+// coordinates; quads whose facing is not clear by a wide margin are written twice instead): the
+// up range (front-facing) and the down range (back-facing). Per light the stencil pass draws
+//   1. a bit pass setting bit 0 to 1 over the quads' rectangle,
+//   2. the up range with the z-pass ops and write mask 0xfe: +2 a fragment,
+//   3. a bit pass setting bit 0 back to 0,
+//   4. the down range the same way: -2 a fragment,
+// then caps and the other sides as usual. The stencil starts at 0 (even), so it ends as
+// c1 + 2 c2 mod 256, exactly the value the quads drawn twice would leave: masks, counts and the
+// wrap do not change. A quad's fragments in the other pass, had the facing been misjudged, would
+// change nothing (a lost count, which the margin rules out), never a wrong one.
 //
-// How: seven draws move bit k into bit k + 1, from k = 6 down to 0, each a full-screen triangle
-// with compare EQUAL against bit k (compare mask 1 << k, reference with bit k set): where it is
-// set, REPLACE writes the reference's bit k + 1 (1) through the write mask 1 << (k + 1); where it is
-// clear, the failing test's ZERO writes 0 there. An eighth draw clears bit 0. Compare mask, write
-// mask and reference are dynamic state; recordStencilDoubling leaves them undefined.
-//
-// Where: each draw is an indirect rectangle (finalize.comp: the screen bounds of the sides drawn
-// once for two, plus 2 pixels; no vertices when a slot has none), so a light without such sides
-// pays nothing and one with few pays for their box only. A bit move is idempotent, so the
-// rectangles of several slots may overlap.
+// A bit pass is one indirect rectangle draw (finalize.comp: the screen bounds of the quads
+// written once, plus 2 pixels; no vertices where a light draws them twice instead, or has none)
+// with compare mask 0 (always passes) and REPLACE through write mask 1. Setting a bit is
+// idempotent, so the rectangles of several slots of one light may overlap. Compare mask, write
+// mask and reference are dynamic state; recordParityBit leaves them undefined.
 #pragma once
 #include <vector>
 
@@ -26,9 +30,12 @@
 
 namespace svgen {
 
-// A pipeline for the caller's rendering (attachment formats as given), depth test off.
+// The bit passes' pipeline for the caller's rendering (attachment formats as given), depth test off.
 VkPipeline createStencilDoubling(const vk::Device& dev, VkPipelineLayout layout, VkFormat depthStencilFormat,
                                  const std::vector<VkFormat>& colorFormats);
+
+// The write mask of the up and down draws (their pipelines: the z-pass stencil ops).
+constexpr uint32_t kParityWriteMask = 0xfe;
 
 // One slot's doubling rectangle: its GenCounters' buffer, slot and draw command offset.
 struct DoublingRect {
@@ -37,16 +44,16 @@ struct DoublingRect {
     VkDeviceSize drawOffset = 0;
 };
 
-// Records the eight passes over every rectangle inside the caller's rendering pass, within its
-// current scissor. It pushes the counters at storage binding 0 and the slot as the first push
-// constant word (pushStages: the layout's push-constant stages): the caller pushes its own again.
-// All rectangles must name the same counters buffer.
-void recordStencilDoubling(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
-                           VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects);
+// Records one bit pass (bit 0 := bit) over every rectangle inside the caller's rendering pass,
+// within its current scissor. It pushes the counters at storage binding 0 and the slot as the
+// first push constant word (pushStages: the layout's push-constant stages): the caller pushes its
+// own again. All rectangles must name the same counters buffer.
+void recordParityBit(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
+                     VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects, uint32_t bit);
 
 
-// The same doubling for the unwrapped R32F crossing count (stencil-overflow detection): one pass
-// per rectangle, blended (DST_COLOR, ONE), so count -> 2 count.
+// The doubling for the unwrapped R32F crossing count (stencil-overflow detection), after the up
+// and down draws: one pass per rectangle, blended (DST_COLOR, ONE), so count -> 2 count.
 VkPipeline createCountDoubling(const vk::Device& dev, VkPipelineLayout layout, VkFormat depthStencilFormat, VkFormat countFormat);
 void recordCountDoubling(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
                          VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects);

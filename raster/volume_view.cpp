@@ -105,8 +105,9 @@ void recordVolumeView(VkCommandBuffer cmd, const vk::Device& dev, const VolumeVi
             vkCmdBindIndexBuffer(cmd, draws[l].indexBuffer, 0, VK_INDEX_TYPE_UINT32);
             vkCmdDrawIndexedIndirect(cmd, draws[l].indirectBuffer, draws[l].zfailDrawOffset, 1, stride);
             vkCmdDrawIndexedIndirect(cmd, draws[l].indirectBuffer, draws[l].zpassDrawOffset, 1, stride);
-            vkCmdDrawIndexedIndirect(cmd, draws[l].indirectBuffer, draws[l].zfailDoubleDrawOffset, 1, stride);
-            vkCmdDrawIndexedIndirect(cmd, draws[l].indirectBuffer, draws[l].zpassDoubleDrawOffset, 1, stride);
+            for (VkDeviceSize offset : {draws[l].upParityDrawOffset, draws[l].downParityDrawOffset, draws[l].upTwiceDrawOffset,
+                                        draws[l].downTwiceDrawOffset})
+                vkCmdDrawIndexedIndirect(cmd, draws[l].indirectBuffer, offset, 1, stride);
         } else if (l < t.cpuCount.size() && t.cpuCount[l]) {
             vkCmdBindIndexBuffer(cmd, t.cpuIndices.buffer, 0, VK_INDEX_TYPE_UINT32);
             vkCmdDrawIndexed(cmd, t.cpuCount[l], 1, t.cpuFirst[l], 0, 0);

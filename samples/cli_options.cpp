@@ -12,8 +12,9 @@ void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
     app.add_flag("--no-depth-clip", f.noDepthClip, "fill cut off: no depth clip of z-pass / z-fail volumes at the scene's depth range");
     app.add_flag("--no-box-clip", f.noBoxClip, "fill cut off: no clip of z-pass / z-fail volumes to the scene box's faces");
     app.add_option("--side-doubling", f.sideDoubling,
-                   "sides of multiplicity 2 (open parts): auto (default: drawn once, then per light the cheaper of a stencil "
-                   "doubling and a second instance), always (the doubling), off (fill cut off: written and drawn twice)")
+                   "sides of multiplicity 2 (open parts): auto (default: z-pass ones drawn once, then per light the cheaper of "
+                   "counting them twice by stencil parity and drawing them twice), always (parity), off (fill cut off: written "
+                   "and drawn twice)")
         ->check(CLI::IsMember({"auto", "always", "off"}));
 }
 

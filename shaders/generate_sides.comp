@@ -3,9 +3,11 @@
 // Kernel 4, one invocation per silhouette edge of the list (a, b, c0, c1) (see
 // generate_triangles.comp; fan entries recompute m from the code words): for every light with
 // m = c0 + c1 != 0, |m| side quads from the edge to infinity, oriented by the sign of m, appended
-// to the light's z-fail stream (after its cap slots) or z-pass stream; pairs of them go as one
-// quad into the stream's double range unless GenParams::sideDoubling is SVGEN_SIDES_TWICE, and
-// grow the light's doubling bounds. Side triangles are counted by finalize from the reserved totals.
+// to the light's z-fail stream (after its cap slots) or z-pass stream. Unless
+// GenParams::sideDoubling is SVGEN_SIDES_TWICE, a pair of z-pass quads whose facing from the eye
+// is clear goes as one quad into a double range — counting up (front-facing) at the z-pass
+// stream's end, down at the z-fail stream's end — and grows the light's doubling bounds. Side
+// triangles are counted by finalize from the reserved totals.
 #include "generator_common.glsl"
 
 layout(local_size_x = SVGEN_GROUP_SIZE) in;
@@ -22,8 +24,8 @@ uint reserve(uint n, uint l, uint which) {
     if (subgroupElect() && total != 0u) {
         if (which == 0u) base = atomicAdd(counters[l].requiredZFail, total);
         else if (which == 1u) base = atomicAdd(counters[l].requiredZPass, total);
-        else if (which == 2u) base = atomicAdd(counters[l].doubleZFail, total);
-        else base = atomicAdd(counters[l].doubleZPass, total);
+        else if (which == 2u) base = atomicAdd(counters[l].doubleDown, total);
+        else base = atomicAdd(counters[l].doubleUp, total);
     }
     return subgroupBroadcastFirst(base) + offset;
 }
@@ -52,27 +54,50 @@ uvec4 quadBounds(uint l, vec3 pa, vec3 pb) {
     return uvec4(qlo, qhi);
 }
 
+// Which way the z-pass quad (p, p', q') + (p, q', q) (p' = p at infinity; the triangles store3
+// writes below) counts where it is seen: +1 (the rasterizer sees its front: up), -1 (down), or 0
+// when that is not clear by a wide margin or the view is unknown. Every fragment of a planar
+// polygon has the facing of the side of its plane the eye lies on, clipped or not, whatever the w
+// of its vertices; the plane holds p, q and the extrusion direction. The margin (the eye at least
+// 0.01 radians off the plane, seen from p) keeps rounding and vertex snapping out of it. The
+// stencil pass must draw with record's view (svgen.h).
+int quadFacing(uint l, vec3 pp, vec3 pq) {
+    if (lights[l].viewKnown == 0u) return 0;
+    vec4 light = lights[l].position;
+    vec3 n = cross(pq - pp, pp * light.w - light.xyz);
+    vec3 toEye = lights[l].eye.xyz - pp;
+    float side = dot(n, toEye);
+    if (!(abs(side) > 1e-2 * length(n) * length(toEye))) return 0;
+    return side > 0.0 ? -1 : 1;  // the eye on the side n points to sees the back (counter-clockwise fronts, positive viewport height)
+}
+
 // Light l's quads of the edge (l is a constant at every call: each call's store3 and counter
 // indices fold, where a loop the compiler kept would run all 16 cases of store3).
 void emitLight(uint l, bool valid, int ml, uint a, uint b, uint part) {
     uint count = valid ? uint(abs(ml)) : 0u;
-    // Unless sides are written twice, |m| = 2q + r: r single quads and q quads drawn once before the
-    // stencil is doubled, so each of those fragments counts twice (raster/stencil_doubling.h).
-    uint doubles = DOUBLES != 0u ? count >> 1u : 0u;
-    uint singles = count - 2u * doubles;
     uint flags = MIXED != 0u ? partLights[part * LIGHTS + l].flags : lights[l].flags;
     bool zfail = (flags & SVGEN_LIGHT_ZFAIL) != 0u;
+    uint p = ml > 0 ? a : b;
+    uint q = ml > 0 ? b : a;
+    // Unless sides are written twice, a z-pass |m| = 2k + r: r single quads and k quads written once
+    // into the range of their facing, each fragment of which the stencil pass counts twice
+    // (raster/stencil_doubling.h). z-fail sides, and quads of unclear facing, are written |m| times.
+    vec3 pp = vec3(0.0), pq = vec3(0.0);
+    if (DOUBLES != 0u) pp = vertexPosition(p), pq = vertexPosition(q);
+    int facing = DOUBLES != 0u && !zfail && count >= 2u ? quadFacing(l, pp, pq) : 0;
+    uint doubles = facing != 0 ? count >> 1u : 0u;
+    uint singles = count - 2u * doubles;
     uint ns = 6u * singles, nd = 6u * doubles;
     // Lanes of one subgroup may feed different streams (mixed parts): every stream its own scan.
     uint sF = reserve(zfail ? ns : 0u, l, 0u), sP = reserve(zfail ? 0u : ns, l, 1u);
     uint dF = 0u, dP = 0u;
-    if (DOUBLES != 0u) dF = reserve(zfail ? nd : 0u, l, 2u), dP = reserve(zfail ? 0u : nd, l, 3u);
+    if (DOUBLES != 0u) dF = reserve(facing < 0 ? nd : 0u, l, 2u), dP = reserve(facing > 0 ? nd : 0u, l, 3u);
     uint edges = subgroupAdd(count != 0u ? 1u : 0u);
     if (subgroupElect() && edges != 0u) atomicAdd(counters[l].silhouetteEdges, edges);
     // The stencil doubling's bounds grow by the quads drawn once for two (min kept as
     // SVGEN_NDC_STEPS - min, so every bound is an atomicMax from the zeroed counters).
     if (DOUBLES != 0u) {
-        uvec4 box = doubles != 0u ? quadBounds(l, vertexPosition(a), vertexPosition(b)) : uvec4(SVGEN_NDC_STEPS, SVGEN_NDC_STEPS, 0u, 0u);
+        uvec4 box = doubles != 0u ? quadBounds(l, pp, pq) : uvec4(SVGEN_NDC_STEPS, SVGEN_NDC_STEPS, 0u, 0u);
         uvec4 grown = uvec4(subgroupMax(SVGEN_NDC_STEPS - box.x), subgroupMax(SVGEN_NDC_STEPS - box.y), subgroupMax(box.z), subgroupMax(box.w));
         bool anyDoubles = subgroupAny(doubles != 0u);  // every lane votes: outside the elected branch
         if (subgroupElect() && anyDoubles) {
@@ -82,16 +107,15 @@ void emitLight(uint l, bool valid, int ml, uint a, uint b, uint part) {
             atomicMax(counters[l].doublingBounds.w, grown.w);
         }
     }
-    // Singles go up from the stream's start (after the cap slots), doubles down from its end;
-    // finalize flags the light when the two meet.
-    uint streamStart = zfail ? lights[l].capSlots : params.zfailCapacity;
-    uint streamEnd = zfail ? params.zfailCapacity : params.zfailCapacity + params.zpassCapacity;
-    uint room = streamStart <= streamEnd ? streamEnd - streamStart : 0u;
-    uint s = zfail ? sF : sP, d = zfail ? dF : dP;
-    uint atS = s + ns <= room ? streamStart + s : 0xffffffffu;
-    uint atD = d + nd <= room ? streamEnd - (d + nd) : 0xffffffffu;
-    uint p = ml > 0 ? a : b;
-    uint q = ml > 0 ? b : a;
+    // Singles go up from their stream's start (after the cap slots), doubles down from the end of
+    // the stream their facing picks (the z-fail stream's end holds z-pass quads counting down);
+    // finalize flags the light when a stream's two ranges meet.
+    uint zfailRoom = params.zfailCapacity >= lights[l].capSlots ? params.zfailCapacity - lights[l].capSlots : 0u;
+    uint s = zfail ? sF : sP;
+    uint atS = s + ns <= (zfail ? zfailRoom : params.zpassCapacity) ? (zfail ? lights[l].capSlots : params.zfailCapacity) + s : 0xffffffffu;
+    uint d = facing < 0 ? dF : dP;
+    uint doubleEnd = facing < 0 ? params.zfailCapacity : params.zfailCapacity + params.zpassCapacity;
+    uint atD = d + nd <= (facing < 0 ? zfailRoom : params.zpassCapacity) ? doubleEnd - (d + nd) : 0xffffffffu;
     for (uint k = 0u; k < singles + doubles; ++k) {
         bool single = k < singles;
         uint at = single ? atS : atD;

@@ -105,12 +105,14 @@ struct DrawIndexed {  // VkDrawIndexedIndirectCommand
 // Written by the kernels, one per light: the indexed draws the stencil pass consumes — z-fail
 // volumes (with caps) at [0, zfailCapacity) and z-pass volumes at [zfailCapacity, zfailCapacity +
 // zpassCapacity) of the light's index buffer. The z-fail stream starts with its fixed cap slots and
-// appends single sides after them; unless GenParams::sideDoubling is SVGEN_SIDES_TWICE, a side of multiplicity 2 (an
-// open part's edge between a light-facing and a back-facing triangle) is written once, from the
-// stream's end downwards, and drawn by zfailDouble / zpassDouble before the stencil is doubled
-// (raster/stencil_doubling.h). required* count every index the kernels wanted. When a stream needs
-// more than its capacity, nothing was written out of bounds but it has holes, so every draw is
-// emptied and overflow is 1: the host regenerates the frame with bigger streams.
+// appends single sides after them. Unless GenParams::sideDoubling is SVGEN_SIDES_TWICE, a z-pass
+// side of multiplicity 2 (an open part's edge between a light-facing and a back-facing triangle)
+// whose facing from the eye is clear is written once, from a stream's end downwards: those that
+// count up (front-facing) at the z-pass stream's end, those that count down (back-facing) at the
+// z-fail stream's end (raster/stencil_doubling.h says how they count twice). Every other side is
+// written as often as it counts. required* count every index the kernels wanted. When a stream
+// needs more than its capacity, nothing was written out of bounds but it has holes, so every
+// draw is emptied and overflow is 1: the host regenerates the frame with bigger streams.
 struct DrawIndirect {  // VkDrawIndirectCommand
     uint vertexCount;
     uint instanceCount;
@@ -124,19 +126,27 @@ SVGEN_CONST uint SVGEN_NDC_STEPS = 65535u;
 struct GenCounters {
     DrawIndexed zfail;        // caps and single sides
     DrawIndexed zpass;        // single sides
-    DrawIndexed zfailDouble;  // sides counted twice, drawn once
-    DrawIndexed zpassDouble;
+    // The sides written once for two: counting up (at the z-pass stream's end) and down (at the
+    // z-fail stream's end). Drawn either by the parity draws, once each (instanceCount 1), with
+    // the stencil doubling's culling pipelines and bit passes, or by the twice draws, the same
+    // ranges with instanceCount 2 and the z-pass pipeline; finalize gives the other pair 0 instances.
+    DrawIndexed upParity;
+    DrawIndexed downParity;
+    DrawIndexed upTwice;
+    DrawIndexed downTwice;
     uint requiredZFail;    // single indices (after finalize: all the z-fail stream needs, caps and doubles included)
     uint requiredZPass;    // single indices (after finalize: all the z-pass stream needs)
-    uint doubleZFail;      // indices of sides drawn once for multiplicity 2
-    uint doubleZPass;
+    uint doubleUp;         // indices of sides written once for two, counting up (z-pass stream's end)
+    uint doubleDown;       // and counting down (z-fail stream's end)
     uint silhouetteEdges;  // edges with m != 0
     uint sideTriangles;    // of the volume, multiplicity counted: a side drawn once for two counts twice
     uint capTriangles;     // cap slots / 3: placeholders (a, a, a) included
     uint overflow;
     // The stencil doubling's rectangle draw: 6 vertices (two triangles over doublingRect) when the
-    // light has sides drawn once for two, else 0 (raster/stencil_doubling.h).
+    // light has sides drawn once for two and draws them by parity, else 0 (raster/stencil_doubling.h).
     DrawIndirect doubling;
+    uint pad4;
+    uint pad5;
     // Screen bounds of those sides while they are appended: (SVGEN_NDC_STEPS - min x, same for y,
     // max x, max y) in quantised NDC, kept by atomicMax from the zeroed counters.
     uvec4 doublingBounds;
@@ -195,12 +205,13 @@ struct GenLight {
     int capBase;    // when GenParams.mixedParts == 0: every part's PartLight is (capBase, flags)
     uint flags;
     uint capSlots;  // indices of the fixed cap region at the start of the light's z-fail stream
-    uint viewKnown; // 1: clipFromObject and GenParams::ndcMargin* bound the stencil doubling; 0: it covers the viewport
+    uint viewKnown; // 1: clipFromObject, eye and GenParams::ndcMargin* hold; 0: no side is written once for two
     mat4 clipFromObject;  // the slot's view-projection times model (object space to clip space)
     uint group;     // slots counted into one stencil (the caller's light) share it: they double together
     uint pad0;
     uint pad1;
     uint pad2;
+    vec4 eye;       // the camera position in object space (w = 1), for the facing of the sides written once
 };
 
 // Push constants of the generation kernels.

@@ -338,9 +338,10 @@ TEST_F(Api, CallerPositionsInstancesAndOverflow) {
 }
 
 // Open parts cast every triangle, so the silhouettes between their light-facing and back-facing
-// triangles have multiplicity 2: drawn once and doubled (the default), every stencil value equals
-// the one the sides drawn twice leave, with two instances, both rules and every light, whether the
-// cost rule picks the stencil doubling or a second instance, and with the doubling forced.
+// triangles have multiplicity 2: z-pass ones written once and counted twice (the default), every
+// stencil value equals the one the sides written twice leave, with two instances, both rules and
+// every light, whether the cost rule picks the parity passes or drawing them twice, and with the
+// parity forced.
 TEST_F(Api, SidesDrawnOnceForTwoLeaveTheSameCounts) {
     TriangleMesh m = procedural::quad(glm::vec2(0.0f), 4.0f, 4.0f, 0.0f);
     m.append(procedural::openBox(glm::vec3(-0.6f, 0.2f, -0.4f), glm::vec3(0.4f, 1.2f, 0.5f)));
@@ -377,7 +378,8 @@ TEST_F(Api, SidesDrawnOnceForTwoLeaveTheSameCounts) {
                 EXPECT_EQ(once.status.slots[k].sideTriangles, twice.status.slots[k].sideTriangles) << "the same volume";
             }
         }
-        EXPECT_LT(drawnOnce, drawnTwice) << "rule " << int(rule) << ": fewer indices written";
+        if (rule == VolumeRule::ZPass) EXPECT_LT(drawnOnce, drawnTwice) << "fewer indices written";
+        else EXPECT_EQ(drawnOnce, drawnTwice) << "z-fail sides are written as often as they count";
     }
     destroyVolumes(ctx, volumes);
     destroyMesh(ctx, mesh);

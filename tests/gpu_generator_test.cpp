@@ -18,9 +18,19 @@ struct Case {
     TriangleMesh mesh;
 };
 
-// Indices of a stream as the read-back lists them: its own draw, then its double draw twice.
-size_t zfailIndices(const gpu::GenCounters& c) { return c.zfail.indexCount + 2ull * c.zfailDouble.indexCount; }
-size_t zpassIndices(const gpu::GenCounters& c) { return c.zpass.indexCount + 2ull * c.zpassDouble.indexCount; }
+// Indices of a stream as the read-back lists them: z-fail its own draw; z-pass its own draw, then
+// the up and down ranges twice.
+size_t zfailIndices(const gpu::GenCounters& c) { return c.zfail.indexCount; }
+size_t doubleIndices(const gpu::GenCounters& c) { return c.upParity.indexCount + c.downParity.indexCount; }
+size_t zpassIndices(const gpu::GenCounters& c) { return c.zpass.indexCount + 2ull * doubleIndices(c); }
+
+// A view of the test meshes (around the origin, a few units across), as record would pass it.
+glm::mat4 testView() {
+    Camera cam;
+    cam.eye = glm::vec3(3.0f, 4.0f, 5.0f);
+    cam.target = glm::vec3(0.0f, 0.5f, 0.0f);
+    return glm::mat4(viewProjection(View{cam, 256, 256}));
+}
 
 std::vector<glm::vec4> testLights() {
     return {glm::vec4(0.3f, 4.0f, 0.7f, 1.0f), glm::vec4(-3.0f, 0.4f, 2.0f, 1.0f), glm::vec4(0.2f, 1.0f, -0.4f, 0.0f),
@@ -146,14 +156,17 @@ TEST_F(GpuGenerator, ManyLightsInOneDispatchMatchReferencePerLight) {
             if (l % 2 == 0) std::fill(mode.begin(), mode.end(), gpu::SVGEN_PART_ZFAIL);  // some lights uniform
             modes.push_back(mode);
         }
+        const glm::mat4 view = testView();
         for (bool doublesOnce : {true, false}) {
         std::vector<gpu::GenCounters> counters;
-        const std::vector<std::vector<uint32_t>> gpuOut = generateAndReadBack(renderer, u.gpu, lights, modes, counters, doublesOnce ? SideDoubling::Auto : SideDoubling::Off);
+        const std::vector<std::vector<uint32_t>> gpuOut = generateAndReadBack(renderer, u.gpu, lights, modes, counters, doublesOnce ? SideDoubling::Auto : SideDoubling::Off, &view);
         ASSERT_EQ(gpuOut.size(), count);
         uint32_t doubles = 0;
         for (size_t l = 0; l < count; ++l) {
             SCOPED_TRACE(testing::Message() << count << " lights, light " << l << (doublesOnce ? "" : ", doubles drawn twice"));
-            doubles += counters[l].zfailDouble.indexCount + counters[l].zpassDouble.indexCount;
+            doubles += uint32_t(doubleIndices(counters[l]));
+            EXPECT_EQ(counters[l].upTwice.indexCount + counters[l].downTwice.indexCount, doubleIndices(counters[l])) << "the same ranges";
+            EXPECT_EQ(counters[l].upParity.instanceCount + counters[l].upTwice.instanceCount, 2u) << "by parity (1 + 0) or twice (0 + 2)";
             const ReferenceVolume ref = generateReferenceVolume(u.welded, u.edges, lights[l], modes[l]);
             ASSERT_EQ(counters[l].overflow, 0u);
             const std::vector<uint32_t> gpuZFail(gpuOut[l].begin(), gpuOut[l].begin() + zfailIndices(counters[l]));
@@ -165,7 +178,7 @@ TEST_F(GpuGenerator, ManyLightsInOneDispatchMatchReferencePerLight) {
             EXPECT_EQ(counters[l].silhouetteEdges, ref.silhouetteEdges);
             EXPECT_EQ(counters[l].sideTriangles, ref.sideTriangles);
         }
-        if (doublesOnce) EXPECT_GT(doubles, 0u) << "open parts have sides of multiplicity 2";
+        if (doublesOnce) EXPECT_GT(doubles, 0u) << "open z-pass parts have sides of multiplicity 2";
         else EXPECT_EQ(doubles, 0u);
         }
     }
@@ -176,14 +189,28 @@ TEST_F(GpuGenerator, StackedTrianglesEmitDoubleMultiplicity) {
     m.positions = {{0, 1, 0}, {1, 1, 0}, {0, 1, 1}};
     m.indices = {0, 2, 1, 0, 2, 1};
     Uploaded& u = upload(m);
-    gpu::GenCounters counters{};
-    generateAndReadBack(renderer, u.gpu, glm::vec4(0.2f, 3.0f, 0.2f, 1.0f), gpu::SVGEN_GEN_CAPS, counters);
-    EXPECT_EQ(counters.silhouetteEdges, 3u);
-    EXPECT_EQ(counters.sideTriangles, 12u);  // |m| = 2 on each edge
-    EXPECT_EQ(counters.zfailDouble.indexCount, 18u) << "each edge's quad drawn once, for two";
-    EXPECT_EQ(counters.zfail.indexCount, 12u) << "only the four caps";
-    EXPECT_EQ(counters.zfailDouble.firstIndex + counters.zfailDouble.indexCount, counters.zpass.firstIndex) << "at the stream's end";
+    const glm::vec4 light(0.2f, 3.0f, 0.2f, 1.0f);
+    const glm::mat4 view = testView();
+    std::vector<gpu::GenCounters> c;
+    generateAndReadBack(renderer, u.gpu, {light}, {uniformPartModes(u.edges, gpu::SVGEN_GEN_CAPS)}, c, SideDoubling::Auto, &view);
+    EXPECT_EQ(c[0].silhouetteEdges, 3u);
+    EXPECT_EQ(c[0].sideTriangles, 12u);  // |m| = 2 on each edge
+    EXPECT_EQ(c[0].zfail.indexCount, 12u + 36u) << "z-fail: the four caps and every side as often as it counts";
+    EXPECT_EQ(doubleIndices(c[0]), 0u);
+    // z-pass: each edge's quad written once, for two, at the end of a stream its facing picks.
+    const std::vector<std::vector<uint32_t>> out = generateAndReadBack(renderer, u.gpu, {light}, {uniformPartModes(u.edges, 0)}, c, SideDoubling::Auto, &view);
+    const gpu::GenCounters& k = c[0];
+    ASSERT_EQ(k.overflow, 0u);
+    EXPECT_EQ(k.sideTriangles, 12u);
+    EXPECT_EQ(k.zpass.indexCount, 0u);
+    EXPECT_EQ(doubleIndices(k), 18u);
+    EXPECT_GT(k.upParity.indexCount, 0u) << "the eye sees some quads from the front";
+    EXPECT_GT(k.downParity.indexCount, 0u) << "and some from the back";
+    EXPECT_GT(k.upParity.firstIndex, k.zpass.firstIndex) << "up: at the z-pass stream's end";
+    EXPECT_EQ(k.downParity.firstIndex + k.downParity.indexCount, k.zpass.firstIndex) << "down: at the z-fail stream's end";
+    EXPECT_EQ(out[0].size(), 36u);
     expectMatches(m, gpu::SVGEN_GEN_CAPS);
+    expectMatches(m, 0);
 }
 
 TEST_F(GpuGenerator, OverflowWritesNothingAndReportsRequiredSize) {
