@@ -100,8 +100,8 @@ void checkMesh(const TriangleMesh& mesh, const char* who) {
     const std::string prefix = std::string(who) + ": ";
     if (mesh.indices.size() % 3 != 0)
         throw InvalidInput(prefix + std::to_string(mesh.indices.size()) + " indices, not a multiple of 3");
-    if (mesh.positions.size() >= gpu::SVGEN_FAR_BIT)
-        throw InvalidInput(prefix + std::to_string(mesh.positions.size()) + " vertices, at most 2^31 - 1");
+    if (mesh.positions.size() >= gpu::SVGEN_TRUNC_BIT)
+        throw InvalidInput(prefix + std::to_string(mesh.positions.size()) + " vertices, at most 2^30 - 1");
     if (mesh.indices.size() >= (uint64_t(1) << 32))
         throw InvalidInput(prefix + std::to_string(mesh.indices.size()) + " indices, fewer than 2^32 needed");
     const size_t vertices = mesh.positions.size();

@@ -141,6 +141,8 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
             plans.back().viewKnown = glm::length(glm::dvec3(p.view.camera.eye)) < 1e4 && glm::length(glm::dvec3(model[3])) < 1e4;
             plans.back().clipFromObject = glm::mat4(viewProj * model);
             plans.back().group = l;  // every instance's slot of light l is counted into that light's stencil
+            if (p.farNormals && p.farNormals[l] != glm::vec3(0.0f))  // a covector: n . (M d) = (M^T n) . d
+                plans.back().farNormal = glm::vec3(glm::transpose(glm::dmat3(model)) * glm::dvec3(p.farNormals[l]));
             VolumeDraw d;
             d.instance = i;
             d.light = l;

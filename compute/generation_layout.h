@@ -60,6 +60,9 @@ struct LightPlan {
     bool viewKnown = false;
     glm::mat4 clipFromObject{1.0f};
     uint32_t group = 0;  // slots counted into one stencil (one light of the caller's) share it
+    // Object-space normal of a plane beyond which no z-pass fragment counts (RecordParams::farNormals);
+    // zero: none.
+    glm::vec3 farNormal{0.0f};
 };
 
 LightPlan planLight(const std::vector<uint32_t>& partStart, const std::vector<uint8_t>& partClosed, glm::vec4 position,

@@ -295,6 +295,7 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
         gl[l].viewKnown = p.viewKnown ? 1u : 0u;
         gl[l].group = p.group;
         std::memcpy(gl[l].clipFromObject.m, &p.clipFromObject[0][0], sizeof(gl[l].clipFromObject.m));
+        if (p.farNormal != glm::vec3(0.0f)) gl[l].farNormal = {p.farNormal.x, p.farNormal.y, p.farNormal.z, 1.0f};
         if (p.viewKnown) {  // a perspective projection takes the eye to (0, 0, z, 0)
             const glm::dvec4 e = glm::inverse(glm::dmat4(p.clipFromObject)) * glm::dvec4(0.0, 0.0, 1.0, 0.0);
             gl[l].eye = {float(e.x / e.w), float(e.y / e.w), float(e.z / e.w), 1.0f};

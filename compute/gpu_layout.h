@@ -21,9 +21,9 @@ static_assert(offsetof(GenCounters, silhouettesRequired) == 208);
 static_assert(offsetof(GenParams, zfailCapacity) == 12);
 static_assert(offsetof(GenParams, positionStride) == 20 && offsetof(GenParams, sideDoubling) == 32);
 static_assert(sizeof(PartLight) == 8, "two words in std430");
-static_assert(sizeof(GenLight) == 128 && offsetof(GenLight, clipFromObject) == 32 && offsetof(GenLight, group) == 96 &&
-                  offsetof(GenLight, eye) == 112,
-              "a std140 array element: vec4, four words, mat4, four words, vec4");
+static_assert(sizeof(GenLight) == 144 && offsetof(GenLight, clipFromObject) == 32 && offsetof(GenLight, group) == 96 &&
+                  offsetof(GenLight, eye) == 112 && offsetof(GenLight, farNormal) == 128,
+              "a std140 array element: vec4, four words, mat4, four words, two vec4");
 static_assert(offsetof(GenLight, capBase) == 16);
 static_assert(offsetof(GenLight, capSlots) == 24);
 static_assert(SVGEN_MAX_LIGHTS * 2 <= 32, "a triangle's code word holds 2 bits per light");

@@ -188,6 +188,13 @@ struct RecordParams {
     // A side of multiplicity 2 (an open part's edge between a light-facing and a back-facing
     // triangle: both cast it): see SideDoubling and VolumeDraw.
     SideDoubling sideDoubling = SideDoubling::Auto;
+    // Optional, per light (world space): the outward normal of a plane beyond which no z-pass
+    // fragment can change a count a visible pixel reads, and which the caller's volume draws clip
+    // at (a face of a box holding every visible surface, with the eye on its inner side). The far
+    // vertices of z-pass sides whose rays leave through it get SVGEN_TRUNC_BIT (svgen_shared.h), so
+    // a vertex shader may stop them on the plane. recordStencilVolumes ignores the bit. Null, or a
+    // zero normal: no bit.
+    const glm::vec3* farNormals = nullptr;
 };
 
 // One slot's draws. Indices are uint32 in indexBuffer, bound at offset 0 (the draw commands carry

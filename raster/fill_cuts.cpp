@@ -121,6 +121,22 @@ void addBoxClip(VolumeCuts& cuts, const Bounds& receivers, const Camera& cam, in
         }
 }
 
+// Of the clip-box faces the z-pass stream keeps the inner side of, the one the direction from the
+// light to the receivers' centre leaves through most steeply (none when it leaves through none).
+void addTruncation(StreamCut& zpass, const Bounds& receivers, glm::vec4 light) {
+    const dvec3 centre = 0.5 * (dvec3(receivers.min) + dvec3(receivers.max));
+    const dvec3 d = light.w != 0.0f ? centre - dvec3(light) / double(light.w) : -dvec3(light);
+    if (!(glm::length(d) > 0.0)) return;
+    double best = 0.0;
+    for (uint32_t face = 0; face < 6; ++face) {
+        if (!(zpass.clipFlags & (1u << (gpu::SVGEN_RASTER_CLIP_BOX_SHIFT + face)))) continue;
+        glm::vec3 n(0.0f);
+        n[face / 2] = (face & 1u) ? 1.0f : -1.0f;
+        const double slope = glm::dot(dvec3(n), d) / glm::length(d);
+        if (slope > best) best = slope, zpass.truncFace = face + 1, zpass.truncNormal = n;
+    }
+}
+
 }  // namespace
 
 void viewDepthRange(const Bounds& box, const Camera& cam, float& minDepth, float& maxDepth) {
@@ -210,6 +226,7 @@ VolumeCuts volumeCuts(const std::vector<Bounds>& partBounds, const std::vector<u
         }
     }
     if (options.boxClip && !receivers.empty()) addBoxClip(cuts, receivers, cam, width, height);
+    if (options.boxClip && options.truncate && !receivers.empty()) addTruncation(cuts.zpass, receivers, light);
     if (options.depthClip && !receivers.empty()) {
         float lo = 0.0f, hi = 0.0f;
         viewDepthRange(receivers, cam, lo, hi);

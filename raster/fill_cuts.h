@@ -36,6 +36,14 @@
 // face's half-space, the ray crosses that face once, before p, so everything on the outer side is
 // in front of p: z-fail volumes keep only the inner side of every such face. With the eye above a
 // ground plane this removes every z-pass fragment under the ground.
+//
+// Far truncation (shaders/volume.vert, a fourth switch, FrameSettings::truncateVolumes, with the box
+// clip). Of the faces the z-pass stream clips at, the one most rays from the light leave through
+// (the bottom, for a light above a ground) is also given to the generator (RecordParams::
+// farNormals): a z-pass quad whose two far vertices both leave through it has them stopped on it,
+// finite, instead of at w = 0. The part of the quad cut off lies beyond the face (along each ray
+// from the quad's far edge, which lies on the face, the ray keeps leaving), where the clip drops
+// it anyway: the same fragments, with less for the clipper to do.
 #pragma once
 #include <vulkan/vulkan.h>
 
@@ -52,6 +60,8 @@ struct StreamCut {
     uint32_t clipFlags = 0;    // gpu::SVGEN_RASTER_CLIP_NEAR / _FAR and clip-box face bits, or 0
     float clipDepth = 0.0f;    // view depth (distance along the view direction) of the clip plane
     Bounds clipBox;            // world space; the faces named by the clip-box bits are kept inside
+    uint32_t truncFace = 0;    // 0, or 1 + (2 * axis + (0: min, 1: max)): the far truncation's face (z-pass)
+    glm::vec3 truncNormal{0.0f};  // its outward normal (zero: none)
 };
 
 struct VolumeCuts {
@@ -62,6 +72,7 @@ struct FillCutOptions {
     bool scissor = true;
     bool depthClip = true;
     bool boxClip = true;
+    bool truncate = true;  // with boxClip
 };
 
 // partModes: one SVGEN_PART_* word per part (as partModesFor gives them): SKIP parts draw nothing,

@@ -106,7 +106,7 @@ bool usesGpuVolumes(ShadowMethod m) {
 void applyCut(const FrameContext& f, VkCommandBuffer cmd, size_t l, const StreamCut* cut) {
     gpu::RasterParams p = rasterParams(f, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
     const VkRect2D whole{{0, 0}, f.extent};
-    if (cut) p.rasterFlags |= cut->clipFlags, p.clipDepth = cut->clipDepth;
+    if (cut) p.rasterFlags |= cut->clipFlags | cut->truncFace << gpu::SVGEN_RASTER_TRUNC_SHIFT, p.clipDepth = cut->clipDepth;
     if (cut && (cut->clipFlags & gpu::SVGEN_RASTER_CLIP_BOX_MASK)) {  // eye-relative, in lightColor (unused by volume draws)
         const glm::dvec3 eye(f.settings.camera.eye), lo = glm::dvec3(cut->clipBox.min) - eye, hi = glm::dvec3(cut->clipBox.max) - eye;
         p.lightColor = {float(lo.x), float(lo.y), float(lo.z), float(hi.x)};
@@ -321,6 +321,9 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
         p.partBounds = f.scene.partBounds ? f.scene.partBounds->data() : nullptr;
         p.frame = f.r.frame;
         p.sideDoubling = f.settings.sideDoubling;
+        std::vector<glm::vec3> farNormals;
+        for (const VolumeCuts& c : f.targets.cuts) farNormals.push_back(c.zpass.truncNormal);
+        if (farNormals.size() == p.lightCount) p.farNormals = farNormals.data();
         *f.draws = record(f.r.api, f.r.volumes, cmd, p);
     }
     for (size_t l = 0; l < f.settings.lights.size(); ++l) {
@@ -444,7 +447,7 @@ void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, F
     for (size_t l = 0; l < s.lights.size(); ++l) {
         const std::vector<uint32_t> modes = partModesFor(scene, s, s.lights[l]);
         t.cuts.push_back(volumeCuts(partBoundsOf(scene), modes, scene.bounds, s.lights[l].position, s.camera, s.width, s.height,
-                                    {s.scissorVolumes, s.clipVolumeDepth, s.clipVolumeBox}));
+                                    {s.scissorVolumes, s.clipVolumeDepth, s.clipVolumeBox, s.truncateVolumes}));
         for (size_t p = 0; p < modes.size() && p < scene.edges->partBounds.size(); ++p) {
             LightStats& st = out.lights[l];
             ++((modes[p] & gpu::SVGEN_PART_SKIP) ? st.culledParts : (modes[p] & gpu::SVGEN_PART_ZFAIL) ? st.zfailParts : st.zpassParts);

@@ -64,6 +64,7 @@ struct FrameSettings {
     bool scissorVolumes = true;   // per light and stream, the screen rectangle where shadows can fall on the scene
     bool clipVolumeDepth = true;  // z-pass clipped just beyond the scene's farthest depth, z-fail just before its nearest
     bool clipVolumeBox = true;    // z-pass / z-fail clipped to the scene box's faces on the eye's / the far side
+    bool truncateVolumes = true;  // with clipVolumeBox: z-pass far vertices stopped on a clipped face, not at w = 0
     SideDoubling sideDoubling = SideDoubling::Auto;  // sides of multiplicity 2 drawn once for two (stencil_doubling.h)
     FrameShow show = FrameShow::Shaded;  // Volumes: not for shadowmap or vertex-normal; Counts: not for shadowmap
 };

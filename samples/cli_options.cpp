@@ -11,6 +11,8 @@ void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
     app.add_flag("--no-volume-scissor", f.noVolumeScissor, "fill cut off: no per-light scissor for the volumes");
     app.add_flag("--no-depth-clip", f.noDepthClip, "fill cut off: no depth clip of z-pass / z-fail volumes at the scene's depth range");
     app.add_flag("--no-box-clip", f.noBoxClip, "fill cut off: no clip of z-pass / z-fail volumes to the scene box's faces");
+    app.add_flag("--no-far-truncation", f.noTruncation,
+                 "z-pass far vertices at infinity, not stopped on the clipped scene-box face most of the light's rays leave through");
     app.add_option("--side-doubling", f.sideDoubling,
                    "sides of multiplicity 2 (open parts): auto (default: z-pass ones drawn once, then per light the cheaper of "
                    "counting them twice by stencil parity and drawing them twice), always (parity), off (fill cut off: written "
@@ -22,6 +24,7 @@ void applyFillCutFlags(const FillCutFlags& f, FrameSettings& s) {
     s.scissorVolumes = !f.noVolumeScissor;
     s.clipVolumeDepth = !f.noDepthClip;
     s.clipVolumeBox = !f.noBoxClip;
+    s.truncateVolumes = !f.noTruncation;
     s.sideDoubling = f.sideDoubling == "off" ? SideDoubling::Off : f.sideDoubling == "always" ? SideDoubling::Always : SideDoubling::Auto;
 }
 

@@ -23,6 +23,7 @@ struct FillCutFlags {
     bool noVolumeScissor = false;
     bool noDepthClip = false;
     bool noBoxClip = false;
+    bool noTruncation = false;
     std::string sideDoubling = "auto";
 };
 void addFillCutFlags(CLI::App& app, FillCutFlags& flags);

@@ -6,8 +6,10 @@
 // to the light's z-fail stream (after its cap slots) or z-pass stream. Unless
 // GenParams::sideDoubling is SVGEN_SIDES_TWICE, a pair of z-pass quads whose facing from the eye
 // is clear goes as one quad into a double range — counting up (front-facing) at the z-pass
-// stream's end, down at the z-fail stream's end — and grows the light's doubling bounds. Side
-// triangles are counted by finalize from the reserved totals.
+// stream's end, down at the z-fail stream's end — and grows the light's doubling bounds. A z-pass
+// side's far vertex whose ray leaves through the light's far plane (GenLight::farNormal) is also
+// given as SVGEN_TRUNC_BIT (see below). Side triangles are counted by finalize from the reserved
+// totals (a quad with one far vertex stopped is three).
 #include "generator_common.glsl"
 
 layout(local_size_x = SVGEN_GROUP_SIZE) in;
@@ -71,6 +73,14 @@ int quadFacing(uint l, vec3 pp, vec3 pq) {
     return side > 0.0 ? -1 : 1;  // the eye on the side n points to sees the back (counter-clockwise fronts, positive viewport height)
 }
 
+// Whether the ray from vertex x away from light l leaves through the plane of GenLight::farNormal,
+// by a margin (the vertex shader, which stops it there, must find the same sign).
+bool leaves(uint l, vec3 x) {
+    vec4 light = lights[l].position;
+    vec3 d = x * light.w - light.xyz, n = lights[l].farNormal.xyz;
+    return dot(n, d) > 1e-3 * length(n) * length(d);
+}
+
 // Light l's quads of the edge (l is a constant at every call: each call's store3 and counter
 // indices fold, where a loop the compiler kept would run all 16 cases of store3).
 void emitLight(uint l, bool valid, int ml, uint a, uint b, uint part) {
@@ -82,12 +92,19 @@ void emitLight(uint l, bool valid, int ml, uint a, uint b, uint part) {
     // Unless sides are written twice, a z-pass |m| = 2k + r: r single quads and k quads written once
     // into the range of their facing, each fragment of which the stencil pass counts twice
     // (raster/stencil_doubling.h). z-fail sides, and quads of unclear facing, are written |m| times.
+    bool truncating = !zfail && lights[l].farNormal.w != 0.0;
     vec3 pp = vec3(0.0), pq = vec3(0.0);
-    if (DOUBLES != 0u) pp = vertexPosition(p), pq = vertexPosition(q);
+    if (DOUBLES != 0u || truncating) pp = vertexPosition(p), pq = vertexPosition(q);
     int facing = DOUBLES != 0u && !zfail && count >= 2u ? quadFacing(l, pp, pq) : 0;
+    // Far truncation is decided per vertex (every quad through a vertex's ray then shares the same
+    // far vertex, so shared edges stay watertight). A quad with one vertex stopped and one at
+    // infinity keeps its whole shape with three triangles: the stopped vertex's ray is split at
+    // its plane point, p -> p_t -> p', and the part beyond lies past the plane.
+    bool stopP = truncating && leaves(l, pp), stopQ = truncating && leaves(l, pq);
+    uint per = stopP != stopQ ? 9u : 6u;  // indices a quad
     uint doubles = facing != 0 ? count >> 1u : 0u;
     uint singles = count - 2u * doubles;
-    uint ns = 6u * singles, nd = 6u * doubles;
+    uint ns = per * singles, nd = per * doubles;
     // Lanes of one subgroup may feed different streams (mixed parts): every stream its own scan.
     uint sF = reserve(zfail ? ns : 0u, l, 0u), sP = reserve(zfail ? 0u : ns, l, 1u);
     uint dF = 0u, dP = 0u;
@@ -116,13 +133,24 @@ void emitLight(uint l, bool valid, int ml, uint a, uint b, uint part) {
     uint d = facing < 0 ? dF : dP;
     uint doubleEnd = facing < 0 ? params.zfailCapacity : params.zfailCapacity + params.zpassCapacity;
     uint atD = d + nd <= (facing < 0 ? zfailRoom : params.zpassCapacity) ? doubleEnd - (d + nd) : 0xffffffffu;
+    uint pInf = p | SVGEN_FAR_BIT, qInf = q | SVGEN_FAR_BIT, pStop = pInf | SVGEN_TRUNC_BIT, qStop = qInf | SVGEN_TRUNC_BIT;
     for (uint k = 0u; k < singles + doubles; ++k) {
         bool single = k < singles;
         uint at = single ? atS : atD;
         if (at == 0xffffffffu) continue;
-        at += 6u * (single ? k : k - singles);
-        store3(l, at, p, p | SVGEN_FAR_BIT, q | SVGEN_FAR_BIT);
-        store3(l, at + 3u, p, q | SVGEN_FAR_BIT, q);
+        at += per * (single ? k : k - singles);
+        if (stopP == stopQ) {  // (p, p', q') (p, q', q)
+            store3(l, at, p, stopP ? pStop : pInf, stopQ ? qStop : qInf);
+            store3(l, at + 3u, p, stopQ ? qStop : qInf, q);
+        } else if (stopP) {  // p -> p_t -> p' -> q' -> q, fanned from q
+            store3(l, at, q, p, pStop);
+            store3(l, at + 3u, q, pStop, pInf);
+            store3(l, at + 6u, q, pInf, qInf);
+        } else {  // p -> p' -> q' -> q_t -> q, fanned from p
+            store3(l, at, p, pInf, qInf);
+            store3(l, at + 3u, p, qInf, qStop);
+            store3(l, at + 6u, p, qStop, q);
+        }
     }
 }
 

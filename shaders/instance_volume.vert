@@ -16,7 +16,7 @@ layout(location = 0) out vec3 relPos;
 
 void main() {
     uint index = uint(gl_VertexIndex);
-    uint v = index & ~SVGEN_FAR_BIT;
+    uint v = index & ~(SVGEN_FAR_BIT | SVGEN_TRUNC_BIT);  // SVGEN_TRUNC_BIT ignored: the vertex goes to infinity
     precise vec3 p = vec3(positions[3u * v], positions[3u * v + 1u], positions[3u * v + 2u]);
     precise vec4 h = (index & SVGEN_FAR_BIT) != 0u ? vec4(p * params.light.w - params.light.xyz, 0.0) : vec4(p, 1.0);
     precise vec4 clip = params.mvp * h;

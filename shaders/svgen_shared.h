@@ -5,7 +5,10 @@
 // vertex buffer): an index i < SVGEN_FAR_BIT names mesh vertex i at w = 1; i | SVGEN_FAR_BIT names
 // the same vertex extruded away from the light to infinity (w = 0). The vertex shader pulls
 // positions from a storage buffer and applies the extrusion, so near caps and the depth pre-pass
-// run the same transform code on the same floats.
+// run the same transform code on the same floats. i | SVGEN_FAR_BIT | SVGEN_TRUNC_BIT (only where
+// RecordParams::farNormals asks for it): the same, whose ray leaves through the plane given there,
+// so a vertex shader may stop it on that plane (or ignore the bit). Every quad keeps its shape
+// either way: one with a single such vertex comes as three triangles through both of its forms.
 #ifndef SVGEN_SHARED_H
 #define SVGEN_SHARED_H
 
@@ -23,6 +26,7 @@ struct mat4 { float m[16]; };
 
 SVGEN_CONST uint SVGEN_GROUP_SIZE = 64u;
 SVGEN_CONST uint SVGEN_FAR_BIT = 0x80000000u;
+SVGEN_CONST uint SVGEN_TRUNC_BIT = 0x40000000u;  // vertex ids stay below it
 // Edge-triangle reference: (triangle << 1) | SVGEN_EDGE_REVERSED when the triangle traverses the
 // edge from v1 to v0 (against the edge's canonical direction).
 SVGEN_CONST uint SVGEN_EDGE_REVERSED = 1u;
@@ -56,6 +60,10 @@ SVGEN_CONST uint SVGEN_RASTER_CLIP_NEAR = 4u;
 // ... and keep only the inner side of these faces of the clip box (RasterParams: volume draws).
 SVGEN_CONST uint SVGEN_RASTER_CLIP_BOX_SHIFT = 3u;  // bit SHIFT + 2 * axis + (0: min face, 1: max face)
 SVGEN_CONST uint SVGEN_RASTER_CLIP_BOX_MASK = 63u << 3u;
+// ... and a far vertex with SVGEN_TRUNC_BIT stops where its ray meets this clip-box face (same
+// numbering, stored + 1; 0: none): everything beyond it is clipped anyway.
+SVGEN_CONST uint SVGEN_RASTER_TRUNC_SHIFT = 9u;
+SVGEN_CONST uint SVGEN_RASTER_TRUNC_MASK = 7u << 9u;
 
 // Descriptor bindings, named once for GLSL (layout(binding = ...)) and C++ (the set layouts).
 // Generation kernels (shaders/generator_common.glsl, compute/generator.cpp):
@@ -212,6 +220,7 @@ struct GenLight {
     uint pad1;
     uint pad2;
     vec4 eye;       // the camera position in object space (w = 1), for the facing of the sides written once
+    vec4 farNormal; // w = 1: object-space normal of the plane z-pass far vertices may stop on (SVGEN_TRUNC_BIT)
 };
 
 // Push constants of the generation kernels.

@@ -2,7 +2,11 @@
 #extension GL_GOOGLE_include_directive : require
 // The one transform every pass uses (depth pre-pass, stencil volumes, light pass), so near caps
 // and the pre-pass produce bit-identical depths. Positions are pulled from a storage buffer; an
-// index with SVGEN_FAR_BIT is that vertex extruded away from the light to w = 0.
+// index with SVGEN_FAR_BIT is that vertex extruded away from the light to w = 0; with
+// SVGEN_TRUNC_BIT too, and a truncation face in the flags, it stops on that face of the clip box
+// instead (finite, so the clipper has less to do): the generator set the bit only where the ray
+// leaves through that face and keeps each quad's shape (svgen_shared.h), so only what lies beyond
+// the face, clipped away anyway, changes.
 // Eye-relative: params.eye is subtracted first (exact for nearby floats, Sterbenz), and viewProj
 // and params.light are eye-relative too, so scenes far from the origin keep their precision.
 // worldPos carries the eye-relative position to the fragment shaders.
@@ -16,10 +20,20 @@ layout(location = 0) out vec3 worldPos;
 
 void main() {
     uint index = uint(gl_VertexIndex);
-    uint v = index & ~SVGEN_FAR_BIT;
+    uint v = index & ~(SVGEN_FAR_BIT | SVGEN_TRUNC_BIT);
     uint base = v * params.positionStride;
     precise vec3 p = vec3(positions[base], positions[base + 1u], positions[base + 2u]) - params.eye.xyz;
     precise vec4 h = (index & SVGEN_FAR_BIT) != 0u ? vec4(p * params.light.w - params.light.xyz, 0.0) : vec4(p, 1.0);
+    // The clip box's faces (volume draws only: lightColor holds the box there).
+    vec3 boxMin = params.lightColor.xyz, boxMax = vec3(params.lightColor.w, params.eye.w, params.clipBoxMaxZ);
+    uint face = (params.rasterFlags & SVGEN_RASTER_TRUNC_MASK) >> SVGEN_RASTER_TRUNC_SHIFT;
+    if ((index & SVGEN_TRUNC_BIT) != 0u && face != 0u) {
+        uint axis = (face - 1u) >> 1u;
+        float plane = (face & 1u) != 0u ? boxMin[axis] : boxMax[axis];  // face - 1: 2 axis + (0 min, 1 max)
+        // p + t h meets the plane at t >= 0 (h leaves through it; a vertex already beyond stays).
+        float t = h[axis] != 0.0 ? max((plane - p[axis]) / h[axis], 0.0) : 0.0;
+        h = vec4(p + t * h.xyz, 1.0);
+    }
     worldPos = p;
     // precise: no pipeline may fuse these differently (Mesa drops invariant on gl_PerVertex members).
     precise vec4 clip = params.viewProj * h;
@@ -32,8 +46,6 @@ void main() {
     if ((params.rasterFlags & SVGEN_RASTER_CLIP_FAR) != 0u) depthDistance = params.clipDepth * h.w - clip.w;
     else if ((params.rasterFlags & SVGEN_RASTER_CLIP_NEAR) != 0u) depthDistance = clip.w - params.clipDepth * h.w;
     gl_ClipDistance[0] = depthDistance;
-    // The clip box's faces (volume draws only: lightColor holds the box there).
-    vec3 boxMin = params.lightColor.xyz, boxMax = vec3(params.lightColor.w, params.eye.w, params.clipBoxMaxZ);
     for (uint axis = 0u; axis < 3u; ++axis) {
         uint bit = SVGEN_RASTER_CLIP_BOX_SHIFT + 2u * axis;
         gl_ClipDistance[1u + 2u * axis] = (params.rasterFlags & (1u << bit)) != 0u ? h[axis] - boxMin[axis] * h.w : 1.0;

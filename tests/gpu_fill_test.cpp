@@ -80,13 +80,14 @@ void GpuFill::expectCutsExact(const TriangleMesh& m, FrameSettings s, const char
     for (ShadowMethod method : {ShadowMethod::Auto, ShadowMethod::ZFail, ShadowMethod::ZPass}) {
         s.method = method;
         s.countFill = true;
-        s.scissorVolumes = s.clipVolumeDepth = s.clipVolumeBox = false;
+        s.scissorVolumes = s.clipVolumeDepth = s.clipVolumeBox = s.truncateVolumes = false;
         s.sideDoubling = SideDoubling::Off;
         const FrameResult off = render(m, s);
-        for (int cut = 1; cut < 16; ++cut) {
+        for (int cut = 1; cut < 32; ++cut) {
             s.scissorVolumes = cut & 1;
             s.clipVolumeDepth = cut & 2;
             s.clipVolumeBox = cut & 4;
+            s.truncateVolumes = cut & 16;  // far vertices stopped on a clipped face (with the box clip)
             // Sides drawn once for two: the cost rule's choice, and the stencil doubling forced.
             s.sideDoubling = (cut & 8) ? (cut & 1 ? SideDoubling::Always : SideDoubling::Auto) : SideDoubling::Off;
             const FrameResult on = render(m, s);
