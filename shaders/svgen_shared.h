@@ -7,7 +7,8 @@
 // positions from a storage buffer and applies the extrusion, so near caps and the depth pre-pass
 // run the same transform code on the same floats. i | SVGEN_FAR_BIT | SVGEN_TRUNC_BIT (only where
 // RecordParams::farNormals asks for it): the same, whose ray leaves through the plane given there,
-// so a vertex shader may stop it on that plane (or ignore the bit). Every quad keeps its shape
+// so a vertex shader may stop it on that plane (or clear the bit: the same far vertex at w = 0).
+// Every quad keeps its shape
 // either way: one with a single such vertex comes as three triangles through both of its forms.
 #ifndef SVGEN_SHARED_H
 #define SVGEN_SHARED_H
