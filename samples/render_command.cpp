@@ -75,6 +75,7 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
     j["volume_depth_clip"] = settings.clipVolumeDepth;
     j["volume_box_clip"] = settings.clipVolumeBox;
     j["side_doubling"] = settings.sideDoubling == SideDoubling::Off ? "off" : settings.sideDoubling == SideDoubling::Always ? "always" : "auto";
+    j["far_truncation"] = settings.clipVolumeBox && settings.truncateVolumes;
     nlohmann::json lights = nlohmann::json::array();
     for (size_t l = 0; l < frame.lights.size(); ++l) {
         const LightStats& s = frame.lights[l];

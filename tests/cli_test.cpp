@@ -111,6 +111,21 @@ TEST(Cli, SideDoublingModesGiveTheSameMask) {
     expectUsageError("render builtin:cube-on-plane --side-doubling twice --out " + d + "/x.png", "--side-doubling");
 }
 
+TEST(Cli, FarTruncationIsASwitchThatKeepsTheMask) {
+    const std::string d = outDir();
+    std::vector<svgen::Image8> masks;
+    for (const std::string flag : {"--no-far-truncation", ""}) {
+        const std::string base = d + "/trunc" + std::to_string(masks.size());
+        const CliRun r = svgen("render " + sceneFile("torus-on-plane.gltf") + " --width 96 --height 64 --validate " + flag + " --out " +
+                               base + ".png --mask " + base + "_mask.png --stats " + base + ".json");
+        ASSERT_EQ(r.status, 0) << r.err;
+        masks.push_back(png(base + "_mask.png"));
+        std::ifstream f(base + ".json");
+        EXPECT_EQ(nlohmann::json::parse(f)["far_truncation"], flag.empty());
+    }
+    EXPECT_EQ(masks[1].pixels, masks[0].pixels);
+}
+
 TEST(Cli, SeveralLightsWriteSuffixedMasks) {
     const std::string d = outDir();
     const CliRun r = svgen("render builtin:torus-on-plane --out " + d + "/two.png --mask " + d +
