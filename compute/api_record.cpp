@@ -2,6 +2,7 @@
 // read-back a frame later.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
 #include <limits>
@@ -180,13 +181,13 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
     for (uint32_t s = 0; s < slots; ++s) {
         draws[s].indexBuffer = vol->out.indices[s].buffer;
         draws[s].indirectBuffer = vol->out.counters.buffer;
-        draws[s].zfailDrawOffset = zfailDrawOffset(s);
-        draws[s].zpassDrawOffset = zpassDrawOffset(s);
-        draws[s].upParityDrawOffset = upParityDrawOffset(s);
-        draws[s].downParityDrawOffset = downParityDrawOffset(s);
-        draws[s].upTwiceDrawOffset = upTwiceDrawOffset(s);
-        draws[s].downTwiceDrawOffset = downTwiceDrawOffset(s);
-        draws[s].doublingDrawOffset = doublingDrawOffset(s);
+        draws[s].zfailDrawOffset = countersOffset(s, offsetof(gpu::GenCounters, zfail));
+        draws[s].zpassDrawOffset = countersOffset(s, offsetof(gpu::GenCounters, zpass));
+        draws[s].upParityDrawOffset = countersOffset(s, offsetof(gpu::GenCounters, upParity));
+        draws[s].downParityDrawOffset = countersOffset(s, offsetof(gpu::GenCounters, downParity));
+        draws[s].upTwiceDrawOffset = countersOffset(s, offsetof(gpu::GenCounters, upTwice));
+        draws[s].downTwiceDrawOffset = countersOffset(s, offsetof(gpu::GenCounters, downTwice));
+        draws[s].doublingDrawOffset = countersOffset(s, offsetof(gpu::GenCounters, doubling));
         draws[s].slot = s;
         draws[s].doubleSides = p.sideDoubling != SideDoubling::Off && castsOpenForm(plans[s]);
     }
@@ -244,8 +245,7 @@ FrameStatus collect(Context* ctx, Volumes* vol, uint64_t frame) {
         vol->grow.zfail = uint32_t(zfail);
         vol->grow.zpass = uint32_t(zpass);
         const uint32_t edges = std::max<uint32_t>(vol->sizedFor->gpu.edgeCount, 1);
-        vol->grow.silhouettes = std::max(vol->out.silhouetteCapacity,
-                                         std::min(edges, uint32_t(std::min<uint64_t>(uint64_t(required.silhouettes) * 5 / 4, edges))));
+        vol->grow.silhouettes = std::max(vol->out.silhouetteCapacity, uint32_t(std::min<uint64_t>(uint64_t(required.silhouettes) * 5 / 4, edges)));
     }
     return st;
 }

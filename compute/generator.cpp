@@ -252,13 +252,7 @@ void destroyGeneratorOutput(const vk::Device& dev, GeneratorOutput& o) {
     o = GeneratorOutput{};
 }
 
-VkDeviceSize zfailDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, zfail); }
-VkDeviceSize zpassDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, zpass); }
-VkDeviceSize upParityDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, upParity); }
-VkDeviceSize downParityDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, downParity); }
-VkDeviceSize upTwiceDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, upTwice); }
-VkDeviceSize downTwiceDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, downTwice); }
-VkDeviceSize doublingDrawOffset(uint32_t light) { return sizeof(gpu::GenCounters) * light + offsetof(gpu::GenCounters, doubling); }
+VkDeviceSize countersOffset(uint32_t slot, size_t member) { return sizeof(gpu::GenCounters) * slot + member; }
 
 void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
                     const GeneratorOutput& out, const std::vector<LightPlan>& plans, const GenerateOptions& options) {

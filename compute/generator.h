@@ -151,14 +151,9 @@ struct GenerateOptions {
 void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
                     const GeneratorOutput& out, const std::vector<LightPlan>& plans, const GenerateOptions& options);
 
-// Bytes of the indirect commands of light l's draws in out.counters.
-VkDeviceSize zfailDrawOffset(uint32_t light);
-VkDeviceSize zpassDrawOffset(uint32_t light);
-// The sides written once for two (GenCounters): counting up / down, drawn by parity or twice.
-VkDeviceSize upParityDrawOffset(uint32_t light);
-VkDeviceSize downParityDrawOffset(uint32_t light);
-VkDeviceSize upTwiceDrawOffset(uint32_t light);
-VkDeviceSize downTwiceDrawOffset(uint32_t light);
-VkDeviceSize doublingDrawOffset(uint32_t light);  // the VkDrawIndirectCommand of light l's stencil doubling
+// Bytes into out.counters of slot's GenCounters member at offsetof(gpu::GenCounters, member): its
+// draw commands (zfail, zpass, upParity, downParity, upTwice, downTwice) and the bit passes'
+// rectangle draw (doubling).
+VkDeviceSize countersOffset(uint32_t slot, size_t member);
 
 }  // namespace svgen

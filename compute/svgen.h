@@ -203,7 +203,7 @@ struct RecordParams {
 // slots, in this order (recordStencilVolumes keeps it; a caller that draws the volumes itself must
 // too), on a stencil cleared to 0:
 //   1. where some slot has doubleSides, a bit pass: its doubling rectangle draw (6 vertices or
-//      none) setting stencil bit 0 to 1 (compare mask 0, write mask 1, reference 1, REPLACE);
+//      none) setting stencil bit 0 to 1 (compare ALWAYS, REPLACE, write mask 1, reference 1);
 //   2. every slot's upParity draw with the z-pass ops and write mask 0xfe (each fragment +2);
 //   3. the bit pass again with reference 0;
 //   4. every slot's downParity draw as in 2 (each fragment -2);
@@ -278,8 +278,8 @@ void recordDepthPrepass(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, co
 // streams with depth-pass ops, two-sided, wrapping, in VolumeDraw's order (the sides written once
 // for two around two stencil bit passes over their screen bounds, within the caller's scissor).
 // viewProj must be viewProjection(record's view), the viewport of positive height. Draw one
-// light's slots per stencil clear (to 0) to get that light's shadow. It leaves the stencil compare
-// mask, write mask and reference dynamic state undefined.
+// light's slots per stencil clear (to 0) to get that light's shadow. It leaves the stencil
+// reference dynamic state undefined.
 void recordStencilVolumes(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, const Mesh* mesh,
                           const std::vector<VolumeDraw>& draws, const glm::dmat4& viewProj);
 // The light's shadow mask of one instance, into colour attachment 0 (pass made with shadowMask),

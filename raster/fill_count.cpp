@@ -7,9 +7,9 @@
 namespace svgen {
 namespace {
 
-VkPipeline fillPipeline(const vk::Device& dev, const RasterPipelines& p, const char* vertex, bool dynamicStencilMasks = false) {
+VkPipeline fillPipeline(const vk::Device& dev, const RasterPipelines& p, const char* vertex, bool dynamicStencilReference = false) {
     vk::GraphicsPipelineDesc d;
-    d.dynamicStencilMasks = dynamicStencilMasks;  // the doubling's passes set them (they test nothing here)
+    d.dynamicStencilReference = dynamicStencilReference;  // the bit passes set it (it tests nothing here)
     d.layout = p.layout;
     d.vertexShader = vertex;
     d.fragmentShader = "count_fill.frag";

@@ -40,10 +40,12 @@
 // Far truncation (shaders/volume.vert, a fourth switch, FrameSettings::truncateVolumes, with the box
 // clip). Of the faces the z-pass stream clips at, the one most rays from the light leave through
 // (the bottom, for a light above a ground) is also given to the generator (RecordParams::
-// farNormals): a z-pass quad whose two far vertices both leave through it has them stopped on it,
-// finite, instead of at w = 0. The part of the quad cut off lies beyond the face (along each ray
-// from the quad's far edge, which lies on the face, the ray keeps leaving), where the clip drops
-// it anyway: the same fragments, with less for the clipper to do.
+// farNormals): a z-pass far vertex whose ray leaves through it is stopped on it, finite, instead
+// of at w = 0 (per vertex, so quads sharing a ray share the vertex; a quad with one vertex stopped
+// keeps its outline with three triangles). Only what lies beyond the face changes, where the clip
+// drops it anyway: the same fragments up to the face, with less for the clipper to do. The
+// interpolated depths differ in the last bits, which can move a pixel where a side grazes a
+// receiver (README, far truncation).
 #pragma once
 #include <vulkan/vulkan.h>
 

@@ -151,10 +151,12 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
             // the z-pass stream's scissor, which holds every fragment of its sides.
             const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
             const std::vector<DoublingRect> rect = {{d.indirectBuffer, d.slot, d.doublingDrawOffset}};
+            // The crossing count has no bits to flip: it doubles its unwrapped count after both ranges.
+            const bool crossings = pass == VolumePass::Crossings;
             const auto rectPass = [&](uint32_t bit) {
                 applyCut(f, cmd, l, nullptr);
                 vkCmdSetScissor(cmd, 0, 1, &cuts.zpass.scissor);
-                if (pass == VolumePass::Crossings)
+                if (crossings)
                     recordCountDoubling(f.r.ctx->dev, cmd, f.r.pipelines.countDoubling, f.r.pipelines.layout, stages, rect);
                 else
                     recordParityBit(f.r.ctx->dev, cmd, pass == VolumePass::Fill ? f.r.fill->doubling : f.r.pipelines.stencilDoubling,
@@ -163,11 +165,11 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
                 vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
             };
             const VkPipeline parity = pass == VolumePass::Stencil ? p.stencilParity : p.stencilZPass;
-            if (pass != VolumePass::Crossings) rectPass(1);
+            if (!crossings) rectPass(1);
             draw(cuts.zpass, parity, d.upParityDrawOffset);
-            if (pass != VolumePass::Crossings) rectPass(0);
+            if (!crossings) rectPass(0);
             draw(cuts.zpass, parity, d.downParityDrawOffset);
-            if (pass == VolumePass::Crossings) rectPass(0);  // count -> 2 count
+            if (crossings) rectPass(0);
             draw(cuts.zpass, p.stencilZPass, d.upTwiceDrawOffset);
             draw(cuts.zpass, p.stencilZPass, d.downTwiceDrawOffset);
         }

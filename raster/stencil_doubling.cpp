@@ -24,14 +24,14 @@ VkPipeline createStencilDoubling(const vk::Device& dev, VkPipelineLayout layout,
     vk::GraphicsPipelineDesc d = rectDesc(layout, depthStencilFormat);
     d.colorFormats = colorFormats;
     d.blend.assign(colorFormats.size(), vk::noColorWrites());
-    d.dynamicStencilMasks = true;
+    d.dynamicStencilReference = true;
     VkPipelineDepthStencilStateCreateInfo& ds = d.depthStencil;
     ds.stencilTestEnable = VK_TRUE;
-    VkStencilOpState s{};
-    s.failOp = VK_STENCIL_OP_ZERO;
+    VkStencilOpState s{};  // bit 0 := the reference's bit 0
+    s.failOp = s.depthFailOp = VK_STENCIL_OP_KEEP;
     s.passOp = VK_STENCIL_OP_REPLACE;
-    s.depthFailOp = VK_STENCIL_OP_KEEP;
-    s.compareOp = VK_COMPARE_OP_EQUAL;
+    s.compareOp = VK_COMPARE_OP_ALWAYS;
+    s.writeMask = 1;
     ds.front = ds.back = s;
     return vk::createGraphicsPipeline(dev, d);
 }
@@ -74,12 +74,8 @@ void recordCountDoubling(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline 
 void recordParityBit(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
                      VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects, uint32_t bit) {
     if (rects.empty()) return;
-    const VkStencilFaceFlags both = VK_STENCIL_FACE_FRONT_AND_BACK;
     bindRects(dev, cmd, pipeline, layout, rects);
-    // Compare mask 0: EQUAL always passes, REPLACE writes the reference's bit 0.
-    vkCmdSetStencilCompareMask(cmd, both, 0);
-    vkCmdSetStencilWriteMask(cmd, both, 1);
-    vkCmdSetStencilReference(cmd, both, bit & 1u);
+    vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, bit & 1u);
     drawRects(cmd, layout, pushStages, rects);
 }
 

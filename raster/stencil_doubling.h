@@ -20,9 +20,9 @@
 //
 // A bit pass is one indirect rectangle draw (finalize.comp: the screen bounds of the quads
 // written once, plus 2 pixels; no vertices where a light draws them twice instead, or has none)
-// with compare mask 0 (always passes) and REPLACE through write mask 1. Setting a bit is
-// idempotent, so the rectangles of several slots of one light may overlap. Compare mask, write
-// mask and reference are dynamic state; recordParityBit leaves them undefined.
+// that always passes and REPLACEs through write mask 1. Setting a bit is idempotent, so the
+// rectangles of several slots of one light may overlap. The reference is dynamic state;
+// recordParityBit leaves it undefined.
 #pragma once
 #include <vector>
 

@@ -33,10 +33,10 @@ uint reserve(uint n, uint l, uint which) {
 }
 
 // Quantised NDC bounds (min x, min y, max x, max y) of the quad from edge (pa, pb) to infinity for
-// light l: with every corner in front of the eye the quad's pixels lie in its corners' projected
-// box; else the whole viewport. raster/stencil_doubling.h covers these bounds.
+// light l (a known view: only quads of clear facing are written once): with every corner in front
+// of the eye the quad's pixels lie in its corners' projected box; else the whole viewport.
+// raster/stencil_doubling.h covers these bounds.
 uvec4 quadBounds(uint l, vec3 pa, vec3 pb) {
-    if (lights[l].viewKnown == 0u) return uvec4(0u, 0u, SVGEN_NDC_STEPS, SVGEN_NDC_STEPS);
     mat4 m = lights[l].clipFromObject;
     vec4 light = lights[l].position;
     vec4 c[4] = vec4[4](m * vec4(pa, 1.0), m * vec4(pb, 1.0), m * vec4(pa * light.w - light.xyz, 0.0),

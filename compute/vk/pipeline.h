@@ -33,7 +33,7 @@ struct GraphicsPipelineDesc {
     std::vector<VkPipelineColorBlendAttachmentState> blend;  // one per colour format
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;
     VkFormat stencilFormat = VK_FORMAT_UNDEFINED;
-    bool dynamicStencilMasks = false;  // stencil compare mask, write mask and reference set per draw
+    bool dynamicStencilReference = false;  // stencil reference set per draw
 };
 
 VkPipeline createGraphicsPipeline(const Device& dev, const GraphicsPipelineDesc& desc);
