@@ -19,8 +19,6 @@ Targets createTargets(const vk::Device& dev, const RasterFormats& f, VkExtent2D 
     const VkImageUsageFlags att = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     t.color = vk::createImage(dev, extent, f.color, att, VK_IMAGE_ASPECT_COLOR_BIT);
     t.mask = vk::createImage(dev, extent, f.mask, att, VK_IMAGE_ASPECT_COLOR_BIT);
-    t.surface = vk::createImage(dev, extent, f.surface, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT,
-                                VK_IMAGE_ASPECT_COLOR_BIT);
     t.depth = vk::createImage(dev, extent, f.depthStencil, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                               VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT);
     const VkDeviceSize pixels = VkDeviceSize(extent.width) * extent.height;
@@ -39,7 +37,7 @@ void releaseFrameBuffers(const vk::Device& dev, Targets& t) {
 }
 
 void destroyTargets(const vk::Device& dev, Targets& t) {
-    for (vk::Image* i : {&t.color, &t.mask, &t.depth, &t.count, &t.surface}) vk::destroyImage(dev, *i);
+    for (vk::Image* i : {&t.color, &t.mask, &t.depth, &t.count}) vk::destroyImage(dev, *i);
     vk::destroyBuffer(dev, t.countReadback);
     for (vk::Buffer* b : {&t.colorReadback, &t.maskReadback, &t.cpuIndices, &t.lightShading}) vk::destroyBuffer(dev, *b);
 }
@@ -68,15 +66,14 @@ VkRenderingAttachmentInfo attachment(VkImageView view, VkImageLayout layout, VkA
     return a;
 }
 
-void beginRendering(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, RenderingLoads loads, bool withSurface) {
-    VkClearValue background{}, maskShadow{}, depthFar{};
+void beginRendering(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, RenderingLoads loads) {
+    VkClearValue background{}, maskEmpty{}, depthFar{};
     background.color = {{0.02f, 0.022f, 0.028f, 1.0f}};
-    maskShadow.color.float32[0] = float(kMaskShadow) / 255.0f;  // the light pass marks empty and lit pixels
+    maskEmpty.color.float32[0] = float(kMaskEmpty) / 255.0f;
     depthFar.depthStencil = {0.0f, 0};  // reversed Z: 0 is infinitely far
-    VkRenderingAttachmentInfo colors[3] = {
+    VkRenderingAttachmentInfo colors[2] = {
         attachment(t.color.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, loads.color, background),
-        attachment(t.mask.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, loads.mask, maskShadow),
-        attachment(t.surface.view, VK_IMAGE_LAYOUT_GENERAL, VK_ATTACHMENT_LOAD_OP_CLEAR, VkClearValue{})};
+        attachment(t.mask.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, loads.mask, maskEmpty)};
     VkRenderingAttachmentInfo depth =
         attachment(t.depth.view, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, loads.depth, depthFar);
     VkRenderingAttachmentInfo stencil =
@@ -84,7 +81,7 @@ void beginRendering(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, Re
     VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
     info.renderArea = {{0, 0}, extent};
     info.layerCount = 1;
-    info.colorAttachmentCount = withSurface ? 3 : 2;
+    info.colorAttachmentCount = 2;
     info.pColorAttachments = colors;
     info.pDepthAttachment = &depth;
     info.pStencilAttachment = &stencil;

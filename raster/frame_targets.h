@@ -14,7 +14,6 @@ namespace svgen {
 
 struct Targets {
     vk::Image color, mask, depth;
-    vk::Image surface;        // the pre-pass's visible surface (RasterFormats::surface), GENERAL layout
     vk::Image count;          // stencil-overflow detection only
     vk::Buffer countReadback;
     vk::Buffer colorReadback, maskReadback;
@@ -42,8 +41,7 @@ void releaseFrameBuffers(const vk::Device& dev, Targets& t);
 void destroyTargets(const vk::Device& dev, Targets& t);
 Targets& acquireTargets(Renderer& r, VkExtent2D extent, size_t lights, bool counting);
 VkRenderingAttachmentInfo attachment(VkImageView view, VkImageLayout layout, VkAttachmentLoadOp load, VkClearValue clear);
-// Colour, mask and depth/stencil; the pre-pass adds the surface attachment (cleared).
-void beginRendering(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, RenderingLoads loads, bool withSurface = false);
+void beginRendering(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, RenderingLoads loads);
 // A pass over the frame's depth/stencil (loaded) with one colour attachment of its own; viewport and
 // scissor cover the extent.
 void beginRenderingOnDepth(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, const VkRenderingAttachmentInfo& color);

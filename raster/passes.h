@@ -1,19 +1,14 @@
 // Graphics pipelines of a frame (dynamic rendering, two colour attachments: shaded colour and the
-// current light's mask, plus depth/stencil). All but maskEmpty run shaders/volume.vert, so the depth
+// current light's mask, plus depth/stencil). All of them run shaders/volume.vert, so the depth
 // pre-pass, near caps and light pass share one transform (invariant gl_Position):
 // Depth is reversed (1 at the near plane, 0 at infinity), so "nearer" is GREATER:
-//   prepass     depth GREATER + write, ambient colour and the visible surface (a third attachment,
-//               rgba32ui: worldPos bits and triangle)                    (cull none: open meshes)
+//   prepass     depth GREATER + write, ambient colour              (cull none: open meshes)
 //   stencilZFail  depth GREATER, no writes; depth fail: back +1, front -1 (wrapping, two-sided)
 //   stencilZPass  depth GREATER, no writes; depth pass: front +1, back -1
 //   stencilParity  as stencilZPass, writing bits 1-7 only: the sides written once for two
 //   stencilVertexNormal  as stencilZFail, with extrude_normal.vert (vertex-normal extrusion)
-//   maskEmpty   a full-screen triangle at depth 0, depth EQUAL: mask 128 where the pre-pass drew
-//               nothing (the light's mask is cleared to 0, so every visible surface starts shadowed;
-//               one triangle instead of the whole mesh again, per light)
-//   light       full-screen, depth LESS (where the pre-pass drew), stencil == 0: additive Lambert
-//               of the visible surface, mask 255 where it faces the light (deferred: one fragment a
-//               pixel, where a mesh draw with depth EQUAL rasterized every hidden triangle again)
+//   maskBase    depth EQUAL: visible surface -> mask 0
+//   light       depth EQUAL, stencil == 0: additive Lambert, mask 255 where it faces the light
 //   count*      the stencil passes' signed increments, added up in R32F (stencil-overflow detection)
 //   stencilDoubling  the bit passes around a light's up and down draws (stencil_doubling.h)
 #pragma once
@@ -28,20 +23,18 @@ struct RasterFormats {
     VkFormat mask = VK_FORMAT_R8_UNORM;
     VkFormat depthStencil = VK_FORMAT_D32_SFLOAT_S8_UINT;
     VkFormat count = VK_FORMAT_R32_SFLOAT;  // stencil-overflow detection: unwrapped crossing counts
-    VkFormat surface = VK_FORMAT_R32G32B32A32_UINT;  // the pre-pass's visible surface (visible_surface.glsl)
 };
 
 struct RasterPipelines {
     RasterFormats formats;
-    // 0 positions, 1 triangles, 2 colours, 3 vertex normals, 4 light shading; SVGEN_SURFACE_IMAGE
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;  // 0 positions, 1 triangles, 2 colours, 3 vertex normals
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkPipeline prepass = VK_NULL_HANDLE;
     VkPipeline stencilZFail = VK_NULL_HANDLE;
     VkPipeline stencilZPass = VK_NULL_HANDLE;
     VkPipeline stencilParity = VK_NULL_HANDLE;
     VkPipeline stencilVertexNormal = VK_NULL_HANDLE;  // z-fail state, extrude_normal.vert
-    VkPipeline maskEmpty = VK_NULL_HANDLE;
+    VkPipeline maskBase = VK_NULL_HANDLE;
     VkPipeline light = VK_NULL_HANDLE;
     // Stencil-overflow detection: the same volumes, each counted fragment adding its stencil
     // increment (+1 / -1) to an R32F attachment (one colour attachment + the frame's depth), so the

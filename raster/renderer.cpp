@@ -76,11 +76,9 @@ VkDescriptorBufferInfo lightShadingRange(const FrameContext& f, size_t l) {
 // The frame's storage buffers (binding order of RasterPipelines::setLayout).
 void pushRasterBuffers(const FrameContext& f, VkCommandBuffer cmd, size_t shadingLight) {
     const auto whole = [](VkBuffer b) { return VkDescriptorBufferInfo{b, 0, VK_WHOLE_SIZE}; };
-    const VkDescriptorImageInfo surface{VK_NULL_HANDLE, f.targets.surface.view, VK_IMAGE_LAYOUT_GENERAL};
     vk::pushStorageBuffers(f.r.ctx->dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, f.r.pipelines.layout,
                            {whole(f.scene.buffers.positions), whole(f.scene.buffers.triangles), whole(f.scene.colors.buffer),
-                            whole(f.scene.vertexNormals.buffer), lightShadingRange(f, shadingLight)},
-                           {vk::storageImageWrite(gpu::SVGEN_SURFACE_IMAGE, surface)});
+                            whole(f.scene.vertexNormals.buffer), lightShadingRange(f, shadingLight)});
 }
 
 void pushRaster(const FrameContext& f, VkCommandBuffer cmd, glm::vec4 light, glm::vec4 lightColor, size_t shadingLight = 0) {
@@ -237,16 +235,12 @@ void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     pushRaster(f, cmd, light.position, glm::vec4(light.color, 0.0f), l);
     recordVolumes(f, cmd, l);
     timestamp(f, cmd, q + 1);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, f.r.pipelines.maskEmpty);
-    vkCmdDraw(cmd, 3, 1, 0, 0);
-    // Deferred: one full-screen triangle shades the pre-pass's visible surface (visible_surface.glsl).
-    if (method == ShadowMethod::ShadowMap) {
+    drawMesh(f, cmd, f.r.pipelines.maskBase);
+    if (method == ShadowMethod::ShadowMap)
         recordShadowMapLighting(cmd, f.r.ctx->dev, *f.r.shadowMap, f.scene, rasterParams(f, light.position, glm::vec4(light.color, 0.0f)),
-                                lightShadingRange(f, l), f.targets.surface.view, f.settings.shadowMap);
-    } else {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, f.r.pipelines.light);
-        vkCmdDraw(cmd, 3, 1, 0, 0);
-    }
+                                lightShadingRange(f, l), f.settings.shadowMap);
+    else
+        drawMesh(f, cmd, f.r.pipelines.light);
     vkCmdEndRendering(cmd);
     timestamp(f, cmd, q + 2);
 
@@ -302,11 +296,6 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
                      VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, none, 0,
                      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
-    // The surface stays GENERAL: the pre-pass writes it as an attachment, the light passes read it
-    // as a storage image (after the previous frame's reads).
-    vk::imageBarrier(cmd, f.targets.surface.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
-                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
     if (f.pose) {
         const uint32_t d = 2 + 3 * uint32_t(f.settings.lights.size());
         timestamp(f, cmd, d);
@@ -316,8 +305,7 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
     }
     timestamp(f, cmd, 0);
     beginRendering(cmd, f.targets, f.extent,
-                   {VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR},
-                   true);
+                   {VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR});
     pushRaster(f, cmd, glm::vec4(0.0f), glm::vec4(0.0f, 0.0f, 0.0f, f.settings.ambient));
     drawMesh(f, cmd, f.r.pipelines.prepass);
     vkCmdEndRendering(cmd);
@@ -341,15 +329,12 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
         *f.draws = record(f.r.api, f.r.volumes, cmd, p);
     }
     for (size_t l = 0; l < f.settings.lights.size(); ++l) {
-        // The next rendering loads depth/colour the previous one stored; its light pass reads the
-        // pre-pass's surface.
+        // The next rendering loads depth/colour the previous one stored.
         vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
-                              VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT,
                           VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
-                              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
-                              VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+                              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
         recordLight(f, cmd, l);
     }
     if (f.settings.show == FrameShow::Volumes)

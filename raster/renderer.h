@@ -1,13 +1,12 @@
-// One frame: depth pre-pass with ambient and the visible surface, then per light: generate volumes
-// on the GPU, count them into the stencil buffer (z-fail with Pinf, or z-pass), add the light where
-// the count is zero and write the light's mask (full-screen, deferred: raster/passes.h); finally
-// read colour and masks back.
+// One frame: depth pre-pass with ambient, then per light: generate volumes on the GPU, count
+// them into the stencil buffer (z-fail with Pinf, or z-pass), add the light where the count is
+// zero and write the light's mask; finally read colour and masks back.
 //
 // Robustness (Everitt & Kilgard's requirements): Pinf projection with reversed depth and w = 0 far
 // vertices pinned inside the far end, so z-fail volumes never clip; eye-relative transforms; one
-// vertex shader (precise, invariant gl_Position) for pre-pass and caps; depth GREATER
+// vertex shader (precise, invariant gl_Position) for pre-pass, caps and light pass; depth GREATER
 // (reversed "less") in the stencil pass, so a cap coinciding with its own surface counts as behind
-// it; wrapping 8-bit stencil, so counts are exact modulo 256 — a signed
+// it, EQUAL in the light pass; wrapping 8-bit stencil, so counts are exact modulo 256 — a signed
 // count past +-255 can alias (documented limit; detectStencilOverflow finds such pixels).
 #pragma once
 #include <vector>

@@ -68,8 +68,7 @@ enum Binding : uint32_t {
     kCubeMap = gpu::SVGEN_SHADOW_CUBE_MAP,
     kSunMap = gpu::SVGEN_SHADOW_SUN_MAP,
     kShadowData = gpu::SVGEN_SHADOW_DATA,
-    kLight = gpu::SVGEN_SHADOW_LIGHT,
-    kSurface = gpu::SVGEN_SURFACE_IMAGE
+    kLight = gpu::SVGEN_SHADOW_LIGHT
 };
 
 // std140 block ShadowData in shaders/shadowmap_light.frag.
@@ -181,8 +180,7 @@ VkDescriptorSetLayout createSetLayout(const vk::Device& dev) {
         {kCubeMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {kSunMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {kShadowData, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {kLight, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {kSurface, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+        {kLight, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
     VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     info.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
     info.bindingCount = uint32_t(std::size(bindings));
@@ -193,17 +191,15 @@ VkDescriptorSetLayout createSetLayout(const vk::Device& dev) {
 }
 
 // depthOnly: the map render (no colour attachments, depth LESS + write into depthFormat);
-// otherwise the light pass in the frame's rendering: a full-screen triangle over the pixels the
-// pre-pass drew (depth LESS at depth 0), stencil off, additive colour.
+// otherwise the light pass in the frame's rendering (depth EQUAL, stencil off, additive colour).
 VkPipeline createPipeline(const vk::Device& dev, VkPipelineLayout layout, const RasterFormats& formats,
                           VkFormat depthFormat, bool depthOnly) {
     vk::GraphicsPipelineDesc d;
     d.layout = layout;
     d.fragmentShader = depthOnly ? "shadowmap_depth.frag" : "shadowmap_light.frag";
-    if (!depthOnly) d.vertexShader = "fullscreen.vert";
     d.depthStencil.depthTestEnable = VK_TRUE;
     d.depthStencil.depthWriteEnable = depthOnly ? VK_TRUE : VK_FALSE;
-    d.depthStencil.depthCompareOp = VK_COMPARE_OP_LESS;
+    d.depthStencil.depthCompareOp = depthOnly ? VK_COMPARE_OP_LESS : VK_COMPARE_OP_EQUAL;
     if (depthOnly) {
         d.depthFormat = depthFormat;
     } else {
@@ -454,7 +450,7 @@ void recordShadowMap(VkCommandBuffer cmd, const vk::Device& dev, ShadowMapPass& 
 }
 
 void recordShadowMapLighting(VkCommandBuffer cmd, const vk::Device& dev, ShadowMapPass& pass, const SceneGPU& scene,
-                             const gpu::RasterParams& params, const VkDescriptorBufferInfo& lightShading, VkImageView surface,
+                             const gpu::RasterParams& params, const VkDescriptorBufferInfo& lightShading,
                              const ShadowMapSettings& settings) {
     const bool point = params.light.w != 0.0f;
     const MapImage& map = point ? pass.cube : pass.sun;
@@ -472,8 +468,7 @@ void recordShadowMapLighting(VkCommandBuffer cmd, const vk::Device& dev, ShadowM
     const VkDescriptorImageInfo sun{pass.sampler, point ? pass.sunPlaceholder.sampled : pass.sun.sampled,
                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     const VkDescriptorBufferInfo data{pass.shadowData.buffer, 0, sizeof(ShadowData)};
-    const VkDescriptorImageInfo visible{VK_NULL_HANDLE, surface, VK_IMAGE_LAYOUT_GENERAL};
-    VkWriteDescriptorSet writes[8]{};
+    VkWriteDescriptorSet writes[7]{};
     for (uint32_t i = 0; i < 7; ++i) {
         writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
         writes[i].dstBinding = i;
@@ -490,9 +485,9 @@ void recordShadowMapLighting(VkCommandBuffer cmd, const vk::Device& dev, ShadowM
     writes[kShadowData].pBufferInfo = &data;
     writes[kLight].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     writes[kLight].pBufferInfo = &lightShading;
-    writes[kSurface] = vk::storageImageWrite(kSurface, visible);
-    dev.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.layout, 0, 8, writes);
-    vkCmdDraw(cmd, 3, 1, 0, 0);
+    dev.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.layout, 0, 7, writes);
+    vkCmdBindIndexBuffer(cmd, scene.buffers.triangles, 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, scene.buffers.triangleCount * 3, 1, 0, 0, 0);
 }
 
 }  // namespace svgen

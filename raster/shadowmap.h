@@ -39,13 +39,11 @@ void recordShadowMap(VkCommandBuffer cmd, const vk::Device& dev, ShadowMapPass& 
                      const Light& light, const ShadowMapSettings& settings);
 
 // Inside the light's rendering (colour + mask + depth/stencil attachments; the depth pre-pass and
-// the mask's empty pass already ran): additive Lambert + mask 255 where the map says lit, a
-// full-screen pass over the pre-pass's visible surface (surface: its storage image view, GENERAL
-// layout, written before this rendering), like shaders/light.frag, whose shading it shares through
-// shaders/shading.glsl. params holds the frame's view-projection, the light and eye; lightShading
-// the light's gpu::LightShading record.
+// maskbase already ran): additive Lambert + mask 255 where the map says lit (depth EQUAL, like
+// shaders/light.frag, whose shading it shares through shaders/shading.glsl). params holds the
+// frame's view-projection, the light and eye; lightShading the light's gpu::LightShading record.
 void recordShadowMapLighting(VkCommandBuffer cmd, const vk::Device& dev, ShadowMapPass& pass, const SceneGPU& scene,
-                             const gpu::RasterParams& params, const VkDescriptorBufferInfo& lightShading, VkImageView surface,
+                             const gpu::RasterParams& params, const VkDescriptorBufferInfo& lightShading,
                              const ShadowMapSettings& settings);
 
 }  // namespace svgen

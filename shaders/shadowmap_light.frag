@@ -1,7 +1,6 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Light pass of the shadow-map method (raster/shadowmap.cpp): a full-screen triangle over the
-// pixels the pre-pass drew, no stencil, shading its visible surface (visible_surface.glsl). Shades with
+// Light pass of the shadow-map method (raster/shadowmap.cpp): depth EQUAL, no stencil. Shades with
 // shadeLit (shaders/shading.glsl) so facing-away surfaces are classified exactly as in the volume
 // methods, then asks the light's depth map whether the surface is the first thing the light sees.
 // Lit: additive Lambert and mask 1 (attachment 1). With PCF (3x3 texels) the colour is scaled by
@@ -24,9 +23,7 @@ layout(std140, binding = SVGEN_SHADOW_DATA) uniform ShadowData {
                          // z: cap on tan(theta); w: 1 with 3x3 PCF
 } sm;
 
-#include "visible_surface.glsl"
-
-vec3 worldPos;  // eye-relative, the pre-pass's
+layout(location = 0) in vec3 worldPos;
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out float outMask;
 
@@ -66,8 +63,7 @@ float visibility(uint t) {
 }
 
 void main() {
-    uint t;
-    loadSurface(worldPos, t);
+    uint t = uint(gl_PrimitiveID);
     vec4 color;
     if (!shadeLit(t, worldPos, color)) discard;
     float vis = visibility(t);

@@ -95,9 +95,6 @@ SVGEN_CONST uint SVGEN_SHADOW_CUBE_MAP = 3u;
 SVGEN_CONST uint SVGEN_SHADOW_SUN_MAP = 4u;
 SVGEN_CONST uint SVGEN_SHADOW_DATA = 5u;
 SVGEN_CONST uint SVGEN_SHADOW_LIGHT = 6u;         // LightShading, as SVGEN_RASTER_LIGHT
-// Both sets: the depth pre-pass's visible surface per pixel, a storage image (rgba32ui: the
-// eye-relative position's float bits and the triangle), which the full-screen light passes read.
-SVGEN_CONST uint SVGEN_SURFACE_IMAGE = 7u;
 
 struct GpuEdge {
     uint v0;         // canonical: v0 < v1

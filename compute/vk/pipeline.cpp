@@ -18,14 +18,12 @@ VkShaderModule createShaderModule(const Device& dev, const char* name) {
     return module;
 }
 
-VkDescriptorSetLayout createStorageSetLayout(const Device& dev, uint32_t count, VkShaderStageFlags stages,
-                                             const std::vector<VkDescriptorSetLayoutBinding>& extra) {
+VkDescriptorSetLayout createStorageSetLayout(const Device& dev, uint32_t count, VkShaderStageFlags stages) {
     std::vector<VkDescriptorSetLayoutBinding> bindings(count);
     for (uint32_t i = 0; i < count; ++i) bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr};
-    bindings.insert(bindings.end(), extra.begin(), extra.end());
     VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     info.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
-    info.bindingCount = uint32_t(bindings.size());
+    info.bindingCount = count;
     info.pBindings = bindings.data();
     VkDescriptorSetLayout layout;
     VK_CHECK(vkCreateDescriptorSetLayout(dev.device, &info, nullptr, &layout));
@@ -145,17 +143,8 @@ VkPipelineColorBlendAttachmentState additiveRgb() {
     return b;
 }
 
-VkWriteDescriptorSet storageImageWrite(uint32_t binding, const VkDescriptorImageInfo& info) {
-    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    w.dstBinding = binding;
-    w.descriptorCount = 1;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    w.pImageInfo = &info;
-    return w;
-}
-
 void pushStorageBuffers(const Device& dev, VkCommandBuffer cmd, VkPipelineBindPoint bind, VkPipelineLayout layout,
-                        const std::vector<VkDescriptorBufferInfo>& buffers, const std::vector<VkWriteDescriptorSet>& extra) {
+                        const std::vector<VkDescriptorBufferInfo>& buffers) {
     std::vector<VkWriteDescriptorSet> writes(buffers.size());
     for (size_t i = 0; i < buffers.size(); ++i) {
         writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
@@ -164,7 +153,6 @@ void pushStorageBuffers(const Device& dev, VkCommandBuffer cmd, VkPipelineBindPo
         writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
         writes[i].pBufferInfo = &buffers[i];
     }
-    writes.insert(writes.end(), extra.begin(), extra.end());
     dev.cmdPushDescriptorSet(cmd, bind, layout, 0, uint32_t(writes.size()), writes.data());
 }
 

@@ -11,9 +11,7 @@ namespace svgen::vk {
 VkShaderModule createShaderModule(const Device& dev, const char* name);
 
 // A push-descriptor set layout of storage buffers at bindings 0..count-1.
-// Push-descriptor set: storage buffers at bindings 0..count-1, then the extra bindings.
-VkDescriptorSetLayout createStorageSetLayout(const Device& dev, uint32_t count, VkShaderStageFlags stages,
-                                             const std::vector<VkDescriptorSetLayoutBinding>& extra = {});
+VkDescriptorSetLayout createStorageSetLayout(const Device& dev, uint32_t count, VkShaderStageFlags stages);
 VkPipelineLayout createPipelineLayout(const Device& dev, VkDescriptorSetLayout set, uint32_t pushSize,
                                       VkShaderStageFlags pushStages);
 
@@ -45,12 +43,8 @@ VkPipelineColorBlendAttachmentState noColorWrites();
 VkPipelineColorBlendAttachmentState overwrite(VkColorComponentFlags components);
 VkPipelineColorBlendAttachmentState additiveRgb();
 
-// A push-descriptor write of one storage image (info must outlive the push).
-VkWriteDescriptorSet storageImageWrite(uint32_t binding, const VkDescriptorImageInfo& info);
-
-// Pushes storage-buffer descriptors for bindings 0..buffers.size()-1, and the extra writes (their
-// sType, binding, count, type and info set; dstSet is ignored).
+// Pushes storage-buffer descriptors for bindings 0..buffers.size()-1 (whole ranges).
 void pushStorageBuffers(const Device& dev, VkCommandBuffer cmd, VkPipelineBindPoint bind, VkPipelineLayout layout,
-                        const std::vector<VkDescriptorBufferInfo>& buffers, const std::vector<VkWriteDescriptorSet>& extra = {});
+                        const std::vector<VkDescriptorBufferInfo>& buffers);
 
 }  // namespace svgen::vk
