@@ -18,7 +18,8 @@ Targets createTargets(const vk::Device& dev, const RasterFormats& f, VkExtent2D 
     }
     const VkImageUsageFlags att = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     t.color = vk::createImage(dev, extent, f.color, att, VK_IMAGE_ASPECT_COLOR_BIT);
-    t.mask = vk::createImage(dev, extent, f.mask, att, VK_IMAGE_ASPECT_COLOR_BIT);
+    t.mask = vk::createImage(dev, extent, f.mask, att | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+    t.maskBase = vk::createImage(dev, extent, f.mask, att, VK_IMAGE_ASPECT_COLOR_BIT);
     t.depth = vk::createImage(dev, extent, f.depthStencil, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                               VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT);
     const VkDeviceSize pixels = VkDeviceSize(extent.width) * extent.height;
@@ -37,7 +38,7 @@ void releaseFrameBuffers(const vk::Device& dev, Targets& t) {
 }
 
 void destroyTargets(const vk::Device& dev, Targets& t) {
-    for (vk::Image* i : {&t.color, &t.mask, &t.depth, &t.count}) vk::destroyImage(dev, *i);
+    for (vk::Image* i : {&t.color, &t.mask, &t.maskBase, &t.depth, &t.count}) vk::destroyImage(dev, *i);
     vk::destroyBuffer(dev, t.countReadback);
     for (vk::Buffer* b : {&t.colorReadback, &t.maskReadback, &t.cpuIndices, &t.lightShading}) vk::destroyBuffer(dev, *b);
 }
@@ -66,14 +67,14 @@ VkRenderingAttachmentInfo attachment(VkImageView view, VkImageLayout layout, VkA
     return a;
 }
 
-void beginRendering(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, RenderingLoads loads) {
+void beginRendering(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, RenderingLoads loads, bool prepass) {
     VkClearValue background{}, maskEmpty{}, depthFar{};
     background.color = {{0.02f, 0.022f, 0.028f, 1.0f}};
     maskEmpty.color.float32[0] = float(kMaskEmpty) / 255.0f;
     depthFar.depthStencil = {0.0f, 0};  // reversed Z: 0 is infinitely far
     VkRenderingAttachmentInfo colors[2] = {
         attachment(t.color.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, loads.color, background),
-        attachment(t.mask.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, loads.mask, maskEmpty)};
+        attachment((prepass ? t.maskBase : t.mask).view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, loads.mask, maskEmpty)};
     VkRenderingAttachmentInfo depth =
         attachment(t.depth.view, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, loads.depth, depthFar);
     VkRenderingAttachmentInfo stencil =
@@ -114,6 +115,23 @@ void copyImageToBuffer(VkCommandBuffer cmd, const vk::Image& img, const vk::Buff
 void toAttachment(VkCommandBuffer cmd, const vk::Image& img, VkImageLayout from) {
     vk::imageBarrier(cmd, img.image, VK_IMAGE_ASPECT_COLOR_BIT, from, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+}
+
+void finishMaskBase(VkCommandBuffer cmd, const Targets& t) { toTransferSource(cmd, t.maskBase); }
+
+void restoreMask(VkCommandBuffer cmd, const Targets& t) {
+    vk::imageBarrier(cmd, t.mask.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    VkImageCopy region{};
+    region.srcSubresource = region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.extent = {t.mask.extent.width, t.mask.extent.height, 1};
+    vkCmdCopyImage(cmd, t.maskBase.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, t.mask.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                   &region);
+    vk::imageBarrier(cmd, t.mask.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
 }

@@ -14,6 +14,7 @@ namespace svgen {
 
 struct Targets {
     vk::Image color, mask, depth;
+    vk::Image maskBase;       // the pre-pass's mask: 0 on every visible surface, 128 elsewhere
     vk::Image count;          // stencil-overflow detection only
     vk::Buffer countReadback;
     vk::Buffer colorReadback, maskReadback;
@@ -41,7 +42,13 @@ void releaseFrameBuffers(const vk::Device& dev, Targets& t);
 void destroyTargets(const vk::Device& dev, Targets& t);
 Targets& acquireTargets(Renderer& r, VkExtent2D extent, size_t lights, bool counting);
 VkRenderingAttachmentInfo attachment(VkImageView view, VkImageLayout layout, VkAttachmentLoadOp load, VkClearValue clear);
-void beginRendering(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, RenderingLoads loads);
+// Colour, mask (maskBase for the pre-pass) and depth/stencil.
+void beginRendering(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, RenderingLoads loads, bool prepass = false);
+// After the pre-pass: maskBase becomes a copy source. Before each light: the light's mask (a
+// colour attachment before and after) starts as a copy of maskBase, so no pass redraws the mesh
+// to mark the visible surfaces again.
+void finishMaskBase(VkCommandBuffer cmd, const Targets& t);
+void restoreMask(VkCommandBuffer cmd, const Targets& t);
 // A pass over the frame's depth/stencil (loaded) with one colour attachment of its own; viewport and
 // scissor cover the extent.
 void beginRenderingOnDepth(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, const VkRenderingAttachmentInfo& color);

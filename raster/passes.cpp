@@ -8,7 +8,7 @@
 namespace svgen {
 namespace {
 
-enum class Pass { Prepass, StencilZFail, StencilZPass, StencilParity, MaskBase, Light, CountZFail, CountZPass };
+enum class Pass { Prepass, StencilZFail, StencilZPass, StencilParity, Light, CountZFail, CountZPass };
 
 bool isCount(Pass p) { return p == Pass::CountZFail || p == Pass::CountZPass; }
 
@@ -29,7 +29,7 @@ void setDepthStencil(Pass pass, VkPipelineDepthStencilStateCreateInfo& ds) {
     ds.depthTestEnable = VK_TRUE;
     ds.depthWriteEnable = pass == Pass::Prepass;
     // Reversed Z (1 at the near plane, 0 at infinity): GREATER is "nearer".
-    ds.depthCompareOp = (pass == Pass::MaskBase || pass == Pass::Light) ? VK_COMPARE_OP_EQUAL : VK_COMPARE_OP_GREATER;
+    ds.depthCompareOp = pass == Pass::Light ? VK_COMPARE_OP_EQUAL : VK_COMPARE_OP_GREATER;
     // Counting passes keep exactly the fragments the stencil pass counts: behind the surface
     // (depth test GREATER fails) for z-fail, in front of it for z-pass.
     if (pass == Pass::CountZFail) ds.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
@@ -72,8 +72,7 @@ VkPipeline createPass(const vk::Device& dev, const RasterPipelines& p, Pass pass
     }
     d.colorFormats = {p.formats.color, p.formats.mask};
     switch (pass) {
-        case Pass::Prepass: d.blend = {vk::overwrite(rgba), vk::noColorWrites()}; break;
-        case Pass::MaskBase: d.blend = {vk::noColorWrites(), vk::overwrite(VK_COLOR_COMPONENT_R_BIT)}; break;
+        case Pass::Prepass: d.blend = {vk::overwrite(rgba), vk::overwrite(VK_COLOR_COMPONENT_R_BIT)}; break;
         case Pass::Light: d.blend = {vk::additiveRgb(), vk::overwrite(VK_COLOR_COMPONENT_R_BIT)}; break;
         default: d.blend = {vk::noColorWrites(), vk::noColorWrites()};
     }
@@ -109,7 +108,6 @@ RasterPipelines createRasterPipelines(const vk::Device& dev) {
     p.stencilZPass = createPass(dev, p, Pass::StencilZPass, nullptr);
     p.stencilParity = createPass(dev, p, Pass::StencilParity, nullptr);
     p.stencilVertexNormal = createPass(dev, p, Pass::StencilZFail, nullptr, "extrude_normal.vert");
-    p.maskBase = createPass(dev, p, Pass::MaskBase, "maskbase.frag");
     p.light = createPass(dev, p, Pass::Light, "light.frag");
     p.countZFail = createPass(dev, p, Pass::CountZFail, "count_zfail.frag");
     p.countZPass = createPass(dev, p, Pass::CountZPass, "count_zpass.frag");
@@ -120,7 +118,7 @@ RasterPipelines createRasterPipelines(const vk::Device& dev) {
 }
 
 void destroyRasterPipelines(const vk::Device& dev, RasterPipelines& p) {
-    for (VkPipeline x : {p.prepass, p.stencilZFail, p.stencilZPass, p.stencilParity, p.stencilVertexNormal, p.maskBase, p.light, p.countZFail,
+    for (VkPipeline x : {p.prepass, p.stencilZFail, p.stencilZPass, p.stencilParity, p.stencilVertexNormal, p.light, p.countZFail,
                          p.countZPass, p.countVertexNormal, p.stencilDoubling, p.countDoubling})
         if (x) vkDestroyPipeline(dev.device, x, nullptr);
     if (p.layout) vkDestroyPipelineLayout(dev.device, p.layout, nullptr);

@@ -2,12 +2,12 @@
 // current light's mask, plus depth/stencil). All of them run shaders/volume.vert, so the depth
 // pre-pass, near caps and light pass share one transform (invariant gl_Position):
 // Depth is reversed (1 at the near plane, 0 at infinity), so "nearer" is GREATER:
-//   prepass     depth GREATER + write, ambient colour              (cull none: open meshes)
+//   prepass     depth GREATER + write, ambient colour, mask 0 into the frame's base mask (cull none:
+//               open meshes); each light's mask starts as a copy of it (frame_targets.h)
 //   stencilZFail  depth GREATER, no writes; depth fail: back +1, front -1 (wrapping, two-sided)
 //   stencilZPass  depth GREATER, no writes; depth pass: front +1, back -1
 //   stencilParity  as stencilZPass, writing bits 1-7 only: the sides written once for two
 //   stencilVertexNormal  as stencilZFail, with extrude_normal.vert (vertex-normal extrusion)
-//   maskBase    depth EQUAL: visible surface -> mask 0
 //   light       depth EQUAL, stencil == 0: additive Lambert, mask 255 where it faces the light
 //   count*      the stencil passes' signed increments, added up in R32F (stencil-overflow detection)
 //   stencilDoubling  the bit passes around a light's up and down draws (stencil_doubling.h)
@@ -34,7 +34,6 @@ struct RasterPipelines {
     VkPipeline stencilZPass = VK_NULL_HANDLE;
     VkPipeline stencilParity = VK_NULL_HANDLE;
     VkPipeline stencilVertexNormal = VK_NULL_HANDLE;  // z-fail state, extrude_normal.vert
-    VkPipeline maskBase = VK_NULL_HANDLE;
     VkPipeline light = VK_NULL_HANDLE;
     // Stencil-overflow detection: the same volumes, each counted fragment adding its stencil
     // increment (+1 / -1) to an R32F attachment (one colour attachment + the frame's depth), so the

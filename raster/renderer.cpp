@@ -230,12 +230,12 @@ void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     }
     timestamp(f, cmd, q);
 
+    restoreMask(cmd, f.targets);
     beginRendering(cmd, f.targets, f.extent,
-                   {VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_CLEAR});
+                   {VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_CLEAR});
     pushRaster(f, cmd, light.position, glm::vec4(light.color, 0.0f), l);
     recordVolumes(f, cmd, l);
     timestamp(f, cmd, q + 1);
-    drawMesh(f, cmd, f.r.pipelines.maskBase);
     if (method == ShadowMethod::ShadowMap)
         recordShadowMapLighting(cmd, f.r.ctx->dev, *f.r.shadowMap, f.scene, rasterParams(f, light.position, glm::vec4(light.color, 0.0f)),
                                 lightShadingRange(f, l), f.settings.shadowMap);
@@ -288,7 +288,7 @@ void generateOnCpu(const Renderer& r, const SceneGPU& scene, const FrameSettings
 void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
     if (f.r.timestamps) vkCmdResetQueryPool(cmd, f.r.timestamps, 0, f.r.timestampCount);
     const VkPipelineStageFlags2 none = VK_PIPELINE_STAGE_2_NONE;
-    for (const vk::Image* img : {&f.targets.color, &f.targets.mask})
+    for (const vk::Image* img : {&f.targets.color, &f.targets.mask, &f.targets.maskBase})
         vk::imageBarrier(cmd, img->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, none, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
@@ -305,10 +305,12 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
     }
     timestamp(f, cmd, 0);
     beginRendering(cmd, f.targets, f.extent,
-                   {VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR});
+                   {VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR},
+                   true);
     pushRaster(f, cmd, glm::vec4(0.0f), glm::vec4(0.0f, 0.0f, 0.0f, f.settings.ambient));
     drawMesh(f, cmd, f.r.pipelines.prepass);
     vkCmdEndRendering(cmd);
+    finishMaskBase(cmd, f.targets);
     timestamp(f, cmd, 1);
 
     if (usesGpuVolumes(f.settings.method)) {
