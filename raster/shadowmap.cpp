@@ -45,6 +45,7 @@
 #include <iterator>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -97,7 +98,10 @@ struct ShadowMapPass {
     VkPipeline depth = VK_NULL_HANDLE;
     VkPipeline light = VK_NULL_HANDLE;
     VkSampler sampler = VK_NULL_HANDLE;
-    MapImage cube, sun;                 // the maps, created at settings.size on first use
+    // The maps, one per size used (created on first use, kept until the pass is destroyed: the
+    // accuracy benchmark alternates sizes frame by frame, and a new image's first frame would pay
+    // for touching its memory).
+    std::vector<MapImage> cubes, suns;
     MapImage cubePlaceholder, sunPlaceholder;  // 1x1, bound for the kind the light is not
     vk::Buffer shadowData;              // ShadowData of the light being recorded (vkCmdUpdateBuffer)
 };
@@ -296,12 +300,18 @@ LightMatrices fitLight(const Bounds& bounds, const Light& light, const ShadowMap
     return m;
 }
 
-void ensureMap(const vk::Device& dev, ShadowMapPass& pass, MapImage& map, uint32_t size, bool cube) {
-    if (map.image && map.size == size) return;
-    // Size changes only between frames (settings are per frame) and the renderer waits for every
-    // frame, so no recorded command still refers to the old image.
-    if (map.image) destroyMapImage(dev, map);
-    map = createMapImage(dev, pass.depthFormat, size, cube);
+MapImage* findMap(ShadowMapPass& pass, uint32_t size, bool cube) {
+    for (MapImage& m : cube ? pass.cubes : pass.suns)
+        if (m.size == size) return &m;
+    return nullptr;
+}
+
+MapImage& ensureMap(const vk::Device& dev, ShadowMapPass& pass, uint32_t size, bool cube) {
+    if (MapImage* m = findMap(pass, size, cube)) return *m;
+    std::vector<MapImage>& maps = cube ? pass.cubes : pass.suns;
+    maps.reserve(maps.size() + 1);  // no reallocation after the push may throw
+    maps.push_back(createMapImage(dev, pass.depthFormat, size, cube));
+    return maps.back();
 }
 
 }  // namespace
@@ -331,7 +341,9 @@ ShadowMapPass* createShadowMapPass(const vk::Device& dev, const RasterFormats& f
 
 void destroyShadowMapPass(const vk::Device& dev, ShadowMapPass* pass) {
     if (!pass) return;
-    for (MapImage* m : {&pass->cube, &pass->sun, &pass->cubePlaceholder, &pass->sunPlaceholder}) destroyMapImage(dev, *m);
+    for (std::vector<MapImage>* maps : {&pass->cubes, &pass->suns})
+        for (MapImage& m : *maps) destroyMapImage(dev, m);
+    for (MapImage* m : {&pass->cubePlaceholder, &pass->sunPlaceholder}) destroyMapImage(dev, *m);
     vk::destroyBuffer(dev, pass->shadowData);
     if (pass->sampler) vkDestroySampler(dev.device, pass->sampler, nullptr);
     for (VkPipeline p : {pass->depth, pass->light})
@@ -350,8 +362,9 @@ void recordShadowMap(VkCommandBuffer cmd, const vk::Device& dev, ShadowMapPass& 
         throw InvalidInput("shadow map size must be between 1 and " + std::to_string(maxSize));
     if (!std::isfinite(settings.depthBias) || !std::isfinite(settings.slopeBias))
         throw InvalidInput("shadow map biases must be finite");
-    MapImage& map = point ? pass.cube : pass.sun;
-    ensureMap(dev, pass, map, settings.size, point);
+    // Settings are per frame and the renderer waits for every frame, so a map is never in use
+    // when a frame of another size records.
+    MapImage& map = ensureMap(dev, pass, settings.size, point);
     const LightMatrices m = fitLight(scene.bounds, light, settings);
 
     // Wait for the previous light's fragment-shader reads (map, placeholders, ShadowData) before
@@ -453,9 +466,9 @@ void recordShadowMapLighting(VkCommandBuffer cmd, const vk::Device& dev, ShadowM
                              const gpu::RasterParams& params, const VkDescriptorBufferInfo& lightShading,
                              const ShadowMapSettings& settings) {
     const bool point = params.light.w != 0.0f;
-    const MapImage& map = point ? pass.cube : pass.sun;
-    if (!map.image || map.size != settings.size)
-        throw Error("recordShadowMapLighting without recordShadowMap for this light");
+    const MapImage* found = findMap(pass, settings.size, point);
+    if (!found) throw Error("recordShadowMapLighting without recordShadowMap for this light");
+    const MapImage& map = *found;
     if (!scene.buffers.triangleCount) return;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.light);
     vkCmdPushConstants(cmd, pass.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(params),
@@ -463,9 +476,9 @@ void recordShadowMapLighting(VkCommandBuffer cmd, const vk::Device& dev, ShadowM
     const VkDescriptorBufferInfo buffers[3] = {{scene.buffers.positions, 0, VK_WHOLE_SIZE},
                                                {scene.buffers.triangles, 0, VK_WHOLE_SIZE},
                                                {scene.colors.buffer, 0, VK_WHOLE_SIZE}};
-    const VkDescriptorImageInfo cube{pass.sampler, point ? pass.cube.sampled : pass.cubePlaceholder.sampled,
+    const VkDescriptorImageInfo cube{pass.sampler, point ? map.sampled : pass.cubePlaceholder.sampled,
                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    const VkDescriptorImageInfo sun{pass.sampler, point ? pass.sunPlaceholder.sampled : pass.sun.sampled,
+    const VkDescriptorImageInfo sun{pass.sampler, point ? pass.sunPlaceholder.sampled : map.sampled,
                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     const VkDescriptorBufferInfo data{pass.shadowData.buffer, 0, sizeof(ShadowData)};
     VkWriteDescriptorSet writes[7]{};

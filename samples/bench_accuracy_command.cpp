@@ -219,33 +219,49 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
         std::vector<ReferenceMask> refs;
         for (const Light& l : scene.lights) refs.push_back(raycastMask(*rt, scene.camera, o.width, o.height, l));
         SceneGPU sceneGpu = uploadScene(gpu.renderer(), mesh.welded, mesh.edges);
+        // The methods take turns frame by frame (warm-up frames first, then one timed frame of each
+        // per round), so a change in the machine's load moves every method's median alike and the
+        // ratios within a run stay comparable on a shared, noisy machine.
+        struct Timed {
+            Config config;
+            FrameSettings fs;
+            FrameResult frame;
+            std::vector<double> ms, gen, stencil, shade;
+        };
+        std::vector<Timed> timed;
         for (const Config& c : allConfigs()) {
             if (!selected(o.methods, c.label, methodName(c.method))) continue;
-            FrameSettings fs;
-            fs.width = o.width;
-            fs.height = o.height;
-            fs.camera = scene.camera;
-            fs.lights = scene.lights;
-            fs.method = c.method;
-            fs.shadowMap = c.shadowMap;
-            applyFillCutFlags(o.fillCuts, fs);
-            FrameResult frame;
-            for (int i = 0; i < o.warmup; ++i) frame = renderFrame(gpu.renderer(), sceneGpu, fs);
-            std::vector<double> ms, gen, stencil, shade;
-            for (int i = 0; i < o.repeats; ++i) {
-                frame = renderFrame(gpu.renderer(), sceneGpu, fs);
-                ms.push_back(methodMs(frame, c.method));
+            Timed t{c, {}, {}, {}, {}, {}, {}};
+            t.fs.width = o.width;
+            t.fs.height = o.height;
+            t.fs.camera = scene.camera;
+            t.fs.lights = scene.lights;
+            t.fs.method = c.method;
+            t.fs.shadowMap = c.shadowMap;
+            applyFillCutFlags(o.fillCuts, t.fs);
+            timed.push_back(std::move(t));
+        }
+        for (int i = 0; i < o.warmup; ++i)
+            for (Timed& t : timed) t.frame = renderFrame(gpu.renderer(), sceneGpu, t.fs);
+        for (int i = 0; i < o.repeats; ++i)
+            for (Timed& t : timed) {
+                t.frame = renderFrame(gpu.renderer(), sceneGpu, t.fs);
+                t.ms.push_back(methodMs(t.frame, t.config.method));
                 double g = 0, st = 0, sh = 0;
-                for (const LightStats& l : frame.lights) g += l.generateMs, st += l.stencilMs, sh += l.shadeMs;
-                gen.push_back(g), stencil.push_back(st), shade.push_back(sh);
+                for (const LightStats& l : t.frame.lights) g += l.generateMs, st += l.stencilMs, sh += l.shadeMs;
+                t.gen.push_back(g), t.stencil.push_back(st), t.shade.push_back(sh);
             }
+        for (Timed& t : timed) {
+            const Config& c = t.config;
+            FrameSettings& fs = t.fs;
+            const FrameResult& frame = t.frame;
             Row r;
             r.scene = scene.name;
             r.config = c.label;
             r.triangles = mesh.welded.triangleCount();
-            r.medianMs = median(ms);
-            r.minMs = *std::min_element(ms.begin(), ms.end());
-            r.generateMs = median(gen), r.stencilMs = median(stencil), r.shadeMs = median(shade);
+            r.medianMs = median(t.ms);
+            r.minMs = *std::min_element(t.ms.begin(), t.ms.end());
+            r.generateMs = median(t.gen), r.stencilMs = median(t.stencil), r.shadeMs = median(t.shade);
             for (size_t l = 0; l < refs.size(); ++l)
                 r.cmp += compareMasks(frame.masks[l], refs[l].mask, &refs[l].grazing);
             if (c.method != ShadowMethod::ShadowMap) {  // one more frame, untimed, counting the fill
