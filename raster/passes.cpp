@@ -73,7 +73,7 @@ VkPipeline createPass(const vk::Device& dev, const RasterPipelines& p, Pass pass
     d.colorFormats = {p.formats.color, p.formats.mask};
     switch (pass) {
         case Pass::Prepass: d.blend = {vk::overwrite(rgba), vk::overwrite(VK_COLOR_COMPONENT_R_BIT)}; break;
-        case Pass::Light: d.blend = {vk::additiveRgb(), vk::overwrite(VK_COLOR_COMPONENT_R_BIT)}; break;
+        case Pass::Light: d.blend = {vk::additiveRgb(), vk::maxOf(VK_COLOR_COMPONENT_R_BIT)}; break;  // light.frag: no discard
         default: d.blend = {vk::noColorWrites(), vk::noColorWrites()};
     }
     return vk::createGraphicsPipeline(dev, d);

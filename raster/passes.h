@@ -8,7 +8,8 @@
 //   stencilZPass  depth GREATER, no writes; depth pass: front +1, back -1
 //   stencilParity  as stencilZPass, writing bits 1-7 only: the sides written once for two
 //   stencilVertexNormal  as stencilZFail, with extrude_normal.vert (vertex-normal extrusion)
-//   light       depth EQUAL, stencil == 0: additive Lambert, mask 255 where it faces the light
+//   light       depth EQUAL, stencil == 0: additive Lambert, mask 255 where it faces the light (MAX
+//               blend; light.frag never discards, so the depth and stencil tests run before it)
 //   count*      the stencil passes' signed increments, added up in R32F (stencil-overflow detection)
 //   stencilDoubling  the bit passes around a light's up and down draws (stencil_doubling.h)
 #pragma once

@@ -208,7 +208,7 @@ VkPipeline createPipeline(const vk::Device& dev, VkPipelineLayout layout, const 
         d.depthFormat = depthFormat;
     } else {
         d.colorFormats = {formats.color, formats.mask};
-        d.blend = {vk::additiveRgb(), vk::overwrite(VK_COLOR_COMPONENT_R_BIT)};
+        d.blend = {vk::additiveRgb(), vk::maxOf(VK_COLOR_COMPONENT_R_BIT)};  // shadowmap_light.frag: no discard
         d.depthFormat = d.stencilFormat = formats.depthStencil;
     }
     return vk::createGraphicsPipeline(dev, d);

@@ -13,9 +13,13 @@ layout(location = 0) in vec3 worldPos;
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out float outMask;
 
+// No discard: a shader that may discard gets its depth and stencil tests after it on lavapipe,
+// so it ran for every hidden fragment of the mesh (the engine's light pass: 45 ms of its frame).
+// A surface facing away adds 0 and leaves the mask as it is (the pipeline blends it with MAX; it
+// is 0 on every visible surface), exactly what discarding did, coplanar ties included.
 void main() {
     vec4 color;
-    if (!shadeLit(uint(gl_PrimitiveID), worldPos, color)) discard;
-    outColor = color;
-    outMask = 1.0;
+    bool lit = shadeLit(uint(gl_PrimitiveID), worldPos, color);
+    outColor = lit ? color : vec4(0.0);
+    outMask = lit ? 1.0 : 0.0;
 }

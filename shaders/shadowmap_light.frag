@@ -65,9 +65,10 @@ float visibility(uint t) {
 void main() {
     uint t = uint(gl_PrimitiveID);
     vec4 color;
-    if (!shadeLit(t, worldPos, color)) discard;
-    float vis = visibility(t);
-    if (vis <= 0.0) discard;
-    outColor = color * vis;
+    // No discard (see light.frag): where the surface faces away or the map says shadowed, it adds 0
+    // and the mask keeps its 0 (MAX blend).
+    float vis = 0.0;
+    if (shadeLit(t, worldPos, color)) vis = visibility(t);
+    outColor = vis > 0.0 ? color * vis : vec4(0.0);
     outMask = vis > 0.5 ? 1.0 : 0.0;
 }

@@ -143,6 +143,15 @@ VkPipelineColorBlendAttachmentState additiveRgb() {
     return b;
 }
 
+VkPipelineColorBlendAttachmentState maxOf(VkColorComponentFlags components) {
+    VkPipelineColorBlendAttachmentState b{};
+    b.colorWriteMask = components;
+    b.blendEnable = VK_TRUE;
+    b.srcColorBlendFactor = b.dstColorBlendFactor = b.srcAlphaBlendFactor = b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    b.colorBlendOp = b.alphaBlendOp = VK_BLEND_OP_MAX;
+    return b;
+}
+
 void pushStorageBuffers(const Device& dev, VkCommandBuffer cmd, VkPipelineBindPoint bind, VkPipelineLayout layout,
                         const std::vector<VkDescriptorBufferInfo>& buffers) {
     std::vector<VkWriteDescriptorSet> writes(buffers.size());

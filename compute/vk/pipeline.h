@@ -42,6 +42,8 @@ VkPipeline createGraphicsPipeline(const Device& dev, const GraphicsPipelineDesc&
 VkPipelineColorBlendAttachmentState noColorWrites();
 VkPipelineColorBlendAttachmentState overwrite(VkColorComponentFlags components);
 VkPipelineColorBlendAttachmentState additiveRgb();
+// Keeps the larger of source and destination in the given components (blend op MAX).
+VkPipelineColorBlendAttachmentState maxOf(VkColorComponentFlags components);
 
 // Pushes storage-buffer descriptors for bindings 0..buffers.size()-1 (whole ranges).
 void pushStorageBuffers(const Device& dev, VkCommandBuffer cmd, VkPipelineBindPoint bind, VkPipelineLayout layout,
