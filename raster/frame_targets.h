@@ -44,16 +44,14 @@ Targets& acquireTargets(Renderer& r, VkExtent2D extent, size_t lights, bool coun
 VkRenderingAttachmentInfo attachment(VkImageView view, VkImageLayout layout, VkAttachmentLoadOp load, VkClearValue clear);
 // Colour, mask (maskBase for the pre-pass) and depth/stencil.
 void beginRendering(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, RenderingLoads loads, bool prepass = false);
-// After the pre-pass: maskBase becomes a copy source. Before each light: the light's mask (a
-// colour attachment before and after) starts as a copy of maskBase, so no pass redraws the mesh
-// to mark the visible surfaces again.
-void finishMaskBase(VkCommandBuffer cmd, const Targets& t);
+// Before each light: its mask (whatever it held; a colour attachment after) starts as a copy of
+// maskBase (a transfer source since the pre-pass), so no pass redraws the mesh to mark the
+// visible surfaces again.
 void restoreMask(VkCommandBuffer cmd, const Targets& t);
 // A pass over the frame's depth/stencil (loaded) with one colour attachment of its own; viewport and
 // scissor cover the extent.
 void beginRenderingOnDepth(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent, const VkRenderingAttachmentInfo& color);
 void copyImageToBuffer(VkCommandBuffer cmd, const vk::Image& img, const vk::Buffer& dst, VkDeviceSize offset);
-void toAttachment(VkCommandBuffer cmd, const vk::Image& img, VkImageLayout from);
 void toTransferSource(VkCommandBuffer cmd, const vk::Image& img);
 Image8 imageFrom(const vk::Buffer& b, VkDeviceSize offset, int w, int h, int channels);
 

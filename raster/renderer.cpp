@@ -153,8 +153,7 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
             const std::vector<DoublingRect> rect = {{d.indirectBuffer, d.slot, d.doublingDrawOffset}};
             // The crossing count has no bits to flip: it doubles its unwrapped count after both ranges.
             const bool crossings = pass == VolumePass::Crossings;
-            const auto rectPass = [&](uint32_t bit) {
-                applyCut(f, cmd, l, nullptr);
+            const auto rectPass = [&](uint32_t bit) {  // its vertex shader reads only the slot it pushes
                 vkCmdSetScissor(cmd, 0, 1, &cuts.zpass.scissor);
                 if (crossings)
                     recordCountDoubling(f.r.ctx->dev, cmd, f.r.pipelines.countDoubling, f.r.pipelines.layout, stages, rect);
@@ -246,7 +245,6 @@ void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
 
     toTransferSource(cmd, f.targets.mask);
     copyImageToBuffer(cmd, f.targets.mask, f.targets.maskReadback, VkDeviceSize(f.extent.width) * f.extent.height * l);
-    toAttachment(cmd, f.targets.mask, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
     if (f.targets.count.image) recordCrossingCount(f, cmd, l);
     if (f.settings.countFill && f.r.fill && method != ShadowMethod::ShadowMap) recordFillCount(f, cmd, l);
     if (f.settings.show == FrameShow::Counts) recordStencilCopy(cmd, *f.r.stencilReadback, f.targets.depth.image, l);
@@ -288,7 +286,7 @@ void generateOnCpu(const Renderer& r, const SceneGPU& scene, const FrameSettings
 void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
     if (f.r.timestamps) vkCmdResetQueryPool(cmd, f.r.timestamps, 0, f.r.timestampCount);
     const VkPipelineStageFlags2 none = VK_PIPELINE_STAGE_2_NONE;
-    for (const vk::Image* img : {&f.targets.color, &f.targets.mask, &f.targets.maskBase})
+    for (const vk::Image* img : {&f.targets.color, &f.targets.maskBase})  // the mask: restoreMask, per light
         vk::imageBarrier(cmd, img->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, none, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
@@ -310,7 +308,7 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
     pushRaster(f, cmd, glm::vec4(0.0f), glm::vec4(0.0f, 0.0f, 0.0f, f.settings.ambient));
     drawMesh(f, cmd, f.r.pipelines.prepass);
     vkCmdEndRendering(cmd);
-    finishMaskBase(cmd, f.targets);
+    toTransferSource(cmd, f.targets.maskBase);  // each light's mask starts as a copy (restoreMask)
     timestamp(f, cmd, 1);
 
     if (usesGpuVolumes(f.settings.method)) {

@@ -309,7 +309,7 @@ MapImage* findMap(ShadowMapPass& pass, uint32_t size, bool cube) {
 MapImage& ensureMap(const vk::Device& dev, ShadowMapPass& pass, uint32_t size, bool cube) {
     if (MapImage* m = findMap(pass, size, cube)) return *m;
     std::vector<MapImage>& maps = cube ? pass.cubes : pass.suns;
-    maps.reserve(maps.size() + 1);  // no reallocation after the push may throw
+    maps.reserve(maps.size() + 1);  // first, so the push after the image exists cannot throw and leak it
     maps.push_back(createMapImage(dev, pass.depthFormat, size, cube));
     return maps.back();
 }

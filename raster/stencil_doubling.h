@@ -6,9 +6,10 @@
 // How (parity): z-pass fragments only change the stencil by +1 (front faces) or -1 (back faces).
 // With the write mask 0xfe, INCREMENT_AND_WRAP adds 2 to an odd value and leaves an even one
 // alone; DECREMENT_AND_WRAP subtracts 2 from an even value and leaves an odd one alone; bit 0
-// never changes. The generator sorts those quads by the facing the eye sees (det of their clip
-// coordinates; quads whose facing is not clear by a wide margin are written twice instead): the
-// up range (front-facing) and the down range (back-facing). Per light the stencil pass draws
+// never changes. The generator sorts those quads by the facing the eye sees (the side of the
+// quad's plane the eye lies on; quads whose facing is not clear by a wide margin are written
+// twice instead): the up range (front-facing) and the down range (back-facing). Per light the
+// stencil pass draws
 //   1. a bit pass setting bit 0 to 1 over the quads' rectangle,
 //   2. the up range with the z-pass ops and write mask 0xfe: +2 a fragment,
 //   3. a bit pass setting bit 0 back to 0,

@@ -2,7 +2,8 @@
 #extension GL_GOOGLE_include_directive : require
 // Additive Lambert term where the stencil count is zero (the pipeline tests stencil == 0 and
 // depth EQUAL). Also marks the light's mask: attachment 1 was cleared to 128 (no geometry) and
-// set to 0 on every visible surface by the pre-pass (ambient.frag; copied per light); lit surfaces facing the light become 255.
+// set to 0 on every visible surface by the pre-pass (ambient.frag; copied per light); lit
+// surfaces facing the light become 255.
 #include "raster_common.glsl"
 layout(std430, binding = SVGEN_RASTER_POSITIONS) readonly buffer Positions { float positions[]; };
 #include "surface.glsl"

@@ -8,8 +8,8 @@
 // run the same transform code on the same floats. i | SVGEN_FAR_BIT | SVGEN_TRUNC_BIT (only where
 // RecordParams::farNormals asks for it): the same, whose ray leaves through the plane given there,
 // so a vertex shader may stop it on that plane (or clear the bit: the same far vertex at w = 0).
-// Every quad keeps its shape
-// either way: one with a single such vertex comes as three triangles through both of its forms.
+// Every quad keeps its shape either way: one with a single such vertex comes as three triangles
+// through both of its forms.
 #ifndef SVGEN_SHARED_H
 #define SVGEN_SHARED_H
 
@@ -137,8 +137,9 @@ struct GenCounters {
     DrawIndexed zpass;        // single sides
     // The sides written once for two: counting up (at the z-pass stream's end) and down (at the
     // z-fail stream's end). Drawn either by the parity draws, once each (instanceCount 1), with
-    // the stencil doubling's culling pipelines and bit passes, or by the twice draws, the same
-    // ranges with instanceCount 2 and the z-pass pipeline; finalize gives the other pair 0 instances.
+    // the z-pass ops through write mask 0xfe between the bit passes, or by the twice draws, the
+    // same ranges with instanceCount 2 and the z-pass pipeline; finalize gives the other pair 0
+    // instances.
     DrawIndexed upParity;
     DrawIndexed downParity;
     DrawIndexed upTwice;
