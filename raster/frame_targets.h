@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "../compute/vk/buffer.h"
+#include "caster_cull.h"
 #include "fill_cuts.h"
 #include "image.h"
 #include "passes.h"
@@ -19,6 +20,7 @@ struct Targets {
     vk::Buffer countReadback;
     vk::Buffer colorReadback, maskReadback;
     std::vector<VolumeCuts> cuts;          // GPU volumes: per light, the fill cuts of its two streams
+    std::vector<CasterCullPlan> cullPlans; // GPU volumes: per light, the caster culling (inactive: one phase)
     vk::Buffer cpuIndices;                 // cpu-zfail: every light's uploaded volume
     vk::Buffer lightShading;               // per light a gpu::LightShading, lightShadingStride bytes apart
     VkDeviceSize lightShadingStride = 0;

@@ -17,6 +17,7 @@
 #include "frame_targets.h"
 #include "fill_cuts.h"
 #include "count_view.h"
+#include "caster_cull_pass.h"
 #include "stencil_readback.h"
 #include "volume_view.h"
 #include "../compute/vk/calls.h"
@@ -102,9 +103,31 @@ bool usesGpuVolumes(ShadowMethod m) {
     return m == ShadowMethod::Auto || m == ShadowMethod::ZFail || m == ShadowMethod::ZPass;
 }
 
+// Caster culling (caster_cull.h): a light that culls draws its volumes in two phases, each keeping
+// only its clusters' vertices (shaders/volume.vert) from the float4 positions of caster_cull_pass.h.
+enum class VolumePhase : uint32_t { All = 0, First = gpu::SVGEN_CLUSTER_FIRST, Second = gpu::SVGEN_CLUSTER_NEEDED };
+
+bool cullsCasters(const FrameContext& f, size_t l) {
+    return f.r.casterCull && l < f.targets.cullPlans.size() && f.targets.cullPlans[l].active;
+}
+
+// The raster buffers with the phase's positions at binding 0.
+void pushVolumeBuffers(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePhase phase) {
+    pushRasterBuffers(f, cmd, l);
+    if (phase == VolumePhase::All) return;
+    const auto whole = [](VkBuffer b) { return VkDescriptorBufferInfo{b, 0, VK_WHOLE_SIZE}; };
+    vk::pushStorageBuffers(f.r.ctx->dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, f.r.pipelines.layout,
+                           {whole(f.r.casterCull->volumePositions.buffer), whole(f.scene.buffers.triangles), whole(f.scene.colors.buffer),
+                            whole(f.scene.vertexNormals.buffer), lightShadingRange(f, l)});
+}
+
 // A stream's fill cut (fill_cuts.h): its scissor and clip plane, in the push constants.
-void applyCut(const FrameContext& f, VkCommandBuffer cmd, size_t l, const StreamCut* cut) {
+void applyCut(const FrameContext& f, VkCommandBuffer cmd, size_t l, const StreamCut* cut, VolumePhase phase = VolumePhase::All) {
     gpu::RasterParams p = rasterParams(f, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
+    if (phase != VolumePhase::All) {
+        p.positionStride = 4;  // caster_cull_pass.h's float4 positions
+        p.rasterFlags |= uint32_t(phase) << gpu::SVGEN_RASTER_PHASE_SHIFT;
+    }
     const VkRect2D whole{{0, 0}, f.extent};
     if (cut) p.rasterFlags |= cut->clipFlags | cut->truncFace << gpu::SVGEN_RASTER_TRUNC_SHIFT, p.clipDepth = cut->clipDepth;
     if (cut && (cut->clipFlags & gpu::SVGEN_RASTER_CLIP_BOX_MASK)) {  // eye-relative, in lightColor (unused by volume draws)
@@ -119,7 +142,10 @@ void applyCut(const FrameContext& f, VkCommandBuffer cmd, size_t l, const Stream
 
 enum class VolumePass { Stencil, Crossings, Fill };
 
-void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass = VolumePass::Stencil) {
+// phase Second: the sides written once for two are drawn twice with the pass's plain pipeline (the
+// parity trick needs a count that starts even, which the first phase leaves undefined).
+void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass = VolumePass::Stencil,
+                   VolumePhase phase = VolumePhase::All) {
     const ShadowMethod m = f.settings.method;
     RasterPipelines p = f.r.pipelines;
     if (pass == VolumePass::Crossings) {
@@ -141,12 +167,23 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
         const VolumeCuts& cuts = f.targets.cuts[l];
         const auto draw = [&](const StreamCut& cut, VkPipeline pipeline, VkDeviceSize offset) {
             if (!cut.draw) return;
-            applyCut(f, cmd, l, &cut);
+            applyCut(f, cmd, l, &cut, phase);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-            vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, offset, 1, sizeof(VkDrawIndexedIndirectCommand));
+            if (phase == VolumePhase::Second)  // the test's copy of the commands (none when nothing tested is needed)
+                vkCmdDrawIndexedIndirect(cmd, f.r.casterCull->secondDraws.buffer, secondDrawOffset(l) + (offset - d.zfailDrawOffset), 1,
+                                         sizeof(VkDrawIndexedIndirectCommand));
+            else
+                vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, offset, 1, sizeof(VkDrawIndexedIndirectCommand));
         };
+        if (phase != VolumePhase::All) pushVolumeBuffers(f, cmd, l, phase);
         vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
-        if (d.doubleSides && cuts.zpass.draw) {
+        if (d.doubleSides && cuts.zpass.draw && phase == VolumePhase::Second) {
+            const VkPipeline plain = p.stencilZPass;  // +1 / -1 a fragment, twice
+            for (VkDeviceSize offset : {d.upParityDrawOffset, d.upParityDrawOffset, d.downParityDrawOffset, d.downParityDrawOffset})
+                draw(cuts.zpass, plain, offset);
+            draw(cuts.zpass, p.stencilZPass, d.upTwiceDrawOffset);
+            draw(cuts.zpass, p.stencilZPass, d.downTwiceDrawOffset);
+        } else if (d.doubleSides && cuts.zpass.draw) {
             // A bit pass: the rectangle (no vertices when finalize chose to draw them twice), in
             // the z-pass stream's scissor, which holds every fragment of its sides.
             const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
@@ -160,7 +197,7 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
                 else
                     recordParityBit(f.r.ctx->dev, cmd, pass == VolumePass::Fill ? f.r.fill->doubling : f.r.pipelines.stencilDoubling,
                                     f.r.pipelines.layout, stages, rect, bit);
-                pushRasterBuffers(f, cmd, l);  // the rectangle took binding 0; the draws push their constants
+                pushVolumeBuffers(f, cmd, l, phase);  // the rectangle took binding 0; the draws push their constants
                 vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
             };
             const VkPipeline parity = pass == VolumePass::Stencil ? p.stencilParity : p.stencilZPass;
@@ -175,6 +212,7 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
         draw(cuts.zfail, p.stencilZFail, d.zfailDrawOffset);
         draw(cuts.zpass, p.stencilZPass, d.zpassDrawOffset);
         applyCut(f, cmd, l, nullptr);  // the passes after the volumes: whole image, no clip
+        if (phase != VolumePhase::All) pushRasterBuffers(f, cmd, l);  // the mesh's positions again
     } else if (m == ShadowMethod::CpuZFail) {
         if (!f.targets.cpuCount[l]) return;
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZFail);
@@ -186,6 +224,14 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
         vkCmdBindIndexBuffer(cmd, f.scene.closedTriangles.buffer, 0, VK_INDEX_TYPE_UINT32);
         vkCmdDrawIndexed(cmd, f.scene.closedIndexCount, 1, 0, 0, 0);
     }
+}
+
+// A counting pass after the light's stencil pass: what the stencil pass drew, both phases of a
+// culling light (the decisions are in the positions' w by then).
+void recordPhasedVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass) {
+    if (!cullsCasters(f, l)) return recordVolumes(f, cmd, l, pass);
+    recordVolumes(f, cmd, l, pass, VolumePhase::First);
+    recordVolumes(f, cmd, l, pass, VolumePhase::Second);
 }
 
 // Stencil-overflow detection: the light's volumes again, every fragment the stencil pass counted
@@ -202,7 +248,7 @@ void recordCrossingCount(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     beginRenderingOnDepth(cmd, f.targets, f.extent,
                           attachment(img.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR, zero));
     pushRaster(f, cmd, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
-    recordVolumes(f, cmd, l, VolumePass::Crossings);
+    recordPhasedVolumes(f, cmd, l, VolumePass::Crossings);
     vkCmdEndRendering(cmd);
     vk::imageBarrier(cmd, img.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -214,7 +260,7 @@ void recordCrossingCount(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
 void recordFillCount(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     beginFillPass(cmd, *f.r.fill);
     pushRaster(f, cmd, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
-    recordVolumes(f, cmd, l, VolumePass::Fill);
+    recordPhasedVolumes(f, cmd, l, VolumePass::Fill);
     endFillPass(cmd, *f.r.fill, l);
 }
 
@@ -229,11 +275,26 @@ void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     }
     timestamp(f, cmd, q);
 
+    const bool cull = cullsCasters(f, l);
+    if (cull) recordCullVertices(f.r.ctx->dev, cmd, *f.r.casterCull, l, f.scene.buffers.positions, f.scene.vertexClusters.buffer);
     restoreMask(cmd, f.targets);
     beginRendering(cmd, f.targets, f.extent,
                    {VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_CLEAR});
     pushRaster(f, cmd, light.position, glm::vec4(light.color, 0.0f), l);
-    recordVolumes(f, cmd, l);
+    if (cull) {
+        // Caster culling (caster_cull.h): the first clusters, the test on their count, the needed rest.
+        recordVolumes(f, cmd, l, VolumePass::Stencil, VolumePhase::First);
+        vkCmdEndRendering(cmd);
+        const VolumeDraw& d = (*f.draws)[l];
+        recordCasterTest(f.r.ctx->dev, cmd, *f.r.casterCull, l, f.targets.depth.image, f.scene.buffers.positions,
+                         f.scene.vertexClusters.buffer, d.indirectBuffer, d.zfailDrawOffset);
+        beginRendering(cmd, f.targets, f.extent,
+                       {VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_LOAD});
+        pushRaster(f, cmd, light.position, glm::vec4(light.color, 0.0f), l);
+        recordVolumes(f, cmd, l, VolumePass::Stencil, VolumePhase::Second);
+    } else {
+        recordVolumes(f, cmd, l);
+    }
     timestamp(f, cmd, q + 1);
     if (method == ShadowMethod::ShadowMap)
         recordShadowMapLighting(cmd, f.r.ctx->dev, *f.r.shadowMap, f.scene, rasterParams(f, light.position, glm::vec4(light.color, 0.0f)),
@@ -309,6 +370,11 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
     drawMesh(f, cmd, f.r.pipelines.prepass);
     vkCmdEndRendering(cmd);
     toTransferSource(cmd, f.targets.maskBase);  // each light's mask starts as a copy (restoreMask)
+    for (size_t l = 0; l < f.settings.lights.size(); ++l)
+        if (cullsCasters(f, l)) {
+            recordCullDepthCopy(cmd, *f.r.casterCull, f.targets.depth.image);
+            break;
+        }
     timestamp(f, cmd, 1);
 
     if (usesGpuVolumes(f.settings.method)) {
@@ -443,13 +509,35 @@ void writeLightShading(const Renderer& r, const FrameSettings& s, Targets& t) {
     }
 }
 
-void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, FrameResult& out) {
+void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, FrameResult& out, VkFormat depthFormat,
+                    const CasterCullHistory& history) {
     if (!scene.edges) throw InvalidInput("GPU volumes need the scene's edge buffer");
     out.lights.resize(s.lights.size());
     for (size_t l = 0; l < s.lights.size(); ++l) {
         const std::vector<uint32_t> modes = partModesFor(scene, s, s.lights[l]);
+        std::vector<PixelRect> partRects;
         t.cuts.push_back(volumeCuts(partBoundsOf(scene), modes, scene.bounds, s.lights[l].position, s.camera, s.width, s.height,
-                                    {s.scissorVolumes, s.clipVolumeDepth, s.clipVolumeBox, s.truncateVolumes}));
+                                    {s.scissorVolumes, s.clipVolumeDepth, s.clipVolumeBox, s.truncateVolumes}, &partRects));
+        // Caster culling needs exact counts (auto, zfail) and depths that copy out as floats.
+        const bool cull = s.cullCasters && (s.method == ShadowMethod::Auto || s.method == ShadowMethod::ZFail) &&
+                          depthFormat == VK_FORMAT_D32_SFLOAT_S8_UINT && !scene.clusters.partCluster.empty();
+        const std::vector<uint8_t> first = recentlyNeeded(history, l, scene.clusters.clusterCount);
+        t.cullPlans.push_back(cull ? planCasterCull(partBoundsOf(scene), modes, scene.clusters, scene.bounds, s.lights[l].position,
+                                                    s.camera.eye, first.empty() ? nullptr : &first)
+                                   : CasterCullPlan{});
+        // The lit test looks only where a tested volume may reach: the union of those parts'
+        // shadow rectangles (fill_cuts.h), within the streams' scissors.
+        CasterCullPlan& plan = t.cullPlans.back();
+        int32_t x0 = s.width, y0 = s.height, x1 = 0, y1 = 0;
+        std::vector<uint8_t> tested(scene.clusters.clusterCount, 0);
+        for (const gpu::CullPart& part : plan.parts) tested[part.cluster] = 1;
+        for (size_t p = 0; p < partRects.size() && p < scene.clusters.partCluster.size(); ++p) {
+            const PixelRect& r = partRects[p];
+            if (!tested[scene.clusters.partCluster[p]] || (modes[p] & gpu::SVGEN_PART_SKIP) || r.empty()) continue;
+            x0 = std::min(x0, r.x0), y0 = std::min(y0, r.y0), x1 = std::max(x1, r.x1), y1 = std::max(y1, r.y1);
+        }
+        if (x1 <= x0 || y1 <= y0) plan = CasterCullPlan{};  // no tested volume reaches the view: nothing to decide
+        t.cullPlans.back().frame.rect = {uint32_t(x0), uint32_t(y0), uint32_t(x1), uint32_t(y1)};
         for (size_t p = 0; p < modes.size() && p < scene.edges->partBounds.size(); ++p) {
             LightStats& st = out.lights[l];
             ++((modes[p] & gpu::SVGEN_PART_SKIP) ? st.culledParts : (modes[p] & gpu::SVGEN_PART_ZFAIL) ? st.zfailParts : st.zpassParts);
@@ -508,6 +596,7 @@ void destroyRenderer(Renderer& r) {
     destroyFillCounter(dev, r.fill);
     destroyVolumeView(dev, r.volumeView);
     destroyStencilReadback(dev, r.stencilReadback);
+    destroyCasterCullPass(dev, r.casterCull);
     if (r.targets) {
         destroyTargets(dev, r.targets->targets);
         delete r.targets;
@@ -539,7 +628,18 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
     const bool gpuVolumes = usesGpuVolumes(settings.method);
     try {
         writeLightShading(r, settings, targets);
-        if (gpuVolumes) writePartModes(scene, settings, targets, out);
+        CasterCullHistory& history = r.cullHistory;
+        if (history.scene != scene.mesh || history.neededAt.size() != lights) {
+            history = CasterCullHistory{};
+            history.scene = scene.mesh;
+            history.neededAt.assign(lights, std::vector<uint64_t>(scene.clusters.clusterCount, 0));
+        }
+        if (gpuVolumes) writePartModes(scene, settings, targets, out, r.pipelines.formats.depthStencil, history);
+        if (std::any_of(targets.cullPlans.begin(), targets.cullPlans.end(), [](const CasterCullPlan& p) { return p.active; })) {
+            if (!r.casterCull) r.casterCull = createCasterCullPass(r.ctx->dev);
+            prepareCasterCull(r.ctx->dev, *r.casterCull, targets.cullPlans, extent, scene.buffers.vertexCount, scene.clusters.clusterCount,
+                              glm::inverse(frameViewProjection(settings)));
+        }
         if (gpuVolumes && (!r.volumes || r.volumesCapacity != r.requestedCapacity)) {
             // An explicitly requested capacity is honoured exactly, so tests can force the overflow path.
             destroyVolumes(r.api, r.volumes);
@@ -586,6 +686,22 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
             ++out.regenerations;
         }
         readTimings(r, out, settings.method == ShadowMethod::CpuZFail, gpuVolumes, pose != nullptr);
+        for (size_t l = 0; l < lights && l < targets.cullPlans.size(); ++l) {
+            const CasterCullPlan& plan = targets.cullPlans[l];
+            if (!plan.active || !r.casterCull) continue;
+            const uint32_t* flags = cullFlags(*r.casterCull, l);
+            std::vector<uint8_t> seen(scene.clusters.clusterCount, 0);
+            out.lights[l].testedCasters = out.lights[l].culledCasters = 0;
+            for (const gpu::CullPart& part : plan.parts) {
+                if (seen[part.cluster]) continue;
+                seen[part.cluster] = 1;
+                ++out.lights[l].testedCasters;
+                const bool needed = flags[part.cluster] & gpu::SVGEN_CLUSTER_NEEDED;
+                out.lights[l].culledCasters += needed ? 0 : 1;
+                if (needed && part.cluster < r.cullHistory.neededAt[l].size()) r.cullHistory.neededAt[l][part.cluster] = r.cullHistory.frame + 1;
+            }
+        }
+        ++r.cullHistory.frame;
         if (counting) countOverflows(targets, settings, out);
         if (countFill) {
             std::vector<int64_t> perLight;

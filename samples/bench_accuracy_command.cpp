@@ -45,6 +45,7 @@ std::vector<Config> allConfigs() {
     pcf.size = 2048;
     pcf.pcf = true;
     c.push_back({"shadowmap-2048-pcf", ShadowMethod::ShadowMap, pcf});
+    c.push_back({"auto-castercull", ShadowMethod::Auto, {}});  // only when named: auto with FrameSettings::cullCasters
     return c;
 }
 
@@ -231,6 +232,8 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
         std::vector<Timed> timed;
         for (const Config& c : allConfigs()) {
             if (!selected(o.methods, c.label, methodName(c.method))) continue;
+            const bool castercull = c.label == "auto-castercull";
+            if (castercull && std::find(o.methods.begin(), o.methods.end(), c.label) == o.methods.end()) continue;
             Timed t{c, {}, {}, {}, {}, {}, {}};
             t.fs.width = o.width;
             t.fs.height = o.height;
@@ -239,6 +242,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             t.fs.method = c.method;
             t.fs.shadowMap = c.shadowMap;
             applyFillCutFlags(o.fillCuts, t.fs);
+            if (castercull) t.fs.cullCasters = true;
             timed.push_back(std::move(t));
         }
         for (int i = 0; i < o.warmup; ++i)

@@ -18,6 +18,9 @@ void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
                    "counting them twice by stencil parity and drawing them twice), always (parity), off (fill cut off: written "
                    "and drawn twice)")
         ->check(CLI::IsMember({"auto", "always", "off"}));
+    app.add_flag("--caster-cull", f.casterCull,
+                 "auto, zfail: leave out the volumes of casters whose shadow can only fall where other casters already "
+                 "shadow the view (tested on the GPU per light; exact; off by default)");
 }
 
 void applyFillCutFlags(const FillCutFlags& f, FrameSettings& s) {
@@ -25,6 +28,7 @@ void applyFillCutFlags(const FillCutFlags& f, FrameSettings& s) {
     s.clipVolumeDepth = !f.noDepthClip;
     s.clipVolumeBox = !f.noBoxClip;
     s.truncateVolumes = !f.noTruncation;
+    s.cullCasters = f.casterCull;
     s.sideDoubling = f.sideDoubling == "off" ? SideDoubling::Off : f.sideDoubling == "always" ? SideDoubling::Always : SideDoubling::Auto;
 }
 

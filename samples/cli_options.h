@@ -24,6 +24,7 @@ struct FillCutFlags {
     bool noDepthClip = false;
     bool noBoxClip = false;
     bool noTruncation = false;
+    bool casterCull = false;
     std::string sideDoubling = "auto";
 };
 void addFillCutFlags(CLI::App& app, FillCutFlags& flags);

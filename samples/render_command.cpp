@@ -76,6 +76,7 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
     j["volume_box_clip"] = settings.clipVolumeBox;
     j["side_doubling"] = settings.sideDoubling == SideDoubling::Off ? "off" : settings.sideDoubling == SideDoubling::Always ? "always" : "auto";
     j["far_truncation"] = settings.clipVolumeBox && settings.truncateVolumes;
+    j["caster_cull"] = settings.cullCasters;
     nlohmann::json lights = nlohmann::json::array();
     for (size_t l = 0; l < frame.lights.size(); ++l) {
         const LightStats& s = frame.lights[l];
@@ -89,6 +90,8 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
                           {"culled_parts", s.culledParts},
                           {"stencil_overflow_pixels", countOrNull(s.stencilOverflowPixels)},
                           {"stencil_fragments", countOrNull(s.stencilFragments)},
+                          {"tested_casters", countOrNull(s.testedCasters)},
+                          {"culled_casters", countOrNull(s.culledCasters)},
                           {"generation_ms", timing(s.generateMs)},
                           {"stencil_ms", timing(s.stencilMs)},
                           {"shading_ms", timing(s.shadeMs)}});

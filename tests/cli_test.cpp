@@ -126,6 +126,23 @@ TEST(Cli, FarTruncationIsASwitchThatKeepsTheMask) {
     EXPECT_EQ(masks[1].pixels, masks[0].pixels);
 }
 
+TEST(Cli, CasterCullingIsASwitchThatKeepsTheMask) {
+    const std::string d = outDir();
+    std::vector<svgen::Image8> masks;
+    for (const std::string flag : {"", "--caster-cull"}) {
+        const std::string base = d + "/cull" + std::to_string(masks.size());
+        const CliRun r = svgen("render builtin:default --width 128 --height 96 --validate --repeat 1 " + flag + " --out " + base +
+                               ".png --mask " + base + "_mask.png --stats " + base + ".json");
+        ASSERT_EQ(r.status, 0) << r.err;
+        masks.push_back(png(base + "_mask.png"));
+        std::ifstream f(base + ".json");
+        const nlohmann::json j = nlohmann::json::parse(f);
+        EXPECT_EQ(j["caster_cull"], !flag.empty());
+        EXPECT_EQ(j["lights"][0]["tested_casters"].is_null(), flag.empty());
+    }
+    EXPECT_EQ(masks[1].pixels, masks[0].pixels);
+}
+
 TEST(Cli, SeveralLightsWriteSuffixedMasks) {
     const std::string d = outDir();
     const CliRun r = svgen("render builtin:torus-on-plane --out " + d + "/two.png --mask " + d +

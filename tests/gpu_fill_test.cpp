@@ -127,5 +127,55 @@ TEST_F(GpuFill, CutsLeaveMasksIdenticalAndOnlyRemoveFragments) {
     EXPECT_LT(render(scene, s).lights[0].stencilFragments, off);
 }
 
+// Caster culling (raster/caster_cull.h): with it on, masks are bit-identical to it off for every
+// light and method it serves, fragments only drop, and the casters hidden under a roof are left out
+// while the one in the open is kept.
+TEST_F(GpuFill, CasterCullingLeavesMasksIdenticalAndLeavesOutHiddenCasters) {
+    TriangleMesh scene = procedural::quad(glm::vec2(0.0f), 6.0f, 6.0f, 0.0f);
+    scene.append(procedural::box(glm::vec3(-2.0f, 2.0f, -2.0f), glm::vec3(2.0f, 2.4f, 2.0f)));  // the roof
+    const int hidden = 4;
+    for (int i = 0; i < hidden; ++i) {
+        const glm::vec3 c(i % 2 ? 0.7f : -0.7f, 0.0f, i / 2 ? 0.7f : -0.7f);
+        scene.append(procedural::box(c + glm::vec3(-0.3f, 0.2f, -0.3f), c + glm::vec3(0.3f, 0.9f, 0.3f)));
+    }
+    scene.append(procedural::uvSphere(glm::vec3(3.8f, 0.8f, 3.2f), 0.5f, 8, 12));  // in the open
+    scene.append(procedural::nonManifoldFin());
+    Camera side;
+    side.eye = glm::vec3(1.0f, 5.0f, 8.0f);
+    side.target = glm::vec3(0.0f, 0.5f, 0.0f);
+    Camera under;  // the eye under the roof, inside its volume (z-fail parts)
+    under.eye = glm::vec3(1.2f, 1.2f, 1.5f);
+    under.target = glm::vec3(-1.0f, 0.3f, -1.0f);
+    under.nearDist = 0.05f;
+    const std::vector<Light> lights = {Light::point(glm::vec3(0.5f, 8.0f, 0.3f)), Light::directional(glm::vec3(-0.15f, 1.0f, -0.1f)),
+                                       Light::point(glm::vec3(0.0f, 1.2f, 0.0f))};  // under the roof: inside the receivers' box
+    for (const Camera& cam : {side, under})
+        for (ShadowMethod method : {ShadowMethod::Auto, ShadowMethod::ZFail}) {
+            FrameSettings s = settingsFor(cam, lights, 128, 96);
+            s.method = method;
+            s.countFill = true;
+            const FrameResult off = render(scene, s);
+            s.cullCasters = true;
+            for (int frame = 0; frame < 2; ++frame) {  // the second with the first's history
+                const FrameResult on = render(scene, s);
+                for (size_t l = 0; l < lights.size(); ++l) {
+                    EXPECT_EQ(on.masks[l].pixels, off.masks[l].pixels) << methodName(method) << ", light " << l << ", frame " << frame;
+                    EXPECT_LE(on.lights[l].stencilFragments, off.lights[l].stencilFragments) << "light " << l;
+                    EXPECT_EQ(off.lights[l].testedCasters, -1);
+                }
+                if (&cam == &side) {
+                    for (size_t l = 0; l < 2; ++l) {
+                        EXPECT_GE(on.lights[l].culledCasters, hidden) << "light " << l << ", frame " << frame;
+                        EXPECT_LT(on.lights[l].culledCasters, on.lights[l].testedCasters) << "the sphere in the open is needed";
+                    }
+                    if (frame == 0) {
+                        EXPECT_LT(on.lights[0].stencilFragments, off.lights[0].stencilFragments);
+                    }
+                }
+                EXPECT_EQ(on.lights[2].testedCasters, -1) << "a light inside the receivers' box does not cull";
+            }
+        }
+}
+
 }  // namespace
 }  // namespace svgen::test

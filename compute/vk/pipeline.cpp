@@ -36,7 +36,7 @@ VkPipelineLayout createPipelineLayout(const Device& dev, VkDescriptorSetLayout s
     VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     info.setLayoutCount = 1;
     info.pSetLayouts = &set;
-    info.pushConstantRangeCount = 1;
+    info.pushConstantRangeCount = pushSize ? 1u : 0u;  // 0: no push constants
     info.pPushConstantRanges = &range;
     VkPipelineLayout layout;
     VK_CHECK(vkCreatePipelineLayout(dev.device, &info, nullptr, &layout));
