@@ -118,7 +118,7 @@ void prepareCasterCull(const vk::Device& dev, CasterCullPass& p, std::vector<Cas
     ensure(dev, p.records, records, vk::MemoryUse::HostVisible);
     ensure(dev, p.flags, flags, vk::MemoryUse::HostVisible);
     const VkDeviceSize pixels = VkDeviceSize(extent.width) * extent.height;
-    ensure(dev, p.depth, pixels * 4, vk::MemoryUse::DeviceLocal);
+    ensure(dev, p.depth, alignUp(pixels, 4) * 4, vk::MemoryUse::DeviceLocal);  // cull_lit.comp reads four at a time
     ensure(dev, p.stencil, alignUp(pixels, 4), vk::MemoryUse::DeviceLocal);
     ensure(dev, p.map, (VkDeviceSize(cells) * cells + 1) * 4, vk::MemoryUse::DeviceLocal);
     ensure(dev, p.volumePositions, VkDeviceSize(std::max(vertexCount, 1u)) * 16, vk::MemoryUse::DeviceLocal);
