@@ -7,12 +7,12 @@
 #include "../compute/vk/barrier.h"
 #include "../compute/vk/calls.h"
 #include "../compute/vk/pipeline.h"
+#include "stencil_readback.h"
 
 namespace svgen {
 namespace {
 
 constexpr VkPipelineStageFlags2 kCompute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-constexpr VkPipelineStageFlags2 kTests = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
 constexpr VkAccessFlags2 kShaderRW = VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_WRITE_BIT;
 
 VkDeviceSize alignUp(VkDeviceSize x, VkDeviceSize a) { return (x + a - 1) / a * a; }
@@ -25,19 +25,6 @@ void ensure(const vk::Device& dev, vk::Buffer& b, VkDeviceSize size, vk::MemoryU
     if (b.buffer && b.size >= size) return;
     vk::destroyBuffer(dev, b);
     b = vk::createBuffer(dev, std::max<VkDeviceSize>(size, 16), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | extra, use);
-}
-
-void copyAspect(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkExtent2D extent, VkBuffer dst) {
-    const VkImageAspectFlags both = VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT;
-    vk::imageBarrier(cmd, image, both, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kTests,
-                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {aspect, 0, 0, 1};
-    region.imageExtent = {extent.width, extent.height, 1};
-    vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst, 1, &region);
-    vk::imageBarrier(cmd, image, both, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE, kTests,
-                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
 }
 
 // The light's draw commands in the generator's counters (the second phase's source).
@@ -146,7 +133,7 @@ void prepareCasterCull(const vk::Device& dev, CasterCullPass& p, std::vector<Cas
 
 void recordCullDepthCopy(VkCommandBuffer cmd, const CasterCullPass& p, VkImage depthStencil) {
     vk::memoryBarrier(cmd, kCompute, VK_ACCESS_2_SHADER_READ_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    copyAspect(cmd, depthStencil, VK_IMAGE_ASPECT_DEPTH_BIT, p.extent, p.depth.buffer);
+    recordAspectCopy(cmd, depthStencil, VK_IMAGE_ASPECT_DEPTH_BIT, p.extent, p.depth.buffer);
 }
 
 void recordCullVertices(const vk::Device& dev, VkCommandBuffer cmd, const CasterCullPass& p, size_t l, VkBuffer positions,
@@ -163,7 +150,7 @@ void recordCasterTest(const vk::Device& dev, VkCommandBuffer cmd, const CasterCu
     // The stencil, grid and command buffers were read by the previous light's kernels and draws.
     vk::memoryBarrier(cmd, kCompute | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_CLEAR_BIT | kCompute, VK_ACCESS_2_TRANSFER_WRITE_BIT | kShaderRW);
-    copyAspect(cmd, depthStencil, VK_IMAGE_ASPECT_STENCIL_BIT, p.extent, p.stencil.buffer);
+    recordAspectCopy(cmd, depthStencil, VK_IMAGE_ASPECT_STENCIL_BIT, p.extent, p.stencil.buffer);
     vkCmdFillBuffer(cmd, p.map.buffer, 0, (VkDeviceSize(p.cells) * p.cells + 1) * 4, 0);
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kShaderRW);
     run(dev, cmd, p, l, p.lit, positions, clusters, draws, p.litItems[l]);

@@ -22,19 +22,24 @@ void destroyStencilReadback(const vk::Device& dev, StencilReadback* r) {
     delete r;
 }
 
-void recordStencilCopy(VkCommandBuffer cmd, const StencilReadback& r, VkImage depthStencil, size_t light) {
+void recordAspectCopy(VkCommandBuffer cmd, VkImage depthStencil, VkImageAspectFlags aspect, VkExtent2D extent, VkBuffer dst,
+                      VkDeviceSize offset) {
     const VkImageAspectFlags both = VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT;
     const VkPipelineStageFlags2 tests = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
     const VkAccessFlags2 attachment = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
     vk::imageBarrier(cmd, depthStencil, both, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                      tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
     VkBufferImageCopy region{};
-    region.bufferOffset = VkDeviceSize(r.extent.width) * r.extent.height * light;
-    region.imageSubresource = {VK_IMAGE_ASPECT_STENCIL_BIT, 0, 0, 1};
-    region.imageExtent = {r.extent.width, r.extent.height, 1};
-    vkCmdCopyImageToBuffer(cmd, depthStencil, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.buffer.buffer, 1, &region);
+    region.bufferOffset = offset;
+    region.imageSubresource = {aspect, 0, 0, 1};
+    region.imageExtent = {extent.width, extent.height, 1};
+    vkCmdCopyImageToBuffer(cmd, depthStencil, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst, 1, &region);
     vk::imageBarrier(cmd, depthStencil, both, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
                      VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE, tests, attachment);
+}
+
+void recordStencilCopy(VkCommandBuffer cmd, const StencilReadback& r, VkImage depthStencil, size_t light) {
+    recordAspectCopy(cmd, depthStencil, VK_IMAGE_ASPECT_STENCIL_BIT, r.extent, r.buffer.buffer, VkDeviceSize(r.extent.width) * r.extent.height * light);
 }
 
 std::vector<uint16_t> sumStencilCounts(const StencilReadback& r) {

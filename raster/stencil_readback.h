@@ -24,6 +24,12 @@ void destroyStencilReadback(const vk::Device& dev, StencilReadback* readback);
 // After light l's last pass on the depth/stencil image (DEPTH_STENCIL_ATTACHMENT_OPTIMAL, left so).
 void recordStencilCopy(VkCommandBuffer cmd, const StencilReadback& readback, VkImage depthStencil, size_t light);
 
+// One aspect of the depth/stencil image (DEPTH_STENCIL_ATTACHMENT_OPTIMAL before and after, its
+// tests' writes waited for) copied tightly packed into dst at offset: stencil as bytes, a
+// D32_SFLOAT depth as floats.
+void recordAspectCopy(VkCommandBuffer cmd, VkImage depthStencil, VkImageAspectFlags aspect, VkExtent2D extent, VkBuffer dst,
+                      VkDeviceSize offset = 0);
+
 // After the frame completed: per pixel (row 0 at the top), the lights' stencil values summed.
 std::vector<uint16_t> sumStencilCounts(const StencilReadback& readback);
 
