@@ -29,6 +29,7 @@
 #include "../compute/reference_generator.h"
 #include "../compute/vk/barrier.h"
 #include "cli_options.h"
+#include "device_bandwidth.h"
 #include "gpu_session.h"
 #include "procedural.h"
 
@@ -209,17 +210,20 @@ struct Row {
     uint64_t minBytes = 0, indices = 0;
 };
 
-void writeCsv(const std::string& path, const std::vector<Row>& rows, const Bandwidth& bw, const std::string& device, int repeats) {
+void writeCsv(const std::string& path, const std::vector<Row>& rows, const Bandwidth& bw, const DeviceBandwidth& dbw,
+              const std::string& device, int repeats) {
     std::ofstream f(path);
     if (!f) throw UsageError("cannot write '" + path + "'");
     f << "triangles,lights,method,median_ms,min_bytes,gbps,floor1_ratio,floorN_ratio,mesh,min_ms,repeats,indices,"
-         "bw1_gbps,bwN_gbps,threads,device\n";
+         "bw1_gbps,bwN_gbps,threads,device,bwdev_gbps,floordev_ratio\n";
     f << std::setprecision(6);
     for (const Row& r : rows) {
         const double gbps = double(r.minBytes) / (r.medianMs * 1e-3) / 1e9;
         f << r.triangles << ',' << r.lights << ',' << r.method << ',' << r.medianMs << ',' << r.minBytes << ',' << gbps << ','
           << bw.one / gbps << ',' << bw.all / gbps << ',' << r.mesh << ',' << r.minMs << ',' << repeats << ',' << r.indices << ','
-          << bw.one << ',' << bw.all << ',' << bw.threads << ",\"" << device << "\"\n";
+          << bw.one << ',' << bw.all << ',' << bw.threads << ",\"" << device << "\"," << dbw.gbps << ',';
+        if (r.method == "gpu" && dbw.gbps > 0.0) f << dbw.gbps / gbps;  // the kernels against their own device's read floor
+        f << '\n';
     }
 }
 
@@ -298,6 +302,10 @@ int runBenchGeneration(const BenchGenerationOptions& o) {
     const Bandwidth bw = measureBandwidth();
     std::cout << std::fixed << std::setprecision(2) << "bandwidth: " << bw.one << " GB/s on 1 thread, " << bw.all << " GB/s on "
               << bw.threads << " threads\n";
+    const DeviceBandwidth dbw = measureDeviceBandwidth(gpu.context(), 256ull << 20);
+    if (dbw.gbps > 0.0)
+        std::cout << "device: a compute kernel streams " << dbw.gbps << " GB/s (texel fetches, " << (dbw.bytes >> 20) << " MiB; "
+                  << bw.one / dbw.gbps << "x below one CPU thread's loop)\n";
 
     std::vector<std::pair<std::string, std::string>> meshes;  // name, source
     for (uint64_t n : sizes) meshes.emplace_back("torus", std::to_string(n));
@@ -336,7 +344,7 @@ int runBenchGeneration(const BenchGenerationOptions& o) {
         }
         destroyScene(gpu.renderer(), scene);
     }
-    writeCsv(o.csv, rows, bw, device, o.repeats);
+    writeCsv(o.csv, rows, bw, dbw, device, o.repeats);
     std::cout << "wrote " << o.csv << "\n";
     if (!o.plot.empty()) writePlot(o.plot, rows, lights, bw, device);
     return gpu.exitStatus(0);

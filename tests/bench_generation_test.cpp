@@ -22,6 +22,9 @@ TEST(BenchGeneration, WritesTheCsvContract) {
     std::string header;
     std::getline(f, header);
     EXPECT_EQ(header.rfind("triangles,lights,method,median_ms,min_bytes,gbps,", 0), 0u) << header;
+    const std::string tail = ",bwdev_gbps,floordev_ratio";
+    ASSERT_GE(header.size(), tail.size());
+    EXPECT_EQ(header.substr(header.size() - tail.size()), tail) << "the device's own read floor, measured in the run";
     std::map<std::string, int> methods;
     for (std::string line; std::getline(f, line);) {
         std::stringstream row(line);
@@ -36,6 +39,10 @@ TEST(BenchGeneration, WritesTheCsvContract) {
         EXPECT_GT(std::stod(ms), 0.0);
         EXPECT_GT(std::stoull(bytes), 24u * 200u) << "at least positions and triangles";
         EXPECT_GT(std::stod(gbps), 0.0);
+        const std::string floorDev = line.substr(line.rfind(',') + 1);
+        const std::string rest = line.substr(0, line.rfind(','));
+        EXPECT_GT(std::stod(rest.substr(rest.rfind(',') + 1)), 0.0) << "bwdev_gbps: " << line;
+        EXPECT_EQ(floorDev.empty(), method != "gpu") << "only the kernels are set against the device's floor: " << line;
         ++methods[method + "/" + lights];
     }
     for (const char* m : {"gpu/1", "cpu1/1", "cpuN/1", "gpu/2", "cpu1/2", "cpuN/2"}) EXPECT_EQ(methods[m], 1) << m;
