@@ -63,8 +63,8 @@ constexpr size_t kMaxCullParts = 4096;
 
 struct CasterCullOptions {
     uint32_t cells = 512;         // grid cells per side
-    // Only lights whose tested parts hold at least this share of the triangles cull (the test's
-    // passes cost about as much as a few thousand thin triangles).
+    // Only lights whose tested parts hold at least this share of the triangles cull (below it the
+    // test's fixed cost, its copies and kernels, cannot pay).
     float minTestedShare = 0.05f;
 };
 

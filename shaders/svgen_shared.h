@@ -100,7 +100,7 @@ SVGEN_CONST uint SVGEN_RASTER_COLORS = 2u;        // float3 per triangle
 SVGEN_CONST uint SVGEN_RASTER_NORMALS = 3u;       // float3 per vertex (vertex-normal extrusion)
 SVGEN_CONST uint SVGEN_RASTER_LIGHT = 4u;         // LightShading of the light being shaded (light pass)
 SVGEN_CONST uint SVGEN_RASTER_BUFFERS = 5u;
-// Caster-culling kernels (shaders/cull_lit.comp, cull_parts.comp; raster/caster_cull.cpp):
+// Caster-culling kernels (shaders/cull_{vertices,lit,parts,draws}.comp; raster/caster_cull_pass.cpp):
 SVGEN_CONST uint SVGEN_CULL_FRAME = 0u;           // CullFrame
 SVGEN_CONST uint SVGEN_CULL_DEPTH = 1u;           // float per pixel: the pre-pass depth (copied)
 SVGEN_CONST uint SVGEN_CULL_STENCIL = 2u;         // byte per pixel, four to a word: the first phase's stencil (copied)
@@ -352,7 +352,7 @@ struct CullFrame {
     uint clusterCount; // flags[clusterCount]: 1 when any tested cluster is needed
     uint pad1;
     uint pad2;
-    uvec4 rect;        // x0, y0, x1, y1 (exclusive): the pixels any tested volume may reach (the streams' scissors)
+    uvec4 rect;        // x0, y0, x1, y1 (exclusive): the pixels any tested volume may reach (the tested parts' shadow rectangles)
 };
 
 // One part the test decides on: its volume is needed when some lit point (first phase) lies in a
