@@ -175,6 +175,21 @@ TEST_F(GpuFill, CasterCullingLeavesMasksIdenticalAndLeavesOutHiddenCasters) {
                 EXPECT_EQ(on.lights[2].testedCasters, -1) << "a light inside the receivers' box does not cull";
             }
         }
+    // The counting diagnostics draw both phases too: the unwrapped crossing count and the stencil
+    // view run with culling on and leave the mask alone.
+    FrameSettings s = settingsFor(side, {lights[0]}, 128, 96);
+    s.cullCasters = true;
+    s.detectStencilOverflow = true;
+    const FrameResult counted = render(scene, s);
+    EXPECT_EQ(counted.lights[0].stencilOverflowPixels, 0);
+    EXPECT_GE(counted.lights[0].culledCasters, hidden);
+    s.detectStencilOverflow = false;
+    s.show = FrameShow::Counts;
+    const FrameResult shown = render(scene, s);
+    s.cullCasters = false;
+    s.show = FrameShow::Shaded;
+    EXPECT_EQ(shown.masks[0].pixels, render(scene, s).masks[0].pixels);
+    EXPECT_EQ(counted.masks[0].pixels, shown.masks[0].pixels);
 }
 
 }  // namespace
