@@ -635,11 +635,8 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
             history.neededAt.assign(lights, std::vector<uint64_t>(scene.clusters.clusterCount, 0));
         }
         if (gpuVolumes) writePartModes(scene, settings, targets, out, r.pipelines.formats.depthStencil, history);
-        if (std::any_of(targets.cullPlans.begin(), targets.cullPlans.end(), [](const CasterCullPlan& p) { return p.active; })) {
-            if (!r.casterCull) r.casterCull = createCasterCullPass(r.ctx->dev);
-            prepareCasterCull(r.ctx->dev, *r.casterCull, targets.cullPlans, extent, scene.buffers.vertexCount, scene.clusters.clusterCount,
-                              glm::inverse(frameViewProjection(settings)));
-        }
+        const bool culling = std::any_of(targets.cullPlans.begin(), targets.cullPlans.end(), [](const CasterCullPlan& p) { return p.active; });
+        if (culling && !r.casterCull) r.casterCull = createCasterCullPass(r.ctx->dev);
         if (gpuVolumes && (!r.volumes || r.volumesCapacity != r.requestedCapacity)) {
             // An explicitly requested capacity is honoured exactly, so tests can force the overflow path.
             destroyVolumes(r.api, r.volumes);
@@ -657,6 +654,10 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
         if (settings.show == FrameShow::Counts) r.stencilReadback = prepareStencilReadback(r.ctx->dev, r.stencilReadback, extent, lights);
         std::vector<VolumeDraw> draws;
         for (;;) {
+            // Every recording starts from the plans' flags (a regenerated frame must not see the last one's decisions).
+            if (culling)
+                prepareCasterCull(r.ctx->dev, *r.casterCull, targets.cullPlans, extent, scene.buffers.vertexCount, scene.clusters.clusterCount,
+                                  glm::inverse(frameViewProjection(settings)));
             FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings), &draws, pose};
             VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
             try {
