@@ -291,7 +291,15 @@ void addBenchGenerationCommand(CLI::App& app, BenchGenerationOptions& o) {
     addDeviceOptions(app, o.device, o.validate);
 }
 
+// An output path whose folder does not exist fails now, not after the benchmark's minute of work.
+void requireFolderOf(const std::string& path) {
+    const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+    if (!dir.empty() && !std::filesystem::is_directory(dir)) throw UsageError("cannot write '" + path + "': no folder '" + dir.string() + "'");
+}
+
 int runBenchGeneration(const BenchGenerationOptions& o) {
+    requireFolderOf(o.csv);
+    if (!o.plot.empty()) requireFolderOf(o.plot);
     std::vector<uint64_t> sizes = o.triangles;
     if (sizes.empty()) sizes = {1000, 10000, 100000, 1000000, 4000000};
     std::vector<int> lights = o.lights;

@@ -48,4 +48,18 @@ TEST(BenchGeneration, WritesTheCsvContract) {
     for (const char* m : {"gpu/1", "cpu1/1", "cpuN/1", "gpu/2", "cpu1/2", "cpuN/2"}) EXPECT_EQ(methods[m], 1) << m;
 }
 
+TEST(BenchGeneration, AMissingOutputFolderFailsBeforeMeasuring) {
+    const std::filesystem::path dir = std::filesystem::path(SVGEN_TEST_OUT) / "bench-generation";
+    std::filesystem::create_directories(dir);
+    const std::string err = (dir / "missing.txt").string();
+    const std::string cmd = std::string(SVGEN_CLI_PATH) + " bench-generation --csv " + (dir / "no-such-folder" / "g.csv").string() +
+                            " --triangles 200 --lights 1 --repeats 1 --no-engine > /dev/null 2> " + err;
+    const int status = std::system(cmd.c_str());
+    EXPECT_NE(status, 0);
+    std::ifstream f(err);
+    const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("no folder"), std::string::npos) << text;
+    EXPECT_EQ(text.find("measuring"), std::string::npos) << "nothing measured first";
+}
+
 }  // namespace
