@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -186,13 +187,13 @@ CasterCullPlan planCasterCull(const std::vector<Bounds>& partBounds, const std::
             continue;
         }
         const std::vector<dvec2> hull = convexHull(g);
-        for (size_t i = 0; i < hull.size() && i < gpu::SVGEN_CULL_HULL_LINES; ++i) {
+        assert(hull.size() <= gpu::SVGEN_CULL_HULL_LINES);  // the hull of 8 corners
+        for (size_t i = 0; i < hull.size(); ++i) {
             const dvec2 a = hull[i], b = hull[(i + 1) % hull.size()];
             const dvec2 n = glm::normalize(dvec2(-(b - a).y, (b - a).x));  // inward: the hull runs counter-clockwise
             r.lines[i] = {float(n.x), float(n.y), float(glm::dot(n, a) - 1.0), 0.0f};
             r.lineCount = uint32_t(i + 1);
         }
-        if (hull.size() > gpu::SVGEN_CULL_HULL_LINES) r.lineCount = 0;  // cannot happen for 8 corners
         r.boxMin = toVec4(dvec3(box.min) - eye, zmin);
         r.boxMax = toVec4(dvec3(box.max) - eye, absMargin);
         r.cluster = clusters.partCluster[p];

@@ -110,7 +110,7 @@ void prepareCasterCull(const vk::Device& dev, CasterCullPass& p, std::vector<Cas
     ensure(dev, p.map, (VkDeviceSize(cells) * cells + 1) * 4, vk::MemoryUse::DeviceLocal);
     ensure(dev, p.volumePositions, VkDeviceSize(std::max(vertexCount, 1u)) * 16, vk::MemoryUse::DeviceLocal);
     ensure(dev, p.secondDraws, kSecondDrawStride * std::max<size_t>(lights, 1), vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
-    p.extent = extent, p.vertexCount = vertexCount, p.clusterCount = clusterCount;
+    p.extent = extent, p.vertexCount = vertexCount, p.clusterCount = clusterCount, p.cells = cells;
     for (size_t l = 0; l < lights; ++l) {
         gpu::CullFrame f = plans[l].frame;
         std::memcpy(f.clipToEye.m, &clipToEye[0][0], sizeof(f.clipToEye.m));
@@ -122,7 +122,6 @@ void prepareCasterCull(const vk::Device& dev, CasterCullPass& p, std::vector<Cas
             p.litItems[l] = uint32_t(to - from);
         }
         if (!plans[l].active) f.cells = cells;  // unused; keeps the map index in range
-        p.cells = std::max(p.cells, f.cells);
         std::memcpy(static_cast<char*>(p.frames.mapped) + p.frameOffset[l], &f, sizeof(f));
         if (p.recordBytes[l]) std::memcpy(static_cast<char*>(p.records.mapped) + p.recordOffset[l], plans[l].parts.data(), p.recordBytes[l]);
         std::vector<uint32_t> init(clusterCount + 1, 0u);

@@ -75,11 +75,12 @@ VkDescriptorBufferInfo lightShadingRange(const FrameContext& f, size_t l) {
 
 // shadingLight: the light whose LightShading record the light pass reads.
 // The frame's storage buffers (binding order of RasterPipelines::setLayout).
-void pushRasterBuffers(const FrameContext& f, VkCommandBuffer cmd, size_t shadingLight) {
+// positions: the mesh's (null), or caster culling's float4 copy for a phase's volume draws.
+void pushRasterBuffers(const FrameContext& f, VkCommandBuffer cmd, size_t shadingLight, VkBuffer positions = VK_NULL_HANDLE) {
     const auto whole = [](VkBuffer b) { return VkDescriptorBufferInfo{b, 0, VK_WHOLE_SIZE}; };
     vk::pushStorageBuffers(f.r.ctx->dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, f.r.pipelines.layout,
-                           {whole(f.scene.buffers.positions), whole(f.scene.buffers.triangles), whole(f.scene.colors.buffer),
-                            whole(f.scene.vertexNormals.buffer), lightShadingRange(f, shadingLight)});
+                           {whole(positions ? positions : f.scene.buffers.positions), whole(f.scene.buffers.triangles),
+                            whole(f.scene.colors.buffer), whole(f.scene.vertexNormals.buffer), lightShadingRange(f, shadingLight)});
 }
 
 void pushRaster(const FrameContext& f, VkCommandBuffer cmd, glm::vec4 light, glm::vec4 lightColor, size_t shadingLight = 0) {
@@ -113,12 +114,7 @@ bool cullsCasters(const FrameContext& f, size_t l) {
 
 // The raster buffers with the phase's positions at binding 0.
 void pushVolumeBuffers(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePhase phase) {
-    pushRasterBuffers(f, cmd, l);
-    if (phase == VolumePhase::All) return;
-    const auto whole = [](VkBuffer b) { return VkDescriptorBufferInfo{b, 0, VK_WHOLE_SIZE}; };
-    vk::pushStorageBuffers(f.r.ctx->dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, f.r.pipelines.layout,
-                           {whole(f.r.casterCull->volumePositions.buffer), whole(f.scene.buffers.triangles), whole(f.scene.colors.buffer),
-                            whole(f.scene.vertexNormals.buffer), lightShadingRange(f, l)});
+    pushRasterBuffers(f, cmd, l, phase == VolumePhase::All ? VK_NULL_HANDLE : f.r.casterCull->volumePositions.buffer);
 }
 
 // A stream's fill cut (fill_cuts.h): its scissor and clip plane, in the push constants.
@@ -515,19 +511,26 @@ void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, F
     out.lights.resize(s.lights.size());
     for (size_t l = 0; l < s.lights.size(); ++l) {
         const std::vector<uint32_t> modes = partModesFor(scene, s, s.lights[l]);
-        std::vector<PixelRect> partRects;
-        t.cuts.push_back(volumeCuts(partBoundsOf(scene), modes, scene.bounds, s.lights[l].position, s.camera, s.width, s.height,
-                                    {s.scissorVolumes, s.clipVolumeDepth, s.clipVolumeBox, s.truncateVolumes}, &partRects));
+        for (size_t p = 0; p < modes.size() && p < scene.edges->partBounds.size(); ++p) {
+            LightStats& st = out.lights[l];
+            ++((modes[p] & gpu::SVGEN_PART_SKIP) ? st.culledParts : (modes[p] & gpu::SVGEN_PART_ZFAIL) ? st.zfailParts : st.zpassParts);
+        }
         // Caster culling needs exact counts (auto, zfail) and depths that copy out as floats.
         const bool cull = s.cullCasters && (s.method == ShadowMethod::Auto || s.method == ShadowMethod::ZFail) &&
                           depthFormat == VK_FORMAT_D32_SFLOAT_S8_UINT && !scene.clusters.partCluster.empty();
+        std::vector<PixelRect> partRects;
+        t.cuts.push_back(volumeCuts(partBoundsOf(scene), modes, scene.bounds, s.lights[l].position, s.camera, s.width, s.height,
+                                    {s.scissorVolumes, s.clipVolumeDepth, s.clipVolumeBox, s.truncateVolumes},
+                                    cull ? &partRects : nullptr));
+        t.cullPlans.emplace_back();
+        if (!cull) continue;
         const std::vector<uint8_t> first = recentlyNeeded(history, l, scene.clusters.clusterCount);
-        t.cullPlans.push_back(cull ? planCasterCull(partBoundsOf(scene), modes, scene.clusters, scene.bounds, s.lights[l].position,
-                                                    s.camera.eye, first.empty() ? nullptr : &first)
-                                   : CasterCullPlan{});
+        CasterCullPlan& plan = t.cullPlans.back();
+        plan = planCasterCull(partBoundsOf(scene), modes, scene.clusters, scene.bounds, s.lights[l].position, s.camera.eye,
+                              first.empty() ? nullptr : &first);
+        if (!plan.active) continue;
         // The lit test looks only where a tested volume may reach: the union of those parts'
         // shadow rectangles (fill_cuts.h), within the streams' scissors.
-        CasterCullPlan& plan = t.cullPlans.back();
         int32_t x0 = s.width, y0 = s.height, x1 = 0, y1 = 0;
         std::vector<uint8_t> tested(scene.clusters.clusterCount, 0);
         for (const gpu::CullPart& part : plan.parts) tested[part.cluster] = 1;
@@ -537,11 +540,7 @@ void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, F
             x0 = std::min(x0, r.x0), y0 = std::min(y0, r.y0), x1 = std::max(x1, r.x1), y1 = std::max(y1, r.y1);
         }
         if (x1 <= x0 || y1 <= y0) plan = CasterCullPlan{};  // no tested volume reaches the view: nothing to decide
-        t.cullPlans.back().frame.rect = {uint32_t(x0), uint32_t(y0), uint32_t(x1), uint32_t(y1)};
-        for (size_t p = 0; p < modes.size() && p < scene.edges->partBounds.size(); ++p) {
-            LightStats& st = out.lights[l];
-            ++((modes[p] & gpu::SVGEN_PART_SKIP) ? st.culledParts : (modes[p] & gpu::SVGEN_PART_ZFAIL) ? st.zfailParts : st.zpassParts);
-        }
+        else plan.frame.rect = {uint32_t(x0), uint32_t(y0), uint32_t(x1), uint32_t(y1)};
     }
 }
 

@@ -20,23 +20,13 @@ layout(std430, binding = SVGEN_CULL_FLAGS) buffer Flags { uint flags[]; };
 
 shared uint needed;
 
-// The smallest depth at which a ray through grid point g enters the slab of axis k, or -inf when
-// the corners disagree on the ray's direction along k (accumulated over the four corners).
-float slabEntry(vec2 g, uint k, CullPart part, inout int sgn, inout bool mixed) {
+// The ray through grid point g: its origin and direction, parametrised by depth (dot(dir, axis) = 1).
+void rayThrough(vec2 g, out vec3 org, out vec3 dir) {
     vec2 st = frame.grid.xy + g / frame.grid.z;
-    vec3 dir, org;
-    if (frame.origin.w != 0.0) {
-        org = frame.origin.xyz;
-        dir = frame.axis.xyz + st.x * frame.u.xyz + st.y * frame.v.xyz;
-    } else {
-        org = frame.origin.xyz + st.x * frame.u.xyz + st.y * frame.v.xyz;
-        dir = frame.axis.xyz;
-    }
-    int sg = dir[k] > 0.0 ? 1 : (dir[k] < 0.0 ? -1 : 0);
-    if (sg == 0 || (sgn != 0 && sg != sgn)) mixed = true;
-    sgn = sg;
-    float bound = sg > 0 ? part.boxMin[k] : part.boxMax[k];
-    return sg == 0 ? -1e30 : (bound - org[k]) / dir[k];
+    vec3 across = st.x * frame.u.xyz + st.y * frame.v.xyz;
+    bool point = frame.origin.w != 0.0;
+    org = frame.origin.xyz + (point ? vec3(0.0) : across);
+    dir = frame.axis.xyz + (point ? across : vec3(0.0));
 }
 
 void main() {
@@ -61,16 +51,24 @@ void main() {
             outside = best < l.z;
         }
         if (outside) continue;
+        // The corner rays of the cell widened by one on every side.
+        vec3 org[4], dir[4];
+        rayThrough(c + vec2(-1.0, -1.0), org[0], dir[0]);
+        rayThrough(c + vec2(2.0, -1.0), org[1], dir[1]);
+        rayThrough(c + vec2(-1.0, 2.0), org[2], dir[2]);
+        rayThrough(c + vec2(2.0, 2.0), org[3], dir[3]);
         float entry = part.boxMin.w;
         for (uint k = 0u; k < 3u; ++k) {
-            int sgn = 0;
-            bool mixed = false;
+            // The slab's smallest entry depth over the corners, where they agree on the direction along k.
+            bool up = dir[0][k] > 0.0, down = dir[0][k] < 0.0;
             float lo = 1e30;
-            lo = min(lo, slabEntry(c + vec2(-1.0, -1.0), k, part, sgn, mixed));
-            lo = min(lo, slabEntry(c + vec2(2.0, -1.0), k, part, sgn, mixed));
-            lo = min(lo, slabEntry(c + vec2(-1.0, 2.0), k, part, sgn, mixed));
-            lo = min(lo, slabEntry(c + vec2(2.0, 2.0), k, part, sgn, mixed));
-            if (!mixed) entry = max(entry, lo);
+            for (uint q = 0u; q < 4u; ++q) {
+                up = up && dir[q][k] > 0.0;
+                down = down && dir[q][k] < 0.0;
+                float bound = dir[q][k] > 0.0 ? part.boxMin[k] : part.boxMax[k];
+                lo = min(lo, (bound - org[q][k]) / dir[q][k]);
+            }
+            if (up || down) entry = max(entry, lo);
         }
         found = zLit >= entry - margin * abs(entry) - part.boxMax.w;
     }
