@@ -20,13 +20,6 @@ VkDeviceSize alignUp(VkDeviceSize x, VkDeviceSize a) { return (x + a - 1) / a * 
 constexpr VkDeviceSize kDrawBytes = 6 * sizeof(gpu::DrawIndexed);  // GenCounters' six commands
 constexpr VkDeviceSize kSecondDrawStride = 256;                     // a storage offset any device allows
 
-// Recreates b when it is smaller than size.
-void ensure(const vk::Device& dev, vk::Buffer& b, VkDeviceSize size, vk::MemoryUse use, VkBufferUsageFlags extra = 0) {
-    if (b.buffer && b.size >= size) return;
-    vk::destroyBuffer(dev, b);
-    b = vk::createBuffer(dev, std::max<VkDeviceSize>(size, 16), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | extra, use);
-}
-
 // The light's draw commands in the generator's counters (the second phase's source).
 struct LightDraws {
     VkBuffer buffer = VK_NULL_HANDLE;
@@ -101,15 +94,15 @@ void prepareCasterCull(const vk::Device& dev, CasterCullPass& p, std::vector<Cas
         p.partCount[l] = uint32_t(plans[l].parts.size());
         if (plans[l].active) cells = std::max(cells, plans[l].frame.cells);
     }
-    ensure(dev, p.frames, frames, vk::MemoryUse::HostVisible);
-    ensure(dev, p.records, records, vk::MemoryUse::HostVisible);
-    ensure(dev, p.flags, flags, vk::MemoryUse::HostVisible);
+    vk::ensureStorageBuffer(dev, p.frames, frames, vk::MemoryUse::HostVisible);
+    vk::ensureStorageBuffer(dev, p.records, records, vk::MemoryUse::HostVisible);
+    vk::ensureStorageBuffer(dev, p.flags, flags, vk::MemoryUse::HostVisible);
     const VkDeviceSize pixels = VkDeviceSize(extent.width) * extent.height;
-    ensure(dev, p.depth, alignUp(pixels, 4) * 4, vk::MemoryUse::DeviceLocal);  // cull_lit.comp reads four at a time
-    ensure(dev, p.stencil, alignUp(pixels, 4), vk::MemoryUse::DeviceLocal);
-    ensure(dev, p.map, (VkDeviceSize(cells) * cells + 1) * 4, vk::MemoryUse::DeviceLocal);
-    ensure(dev, p.volumePositions, VkDeviceSize(std::max(vertexCount, 1u)) * 16, vk::MemoryUse::DeviceLocal);
-    ensure(dev, p.secondDraws, kSecondDrawStride * std::max<size_t>(lights, 1), vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    vk::ensureStorageBuffer(dev, p.depth, alignUp(pixels, 4) * 4, vk::MemoryUse::DeviceLocal);  // cull_lit.comp reads four at a time
+    vk::ensureStorageBuffer(dev, p.stencil, alignUp(pixels, 4), vk::MemoryUse::DeviceLocal);
+    vk::ensureStorageBuffer(dev, p.map, (VkDeviceSize(cells) * cells + 1) * 4, vk::MemoryUse::DeviceLocal);
+    vk::ensureStorageBuffer(dev, p.volumePositions, VkDeviceSize(std::max(vertexCount, 1u)) * 16, vk::MemoryUse::DeviceLocal);
+    vk::ensureStorageBuffer(dev, p.secondDraws, kSecondDrawStride * std::max<size_t>(lights, 1), vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
     p.extent = extent, p.vertexCount = vertexCount, p.clusterCount = clusterCount, p.cells = cells;
     for (size_t l = 0; l < lights; ++l) {
         gpu::CullFrame f = plans[l].frame;

@@ -18,6 +18,7 @@
 #include "fill_cuts.h"
 #include "count_view.h"
 #include "caster_cull_pass.h"
+#include "tile_cull.h"
 #include "stencil_readback.h"
 #include "volume_view.h"
 #include "../compute/vk/calls.h"
@@ -117,14 +118,13 @@ void pushVolumeBuffers(const FrameContext& f, VkCommandBuffer cmd, size_t l, Vol
     pushRasterBuffers(f, cmd, l, phase == VolumePhase::All ? VK_NULL_HANDLE : f.r.casterCull->volumePositions.buffer);
 }
 
-// A stream's fill cut (fill_cuts.h): its scissor and clip plane, in the push constants.
-void applyCut(const FrameContext& f, VkCommandBuffer cmd, size_t l, const StreamCut* cut, VolumePhase phase = VolumePhase::All) {
+// A stream's raster params with its fill cut (fill_cuts.h): clip plane, clip box, truncation face.
+gpu::RasterParams volumeParams(const FrameContext& f, size_t l, const StreamCut* cut, VolumePhase phase = VolumePhase::All) {
     gpu::RasterParams p = rasterParams(f, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
     if (phase != VolumePhase::All) {
         p.positionStride = 4;  // caster_cull_pass.h's float4 positions
         p.rasterFlags |= uint32_t(phase) << gpu::SVGEN_RASTER_PHASE_SHIFT;
     }
-    const VkRect2D whole{{0, 0}, f.extent};
     if (cut) p.rasterFlags |= cut->clipFlags | cut->truncFace << gpu::SVGEN_RASTER_TRUNC_SHIFT, p.clipDepth = cut->clipDepth;
     if (cut && (cut->clipFlags & gpu::SVGEN_RASTER_CLIP_BOX_MASK)) {  // eye-relative, in lightColor (unused by volume draws)
         const glm::dvec3 eye(f.settings.camera.eye), lo = glm::dvec3(cut->clipBox.min) - eye, hi = glm::dvec3(cut->clipBox.max) - eye;
@@ -132,8 +132,44 @@ void applyCut(const FrameContext& f, VkCommandBuffer cmd, size_t l, const Stream
         p.eye.w = float(hi.y);
         p.clipBoxMaxZ = float(hi.z);
     }
+    return p;
+}
+
+// A stream's fill cut: its scissor, and volumeParams in the push constants.
+void applyCut(const FrameContext& f, VkCommandBuffer cmd, size_t l, const StreamCut* cut, VolumePhase phase = VolumePhase::All) {
+    const gpu::RasterParams p = volumeParams(f, l, cut, phase);
+    const VkRect2D whole{{0, 0}, f.extent};
     vkCmdSetScissor(cmd, 0, 1, cut ? &cut->scissor : &whole);
     vkCmdPushConstants(cmd, f.r.pipelines.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(p), &p);
+}
+
+bool cullsTiles(const FrameContext& f, size_t l) {
+    return f.r.tileCull && l < f.r.tileCull->active.size() && f.r.tileCull->active[l];
+}
+
+// Tile culling (tile_cull.h): after a z-pass command, its pieces, bin by bin in the tiles of the
+// stream's scissor, each in its tile's scissor; then the stream's index buffer and scissor again.
+void drawTilePieces(const FrameContext& f, VkCommandBuffer cmd, size_t l, const VolumeDraw& d, VkDeviceSize offset) {
+    const VkDeviceSize commands[gpu::SVGEN_TILE_COMMANDS] = {d.zpassDrawOffset, d.upParityDrawOffset, d.downParityDrawOffset,
+                                                             d.upTwiceDrawOffset, d.downTwiceDrawOffset};
+    const VkDeviceSize* c = std::find(commands, commands + gpu::SVGEN_TILE_COMMANDS, offset);
+    if (!cullsTiles(f, l) || c == commands + gpu::SVGEN_TILE_COMMANDS) return;
+    const TileCullPass& t = *f.r.tileCull;
+    const VkRect2D s = t.scissor[l];
+    const int32_t size = int32_t(gpu::SVGEN_TILE_SIZE);
+    const int32_t sx1 = s.offset.x + int32_t(s.extent.width), sy1 = s.offset.y + int32_t(s.extent.height);
+    vkCmdBindIndexBuffer(cmd, t.pieces.buffer, 0, VK_INDEX_TYPE_UINT32);  // bins carry the light's region in firstIndex
+    for (int32_t ty = s.offset.y / size; ty * size < sy1; ++ty)
+        for (int32_t tx = s.offset.x / size; tx * size < sx1; ++tx) {
+            const int32_t x0 = std::max(tx * size, s.offset.x), y0 = std::max(ty * size, s.offset.y);
+            const int32_t x1 = std::min((tx + 1) * size, sx1), y1 = std::min((ty + 1) * size, sy1);
+            const VkRect2D tile{{x0, y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
+            vkCmdSetScissor(cmd, 0, 1, &tile);
+            vkCmdDrawIndexedIndirect(cmd, t.binDraws.buffer, tileDrawOffset(t, l, uint32_t(c - commands), uint32_t(tx), uint32_t(ty)), 1,
+                                     sizeof(VkDrawIndexedIndirectCommand));
+        }
+    vkCmdSetScissor(cmd, 0, 1, &s);
+    vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
 }
 
 enum class VolumePass { Stencil, Crossings, Fill };
@@ -170,6 +206,7 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
                                          sizeof(VkDrawIndexedIndirectCommand));
             else
                 vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, offset, 1, sizeof(VkDrawIndexedIndirectCommand));
+            drawTilePieces(f, cmd, l, d, offset);
         };
         if (phase != VolumePhase::All) pushVolumeBuffers(f, cmd, l, phase);
         vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
@@ -389,6 +426,12 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
         for (const VolumeCuts& c : f.targets.cuts) farNormals.push_back(c.zpass.truncNormal);
         if (farNormals.size() == p.lightCount) p.farNormals = farNormals.data();
         *f.draws = record(f.r.api, f.r.volumes, cmd, p);
+        if (f.r.tileCull) {
+            std::vector<TileCullStreams> streams;
+            for (const VolumeDraw& d : *f.draws)
+                streams.push_back({d.indirectBuffer, d.zfailDrawOffset, d.indexBuffer, f.r.volumes->out.indices[d.slot].size});
+            recordTileCull(f.r.ctx->dev, cmd, *f.r.tileCull, f.targets.depth.image, f.scene.mesh->gpu.genPositions.buffer, streams);
+        }
     }
     for (size_t l = 0; l < f.settings.lights.size(); ++l) {
         // The next rendering loads depth/colour the previous one stored.
@@ -596,6 +639,7 @@ void destroyRenderer(Renderer& r) {
     destroyVolumeView(dev, r.volumeView);
     destroyStencilReadback(dev, r.stencilReadback);
     destroyCasterCullPass(dev, r.casterCull);
+    destroyTileCullPass(dev, r.tileCull);
     if (r.targets) {
         destroyTargets(dev, r.targets->targets);
         delete r.targets;
@@ -636,6 +680,13 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
         if (gpuVolumes) writePartModes(scene, settings, targets, out, r.pipelines.formats.depthStencil, history);
         const bool culling = std::any_of(targets.cullPlans.begin(), targets.cullPlans.end(), [](const CasterCullPlan& p) { return p.active; });
         if (culling && !r.casterCull) r.casterCull = createCasterCullPass(r.ctx->dev);
+        // Tile culling: float depths to copy out; the volume view draws the streams themselves.
+        const bool wanted = settings.tileCulling == TileCulling::On ||
+                            (settings.tileCulling == TileCulling::Auto && scene.buffers.triangleCount >= kTileCullMinTriangles);
+        const bool tiling = gpuVolumes && wanted && settings.show != FrameShow::Volumes &&
+                            r.pipelines.formats.depthStencil == VK_FORMAT_D32_SFLOAT_S8_UINT;
+        if (tiling && !r.tileCull) r.tileCull = createTileCullPass(r.ctx->dev);
+        if (!tiling && r.tileCull) r.tileCull->active.assign(lights, false);
         if (gpuVolumes && (!r.volumes || r.volumesCapacity != r.requestedCapacity)) {
             // An explicitly requested capacity is honoured exactly, so tests can force the overflow path.
             destroyVolumes(r.api, r.volumes);
@@ -658,6 +709,14 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
                 prepareCasterCull(r.ctx->dev, *r.casterCull, targets.cullPlans, extent, scene.buffers.vertexCount, scene.clusters.clusterCount,
                                   glm::inverse(frameViewProjection(settings)));
             FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings), &draws, pose};
+            if (tiling) {
+                std::vector<TileCullLight> tileLights(lights);
+                for (size_t l = 0; l < lights; ++l) {
+                    const StreamCut& cut = targets.cuts[l].zpass;
+                    tileLights[l] = {cut.draw, volumeParams(f, l, &cut), cut.scissor};
+                }
+                prepareTileCull(r.ctx->dev, *r.tileCull, tileLights, extent);
+            }
             VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
             try {
                 recordFrame(f, cmd);
@@ -702,6 +761,15 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
             }
         }
         ++r.cullHistory.frame;
+        if (tiling) {
+            for (size_t l = 0; l < lights; ++l) {
+                if (!r.tileCull->active[l]) continue;
+                const gpu::TileState st = tileState(*r.tileCull, l);
+                out.lights[l].tileSplitTriangles = st.overflow ? 0 : int32_t(st.split);
+                out.lights[l].tileDroppedTriangles = st.overflow ? 0 : int32_t(st.dropped);
+            }
+            growTileCapacity(*r.tileCull);
+        }
         if (counting) countOverflows(targets, settings, out);
         if (countFill) {
             std::vector<int64_t> perLight;

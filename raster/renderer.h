@@ -36,6 +36,11 @@ const char* methodName(ShadowMethod m);
 bool parseMethodName(const std::string& name, ShadowMethod& out);
 
 // What the colour image shows (svgen render --show).
+// Tile culling (raster/tile_cull.h). Auto: on for scenes of at least kTileCullMinTriangles
+// triangles, where the volumes' fill outweighs its fixed cost (on lavapipe about 3 ms a frame).
+enum class TileCulling { Off, Auto, On };
+constexpr uint32_t kTileCullMinTriangles = 50000;
+
 enum class FrameShow {
     Shaded,   // the shaded scene
     Volumes,  // the shaded scene with every light's volumes drawn translucent over it (raster/volume_view.h)
@@ -71,6 +76,10 @@ struct FrameSettings {
     // shadowed already are left out (raster/caster_cull.h). Off by default: exact and a seventh
     // less fill on the engine, but no faster on lavapipe, where the test's passes cost what it saves.
     bool cullCasters = false;
+    // GPU volumes: per light, z-pass volume triangles drawn only in the 64x64 screen tiles where
+    // they can be nearer than the visible surface (raster/tile_cull.h). Exact: the masks are the
+    // same bit for bit. Needs the D32_SFLOAT_S8_UINT depth format; not with show Volumes.
+    TileCulling tileCulling = TileCulling::Auto;
     FrameShow show = FrameShow::Shaded;  // Volumes: not for shadowmap or vertex-normal; Counts: not for shadowmap
 };
 
@@ -86,6 +95,8 @@ struct LightStats {
     int64_t stencilFragments = -1;       // with countFill: fragments the stencil pass rasterized (the doubling's included); -1 when not measured
     int32_t testedCasters = -1;  // caster culling: clusters of parts the test decided on; -1 when the light did not cull
     int32_t culledCasters = -1;  // ... of which the test left out
+    int32_t tileSplitTriangles = -1;    // tile culling: z-pass triangles drawn as pieces in some tiles; -1: the light did not
+    int32_t tileDroppedTriangles = -1;  // ... and drawn in no tile at all
     // GPU timestamps (CPU time for cpu-zfail); negative when unavailable. GPU volumes of all lights
     // are generated in one dispatch: each light reports an equal share of it.
     double generateMs = -1.0;
@@ -139,6 +150,7 @@ struct FillCounter;         // fill_count.h
 struct VolumeView;          // volume_view.h
 struct StencilReadback;     // stencil_readback.h
 struct CasterCullPass;      // caster_cull_pass.h
+struct TileCullPass;        // tile_cull.h
 
 struct Renderer {
     vk::Context* ctx = nullptr;
@@ -155,6 +167,7 @@ struct Renderer {
     StencilReadback* stencilReadback = nullptr;  // created on first use (FrameShow::Counts)
     CasterCullPass* casterCull = nullptr;        // created on first use (FrameSettings::cullCasters)
     CasterCullHistory cullHistory;
+    TileCullPass* tileCull = nullptr;            // created on first use (FrameSettings::tileCulling)
     RenderTargetsCache* targets = nullptr;  // created on first frame, rebuilt when size or light count changes
     VkQueryPool timestamps = VK_NULL_HANDLE;
     uint32_t timestampCount = 0;

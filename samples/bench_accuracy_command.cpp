@@ -46,6 +46,7 @@ std::vector<Config> allConfigs() {
     pcf.pcf = true;
     c.push_back({"shadowmap-2048-pcf", ShadowMethod::ShadowMap, pcf});
     c.push_back({"auto-castercull", ShadowMethod::Auto, {}});  // only when named: auto with FrameSettings::cullCasters
+    c.push_back({"auto-notilecull", ShadowMethod::Auto, {}});  // only when named: auto with tile culling off
     return c;
 }
 
@@ -232,8 +233,8 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
         std::vector<Timed> timed;
         for (const Config& c : allConfigs()) {
             if (!selected(o.methods, c.label, methodName(c.method))) continue;
-            const bool castercull = c.label == "auto-castercull";
-            if (castercull && std::find(o.methods.begin(), o.methods.end(), c.label) == o.methods.end()) continue;
+            const bool castercull = c.label == "auto-castercull", notilecull = c.label == "auto-notilecull";
+            if ((castercull || notilecull) && std::find(o.methods.begin(), o.methods.end(), c.label) == o.methods.end()) continue;
             Timed t{c, {}, {}, {}, {}, {}, {}};
             t.fs.width = o.width;
             t.fs.height = o.height;
@@ -243,6 +244,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             t.fs.shadowMap = c.shadowMap;
             applyFillCutFlags(o.fillCuts, t.fs);
             if (castercull) t.fs.cullCasters = true;
+            if (notilecull) t.fs.tileCulling = TileCulling::Off;
             timed.push_back(std::move(t));
         }
         for (int i = 0; i < o.warmup; ++i)
@@ -255,10 +257,19 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
                 for (const LightStats& l : t.frame.lights) g += l.generateMs, st += l.stencilMs, sh += l.shadeMs;
                 t.gen.push_back(g), t.stencil.push_back(st), t.shade.push_back(sh);
             }
+        // The exact cuts that are switches (auto-castercull, auto-notilecull) must leave auto's masks alone.
+        const auto plain = std::find_if(timed.begin(), timed.end(), [](const Timed& t) { return t.config.label == "auto"; });
         for (Timed& t : timed) {
             const Config& c = t.config;
             FrameSettings& fs = t.fs;
             const FrameResult& frame = t.frame;
+            int64_t differing = -1;  // pixels whose mask differs from auto's; -1: not compared
+            if (plain != timed.end() && c.label.rfind("auto-", 0) == 0) {
+                differing = 0;
+                for (size_t l = 0; l < frame.masks.size() && l < plain->frame.masks.size(); ++l)
+                    for (size_t i = 0; i < frame.masks[l].pixels.size() && i < plain->frame.masks[l].pixels.size(); ++i)
+                        differing += frame.masks[l].pixels[i] != plain->frame.masks[l].pixels[i];
+            }
             Row r;
             r.scene = scene.name;
             r.config = c.label;
@@ -283,6 +294,8 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
                       << r.cmp.boundaryErrorPercent() << " %  total " << std::setprecision(4)
                       << r.cmp.totalErrorPercent() << " %";
             if (r.stencilFragments >= 0) std::cout << "  stencil fragments " << r.stencilFragments;
+            if (differing == 0) std::cout << "  masks = auto's";
+            if (differing > 0) std::cout << "  MASKS DIFFER from auto's in " << differing << " pixels";
             std::cout << "\n";
             rows.push_back(r);
         }

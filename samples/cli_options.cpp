@@ -18,6 +18,10 @@ void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
                    "counting them twice by stencil parity and drawing them twice), always (parity), off (fill cut off: written "
                    "and drawn twice)")
         ->check(CLI::IsMember({"auto", "always", "off"}));
+    app.add_option("--tile-cull", f.tileCull,
+                   "z-pass volume triangles drawn only in the 64x64 screen tiles where they can be nearer than the "
+                   "visible surface (exact): auto (default: scenes of at least 50,000 triangles), on, off")
+        ->check(CLI::IsMember({"auto", "on", "off"}));
     app.add_flag("--caster-cull", f.casterCull,
                  "auto, zfail: leave out the volumes of casters whose shadow can only fall where other casters already "
                  "shadow the view (tested on the GPU per light; exact; off by default)");
@@ -29,6 +33,7 @@ void applyFillCutFlags(const FillCutFlags& f, FrameSettings& s) {
     s.clipVolumeBox = !f.noBoxClip;
     s.truncateVolumes = !f.noTruncation;
     s.cullCasters = f.casterCull;
+    s.tileCulling = f.tileCull == "on" ? TileCulling::On : f.tileCull == "off" ? TileCulling::Off : TileCulling::Auto;
     s.sideDoubling = f.sideDoubling == "off" ? SideDoubling::Off : f.sideDoubling == "always" ? SideDoubling::Always : SideDoubling::Auto;
 }
 

@@ -26,6 +26,7 @@ struct FillCutFlags {
     bool noTruncation = false;
     bool casterCull = false;
     std::string sideDoubling = "auto";
+    std::string tileCull = "auto";
 };
 void addFillCutFlags(CLI::App& app, FillCutFlags& flags);
 void applyFillCutFlags(const FillCutFlags& flags, FrameSettings& settings);

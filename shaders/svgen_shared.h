@@ -113,6 +113,22 @@ SVGEN_CONST uint SVGEN_CULL_VOLUME_POSITIONS = 8u;  // float4 per vertex: positi
 SVGEN_CONST uint SVGEN_CULL_DRAWS = 9u;           // the light's six DrawIndexed commands (GenCounters' first 120 bytes)
 SVGEN_CONST uint SVGEN_CULL_SECOND_DRAWS = 10u;   // ... as the second phase draws them: none when no tested cluster is needed
 SVGEN_CONST uint SVGEN_CULL_BINDINGS = 11u;
+// Tile culling (raster/tile_cull.h; shaders/tile_{depth,args,split,scan}.comp, raster/tile_cull_pass.cpp):
+SVGEN_CONST uint SVGEN_TILE_FRAME = 0u;       // TileFrame
+SVGEN_CONST uint SVGEN_TILE_DEPTH = 1u;       // float per pixel: the pre-pass depth (copied)
+SVGEN_CONST uint SVGEN_TILE_FARTHEST = 2u;    // uint per tile: the bits of its farthest visible depth (the smallest)
+SVGEN_CONST uint SVGEN_TILE_DRAWS = 3u;       // the light's six DrawIndexed commands (GenCounters' first 120 bytes)
+SVGEN_CONST uint SVGEN_TILE_INDICES = 4u;     // the light's index stream: split and dropped triangles rewritten (a, a, a)
+SVGEN_CONST uint SVGEN_TILE_POSITIONS = 5u;   // vec4 per vertex: the generator's copy of the positions (one 16-byte load)
+SVGEN_CONST uint SVGEN_TILE_STATE = 6u;       // TileState, then per bin its count of pieces, then per bin its cursor
+SVGEN_CONST uint SVGEN_TILE_BIN_DRAWS = 7u;   // DrawIndexed per (command, tile): the pieces, drawn in the tile's scissor
+SVGEN_CONST uint SVGEN_TILE_PIECES = 8u;      // uint indices: the pieces, bin after bin
+SVGEN_CONST uint SVGEN_TILE_DECISIONS = 9u;   // uvec2 per triangle of the split ranges: 0 whole, else kept tiles + 1 and the tiles
+SVGEN_CONST uint SVGEN_TILE_BINDINGS = 10u;
+SVGEN_CONST uint SVGEN_TILE_RANGES = 3u;      // index ranges split: z-pass single sides, doubles counting up, down
+SVGEN_CONST uint SVGEN_TILE_COMMANDS = 5u;    // the commands drawing them: zpass, upParity, downParity, upTwice, downTwice
+SVGEN_CONST uint SVGEN_TILE_SIZE = 64u;       // pixels per tile side (llvmpipe's bins)
+SVGEN_CONST uint SVGEN_TILE_MAX_PIECES = 2u;  // the most tiles a split triangle is drawn in (TileFrame::maxPieces at most)
 // ... and the shadow-map light pass adds:
 SVGEN_CONST uint SVGEN_SHADOW_CUBE_MAP = 3u;
 SVGEN_CONST uint SVGEN_SHADOW_SUN_MAP = 4u;
@@ -366,6 +382,33 @@ struct CullPart {
     uint cluster;
     uint pad0;
     uint pad1;
+};
+
+// Tile culling (raster/tile_cull.h): one light's z-pass streams split by screen tiles.
+struct TileFrame {
+    RasterParams raster;  // the z-pass stream's, as shaders/volume.vert gets them (positionStride 3)
+    uvec4 scissor;        // x0, y0, x1, y1 (exclusive): the z-pass stream's scissor
+    uint width;           // pixels
+    uint height;
+    uint tilesX;          // tiles of SVGEN_TILE_SIZE pixels per row (the image's)
+    uint tilesY;
+    uint capacity;        // indices the pieces buffer holds
+    uint maxPieces;       // a triangle kept in more tiles than this is drawn whole
+    uint pieceBase;       // the light's first index in the pieces buffer (bound at offset 0 for drawing)
+    uint pad0;
+    vec4 margin;          // x: relative, y: absolute depth margin of the occlusion test
+};
+
+// Written by the kernels: the split kernels' dispatch, then what the frame needed.
+struct TileState {
+    uint groupsX;       // VkDispatchIndirectCommand of the split kernels
+    uint groupsY;
+    uint groupsZ;
+    uint overflow;      // 1: the pieces did not fit: nothing was split, no bin draws
+    uint required;      // indices the pieces needed
+    uint triangles;     // triangles of the split ranges
+    uint split;         // triangles drawn as pieces
+    uint dropped;       // triangles drawn in no tile
 };
 
 #ifdef __cplusplus

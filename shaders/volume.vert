@@ -14,6 +14,7 @@
 // holds the vertex's cluster flags: a vertex without the phase's bit goes behind the near plane
 // and outside every clip plane, so each triangle of its cluster is rejected whole.
 #include "raster_common.glsl"
+#include "volume_transform.glsl"
 
 layout(std430, binding = SVGEN_RASTER_POSITIONS) readonly buffer Positions { float positions[]; };
 
@@ -26,21 +27,10 @@ void main() {
     uint v = index & ~(SVGEN_FAR_BIT | SVGEN_TRUNC_BIT);
     uint base = v * params.positionStride;
     precise vec3 p = vec3(positions[base], positions[base + 1u], positions[base + 2u]) - params.eye.xyz;
-    precise vec4 h = (index & SVGEN_FAR_BIT) != 0u ? vec4(p * params.light.w - params.light.xyz, 0.0) : vec4(p, 1.0);
-    // The clip box's faces (volume draws only: lightColor holds the box there).
+    precise vec4 h = volumePoint(index, p, params);
     vec3 boxMin = params.lightColor.xyz, boxMax = vec3(params.lightColor.w, params.eye.w, params.clipBoxMaxZ);
-    uint face = (params.rasterFlags & SVGEN_RASTER_TRUNC_MASK) >> SVGEN_RASTER_TRUNC_SHIFT;
-    if ((index & SVGEN_TRUNC_BIT) != 0u && face != 0u) {
-        uint axis = (face - 1u) >> 1u;
-        float plane = (face & 1u) != 0u ? boxMin[axis] : boxMax[axis];  // face - 1: 2 axis + (0 min, 1 max)
-        // p + t h meets the plane at t >= 0 (h leaves through it; a vertex already beyond stays).
-        float t = h[axis] != 0.0 ? max((plane - p[axis]) / h[axis], 0.0) : 0.0;
-        h = vec4(p + t * h.xyz, 1.0);
-    }
     worldPos = p;
-    // precise: no pipeline may fuse these differently (Mesa drops invariant on gl_PerVertex members).
-    precise vec4 clip = params.viewProj * h;
-    if (h.w == 0.0 && (params.rasterFlags & SVGEN_RASTER_PIN_FAR) != 0u) clip.z = clip.w * (1.0 / 1073741824.0);
+    precise vec4 clip = volumeClip(h, params);
     gl_Position = clip;
     // Fill cuts (raster/fill_cuts.h): clip.w is the view depth (times h.w), and h is eye-relative,
     // so every plane is linear in h and clips finite and infinite vertices alike. Without flags

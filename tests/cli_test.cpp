@@ -143,6 +143,28 @@ TEST(Cli, CasterCullingIsASwitchThatKeepsTheMask) {
     EXPECT_EQ(masks[1].pixels, masks[0].pixels);
 }
 
+TEST(Cli, TileCullingIsASwitchThatKeepsTheMask) {
+    const std::string d = outDir();
+    std::vector<svgen::Image8> masks;
+    for (const std::string mode : {"off", "on", "auto"}) {
+        const std::string base = d + "/tiles_" + mode;
+        const CliRun r = svgen("render builtin:default --width 320 --height 240 --validate --repeat 1 --tile-cull " + mode + " --out " +
+                               base + ".png --mask " + base + "_mask.png --stats " + base + ".json");
+        ASSERT_EQ(r.status, 0) << r.err;
+        masks.push_back(png(base + "_mask.png"));
+        std::ifstream f(base + ".json");
+        const nlohmann::json j = nlohmann::json::parse(f);
+        EXPECT_EQ(j["tile_cull"], mode);
+        // auto: the default scene's 2,140 triangles are too few to cull
+        EXPECT_EQ(j["lights"][0]["tile_split_triangles"].is_null(), mode != "on") << mode;
+    }
+    EXPECT_EQ(masks[1].pixels, masks[0].pixels);
+    EXPECT_EQ(masks[2].pixels, masks[0].pixels);
+    const CliRun bad = svgen("render builtin:default --tile-cull sometimes --out " + d + "/bad.png");
+    EXPECT_NE(bad.status, 0);
+    EXPECT_NE(bad.err.find("--tile-cull"), std::string::npos) << bad.err;
+}
+
 TEST(Cli, SeveralLightsWriteSuffixedMasks) {
     const std::string d = outDir();
     const CliRun r = svgen("render builtin:torus-on-plane --out " + d + "/two.png --mask " + d +

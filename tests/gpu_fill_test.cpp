@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "../raster/fill_cuts.h"
+#include "../raster/tile_cull.h"
 #include "../samples/procedural.h"
 #include "gpu_test_util.h"
 
@@ -190,6 +191,88 @@ TEST_F(GpuFill, CasterCullingLeavesMasksIdenticalAndLeavesOutHiddenCasters) {
     s.show = FrameShow::Shaded;
     EXPECT_EQ(shown.masks[0].pixels, render(scene, s).masks[0].pixels);
     EXPECT_EQ(counted.masks[0].pixels, shown.masks[0].pixels);
+}
+
+// Tile culling (raster/tile_cull.h): z-pass triangles left out of the tiles where they lie behind
+// the visible surface, drawn as pieces in the others. The masks must not change by a bit, for
+// every method, light and camera (one inside the roof's volume), also when the pieces overflow
+// their buffer, and in the counting diagnostics.
+TEST_F(GpuFill, TileCullingLeavesMasksIdenticalAndSplitsHiddenTriangles) {
+    TriangleMesh scene = procedural::quad(glm::vec2(0.0f), 6.0f, 6.0f, 0.0f);
+    scene.append(procedural::box(glm::vec3(-2.0f, 2.0f, -2.0f), glm::vec3(2.0f, 2.4f, 2.0f)));  // the roof
+    for (int i = 0; i < 4; ++i) {
+        const glm::vec3 c(i % 2 ? 0.7f : -0.7f, 0.0f, i / 2 ? 0.7f : -0.7f);
+        scene.append(procedural::box(c + glm::vec3(-0.3f, 0.2f, -0.3f), c + glm::vec3(0.3f, 0.9f, 0.3f)));
+    }
+    scene.append(procedural::uvSphere(glm::vec3(3.8f, 0.8f, 3.2f), 0.5f, 8, 12));
+    scene.append(procedural::nonManifoldFin());  // open: sides written once for two (parity or twice)
+    Camera side;
+    side.eye = glm::vec3(1.0f, 5.0f, 8.0f);
+    side.target = glm::vec3(0.0f, 0.5f, 0.0f);
+    Camera under;
+    under.eye = glm::vec3(1.2f, 1.2f, 1.5f);
+    under.target = glm::vec3(-1.0f, 0.3f, -1.0f);
+    under.nearDist = 0.05f;
+    const std::vector<Light> lights = {Light::point(glm::vec3(0.5f, 8.0f, 0.3f)), Light::directional(glm::vec3(-0.15f, 1.0f, -0.1f)),
+                                       Light::point(glm::vec3(4.5f, 1.5f, 0.5f))};
+    for (const Camera& cam : {side, under})
+        for (ShadowMethod method : {ShadowMethod::Auto, ShadowMethod::ZPass, ShadowMethod::ZFail})
+            for (SideDoubling doubling : {SideDoubling::Auto, SideDoubling::Always, SideDoubling::Off}) {
+                FrameSettings s = settingsFor(cam, lights, 320, 240);  // 5 x 4 tiles
+                s.method = method;
+                s.sideDoubling = doubling;
+                s.countFill = true;
+                s.tileCulling = TileCulling::Off;
+                const FrameResult off = render(scene, s);
+                s.tileCulling = TileCulling::On;
+                const FrameResult on = render(scene, s);
+                const std::string what = std::string(methodName(method)) + ", doubling " + std::to_string(int(doubling)) + (&cam == &side ? ", side" : ", under");
+                int32_t split = 0;
+                for (size_t l = 0; l < lights.size(); ++l) {
+                    EXPECT_EQ(on.masks[l].pixels, off.masks[l].pixels) << what << ", light " << l;
+                    EXPECT_LE(on.lights[l].stencilFragments, off.lights[l].stencilFragments) << what << ", light " << l;
+                    EXPECT_EQ(off.lights[l].tileSplitTriangles, -1);
+                    split += std::max(0, on.lights[l].tileSplitTriangles) + std::max(0, on.lights[l].tileDroppedTriangles);
+                }
+                if (&cam == &side && method != ShadowMethod::ZFail) {
+                    EXPECT_GT(split, 0) << what << ": the boxes' sides pass behind the roof";
+                    EXPECT_LT(on.lights[0].stencilFragments, off.lights[0].stencilFragments) << what;
+                }
+                if (method == ShadowMethod::ZFail) {
+                    EXPECT_EQ(split, 0) << "z-fail streams are not split";
+                    EXPECT_EQ(on.lights[0].tileSplitTriangles, -1) << "a light without a z-pass stream does not cull";
+                }
+            }
+    // Pieces overflowing their buffer: nothing is split that frame, the next has room.
+    FrameSettings s = settingsFor(side, lights, 320, 240);
+    s.tileCulling = TileCulling::Off;
+    const FrameResult off = render(scene, s);
+    s.tileCulling = TileCulling::On;
+    ASSERT_GT(render(scene, s).lights[0].tileSplitTriangles, 0);
+    ASSERT_NE(renderer.tileCull, nullptr);
+    renderer.tileCull->capacity = 3;
+    const FrameResult overflowed = render(scene, s);
+    EXPECT_EQ(overflowed.lights[0].tileSplitTriangles, 0);
+    EXPECT_GT(renderer.tileCull->capacity, 3u) << "grown after the overflow";
+    const FrameResult grown = render(scene, s);
+    EXPECT_GT(grown.lights[0].tileSplitTriangles, 0);
+    for (size_t l = 0; l < lights.size(); ++l) {
+        EXPECT_EQ(overflowed.masks[l].pixels, off.masks[l].pixels) << "light " << l;
+        EXPECT_EQ(grown.masks[l].pixels, off.masks[l].pixels) << "light " << l;
+    }
+    // The counting diagnostics draw the pieces too.
+    s.detectStencilOverflow = true;
+    const FrameResult counted = render(scene, s);
+    EXPECT_EQ(counted.lights[0].stencilOverflowPixels, 0);
+    s.detectStencilOverflow = false;
+    s.show = FrameShow::Counts;
+    const FrameResult shown = render(scene, s);
+    EXPECT_EQ(shown.masks[0].pixels, off.masks[0].pixels);
+    EXPECT_EQ(counted.masks[0].pixels, off.masks[0].pixels);
+    // Auto culls only big scenes: this one has too few triangles.
+    s.show = FrameShow::Shaded;
+    s.tileCulling = TileCulling::Auto;
+    EXPECT_EQ(render(scene, s).lights[0].tileSplitTriangles, -1);
 }
 
 }  // namespace

@@ -1,0 +1,181 @@
+#include "tile_cull.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "../compute/generator.h"
+#include "../compute/vk/barrier.h"
+#include "../compute/vk/calls.h"
+#include "../compute/vk/pipeline.h"
+#include "stencil_readback.h"
+
+namespace svgen {
+namespace {
+
+constexpr VkPipelineStageFlags2 kCompute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+constexpr VkAccessFlags2 kShaderRW = VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_WRITE_BIT;
+constexpr VkDeviceSize kDrawBytes = 6 * sizeof(gpu::DrawIndexed);  // GenCounters' six commands
+constexpr uint32_t kInitialCapacity = 3u << 16;                   // indices of pieces per light at first
+constexpr uint32_t kMaxCapacity = 3u << 22;                      // 48 MiB of pieces per light, in one storage binding
+constexpr uint32_t kMaxPieces = 2;
+constexpr float kRelativeMargin = 1e-4f, kAbsoluteMargin = 1e-6f;
+
+VkDeviceSize alignUp(VkDeviceSize x, VkDeviceSize a) { return (x + a - 1) / a * a; }
+
+uint32_t tileCount(const TileCullPass& p) { return p.tilesX * p.tilesY; }
+VkDeviceSize stateBytes(const TileCullPass& p) { return sizeof(gpu::TileState) + VkDeviceSize(2) * gpu::SVGEN_TILE_RANGES * tileCount(p) * 4; }
+
+// Binds the kernel, then pushes light l's buffers (lavapipe loses compute push descriptors across
+// a pipeline bind).
+void bindKernel(const vk::Device& dev, VkCommandBuffer cmd, const TileCullPass& p, VkPipeline pipeline, size_t l, VkBuffer positions,
+                const TileCullStreams& s) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+    const auto whole = [](VkBuffer b) { return VkDescriptorBufferInfo{b, 0, VK_WHOLE_SIZE}; };
+    vk::pushStorageBuffers(dev, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout,
+                           {{p.frames.buffer, p.frameStride * l, sizeof(gpu::TileFrame)}, whole(p.depthCopy.buffer), whole(p.farthest.buffer),
+                            {s.drawBuffer ? s.drawBuffer : p.state.buffer, s.drawBuffer ? s.drawOffset : 0, kDrawBytes},
+                            whole(s.indexBuffer ? s.indexBuffer : p.pieces.buffer), whole(positions),
+                            {p.state.buffer, p.stateStride * l, stateBytes(p)}, {p.binDraws.buffer, p.binDrawStride * l, p.binDrawStride},
+                            {p.pieces.buffer, p.pieceStride * l, p.pieceStride}, {p.decisions.buffer, p.decisionStride * l, p.decisionStride}});
+}
+
+VkPipeline splitKernel(const vk::Device& dev, VkPipelineLayout layout, uint32_t mode) {
+    const VkSpecializationMapEntry entry{0, 0, sizeof(uint32_t)};
+    const VkSpecializationInfo info{1, &entry, sizeof(mode), &mode};
+    return vk::createComputePipeline(dev, layout, "tile_split.comp", &info);
+}
+
+}  // namespace
+
+TileCullPass* createTileCullPass(const vk::Device& dev) {
+    auto* p = new TileCullPass;
+    try {
+        p->setLayout = vk::createStorageSetLayout(dev, gpu::SVGEN_TILE_BINDINGS, VK_SHADER_STAGE_COMPUTE_BIT);
+        p->layout = vk::createPipelineLayout(dev, p->setLayout, 0, 0);
+        p->depth = vk::createComputePipeline(dev, p->layout, "tile_depth.comp");
+        p->args = vk::createComputePipeline(dev, p->layout, "tile_args.comp");
+        p->count = splitKernel(dev, p->layout, 0);
+        p->scan = vk::createComputePipeline(dev, p->layout, "tile_scan.comp");
+        p->write = splitKernel(dev, p->layout, 1);
+    } catch (...) {
+        destroyTileCullPass(dev, p);
+        throw;
+    }
+    p->capacity = kInitialCapacity;
+    return p;
+}
+
+void destroyTileCullPass(const vk::Device& dev, TileCullPass* p) {
+    if (!p) return;
+    for (VkPipeline x : {p->depth, p->args, p->count, p->scan, p->write})
+        if (x) vkDestroyPipeline(dev.device, x, nullptr);
+    if (p->layout) vkDestroyPipelineLayout(dev.device, p->layout, nullptr);
+    if (p->setLayout) vkDestroyDescriptorSetLayout(dev.device, p->setLayout, nullptr);
+    for (vk::Buffer* b : {&p->frames, &p->depthCopy, &p->farthest, &p->state, &p->binDraws, &p->pieces, &p->readback})
+        vk::destroyBuffer(dev, *b);
+    delete p;
+}
+
+void prepareTileCull(const vk::Device& dev, TileCullPass& p, const std::vector<TileCullLight>& lights, VkExtent2D extent) {
+    const VkDeviceSize align = std::max<VkDeviceSize>(16, dev.properties.limits.minStorageBufferOffsetAlignment);
+    const size_t n = std::max<size_t>(lights.size(), 1);
+    p.extent = extent;
+    p.tilesX = (extent.width + gpu::SVGEN_TILE_SIZE - 1) / gpu::SVGEN_TILE_SIZE;
+    p.tilesY = (extent.height + gpu::SVGEN_TILE_SIZE - 1) / gpu::SVGEN_TILE_SIZE;
+    p.frameStride = alignUp(sizeof(gpu::TileFrame), align);
+    p.stateStride = alignUp(stateBytes(p), align);
+    p.binDrawStride = alignUp(VkDeviceSize(gpu::SVGEN_TILE_COMMANDS) * tileCount(p) * sizeof(gpu::DrawIndexed), align);
+    p.pieceStride = alignUp(VkDeviceSize(p.capacity) * 4, align);
+    vk::ensureStorageBuffer(dev, p.frames, p.frameStride * n, vk::MemoryUse::HostVisible);
+    vk::ensureStorageBuffer(dev, p.depthCopy, VkDeviceSize(extent.width) * extent.height * 4, vk::MemoryUse::DeviceLocal);
+    vk::ensureStorageBuffer(dev, p.farthest, VkDeviceSize(tileCount(p)) * 4, vk::MemoryUse::DeviceLocal);
+    vk::ensureStorageBuffer(dev, p.state, p.stateStride * n, vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    vk::ensureStorageBuffer(dev, p.binDraws, p.binDrawStride * n, vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    vk::ensureStorageBuffer(dev, p.pieces, p.pieceStride * n, vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    vk::ensureStorageBuffer(dev, p.readback, sizeof(gpu::TileState) * n, vk::MemoryUse::Readback);
+    std::memset(p.readback.mapped, 0, sizeof(gpu::TileState) * n);
+    p.active.assign(lights.size(), false);
+    p.scissor.assign(lights.size(), VkRect2D{});
+    for (size_t l = 0; l < lights.size(); ++l) {
+        gpu::TileFrame f{};
+        f.raster = lights[l].raster;
+        const VkRect2D& s = lights[l].scissor;
+        f.scissor = {uint32_t(s.offset.x), uint32_t(s.offset.y), uint32_t(s.offset.x) + s.extent.width, uint32_t(s.offset.y) + s.extent.height};
+        f.width = extent.width, f.height = extent.height, f.tilesX = p.tilesX, f.tilesY = p.tilesY;
+        f.capacity = p.capacity;
+        f.maxPieces = kMaxPieces;
+        f.pieceBase = uint32_t(p.pieceStride * l / 4);  // indirect draws ignore index-buffer bind offsets (lavapipe)
+        f.margin = {kRelativeMargin, kAbsoluteMargin, 0.0f, 0.0f};
+        std::memcpy(static_cast<char*>(p.frames.mapped) + p.frameStride * l, &f, sizeof(f));
+        p.active[l] = lights[l].active;
+        p.scissor[l] = s;
+    }
+}
+
+void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& p, VkImage depthStencil, VkBuffer positions,
+                    const std::vector<TileCullStreams>& streams) {
+    std::vector<size_t> lights;
+    VkDeviceSize triangles = 1;
+    for (size_t l = 0; l < p.active.size() && l < streams.size(); ++l)
+        if (p.active[l]) lights.push_back(l), triangles = std::max(triangles, streams[l].indexBytes / 12);
+    if (lights.empty()) return;
+    const VkDeviceSize align = std::max<VkDeviceSize>(16, dev.properties.limits.minStorageBufferOffsetAlignment);
+    p.decisionStride = alignUp(triangles * 8, align);
+    vk::ensureStorageBuffer(dev, p.decisions, p.decisionStride * p.active.size(), vk::MemoryUse::DeviceLocal);
+    // The generation's commands and streams are read and rewritten here; the previous frame's
+    // draws are long done (one frame in flight), but its bin draws read what this clears.
+    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_SHADER_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                      kCompute | VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                      kShaderRW | VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    recordAspectCopy(cmd, depthStencil, VK_IMAGE_ASPECT_DEPTH_BIT, p.extent, p.depthCopy.buffer);
+    vkCmdFillBuffer(cmd, p.farthest.buffer, 0, VK_WHOLE_SIZE, 0xffffffffu);
+    vkCmdFillBuffer(cmd, p.state.buffer, 0, VK_WHOLE_SIZE, 0u);
+    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kShaderRW);
+    const auto kernel = [&](VkPipeline pipeline, size_t l) { bindKernel(dev, cmd, p, pipeline, l, positions, streams[l]); };
+    const auto between = [&](VkPipelineStageFlags2 next, VkAccessFlags2 access) {
+        vk::memoryBarrier(cmd, kCompute, VK_ACCESS_2_SHADER_WRITE_BIT, next, access);
+    };
+    kernel(p.depth, lights[0]);
+    const Grid rows = gridFor(p.extent.height * p.tilesX);
+    vkCmdDispatch(cmd, rows.x, rows.y, 1);
+    for (size_t l : lights) kernel(p.args, l), vkCmdDispatch(cmd, 1, 1, 1);
+    between(kCompute | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, kShaderRW | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
+    for (size_t l : lights) kernel(p.count, l), vkCmdDispatchIndirect(cmd, p.state.buffer, p.stateStride * l);
+    between(kCompute, kShaderRW);
+    for (size_t l : lights) kernel(p.scan, l), vkCmdDispatch(cmd, 1, 1, 1);
+    between(kCompute, kShaderRW);
+    for (size_t l : lights) kernel(p.write, l), vkCmdDispatchIndirect(cmd, p.state.buffer, p.stateStride * l);
+    between(VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
+                VK_PIPELINE_STAGE_2_COPY_BIT,
+            VK_ACCESS_2_INDEX_READ_BIT | VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
+    for (size_t l : lights) {
+        const VkBufferCopy region{p.stateStride * l, sizeof(gpu::TileState) * l, sizeof(gpu::TileState)};
+        vkCmdCopyBuffer(cmd, p.state.buffer, p.readback.buffer, 1, &region);
+    }
+    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+}
+
+VkDeviceSize tileDrawOffset(const TileCullPass& p, size_t light, uint32_t command, uint32_t tx, uint32_t ty) {
+    return p.binDrawStride * light + (VkDeviceSize(command) * tileCount(p) + VkDeviceSize(ty) * p.tilesX + tx) * sizeof(gpu::DrawIndexed);
+}
+
+gpu::TileState tileState(const TileCullPass& p, size_t light) {
+    gpu::TileState s{};
+    std::memcpy(&s, static_cast<const char*>(p.readback.mapped) + sizeof(gpu::TileState) * light, sizeof(s));
+    return s;
+}
+
+bool growTileCapacity(TileCullPass& p) {
+    uint32_t required = 0;
+    for (size_t l = 0; l < p.active.size(); ++l) {
+        const gpu::TileState s = tileState(p, l);
+        if (p.active[l] && s.overflow) required = std::max(required, s.required);
+    }
+    if (!required) return false;
+    const uint32_t grown = std::min(kMaxCapacity, std::max(p.capacity * 2, required + required / 4));
+    if (grown == p.capacity) return false;  // at the cap: such frames draw their streams whole
+    p.capacity = grown;
+    return true;
+}
+
+}  // namespace svgen

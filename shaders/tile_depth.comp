@@ -1,0 +1,22 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Tile culling, kernel 1 (raster/tile_cull.h), once a frame: each tile's farthest visible depth
+// (reversed Z: the smallest; 0 where a pixel sees nothing). One invocation per row of a tile;
+// depths are >= 0, so their bits order as the floats and atomicMin keeps the least.
+#include "svgen_shared.h"
+#include "tile_common.glsl"
+
+layout(local_size_x = SVGEN_GROUP_SIZE) in;
+
+layout(std430, binding = SVGEN_TILE_DEPTH) readonly buffer Depth { float depth[]; };
+layout(std430, binding = SVGEN_TILE_FARTHEST) buffer Farthest { uint farthest[]; };
+
+void main() {
+    uint item = gl_WorkGroupID.y * gl_NumWorkGroups.x * SVGEN_GROUP_SIZE + gl_GlobalInvocationID.x;
+    uint y = item / frame.tilesX, tx = item % frame.tilesX;
+    if (y >= frame.height) return;
+    uint x0 = tx * SVGEN_TILE_SIZE, x1 = min(x0 + SVGEN_TILE_SIZE, frame.width);
+    float least = 1.0e30;
+    for (uint x = x0; x < x1; ++x) least = min(least, depth[y * frame.width + x]);
+    atomicMin(farthest[(y / SVGEN_TILE_SIZE) * frame.tilesX + tx], floatBitsToUint(max(least, 0.0)));
+}
