@@ -558,8 +558,9 @@ void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, F
             LightStats& st = out.lights[l];
             ++((modes[p] & gpu::SVGEN_PART_SKIP) ? st.culledParts : (modes[p] & gpu::SVGEN_PART_ZFAIL) ? st.zfailParts : st.zpassParts);
         }
-        // Caster culling needs exact counts (auto, zfail) and depths that copy out as floats.
-        const bool cull = s.cullCasters && (s.method == ShadowMethod::Auto || s.method == ShadowMethod::ZFail) &&
+        // Caster culling needs exact counts (auto, zfail, with the far plane at infinity: a finite
+        // one clips z-fail caps) and depths that copy out as floats.
+        const bool cull = s.cullCasters && (s.method == ShadowMethod::Auto || s.method == ShadowMethod::ZFail) && s.farPlane <= 0.0f &&
                           depthFormat == VK_FORMAT_D32_SFLOAT_S8_UINT && !scene.clusters.partCluster.empty();
         std::vector<PixelRect> partRects;
         t.cuts.push_back(volumeCuts(partBoundsOf(scene), modes, scene.bounds, s.lights[l].position, s.camera, s.width, s.height,

@@ -273,14 +273,19 @@ std::vector<bench::StabilityCase> selectedCases(const BenchStabilityOptions& o) 
     return cases;
 }
 
-void runCase(GpuSession& gpu, Table& t, size_t ci) {
+void runCase(GpuSession& gpu, Table& t, size_t ci, const BenchStabilityOptions& o) {
     bench::StabilityCase& c = t.cases[ci];
     const bench::CaseReference ref = bench::stabilityReference(c);
     Scene scene;
     scene.mesh = c.mesh;
     scene.animation = c.animation;
     GpuScene gpuScene(gpu.renderer(), scene);
-    const bench::RenderCall render = [&](const FrameSettings& s) { return gpuScene.render(s, c.time); };
+    const bench::RenderCall render = [&](const FrameSettings& s) {
+        FrameSettings with = s;
+        with.tileCulling = o.tileCull == "on" ? TileCulling::On : o.tileCull == "off" ? TileCulling::Off : TileCulling::Auto;
+        with.cullCasters = with.cullCasters || o.casterCull;
+        return gpuScene.render(with, c.time);
+    };
     for (size_t mi = 0; mi < t.methods.size(); ++mi) {
         Cell& cell = t.cells[ci][mi];
         cell.ran = true;
@@ -303,6 +308,9 @@ void addBenchStabilityCommand(CLI::App& app, BenchStabilityOptions& o) {
                    "only these methods (repeatable): auto, zfail, zfail-finite-far, zpass, cpu-zfail, vertex-normal, "
                    "shadowmap-512, shadowmap-2048");
     app.add_option("--case", o.cases, "only these cases (repeatable), e.g. 1-eye-in-volume");
+    app.add_option("--tile-cull", o.tileCull, "tile culling for the volume methods: auto (default), on, off (the committed table: auto)")
+        ->check(CLI::IsMember({"auto", "on", "off"}));
+    app.add_flag("--caster-cull", o.casterCull, "caster culling on for auto and zfail (off by default)");
     addDeviceOptions(app, o.device, o.validate);
 }
 
@@ -316,7 +324,7 @@ int runBenchStability(const BenchStabilityOptions& o) {
     if (ec) throw UsageError("cannot create '" + o.outDir + "': " + ec.message());
     GpuSession gpu(o.device, validationRequested(o.validate));
     t.cells.assign(t.cases.size(), std::vector<Cell>(t.methods.size()));
-    for (size_t ci = 0; ci < t.cases.size(); ++ci) runCase(gpu, t, ci);
+    for (size_t ci = 0; ci < t.cases.size(); ++ci) runCase(gpu, t, ci, o);
     const std::string csv = o.outDir + "/stability.csv", md = o.outDir + "/stability.md", gp = o.outDir + "/stability.gp",
                       png = o.outDir + "/stability.png";
     writeCsv(csv, t);

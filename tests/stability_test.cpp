@@ -32,10 +32,15 @@ protected:
         scene_ = std::make_unique<cli::GpuScene>(renderer, scene);
         return &cases_[0];
     }
-    bench::CaseScore score(const std::string& method) {
+    // cutsOn: the exact fill cuts that are switches forced on (tile culling, caster culling).
+    bench::CaseScore score(const std::string& method, bool cutsOn = false) {
         const SceneTime time = cases_[0].time;
-        return bench::scoreStabilityCase([&](const FrameSettings& s) { return scene_->render(s, time); }, cases_[0], reference_,
-                                         bench::stabilityMethod(method));
+        const auto render = [&](const FrameSettings& s) {
+            FrameSettings with = s;
+            if (cutsOn) with.tileCulling = TileCulling::On, with.cullCasters = true;
+            return scene_->render(with, time);
+        };
+        return bench::scoreStabilityCase(render, cases_[0], reference_, bench::stabilityMethod(method));
     }
     void TearDown() override {
         scene_.reset();
@@ -67,6 +72,19 @@ TEST_P(StabilityRobust, AutoAndZFailMatchTheReference) {
             EXPECT_EQ(s.interiorMismatches, 0u) << describe(s);
         else
             EXPECT_LE(s.interiorErrorPercent, kRobustPercent) << describe(s);
+    }
+}
+
+// Tile culling and caster culling change no mask: every score is the same with them forced on.
+TEST_P(StabilityRobust, ExactCutsForcedOnChangeNoScore) {
+    const bench::StabilityCase* c = load(GetParam());
+    if (!c) GTEST_SKIP() << "mesh file not installed";
+    for (const char* method : {"auto", "zfail", "zpass"}) {
+        SCOPED_TRACE(method);
+        const bench::CaseScore off = score(method), on = score(method, true);
+        EXPECT_EQ(on.interiorMismatches, off.interiorMismatches) << describe(on);
+        EXPECT_EQ(on.totalMismatches, off.totalMismatches);
+        EXPECT_EQ(on.flicker, off.flicker);
     }
 }
 
