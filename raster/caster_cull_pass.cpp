@@ -15,9 +15,6 @@ namespace {
 constexpr VkPipelineStageFlags2 kCompute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
 constexpr VkAccessFlags2 kShaderRW = VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_WRITE_BIT;
 
-VkDeviceSize alignUp(VkDeviceSize x, VkDeviceSize a) { return (x + a - 1) / a * a; }
-
-constexpr VkDeviceSize kDrawBytes = 6 * sizeof(gpu::DrawIndexed);  // GenCounters' six commands
 constexpr VkDeviceSize kSecondDrawStride = 256;                     // a storage offset any device allows
 
 // The light's draw commands in the generator's counters (the second phase's source).
@@ -31,11 +28,11 @@ void pushBuffers(const vk::Device& dev, VkCommandBuffer cmd, const CasterCullPas
     const auto whole = [](VkBuffer b) { return VkDescriptorBufferInfo{b, 0, VK_WHOLE_SIZE}; };
     const VkDeviceSize records = std::max<VkDeviceSize>(p.recordBytes[l], sizeof(gpu::CullPart));
     vk::pushStorageBuffers(dev, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout,
-                           {{p.frames.buffer, p.frameOffset[l], sizeof(gpu::CullFrame)}, whole(p.depth.buffer), whole(p.stencil.buffer),
+                           {{p.frames.buffer, p.frameOffset[l], sizeof(gpu::CullFrame)}, whole(p.depthFloats), whole(p.stencil.buffer),
                             whole(p.map.buffer), {p.records.buffer, p.recordOffset[l], records},
                             {p.flags.buffer, p.flagsOffset[l], p.flagsBytes}, whole(positions), whole(clusters),
-                            whole(p.volumePositions.buffer), {draws.buffer ? draws.buffer : p.secondDraws.buffer, draws.offset, kDrawBytes},
-                            {p.secondDraws.buffer, kSecondDrawStride * l, kDrawBytes}});
+                            whole(p.volumePositions.buffer), {draws.buffer ? draws.buffer : p.secondDraws.buffer, draws.offset, gpu::kLightDrawBytes},
+                            {p.secondDraws.buffer, kSecondDrawStride * l, gpu::kLightDrawBytes}});
 }
 
 // Binds the kernel, then pushes its buffers (lavapipe loses compute push descriptors across a
@@ -72,13 +69,13 @@ void destroyCasterCullPass(const vk::Device& dev, CasterCullPass* p) {
         if (x) vkDestroyPipeline(dev.device, x, nullptr);
     if (p->layout) vkDestroyPipelineLayout(dev.device, p->layout, nullptr);
     if (p->setLayout) vkDestroyDescriptorSetLayout(dev.device, p->setLayout, nullptr);
-    for (vk::Buffer* b : {&p->frames, &p->records, &p->flags, &p->depth, &p->stencil, &p->map, &p->volumePositions, &p->secondDraws})
+    for (vk::Buffer* b : {&p->frames, &p->records, &p->flags, &p->stencil, &p->map, &p->volumePositions, &p->secondDraws})
         vk::destroyBuffer(dev, *b);
     delete p;
 }
 
 void prepareCasterCull(const vk::Device& dev, CasterCullPass& p, std::vector<CasterCullPlan>& plans, VkExtent2D extent,
-                       uint32_t vertexCount, uint32_t clusterCount, const glm::mat4& clipToEye) {
+                       uint32_t vertexCount, uint32_t clusterCount, const glm::mat4& clipToEye, VkBuffer depth) {
     const VkDeviceSize align = std::max<VkDeviceSize>(16, dev.properties.limits.minStorageBufferOffsetAlignment);
     const size_t lights = plans.size();
     p.frameOffset.assign(lights, 0), p.recordOffset.assign(lights, 0), p.recordBytes.assign(lights, 0), p.flagsOffset.assign(lights, 0);
@@ -87,10 +84,10 @@ void prepareCasterCull(const vk::Device& dev, CasterCullPass& p, std::vector<Cas
     VkDeviceSize frames = 0, records = 0, flags = 0;
     uint32_t cells = 16;
     for (size_t l = 0; l < lights; ++l) {
-        p.frameOffset[l] = frames, frames += alignUp(sizeof(gpu::CullFrame), align);
+        p.frameOffset[l] = frames, frames += vk::alignUp(sizeof(gpu::CullFrame), align);
         p.recordOffset[l] = records, p.recordBytes[l] = plans[l].parts.size() * sizeof(gpu::CullPart);
-        records += alignUp(std::max<VkDeviceSize>(p.recordBytes[l], sizeof(gpu::CullPart)), align);
-        p.flagsOffset[l] = flags, flags += alignUp(p.flagsBytes, align);
+        records += vk::alignUp(std::max<VkDeviceSize>(p.recordBytes[l], sizeof(gpu::CullPart)), align);
+        p.flagsOffset[l] = flags, flags += vk::alignUp(p.flagsBytes, align);
         p.partCount[l] = uint32_t(plans[l].parts.size());
         if (plans[l].active) cells = std::max(cells, plans[l].frame.cells);
     }
@@ -98,11 +95,11 @@ void prepareCasterCull(const vk::Device& dev, CasterCullPass& p, std::vector<Cas
     vk::ensureStorageBuffer(dev, p.records, records, vk::MemoryUse::HostVisible);
     vk::ensureStorageBuffer(dev, p.flags, flags, vk::MemoryUse::HostVisible);
     const VkDeviceSize pixels = VkDeviceSize(extent.width) * extent.height;
-    vk::ensureStorageBuffer(dev, p.depth, alignUp(pixels, 4) * 4, vk::MemoryUse::DeviceLocal);  // cull_lit.comp reads four at a time
-    vk::ensureStorageBuffer(dev, p.stencil, alignUp(pixels, 4), vk::MemoryUse::DeviceLocal);
+    vk::ensureStorageBuffer(dev, p.stencil, vk::alignUp(pixels, 4), vk::MemoryUse::DeviceLocal);
     vk::ensureStorageBuffer(dev, p.map, (VkDeviceSize(cells) * cells + 1) * 4, vk::MemoryUse::DeviceLocal);
     vk::ensureStorageBuffer(dev, p.volumePositions, VkDeviceSize(std::max(vertexCount, 1u)) * 16, vk::MemoryUse::DeviceLocal);
     vk::ensureStorageBuffer(dev, p.secondDraws, kSecondDrawStride * std::max<size_t>(lights, 1), vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    p.depthFloats = depth;
     p.extent = extent, p.vertexCount = vertexCount, p.clusterCount = clusterCount, p.cells = cells;
     for (size_t l = 0; l < lights; ++l) {
         gpu::CullFrame f = plans[l].frame;
@@ -121,11 +118,6 @@ void prepareCasterCull(const vk::Device& dev, CasterCullPass& p, std::vector<Cas
         std::copy_n(plans[l].clusterFlags.begin(), std::min(plans[l].clusterFlags.size(), init.size()), init.begin());
         std::memcpy(static_cast<char*>(p.flags.mapped) + p.flagsOffset[l], init.data(), init.size() * 4);
     }
-}
-
-void recordCullDepthCopy(VkCommandBuffer cmd, const CasterCullPass& p, VkImage depthStencil) {
-    vk::memoryBarrier(cmd, kCompute, VK_ACCESS_2_SHADER_READ_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    recordAspectCopy(cmd, depthStencil, VK_IMAGE_ASPECT_DEPTH_BIT, p.extent, p.depth.buffer);
 }
 
 void recordCullVertices(const vk::Device& dev, VkCommandBuffer cmd, const CasterCullPass& p, size_t l, VkBuffer positions,

@@ -9,9 +9,9 @@
 //                        phase's draw commands written (none at all when no tested cluster is
 //                        needed, so that phase then runs no vertex);
 //   (second phase: rendering resumed, volume draws with SVGEN_RASTER_PHASE 2).
-// The pre-pass depth is copied once a frame (recordCullDepthCopy). All copies leave the
-// depth/stencil image in DEPTH_STENCIL_ATTACHMENT_OPTIMAL; it needs TRANSFER_SRC usage and the
-// D32_SFLOAT_S8_UINT format (depth copies out as floats).
+// The pre-pass depth comes as floats from the frame's copy (Targets::depthFloats). All copies
+// leave the depth/stencil image in DEPTH_STENCIL_ATTACHMENT_OPTIMAL; it needs TRANSFER_SRC usage
+// and the D32_SFLOAT_S8_UINT format (depth copies out as floats).
 #pragma once
 #include <vector>
 
@@ -26,7 +26,8 @@ struct CasterCullPass {
     VkPipeline vertices = VK_NULL_HANDLE, lit = VK_NULL_HANDLE, parts = VK_NULL_HANDLE, draws = VK_NULL_HANDLE;
     // Per frame (prepareCasterCull): host-visible plans, device-side work buffers.
     vk::Buffer frames, records, flags;  // per light: a CullFrame, its CullParts, its cluster flags
-    vk::Buffer depth, stencil, map, volumePositions;
+    VkBuffer depthFloats = VK_NULL_HANDLE;  // the frame's depth as floats (Targets::depthFloats; not owned)
+    vk::Buffer stencil, map, volumePositions;
     vk::Buffer secondDraws;  // per light the six commands the second phase draws (secondDrawOffset)
     std::vector<VkDeviceSize> frameOffset, recordOffset, recordBytes, flagsOffset;
     VkDeviceSize flagsBytes = 0;
@@ -39,11 +40,10 @@ CasterCullPass* createCasterCullPass(const vk::Device& dev);
 void destroyCasterCullPass(const vk::Device& dev, CasterCullPass* pass);
 
 // Writes every light's plan (inactive ones too: their flags stay readable) and sizes the buffers.
-// clipToEye: the inverse of the frame's eye-relative view-projection.
+// clipToEye: the inverse of the frame's eye-relative view-projection; depth: the frame's depth as
+// floats (Targets::depthFloats).
 void prepareCasterCull(const vk::Device& dev, CasterCullPass& pass, std::vector<CasterCullPlan>& plans, VkExtent2D extent,
-                       uint32_t vertexCount, uint32_t clusterCount, const glm::mat4& clipToEye);
-
-void recordCullDepthCopy(VkCommandBuffer cmd, const CasterCullPass& pass, VkImage depthStencil);
+                       uint32_t vertexCount, uint32_t clusterCount, const glm::mat4& clipToEye, VkBuffer depth);
 void recordCullVertices(const vk::Device& dev, VkCommandBuffer cmd, const CasterCullPass& pass, size_t light,
                         VkBuffer meshPositions, VkBuffer vertexClusters);
 // drawBuffer / drawOffset: the light's GenCounters (its first command, VolumeDraw::zfailDrawOffset).

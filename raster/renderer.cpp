@@ -403,11 +403,11 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
     drawMesh(f, cmd, f.r.pipelines.prepass);
     vkCmdEndRendering(cmd);
     toTransferSource(cmd, f.targets.maskBase);  // each light's mask starts as a copy (restoreMask)
-    for (size_t l = 0; l < f.settings.lights.size(); ++l)
-        if (cullsCasters(f, l)) {
-            recordCullDepthCopy(cmd, *f.r.casterCull, f.targets.depth.image);
-            break;
-        }
+    if (f.targets.depthFloats.buffer) {  // caster or tile culling: one copy for both (the last frame's kernels read it)
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_READ_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                          VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        recordAspectCopy(cmd, f.targets.depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, f.extent, f.targets.depthFloats.buffer);
+    }
     timestamp(f, cmd, 1);
 
     if (usesGpuVolumes(f.settings.method)) {
@@ -430,7 +430,7 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
             std::vector<TileCullStreams> streams;
             for (const VolumeDraw& d : *f.draws)
                 streams.push_back({d.indirectBuffer, d.zfailDrawOffset, d.indexBuffer, f.r.volumes->out.indices[d.slot].size});
-            recordTileCull(f.r.ctx->dev, cmd, *f.r.tileCull, f.targets.depth.image, f.scene.mesh->gpu.genPositions.buffer, streams);
+            recordTileCull(f.r.ctx->dev, cmd, *f.r.tileCull, f.scene.mesh->gpu.genPositions.buffer, streams);
         }
     }
     for (size_t l = 0; l < f.settings.lights.size(); ++l) {
@@ -539,7 +539,7 @@ gpu::LightShading lightShading(const Light& light) {
 // Every light's LightShading record, each at an offset a storage descriptor may start at.
 void writeLightShading(const Renderer& r, const FrameSettings& s, Targets& t) {
     const VkDeviceSize align = std::max<VkDeviceSize>(16, r.ctx->dev.properties.limits.minStorageBufferOffsetAlignment);
-    t.lightShadingStride = (sizeof(gpu::LightShading) + align - 1) / align * align;
+    t.lightShadingStride = vk::alignUp(sizeof(gpu::LightShading), align);
     t.lightShading = vk::createBuffer(r.ctx->dev, t.lightShadingStride * s.lights.size(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                       vk::MemoryUse::HostVisible);
     for (size_t l = 0; l < s.lights.size(); ++l) {
@@ -688,6 +688,11 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
                             r.pipelines.formats.depthStencil == VK_FORMAT_D32_SFLOAT_S8_UINT;
         if (tiling && !r.tileCull) r.tileCull = createTileCullPass(r.ctx->dev);
         if (!tiling && r.tileCull) r.tileCull->active.assign(lights, false);
+        if (culling || tiling)
+            vk::ensureStorageBuffer(r.ctx->dev, targets.depthFloats, vk::alignUp(VkDeviceSize(extent.width) * extent.height, 4) * 4,
+                                    vk::MemoryUse::DeviceLocal);
+        else
+            vk::destroyBuffer(r.ctx->dev, targets.depthFloats);  // no copy this frame
         if (gpuVolumes && (!r.volumes || r.volumesCapacity != r.requestedCapacity)) {
             // An explicitly requested capacity is honoured exactly, so tests can force the overflow path.
             destroyVolumes(r.api, r.volumes);
@@ -708,7 +713,7 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
             // Every recording starts from the plans' flags (a regenerated frame must not see the last one's decisions).
             if (culling)
                 prepareCasterCull(r.ctx->dev, *r.casterCull, targets.cullPlans, extent, scene.buffers.vertexCount, scene.clusters.clusterCount,
-                                  glm::inverse(frameViewProjection(settings)));
+                                  glm::inverse(frameViewProjection(settings)), targets.depthFloats.buffer);
             FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings), &draws, pose};
             if (tiling) {
                 std::vector<TileCullLight> tileLights(lights);
@@ -716,7 +721,7 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
                     const StreamCut& cut = targets.cuts[l].zpass;
                     tileLights[l] = {cut.draw, volumeParams(f, l, &cut), cut.scissor};
                 }
-                prepareTileCull(r.ctx->dev, *r.tileCull, tileLights, extent);
+                prepareTileCull(r.ctx->dev, *r.tileCull, tileLights, extent, targets.depthFloats.buffer);
             }
             VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
             try {

@@ -7,20 +7,16 @@
 #include "../compute/vk/barrier.h"
 #include "../compute/vk/calls.h"
 #include "../compute/vk/pipeline.h"
-#include "stencil_readback.h"
 
 namespace svgen {
 namespace {
 
 constexpr VkPipelineStageFlags2 kCompute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
 constexpr VkAccessFlags2 kShaderRW = VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_WRITE_BIT;
-constexpr VkDeviceSize kDrawBytes = 6 * sizeof(gpu::DrawIndexed);  // GenCounters' six commands
 constexpr uint32_t kInitialCapacity = 3u << 16;                   // indices of pieces per light at first
 constexpr uint32_t kMaxCapacity = 3u << 22;                      // 48 MiB of pieces per light, in one storage binding
 constexpr uint32_t kMaxPieces = 2;
 constexpr float kRelativeMargin = 1e-4f, kAbsoluteMargin = 1e-6f;
-
-VkDeviceSize alignUp(VkDeviceSize x, VkDeviceSize a) { return (x + a - 1) / a * a; }
 
 uint32_t tileCount(const TileCullPass& p) { return p.tilesX * p.tilesY; }
 VkDeviceSize stateBytes(const TileCullPass& p) { return sizeof(gpu::TileState) + VkDeviceSize(2) * gpu::SVGEN_TILE_RANGES * tileCount(p) * 4; }
@@ -32,8 +28,8 @@ void bindKernel(const vk::Device& dev, VkCommandBuffer cmd, const TileCullPass& 
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
     const auto whole = [](VkBuffer b) { return VkDescriptorBufferInfo{b, 0, VK_WHOLE_SIZE}; };
     vk::pushStorageBuffers(dev, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout,
-                           {{p.frames.buffer, p.frameStride * l, sizeof(gpu::TileFrame)}, whole(p.depthCopy.buffer), whole(p.farthest.buffer),
-                            {s.drawBuffer ? s.drawBuffer : p.state.buffer, s.drawBuffer ? s.drawOffset : 0, kDrawBytes},
+                           {{p.frames.buffer, p.frameStride * l, sizeof(gpu::TileFrame)}, whole(p.depthFloats), whole(p.farthest.buffer),
+                            {s.drawBuffer ? s.drawBuffer : p.state.buffer, s.drawBuffer ? s.drawOffset : 0, gpu::kLightDrawBytes},
                             whole(s.indexBuffer ? s.indexBuffer : p.pieces.buffer), whole(positions),
                             {p.state.buffer, p.stateStride * l, stateBytes(p)}, {p.binDraws.buffer, p.binDrawStride * l, p.binDrawStride},
                             {p.pieces.buffer, p.pieceStride * l, p.pieceStride}, {p.decisions.buffer, p.decisionStride * l, p.decisionStride}});
@@ -71,23 +67,24 @@ void destroyTileCullPass(const vk::Device& dev, TileCullPass* p) {
         if (x) vkDestroyPipeline(dev.device, x, nullptr);
     if (p->layout) vkDestroyPipelineLayout(dev.device, p->layout, nullptr);
     if (p->setLayout) vkDestroyDescriptorSetLayout(dev.device, p->setLayout, nullptr);
-    for (vk::Buffer* b : {&p->frames, &p->depthCopy, &p->farthest, &p->state, &p->binDraws, &p->pieces, &p->readback})
+    for (vk::Buffer* b : {&p->frames, &p->farthest, &p->state, &p->binDraws, &p->pieces, &p->readback})
         vk::destroyBuffer(dev, *b);
     delete p;
 }
 
-void prepareTileCull(const vk::Device& dev, TileCullPass& p, const std::vector<TileCullLight>& lights, VkExtent2D extent) {
+void prepareTileCull(const vk::Device& dev, TileCullPass& p, const std::vector<TileCullLight>& lights, VkExtent2D extent,
+                     VkBuffer depth) {
     const VkDeviceSize align = std::max<VkDeviceSize>(16, dev.properties.limits.minStorageBufferOffsetAlignment);
     const size_t n = std::max<size_t>(lights.size(), 1);
     p.extent = extent;
+    p.depthFloats = depth;
     p.tilesX = (extent.width + gpu::SVGEN_TILE_SIZE - 1) / gpu::SVGEN_TILE_SIZE;
     p.tilesY = (extent.height + gpu::SVGEN_TILE_SIZE - 1) / gpu::SVGEN_TILE_SIZE;
-    p.frameStride = alignUp(sizeof(gpu::TileFrame), align);
-    p.stateStride = alignUp(stateBytes(p), align);
-    p.binDrawStride = alignUp(VkDeviceSize(gpu::SVGEN_TILE_COMMANDS) * tileCount(p) * sizeof(gpu::DrawIndexed), align);
-    p.pieceStride = alignUp(VkDeviceSize(p.capacity) * 4, align);
+    p.frameStride = vk::alignUp(sizeof(gpu::TileFrame), align);
+    p.stateStride = vk::alignUp(stateBytes(p), align);
+    p.binDrawStride = vk::alignUp(VkDeviceSize(gpu::SVGEN_TILE_COMMANDS) * tileCount(p) * sizeof(gpu::DrawIndexed), align);
+    p.pieceStride = vk::alignUp(VkDeviceSize(p.capacity) * 4, align);
     vk::ensureStorageBuffer(dev, p.frames, p.frameStride * n, vk::MemoryUse::HostVisible);
-    vk::ensureStorageBuffer(dev, p.depthCopy, VkDeviceSize(extent.width) * extent.height * 4, vk::MemoryUse::DeviceLocal);
     vk::ensureStorageBuffer(dev, p.farthest, VkDeviceSize(tileCount(p)) * 4, vk::MemoryUse::DeviceLocal);
     vk::ensureStorageBuffer(dev, p.state, p.stateStride * n, vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
     vk::ensureStorageBuffer(dev, p.binDraws, p.binDrawStride * n, vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
@@ -112,7 +109,7 @@ void prepareTileCull(const vk::Device& dev, TileCullPass& p, const std::vector<T
     }
 }
 
-void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& p, VkImage depthStencil, VkBuffer positions,
+void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& p, VkBuffer positions,
                     const std::vector<TileCullStreams>& streams) {
     std::vector<size_t> lights;
     VkDeviceSize triangles = 1;
@@ -120,14 +117,13 @@ void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& p,
         if (p.active[l]) lights.push_back(l), triangles = std::max(triangles, streams[l].indexBytes / 12);
     if (lights.empty()) return;
     const VkDeviceSize align = std::max<VkDeviceSize>(16, dev.properties.limits.minStorageBufferOffsetAlignment);
-    p.decisionStride = alignUp(triangles * 8, align);
+    p.decisionStride = vk::alignUp(triangles * 8, align);
     vk::ensureStorageBuffer(dev, p.decisions, p.decisionStride * p.active.size(), vk::MemoryUse::DeviceLocal);
-    // The generation's commands and streams are read and rewritten here; the previous frame's
-    // draws are long done (one frame in flight), but its bin draws read what this clears.
+    // The generation's commands and streams and the frame's depth copy are read (the streams
+    // rewritten) here; the previous frame's draws are long done (one frame in flight).
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_SHADER_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
                       kCompute | VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_CLEAR_BIT,
                       kShaderRW | VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    recordAspectCopy(cmd, depthStencil, VK_IMAGE_ASPECT_DEPTH_BIT, p.extent, p.depthCopy.buffer);
     vkCmdFillBuffer(cmd, p.farthest.buffer, 0, VK_WHOLE_SIZE, 0xffffffffu);
     vkCmdFillBuffer(cmd, p.state.buffer, 0, VK_WHOLE_SIZE, 0u);
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kShaderRW);

@@ -18,7 +18,7 @@
 // for two (their parity and twice commands both get bins); the z-fail stream is not (its fragments
 // count behind the surface, and its caps reach infinity).
 //
-// On the GPU, per frame: the depth copied out once, each tile's farthest depth (tile_depth.comp);
+// On the GPU, per frame: from the frame's depth copy, each tile's farthest depth (tile_depth.comp);
 // per light: the dispatch size (tile_args.comp), the pieces counted per bin (tile_split.comp, mode
 // 0), packed (tile_scan.comp: bins in order, one light's pieces contiguous), written and the stream
 // rewritten (mode 1). When the pieces would overflow their buffer, nothing is split (the stream
@@ -42,7 +42,8 @@ struct TileCullPass {
     VkPipeline depth = VK_NULL_HANDLE, args = VK_NULL_HANDLE, count = VK_NULL_HANDLE, scan = VK_NULL_HANDLE, write = VK_NULL_HANDLE;
     // Per frame (prepareTileCull): one region per light in frames, state, binDraws and pieces.
     vk::Buffer frames;                 // host-visible TileFrame per light
-    vk::Buffer depthCopy, farthest;    // the pre-pass depth, each tile's farthest depth
+    VkBuffer depthFloats = VK_NULL_HANDLE;  // the frame's depth as floats (Targets::depthFloats; not owned)
+    vk::Buffer farthest;               // each tile's farthest depth
     vk::Buffer state;                  // per light TileState and its bins (device-local, also dispatch args)
     vk::Buffer binDraws;               // per light SVGEN_TILE_COMMANDS x tiles DrawIndexed
     vk::Buffer pieces;                 // per light `capacity` indices
@@ -66,8 +67,9 @@ TileCullPass* createTileCullPass(const vk::Device& dev);
 void destroyTileCullPass(const vk::Device& dev, TileCullPass* pass);
 
 // Writes every light's TileFrame and sizes the buffers (capacity grown to what the last frame
-// required when it overflowed).
-void prepareTileCull(const vk::Device& dev, TileCullPass& pass, const std::vector<TileCullLight>& lights, VkExtent2D extent);
+// required when it overflowed). depth: the frame's depth as floats (Targets::depthFloats).
+void prepareTileCull(const vk::Device& dev, TileCullPass& pass, const std::vector<TileCullLight>& lights, VkExtent2D extent,
+                     VkBuffer depth);
 
 // After the depth pre-pass and the generation (outside a rendering): every active light's streams
 // split. streams: per light the buffer and offset of its six commands (GenCounters) and its index
@@ -78,7 +80,7 @@ struct TileCullStreams {
     VkBuffer indexBuffer = VK_NULL_HANDLE;
     VkDeviceSize indexBytes = 0;  // the stream buffer's size: it holds at most indexBytes / 12 triangles
 };
-void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& pass, VkImage depthStencil, VkBuffer positions,
+void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& pass, VkBuffer positions,
                     const std::vector<TileCullStreams>& streams);
 
 // Where command c (0: zpass, 1: upParity, 2: downParity, 3: upTwice, 4: downTwice) of light l's

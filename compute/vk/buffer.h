@@ -18,6 +18,8 @@ enum class MemoryUse { DeviceLocal, HostVisible, Readback };
 
 Buffer createBuffer(const Device& dev, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use);
 void destroyBuffer(const Device& dev, Buffer& buffer);
+inline VkDeviceSize alignUp(VkDeviceSize x, VkDeviceSize a) { return (x + a - 1) / a * a; }
+
 // Recreates b (its contents lost) when it holds fewer than size bytes: a storage buffer, plus extra usage.
 void ensureStorageBuffer(const Device& dev, Buffer& b, VkDeviceSize size, MemoryUse use, VkBufferUsageFlags extra = 0);
 
