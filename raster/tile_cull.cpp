@@ -67,7 +67,7 @@ void destroyTileCullPass(const vk::Device& dev, TileCullPass* p) {
         if (x) vkDestroyPipeline(dev.device, x, nullptr);
     if (p->layout) vkDestroyPipelineLayout(dev.device, p->layout, nullptr);
     if (p->setLayout) vkDestroyDescriptorSetLayout(dev.device, p->setLayout, nullptr);
-    for (vk::Buffer* b : {&p->frames, &p->farthest, &p->state, &p->binDraws, &p->pieces, &p->readback})
+    for (vk::Buffer* b : {&p->frames, &p->farthest, &p->state, &p->binDraws, &p->pieces, &p->readback, &p->decisions})
         vk::destroyBuffer(dev, *b);
     delete p;
 }
