@@ -16,13 +16,14 @@ void GpuTest::TearDown() {
     for (auto& u : uploads) destroyScene(renderer, u->gpu);
     uploads.clear();
     destroyRenderer(renderer);
+    // Counted after the device is gone: validation reports objects still alive then (leaks).
+    vk::destroyContext(ctx);
     std::vector<std::string> messages;
     {
         std::lock_guard<std::mutex> lock(ctx.messageMutex);
         messages = ctx.messages;
     }
     const uint32_t count = ctx.validationMessages.load();
-    vk::destroyContext(ctx);
     EXPECT_EQ(count, 0u) << "Vulkan validation messages, first: " << (messages.empty() ? "" : messages.front());
 }
 
