@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "../raster/image_io.h"
 #include "area_light.h"
@@ -105,11 +106,11 @@ int runAnimate(const AnimateOptions& o) {
 
     GpuSession gpu(r.view.device, validationRequested(r.validate));
     gpu.renderer().requestedCapacity = r.indexCapacity;
-    GpuScene sceneGpu(gpu.renderer(), scene);
+    std::optional<GpuScene> sceneGpu(std::in_place, gpu.renderer(), scene);  // destroyed before the exit status
     const auto timeOf = [&](int i) { return SceneTime{time.clip, start + double(i) / o.fps}; };
-    Bounds all = sceneGpu.motion()->bounds(timeOf(0));
+    Bounds all = sceneGpu->motion()->bounds(timeOf(0));
     for (int i = 1; i < count; ++i) {
-        const Bounds b = sceneGpu.motion()->bounds(timeOf(i));
+        const Bounds b = sceneGpu->motion()->bounds(timeOf(i));
         all.min = glm::min(all.min, b.min);
         all.max = glm::max(all.max, b.max);
     }
@@ -130,7 +131,7 @@ int runAnimate(const AnimateOptions& o) {
     std::vector<double> deform, generate, stencil, shade, frame;
     for (int i = 0; i < count; ++i) {
         if (i > 0) viewAt(i);
-        const FrameResult f = sceneGpu.render(settings, timeOf(i));
+        const FrameResult f = sceneGpu->render(settings, timeOf(i));
         write(framePath(r.out, i, "--out"), f.color);
         if (!r.mask.empty()) {
             const std::vector<Image8> masks = clusterMasks(f.masks, r.picture.areaLight);
@@ -150,6 +151,7 @@ int runAnimate(const AnimateOptions& o) {
               << settings.lights.size() << " light(s), " << r.method << ", " << gpu.deviceName() << ")\n";
     std::cout << "median per frame (all lights): deform " << ms(measuredMedian(deform)) << ", generation " << ms(measuredMedian(generate)) << ", stencil "
               << ms(measuredMedian(stencil)) << ", shading " << ms(measuredMedian(shade)) << ", frame " << ms(measuredMedian(frame)) << "\n";
+    sceneGpu.reset();
     return gpu.exitStatus(0);
 }
 

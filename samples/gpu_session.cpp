@@ -29,7 +29,11 @@ GpuSession::GpuSession(const std::string& device, bool validation) {
     }
 }
 
-GpuSession::~GpuSession() {
+GpuSession::~GpuSession() { close(); }
+
+void GpuSession::close() {
+    if (closed_) return;
+    closed_ = true;
     destroyRenderer(renderer_);
     vk::destroyContext(ctx_);
 }
@@ -43,6 +47,7 @@ uint32_t GpuSession::reportValidation() {
 }
 
 int GpuSession::exitStatus(int status) {
+    close();
     if (reportValidation() == 0) return status;
     std::cerr << "svgen: error: Vulkan validation reported problems\n";
     return 4;

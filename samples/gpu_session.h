@@ -23,12 +23,16 @@ public:
     std::string deviceName() const { return ctx_.dev.properties.deviceName; }
     // Validation messages so far; prints them to stderr.
     uint32_t reportValidation();
-    // The command's exit status: 4 (with an error line) when validation reported anything, else status.
+    // The command's exit status: 4 (with an error line) when validation reported anything, else
+    // status. It destroys the renderer and the device first, where validation reports every object
+    // still alive (a leak), so the caller must have destroyed its scenes; the session is closed then.
     int exitStatus(int status);
 
 private:
+    void close();
     vk::Context ctx_;
     Renderer renderer_;
+    bool closed_ = false;
 };
 
 // The mesh the GPU consumes: welded, with its edge buffer.

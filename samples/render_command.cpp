@@ -8,6 +8,7 @@
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "../raster/fill_map.h"
@@ -168,21 +169,21 @@ int runRender(const RenderOptions& o) {
 
     GpuSession gpu(o.view.device, validationRequested(o.validate));
     gpu.renderer().requestedCapacity = o.indexCapacity;
-    GpuScene sceneGpu(gpu.renderer(), scene);
-    const PreparedMesh& mesh = sceneGpu.mesh();
+    std::optional<GpuScene> sceneGpu(std::in_place, gpu.renderer(), scene);  // destroyed before the exit status
+    const PreparedMesh& mesh = sceneGpu->mesh();
     FrameResult frame;
     const bool countFill = o.countFill || !o.fillMap.empty();
     std::vector<double> warmFrameMs;
     {
-        frame = sceneGpu.render(settings, time);
+        frame = sceneGpu->render(settings, time);
         std::vector<FrameResult> warm;
-        for (int i = 0; i < o.repeat; ++i) warm.push_back(sceneGpu.render(settings, time));
+        for (int i = 0; i < o.repeat; ++i) warm.push_back(sceneGpu->render(settings, time));
         if (!warm.empty()) takeMedianTimings(frame, warm);
         for (const FrameResult& w : warm) warmFrameMs.push_back(w.frameMs);
         if (countFill) {  // untimed: the counting passes would add to the frame time
             FrameSettings counted = settings;
             counted.countFill = true;
-            const FrameResult c = sceneGpu.render(counted, time);
+            const FrameResult c = sceneGpu->render(counted, time);
             for (size_t l = 0; l < frame.lights.size(); ++l) frame.lights[l].stencilFragments = c.lights[l].stencilFragments;
             frame.fill = c.fill;
         }
@@ -205,6 +206,7 @@ int runRender(const RenderOptions& o) {
         if (frame.lights[l].stencilOverflowPixels > 0)
             std::cerr << "warning: light " << l << ": " << frame.lights[l].stencilOverflowPixels
                       << " pixels have 256 or more volume crossings; 8-bit stencil counts may wrap there\n";
+    sceneGpu.reset();
     return gpu.exitStatus(0);
 }
 
