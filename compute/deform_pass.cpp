@@ -44,9 +44,7 @@ DeformPass createDeformPass(vk::Context& ctx, const DeformMesh& mesh) {
 }
 
 void destroyDeformPass(const vk::Device& dev, DeformPass& p) {
-    if (p.pipeline) vkDestroyPipeline(dev.device, p.pipeline, nullptr);
-    if (p.layout) vkDestroyPipelineLayout(dev.device, p.layout, nullptr);
-    if (p.setLayout) vkDestroyDescriptorSetLayout(dev.device, p.setLayout, nullptr);
+    vk::destroyPipelines(dev, {p.pipeline}, p.layout, p.setLayout);
     for (vk::Buffer* b : {&p.vertices, &p.deltas, &p.palette, &p.morphWeights, &p.positions}) vk::destroyBuffer(dev, *b);
     p = DeformPass{};
 }

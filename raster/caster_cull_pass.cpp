@@ -65,10 +65,7 @@ CasterCullPass* createCasterCullPass(const vk::Device& dev) {
 
 void destroyCasterCullPass(const vk::Device& dev, CasterCullPass* p) {
     if (!p) return;
-    for (VkPipeline x : {p->vertices, p->lit, p->parts, p->draws})
-        if (x) vkDestroyPipeline(dev.device, x, nullptr);
-    if (p->layout) vkDestroyPipelineLayout(dev.device, p->layout, nullptr);
-    if (p->setLayout) vkDestroyDescriptorSetLayout(dev.device, p->setLayout, nullptr);
+    vk::destroyPipelines(dev, {p->vertices, p->lit, p->parts, p->draws}, p->layout, p->setLayout);
     for (vk::Buffer* b : {&p->frames, &p->records, &p->flags, &p->stencil, &p->map, &p->volumePositions, &p->secondDraws})
         vk::destroyBuffer(dev, *b);
     delete p;

@@ -118,11 +118,10 @@ RasterPipelines createRasterPipelines(const vk::Device& dev) {
 }
 
 void destroyRasterPipelines(const vk::Device& dev, RasterPipelines& p) {
-    for (VkPipeline x : {p.prepass, p.stencilZFail, p.stencilZPass, p.stencilParity, p.stencilVertexNormal, p.light, p.countZFail,
-                         p.countZPass, p.countVertexNormal, p.stencilDoubling, p.countDoubling})
-        if (x) vkDestroyPipeline(dev.device, x, nullptr);
-    if (p.layout) vkDestroyPipelineLayout(dev.device, p.layout, nullptr);
-    if (p.setLayout) vkDestroyDescriptorSetLayout(dev.device, p.setLayout, nullptr);
+    vk::destroyPipelines(dev,
+                         {p.prepass, p.stencilZFail, p.stencilZPass, p.stencilParity, p.stencilVertexNormal, p.light, p.countZFail,
+                          p.countZPass, p.countVertexNormal, p.stencilDoubling, p.countDoubling},
+                         p.layout, p.setLayout);
     p = RasterPipelines{};
 }
 

@@ -35,12 +35,12 @@ enum class ShadowMethod {
 const char* methodName(ShadowMethod m);
 bool parseMethodName(const std::string& name, ShadowMethod& out);
 
-// What the colour image shows (svgen render --show).
 // Tile culling (raster/tile_cull.h). Auto: on for scenes of at least kTileCullMinTriangles
 // triangles, where the volumes' fill outweighs its fixed cost (on lavapipe about 3 ms a frame).
 enum class TileCulling { Off, Auto, On };
 constexpr uint32_t kTileCullMinTriangles = 50000;
 
+// What the colour image shows (svgen render --show).
 enum class FrameShow {
     Shaded,   // the shaded scene
     Volumes,  // the shaded scene with every light's volumes drawn translucent over it (raster/volume_view.h)

@@ -346,10 +346,7 @@ void destroyShadowMapPass(const vk::Device& dev, ShadowMapPass* pass) {
     for (MapImage* m : {&pass->cubePlaceholder, &pass->sunPlaceholder}) destroyMapImage(dev, *m);
     vk::destroyBuffer(dev, pass->shadowData);
     if (pass->sampler) vkDestroySampler(dev.device, pass->sampler, nullptr);
-    for (VkPipeline p : {pass->depth, pass->light})
-        if (p) vkDestroyPipeline(dev.device, p, nullptr);
-    if (pass->layout) vkDestroyPipelineLayout(dev.device, pass->layout, nullptr);
-    if (pass->setLayout) vkDestroyDescriptorSetLayout(dev.device, pass->setLayout, nullptr);
+    vk::destroyPipelines(dev, {pass->depth, pass->light}, pass->layout, pass->setLayout);
     delete pass;
 }
 

@@ -63,10 +63,7 @@ TileCullPass* createTileCullPass(const vk::Device& dev) {
 
 void destroyTileCullPass(const vk::Device& dev, TileCullPass* p) {
     if (!p) return;
-    for (VkPipeline x : {p->depth, p->args, p->count, p->scan, p->write})
-        if (x) vkDestroyPipeline(dev.device, x, nullptr);
-    if (p->layout) vkDestroyPipelineLayout(dev.device, p->layout, nullptr);
-    if (p->setLayout) vkDestroyDescriptorSetLayout(dev.device, p->setLayout, nullptr);
+    vk::destroyPipelines(dev, {p->depth, p->args, p->count, p->scan, p->write}, p->layout, p->setLayout);
     for (vk::Buffer* b : {&p->frames, &p->farthest, &p->state, &p->binDraws, &p->pieces, &p->readback, &p->decisions})
         vk::destroyBuffer(dev, *b);
     delete p;

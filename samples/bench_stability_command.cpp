@@ -282,7 +282,7 @@ void runCase(GpuSession& gpu, Table& t, size_t ci, const BenchStabilityOptions& 
     GpuScene gpuScene(gpu.renderer(), scene);
     const bench::RenderCall render = [&](const FrameSettings& s) {
         FrameSettings with = s;
-        with.tileCulling = o.tileCull == "on" ? TileCulling::On : o.tileCull == "off" ? TileCulling::Off : TileCulling::Auto;
+        with.tileCulling = tileCullingFrom(o.tileCull);
         with.cullCasters = with.cullCasters || o.casterCull;
         return gpuScene.render(with, c.time);
     };

@@ -27,13 +27,17 @@ void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
                  "shadow the view (tested on the GPU per light; exact; off by default)");
 }
 
+TileCulling tileCullingFrom(const std::string& value) {
+    return value == "on" ? TileCulling::On : value == "off" ? TileCulling::Off : TileCulling::Auto;
+}
+
 void applyFillCutFlags(const FillCutFlags& f, FrameSettings& s) {
     s.scissorVolumes = !f.noVolumeScissor;
     s.clipVolumeDepth = !f.noDepthClip;
     s.clipVolumeBox = !f.noBoxClip;
     s.truncateVolumes = !f.noTruncation;
     s.cullCasters = f.casterCull;
-    s.tileCulling = f.tileCull == "on" ? TileCulling::On : f.tileCull == "off" ? TileCulling::Off : TileCulling::Auto;
+    s.tileCulling = tileCullingFrom(f.tileCull);
     s.sideDoubling = f.sideDoubling == "off" ? SideDoubling::Off : f.sideDoubling == "always" ? SideDoubling::Always : SideDoubling::Auto;
 }
 

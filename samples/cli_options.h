@@ -30,5 +30,7 @@ struct FillCutFlags {
 };
 void addFillCutFlags(CLI::App& app, FillCutFlags& flags);
 void applyFillCutFlags(const FillCutFlags& flags, FrameSettings& settings);
+// --tile-cull's value (auto, on, off; checked by the option) as the setting.
+TileCulling tileCullingFrom(const std::string& value);
 
 }  // namespace svgen::cli

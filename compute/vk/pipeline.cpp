@@ -64,6 +64,14 @@ VkPipeline createComputePipeline(const Device& dev, VkPipelineLayout layout, con
     return pipeline;
 }
 
+void destroyPipelines(const Device& dev, std::initializer_list<VkPipeline> pipelines, VkPipelineLayout layout,
+                      VkDescriptorSetLayout setLayout) {
+    for (VkPipeline p : pipelines)
+        if (p) vkDestroyPipeline(dev.device, p, nullptr);
+    if (layout) vkDestroyPipelineLayout(dev.device, layout, nullptr);
+    if (setLayout) vkDestroyDescriptorSetLayout(dev.device, setLayout, nullptr);
+}
+
 VkPipeline createGraphicsPipeline(const Device& dev, const GraphicsPipelineDesc& d) {
     if (d.blend.size() != d.colorFormats.size()) throw VulkanError("graphics pipeline: one blend state per colour attachment");
     VkShaderModule vs = createShaderModule(dev, d.vertexShader);

@@ -2,6 +2,7 @@
 #pragma once
 #include <vulkan/vulkan.h>
 
+#include <initializer_list>
 #include <vector>
 
 #include "context.h"
@@ -20,6 +21,10 @@ void setFullViewport(VkCommandBuffer cmd, VkExtent2D extent);
 
 VkPipeline createComputePipeline(const Device& dev, VkPipelineLayout layout, const char* shader,
                                  const VkSpecializationInfo* specialization = nullptr);
+
+// Destroys a pass's pipelines, then their layout and its set layout; null handles are skipped.
+void destroyPipelines(const Device& dev, std::initializer_list<VkPipeline> pipelines, VkPipelineLayout layout,
+                      VkDescriptorSetLayout setLayout);
 
 // What differs between svgen's graphics pipelines. Fixed for all: triangle lists, fill, no culling
 // (open meshes are seen and cast from both sides), counter-clockwise front faces, depth clamp off
