@@ -17,10 +17,7 @@ const VkPhysicalDeviceVulkan13Features* findVulkan13(const VkPhysicalDeviceFeatu
 }
 
 void destroyPartial(Context* c, VkInstance instance) {
-    const VkDevice d = c->dev.device;
-    if (c->gather) vkDestroyPipeline(d, c->gather, nullptr);
-    if (c->gatherLayout) vkDestroyPipelineLayout(d, c->gatherLayout, nullptr);
-    if (c->gatherSetLayout) vkDestroyDescriptorSetLayout(d, c->gatherSetLayout, nullptr);
+    vk::destroyPipelines(c->dev, {c->gather}, c->gatherLayout, c->gatherSetLayout);
     destroyVolumeGenerator(c->dev, c->generator);
     delete c;
     vk::releaseInstanceFunctions(instance);

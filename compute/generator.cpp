@@ -116,10 +116,8 @@ VolumeGenerator createVolumeGenerator(const vk::Device& dev) {
 }
 
 void destroyVolumeGenerator(const vk::Device& dev, VolumeGenerator& g) {
-    for (auto& kv : g.variants)
-        if (kv.second) vkDestroyPipeline(dev.device, kv.second, nullptr);
-    if (g.layout) vkDestroyPipelineLayout(dev.device, g.layout, nullptr);
-    if (g.setLayout) vkDestroyDescriptorSetLayout(dev.device, g.setLayout, nullptr);
+    for (auto& kv : g.variants) vk::destroyPipelines(dev, {kv.second});
+    vk::destroyPipelines(dev, {}, g.layout, g.setLayout);
     g = VolumeGenerator{};
 }
 

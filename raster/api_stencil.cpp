@@ -112,13 +112,8 @@ double objectRange(const glm::dmat4& model, const Light& light) {
 }
 
 void destroyPartial(const Context& ctx, StencilPass* p) {
-    const VkDevice d = ctx.dev.device;
-    for (VkPipeline x : {p->prepass, p->zfail, p->zpass, p->parity, p->doubling, p->maskShadowed, p->maskTested})
-        if (x) vkDestroyPipeline(d, x, nullptr);
-    for (VkPipelineLayout x : {p->layout, p->maskLayout})
-        if (x) vkDestroyPipelineLayout(d, x, nullptr);
-    for (VkDescriptorSetLayout x : {p->setLayout, p->maskSetLayout})
-        if (x) vkDestroyDescriptorSetLayout(d, x, nullptr);
+    vk::destroyPipelines(ctx.dev, {p->prepass, p->zfail, p->zpass, p->parity, p->doubling}, p->layout, p->setLayout);
+    vk::destroyPipelines(ctx.dev, {p->maskShadowed, p->maskTested}, p->maskLayout, p->maskSetLayout);
     delete p;
 }
 

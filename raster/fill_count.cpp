@@ -37,8 +37,7 @@ FillCounter* createFillCounter(const vk::Device& dev, const RasterPipelines& p) 
 
 void destroyFillCounter(const vk::Device& dev, FillCounter* f) {
     if (!f) return;
-    for (VkPipeline x : {f->volumes, f->vertexNormal, f->doubling})
-        if (x) vkDestroyPipeline(dev.device, x, nullptr);
+    vk::destroyPipelines(dev, {f->volumes, f->vertexNormal, f->doubling});  // on the raster passes' layout
     vk::destroyImage(dev, f->image);
     vk::destroyBuffer(dev, f->readback);
     delete f;

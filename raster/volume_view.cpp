@@ -74,7 +74,7 @@ VolumeView* createVolumeView(const vk::Device& dev, const RasterPipelines& p) {
 
 void destroyVolumeView(const vk::Device& dev, VolumeView* v) {
     if (!v) return;
-    if (v->pipeline) vkDestroyPipeline(dev.device, v->pipeline, nullptr);
+    vk::destroyPipelines(dev, {v->pipeline});
     vk::destroyBuffer(dev, v->colors);
     delete v;
 }

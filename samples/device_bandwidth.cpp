@@ -32,9 +32,7 @@ DeviceBandwidth measureDeviceBandwidth(vk::Context& ctx, uint64_t bytes) {
     VkQueryPool pool = VK_NULL_HANDLE;
     const auto cleanup = [&] {
         if (pool) vkDestroyQueryPool(dev.device, pool, nullptr);
-        if (pipeline) vkDestroyPipeline(dev.device, pipeline, nullptr);
-        if (layout) vkDestroyPipelineLayout(dev.device, layout, nullptr);
-        if (setLayout) vkDestroyDescriptorSetLayout(dev.device, setLayout, nullptr);
+        vk::destroyPipelines(dev, {pipeline}, layout, setLayout);
         if (view) vkDestroyBufferView(dev.device, view, nullptr);
         vk::destroyBuffer(dev, data);
         vk::destroyBuffer(dev, sink);

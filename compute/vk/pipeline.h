@@ -22,9 +22,10 @@ void setFullViewport(VkCommandBuffer cmd, VkExtent2D extent);
 VkPipeline createComputePipeline(const Device& dev, VkPipelineLayout layout, const char* shader,
                                  const VkSpecializationInfo* specialization = nullptr);
 
-// Destroys a pass's pipelines, then their layout and its set layout; null handles are skipped.
-void destroyPipelines(const Device& dev, std::initializer_list<VkPipeline> pipelines, VkPipelineLayout layout,
-                      VkDescriptorSetLayout setLayout);
+// Destroys a pass's pipelines, then their layout and its set layout (none for pipelines made on
+// another pass's layout); null handles are skipped.
+void destroyPipelines(const Device& dev, std::initializer_list<VkPipeline> pipelines, VkPipelineLayout layout = VK_NULL_HANDLE,
+                      VkDescriptorSetLayout setLayout = VK_NULL_HANDLE);
 
 // What differs between svgen's graphics pipelines. Fixed for all: triangle lists, fill, no culling
 // (open meshes are seen and cast from both sides), counter-clockwise front faces, depth clamp off
