@@ -120,11 +120,14 @@ struct EdgeRefs {
     std::vector<uint64_t> entries;      // (v1 << 32) | ((triangle << 1) | reversed)
 };
 
+// Index-degenerate triangles are left out: they have no area and cast nothing, and their one
+// edge runs both ways (a -> b, b -> a), so it adds nothing to any edge's count.
 template <typename Visit>
 void forEachEdge(const TriangleMesh& mesh, Visit&& visit) {
     const uint32_t n = mesh.triangleCount();
     for (uint32_t t = 0; t < n; ++t) {
         const uint32_t* v = &mesh.indices[3 * size_t(t)];
+        if (isIndexDegenerate(v)) continue;
         for (int k = 0; k < 3; ++k) {
             const uint32_t a = v[k], b = v[(k + 1) % 3];
             if (a == b) continue;
@@ -191,6 +194,15 @@ private:
     std::vector<uint32_t> parent_;
 };
 
+// The edge {v0 < v1}, or null (edges are sorted by (v0, v1)).
+const gpu::GpuEdge* findEdge(const EdgeBuffer& out, uint32_t v0, uint32_t v1) {
+    const auto it = std::lower_bound(out.edges.begin(), out.edges.end(), std::make_pair(v0, v1),
+                                     [](const gpu::GpuEdge& e, const std::pair<uint32_t, uint32_t>& k) {
+                                         return e.v0 < k.first || (e.v0 == k.first && e.v1 < k.second);
+                                     });
+    return it != out.edges.end() && it->v0 == v0 && it->v1 == v1 ? &*it : nullptr;
+}
+
 bool isClosedManifoldEdge(const gpu::GpuEdge& e, const std::vector<uint32_t>& edgeTris) {
     if (e.triCount != 2) return false;
     const uint32_t r0 = edgeTris[e.triOffset], r1 = edgeTris[e.triOffset + 1];
@@ -204,9 +216,17 @@ void classifyParts(const TriangleMesh& mesh, EdgeBuffer& out) {
         for (uint32_t k = 1; k < e.triCount; ++k)
             parts.unite(out.edgeTris[e.triOffset] >> 1, out.edgeTris[e.triOffset + k] >> 1);
 
+    // An index-degenerate triangle joins the part of the edge its two vertices span, if there is
+    // one (it neither opens nor closes that part); else it is a part of its own, open.
     std::vector<uint8_t> open(n, 0);
-    for (uint32_t t = 0; t < n; ++t)
-        if (isIndexDegenerate(&mesh.indices[3 * size_t(t)])) open[parts.find(t)] = 1;
+    for (uint32_t t = 0; t < n; ++t) {
+        const uint32_t* v = &mesh.indices[3 * size_t(t)];
+        if (!isIndexDegenerate(v)) continue;
+        const uint32_t a = std::min({v[0], v[1], v[2]}), b = std::max({v[0], v[1], v[2]});
+        const gpu::GpuEdge* e = a == b ? nullptr : findEdge(out, a, b);
+        if (e) parts.unite(t, out.edgeTris[e->triOffset] >> 1);
+        else open[t] = 1;
+    }
     for (const gpu::GpuEdge& e : out.edges)
         if (!isClosedManifoldEdge(e, out.edgeTris)) open[parts.find(out.edgeTris[e.triOffset] >> 1)] = 1;
 

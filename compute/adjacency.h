@@ -6,12 +6,15 @@
 //    so per-triangle data stays valid. Index-degenerate triangles are kept (they cast nothing).
 //  - buildEdgeBuffer: one GpuEdge per undirected edge {v0 < v1} of the welded mesh, with every
 //    triangle that uses it listed in edgeTris as (triangle << 1) | SVGEN_EDGE_REVERSED-if-it-runs-
-//    v1->v0. Boundary (1 triangle) and non-manifold (>= 3) edges are kept. Edges with v0 == v1 are
-//    dropped. Edge order is deterministic (sorted by (v0, v1)); each edge's triangles are sorted.
+//    v1->v0. Boundary (1 triangle) and non-manifold (>= 3) edges are kept. Index-degenerate
+//    triangles list no edge (no area, nothing cast; their one edge runs both ways, adding nothing).
+//    Edge order is deterministic (sorted by (v0, v1)); each edge's triangles are sorted.
 //  - triFlags[t] has SVGEN_TRI_CLOSED when t's connected part (triangles linked through shared
 //    edges) is a closed 2-manifold: every edge of the part has exactly two triangles that traverse it
-//    in opposite directions, and no triangle of the part is index-degenerate. triPart / partBounds
-//    name each triangle's part and bound it (the auto method picks z-pass or z-fail per part).
+//    in opposite directions. An index-degenerate triangle belongs to the part of the edge its two
+//    vertices span (so a closed mesh with zero-area slivers stays closed), else to an open part of
+//    its own. triPart / partBounds name each triangle's part and bound it (the auto method picks
+//    z-pass or z-fail per part).
 #pragma once
 #include <cstdint>
 #include <vector>

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "../compute/mask_metric.h"
@@ -47,6 +48,7 @@ std::vector<Config> allConfigs() {
     c.push_back({"shadowmap-2048-pcf", ShadowMethod::ShadowMap, pcf});
     c.push_back({"auto-castercull", ShadowMethod::Auto, {}});  // only when named: auto with FrameSettings::cullCasters
     c.push_back({"auto-notilecull", ShadowMethod::Auto, {}});  // only when named: auto with tile culling off
+    c.push_back({"auto-primitiveweld", ShadowMethod::Auto, {}});  // only when named: auto on per-primitive adjacency
     return c;
 }
 
@@ -214,18 +216,31 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
     for (const bench::BenchScene& scene : scenes) {
         if (!selected(o.scenes, scene.name)) continue;
         sceneNames.push_back(scene.name);
-        const PreparedMesh mesh = prepareMesh(scene.mesh);
+        const WeldScope scope = weldScopeFrom(o.fillCuts.weld);
+        const PreparedMesh mesh = prepareMesh(scene.mesh, scope);
         std::string error;
         RaycastScenePtr rt = buildRaycastScene(scene.mesh, error);
         if (!rt) throw std::runtime_error(error);
         std::vector<ReferenceMask> refs;
         for (const Light& l : scene.lights) refs.push_back(raycastMask(*rt, scene.camera, o.width, o.height, l));
-        SceneGPU sceneGpu = uploadScene(gpu.renderer(), mesh.welded, mesh.edges);
+        SceneGPU sceneGpu = uploadScene(gpu.renderer(), mesh.welded, mesh.edges, mesh.weldClasses.empty() ? nullptr : &mesh.weldClasses);
+        // auto-primitiveweld's own upload (adjacency per primitive), when it is named.
+        std::optional<PreparedMesh> perPrimitive;
+        SceneGPU perPrimitiveGpu;
+        if (std::find(o.methods.begin(), o.methods.end(), "auto-primitiveweld") != o.methods.end()) {
+            perPrimitive = prepareMesh(scene.mesh, WeldScope::Primitive);
+            perPrimitiveGpu = uploadScene(gpu.renderer(), perPrimitive->welded, perPrimitive->edges,
+                                          perPrimitive->weldClasses.empty() ? nullptr : &perPrimitive->weldClasses);
+            std::cout << scene.name << ": per-primitive adjacency " << perPrimitive->edges.closedParts << " closed and "
+                      << perPrimitive->edges.openParts << " open parts (across the scene: " << mesh.edges.closedParts << " and "
+                      << mesh.edges.openParts << ")\n";
+        }
         // The methods take turns frame by frame (warm-up frames first, then one timed frame of each
         // per round), so a change in the machine's load moves every method's median alike and the
         // ratios within a run stay comparable on a shared, noisy machine.
         struct Timed {
             Config config;
+            SceneGPU* scene;
             FrameSettings fs;
             FrameResult frame;
             std::vector<double> ms, gen, stencil, shade;
@@ -234,8 +249,10 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
         for (const Config& c : allConfigs()) {
             if (!selected(o.methods, c.label, methodName(c.method))) continue;
             const bool castercull = c.label == "auto-castercull", notilecull = c.label == "auto-notilecull";
-            if ((castercull || notilecull) && std::find(o.methods.begin(), o.methods.end(), c.label) == o.methods.end()) continue;
-            Timed t{c, {}, {}, {}, {}, {}, {}};
+            const bool primitiveweld = c.label == "auto-primitiveweld";
+            if ((castercull || notilecull || primitiveweld) && std::find(o.methods.begin(), o.methods.end(), c.label) == o.methods.end())
+                continue;
+            Timed t{c, primitiveweld ? &perPrimitiveGpu : &sceneGpu, {}, {}, {}, {}, {}, {}};
             t.fs.width = o.width;
             t.fs.height = o.height;
             t.fs.camera = scene.camera;
@@ -248,16 +265,16 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             timed.push_back(std::move(t));
         }
         for (int i = 0; i < o.warmup; ++i)
-            for (Timed& t : timed) t.frame = renderFrame(gpu.renderer(), sceneGpu, t.fs);
+            for (Timed& t : timed) t.frame = renderFrame(gpu.renderer(), *t.scene, t.fs);
         for (int i = 0; i < o.repeats; ++i)
             for (Timed& t : timed) {
-                t.frame = renderFrame(gpu.renderer(), sceneGpu, t.fs);
+                t.frame = renderFrame(gpu.renderer(), *t.scene, t.fs);
                 t.ms.push_back(methodMs(t.frame, t.config.method));
                 double g = 0, st = 0, sh = 0;
                 for (const LightStats& l : t.frame.lights) g += l.generateMs, st += l.stencilMs, sh += l.shadeMs;
                 t.gen.push_back(g), t.stencil.push_back(st), t.shade.push_back(sh);
             }
-        // The exact cuts that are switches (auto-castercull, auto-notilecull) must leave auto's masks alone.
+        // The exact cuts that are switches (auto-castercull, auto-notilecull, auto-primitiveweld) must leave auto's masks alone.
         const auto plain = std::find_if(timed.begin(), timed.end(), [](const Timed& t) { return t.config.label == "auto"; });
         for (Timed& t : timed) {
             const Config& c = t.config;
@@ -281,7 +298,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
                 r.cmp += compareMasks(frame.masks[l], refs[l].mask, &refs[l].grazing);
             if (c.method != ShadowMethod::ShadowMap) {  // one more frame, untimed, counting the fill
                 fs.countFill = true;
-                const FrameResult counted = renderFrame(gpu.renderer(), sceneGpu, fs);
+                const FrameResult counted = renderFrame(gpu.renderer(), *t.scene, fs);
                 r.stencilFragments = 0;
                 for (const LightStats& l : counted.lights) r.stencilFragments += std::max<int64_t>(0, l.stencilFragments);
                 std::string error;
@@ -300,6 +317,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             rows.push_back(r);
         }
         destroyScene(gpu.renderer(), sceneGpu);
+        if (perPrimitive) destroyScene(gpu.renderer(), perPrimitiveGpu);
     }
     const std::string csv = o.outDir + "/accuracy.csv", gp = o.outDir + "/accuracy.gp", png = o.outDir + "/accuracy.png";
     const std::string fillGp = o.outDir + "/fill.gp", fillPng = o.outDir + "/fill.png";

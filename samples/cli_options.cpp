@@ -25,7 +25,13 @@ void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
     app.add_flag("--caster-cull", f.casterCull,
                  "auto, zfail: leave out the volumes of casters whose shadow can only fall where other casters already "
                  "shadow the view (tested on the GPU per light; exact; off by default)");
+    app.add_option("--weld", f.weld,
+                   "adjacency across the scene (default: coincident vertices weld, touching primitives merge into one "
+                   "part) or per primitive (each glTF primitive's parts stay its own, so closed ones cast in closed form)")
+        ->check(CLI::IsMember({"scene", "primitive"}));
 }
+
+WeldScope weldScopeFrom(const std::string& value) { return value == "primitive" ? WeldScope::Primitive : WeldScope::Scene; }
 
 TileCulling tileCullingFrom(const std::string& value) {
     return value == "on" ? TileCulling::On : value == "off" ? TileCulling::Off : TileCulling::Auto;

@@ -1,5 +1,6 @@
 // A scene on the renderer's device for the CLI's commands: static scenes welded as they are,
-// animated ones through SceneMotion (deformed on the GPU every frame).
+// animated ones through SceneMotion (deformed on the GPU every frame); adjacency across the scene
+// or per primitive (WeldScope).
 #pragma once
 #include <optional>
 
@@ -10,7 +11,7 @@ namespace svgen::cli {
 
 class GpuScene {
 public:
-    GpuScene(Renderer& r, const Scene& scene);
+    GpuScene(Renderer& r, const Scene& scene, WeldScope scope = WeldScope::Scene);
     ~GpuScene();
     GpuScene(const GpuScene&) = delete;
     GpuScene& operator=(const GpuScene&) = delete;

@@ -12,8 +12,8 @@ namespace svgen::cli {
 class SceneMotion {
 public:
     // scene.animation must be set. The returned object owns the deform pass; call destroy before the
-    // renderer goes.
-    SceneMotion(Renderer& r, const Scene& scene);
+    // renderer goes. scope: adjacency across the scene or per primitive.
+    SceneMotion(Renderer& r, const Scene& scene, WeldScope scope = WeldScope::Scene);
     void destroy(Renderer& r);
 
     const PreparedMesh& mesh() const { return mesh_; }  // welded bind pose and its edges

@@ -214,13 +214,12 @@ TEST(AdjacencyEdges, FinOfThreeTrianglesIsNonManifold) {
 }
 
 TEST(AdjacencyEdges, IndexDegenerateTriangles) {
+    // No edge spans 0-1 or 2: each degenerate triangle is an open part of its own, with no edge.
     const TriangleMesh mesh = makeMesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 0, 1, 2, 2, 2});
     const EdgeBuffer eb = buildEdgeBuffer(mesh);
     expectWellFormed(eb, mesh);
-    ASSERT_EQ(eb.edges.size(), 1u);
-    EXPECT_EQ(eb.edges[0].v0, 0u);
-    EXPECT_EQ(eb.edges[0].v1, 1u);
-    EXPECT_EQ(eb.edgeTris, (std::vector<uint32_t>{0, 0 | SVGEN_EDGE_REVERSED}));
+    EXPECT_TRUE(eb.edges.empty());
+    EXPECT_TRUE(eb.edgeTris.empty());
     EXPECT_EQ(eb.boundaryEdges, 0u);
     EXPECT_EQ(eb.nonManifoldEdges, 0u);
     EXPECT_EQ(eb.closedParts, 0u);
@@ -228,17 +227,29 @@ TEST(AdjacencyEdges, IndexDegenerateTriangles) {
     EXPECT_EQ(eb.triFlags, (std::vector<uint32_t>{0, 0}));
 }
 
-TEST(AdjacencyEdges, DegenerateTriangleOpensTheClosedPartItTouches) {
+TEST(AdjacencyEdges, DegenerateTriangleJoinsTheClosedPartItTouchesAndKeepsItClosed) {
     TriangleMesh tet = tetrahedron();
-    for (uint32_t i : {0u, 0u, 1u}) tet.indices.push_back(i);
+    for (uint32_t i : {0u, 0u, 1u, 1u, 0u, 1u}) tet.indices.push_back(i);  // two slivers on edge 0-1
     const EdgeBuffer eb = buildEdgeBuffer(tet);
     expectWellFormed(eb, tet);
     EXPECT_EQ(eb.edges.size(), 6u);
-    EXPECT_EQ(findEdge(eb, 0, 1)->triCount, 4u);
-    EXPECT_EQ(eb.nonManifoldEdges, 1u);
+    EXPECT_EQ(findEdge(eb, 0, 1)->triCount, 2u);
+    EXPECT_EQ(eb.nonManifoldEdges, 0u);
+    EXPECT_EQ(eb.closedParts, 1u);
+    EXPECT_EQ(eb.openParts, 0u);
+    EXPECT_EQ(eb.triFlags, std::vector<uint32_t>(6, SVGEN_TRI_CLOSED));
+    EXPECT_EQ(eb.triPart, std::vector<uint32_t>(6, 0u));
+}
+
+TEST(AdjacencyEdges, ADegenerateTriangleLeavesAnOpenPartOpen) {
+    TriangleMesh quad = makeMesh({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {0, 1, 2, 0, 2, 3, 2, 2, 0});
+    const EdgeBuffer eb = buildEdgeBuffer(quad);
+    expectWellFormed(eb, quad);
+    EXPECT_EQ(findEdge(eb, 0, 2)->triCount, 2u);
+    EXPECT_EQ(eb.boundaryEdges, 4u);
     EXPECT_EQ(eb.closedParts, 0u);
     EXPECT_EQ(eb.openParts, 1u);
-    EXPECT_EQ(eb.triFlags, std::vector<uint32_t>(5, 0u));
+    EXPECT_EQ(eb.triPart, std::vector<uint32_t>(3, 0u));
 }
 
 TEST(AdjacencyEdges, DisjointPartsAreFlaggedSeparately) {
