@@ -80,6 +80,9 @@ struct FrameSettings {
     // they can be nearer than the visible surface (raster/tile_cull.h). Exact: the masks are the
     // same bit for bit. Needs the D32_SFLOAT_S8_UINT depth format; not with show Volumes.
     TileCulling tileCulling = TileCulling::Auto;
+    // GPU volumes of rigid meshes: the near-rectangle test, the view culling and the light-inside
+    // rule also bound each part by its oriented box (compute/part_box.h). Exact either way.
+    bool orientedPartBounds = false;
     FrameShow show = FrameShow::Shaded;  // Volumes: not for shadowmap or vertex-normal; Counts: not for shadowmap
 };
 

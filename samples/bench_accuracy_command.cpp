@@ -49,6 +49,7 @@ std::vector<Config> allConfigs() {
     c.push_back({"auto-castercull", ShadowMethod::Auto, {}});  // only when named: auto with FrameSettings::cullCasters
     c.push_back({"auto-notilecull", ShadowMethod::Auto, {}});  // only when named: auto with tile culling off
     c.push_back({"auto-primitiveweld", ShadowMethod::Auto, {}});  // only when named: auto on per-primitive adjacency
+    c.push_back({"auto-orientedbounds", ShadowMethod::Auto, {}});  // only when named: auto with oriented part boxes too
     return c;
 }
 
@@ -249,8 +250,9 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
         for (const Config& c : allConfigs()) {
             if (!selected(o.methods, c.label, methodName(c.method))) continue;
             const bool castercull = c.label == "auto-castercull", notilecull = c.label == "auto-notilecull";
-            const bool primitiveweld = c.label == "auto-primitiveweld";
-            if ((castercull || notilecull || primitiveweld) && std::find(o.methods.begin(), o.methods.end(), c.label) == o.methods.end())
+            const bool primitiveweld = c.label == "auto-primitiveweld", orientedbounds = c.label == "auto-orientedbounds";
+            if ((castercull || notilecull || primitiveweld || orientedbounds) &&
+                std::find(o.methods.begin(), o.methods.end(), c.label) == o.methods.end())
                 continue;
             Timed t{c, primitiveweld ? &perPrimitiveGpu : &sceneGpu, {}, {}, {}, {}, {}, {}};
             t.fs.width = o.width;
@@ -262,6 +264,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             applyFillCutFlags(o.fillCuts, t.fs);
             if (castercull) t.fs.cullCasters = true;
             if (notilecull) t.fs.tileCulling = TileCulling::Off;
+            if (orientedbounds) t.fs.orientedPartBounds = true;
             timed.push_back(std::move(t));
         }
         for (int i = 0; i < o.warmup; ++i)
@@ -274,7 +277,8 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
                 for (const LightStats& l : t.frame.lights) g += l.generateMs, st += l.stencilMs, sh += l.shadeMs;
                 t.gen.push_back(g), t.stencil.push_back(st), t.shade.push_back(sh);
             }
-        // The exact cuts that are switches (auto-castercull, auto-notilecull, auto-primitiveweld) must leave auto's masks alone.
+        // The exact cuts that are switches (auto-castercull, auto-notilecull, auto-primitiveweld,
+        // auto-orientedbounds) must leave auto's masks alone.
         const auto plain = std::find_if(timed.begin(), timed.end(), [](const Timed& t) { return t.config.label == "auto"; });
         for (Timed& t : timed) {
             const Config& c = t.config;

@@ -25,6 +25,9 @@ void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
     app.add_flag("--caster-cull", f.casterCull,
                  "auto, zfail: leave out the volumes of casters whose shadow can only fall where other casters already "
                  "shadow the view (tested on the GPU per light; exact; off by default)");
+    app.add_flag("--oriented-bounds", f.orientedBounds,
+                 "the z-pass/z-fail choice, the view culling and the light-inside rule also bound each part by its "
+                 "oriented (principal-axis) box, not only its axis-aligned one (exact; rigid scenes)");
     app.add_option("--weld", f.weld,
                    "adjacency across the scene (default: coincident vertices weld, touching primitives merge into one "
                    "part) or per primitive (each glTF primitive's parts stay its own, so closed ones cast in closed form)")
@@ -43,6 +46,7 @@ void applyFillCutFlags(const FillCutFlags& f, FrameSettings& s) {
     s.clipVolumeBox = !f.noBoxClip;
     s.truncateVolumes = !f.noTruncation;
     s.cullCasters = f.casterCull;
+    s.orientedPartBounds = f.orientedBounds;
     s.tileCulling = tileCullingFrom(f.tileCull);
     s.sideDoubling = f.sideDoubling == "off" ? SideDoubling::Off : f.sideDoubling == "always" ? SideDoubling::Always : SideDoubling::Auto;
 }

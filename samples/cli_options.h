@@ -26,6 +26,7 @@ struct FillCutFlags {
     bool noBoxClip = false;
     bool noTruncation = false;
     bool casterCull = false;
+    bool orientedBounds = false;
     std::string sideDoubling = "auto";
     std::string tileCull = "auto";
     std::string weld = "scene";

@@ -187,6 +187,21 @@ TEST(Cli, PerPrimitiveAdjacencyIsASwitchThatKeepsTheMask) {
     EXPECT_NE(bad.err.find("--weld"), std::string::npos) << bad.err;
 }
 
+TEST(Cli, OrientedBoundsIsASwitchThatKeepsTheMask) {
+    const std::string d = outDir();
+    std::vector<svgen::Image8> masks;
+    for (const std::string flag : {"", "--oriented-bounds"}) {
+        const std::string base = d + "/obb" + std::to_string(masks.size());
+        const CliRun r = svgen("render builtin:default --width 128 --height 96 --validate --eye -1.5,0.6,-0.2 --target 0.9,0.5,-1.2 " +
+                               flag + " --out " + base + ".png --mask " + base + "_mask.png --stats " + base + ".json");
+        ASSERT_EQ(r.status, 0) << r.err;
+        masks.push_back(png(base + "_mask.png"));
+        std::ifstream f(base + ".json");
+        EXPECT_EQ(nlohmann::json::parse(f)["oriented_bounds"], !flag.empty());
+    }
+    EXPECT_EQ(masks[1].pixels, masks[0].pixels);
+}
+
 TEST(Cli, CasterCullingIsASwitchThatKeepsTheMask) {
     const std::string d = outDir();
     std::vector<svgen::Image8> masks;
