@@ -139,6 +139,14 @@ void addTruncation(StreamCut& zpass, const Bounds& receivers, glm::vec4 light) {
 
 }  // namespace
 
+std::vector<glm::dvec4> shadowHullPlanes(const Bounds& part, glm::vec4 light, double tol) {
+    std::vector<Plane> planes;
+    if (!part.empty()) addShadowHull(planes, part, glm::dvec4(light), tol);
+    std::vector<glm::dvec4> out;
+    for (const Plane& p : planes) out.push_back(glm::dvec4(p.n, p.d));
+    return out;
+}
+
 void viewDepthRange(const Bounds& box, const Camera& cam, float& minDepth, float& maxDepth) {
     const dvec3 f = glm::normalize(dvec3(cam.target) - dvec3(cam.eye)), eye(cam.eye);
     double lo = 1e300, hi = -1e300;

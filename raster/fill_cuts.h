@@ -96,6 +96,11 @@ struct PixelRect {
 PixelRect shadowScreenRect(const Bounds& part, const Bounds& receivers, glm::vec4 light, const Camera& camera, int width,
                            int height);
 
+// Half-spaces (n, d), inside where dot(n, x) + d >= 0, n unit, whose intersection holds E(P): every
+// ray leaving the part's box away from the light (none for an empty box or a light with w < 0).
+// tol widens each one.
+std::vector<glm::dvec4> shadowHullPlanes(const Bounds& part, glm::vec4 light, double tol);
+
 // View depth range of a box: min and max over its corners of dot(corner - eye, forward).
 void viewDepthRange(const Bounds& box, const Camera& camera, float& minDepth, float& maxDepth);
 

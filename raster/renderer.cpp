@@ -432,7 +432,7 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
             std::vector<TileCullStreams> streams;
             for (const VolumeDraw& d : *f.draws)
                 streams.push_back({d.indirectBuffer, d.zfailDrawOffset, d.indexBuffer, f.r.volumes->out.indices[d.slot].size});
-            recordTileCull(f.r.ctx->dev, cmd, *f.r.tileCull, f.scene.mesh->gpu.genPositions.buffer, streams);
+            recordTileCull(f.r.ctx->dev, cmd, *f.r.tileCull, f.scene.mesh->gpu.genPositions.buffer, f.scene.vertexClusters.buffer, streams);
         }
     }
     for (size_t l = 0; l < f.settings.lights.size(); ++l) {
@@ -685,7 +685,8 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
         if (culling && !r.casterCull) r.casterCull = createCasterCullPass(r.ctx->dev);
         // Tile culling: float depths to copy out; the volume view draws the streams themselves.
         const bool wanted = settings.tileCulling == TileCulling::On ||
-                            (settings.tileCulling == TileCulling::Auto && scene.buffers.triangleCount >= kTileCullMinTriangles);
+                            (settings.tileCulling == TileCulling::Auto &&
+                             (scene.buffers.triangleCount >= kTileCullMinTriangles || settings.clampVolumes));
         const bool tiling = gpuVolumes && wanted && settings.show != FrameShow::Volumes &&
                             r.pipelines.formats.depthStencil == VK_FORMAT_D32_SFLOAT_S8_UINT;
         if (tiling && !r.tileCull) r.tileCull = createTileCullPass(r.ctx->dev);
@@ -719,11 +720,19 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
             FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings), &draws, pose};
             if (tiling) {
                 std::vector<TileCullLight> tileLights(lights);
+                const bool clamp = settings.clampVolumes && !scene.clusters.partCluster.empty();
+                const double scale = glm::length(glm::dvec3(scene.bounds.max) - glm::dvec3(scene.bounds.min)) +
+                                     glm::length(glm::dvec3(scene.bounds.center()) - glm::dvec3(settings.camera.eye)) + 1e-6;
                 for (size_t l = 0; l < lights; ++l) {
                     const StreamCut& cut = targets.cuts[l].zpass;
-                    tileLights[l] = {cut.draw, volumeParams(f, l, &cut), cut.scissor};
+                    tileLights[l] = {cut.draw, volumeParams(f, l, &cut), cut.scissor, {}, 0};
+                    if (!clamp) continue;
+                    tileLights[l].clampParts = clampRecords(partBoundsOf(scene), partModesFor(scene, settings, settings.lights[l]),
+                                                            scene.clusters.partCluster, settings.lights[l].position, settings.camera.eye, scale);
+                    tileLights[l].clusters = scene.clusters.clusterCount;
                 }
-                prepareTileCull(r.ctx->dev, *r.tileCull, tileLights, extent, targets.depthFloats.buffer);
+                prepareTileCull(r.ctx->dev, *r.tileCull, tileLights, extent, targets.depthFloats.buffer,
+                                glm::inverse(frameViewProjection(settings)));
             }
             VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
             try {

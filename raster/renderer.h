@@ -83,6 +83,10 @@ struct FrameSettings {
     // GPU volumes of rigid meshes: the near-rectangle test, the view culling and the light-inside
     // rule also bound each part by its oriented box (compute/part_box.h). Exact either way.
     bool orientedPartBounds = false;
+    // With the tile pass (tile culling not Off; clamping runs it at any triangle count): per light
+    // and tile, the caster clusters none of whose z-pass parts can shadow a visible point of the
+    // tile are left out of it (raster/tile_cull.h, volume clamping). Exact.
+    bool clampVolumes = false;
     FrameShow show = FrameShow::Shaded;  // Volumes: not for shadowmap or vertex-normal; Counts: not for shadowmap
 };
 

@@ -50,6 +50,7 @@ std::vector<Config> allConfigs() {
     c.push_back({"auto-notilecull", ShadowMethod::Auto, {}});  // only when named: auto with tile culling off
     c.push_back({"auto-primitiveweld", ShadowMethod::Auto, {}});  // only when named: auto on per-primitive adjacency
     c.push_back({"auto-orientedbounds", ShadowMethod::Auto, {}});  // only when named: auto with oriented part boxes too
+    c.push_back({"auto-volumeclamp", ShadowMethod::Auto, {}});  // only when named: auto with volume clamping
     return c;
 }
 
@@ -251,7 +252,8 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             if (!selected(o.methods, c.label, methodName(c.method))) continue;
             const bool castercull = c.label == "auto-castercull", notilecull = c.label == "auto-notilecull";
             const bool primitiveweld = c.label == "auto-primitiveweld", orientedbounds = c.label == "auto-orientedbounds";
-            if ((castercull || notilecull || primitiveweld || orientedbounds) &&
+            const bool volumeclamp = c.label == "auto-volumeclamp";
+            if ((castercull || notilecull || primitiveweld || orientedbounds || volumeclamp) &&
                 std::find(o.methods.begin(), o.methods.end(), c.label) == o.methods.end())
                 continue;
             Timed t{c, primitiveweld ? &perPrimitiveGpu : &sceneGpu, {}, {}, {}, {}, {}, {}};
@@ -265,6 +267,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             if (castercull) t.fs.cullCasters = true;
             if (notilecull) t.fs.tileCulling = TileCulling::Off;
             if (orientedbounds) t.fs.orientedPartBounds = true;
+            if (volumeclamp) t.fs.clampVolumes = true;
             timed.push_back(std::move(t));
         }
         for (int i = 0; i < o.warmup; ++i)
@@ -278,7 +281,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
                 t.gen.push_back(g), t.stencil.push_back(st), t.shade.push_back(sh);
             }
         // The exact cuts that are switches (auto-castercull, auto-notilecull, auto-primitiveweld,
-        // auto-orientedbounds) must leave auto's masks alone.
+        // auto-orientedbounds, auto-volumeclamp) must leave auto's masks alone.
         const auto plain = std::find_if(timed.begin(), timed.end(), [](const Timed& t) { return t.config.label == "auto"; });
         for (Timed& t : timed) {
             const Config& c = t.config;

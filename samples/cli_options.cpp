@@ -28,6 +28,9 @@ void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
     app.add_flag("--oriented-bounds", f.orientedBounds,
                  "the z-pass/z-fail choice, the view culling and the light-inside rule also bound each part by its "
                  "oriented (principal-axis) box, not only its axis-aligned one (exact; rigid scenes)");
+    app.add_flag("--volume-clamp", f.volumeClamp,
+                 "with the tile pass: leave a caster's z-pass volume out of the 64x64 tiles where none of its shadow "
+                 "can fall on a visible point (exact; runs the tile pass on small scenes too, not with --tile-cull off)");
     app.add_option("--weld", f.weld,
                    "adjacency across the scene (default: coincident vertices weld, touching primitives merge into one "
                    "part) or per primitive (each glTF primitive's parts stay its own, so closed ones cast in closed form)")
@@ -47,6 +50,7 @@ void applyFillCutFlags(const FillCutFlags& f, FrameSettings& s) {
     s.truncateVolumes = !f.noTruncation;
     s.cullCasters = f.casterCull;
     s.orientedPartBounds = f.orientedBounds;
+    s.clampVolumes = f.volumeClamp;
     s.tileCulling = tileCullingFrom(f.tileCull);
     s.sideDoubling = f.sideDoubling == "off" ? SideDoubling::Off : f.sideDoubling == "always" ? SideDoubling::Always : SideDoubling::Auto;
 }

@@ -27,6 +27,7 @@ struct FillCutFlags {
     bool noTruncation = false;
     bool casterCull = false;
     bool orientedBounds = false;
+    bool volumeClamp = false;
     std::string sideDoubling = "auto";
     std::string tileCull = "auto";
     std::string weld = "scene";

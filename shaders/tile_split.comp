@@ -10,9 +10,13 @@
 // rasterize exactly the original's fragments there); one with none kept is dropped. Either is
 // rewritten (a, a, a) in the light's stream, which then rasterizes nothing for it. A triangle
 // with a vertex at or behind the eye plane, one outside the scissor, or kept in more than
-// maxPieces tiles stays as it is.
+// maxPieces tiles stays as it is. With volume clamping a tile is also left out where no part of
+// the triangle's cluster may shadow a visible point (tile_clamp.comp): there every part's
+// fragments sum to zero at every pixel, so all of them may go.
 // MODE 0 decides and counts each bin's pieces; MODE 1 (after tile_scan.comp, unless the pieces
-// overflowed) writes them, as decided, and rewrites the stream.
+// overflowed) writes them, as decided, and rewrites the stream. With volume clamping MODE 0 only
+// decides, and MODE 2 counts after deciding again, without the clamp, the triangles of clusters
+// with a triangle that could not be split.
 #include "svgen_shared.h"
 #include "tile_common.glsl"
 #include "volume_transform.glsl"
@@ -26,6 +30,8 @@ layout(std430, binding = SVGEN_TILE_INDICES) buffer Indices { uint indices[]; };
 layout(std430, binding = SVGEN_TILE_POSITIONS) readonly buffer Positions { vec4 positions[]; };
 layout(std430, binding = SVGEN_TILE_PIECES) writeonly buffer Pieces { uint pieces[]; };
 layout(std430, binding = SVGEN_TILE_DECISIONS) buffer Decisions { uvec2 decisions[]; };
+layout(std430, binding = SVGEN_TILE_CLUSTERS) readonly buffer Clusters { uint vertexCluster[]; };
+layout(std430, binding = SVGEN_TILE_NEEDED) buffer Needed { uint needed[]; };
 
 // The screen position (pixels) and depth of a stream index; false when it is not in front of the eye.
 bool project(uint index, RasterParams rp, out vec3 s) {
@@ -52,12 +58,17 @@ void addSpan(vec2 p, vec2 q, float y0, float y1, inout vec2 span) {
 
 // The tiles of the triangle whose fragments may count: false when it stays whole (see above);
 // else the kept tiles (at most SVGEN_TILE_MAX_PIECES: tile0, tile1), none when it is hidden
-// everywhere. Scalars, not arrays: llvmpipe makes every private array memory.
-bool classify(uvec3 tri, out uint tile0, out uint tile1, out uint kept) {
-    kept = 0u, tile0 = 0u, tile1 = 0u;
+// everywhere. clampBase: the triangle's cluster's row of needed tiles (volume clamping), or all
+// ones. unsplittable: it stays whole although it has fragments in tiles left out.
+// Scalars, not arrays: llvmpipe makes every private array memory.
+bool classify(uvec3 tri, uint clampBase, out uint tile0, out uint tile1, out uint kept, out bool unsplittable) {
+    kept = 0u, tile0 = 0u, tile1 = 0u, unsplittable = false;
     vec3 a, b, c;
     RasterParams rp = frame.raster;  // loaded once
-    if (!project(tri.x, rp, a) || !project(tri.y, rp, b) || !project(tri.z, rp, c)) return false;
+    if (!project(tri.x, rp, a) || !project(tri.y, rp, b) || !project(tri.z, rp, c)) {
+        unsplittable = true;
+        return false;
+    }
     // A pixel wider: snapping to the rasterizer's subpixel grid may move a vertex onto a pixel centre.
     vec2 lo = max(min(min(a.xy, b.xy), c.xy) - 1.0, vec2(frame.scissor.xy));
     vec2 hi = min(max(max(a.xy, b.xy), c.xy) + 1.0, vec2(frame.scissor.zw));
@@ -88,10 +99,14 @@ bool classify(uvec3 tri, out uint tile0, out uint tile1, out uint kept) {
             float bound = nearest;
             if (plane) bound = min(bound, max(A * r0.x, A * r1.x) + max(B * r0.y, B * r1.y) + C);
             float far = uintBitsToFloat(farthest[ty * frame.tilesX + tx]);
-            if (bound < far - far * frame.margin.x - frame.margin.y) {
+            bool unshadowed = clampBase != 0xffffffffu && needed[clampBase + ty * frame.tilesX + tx] == 0u;
+            if (unshadowed || bound < far - far * frame.margin.x - frame.margin.y) {
                 hiddenSomewhere = true;
             } else {
-                if (kept == maxPieces) return false;  // too many pieces: whole
+                if (kept == maxPieces) {  // too many pieces: whole
+                    unsplittable = true;
+                    return false;
+                }
                 uint tile = ty * frame.tilesX + tx;
                 if (kept == 0u) tile0 = tile;
                 else tile1 = tile;
@@ -120,17 +135,34 @@ void main() {
                : range == 1u ? up.firstIndex + 3u * (t - nZpass) : down.firstIndex + 3u * (t - nZpass - nUp);
     uvec3 tri = uvec3(indices[first], indices[first + 1u], indices[first + 2u]);
     uint binBase = range * tileCount();
-    if (MODE == 0u) {
+    // Volume clamping: the triangle's cluster (its vertices all belong to one), and whether the
+    // cluster can be left out of tiles at all: only when each of its triangles is (MODE 0 finds
+    // those that stay whole in tiles the clamp leaves out, MODE 2 decides them again without it).
+    uint cluster = frame.parts != 0u ? vertexCluster[tri.x & ~(SVGEN_FAR_BIT | SVGEN_TRUNC_BIT)] : 0u;
+    uint wholeFlag = frame.clusters * tileCount() + cluster;
+    if (MODE == 0u || MODE == 2u) {
         // Counting: the decision is kept for the writing kernel (which must not decide again: its
         // compiled floats may round a borderline tile the other way).
-        uint tile0, tile1, kept;
-        bool cut = classify(tri, tile0, tile1, kept);
-        decisions[item] = cut ? uvec2(kept + 1u, tile0 | tile1 << 16u) : uvec2(0u);
-        if (!cut) return;
-        if (kept == 0u) atomicAdd(state.dropped, 1u);
+        uvec2 decision;
+        if (MODE == 0u || needed[wholeFlag] != 0u) {
+            bool clamp = MODE == 0u && frame.parts != 0u;
+            uint tile0, tile1, kept;
+            bool unsplittable;
+            bool cut = classify(tri, clamp ? cluster * tileCount() : 0xffffffffu, tile0, tile1, kept, unsplittable);
+            decision = cut ? uvec2(kept + 1u, tile0 | tile1 << 16u) : uvec2(0u);
+            decisions[item] = decision;
+            if (clamp) {  // counted by MODE 2, once every cluster's flag is known
+                if (unsplittable) atomicOr(needed[wholeFlag], 1u);
+                return;
+            }
+        } else {
+            decision = decisions[item];
+        }
+        if (decision.x == 0u) return;
+        if (decision.x == 1u) atomicAdd(state.dropped, 1u);
         else atomicAdd(state.split, 1u);
-        if (kept > 0u) atomicAdd(bins[binBase + tile0], 1u);
-        if (kept > 1u) atomicAdd(bins[binBase + tile1], 1u);
+        if (decision.x > 1u) atomicAdd(bins[binBase + (decision.y & 0xffffu)], 1u);
+        if (decision.x > 2u) atomicAdd(bins[binBase + (decision.y >> 16u)], 1u);
         return;
     }
     // Writing (unless the pieces overflowed: then every triangle stays whole).

@@ -276,6 +276,53 @@ TEST_F(GpuFill, TileCullingLeavesMasksIdenticalAndSplitsHiddenTriangles) {
     EXPECT_EQ(render(scene, s).lights[0].tileSplitTriangles, -1);
 }
 
+// Volume clamping (FrameSettings::clampVolumes): a box floating in a side light casts a long
+// shadow that falls on nothing the eye sees; looking across it at a wall behind, its sides pass in
+// front of the wall (tile culling keeps them) but no point of the wall lies in the shadow, so the
+// clamp leaves the box's volume out of those tiles. The masks stay the same.
+TEST_F(GpuFill, VolumeClampingLeavesMasksIdenticalAndDropsShadowsThatFallOnNothing) {
+    TriangleMesh scene = procedural::quad(glm::vec2(0.0f), 6.0f, 6.0f, 0.0f);
+    TriangleMesh wall = procedural::quad(glm::vec2(0.0f), 6.0f, 3.0f, 0.0f);
+    for (glm::vec3& p : wall.positions) p = glm::vec3(p.x, p.z + 3.0f, -4.0f);  // upright at z = -4, facing +z
+    for (size_t i = 0; i + 2 < wall.indices.size(); i += 3) std::swap(wall.indices[i + 1], wall.indices[i + 2]);
+    scene.append(wall);
+    scene.append(procedural::box(glm::vec3(-0.2f, 1.3f, -0.2f), glm::vec3(0.2f, 1.7f, 0.2f)));
+    TriangleMesh fin = procedural::nonManifoldFin();  // open: sides written once for two
+    for (glm::vec3& p : fin.positions) p = 0.4f * p + glm::vec3(-2.0f, 2.0f, 0.5f);
+    scene.append(fin);
+    Camera across;
+    across.eye = glm::vec3(0.5f, 1.6f, 6.0f);
+    across.target = glm::vec3(0.0f, 1.4f, -4.0f);
+    const std::vector<Light> lights = {Light::point(glm::vec3(-5.0f, 1.6f, 0.1f)), Light::directional(glm::vec3(1.0f, -0.05f, 0.02f)),
+                                       Light::point(glm::vec3(0.3f, 5.0f, 0.4f))};  // above: the box's shadow on the ground is needed
+    for (ShadowMethod method : {ShadowMethod::Auto, ShadowMethod::ZPass})
+        for (SideDoubling doubling : {SideDoubling::Auto, SideDoubling::Off}) {
+            FrameSettings s = settingsFor(across, lights, 320, 256);  // 5 x 4 tiles
+            s.method = method;
+            s.sideDoubling = doubling;
+            s.countFill = true;
+            s.tileCulling = TileCulling::Off;
+            const FrameResult off = render(scene, s);
+            s.tileCulling = TileCulling::On;
+            const FrameResult tiles = render(scene, s);
+            s.clampVolumes = true;
+            const FrameResult clamped = render(scene, s);
+            s.tileCulling = TileCulling::Auto;  // the scene is small: clamping runs the tile pass itself
+            const FrameResult automatic = render(scene, s);
+            const std::string what = std::string(methodName(method)) + ", doubling " + std::to_string(int(doubling));
+            for (size_t l = 0; l < lights.size(); ++l) {
+                EXPECT_EQ(clamped.masks[l].pixels, off.masks[l].pixels) << what << ", light " << l;
+                EXPECT_EQ(automatic.masks[l].pixels, off.masks[l].pixels) << what << ", light " << l;
+                EXPECT_LE(clamped.lights[l].stencilFragments, tiles.lights[l].stencilFragments) << what << ", light " << l;
+                EXPECT_EQ(automatic.lights[l].stencilFragments, clamped.lights[l].stencilFragments) << what << ", light " << l;
+            }
+            EXPECT_LT(clamped.lights[0].stencilFragments, tiles.lights[0].stencilFragments / 2) << what << ": the side light's shadow falls on nothing";
+            EXPECT_LT(clamped.lights[1].stencilFragments, tiles.lights[1].stencilFragments) << what;
+            EXPECT_GT(clamped.lights[0].tileDroppedTriangles + clamped.lights[0].tileSplitTriangles,
+                      tiles.lights[0].tileDroppedTriangles + tiles.lights[0].tileSplitTriangles) << what;
+        }
+}
+
 // Oriented part boxes (FrameSettings::orientedPartBounds): a rod at 45 degrees, seen from inside
 // its axis-aligned box, is z-pass and not z-fail, and seen looking away it is culled; the masks
 // stay the same.

@@ -30,27 +30,31 @@ protected:
         scene.mesh = cases_[0].mesh;
         scene.animation = cases_[0].animation;
         scene_ = std::make_unique<cli::GpuScene>(renderer, scene);
+        perPrimitive_ = std::make_unique<cli::GpuScene>(renderer, scene, cli::WeldScope::Primitive);
         return &cases_[0];
     }
-    // cutsOn: the exact fill cuts that are switches forced on (tile culling, caster culling).
+    // cutsOn: the exact fill cuts that are switches forced on (tile culling, caster culling,
+    // volume clamping, oriented part boxes, per-primitive adjacency).
     bench::CaseScore score(const std::string& method, bool cutsOn = false) {
         const SceneTime time = cases_[0].time;
         const auto render = [&](const FrameSettings& s) {
             FrameSettings with = s;
-            if (cutsOn) with.tileCulling = TileCulling::On, with.cullCasters = true;
-            return scene_->render(with, time);
+            if (!cutsOn) return scene_->render(with, time);
+            with.tileCulling = TileCulling::On, with.cullCasters = true, with.clampVolumes = true, with.orientedPartBounds = true;
+            return perPrimitive_->render(with, time);
         };
         return bench::scoreStabilityCase(render, cases_[0], reference_, bench::stabilityMethod(method));
     }
     void TearDown() override {
         scene_.reset();
+        perPrimitive_.reset();
         GpuTest::TearDown();
     }
 
 private:
     std::vector<bench::StabilityCase> cases_;
     bench::CaseReference reference_;
-    std::unique_ptr<cli::GpuScene> scene_;
+    std::unique_ptr<cli::GpuScene> scene_, perPrimitive_;
 };
 
 std::string describe(const bench::CaseScore& s) {
@@ -75,7 +79,7 @@ TEST_P(StabilityRobust, AutoAndZFailMatchTheReference) {
     }
 }
 
-// Tile culling and caster culling change no mask: every score is the same with them forced on.
+// The exact cuts that are switches change no mask: every score is the same with them all forced on.
 TEST_P(StabilityRobust, ExactCutsForcedOnChangeNoScore) {
     const bench::StabilityCase* c = load(GetParam());
     if (!c) GTEST_SKIP() << "mesh file not installed";
