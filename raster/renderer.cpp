@@ -176,6 +176,31 @@ void drawTilePieces(const FrameContext& f, VkCommandBuffer cmd, size_t l, const 
 
 enum class VolumePass { Stencil, Crossings, Fill };
 
+// Tile culling's counting once (tile_cull.h), after the light's volumes: per tile of the z-pass
+// stream's scissor, its count draws in the tile's scissor (incrementing, then decrementing).
+void drawTileCounts(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass) {
+    if (!cullsTiles(f, l) || pass == VolumePass::Crossings) return;
+    const TileCullPass& t = *f.r.tileCull;
+    const VkRect2D s = t.scissor[l];
+    const int32_t size = int32_t(gpu::SVGEN_TILE_SIZE);
+    const int32_t sx1 = s.offset.x + int32_t(s.extent.width), sy1 = s.offset.y + int32_t(s.extent.height);
+    for (uint32_t subtract = 0; subtract < 2; ++subtract) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                          pass == VolumePass::Fill ? f.r.fill->tileCount
+                          : subtract           ? f.r.pipelines.stencilTileSubtract
+                                               : f.r.pipelines.stencilTileAdd);
+        for (int32_t ty = s.offset.y / size; ty * size < sy1; ++ty)
+            for (int32_t tx = s.offset.x / size; tx * size < sx1; ++tx) {
+                const int32_t x0 = std::max(tx * size, s.offset.x), y0 = std::max(ty * size, s.offset.y);
+                const int32_t x1 = std::min((tx + 1) * size, sx1), y1 = std::min((ty + 1) * size, sy1);
+                const VkRect2D tile{{x0, y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
+                vkCmdSetScissor(cmd, 0, 1, &tile);
+                vkCmdDrawIndirect(cmd, t.countDraws.buffer, tileCountDrawOffset(t, l, uint32_t(tx), uint32_t(ty), subtract), 1,
+                                  sizeof(VkDrawIndirectCommand));
+            }
+    }
+}
+
 // phase Second: the sides written once for two are drawn twice with the pass's plain pipeline (the
 // parity trick needs a count that starts even, which the first phase leaves undefined).
 void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass = VolumePass::Stencil,
@@ -246,6 +271,7 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
         }
         draw(cuts.zfail, p.stencilZFail, d.zfailDrawOffset);
         draw(cuts.zpass, p.stencilZPass, d.zpassDrawOffset);
+        if (cuts.zpass.draw && phase == VolumePhase::All) drawTileCounts(f, cmd, l, pass);
         applyCut(f, cmd, l, nullptr);  // the passes after the volumes: whole image, no clip
         if (phase != VolumePhase::All) pushRasterBuffers(f, cmd, l);  // the mesh's positions again
     } else if (m == ShadowMethod::CpuZFail) {
@@ -686,7 +712,7 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
         // Tile culling: float depths to copy out; the volume view draws the streams themselves.
         const bool wanted = settings.tileCulling == TileCulling::On ||
                             (settings.tileCulling == TileCulling::Auto &&
-                             (scene.buffers.triangleCount >= kTileCullMinTriangles || settings.clampVolumes));
+                             (scene.buffers.triangleCount >= kTileCullMinTriangles || settings.clampVolumes || settings.countTilesOnce));
         const bool tiling = gpuVolumes && wanted && settings.show != FrameShow::Volumes &&
                             r.pipelines.formats.depthStencil == VK_FORMAT_D32_SFLOAT_S8_UINT;
         if (tiling && !r.tileCull) r.tileCull = createTileCullPass(r.ctx->dev);
@@ -725,7 +751,9 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
                                      glm::length(glm::dvec3(scene.bounds.center()) - glm::dvec3(settings.camera.eye)) + 1e-6;
                 for (size_t l = 0; l < lights; ++l) {
                     const StreamCut& cut = targets.cuts[l].zpass;
-                    tileLights[l] = {cut.draw, volumeParams(f, l, &cut), cut.scissor, {}, 0};
+                    tileLights[l] = {cut.draw, volumeParams(f, l, &cut), cut.scissor, {}, 0, false};
+                    tileLights[l].countOnce = settings.countTilesOnce && !settings.detectStencilOverflow &&
+                                              !(l < targets.cullPlans.size() && targets.cullPlans[l].active);
                     if (!clamp) continue;
                     tileLights[l].clampParts = clampRecords(partBoundsOf(scene), partModesFor(scene, settings, settings.lights[l]),
                                                             scene.clusters.partCluster, settings.lights[l].position, settings.camera.eye, scale);
@@ -784,6 +812,7 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
                 const gpu::TileState st = tileState(*r.tileCull, l);
                 out.lights[l].tileSplitTriangles = st.overflow ? 0 : int32_t(st.split);
                 out.lights[l].tileDroppedTriangles = st.overflow ? 0 : int32_t(st.dropped);
+                out.lights[l].tileCountedOnce = st.overflow ? 0 : int32_t(st.countedOnce);
             }
             growTileCapacity(*r.tileCull);
         }

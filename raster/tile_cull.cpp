@@ -20,7 +20,9 @@ constexpr uint32_t kMaxPieces = 2;
 constexpr float kRelativeMargin = 1e-4f, kAbsoluteMargin = 1e-6f;
 
 uint32_t tileCount(const TileCullPass& p) { return p.tilesX * p.tilesY; }
-VkDeviceSize stateBytes(const TileCullPass& p) { return sizeof(gpu::TileState) + VkDeviceSize(2) * gpu::SVGEN_TILE_RANGES * tileCount(p) * 4; }
+VkDeviceSize stateBytes(const TileCullPass& p) {
+    return sizeof(gpu::TileState) + (VkDeviceSize(2) * gpu::SVGEN_TILE_RANGES + 1) * tileCount(p) * 4;  // bins, cursors, once counts
+}
 
 // Binds the kernel, then pushes light l's buffers (lavapipe loses compute push descriptors across
 // a pipeline bind).
@@ -35,7 +37,8 @@ void bindKernel(const vk::Device& dev, VkCommandBuffer cmd, const TileCullPass& 
                             {p.state.buffer, p.stateStride * l, stateBytes(p)}, {p.binDraws.buffer, p.binDrawStride * l, p.binDrawStride},
                             {p.pieces.buffer, p.pieceStride * l, p.pieceStride}, {p.decisions.buffer, p.decisionStride * l, p.decisionStride},
                             whole(p.range.buffer), {p.clampParts.buffer, p.clampStride * l, p.clampStride},
-                            whole(clusters ? clusters : p.range.buffer), {p.needed.buffer, p.neededStride * l, p.neededStride}});
+                            whole(clusters ? clusters : p.range.buffer), {p.needed.buffer, p.neededStride * l, p.neededStride},
+                            {p.countDraws.buffer, p.countDrawStride * l, p.countDrawStride}});
 }
 
 VkPipeline splitKernel(const vk::Device& dev, VkPipelineLayout layout, uint32_t mode) {
@@ -70,7 +73,7 @@ void destroyTileCullPass(const vk::Device& dev, TileCullPass* p) {
     if (!p) return;
     vk::destroyPipelines(dev, {p->depth, p->args, p->count, p->scan, p->write, p->recount, p->clamp}, p->layout, p->setLayout);
     for (vk::Buffer* b : {&p->frames, &p->farthest, &p->state, &p->binDraws, &p->pieces, &p->readback, &p->decisions, &p->range,
-                          &p->clampParts, &p->needed})
+                          &p->clampParts, &p->needed, &p->countDraws})
         vk::destroyBuffer(dev, *b);
     delete p;
 }
@@ -91,6 +94,8 @@ void prepareTileCull(const vk::Device& dev, TileCullPass& p, const std::vector<T
     vk::ensureStorageBuffer(dev, p.farthest, VkDeviceSize(tileCount(p)) * 4, vk::MemoryUse::DeviceLocal);
     vk::ensureStorageBuffer(dev, p.state, p.stateStride * n, vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
     vk::ensureStorageBuffer(dev, p.binDraws, p.binDrawStride * n, vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    p.countDrawStride = vk::alignUp(VkDeviceSize(2) * tileCount(p) * sizeof(gpu::DrawIndirect), align);
+    vk::ensureStorageBuffer(dev, p.countDraws, p.countDrawStride * n, vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
     vk::ensureStorageBuffer(dev, p.pieces, p.pieceStride * n, vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     vk::ensureStorageBuffer(dev, p.readback, sizeof(gpu::TileState) * n, vk::MemoryUse::Readback);
     vk::ensureStorageBuffer(dev, p.range, VkDeviceSize(tileCount(p)) * 8, vk::MemoryUse::DeviceLocal);
@@ -115,6 +120,7 @@ void prepareTileCull(const vk::Device& dev, TileCullPass& p, const std::vector<T
         f.pieceBase = uint32_t(p.pieceStride * l / 4);  // indirect draws ignore index-buffer bind offsets (lavapipe)
         f.margin = {kRelativeMargin, kAbsoluteMargin, 0.0f, 0.0f};
         std::memcpy(f.clipToEye.m, &clipToEye[0][0], sizeof(f.clipToEye.m));
+        f.countOnce = lights[l].countOnce ? 1u : 0u;
         if (lights[l].clusters > 0 && !lights[l].clampParts.empty()) {
             f.parts = uint32_t(lights[l].clampParts.size());
             f.clusters = lights[l].clusters;
@@ -203,6 +209,10 @@ std::vector<gpu::ClampPart> clampRecords(const std::vector<Bounds>& partBounds, 
         out.push_back(c);
     }
     return out;
+}
+
+VkDeviceSize tileCountDrawOffset(const TileCullPass& p, size_t light, uint32_t tx, uint32_t ty, uint32_t subtract) {
+    return p.countDrawStride * light + (2 * (VkDeviceSize(ty) * p.tilesX + tx) + subtract) * sizeof(gpu::DrawIndirect);
 }
 
 VkDeviceSize tileDrawOffset(const TileCullPass& p, size_t light, uint32_t command, uint32_t tx, uint32_t ty) {

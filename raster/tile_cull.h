@@ -25,7 +25,16 @@
 // all of them together: the cluster's triangles are left out of that tile like hidden ones. The
 // visible points of a tile lie in the frustum piece over it between the depths its pixels see
 // (tile_clamp.comp); E(P) is given by half-spaces. Since the fragments may go only all
-// together, a cluster with a triangle that must stay whole is decided again without the clamp. Split: the z-pass single sides and both ranges of the sides written once
+// together, a cluster with a triangle that must stay whole is decided again without the clamp.
+//
+// Counting once (TileCullLight::countOnce; the tiles of Aila & Akenine-Moller wholly inside a
+// volume face, counted per tile instead of per pixel). A triangle that covers every pixel of a
+// kept tile, nearer there than the tile's nearest visible depth and clipped by no fill-cut plane,
+// changes each of those pixels' counts by the same amount (its facing's +1 / -1, or +-2 for the
+// sides counted twice): it is left out of that tile, the amount added to the tile's, and after the
+// light's volumes the stencil pass draws one tile-covering triangle per unit (mod 256) in the
+// tile's scissor, incrementing or decrementing with wrap. Not with caster culling (its phases
+// draw parts of a volume at different times) nor the unwrapped crossing count. Split: the z-pass single sides and both ranges of the sides written once
 // for two (their parity and twice commands both get bins); the z-fail stream is not (its fragments
 // count behind the surface, and its caps reach infinity).
 //
@@ -59,6 +68,7 @@ struct TileCullPass {
     vk::Buffer farthest;               // each tile's farthest depth
     vk::Buffer state;                  // per light TileState and its bins (device-local, also dispatch args)
     vk::Buffer binDraws;               // per light SVGEN_TILE_COMMANDS x tiles DrawIndexed
+    vk::Buffer countDraws;             // per light 2 x tiles DrawIndirect: the counts counted once (add, subtract)
     vk::Buffer pieces;                 // per light `capacity` indices
     vk::Buffer readback;               // per light its TileState, copied after the split
     vk::Buffer decisions;              // per light a uvec2 per triangle its streams can hold
@@ -66,7 +76,7 @@ struct TileCullPass {
     vk::Buffer clampParts;             // host-visible, per light its ClampPart records
     vk::Buffer needed;                 // per light a uint per (cluster, tile), then one per cluster (kept whole somewhere)
     VkDeviceSize frameStride = 0, stateStride = 0, binDrawStride = 0, pieceStride = 0, decisionStride = 0;
-    VkDeviceSize clampStride = 0, neededStride = 0;
+    VkDeviceSize clampStride = 0, neededStride = 0, countDrawStride = 0;
     std::vector<uint32_t> clampCount;  // per light: its ClampPart records (0: no clamping)
     std::vector<bool> active;          // per light: it culls this frame
     std::vector<VkRect2D> scissor;     // per light: the z-pass stream's scissor
@@ -83,6 +93,7 @@ struct TileCullLight {
     // empty: none.
     std::vector<gpu::ClampPart> clampParts;
     uint32_t clusters = 0;
+    bool countOnce = false;            // count wholly covered tiles once
 };
 
 // The ClampPart records of a light: one per z-pass part (partModes without ZFAIL or SKIP), its
@@ -116,6 +127,10 @@ void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& pa
 // bin for tile (tx, ty) lies in binDraws; its pieces draw with the command's pipeline in that
 // tile's scissor.
 VkDeviceSize tileDrawOffset(const TileCullPass& pass, size_t light, uint32_t command, uint32_t tx, uint32_t ty);
+
+// Where light l's count draw for tile (tx, ty) lies in countDraws: subtract 0 adds, 1 subtracts;
+// drawn with tile_count.vert in that tile's scissor.
+VkDeviceSize tileCountDrawOffset(const TileCullPass& pass, size_t light, uint32_t tx, uint32_t ty, uint32_t subtract);
 
 // After the frame completed: light l's TileState (split and dropped triangles, overflow).
 gpu::TileState tileState(const TileCullPass& pass, size_t light);

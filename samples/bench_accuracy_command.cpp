@@ -51,6 +51,7 @@ std::vector<Config> allConfigs() {
     c.push_back({"auto-primitiveweld", ShadowMethod::Auto, {}});  // only when named: auto on per-primitive adjacency
     c.push_back({"auto-orientedbounds", ShadowMethod::Auto, {}});  // only when named: auto with oriented part boxes too
     c.push_back({"auto-volumeclamp", ShadowMethod::Auto, {}});  // only when named: auto with volume clamping
+    c.push_back({"auto-tilesonce", ShadowMethod::Auto, {}});  // only when named: auto counting covered tiles once
     return c;
 }
 
@@ -252,8 +253,8 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             if (!selected(o.methods, c.label, methodName(c.method))) continue;
             const bool castercull = c.label == "auto-castercull", notilecull = c.label == "auto-notilecull";
             const bool primitiveweld = c.label == "auto-primitiveweld", orientedbounds = c.label == "auto-orientedbounds";
-            const bool volumeclamp = c.label == "auto-volumeclamp";
-            if ((castercull || notilecull || primitiveweld || orientedbounds || volumeclamp) &&
+            const bool volumeclamp = c.label == "auto-volumeclamp", tilesonce = c.label == "auto-tilesonce";
+            if ((castercull || notilecull || primitiveweld || orientedbounds || volumeclamp || tilesonce) &&
                 std::find(o.methods.begin(), o.methods.end(), c.label) == o.methods.end())
                 continue;
             Timed t{c, primitiveweld ? &perPrimitiveGpu : &sceneGpu, {}, {}, {}, {}, {}, {}};
@@ -268,6 +269,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             if (notilecull) t.fs.tileCulling = TileCulling::Off;
             if (orientedbounds) t.fs.orientedPartBounds = true;
             if (volumeclamp) t.fs.clampVolumes = true;
+            if (tilesonce) t.fs.countTilesOnce = true;
             timed.push_back(std::move(t));
         }
         for (int i = 0; i < o.warmup; ++i)
@@ -281,7 +283,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
                 t.gen.push_back(g), t.stencil.push_back(st), t.shade.push_back(sh);
             }
         // The exact cuts that are switches (auto-castercull, auto-notilecull, auto-primitiveweld,
-        // auto-orientedbounds, auto-volumeclamp) must leave auto's masks alone.
+        // auto-orientedbounds, auto-volumeclamp, auto-tilesonce) must leave auto's masks alone.
         const auto plain = std::find_if(timed.begin(), timed.end(), [](const Timed& t) { return t.config.label == "auto"; });
         for (Timed& t : timed) {
             const Config& c = t.config;

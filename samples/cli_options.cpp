@@ -31,6 +31,10 @@ void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
     app.add_flag("--volume-clamp", f.volumeClamp,
                  "with the tile pass: leave a caster's z-pass volume out of the 64x64 tiles where none of its shadow "
                  "can fall on a visible point (exact; runs the tile pass on small scenes too, not with --tile-cull off)");
+    app.add_flag("--count-tiles-once", f.countTilesOnce,
+                 "with the tile pass: a z-pass volume triangle that covers a whole 64x64 tile in front of everything "
+                 "there is counted once for the tile, not per pixel (exact; runs the tile pass on small scenes too; not "
+                 "with --caster-cull or --detect-overflow)");
     app.add_option("--weld", f.weld,
                    "adjacency across the scene (default: coincident vertices weld, touching primitives merge into one "
                    "part) or per primitive (each glTF primitive's parts stay its own, so closed ones cast in closed form)")
@@ -51,6 +55,7 @@ void applyFillCutFlags(const FillCutFlags& f, FrameSettings& s) {
     s.cullCasters = f.casterCull;
     s.orientedPartBounds = f.orientedBounds;
     s.clampVolumes = f.volumeClamp;
+    s.countTilesOnce = f.countTilesOnce;
     s.tileCulling = tileCullingFrom(f.tileCull);
     s.sideDoubling = f.sideDoubling == "off" ? SideDoubling::Off : f.sideDoubling == "always" ? SideDoubling::Always : SideDoubling::Auto;
 }

@@ -28,6 +28,7 @@ struct FillCutFlags {
     bool casterCull = false;
     bool orientedBounds = false;
     bool volumeClamp = false;
+    bool countTilesOnce = false;
     std::string sideDoubling = "auto";
     std::string tileCull = "auto";
     std::string weld = "scene";

@@ -81,6 +81,7 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
     j["weld"] = o.fillCuts.weld;
     j["oriented_bounds"] = settings.orientedPartBounds;
     j["volume_clamp"] = settings.clampVolumes;
+    j["count_tiles_once"] = settings.countTilesOnce;
     j["tile_cull"] = settings.tileCulling == TileCulling::Off ? "off" : settings.tileCulling == TileCulling::On ? "on" : "auto";
     nlohmann::json lights = nlohmann::json::array();
     for (size_t l = 0; l < frame.lights.size(); ++l) {
@@ -98,6 +99,7 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
                           {"tested_casters", countOrNull(s.testedCasters)},
                           {"culled_casters", countOrNull(s.culledCasters)},
                           {"tile_split_triangles", countOrNull(s.tileSplitTriangles)},
+                          {"tile_counted_once", countOrNull(s.tileCountedOnce)},
                           {"tile_dropped_triangles", countOrNull(s.tileDroppedTriangles)},
                           {"generation_ms", timing(s.generateMs)},
                           {"stencil_ms", timing(s.stencilMs)},

@@ -128,7 +128,9 @@ SVGEN_CONST uint SVGEN_TILE_RANGE = 10u;       // uvec2 per tile: bits of the fa
 SVGEN_CONST uint SVGEN_TILE_CLAMP_PARTS = 11u; // ClampPart per part: half-spaces holding its shadow (volume clamping)
 SVGEN_CONST uint SVGEN_TILE_CLUSTERS = 12u;    // uint per vertex: its caster cluster (parts joined by shared vertices)
 SVGEN_CONST uint SVGEN_TILE_NEEDED = 13u;      // uint per (cluster, tile): not 0 where a part of the cluster may shadow a visible point
-SVGEN_CONST uint SVGEN_TILE_BINDINGS = 14u;
+SVGEN_CONST uint SVGEN_TILE_COUNT_DRAWS = 14u;  // DrawIndirect per (tile, add / subtract): the counts counted once per tile
+SVGEN_CONST uint SVGEN_TILE_BINDINGS = 15u;
+SVGEN_CONST uint SVGEN_TILE_ONCE_MAX = 4u;     // the most tiles one triangle is counted once in (more are drawn as pieces)
 SVGEN_CONST uint SVGEN_CLAMP_PLANES = 12u;     // half-spaces per ClampPart (fewer bound the shadow less tightly, never wrongly)
 SVGEN_CONST uint SVGEN_TILE_RANGES = 3u;      // index ranges split: z-pass single sides, doubles counting up, down
 SVGEN_CONST uint SVGEN_TILE_COMMANDS = 5u;    // the commands drawing them: zpass, upParity, downParity, upTwice, downTwice
@@ -405,7 +407,7 @@ struct TileFrame {
     mat4 clipToEye;       // inverse of raster.viewProj: clip space to eye-relative positions
     uint parts;           // volume clamping: ClampPart records (0: off)
     uint clusters;        // caster clusters the parts belong to
-    uint pad1;
+    uint countOnce;       // 1: tiles a triangle covers wholly in front of every visible point count it once
     uint pad2;
 };
 
@@ -429,6 +431,10 @@ struct TileState {
     uint triangles;     // triangles of the split ranges
     uint split;         // triangles drawn as pieces
     uint dropped;       // triangles drawn in no tile
+    uint countedOnce;   // (triangle, tile) pairs counted once instead of drawn
+    uint pad0;
+    uint pad1;
+    uint pad2;
 };
 
 #ifdef __cplusplus

@@ -202,10 +202,10 @@ TEST(Cli, OrientedBoundsIsASwitchThatKeepsTheMask) {
     EXPECT_EQ(masks[1].pixels, masks[0].pixels);
 }
 
-TEST(Cli, VolumeClampIsASwitchThatKeepsTheMask) {
+TEST(Cli, VolumeClampAndCountingTilesOnceAreSwitchesThatKeepTheMask) {
     const std::string d = outDir();
     std::vector<svgen::Image8> masks;
-    for (const std::string flag : {"", "--volume-clamp"}) {
+    for (const std::string flag : {"", "--volume-clamp", "--count-tiles-once"}) {
         const std::string base = d + "/clamp" + std::to_string(masks.size());
         const CliRun r = svgen("render builtin:default --width 256 --height 192 --validate " + flag + " --out " + base + ".png --mask " +
                                base + "_mask.png --stats " + base + ".json");
@@ -213,10 +213,13 @@ TEST(Cli, VolumeClampIsASwitchThatKeepsTheMask) {
         masks.push_back(png(base + "_mask.png"));
         std::ifstream f(base + ".json");
         const nlohmann::json j = nlohmann::json::parse(f);
-        EXPECT_EQ(j["volume_clamp"], !flag.empty());
-        EXPECT_EQ(j["lights"][0]["tile_split_triangles"].is_null(), flag.empty()) << "clamping runs the tile pass";
+        EXPECT_EQ(j["volume_clamp"], flag == "--volume-clamp");
+        EXPECT_EQ(j["count_tiles_once"], flag == "--count-tiles-once");
+        EXPECT_EQ(j["lights"][0]["tile_split_triangles"].is_null(), flag.empty()) << "either runs the tile pass";
+        EXPECT_EQ(j["lights"][0]["tile_counted_once"].is_null(), flag.empty());
     }
     EXPECT_EQ(masks[1].pixels, masks[0].pixels);
+    EXPECT_EQ(masks[2].pixels, masks[0].pixels);
 }
 
 TEST(Cli, CasterCullingIsASwitchThatKeepsTheMask) {

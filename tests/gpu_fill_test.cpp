@@ -323,6 +323,57 @@ TEST_F(GpuFill, VolumeClampingLeavesMasksIdenticalAndDropsShadowsThatFallOnNothi
         }
 }
 
+// Counting once (FrameSettings::countTilesOnce): a pole standing on the ground in a sun casts side
+// faces that are triangles from its vertical edges down to the ground; seen face on, through a
+// narrow view (one 64 x 64 tile), one covers the whole tile in front of the ground behind it, and
+// the tile gets its count once. The masks and the stencil counts stay the same.
+TEST_F(GpuFill, CountingTilesOnceLeavesMasksIdenticalAndSkipsCoveredTiles) {
+    TriangleMesh scene = procedural::quad(glm::vec2(0.0f), 8.0f, 8.0f, 0.0f);
+    scene.append(procedural::box(glm::vec3(-0.1f, 0.0f, -0.1f), glm::vec3(0.1f, 3.0f, 0.1f)));  // the pole
+    TriangleMesh fin = procedural::nonManifoldFin();  // open: sides written once for two
+    for (glm::vec3& p : fin.positions) p = 0.5f * p + glm::vec3(-3.0f, 1.5f, 3.0f);
+    scene.append(fin);
+    Camera front;  // looking along -x at the pole's side triangle in the plane x = 0.1
+    front.eye = glm::vec3(5.0f, 0.75f, -1.0f);
+    front.target = glm::vec3(-5.0f, 0.75f, -1.0f);
+    front.fovYDegrees = 10.0f;
+    const std::vector<Light> lights = {Light::directional(glm::vec3(0.02f, -1.0f, -1.1f)), Light::directional(glm::vec3(0.05f, -1.0f, -0.9f))};
+    for (ShadowMethod method : {ShadowMethod::Auto, ShadowMethod::ZPass})
+        for (SideDoubling doubling : {SideDoubling::Auto, SideDoubling::Always, SideDoubling::Off}) {
+            FrameSettings s = settingsFor(front, lights, 64, 64);  // one tile
+            s.method = method;
+            s.sideDoubling = doubling;
+            s.countFill = true;
+            s.tileCulling = TileCulling::On;
+            const FrameResult each = render(scene, s);
+            s.countTilesOnce = true;
+            const FrameResult once = render(scene, s);
+            s.show = FrameShow::Counts;
+            const FrameResult counts = render(scene, s);
+            s.countTilesOnce = false;
+            const FrameResult eachCounts = render(scene, s);
+            const std::string what = std::string(methodName(method)) + ", doubling " + std::to_string(int(doubling));
+            for (size_t l = 0; l < lights.size(); ++l) {
+                EXPECT_EQ(once.masks[l].pixels, each.masks[l].pixels) << what << ", light " << l;
+                EXPECT_LT(once.lights[l].stencilFragments, each.lights[l].stencilFragments) << what << ", light " << l;
+                EXPECT_GT(once.lights[l].tileCountedOnce, 0) << what << ", light " << l;
+                EXPECT_EQ(each.lights[l].tileCountedOnce, 0) << what;
+            }
+            EXPECT_EQ(counts.color.pixels, eachCounts.color.pixels) << what << ": every stencil count is the same";
+        }
+    // Off where it cannot hold: caster culling's phases, the unwrapped crossing count.
+    FrameSettings s = settingsFor(front, lights, 64, 64);
+    s.tileCulling = TileCulling::On;
+    s.countTilesOnce = true;
+    s.detectStencilOverflow = true;
+    EXPECT_EQ(render(scene, s).lights[0].tileCountedOnce, 0);
+    s.detectStencilOverflow = false;
+    s.cullCasters = true;
+    const FrameResult culled = render(scene, s);
+    s.cullCasters = false;
+    EXPECT_EQ(culled.masks[0].pixels, render(scene, s).masks[0].pixels);
+}
+
 // Oriented part boxes (FrameSettings::orientedPartBounds): a rod at 45 degrees, seen from inside
 // its axis-aligned box, is z-pass and not z-fail, and seen looking away it is culled; the masks
 // stay the same.
