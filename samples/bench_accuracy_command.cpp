@@ -52,6 +52,7 @@ std::vector<Config> allConfigs() {
     c.push_back({"auto-orientedbounds", ShadowMethod::Auto, {}});  // only when named: auto with oriented part boxes too
     c.push_back({"auto-volumeclamp", ShadowMethod::Auto, {}});  // only when named: auto with volume clamping
     c.push_back({"auto-tilesonce", ShadowMethod::Auto, {}});  // only when named: auto counting covered tiles once
+    c.push_back({"auto-depthbounds", ShadowMethod::Auto, {}});  // only when named (devices with the feature): depth bounds
     return c;
 }
 
@@ -254,9 +255,15 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             const bool castercull = c.label == "auto-castercull", notilecull = c.label == "auto-notilecull";
             const bool primitiveweld = c.label == "auto-primitiveweld", orientedbounds = c.label == "auto-orientedbounds";
             const bool volumeclamp = c.label == "auto-volumeclamp", tilesonce = c.label == "auto-tilesonce";
-            if ((castercull || notilecull || primitiveweld || orientedbounds || volumeclamp || tilesonce) &&
+            const bool depthbounds = c.label == "auto-depthbounds";
+            if ((castercull || notilecull || primitiveweld || orientedbounds || volumeclamp || tilesonce || depthbounds) &&
                 std::find(o.methods.begin(), o.methods.end(), c.label) == o.methods.end())
                 continue;
+            if (depthbounds && !gpu.context().dev.depthBounds) {
+                if (&scene == &scenes.front())
+                    std::cerr << "note: auto-depthbounds skipped: " << gpu.deviceName() << " has no depthBounds feature\n";
+                continue;
+            }
             Timed t{c, primitiveweld ? &perPrimitiveGpu : &sceneGpu, {}, {}, {}, {}, {}, {}};
             t.fs.width = o.width;
             t.fs.height = o.height;
@@ -270,6 +277,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             if (orientedbounds) t.fs.orientedPartBounds = true;
             if (volumeclamp) t.fs.clampVolumes = true;
             if (tilesonce) t.fs.countTilesOnce = true;
+            if (depthbounds) t.fs.depthBounds = true;
             timed.push_back(std::move(t));
         }
         for (int i = 0; i < o.warmup; ++i)
@@ -283,7 +291,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
                 t.gen.push_back(g), t.stencil.push_back(st), t.shade.push_back(sh);
             }
         // The exact cuts that are switches (auto-castercull, auto-notilecull, auto-primitiveweld,
-        // auto-orientedbounds, auto-volumeclamp, auto-tilesonce) must leave auto's masks alone.
+        // auto-orientedbounds, auto-volumeclamp, auto-tilesonce, auto-depthbounds) must leave auto's masks alone.
         const auto plain = std::find_if(timed.begin(), timed.end(), [](const Timed& t) { return t.config.label == "auto"; });
         for (Timed& t : timed) {
             const Config& c = t.config;

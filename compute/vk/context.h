@@ -24,6 +24,7 @@ struct Device {
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceMemoryProperties memory{};
     PFN_vkCmdPushDescriptorSetKHR cmdPushDescriptorSet = nullptr;
+    bool depthBounds = false;  // the depthBounds feature is enabled (real GPUs; lavapipe has none)
 };
 
 struct ContextOptions {
