@@ -149,6 +149,24 @@ bool cullsTiles(const FrameContext& f, size_t l) {
     return f.r.tileCull && l < f.r.tileCull->active.size() && f.r.tileCull->active[l];
 }
 
+// Each tile of light l's z-pass scissor, its scissor set to the tile (within the stream's), then
+// visit(tx, ty); the stream's scissor again at the end.
+template <typename Visit>
+void forEachTile(const TileCullPass& t, VkCommandBuffer cmd, size_t l, Visit&& visit) {
+    const VkRect2D s = t.scissor[l];
+    const int32_t size = int32_t(gpu::SVGEN_TILE_SIZE);
+    const int32_t sx1 = s.offset.x + int32_t(s.extent.width), sy1 = s.offset.y + int32_t(s.extent.height);
+    for (int32_t ty = s.offset.y / size; ty * size < sy1; ++ty)
+        for (int32_t tx = s.offset.x / size; tx * size < sx1; ++tx) {
+            const int32_t x0 = std::max(tx * size, s.offset.x), y0 = std::max(ty * size, s.offset.y);
+            const int32_t x1 = std::min((tx + 1) * size, sx1), y1 = std::min((ty + 1) * size, sy1);
+            const VkRect2D tile{{x0, y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
+            vkCmdSetScissor(cmd, 0, 1, &tile);
+            visit(uint32_t(tx), uint32_t(ty));
+        }
+    vkCmdSetScissor(cmd, 0, 1, &s);
+}
+
 // Tile culling (tile_cull.h): after a z-pass command, its pieces, bin by bin in the tiles of the
 // stream's scissor, each in its tile's scissor; then the stream's index buffer and scissor again.
 void drawTilePieces(const FrameContext& f, VkCommandBuffer cmd, size_t l, const VolumeDraw& d, VkDeviceSize offset) {
@@ -157,20 +175,11 @@ void drawTilePieces(const FrameContext& f, VkCommandBuffer cmd, size_t l, const 
     const VkDeviceSize* c = std::find(commands, commands + gpu::SVGEN_TILE_COMMANDS, offset);
     if (!cullsTiles(f, l) || c == commands + gpu::SVGEN_TILE_COMMANDS) return;
     const TileCullPass& t = *f.r.tileCull;
-    const VkRect2D s = t.scissor[l];
-    const int32_t size = int32_t(gpu::SVGEN_TILE_SIZE);
-    const int32_t sx1 = s.offset.x + int32_t(s.extent.width), sy1 = s.offset.y + int32_t(s.extent.height);
     vkCmdBindIndexBuffer(cmd, t.pieces.buffer, 0, VK_INDEX_TYPE_UINT32);  // bins carry the light's region in firstIndex
-    for (int32_t ty = s.offset.y / size; ty * size < sy1; ++ty)
-        for (int32_t tx = s.offset.x / size; tx * size < sx1; ++tx) {
-            const int32_t x0 = std::max(tx * size, s.offset.x), y0 = std::max(ty * size, s.offset.y);
-            const int32_t x1 = std::min((tx + 1) * size, sx1), y1 = std::min((ty + 1) * size, sy1);
-            const VkRect2D tile{{x0, y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
-            vkCmdSetScissor(cmd, 0, 1, &tile);
-            vkCmdDrawIndexedIndirect(cmd, t.binDraws.buffer, tileDrawOffset(t, l, uint32_t(c - commands), uint32_t(tx), uint32_t(ty)), 1,
-                                     sizeof(VkDrawIndexedIndirectCommand));
-        }
-    vkCmdSetScissor(cmd, 0, 1, &s);
+    forEachTile(t, cmd, l, [&](uint32_t tx, uint32_t ty) {
+        vkCmdDrawIndexedIndirect(cmd, t.binDraws.buffer, tileDrawOffset(t, l, uint32_t(c - commands), tx, ty), 1,
+                                 sizeof(VkDrawIndexedIndirectCommand));
+    });
     vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
 }
 
@@ -181,23 +190,14 @@ enum class VolumePass { Stencil, Crossings, Fill };
 void drawTileCounts(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass) {
     if (!cullsTiles(f, l) || pass == VolumePass::Crossings) return;
     const TileCullPass& t = *f.r.tileCull;
-    const VkRect2D s = t.scissor[l];
-    const int32_t size = int32_t(gpu::SVGEN_TILE_SIZE);
-    const int32_t sx1 = s.offset.x + int32_t(s.extent.width), sy1 = s.offset.y + int32_t(s.extent.height);
     for (uint32_t subtract = 0; subtract < 2; ++subtract) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                           pass == VolumePass::Fill ? f.r.fill->tileCount
                           : subtract           ? f.r.pipelines.stencilTileSubtract
                                                : f.r.pipelines.stencilTileAdd);
-        for (int32_t ty = s.offset.y / size; ty * size < sy1; ++ty)
-            for (int32_t tx = s.offset.x / size; tx * size < sx1; ++tx) {
-                const int32_t x0 = std::max(tx * size, s.offset.x), y0 = std::max(ty * size, s.offset.y);
-                const int32_t x1 = std::min((tx + 1) * size, sx1), y1 = std::min((ty + 1) * size, sy1);
-                const VkRect2D tile{{x0, y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
-                vkCmdSetScissor(cmd, 0, 1, &tile);
-                vkCmdDrawIndirect(cmd, t.countDraws.buffer, tileCountDrawOffset(t, l, uint32_t(tx), uint32_t(ty), subtract), 1,
-                                  sizeof(VkDrawIndirectCommand));
-            }
+        forEachTile(t, cmd, l, [&](uint32_t tx, uint32_t ty) {
+            vkCmdDrawIndirect(cmd, t.countDraws.buffer, tileCountDrawOffset(t, l, tx, ty, subtract), 1, sizeof(VkDrawIndirectCommand));
+        });
     }
 }
 
