@@ -232,7 +232,10 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
                                        : pipeline == f.r.pipelines.stencilZPass  ? f.r.pipelines.boundedZPass
                                        : pipeline == f.r.pipelines.stencilParity ? f.r.pipelines.boundedParity
                                                                                   : VK_NULL_HANDLE;
-            if (f.settings.depthBounds && pass == VolumePass::Stencil && cut.hasDepthRange && bounded) {
+            // The z-pass stream only under auto (its parts' counts are zero on the near plane).
+            const bool zpassStream = bounded != f.r.pipelines.boundedZFail;
+            if (f.settings.depthBounds && pass == VolumePass::Stencil && cut.hasDepthRange && bounded &&
+                (!zpassStream || f.settings.method == ShadowMethod::Auto)) {
                 const glm::vec2 b = depthBoundsFor(cut.minViewDepth, cut.maxViewDepth, f.settings.camera.nearDist);
                 pipeline = bounded;
                 vkCmdSetDepthBounds(cmd, b.x, b.y);
@@ -759,7 +762,9 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
             FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings), &draws, pose};
             if (tiling) {
                 std::vector<TileCullLight> tileLights(lights);
-                const bool clamp = settings.clampVolumes && !scene.clusters.partCluster.empty();
+                // Auto only: the clamp needs each z-pass part's count to be zero on the near plane,
+                // which auto's near-rectangle test ensures and the z-pass method does not.
+                const bool clamp = settings.clampVolumes && settings.method == ShadowMethod::Auto && !scene.clusters.partCluster.empty();
                 const double scale = glm::length(glm::dvec3(scene.bounds.max) - glm::dvec3(scene.bounds.min)) +
                                      glm::length(glm::dvec3(scene.bounds.center()) - glm::dvec3(settings.camera.eye)) + 1e-6;
                 for (size_t l = 0; l < lights; ++l) {

@@ -85,7 +85,8 @@ struct FrameSettings {
     bool orientedPartBounds = false;
     // With the tile pass (tile culling not Off; clamping runs it at any triangle count): per light
     // and tile, the caster clusters none of whose z-pass parts can shadow a visible point of the
-    // tile are left out of it (raster/tile_cull.h, volume clamping). Exact.
+    // tile are left out of it (raster/tile_cull.h, volume clamping). Auto only (the z-pass method's
+    // parts may hold the near plane, where the argument needs a zero count). Exact.
     bool clampVolumes = false;
     // With the tile pass: a tile a z-pass triangle covers wholly, in front of every visible point,
     // gets the triangle's count added once for the tile, not per pixel (raster/tile_cull.h,
@@ -93,8 +94,9 @@ struct FrameSettings {
     bool countTilesOnce = false;
     // GPU volumes: per light and stream, the depth bounds test keeps only the pixels whose visible
     // depth lies in the range the stream's shadows can fall at (fill_cuts.h, StreamCut's view
-    // depth range). Needs the device's depthBounds feature (lavapipe has none: InvalidInput) and
-    // the infinite far plane; counting tiles once is off with it. Exact.
+    // depth range); the z-pass stream only under auto. Needs the device's depthBounds feature
+    // (lavapipe has none: InvalidInput) and the infinite far plane; counting tiles once is off
+    // with it. Exact.
     bool depthBounds = false;
     FrameShow show = FrameShow::Shaded;  // Volumes: not for shadowmap or vertex-normal; Counts: not for shadowmap
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "../compute/error.h"
 #include "../compute/generator.h"
 #include "../compute/vk/barrier.h"
 #include "../compute/vk/calls.h"
@@ -155,7 +156,10 @@ void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& p,
     vkCmdFillBuffer(cmd, p.needed.buffer, 0, VK_WHOLE_SIZE, 0u);
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kShaderRW);
     const auto kernel = [&](VkPipeline pipeline, size_t l) { bindKernel(dev, cmd, p, pipeline, l, positions, vertexClusters, streams[l]); };
-    const auto clamping = [&](size_t l) { return l < p.clampCount.size() && p.clampCount[l] > 0 && vertexClusters; };
+    for (size_t l : lights)
+        if (l < p.clampCount.size() && p.clampCount[l] > 0 && !vertexClusters)
+            throw InvalidInput("recordTileCull: volume clamping needs the vertices' clusters");
+    const auto clamping = [&](size_t l) { return l < p.clampCount.size() && p.clampCount[l] > 0; };
     const auto between = [&](VkPipelineStageFlags2 next, VkAccessFlags2 access) {
         vk::memoryBarrier(cmd, kCompute, VK_ACCESS_2_SHADER_WRITE_BIT, next, access);
     };

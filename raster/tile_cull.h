@@ -26,6 +26,8 @@
 // visible points of a tile lie in the frustum piece over it between the depths its pixels see
 // (tile_clamp.comp); E(P) is given by half-spaces. Since the fragments may go only all
 // together, a cluster with a triangle that must stay whole is decided again without the clamp.
+// The argument needs each z-pass part's count to be zero on the near plane (auto's near-rectangle
+// test), so the renderer clamps only under auto.
 //
 // Counting once (TileCullLight::countOnce; the tiles of Aila & Akenine-Moller wholly inside a
 // volume face, counted per tile instead of per pixel). A triangle that covers every pixel of a

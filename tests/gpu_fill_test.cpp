@@ -316,11 +316,31 @@ TEST_F(GpuFill, VolumeClampingLeavesMasksIdenticalAndDropsShadowsThatFallOnNothi
                 EXPECT_LE(clamped.lights[l].stencilFragments, tiles.lights[l].stencilFragments) << what << ", light " << l;
                 EXPECT_EQ(automatic.lights[l].stencilFragments, clamped.lights[l].stencilFragments) << what << ", light " << l;
             }
+            if (method == ShadowMethod::ZPass) {  // auto only: z-pass parts need not miss the near plane
+                for (size_t l = 0; l < lights.size(); ++l) EXPECT_EQ(clamped.lights[l].stencilFragments, tiles.lights[l].stencilFragments) << what;
+                continue;
+            }
             EXPECT_LT(clamped.lights[0].stencilFragments, tiles.lights[0].stencilFragments / 2) << what << ": the side light's shadow falls on nothing";
             EXPECT_LT(clamped.lights[1].stencilFragments, tiles.lights[1].stencilFragments) << what;
             EXPECT_GT(clamped.lights[0].tileDroppedTriangles + clamped.lights[0].tileSplitTriangles,
                       tiles.lights[0].tileDroppedTriangles + tiles.lights[0].tileSplitTriangles) << what;
         }
+    // The eye in the box's shadow under the light above (auto gives the box z-fail; the z-pass
+    // method's counts are off by the near plane's there): the clamp changes no mask either way.
+    Camera shadowed;
+    shadowed.eye = glm::vec3(0.05f, 0.9f, 0.05f);
+    shadowed.target = glm::vec3(0.0f, 0.5f, -4.0f);
+    shadowed.nearDist = 0.05f;
+    for (ShadowMethod method : {ShadowMethod::Auto, ShadowMethod::ZPass}) {
+        FrameSettings s = settingsFor(shadowed, lights, 320, 256);
+        s.method = method;
+        s.tileCulling = TileCulling::On;
+        const FrameResult off = render(scene, s);
+        s.clampVolumes = true;
+        const FrameResult on = render(scene, s);
+        for (size_t l = 0; l < lights.size(); ++l)
+            EXPECT_EQ(on.masks[l].pixels, off.masks[l].pixels) << methodName(method) << ", eye in a shadow, light " << l;
+    }
 }
 
 // Counting once (FrameSettings::countTilesOnce): a pole standing on the ground in a sun casts side
