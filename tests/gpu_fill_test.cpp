@@ -19,6 +19,17 @@ protected:
     void expectCutsExact(const TriangleMesh& m, FrameSettings s, const char* what);
 };
 
+// The tile pass's tests: fill counted, the method and side doubling given, tile culling off.
+FrameSettings tileSettings(const Camera& cam, const std::vector<Light>& lights, int width, int height, ShadowMethod method,
+                           SideDoubling doubling) {
+    FrameSettings s = settingsFor(cam, lights, width, height);
+    s.method = method;
+    s.sideDoubling = doubling;
+    s.countFill = true;
+    s.tileCulling = TileCulling::Off;
+    return s;
+}
+
 // A horizontal square caster under a sun straight down, seen from straight above. Every far vertex
 // is the same direction, which projects to the image centre, so each of the four side quads covers
 // the triangle between one projected edge and the centre: together exactly the caster's projected
@@ -219,11 +230,7 @@ TEST_F(GpuFill, TileCullingLeavesMasksIdenticalAndSplitsHiddenTriangles) {
     for (const Camera& cam : {side, under})
         for (ShadowMethod method : {ShadowMethod::Auto, ShadowMethod::ZPass, ShadowMethod::ZFail})
             for (SideDoubling doubling : {SideDoubling::Auto, SideDoubling::Always, SideDoubling::Off}) {
-                FrameSettings s = settingsFor(cam, lights, 320, 240);  // 5 x 4 tiles
-                s.method = method;
-                s.sideDoubling = doubling;
-                s.countFill = true;
-                s.tileCulling = TileCulling::Off;
+                FrameSettings s = tileSettings(cam, lights, 320, 240, method, doubling);  // 5 x 4 tiles
                 const FrameResult off = render(scene, s);
                 s.tileCulling = TileCulling::On;
                 const FrameResult on = render(scene, s);
@@ -297,11 +304,7 @@ TEST_F(GpuFill, VolumeClampingLeavesMasksIdenticalAndDropsShadowsThatFallOnNothi
                                        Light::point(glm::vec3(0.3f, 5.0f, 0.4f))};  // above: the box's shadow on the ground is needed
     for (ShadowMethod method : {ShadowMethod::Auto, ShadowMethod::ZPass})
         for (SideDoubling doubling : {SideDoubling::Auto, SideDoubling::Off}) {
-            FrameSettings s = settingsFor(across, lights, 320, 256);  // 5 x 4 tiles
-            s.method = method;
-            s.sideDoubling = doubling;
-            s.countFill = true;
-            s.tileCulling = TileCulling::Off;
+            FrameSettings s = tileSettings(across, lights, 320, 256, method, doubling);  // 5 x 4 tiles
             const FrameResult off = render(scene, s);
             s.tileCulling = TileCulling::On;
             const FrameResult tiles = render(scene, s);
@@ -360,10 +363,7 @@ TEST_F(GpuFill, CountingTilesOnceLeavesMasksIdenticalAndSkipsCoveredTiles) {
     const std::vector<Light> lights = {Light::directional(glm::vec3(0.02f, -1.0f, -1.1f)), Light::directional(glm::vec3(0.05f, -1.0f, -0.9f))};
     for (ShadowMethod method : {ShadowMethod::Auto, ShadowMethod::ZPass})
         for (SideDoubling doubling : {SideDoubling::Auto, SideDoubling::Always, SideDoubling::Off}) {
-            FrameSettings s = settingsFor(front, lights, 64, 64);  // one tile
-            s.method = method;
-            s.sideDoubling = doubling;
-            s.countFill = true;
+            FrameSettings s = tileSettings(front, lights, 64, 64, method, doubling);  // one tile
             s.tileCulling = TileCulling::On;
             const FrameResult each = render(scene, s);
             s.countTilesOnce = true;
