@@ -594,7 +594,8 @@ void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, F
     if (!scene.edges) throw InvalidInput("GPU volumes need the scene's edge buffer");
     out.lights.resize(s.lights.size());
     for (size_t l = 0; l < s.lights.size(); ++l) {
-        const std::vector<uint32_t> modes = partModesFor(scene, s, s.lights[l]);
+        t.partModes.push_back(partModesFor(scene, s, s.lights[l]));
+        const std::vector<uint32_t>& modes = t.partModes.back();
         for (size_t p = 0; p < modes.size() && p < scene.edges->partBounds.size(); ++p) {
             LightStats& st = out.lights[l];
             ++((modes[p] & gpu::SVGEN_PART_SKIP) ? st.culledParts : (modes[p] & gpu::SVGEN_PART_ZFAIL) ? st.zfailParts : st.zpassParts);
@@ -773,7 +774,7 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
                     tileLights[l].countOnce = settings.countTilesOnce && !settings.detectStencilOverflow && !settings.depthBounds &&
                                               !(l < targets.cullPlans.size() && targets.cullPlans[l].active);
                     if (!clamp) continue;
-                    tileLights[l].clampParts = clampRecords(partBoundsOf(scene), partModesFor(scene, settings, settings.lights[l]),
+                    tileLights[l].clampParts = clampRecords(partBoundsOf(scene), targets.partModes[l],
                                                             scene.clusters.partCluster, settings.lights[l].position, settings.camera.eye, scale);
                     tileLights[l].clusters = scene.clusters.clusterCount;
                 }

@@ -107,6 +107,8 @@ void prepareTileCull(const vk::Device& dev, TileCullPass& p, const std::vector<T
     vk::ensureStorageBuffer(dev, p.clampParts, p.clampStride * n, vk::MemoryUse::HostVisible);
     vk::ensureStorageBuffer(dev, p.needed, p.neededStride * n, vk::MemoryUse::DeviceLocal);
     p.clampCount.assign(lights.size(), 0u);
+    p.depthRange = false;
+    for (const TileCullLight& l : lights) p.depthRange = p.depthRange || (l.clusters > 0 && !l.clampParts.empty()) || l.countOnce;
     std::memset(p.readback.mapped, 0, sizeof(gpu::TileState) * n);
     p.active.assign(lights.size(), false);
     p.scissor.assign(lights.size(), VkRect2D{});
@@ -122,6 +124,7 @@ void prepareTileCull(const vk::Device& dev, TileCullPass& p, const std::vector<T
         f.margin = {kRelativeMargin, kAbsoluteMargin, 0.0f, 0.0f};
         std::memcpy(f.clipToEye.m, &clipToEye[0][0], sizeof(f.clipToEye.m));
         f.countOnce = lights[l].countOnce ? 1u : 0u;
+        f.depthRange = p.depthRange ? 1u : 0u;
         if (lights[l].clusters > 0 && !lights[l].clampParts.empty()) {
             f.parts = uint32_t(lights[l].clampParts.size());
             f.clusters = lights[l].clusters;
@@ -152,8 +155,10 @@ void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& p,
                       kShaderRW | VK_ACCESS_2_TRANSFER_WRITE_BIT);
     vkCmdFillBuffer(cmd, p.farthest.buffer, 0, VK_WHOLE_SIZE, 0xffffffffu);
     vkCmdFillBuffer(cmd, p.state.buffer, 0, VK_WHOLE_SIZE, 0u);
-    vkCmdFillBuffer(cmd, p.range.buffer, 0, VK_WHOLE_SIZE, 0xffffffffu);
-    vkCmdFillBuffer(cmd, p.needed.buffer, 0, VK_WHOLE_SIZE, 0u);
+    if (p.depthRange) {  // read only by clamping and counting once
+        vkCmdFillBuffer(cmd, p.range.buffer, 0, VK_WHOLE_SIZE, 0xffffffffu);
+        vkCmdFillBuffer(cmd, p.needed.buffer, 0, VK_WHOLE_SIZE, 0u);
+    }
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kShaderRW);
     const auto kernel = [&](VkPipeline pipeline, size_t l) { bindKernel(dev, cmd, p, pipeline, l, positions, vertexClusters, streams[l]); };
     for (size_t l : lights)

@@ -80,6 +80,7 @@ struct TileCullPass {
     VkDeviceSize frameStride = 0, stateStride = 0, binDrawStride = 0, pieceStride = 0, decisionStride = 0;
     VkDeviceSize clampStride = 0, neededStride = 0, countDrawStride = 0;
     std::vector<uint32_t> clampCount;  // per light: its ClampPart records (0: no clamping)
+    bool depthRange = false;           // some light clamps or counts once: the tiles' depth ranges are needed
     std::vector<bool> active;          // per light: it culls this frame
     std::vector<VkRect2D> scissor;     // per light: the z-pass stream's scissor
     VkExtent2D extent{};

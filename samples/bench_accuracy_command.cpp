@@ -29,6 +29,10 @@ struct Config {
     std::string label;  // chart / CSV name
     ShadowMethod method;
     ShadowMapSettings shadowMap;
+    // The auto-* variants: run only when named; what they change over auto (after the fill-cut
+    // flags); whether they draw the per-primitive upload.
+    void (*variant)(FrameSettings&) = nullptr;
+    bool perPrimitive = false;
 };
 
 std::vector<Config> allConfigs() {
@@ -46,13 +50,17 @@ std::vector<Config> allConfigs() {
     pcf.size = 2048;
     pcf.pcf = true;
     c.push_back({"shadowmap-2048-pcf", ShadowMethod::ShadowMap, pcf});
-    c.push_back({"auto-castercull", ShadowMethod::Auto, {}});  // only when named: auto with FrameSettings::cullCasters
-    c.push_back({"auto-notilecull", ShadowMethod::Auto, {}});  // only when named: auto with tile culling off
-    c.push_back({"auto-primitiveweld", ShadowMethod::Auto, {}});  // only when named: auto on per-primitive adjacency
-    c.push_back({"auto-orientedbounds", ShadowMethod::Auto, {}});  // only when named: auto with oriented part boxes too
-    c.push_back({"auto-volumeclamp", ShadowMethod::Auto, {}});  // only when named: auto with volume clamping
-    c.push_back({"auto-tilesonce", ShadowMethod::Auto, {}});  // only when named: auto counting covered tiles once
-    c.push_back({"auto-depthbounds", ShadowMethod::Auto, {}});  // only when named (devices with the feature): depth bounds
+    // Only when named: exact cuts switched on (or tile culling off), masks compared with auto's.
+    const auto variant = [&](const char* label, void (*apply)(FrameSettings&), bool perPrimitive = false) {
+        c.push_back({label, ShadowMethod::Auto, {}, apply, perPrimitive});
+    };
+    variant("auto-castercull", [](FrameSettings& s) { s.cullCasters = true; });
+    variant("auto-notilecull", [](FrameSettings& s) { s.tileCulling = TileCulling::Off; });
+    variant("auto-primitiveweld", [](FrameSettings&) {}, true);
+    variant("auto-orientedbounds", [](FrameSettings& s) { s.orientedPartBounds = true; });
+    variant("auto-volumeclamp", [](FrameSettings& s) { s.clampVolumes = true; });
+    variant("auto-tilesonce", [](FrameSettings& s) { s.countTilesOnce = true; });
+    variant("auto-depthbounds", [](FrameSettings& s) { s.depthBounds = true; });  // devices with the feature
     return c;
 }
 
@@ -217,6 +225,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
     std::vector<std::string> sceneNames, configNames;
     for (const Config& c : allConfigs())
         if (selected(o.methods, c.label, methodName(c.method))) configNames.push_back(c.label);
+    const auto named = [&](const std::string& label) { return std::find(o.methods.begin(), o.methods.end(), label) != o.methods.end(); };
     for (const bench::BenchScene& scene : scenes) {
         if (!selected(o.scenes, scene.name)) continue;
         sceneNames.push_back(scene.name);
@@ -231,7 +240,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
         // auto-primitiveweld's own upload (adjacency per primitive), when it is named.
         std::optional<PreparedMesh> perPrimitive;
         SceneGPU perPrimitiveGpu;
-        if (std::find(o.methods.begin(), o.methods.end(), "auto-primitiveweld") != o.methods.end()) {
+        if (named("auto-primitiveweld")) {
             perPrimitive = prepareMesh(scene.mesh, WeldScope::Primitive);
             perPrimitiveGpu = uploadScene(gpu.renderer(), perPrimitive->welded, perPrimitive->edges,
                                           perPrimitive->weldClasses.empty() ? nullptr : &perPrimitive->weldClasses);
@@ -252,19 +261,13 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
         std::vector<Timed> timed;
         for (const Config& c : allConfigs()) {
             if (!selected(o.methods, c.label, methodName(c.method))) continue;
-            const bool castercull = c.label == "auto-castercull", notilecull = c.label == "auto-notilecull";
-            const bool primitiveweld = c.label == "auto-primitiveweld", orientedbounds = c.label == "auto-orientedbounds";
-            const bool volumeclamp = c.label == "auto-volumeclamp", tilesonce = c.label == "auto-tilesonce";
-            const bool depthbounds = c.label == "auto-depthbounds";
-            if ((castercull || notilecull || primitiveweld || orientedbounds || volumeclamp || tilesonce || depthbounds) &&
-                std::find(o.methods.begin(), o.methods.end(), c.label) == o.methods.end())
-                continue;
-            if (depthbounds && !gpu.context().dev.depthBounds) {
+            if (c.variant && !named(c.label)) continue;
+            if (c.label == "auto-depthbounds" && !gpu.context().dev.depthBounds) {
                 if (&scene == &scenes.front())
                     std::cerr << "note: auto-depthbounds skipped: " << gpu.deviceName() << " has no depthBounds feature\n";
                 continue;
             }
-            Timed t{c, primitiveweld ? &perPrimitiveGpu : &sceneGpu, {}, {}, {}, {}, {}, {}};
+            Timed t{c, c.perPrimitive ? &perPrimitiveGpu : &sceneGpu, {}, {}, {}, {}, {}, {}};
             t.fs.width = o.width;
             t.fs.height = o.height;
             t.fs.camera = scene.camera;
@@ -272,12 +275,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             t.fs.method = c.method;
             t.fs.shadowMap = c.shadowMap;
             applyFillCutFlags(o.fillCuts, t.fs);
-            if (castercull) t.fs.cullCasters = true;
-            if (notilecull) t.fs.tileCulling = TileCulling::Off;
-            if (orientedbounds) t.fs.orientedPartBounds = true;
-            if (volumeclamp) t.fs.clampVolumes = true;
-            if (tilesonce) t.fs.countTilesOnce = true;
-            if (depthbounds) t.fs.depthBounds = true;
+            if (c.variant) c.variant(t.fs);
             timed.push_back(std::move(t));
         }
         for (int i = 0; i < o.warmup; ++i)
@@ -290,15 +288,14 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
                 for (const LightStats& l : t.frame.lights) g += l.generateMs, st += l.stencilMs, sh += l.shadeMs;
                 t.gen.push_back(g), t.stencil.push_back(st), t.shade.push_back(sh);
             }
-        // The exact cuts that are switches (auto-castercull, auto-notilecull, auto-primitiveweld,
-        // auto-orientedbounds, auto-volumeclamp, auto-tilesonce, auto-depthbounds) must leave auto's masks alone.
+        // The variants (the exact cuts that are switches) must leave auto's masks alone.
         const auto plain = std::find_if(timed.begin(), timed.end(), [](const Timed& t) { return t.config.label == "auto"; });
         for (Timed& t : timed) {
             const Config& c = t.config;
             FrameSettings& fs = t.fs;
             const FrameResult& frame = t.frame;
             int64_t differing = -1;  // pixels whose mask differs from auto's; -1: not compared
-            if (plain != timed.end() && c.label.rfind("auto-", 0) == 0) {
+            if (plain != timed.end() && c.variant) {
                 differing = 0;
                 for (size_t l = 0; l < frame.masks.size() && l < plain->frame.masks.size(); ++l)
                     for (size_t i = 0; i < frame.masks[l].pixels.size() && i < plain->frame.masks[l].pixels.size(); ++i)

@@ -408,7 +408,7 @@ struct TileFrame {
     uint parts;           // volume clamping: ClampPart records (0: off)
     uint clusters;        // caster clusters the parts belong to
     uint countOnce;       // 1: tiles a triangle covers wholly in front of every visible point count it once
-    uint pad2;
+    uint depthRange;      // 1: the depth kernel also writes each tile's range (some light clamps or counts once)
 };
 
 // Volume clamping (raster/tile_cull.h): half-spaces, eye-relative, whose intersection holds every

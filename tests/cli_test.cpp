@@ -113,17 +113,25 @@ TEST(Cli, SideDoublingModesGiveTheSameMask) {
     expectUsageError("render builtin:cube-on-plane --side-doubling twice --out " + d + "/x.png", "--side-doubling");
 }
 
+// One `svgen render ARGS` of a switch test, writing BASE.png, BASE_mask.png and BASE.json: its mask
+// and stats (call under ASSERT_NO_FATAL_FAILURE).
+void renderSwitch(const std::string& base, const std::string& args, svgen::Image8& mask, nlohmann::json& stats) {
+    const CliRun r = svgen("render " + args + " --out " + base + ".png --mask " + base + "_mask.png --stats " + base + ".json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    mask = png(base + "_mask.png");
+    std::ifstream f(base + ".json");
+    stats = nlohmann::json::parse(f);
+}
+
 TEST(Cli, FarTruncationIsASwitchThatKeepsTheMask) {
     const std::string d = outDir();
     std::vector<svgen::Image8> masks;
     for (const std::string flag : {"--no-far-truncation", ""}) {
         const std::string base = d + "/trunc" + std::to_string(masks.size());
-        const CliRun r = svgen("render " + sceneFile("torus-on-plane.gltf") + " --width 96 --height 64 --validate " + flag + " --out " +
-                               base + ".png --mask " + base + "_mask.png --stats " + base + ".json");
-        ASSERT_EQ(r.status, 0) << r.err;
-        masks.push_back(png(base + "_mask.png"));
-        std::ifstream f(base + ".json");
-        EXPECT_EQ(nlohmann::json::parse(f)["far_truncation"], flag.empty());
+        nlohmann::json j;
+        masks.emplace_back();
+        ASSERT_NO_FATAL_FAILURE(renderSwitch(base, sceneFile("torus-on-plane.gltf") + " --width 96 --height 64 --validate " + flag, masks.back(), j));
+        EXPECT_EQ(j["far_truncation"], flag.empty());
     }
     EXPECT_EQ(masks[1].pixels, masks[0].pixels);
 }
@@ -192,12 +200,11 @@ TEST(Cli, OrientedBoundsIsASwitchThatKeepsTheMask) {
     std::vector<svgen::Image8> masks;
     for (const std::string flag : {"", "--oriented-bounds"}) {
         const std::string base = d + "/obb" + std::to_string(masks.size());
-        const CliRun r = svgen("render builtin:default --width 128 --height 96 --validate --eye -1.5,0.6,-0.2 --target 0.9,0.5,-1.2 " +
-                               flag + " --out " + base + ".png --mask " + base + "_mask.png --stats " + base + ".json");
-        ASSERT_EQ(r.status, 0) << r.err;
-        masks.push_back(png(base + "_mask.png"));
-        std::ifstream f(base + ".json");
-        EXPECT_EQ(nlohmann::json::parse(f)["oriented_bounds"], !flag.empty());
+        nlohmann::json j;
+        masks.emplace_back();
+        ASSERT_NO_FATAL_FAILURE(
+            renderSwitch(base, "builtin:default --width 128 --height 96 --validate --eye -1.5,0.6,-0.2 --target 0.9,0.5,-1.2 " + flag, masks.back(), j));
+        EXPECT_EQ(j["oriented_bounds"], !flag.empty());
     }
     EXPECT_EQ(masks[1].pixels, masks[0].pixels);
 }
@@ -207,12 +214,9 @@ TEST(Cli, VolumeClampAndCountingTilesOnceAreSwitchesThatKeepTheMask) {
     std::vector<svgen::Image8> masks;
     for (const std::string flag : {"", "--volume-clamp", "--count-tiles-once"}) {
         const std::string base = d + "/clamp" + std::to_string(masks.size());
-        const CliRun r = svgen("render builtin:default --width 256 --height 192 --validate " + flag + " --out " + base + ".png --mask " +
-                               base + "_mask.png --stats " + base + ".json");
-        ASSERT_EQ(r.status, 0) << r.err;
-        masks.push_back(png(base + "_mask.png"));
-        std::ifstream f(base + ".json");
-        const nlohmann::json j = nlohmann::json::parse(f);
+        nlohmann::json j;
+        masks.emplace_back();
+        ASSERT_NO_FATAL_FAILURE(renderSwitch(base, "builtin:default --width 256 --height 192 --validate " + flag, masks.back(), j));
         EXPECT_EQ(j["volume_clamp"], flag == "--volume-clamp");
         EXPECT_EQ(j["count_tiles_once"], flag == "--count-tiles-once");
         EXPECT_EQ(j["lights"][0]["tile_split_triangles"].is_null(), flag.empty()) << "either runs the tile pass";
@@ -242,12 +246,9 @@ TEST(Cli, CasterCullingIsASwitchThatKeepsTheMask) {
     std::vector<svgen::Image8> masks;
     for (const std::string flag : {"", "--caster-cull"}) {
         const std::string base = d + "/cull" + std::to_string(masks.size());
-        const CliRun r = svgen("render builtin:default --width 128 --height 96 --validate --repeat 1 " + flag + " --out " + base +
-                               ".png --mask " + base + "_mask.png --stats " + base + ".json");
-        ASSERT_EQ(r.status, 0) << r.err;
-        masks.push_back(png(base + "_mask.png"));
-        std::ifstream f(base + ".json");
-        const nlohmann::json j = nlohmann::json::parse(f);
+        nlohmann::json j;
+        masks.emplace_back();
+        ASSERT_NO_FATAL_FAILURE(renderSwitch(base, "builtin:default --width 128 --height 96 --validate --repeat 1 " + flag, masks.back(), j));
         EXPECT_EQ(j["caster_cull"], !flag.empty());
         EXPECT_EQ(j["lights"][0]["tested_casters"].is_null(), flag.empty());
     }
@@ -259,12 +260,9 @@ TEST(Cli, TileCullingIsASwitchThatKeepsTheMask) {
     std::vector<svgen::Image8> masks;
     for (const std::string mode : {"off", "on", "auto"}) {
         const std::string base = d + "/tiles_" + mode;
-        const CliRun r = svgen("render builtin:default --width 320 --height 240 --validate --repeat 1 --tile-cull " + mode + " --out " +
-                               base + ".png --mask " + base + "_mask.png --stats " + base + ".json");
-        ASSERT_EQ(r.status, 0) << r.err;
-        masks.push_back(png(base + "_mask.png"));
-        std::ifstream f(base + ".json");
-        const nlohmann::json j = nlohmann::json::parse(f);
+        nlohmann::json j;
+        masks.emplace_back();
+        ASSERT_NO_FATAL_FAILURE(renderSwitch(base, "builtin:default --width 320 --height 240 --validate --repeat 1 --tile-cull " + mode, masks.back(), j));
         EXPECT_EQ(j["tile_cull"], mode);
         // auto: the default scene's 2,140 triangles are too few to cull
         EXPECT_EQ(j["lights"][0]["tile_split_triangles"].is_null(), mode != "on") << mode;

@@ -26,11 +26,7 @@ protected:
         cases_ = bench::stabilityCases(true, {id}, &skipped);
         if (cases_.empty()) return nullptr;
         reference_ = bench::stabilityReference(cases_[0]);
-        Scene scene;
-        scene.mesh = cases_[0].mesh;
-        scene.animation = cases_[0].animation;
-        scene_ = std::make_unique<cli::GpuScene>(renderer, scene);
-        perPrimitive_ = std::make_unique<cli::GpuScene>(renderer, scene, cli::WeldScope::Primitive);
+        scene_ = std::make_unique<cli::GpuScene>(renderer, scene());
         return &cases_[0];
     }
     // cuts: the exact fill cuts that are switches forced on: 1: tile culling, caster culling, volume
@@ -44,6 +40,7 @@ protected:
             with.tileCulling = TileCulling::On, with.clampVolumes = true, with.orientedPartBounds = true;
             with.cullCasters = cuts == 1;
             with.countTilesOnce = cuts == 2;
+            if (!perPrimitive_) perPrimitive_ = std::make_unique<cli::GpuScene>(renderer, scene(), cli::WeldScope::Primitive);
             return perPrimitive_->render(with, time);
         };
         return bench::scoreStabilityCase(render, cases_[0], reference_, bench::stabilityMethod(method));
@@ -55,6 +52,12 @@ protected:
     }
 
 private:
+    Scene scene() const {
+        Scene s;
+        s.mesh = cases_[0].mesh;
+        s.animation = cases_[0].animation;
+        return s;
+    }
     std::vector<bench::StabilityCase> cases_;
     bench::CaseReference reference_;
     std::unique_ptr<cli::GpuScene> scene_, perPrimitive_;
