@@ -16,6 +16,7 @@
 #include "area_light.h"
 #include "median.h"
 #include "mask_path.h"
+#include "output_files.h"
 #include "scene_view.h"
 
 namespace svgen::cli {
@@ -91,8 +92,9 @@ void addAnimateCommand(CLI::App& app, AnimateOptions& o) {
 
 int runAnimate(const AnimateOptions& o) {
     const RenderOptions& r = o.render;
-    framePath(r.out, 0, "--out");
-    if (!r.mask.empty()) framePath(r.mask, 0, "--mask");
+    OutputFiles outputs;  // every frame or none (output_files.h)
+    OutputFiles::check(framePath(r.out, 0, "--out"), "--out");
+    if (!r.mask.empty()) OutputFiles::check(framePath(r.mask, 0, "--mask"), "--mask");
     FrameSettings settings = frameSettings(r);
     SceneTime time;
     Scene scene = loadPosedScene(r.view, &time);
@@ -132,10 +134,10 @@ int runAnimate(const AnimateOptions& o) {
     for (int i = 0; i < count; ++i) {
         if (i > 0) viewAt(i);
         const FrameResult f = sceneGpu->render(settings, timeOf(i));
-        write(framePath(r.out, i, "--out"), f.color);
+        write(outputs.add(framePath(r.out, i, "--out")), f.color);
         if (!r.mask.empty()) {
             const std::vector<Image8> masks = clusterMasks(f.masks, r.picture.areaLight);
-            for (size_t l = 0; l < masks.size(); ++l) write(maskPath(framePath(r.mask, i, "--mask"), l, masks.size()), masks[l]);
+            for (size_t l = 0; l < masks.size(); ++l) write(outputs.add(maskPath(framePath(r.mask, i, "--mask"), l, masks.size())), masks[l]);
         }
         deform.push_back(f.deformMs);
         frame.push_back(f.frameMs);
@@ -152,7 +154,9 @@ int runAnimate(const AnimateOptions& o) {
     std::cout << "median per frame (all lights): deform " << ms(measuredMedian(deform)) << ", generation " << ms(measuredMedian(generate)) << ", stencil "
               << ms(measuredMedian(stencil)) << ", shading " << ms(measuredMedian(shade)) << ", frame " << ms(measuredMedian(frame)) << "\n";
     sceneGpu.reset();
-    return gpu.exitStatus(0);
+    const int status = gpu.exitStatus(0);
+    if (status == 0) outputs.commit();
+    return status;
 }
 
 }  // namespace svgen::cli

@@ -12,10 +12,12 @@ namespace {
 
 using Channel = AnimationChannel;
 
-// The keyframe interval holding t: k with times[k] <= t < times[k + 1], and s in [0, 1).
+// The keyframe interval holding t: k with times[k] <= t < times[k + 1], and s in [0, 1). Safe for
+// any t, NaN included: k is clamped to the intervals that exist (times has at least 2 entries).
 void locate(const std::vector<float>& times, double t, size_t& k, double& s) {
     const auto upper = std::upper_bound(times.begin(), times.end(), t, [](double v, float e) { return v < double(e); });
-    k = size_t(upper - times.begin()) - 1;
+    const size_t above = size_t(upper - times.begin());
+    k = std::clamp<size_t>(above, 1, times.size() - 1) - 1;
     const double span = double(times[k + 1]) - double(times[k]);
     s = span > 0.0 ? std::clamp((t - double(times[k])) / span, 0.0, 1.0) : 0.0;
 }
@@ -54,9 +56,14 @@ const AnimationClip* clipAt(const SceneAnimation& a, int clip) {
     return &a.clips[size_t(clip)];
 }
 
+void requireFiniteTime(double time) {
+    if (!std::isfinite(time)) throw InvalidInput("animation time " + std::to_string(time) + " is not finite");
+}
+
 }  // namespace
 
 std::vector<float> sampleChannel(const Channel& c, double time) {
+    requireFiniteTime(time);
     const size_t n = c.times.size();
     if (n == 0) throw InvalidInput("animation channel has no keyframes");
     if (n == 1 || time <= double(c.times.front())) return std::vector<float>(valueAt(c, 0), valueAt(c, 0) + c.width);
@@ -101,6 +108,7 @@ int findClip(const SceneAnimation& a, const std::string& text) {
 }
 
 std::vector<glm::dmat4> nodeWorlds(const SceneAnimation& a, int clipIndex, double time) {
+    requireFiniteTime(time);
     std::vector<NodeState> states = restStates(a);
     if (const AnimationClip* clip = clipAt(a, clipIndex))
         for (const Channel& c : clip->channels) {
@@ -131,6 +139,7 @@ std::vector<glm::dmat4> nodeWorlds(const SceneAnimation& a, int clipIndex, doubl
 }
 
 Pose evaluatePose(const SceneAnimation& a, int clipIndex, double time) {
+    requireFiniteTime(time);
     const std::vector<glm::dmat4> world = nodeWorlds(a, clipIndex, time);
     Pose pose;
     pose.palette.reserve(a.palette.size());

@@ -84,7 +84,8 @@ struct SceneAnimation {
 int findClip(const SceneAnimation& animation, const std::string& text);
 
 // Node world matrices (every node; a node outside the scene's trees still gets its own chain's)
-// at the clip's time (clip -1: the rest pose).
+// at the clip's time (clip -1: the rest pose). A non-finite time throws InvalidInput, here and in
+// evaluatePose and sampleChannel.
 std::vector<glm::dmat4> nodeWorlds(const SceneAnimation& animation, int clip, double time);
 Pose evaluatePose(const SceneAnimation& animation, int clip, double time);
 

@@ -88,7 +88,7 @@ struct Row {
 };
 
 void writeCsv(const std::string& path, const std::vector<Row>& rows) {
-    std::ofstream f(path);
+    std::ostringstream f;
     f << "scene,method,triangles,frame_ms_median,frame_ms_min,generate_ms,stencil_ms,shade_ms,interior_error_pct,"
          "interior_mismatches,interior_pixels,boundary_error_pct,boundary_mismatches,boundary_pixels,shadow_error_pct,"
          "excluded_grazing,total_error_pct,total_mismatches,geometry_pixels,stencil_fragments\n";
@@ -102,7 +102,7 @@ void writeCsv(const std::string& path, const std::vector<Row>& rows) {
         if (r.stencilFragments >= 0) f << r.stencilFragments;
         f << "\n";
     }
-    if (!f) throw UsageError("cannot write '" + path + "'");
+    writeText(path, f.str());
 }
 
 // A gnuplot script with the data inline, two panels sharing the x axis: interior error (the left)
@@ -214,9 +214,8 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
         const std::vector<std::string> known = bench::accuracySceneNames();
         if (std::find(known.begin(), known.end(), s) == known.end()) throw UsageError("unknown benchmark scene '" + s + "'");
     }
-    std::error_code ec;
-    std::filesystem::create_directories(o.outDir, ec);
-    if (ec) throw UsageError("cannot create '" + o.outDir + "': " + ec.message());
+    OutputFiles outputs;
+    outputs.folder(o.outDir, "--out-dir");
     std::vector<std::string> skipped;
     const std::vector<bench::BenchScene> scenes = bench::accuracyScenes(float(o.width) / float(o.height), &skipped, o.scenes);
     for (const std::string& s : skipped) std::cerr << "note: scene '" << s << "' skipped: its mesh file is not installed\n";
@@ -317,7 +316,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
                 for (const LightStats& l : counted.lights) r.stencilFragments += std::max<int64_t>(0, l.stencilFragments);
                 std::string error;
                 const std::string map = o.outDir + "/fill-" + scene.name + "-" + c.label + ".png";
-                if (o.fillMaps && !writePng(map, fillHeatMap(counted.fill, o.width, o.height), error)) throw UsageError(error);
+                if (o.fillMaps && !writePng(outputs.add(map), fillHeatMap(counted.fill, o.width, o.height), error)) throw UsageError(error);
             }
             std::cout << std::left << std::setw(18) << scene.name << std::setw(20) << c.label << std::right << std::fixed
                       << std::setprecision(2) << std::setw(10) << r.medianMs << " ms  interior error " << std::setprecision(4)
@@ -335,18 +334,21 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
     }
     const std::string csv = o.outDir + "/accuracy.csv", gp = o.outDir + "/accuracy.gp", png = o.outDir + "/accuracy.png";
     const std::string fillGp = o.outDir + "/fill.gp", fillPng = o.outDir + "/fill.png";
-    writeCsv(csv, rows);
-    {
-        std::ofstream f(gp);
-        f << chartScript(rows, sceneNames, configNames, png, gpu.deviceName(), o.width, o.height);
-        std::ofstream g(fillGp);
-        g << fillChartScript(rows, sceneNames, configNames, fillPng, gpu.deviceName(), o.width, o.height);
-    }
-    int rc = runGnuplot(gp);
-    if (rc == 0) rc = runGnuplot(fillGp);
+    writeCsv(outputs.add(csv), rows);
+    const std::string device = gpu.deviceName();
+    int rc = plotChart(outputs, gp, png, [&](const std::string& to) {
+        return chartScript(rows, sceneNames, configNames, to, device, o.width, o.height);
+    });
+    const int fillRc = plotChart(outputs, fillGp, fillPng, [&](const std::string& to) {
+        return fillChartScript(rows, sceneNames, configNames, to, device, o.width, o.height);
+    });
+    if (rc == 0) rc = fillRc;
+    // A chart gnuplot could not draw still leaves the measurements and the scripts (exit 3).
+    const int status = gpu.exitStatus(rc == 0 ? 0 : 3);
+    if (status == 0 || status == 3) outputs.commit();
     std::cout << "wrote " << csv << (rc == 0 ? ", " + png + " and " + fillPng : " (gnuplot failed; chart scripts in " + o.outDir + ")")
               << "\n";
-    return gpu.exitStatus(rc == 0 ? 0 : 3);
+    return status;
 }
 
 }  // namespace svgen::cli

@@ -212,8 +212,7 @@ struct Row {
 
 void writeCsv(const std::string& path, const std::vector<Row>& rows, const Bandwidth& bw, const DeviceBandwidth& dbw,
               const std::string& device, int repeats) {
-    std::ofstream f(path);
-    if (!f) throw UsageError("cannot write '" + path + "'");
+    std::ostringstream f;
     f << "triangles,lights,method,median_ms,min_bytes,gbps,floor1_ratio,floorN_ratio,mesh,min_ms,repeats,indices,"
          "bw1_gbps,bwN_gbps,threads,device,bwdev_gbps,floordev_ratio\n";
     f << std::setprecision(6);
@@ -225,13 +224,12 @@ void writeCsv(const std::string& path, const std::vector<Row>& rows, const Bandw
         if (r.method == "gpu" && dbw.gbps > 0.0) f << dbw.gbps / gbps;  // the kernels against their own device's read floor
         f << '\n';
     }
+    writeText(path, f.str());
 }
 
-void writePlot(const std::string& png, const std::vector<Row>& rows, const std::vector<int>& lights, const Bandwidth& bw,
-               const std::string& device) {
-    const std::string gp = png + ".gp";
-    std::ofstream s(gp);
-    if (!s) throw UsageError("cannot write '" + gp + "'");
+std::string plotScript(const std::string& png, const std::vector<Row>& rows, const std::vector<int>& lights, const Bandwidth& bw,
+                       const std::string& device) {
+    std::ostringstream s;
     s << "set terminal pngcairo size 1200,800 font ',11'\nset output " << gnuplotString(png) << "\n";
     s << "set title " << gnuplotString("svgen volume generation (" + device + "), z-fail caps, point lights, closed tori") << "\n";
     s << "set logscale xy\nset grid\nset key outside right top\nset xlabel 'triangles'\nset ylabel 'median ms'\n";
@@ -272,9 +270,7 @@ void writePlot(const std::string& png, const std::vector<Row>& rows, const std::
     s << "plot ";
     for (size_t i = 0; i < series.size(); ++i) s << (i ? ", \\\n     " : "") << series[i];
     s << "\n";
-    s.close();
-    const int rc = runGnuplot(gp);
-    std::cout << (rc == 0 ? "wrote " + png : "gnuplot failed; chart script in " + gp) << "\n";
+    return s.str();
 }
 
 }  // namespace
@@ -291,15 +287,11 @@ void addBenchGenerationCommand(CLI::App& app, BenchGenerationOptions& o) {
     addDeviceOptions(app, o.device, o.validate);
 }
 
-// An output path whose folder does not exist fails now, not after the benchmark's minute of work.
-void requireFolderOf(const std::string& path) {
-    const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-    if (!dir.empty() && !std::filesystem::is_directory(dir)) throw UsageError("cannot write '" + path + "': no folder '" + dir.string() + "'");
-}
-
 int runBenchGeneration(const BenchGenerationOptions& o) {
-    requireFolderOf(o.csv);
-    if (!o.plot.empty()) requireFolderOf(o.plot);
+    // Checked now, not after the benchmark's minutes of work.
+    OutputFiles outputs;
+    OutputFiles::check(o.csv, "--csv");
+    if (!o.plot.empty()) OutputFiles::check(o.plot, "--plot");
     std::vector<uint64_t> sizes = o.triangles;
     if (sizes.empty()) sizes = {1000, 10000, 100000, 1000000, 4000000};
     std::vector<int> lights = o.lights;
@@ -352,10 +344,15 @@ int runBenchGeneration(const BenchGenerationOptions& o) {
         }
         destroyScene(gpu.renderer(), scene);
     }
-    writeCsv(o.csv, rows, bw, dbw, device, o.repeats);
+    writeCsv(outputs.add(o.csv), rows, bw, dbw, device, o.repeats);
+    int rc = 0;
+    if (!o.plot.empty())
+        rc = plotChart(outputs, o.plot + ".gp", o.plot, [&](const std::string& to) { return plotScript(to, rows, lights, bw, device); });
+    const int status = gpu.exitStatus(0);
+    if (status == 0) outputs.commit();
     std::cout << "wrote " << o.csv << "\n";
-    if (!o.plot.empty()) writePlot(o.plot, rows, lights, bw, device);
-    return gpu.exitStatus(0);
+    if (!o.plot.empty()) std::cout << (rc == 0 ? "wrote " + o.plot : "gnuplot failed; chart script in " + o.plot + ".gp") << "\n";
+    return status;
 }
 
 }  // namespace svgen::cli

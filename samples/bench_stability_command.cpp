@@ -116,7 +116,7 @@ std::string failureReason(const bench::StabilityMethod& m, const bench::Stabilit
 }
 
 void writeCsv(const std::string& path, const Table& t) {
-    std::ofstream f(path);
+    std::ostringstream f;
     f << "case,number,analytic,method,width,height,frames,interior_error_pct,boundary_error_pct,interior_mismatches,"
          "interior_pixels,reference_shadow_pixels,beyond_stencil_limit,overflow_pixels,flicker,reference_flicker,"
          "zfail_parts,zpass_parts,pass,error,total_error_pct,total_mismatches,geometry_pixels\n";
@@ -174,7 +174,7 @@ std::string capitalized(std::string s) {
 }
 
 void writeMarkdown(const std::string& path, const Table& t, const std::string& device) {
-    std::ofstream f(path);
+    std::ostringstream f;
     f << "# Stability suite\n\n";
     f << "Device: " << device << ". Interior error: worst light's share of interior pixels whose mask differs from the "
          "Embree reference (boundary band and grazing pixels excluded). ✓: within " << kThresholdPercent
@@ -196,7 +196,7 @@ void writeMarkdown(const std::string& path, const Table& t, const std::string& d
         f << "- `" << c.id << "` (" << c.width << "x" << c.height << (c.analytic ? ", analytic" : ", real mesh") << "): "
           << c.title << ". " << capitalized(c.why) << ".\n";
     writeFailureList(f, t);
-    if (!f) throw UsageError("cannot write '" + path + "'");
+    writeText(path, f.str());
 }
 
 
@@ -319,24 +319,23 @@ int runBenchStability(const BenchStabilityOptions& o) {
     t.methods = selectedMethods(o.methods);
     t.cases = selectedCases(o);
     if (t.cases.empty()) throw UsageError("no stability case to run");
-    std::error_code ec;
-    std::filesystem::create_directories(o.outDir, ec);
-    if (ec) throw UsageError("cannot create '" + o.outDir + "': " + ec.message());
+    OutputFiles outputs;
+    outputs.folder(o.outDir, "--out-dir");
     GpuSession gpu(o.device, validationRequested(o.validate));
     t.cells.assign(t.cases.size(), std::vector<Cell>(t.methods.size()));
     for (size_t ci = 0; ci < t.cases.size(); ++ci) runCase(gpu, t, ci, o);
     const std::string csv = o.outDir + "/stability.csv", md = o.outDir + "/stability.md", gp = o.outDir + "/stability.gp",
                       png = o.outDir + "/stability.png";
-    writeCsv(csv, t);
-    writeMarkdown(md, t, gpu.deviceName());
-    {
-        std::ofstream f(gp);
-        f << heatMapScript(t, png, gpu.deviceName());
-    }
-    const int rc = runGnuplot(gp);
+    writeCsv(outputs.add(csv), t);
+    const std::string device = gpu.deviceName();
+    writeMarkdown(outputs.add(md), t, device);
+    const int rc = plotChart(outputs, gp, png, [&](const std::string& to) { return heatMapScript(t, to, device); });
+    // A heat map gnuplot could not draw still leaves the table and the script (exit 3).
+    const int status = gpu.exitStatus(rc == 0 ? 0 : 3);
+    if (status == 0 || status == 3) outputs.commit();
     std::cout << "wrote " << csv << ", " << md << (rc == 0 ? " and " + png : " (gnuplot failed; chart script in " + gp + ")")
               << "\n";
-    return gpu.exitStatus(rc == 0 ? 0 : 3);
+    return status;
 }
 
 }  // namespace svgen::cli

@@ -1,12 +1,12 @@
 #include "compare_command.h"
 
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "../compute/mask_metric.h"
 #include "../raster/image_io.h"
 #include "cli_options.h"
+#include "output_files.h"
 
 namespace svgen::cli {
 namespace {
@@ -30,6 +30,9 @@ void addCompareCommand(CLI::App& app, CompareOptions& o) {
 }
 
 int runCompare(const CompareOptions& o) {
+    OutputFiles outputs;
+    if (!o.diff.empty()) OutputFiles::check(o.diff, "--diff");
+    if (!o.json.empty()) OutputFiles::check(o.json, "--json");
     const Image8 mask = readMask(o.mask), ref = readMask(o.reference);
     Image8 grazing;
     if (!o.grazing.empty()) grazing = readMask(o.grazing);
@@ -46,13 +49,10 @@ int runCompare(const CompareOptions& o) {
                      {"shadow_error_percent", c.shadowErrorPercent()}, {"geometry_pixels", c.geometryPixels},
                      {"total_mismatches", c.totalMismatches()},     {"total_error_percent", c.totalErrorPercent()}};
     std::string error;
-    if (!o.diff.empty() && !writePng(o.diff, diffImage(mask, ref, o.grazing.empty() ? nullptr : &grazing), error))
+    if (!o.diff.empty() && !writePng(outputs.add(o.diff), diffImage(mask, ref, o.grazing.empty() ? nullptr : &grazing), error))
         throw UsageError(error);
-    if (!o.json.empty()) {
-        std::ofstream f(o.json);
-        f << j.dump(2) << "\n";
-        if (!f) throw UsageError("cannot write '" + o.json + "'");
-    }
+    if (!o.json.empty()) writeText(outputs.add(o.json), j.dump(2) + "\n");
+    outputs.commit();
     std::cout << j.dump() << "\n";
     return 0;
 }

@@ -84,6 +84,15 @@ std::string gnuplotString(const std::string& s) {
     return out + "'";
 }
 
+int plotChart(OutputFiles& outputs, const std::string& gp, const std::string& png,
+              const std::function<std::string(const std::string& png)>& script) {
+    const std::string gpTemp = outputs.add(gp), pngTemp = outputs.add(png);
+    writeText(gpTemp, script(pngTemp));
+    const int rc = runGnuplot(gpTemp);
+    writeText(gpTemp, script(png));
+    return rc;
+}
+
 int runGnuplot(const std::string& script) {
     std::string program = "gnuplot", path = script;
     char* argv[] = {program.data(), path.data(), nullptr};

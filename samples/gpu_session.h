@@ -1,11 +1,13 @@
 // A headless Vulkan context + renderer for CLI commands, with the validation policy: validation
 // is on when asked (--validate or SVGEN_VALIDATION=1), and any message it reports fails the run.
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 
 #include "../compute/adjacency.h"
 #include "../raster/renderer.h"
+#include "output_files.h"
 
 namespace svgen::cli {
 
@@ -56,6 +58,11 @@ std::vector<uint32_t> weldGroups(const TriangleMesh& mesh, WeldScope scope);
 // Runs gnuplot on a script file (no shell involved); returns its exit status, or -1 when it could
 // not be started.
 int runGnuplot(const std::string& script);
+// A chart: its gnuplot script (made by script for a given PNG path) written to gp and run to draw
+// png, both as outputs of the run; the script kept names png itself, so it can be run again by hand.
+// Returns gnuplot's exit status (-1: it could not run); a chart gnuplot did not draw is not written.
+int plotChart(OutputFiles& outputs, const std::string& gp, const std::string& png,
+              const std::function<std::string(const std::string& png)>& script);
 // A gnuplot single-quoted string literal of s (quotes doubled, line breaks dropped).
 std::string gnuplotString(const std::string& s);
 

@@ -39,6 +39,7 @@ const glm::vec3 kNeutralColor(0.8f);
 std::string readFile(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) fail("cannot read '" + path + "': no such file");
+    if (std::filesystem::is_directory(path, ec)) fail("cannot read '" + path + "': it is a folder, not a file");
     if (!std::filesystem::is_regular_file(path, ec)) fail("cannot read '" + path + "': not a regular file");
     const uintmax_t size = std::filesystem::file_size(path, ec);
     if (ec) fail("cannot read '" + path + "': " + ec.message());

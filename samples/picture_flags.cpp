@@ -1,7 +1,5 @@
 #include "picture_flags.h"
 
-#include <cmath>
-
 #include "../compute/gpu_layout.h"
 #include "area_light.h"
 #include "usage_error.h"
@@ -43,7 +41,6 @@ FrameShow parseShow(const PictureOptions& o, ShadowMethod method) {
 
 std::vector<Light> pictureLights(const PictureOptions& o, const std::vector<Light>& lights, const Bounds& bounds, int width,
                                  int height) {
-    if (o.areaRadius && !std::isfinite(*o.areaRadius)) throw UsageError("--area-radius must be a finite distance");
     const uint64_t total = uint64_t(lights.size()) * uint64_t(o.areaLight);
     if (total > gpu::SVGEN_MAX_LIGHTS)
         throw UsageError("--area-light " + std::to_string(o.areaLight) + " x " + std::to_string(lights.size()) + " light(s) = " +

@@ -5,6 +5,7 @@
 
 #include "../compute/raycast.h"
 #include "../raster/image_io.h"
+#include "output_files.h"
 #include "scene_view.h"
 
 namespace svgen::cli {
@@ -17,6 +18,9 @@ void addReferenceCommand(CLI::App& app, ReferenceOptions& o) {
 }
 
 int runReference(const ReferenceOptions& o) {
+    OutputFiles outputs;
+    OutputFiles::check(o.mask, "--mask");
+    if (!o.grazing.empty()) OutputFiles::check(o.grazing, "--grazing");
     SceneTime time;
     const Scene scene = loadPosedScene(o.view, &time);
     const ResolvedView view = resolveView(o.view, scene);
@@ -27,9 +31,11 @@ int runReference(const ReferenceOptions& o) {
     if (!rt) throw std::runtime_error(error);
     for (size_t l = 0; l < lights.size(); ++l) {
         const ReferenceMask ref = raycastMask(*rt, view.camera, view.width, view.height, lights[l], o.grazingDegrees);
-        if (!writePng(maskPath(o.mask, l, lights.size()), ref.mask, error)) throw UsageError(error);
-        if (!o.grazing.empty() && !writePng(maskPath(o.grazing, l, lights.size()), ref.grazing, error)) throw UsageError(error);
+        if (!writePng(outputs.add(maskPath(o.mask, l, lights.size())), ref.mask, error)) throw UsageError(error);
+        if (!o.grazing.empty() && !writePng(outputs.add(maskPath(o.grazing, l, lights.size())), ref.grazing, error))
+            throw UsageError(error);
     }
+    outputs.commit();
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::cout << "reference " << o.mask << " (" << view.width << "x" << view.height << ", "
               << scene.mesh.triangleCount() << " triangles, " << lights.size() << " light(s), " << ms << " ms)\n";

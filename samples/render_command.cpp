@@ -15,6 +15,7 @@
 #include "../raster/image_io.h"
 #include "area_light.h"
 #include "gpu_session.h"
+#include "output_files.h"
 #include "scene_view.h"
 
 namespace svgen::cli {
@@ -163,6 +164,11 @@ FrameSettings frameSettings(const RenderOptions& o) {
 
 int runRender(const RenderOptions& o) {
     FrameSettings settings = frameSettings(o);
+    OutputFiles outputs;
+    OutputFiles::check(o.out, "--out");
+    if (!o.mask.empty()) OutputFiles::check(o.mask, "--mask");
+    if (!o.fillMap.empty()) OutputFiles::check(o.fillMap, "--fill-map");
+    if (!o.stats.empty()) OutputFiles::check(o.stats, "--stats");
     SceneTime time;
     const Scene scene = loadPosedScene(o.view, &time);
     for (const std::string& note : scene.notes) std::cerr << "note: " << note << "\n";
@@ -195,16 +201,12 @@ int runRender(const RenderOptions& o) {
         }
     }
 
-    writeImage(o.out, frame.color);
+    writeImage(outputs.add(o.out), frame.color);
     const std::vector<Image8> masks = clusterMasks(frame.masks, o.picture.areaLight);
     if (!o.mask.empty())
-        for (size_t l = 0; l < masks.size(); ++l) writeImage(maskPath(o.mask, l, masks.size()), masks[l]);
-    if (!o.fillMap.empty()) writeImage(o.fillMap, fillHeatMap(frame.fill, settings.width, settings.height));
-    if (!o.stats.empty()) {
-        std::ofstream f(o.stats);
-        f << statsJson(o, mesh, time, settings, frame, warmFrameMs, gpu.deviceName()).dump(2) << "\n";
-        if (!f) throw UsageError("cannot write '" + o.stats + "'");
-    }
+        for (size_t l = 0; l < masks.size(); ++l) writeImage(outputs.add(maskPath(o.mask, l, masks.size())), masks[l]);
+    if (!o.fillMap.empty()) writeImage(outputs.add(o.fillMap), fillHeatMap(frame.fill, settings.width, settings.height));
+    if (!o.stats.empty()) writeText(outputs.add(o.stats), statsJson(o, mesh, time, settings, frame, warmFrameMs, gpu.deviceName()).dump(2) + "\n");
     std::cout << "rendered " << o.out << " (" << settings.width << "x" << settings.height << ", "
               << mesh.welded.triangleCount() << " triangles, " << settings.lights.size() << " light(s), " << o.method
               << ", " << gpu.deviceName() << ")\n";
@@ -213,7 +215,9 @@ int runRender(const RenderOptions& o) {
             std::cerr << "warning: light " << l << ": " << frame.lights[l].stencilOverflowPixels
                       << " pixels have 256 or more volume crossings; 8-bit stencil counts may wrap there\n";
     sceneGpu.reset();
-    return gpu.exitStatus(0);
+    const int status = gpu.exitStatus(0);
+    if (status == 0) outputs.commit();
+    return status;
 }
 
 }  // namespace svgen::cli

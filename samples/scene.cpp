@@ -333,6 +333,7 @@ void preflight(const std::string& path, bool binary) {
 
 void parseFile(const std::string& path, Model& model, std::vector<std::string>& notes) {
     std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) fail("cannot read '" + path + "': it is a folder, not a file");
     if (!std::filesystem::is_regular_file(path, ec)) fail("cannot read '" + path + "': no such file");
     const bool binary = lowerExtension(path) == ".glb" || hasGlbMagic(path);
     preflight(path, binary);

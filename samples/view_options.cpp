@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
-
 #include <iostream>
 
 #include "../compute/gpu_layout.h"
+#include "numbers.h"
 #include "scene_spec.h"
 
 namespace svgen::cli {
@@ -26,14 +25,7 @@ void checkPixelBudget(int width, int height, size_t lightCount) {
 }
 
 glm::vec3 parseVec3(const std::string& text, const std::string& flag) {
-    glm::vec3 v;
-    std::istringstream in(text);
-    char c1 = 0, c2 = 0;
-    std::string rest;
-    if (!(in >> v.x >> c1 >> v.y >> c2 >> v.z) || c1 != ',' || c2 != ',' || (in >> rest))
-        throw UsageError(flag + " expects X,Y,Z (three comma-separated numbers), got '" + text + "'");
-    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
-        throw UsageError(flag + " has a non-finite component: '" + text + "'");
+    const glm::vec3 v = parseNumberTriple(text, flag, "X,Y,Z");
     // Bounded so that squared lengths (normalisation, shading) stay finite in float.
     const float limit = kMaxSceneCoordinate;
     if (std::abs(v.x) > limit || std::abs(v.y) > limit || std::abs(v.z) > limit)
@@ -44,12 +36,7 @@ glm::vec3 parseVec3(const std::string& text, const std::string& flag) {
 // "@R,G,B" after a light: its linear colour, each component in [0, kMaxLightColor].
 glm::vec3 parseLightColor(const std::string& text, const std::string& light) {
     constexpr float kMaxLightColor = 1000.0f;
-    glm::vec3 c;
-    std::istringstream in(text);
-    char c1 = 0, c2 = 0;
-    std::string rest;
-    if (!(in >> c.r >> c1 >> c.g >> c2 >> c.b) || c1 != ',' || c2 != ',' || (in >> rest))
-        throw UsageError("--light colour expects @R,G,B (three comma-separated numbers), got '" + light + "'");
+    const glm::vec3 c = parseNumberTriple(text, "--light colour", "@R,G,B");
     for (int i = 0; i < 3; ++i)
         if (!(c[i] >= 0.0f && c[i] <= kMaxLightColor))
             throw UsageError("--light colour components must lie within 0 and 1000, got '" + light + "'");
@@ -122,7 +109,7 @@ Camera resolveCamera(const ViewOptions& o, const Bounds& bounds, const Camera& s
     }
     if (o.nearDist) cam.nearDist = *o.nearDist;
     if (!(cam.fovYDegrees > 0.0f && cam.fovYDegrees < 180.0f)) throw UsageError("--fov must be between 0 and 180 degrees");
-    if (!(cam.nearDist > 0.0f) || !std::isfinite(cam.nearDist)) throw UsageError("--near must be a positive distance");
+    if (!(cam.nearDist > 0.0f)) throw UsageError("--near must be a positive distance");
     const glm::vec3 view = cam.target - cam.eye;
     if (glm::length(view) == 0.0f) throw UsageError("--eye and --target must differ");
     if (glm::length(glm::cross(glm::normalize(view), cam.up)) < 1e-6f) throw UsageError("--up must not be parallel to the view direction");

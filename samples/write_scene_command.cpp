@@ -4,6 +4,7 @@
 
 #include "cli_options.h"
 #include "gltf_writer.h"
+#include "output_files.h"
 
 namespace svgen::cli {
 
@@ -13,9 +14,12 @@ void addWriteSceneCommand(CLI::App& app, WriteSceneOptions& o) {
 }
 
 int runWriteScene(const WriteSceneOptions& o) {
+    OutputFiles outputs;
+    OutputFiles::check(o.out, "--out");
     const Scene scene = loadScene(o.scene);
     std::string error;
-    if (!writeGltf(o.out, scene.mesh, error)) throw UsageError(error);
+    if (!writeGltf(outputs.add(o.out), scene.mesh, error)) throw UsageError(error);
+    outputs.commit();
     std::cout << "wrote " << o.out << " (" << scene.mesh.triangleCount() << " triangles)\n";
     return 0;
 }

@@ -46,8 +46,9 @@ set(SVGEN_SANITIZE_TESTS
   "^Api[.]"
   "^(AnimationChannels|Deform|AnimatedGltf)[.]"
   "^GpuAnimation[.]DeformKernelMatchesTheCpuPose$"
-  "^CliAnimation[.]BadAnimationInputIsAUsageError$")
-set(SVGEN_VULKAN_TESTS "^(Gpu[A-Za-z]*|Cli|CliAnimation|HostileInput|Api)[.]")
+  "^CliAnimation[.]BadAnimationInputIsAUsageError$"
+  "^(CliNumbers|CliOutputs|OutputFiles)[.]")
+set(SVGEN_VULKAN_TESTS "^(Gpu[A-Za-z]*|Cli|CliAnimation|CliNumbers|CliOutputs|HostileInput|Api)[.]")
 list(JOIN SVGEN_SANITIZE_TESTS "|" SVGEN_SANITIZE_REGEX)
 configure_file(sanitize_labels.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sanitize_labels.cmake @ONLY)
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/sanitize_labels.cmake)

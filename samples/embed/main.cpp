@@ -19,6 +19,7 @@
 #include <string>
 
 #include <svgen/samples/mask_path.h>
+#include <svgen/samples/output_files.h>
 #include <svgen/samples/scene_spec.h>
 #include <svgen/samples/scene_view.h>
 #include <svgen/samples/view_flags.h>
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
     app.add_option("--method", method, "auto (default), zfail or zpass");
     app.add_option("--device", view.device, "Vulkan device name (substring); default: a discrete GPU, else integrated, else any");
     app.add_flag("--validate", validate, "enable Vulkan validation; any message fails the run (also SVGEN_VALIDATION=1)");
+    svgen::cli::applyNumberRule(app);  // svgen render's rule for every number
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -73,6 +75,8 @@ int main(int argc, char** argv) {
     }
     try {
         const svgen::PartPolicy policy = policyFor(method);
+        svgen::cli::OutputFiles outputs;  // the masks, all or none (written when the run succeeds)
+        svgen::cli::OutputFiles::check(mask, "--mask");
         // An animated glTF is posed on the CPU at --time: the positions this caller writes into its buffer.
         const svgen::Scene scene = svgen::cli::loadPosedScene(view);
         for (const std::string& note : scene.notes) std::cerr << "note: " << note << "\n";
@@ -85,13 +89,14 @@ int main(int argc, char** argv) {
         embed::CallerDevice dev(view.device, validationRequested(validate));
         const std::vector<std::vector<uint8_t>> masks = embed::drawShadowMasks(dev, scene.mesh, v, lights, policy);
         for (size_t l = 0; l < masks.size(); ++l)
-            embed::writeMaskPng(svgen::cli::maskPath(mask, l, masks.size()), masks[l], v.width, v.height);
+            embed::writeMaskPng(outputs.add(svgen::cli::maskPath(mask, l, masks.size())), masks[l], v.width, v.height);
         std::cout << "wrote " << masks.size() << " mask(s) to " << mask << " (" << v.width << "x" << v.height << ", "
                   << scene.mesh.triangleCount() << " triangles, " << method << ", " << dev.name() << ")\n";
         if (dev.validationMessages()) {
             std::cerr << "svgen_embed: error: " << dev.validationMessages() << " validation message(s)\n";
             return 4;
         }
+        outputs.commit();
         return 0;
     } catch (const svgen::cli::UsageError& e) {
         return report(e, 2);
