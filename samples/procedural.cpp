@@ -7,7 +7,9 @@
 // where the parametrisation is chosen so that cross(d/dj, d/di) points outward.
 #include "procedural.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace svgen::procedural {
@@ -164,6 +166,34 @@ TriangleMesh fence(glm::vec3 origin, float length, float height, int posts, int 
     return finish(m, color);
 }
 
+TriangleMesh city(int boxes) {
+    boxes = std::clamp(boxes, 1, kMaxCityBoxes);
+    const int side = int(std::ceil(std::sqrt(double(boxes))));
+    constexpr float kCell = 1.0f;
+    const float half = 0.5f * kCell * float(side);
+    // A small integer hash per (box, draw): the same city for the same N on every machine.
+    const auto draw = [](uint32_t box, uint32_t k) {
+        uint32_t h = box * 0x9E3779B1u ^ (k + 1u) * 0x85EBCA77u;
+        h ^= h >> 15, h *= 0x2C1B3C6Du, h ^= h >> 12, h *= 0x297A2D39u, h ^= h >> 15;
+        return float(h >> 8) / float(1u << 24);  // [0, 1)
+    };
+    TriangleMesh m = quad({0.0f, 0.0f}, half + kCell, half + kCell, 0.0f, glm::vec3(0.75f, 0.75f, 0.72f));
+    for (int b = 0; b < boxes; ++b) {
+        const uint32_t i = uint32_t(b);
+        const glm::vec2 centre(-half + kCell * (float(b % side) + 0.5f), -half + kCell * (float(b / side) + 0.5f));
+        // Footprints up to 0.5 x 0.5 cells: any yaw keeps a box inside its own cell (0.5 * sqrt(2) < 1).
+        const float sx = 0.2f + 0.3f * draw(i, 0), sz = 0.2f + 0.3f * draw(i, 1);
+        const float height = 0.3f + 2.7f * draw(i, 2) * draw(i, 3);
+        const float yaw = 1.5707964f * draw(i, 4);
+        TriangleMesh building = box({-0.5f * sx, 0.0f, -0.5f * sz}, {0.5f * sx, height, 0.5f * sz},
+                                    glm::vec3(0.45f + 0.4f * draw(i, 5), 0.45f + 0.3f * draw(i, 6), 0.5f + 0.3f * draw(i, 7)));
+        const float c = std::cos(yaw), s = std::sin(yaw);
+        for (glm::vec3& p : building.positions) p = glm::vec3(c * p.x + s * p.z + centre.x, p.y, -s * p.x + c * p.z + centre.y);
+        m.append(building);
+    }
+    return m;
+}
+
 namespace {
 
 const glm::vec3 kGround(0.75f, 0.75f, 0.72f);
@@ -211,6 +241,14 @@ const Sample kSamples[] = {
 TriangleMesh sampleScene(const std::string& name) {
     for (const Sample& s : kSamples)
         if (name == s.name) return s.make();
+    const std::string cityPrefix = "city-";
+    if (name.compare(0, cityPrefix.size(), cityPrefix) == 0) {
+        const std::string count = name.substr(cityPrefix.size());
+        const bool digits = !count.empty() && count.size() <= 6 && count.find_first_not_of("0123456789") == std::string::npos;
+        const long n = digits ? std::stol(count) : 0;
+        if (n >= 1 && n <= kMaxCityBoxes) return city(int(n));
+        throw std::invalid_argument("builtin:city-N takes N from 1 to " + std::to_string(kMaxCityBoxes) + ", got '" + name + "'");
+    }
     throw std::invalid_argument("unknown sample scene '" + name + "'");
 }
 

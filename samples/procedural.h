@@ -41,8 +41,14 @@ TriangleMesh nonManifoldFin(Color color = {});
 TriangleMesh fence(glm::vec3 origin, float length, float height, int posts, int rails, float thickness,
                    Color color = {});
 
-// Named sample scenes, each a single mesh with per-triangle colours.
-// Throws std::invalid_argument for an unknown name.
+// builtin:city-N, the speed scene: N closed boxes (12 triangles each) of varied footprint, height
+// and yaw, one per cell of a square grid of unit cells, on a ground quad. The same N gives the
+// same city everywhere (no random state).
+constexpr int kMaxCityBoxes = 100000;
+TriangleMesh city(int boxes);
+
+// A built-in scene by name, a single mesh with per-triangle colours: one of sampleSceneNames, or
+// "city-N" for any N in 1..kMaxCityBoxes; std::invalid_argument for any other name.
 TriangleMesh sampleScene(const std::string& name);
 std::vector<std::string> sampleSceneNames();
 

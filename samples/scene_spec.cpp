@@ -26,10 +26,11 @@ Scene builtinScene(const std::string& name) {
     Scene scene;
     try {
         scene.mesh = procedural::sampleScene(name);
-    } catch (const std::invalid_argument&) {
+    } catch (const std::invalid_argument& e) {
+        if (name.rfind("city-", 0) == 0) throw UsageError(e.what());
         std::string names;
         for (const std::string& n : procedural::sampleSceneNames()) names += (names.empty() ? "" : ", ") + n;
-        throw UsageError("unknown built-in scene '" + name + "' (known: " + names + ")");
+        throw UsageError("unknown built-in scene '" + name + "' (known: " + names + ", city-N)");
     }
     return scene;
 }

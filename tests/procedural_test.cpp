@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -204,6 +205,36 @@ TEST(ProceduralTest, SampleScenes) {
         EXPECT_EQ(m.bounds().min.y, 0.0f) << name;
     }
     EXPECT_THROW(proc::sampleScene("no-such-scene"), std::invalid_argument);
+}
+
+// builtin:city-N: N closed, outward boxes of 12 triangles each in their own cells, on a ground
+// quad; the same N gives the same mesh; N outside 1..kMaxCityBoxes is refused.
+TEST(ProceduralTest, CityIsClosedBoxesOnAGround) {
+    const TriangleMesh m = proc::sampleScene("city-10");
+    ASSERT_EQ(m.triangleCount(), 2u + 12u * 10u);
+    EXPECT_EQ(m.triangleColors.size(), m.triangleCount());
+    EXPECT_EQ(m.bounds().min.y, 0.0f);
+    std::set<std::pair<int, int>> cells;
+    float lowest = 1e9f, highest = 0.0f;
+    for (int b = 0; b < 10; ++b) {
+        TriangleMesh building;
+        building.positions = m.positions;
+        building.indices.assign(m.indices.begin() + 6 + 36 * b, m.indices.begin() + 6 + 36 * (b + 1));
+        EXPECT_TRUE(isClosedOriented(building)) << b;
+        EXPECT_GT(signedVolume(building), 0.0) << b;
+        glm::vec3 lo(1e9f), hi(-1e9f);
+        for (uint32_t i : building.indices) lo = glm::min(lo, m.positions[i]), hi = glm::max(hi, m.positions[i]);
+        EXPECT_EQ(int(std::floor(lo.x)), int(std::floor(hi.x))) << "box " << b << " leaves its cell";
+        EXPECT_EQ(int(std::floor(lo.z)), int(std::floor(hi.z))) << "box " << b << " leaves its cell";
+        cells.insert({int(std::floor(lo.x)), int(std::floor(lo.z))});
+        lowest = std::min(lowest, hi.y), highest = std::max(highest, hi.y);
+    }
+    EXPECT_EQ(cells.size(), 10u);
+    EXPECT_GT(highest - lowest, 0.5f);  // varied heights
+    EXPECT_EQ(proc::sampleScene("city-10").positions, m.positions);
+    EXPECT_EQ(proc::sampleScene("city-10000").triangleCount(), 2u + 12u * 10000u);
+    for (const char* bad : {"city-0", "city-", "city-x", "city-100001", "city-1e3", "city--1"})
+        EXPECT_THROW(proc::sampleScene(bad), std::invalid_argument) << bad;
 }
 
 TEST(ProceduralTest, CubeOnPlaneLayout) {
