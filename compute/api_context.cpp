@@ -63,7 +63,6 @@ Context* createContext(const DeviceInfo& info) {
     c->dev.physical = info.physicalDevice;
     c->dev.device = info.device;
     c->dev.queueFamily = info.queueFamily;
-    c->dev.depthBounds = info.enabledFeatures->features.depthBounds == VK_TRUE;
     vkGetPhysicalDeviceProperties(info.physicalDevice, &c->dev.properties);
     vkGetPhysicalDeviceMemoryProperties(info.physicalDevice, &c->dev.memory);
     // Extension entry points come through the caller's loader.

@@ -158,9 +158,8 @@ void viewDepthRange(const Bounds& box, const Camera& cam, float& minDepth, float
 }
 
 PixelRect shadowScreenRect(const Bounds& part, const Bounds& receivers, glm::vec4 light, const Camera& cam, int width,
-                           int height, glm::vec2* viewDepths) {
+                           int height) {
     PixelRect rect;
-    if (viewDepths) *viewDepths = glm::vec2(1.0f, 0.0f);
     if (part.empty() || receivers.empty()) return rect;
     const CameraBasis basis = cameraBasis(cam, width, height);
     const double scale = sceneScale(receivers, cam), tol = 1e-6 * scale;
@@ -169,7 +168,7 @@ PixelRect shadowScreenRect(const Bounds& part, const Bounds& receivers, glm::vec
     addFrustum(planes, cam, basis);
     addShadowHull(planes, part, glm::dvec4(light), tol);
     const dvec3 eye(cam.eye), f(basis.forward), r(basis.right), u(basis.up);
-    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300, z0 = 1e300, z1 = -1e300;
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
     const size_t n = planes.size();
     for (size_t i = 0; i < n; ++i)
         for (size_t j = i + 1; j < n; ++j)
@@ -180,27 +179,16 @@ PixelRect shadowScreenRect(const Bounds& part, const Bounds& receivers, glm::vec
                 for (size_t m = 0; m < n && inside; ++m) inside = planes[m].eval(x) >= -tol;
                 if (!inside) continue;
                 const dvec3 d = x - eye;
-                z0 = std::min(z0, glm::dot(d, f)), z1 = std::max(z1, glm::dot(d, f));
                 const double z = std::max(glm::dot(d, f), 0.5 * double(cam.nearDist));
                 const double px = (glm::dot(d, r) / (z * basis.tanHalfX) + 1.0) * 0.5 * width;
                 const double py = (1.0 - glm::dot(d, u) / (z * basis.tanHalfY)) * 0.5 * height;
                 x0 = std::min(x0, px), x1 = std::max(x1, px), y0 = std::min(y0, py), y1 = std::max(y1, py);
             }
     if (x1 < x0) return rect;  // no vertex: the polytope is empty
-    if (viewDepths) {  // widened past the vertices' tolerance
-        const double pad = 1e-5 * scale + 1e-6 * (std::abs(z0) + std::abs(z1));
-        *viewDepths = glm::vec2(float(z0 - pad), float(z1 + pad));
-    }
     const auto clampTo = [](double v, int hi) { return int(std::clamp(v, 0.0, double(hi))); };
     rect.x0 = clampTo(std::floor(x0) - 2.0, width), rect.x1 = clampTo(std::ceil(x1) + 2.0, width);
     rect.y0 = clampTo(std::floor(y0) - 2.0, height), rect.y1 = clampTo(std::ceil(y1) + 2.0, height);
     return rect;
-}
-
-glm::vec2 depthBoundsFor(float minViewDepth, float maxViewDepth, float nearDist) {
-    const double n = nearDist, far = std::max(double(maxViewDepth), 1e-30), nearest = std::max(double(minViewDepth), 1e-30);
-    const double lo = std::clamp(n / far * (1.0 - 1e-4), 0.0, 1.0), hi = std::clamp(n / nearest * (1.0 + 1e-4), 0.0, 1.0);
-    return glm::vec2(float(lo), std::max(float(lo), float(hi)));
 }
 
 VolumeCuts volumeCuts(const std::vector<Bounds>& partBounds, const std::vector<uint32_t>& modes, const Bounds& receivers,
@@ -210,8 +198,7 @@ VolumeCuts volumeCuts(const std::vector<Bounds>& partBounds, const std::vector<u
     if (partRects) partRects->assign(partBounds.size(), PixelRect{0, 0, width, height});
     const VkRect2D whole{{0, 0}, {uint32_t(width), uint32_t(height)}};
     cuts.zfail.scissor = cuts.zpass.scissor = whole;
-    if (options.scissor || options.depthRange) {
-        std::array<glm::vec2, 2> depths{glm::vec2(INFINITY, -INFINITY), glm::vec2(INFINITY, -INFINITY)};
+    if (options.scissor) {
         std::array<PixelRect, 2> u;  // z-fail, z-pass
         std::array<bool, 2> any{false, false};
         // Past kMaxParts parts per stream, one box around them all stands for every part (E of a
@@ -227,11 +214,9 @@ VolumeCuts volumeCuts(const std::vector<Bounds>& partBounds, const std::vector<u
             merged[s].max = glm::max(merged[s].max, partBounds[p].max);
         }
         const auto add = [&](int stream, const Bounds& caster, size_t part) {
-            glm::vec2 z;
-            const PixelRect r = shadowScreenRect(caster, receivers, light, cam, width, height, &z);
+            const PixelRect r = shadowScreenRect(caster, receivers, light, cam, width, height);
             if (partRects && part < partRects->size()) (*partRects)[part] = r;
             if (r.empty()) return;
-            depths[stream] = glm::vec2(std::min(depths[stream].x, z.x), std::max(depths[stream].y, z.y));
             PixelRect& acc = u[stream];
             acc = any[stream] ? PixelRect{std::min(acc.x0, r.x0), std::min(acc.y0, r.y0), std::max(acc.x1, r.x1), std::max(acc.y1, r.y1)} : r;
             any[stream] = true;
@@ -242,20 +227,13 @@ VolumeCuts volumeCuts(const std::vector<Bounds>& partBounds, const std::vector<u
             if (modes[p] & gpu::SVGEN_PART_SKIP) continue;
             const int st = (modes[p] & gpu::SVGEN_PART_ZFAIL) ? 0 : 1;
             const PixelRect& acc = u[st];
-            // (A whole-image rectangle stops the scissor's union, not the depth range's.)
-            if (drawn[st] > kMaxParts || (!options.depthRange && any[st] && acc.x0 == 0 && acc.y0 == 0 && acc.x1 == width && acc.y1 == height))
-                continue;
+            if (drawn[st] > kMaxParts || (any[st] && acc.x0 == 0 && acc.y0 == 0 && acc.x1 == width && acc.y1 == height)) continue;
             add(st, partBounds[p], p);
         }
         StreamCut* streams[2] = {&cuts.zfail, &cuts.zpass};
         for (int s = 0; s < 2; ++s) {
             streams[s]->draw = any[s];
-            if (any[s] && options.scissor)
-                streams[s]->scissor = {{u[s].x0, u[s].y0}, {uint32_t(u[s].x1 - u[s].x0), uint32_t(u[s].y1 - u[s].y0)}};
-            if (any[s] && options.depthRange) {
-                streams[s]->hasDepthRange = true;
-                streams[s]->minViewDepth = depths[s].x, streams[s]->maxViewDepth = depths[s].y;
-            }
+            if (any[s]) streams[s]->scissor = {{u[s].x0, u[s].y0}, {uint32_t(u[s].x1 - u[s].x0), uint32_t(u[s].y1 - u[s].y0)}};
         }
     }
     if (options.boxClip && !receivers.empty()) addBoxClip(cuts, receivers, cam, width, height);

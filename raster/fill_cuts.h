@@ -64,11 +64,6 @@ struct StreamCut {
     Bounds clipBox;            // world space; the faces named by the clip-box bits are kept inside
     uint32_t truncFace = 0;    // 0, or 1 + (2 * axis + (0: min, 1: max)): the far truncation's face (z-pass)
     glm::vec3 truncNormal{0.0f};  // its outward normal (zero: none)
-    // Depth bounds (FillCutOptions::depthRange): the view depths the visible points in any of the
-    // stream's parts' shadows can have (E(P) ∩ S ∩ frustum); every pixel whose visible depth lies
-    // outside has a count of zero from this stream.
-    bool hasDepthRange = false;
-    float minViewDepth = 0.0f, maxViewDepth = 0.0f;
 };
 
 struct VolumeCuts {
@@ -80,7 +75,6 @@ struct FillCutOptions {
     bool depthClip = true;
     bool boxClip = true;
     bool truncate = true;  // with boxClip
-    bool depthRange = false;  // StreamCut::minViewDepth / maxViewDepth
 };
 
 // partModes: one SVGEN_PART_* word per part (as partModesFor gives them): SKIP parts draw nothing,
@@ -99,13 +93,8 @@ struct PixelRect {
 
 // The pixels where a part's shadow can fall on the receivers (E(P) ∩ S ∩ frustum, projected and
 // padded); empty when none can.
-// viewDepths (optional): the view depth range of E(P) ∩ S ∩ frustum (x > y when empty).
 PixelRect shadowScreenRect(const Bounds& part, const Bounds& receivers, glm::vec4 light, const Camera& camera, int width,
-                           int height, glm::vec2* viewDepths = nullptr);
-
-// Depth bounds in the stored depth's terms (reversed Z, infinite far plane: n / view depth) that
-// hold every view depth in [minViewDepth, maxViewDepth], widened; x <= y.
-glm::vec2 depthBoundsFor(float minViewDepth, float maxViewDepth, float nearDist);
+                           int height);
 
 // Half-spaces (n, d), inside where dot(n, x) + d >= 0, n unit, whose intersection holds E(P): every
 // ray leaving the part's box away from the light (none for an empty box or a light with w < 0).

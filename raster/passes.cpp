@@ -56,10 +56,9 @@ void setDepthStencil(Pass pass, VkPipelineDepthStencilStateCreateInfo& ds) {
 }
 
 VkPipeline createPass(const vk::Device& dev, const RasterPipelines& p, Pass pass, const char* fragment,
-                      const char* vertex = "volume.vert", bool depthBounds = false) {
+                      const char* vertex = "volume.vert") {
     vk::GraphicsPipelineDesc d;
     d.layout = p.layout;
-    d.dynamicDepthBounds = depthBounds;
     d.vertexShader = vertex;
     d.fragmentShader = fragment;
     setDepthStencil(pass, d.depthStencil);
@@ -121,11 +120,6 @@ RasterPipelines createRasterPipelines(const vk::Device& dev) {
     p.stencilZFail = createPass(dev, p, Pass::StencilZFail, nullptr);
     p.stencilZPass = createPass(dev, p, Pass::StencilZPass, nullptr);
     p.stencilParity = createPass(dev, p, Pass::StencilParity, nullptr);
-    if (dev.depthBounds) {
-        p.boundedZFail = createPass(dev, p, Pass::StencilZFail, nullptr, "volume.vert", true);
-        p.boundedZPass = createPass(dev, p, Pass::StencilZPass, nullptr, "volume.vert", true);
-        p.boundedParity = createPass(dev, p, Pass::StencilParity, nullptr, "volume.vert", true);
-    }
     p.stencilVertexNormal = createPass(dev, p, Pass::StencilZFail, nullptr, "extrude_normal.vert");
     p.light = createPass(dev, p, Pass::Light, "light.frag");
     p.countZFail = createPass(dev, p, Pass::CountZFail, "count_zfail.frag");
@@ -141,8 +135,7 @@ RasterPipelines createRasterPipelines(const vk::Device& dev) {
 void destroyRasterPipelines(const vk::Device& dev, RasterPipelines& p) {
     vk::destroyPipelines(dev,
                          {p.prepass, p.stencilZFail, p.stencilZPass, p.stencilParity, p.stencilVertexNormal, p.light, p.countZFail,
-                          p.countZPass, p.countVertexNormal, p.stencilDoubling, p.countDoubling, p.stencilTileAdd, p.stencilTileSubtract,
-                          p.boundedZFail, p.boundedZPass, p.boundedParity},
+                          p.countZPass, p.countVertexNormal, p.stencilDoubling, p.countDoubling, p.stencilTileAdd, p.stencilTileSubtract},
                          p.layout, p.setLayout);
     p = RasterPipelines{};
 }

@@ -48,11 +48,6 @@ struct RasterPipelines {
     // depth test off (shaders/tile_count.vert).
     VkPipeline stencilTileAdd = VK_NULL_HANDLE;
     VkPipeline stencilTileSubtract = VK_NULL_HANDLE;
-    // The stencil pipelines with the depth bounds test (bounds set per stream, fill_cuts.h), on
-    // devices with the depthBounds feature; null elsewhere.
-    VkPipeline boundedZFail = VK_NULL_HANDLE;
-    VkPipeline boundedZPass = VK_NULL_HANDLE;
-    VkPipeline boundedParity = VK_NULL_HANDLE;
 };
 
 RasterFormats chooseFormats(const vk::Device& dev);

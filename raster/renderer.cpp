@@ -227,19 +227,6 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
         const auto draw = [&](const StreamCut& cut, VkPipeline pipeline, VkDeviceSize offset) {
             if (!cut.draw) return;
             applyCut(f, cmd, l, &cut, phase);
-            // Depth bounds: the stencil pipelines' bounded twins, the stream's range.
-            const VkPipeline bounded = pipeline == f.r.pipelines.stencilZFail    ? f.r.pipelines.boundedZFail
-                                       : pipeline == f.r.pipelines.stencilZPass  ? f.r.pipelines.boundedZPass
-                                       : pipeline == f.r.pipelines.stencilParity ? f.r.pipelines.boundedParity
-                                                                                  : VK_NULL_HANDLE;
-            // The z-pass stream only under auto (its parts' counts are zero on the near plane).
-            const bool zpassStream = bounded != f.r.pipelines.boundedZFail;
-            if (f.settings.depthBounds && pass == VolumePass::Stencil && cut.hasDepthRange && bounded &&
-                (!zpassStream || f.settings.method == ShadowMethod::Auto)) {
-                const glm::vec2 b = depthBoundsFor(cut.minViewDepth, cut.maxViewDepth, f.settings.camera.nearDist);
-                pipeline = bounded;
-                vkCmdSetDepthBounds(cmd, b.x, b.y);
-            }
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
             if (phase == VolumePhase::Second)  // the test's copy of the commands (none when nothing tested is needed)
                 vkCmdDrawIndexedIndirect(cmd, f.r.casterCull->secondDraws.buffer, secondDrawOffset(l) + (offset - d.zfailDrawOffset), 1,
@@ -606,7 +593,7 @@ void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, F
                           depthFormat == VK_FORMAT_D32_SFLOAT_S8_UINT && !scene.clusters.partCluster.empty();
         std::vector<PixelRect> partRects;
         t.cuts.push_back(volumeCuts(partBoundsOf(scene), modes, scene.bounds, s.lights[l].position, s.camera, s.width, s.height,
-                                    {s.scissorVolumes, s.clipVolumeDepth, s.clipVolumeBox, s.truncateVolumes, s.depthBounds},
+                                    {s.scissorVolumes, s.clipVolumeDepth, s.clipVolumeBox, s.truncateVolumes},
                                     cull ? &partRects : nullptr));
         t.cullPlans.emplace_back();
         if (!cull) continue;
@@ -694,9 +681,6 @@ void destroyRenderer(Renderer& r) {
 
 FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSettings& settings, const ScenePose* pose) {
     validate(settings);
-    if (settings.depthBounds && !r.ctx->dev.depthBounds)
-        throw InvalidInput(std::string("depth bounds: the device (") + r.ctx->dev.properties.deviceName + ") has no depthBounds feature");
-    if (settings.depthBounds && settings.farPlane > 0.0f) throw InvalidInput("depth bounds need the infinite far plane (farPlane 0)");
     SceneGPU scene = bindScene;
     if (pose) {
         if (!pose->deform) throw InvalidInput("a deforming frame needs its deform pass");
@@ -771,7 +755,7 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
                 for (size_t l = 0; l < lights; ++l) {
                     const StreamCut& cut = targets.cuts[l].zpass;
                     tileLights[l] = {cut.draw, volumeParams(f, l, &cut), cut.scissor, {}, 0, false};
-                    tileLights[l].countOnce = settings.countTilesOnce && !settings.detectStencilOverflow && !settings.depthBounds &&
+                    tileLights[l].countOnce = settings.countTilesOnce && !settings.detectStencilOverflow &&
                                               !(l < targets.cullPlans.size() && targets.cullPlans[l].active);
                     if (!clamp) continue;
                     tileLights[l].clampParts = clampRecords(partBoundsOf(scene), targets.partModes[l],

@@ -92,12 +92,6 @@ struct FrameSettings {
     // gets the triangle's count added once for the tile, not per pixel (raster/tile_cull.h,
     // counting once; not with caster culling or detectStencilOverflow). Exact.
     bool countTilesOnce = false;
-    // GPU volumes: per light and stream, the depth bounds test keeps only the pixels whose visible
-    // depth lies in the range the stream's shadows can fall at (fill_cuts.h, StreamCut's view
-    // depth range); the z-pass stream only under auto. Needs the device's depthBounds feature
-    // (lavapipe has none: InvalidInput) and the infinite far plane; counting tiles once is off
-    // with it. Exact.
-    bool depthBounds = false;
     FrameShow show = FrameShow::Shaded;  // Volumes: not for shadowmap or vertex-normal; Counts: not for shadowmap
 };
 

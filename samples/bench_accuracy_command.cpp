@@ -60,7 +60,6 @@ std::vector<Config> allConfigs() {
     variant("auto-orientedbounds", [](FrameSettings& s) { s.orientedPartBounds = true; });
     variant("auto-volumeclamp", [](FrameSettings& s) { s.clampVolumes = true; });
     variant("auto-tilesonce", [](FrameSettings& s) { s.countTilesOnce = true; });
-    variant("auto-depthbounds", [](FrameSettings& s) { s.depthBounds = true; });  // devices with the feature
     return c;
 }
 
@@ -262,11 +261,6 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
         for (const Config& c : allConfigs()) {
             if (!selected(o.methods, c.label, methodName(c.method))) continue;
             if (c.variant && !named(c.label)) continue;
-            if (c.label == "auto-depthbounds" && !gpu.context().dev.depthBounds) {
-                if (&scene == &scenes.front())
-                    std::cerr << "note: auto-depthbounds skipped: " << gpu.deviceName() << " has no depthBounds feature\n";
-                continue;
-            }
             Timed t{c, c.perPrimitive ? &perPrimitiveGpu : &sceneGpu, {}, {}, {}, {}, {}, {}};
             t.fs.width = o.width;
             t.fs.height = o.height;

@@ -35,9 +35,6 @@ void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
                  "with the tile pass: a z-pass volume triangle that covers a whole 64x64 tile in front of everything "
                  "there is counted once for the tile, not per pixel (exact; runs the tile pass on small scenes too; not "
                  "with --caster-cull or --detect-overflow)");
-    app.add_flag("--depth-bounds", f.depthBounds,
-                 "the stencil pass's depth bounds test keeps only pixels at the depths each light's shadows can fall at "
-                 "(exact; needs a device with the depthBounds feature: lavapipe has none)");
     app.add_option("--weld", f.weld,
                    "adjacency across the scene (default: coincident vertices weld, touching primitives merge into one "
                    "part) or per primitive (each glTF primitive's parts stay its own, so closed ones cast in closed form)")
@@ -59,7 +56,6 @@ void applyFillCutFlags(const FillCutFlags& f, FrameSettings& s) {
     s.orientedPartBounds = f.orientedBounds;
     s.clampVolumes = f.volumeClamp;
     s.countTilesOnce = f.countTilesOnce;
-    s.depthBounds = f.depthBounds;
     s.tileCulling = tileCullingFrom(f.tileCull);
     s.sideDoubling = f.sideDoubling == "off" ? SideDoubling::Off : f.sideDoubling == "always" ? SideDoubling::Always : SideDoubling::Auto;
 }

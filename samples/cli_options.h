@@ -29,7 +29,6 @@ struct FillCutFlags {
     bool orientedBounds = false;
     bool volumeClamp = false;
     bool countTilesOnce = false;
-    bool depthBounds = false;
     std::string sideDoubling = "auto";
     std::string tileCull = "auto";
     std::string weld = "scene";

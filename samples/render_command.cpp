@@ -82,7 +82,6 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
     j["oriented_bounds"] = settings.orientedPartBounds;
     j["volume_clamp"] = settings.clampVolumes;
     j["count_tiles_once"] = settings.countTilesOnce;
-    j["depth_bounds"] = settings.depthBounds;
     j["tile_cull"] = settings.tileCulling == TileCulling::Off ? "off" : settings.tileCulling == TileCulling::On ? "on" : "auto";
     nlohmann::json lights = nlohmann::json::array();
     for (size_t l = 0; l < frame.lights.size(); ++l) {

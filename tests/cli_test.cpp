@@ -226,21 +226,6 @@ TEST(Cli, VolumeClampAndCountingTilesOnceAreSwitchesThatKeepTheMask) {
     EXPECT_EQ(masks[2].pixels, masks[0].pixels);
 }
 
-// lavapipe has no depthBounds feature: asking for the test is a clear error, not a silent no-op.
-TEST(Cli, DepthBoundsOnADeviceWithoutThemIsAnError) {
-    const std::string d = outDir();
-    const CliRun r = svgen("render builtin:default --width 64 --height 48 --depth-bounds --out " + d + "/bounds.png");
-    EXPECT_NE(r.status, 0);
-    EXPECT_NE(r.err.find("depthBounds"), std::string::npos) << r.err;
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
-    // bench-accuracy leaves the variant out with a note and measures the rest.
-    const CliRun bench = svgen("bench-accuracy --scene sphere-on-plane --method auto --method auto-depthbounds --repeats 1 --warmup 0 "
-                               "--width 64 --height 48 --out-dir " + d + "/bounds-bench");
-    EXPECT_EQ(bench.status, 0) << bench.err;
-    EXPECT_NE(bench.err.find("auto-depthbounds skipped"), std::string::npos) << bench.err;
-    EXPECT_EQ(bench.out.find("auto-depthbounds"), std::string::npos) << bench.out;
-}
-
 TEST(Cli, CasterCullingIsASwitchThatKeepsTheMask) {
     const std::string d = outDir();
     std::vector<svgen::Image8> masks;

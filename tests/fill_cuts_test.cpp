@@ -81,68 +81,6 @@ TEST(FillCuts, StreamsGetTheirOwnRectanglesAndDepthClips) {
     EXPECT_EQ(off.zpass.clipFlags, 0u);
 }
 
-// Depth bounds: every point of a receiver that lies in a part's shadow (sampled on the ground and
-// a wall, tested by a ray from the light through the part's box) has its view depth in the
-// stream's range, and the stored-depth bounds hold its depth; the range is tight, not the scene's.
-TEST(FillCuts, DepthRangeHoldsEveryShadowedReceiverPoint) {
-    const std::vector<Bounds> parts = {box(glm::vec3(-1.0f, 2.0f, -1.0f), glm::vec3(1.0f, 3.0f, 1.0f)),
-                                       box(glm::vec3(3.0f, 1.0f, 3.0f), glm::vec3(3.5f, 1.5f, 3.5f))};
-    const Bounds scene = box(glm::vec3(-5.0f, 0.0f, -5.0f), glm::vec3(5.0f, 4.0f, 5.0f));
-    Camera side;
-    side.eye = glm::vec3(2.0f, 6.0f, 12.0f);
-    side.target = glm::vec3(0.0f, 1.0f, 0.0f);
-    side.nearDist = 0.3f;
-    const glm::vec4 light(1.5f, 7.0f, 0.5f, 1.0f);
-    FillCutOptions o;
-    o.depthRange = true;
-    const VolumeCuts cuts = volumeCuts(parts, {0u, 0u}, scene, light, side, 160, 120, o);
-    ASSERT_TRUE(cuts.zpass.hasDepthRange);
-    EXPECT_FALSE(cuts.zfail.hasDepthRange) << "no z-fail part";
-    const glm::vec2 bounds = depthBoundsFor(cuts.zpass.minViewDepth, cuts.zpass.maxViewDepth, side.nearDist);
-    const glm::vec3 forward = glm::normalize(side.target - side.eye);
-    // In a shadow: the segment from the light to p passes through a part's box (slab test).
-    const auto shadowed = [&](glm::vec3 p) {
-        const glm::vec3 l(light), d = p - l;
-        for (const Bounds& b : parts) {
-            float t0 = 0.0f, t1 = 1.0f;
-            for (int a = 0; a < 3; ++a) {
-                if (std::abs(d[a]) < 1e-9f) {
-                    if (l[a] < b.min[a] || l[a] > b.max[a]) t0 = 2.0f;
-                    continue;
-                }
-                float u = (b.min[a] - l[a]) / d[a], v = (b.max[a] - l[a]) / d[a];
-                t0 = std::max(t0, std::min(u, v)), t1 = std::min(t1, std::max(u, v));
-            }
-            if (t0 <= t1 && t1 < 1.0f) return true;
-        }
-        return false;
-    };
-    float lo = INFINITY, hi = -INFINITY;
-    int samples = 0;
-    for (int i = 0; i <= 200; ++i)
-        for (int j = 0; j <= 200; ++j) {
-            const float u = -5.0f + 10.0f * float(i) / 200.0f, v = 4.0f * float(j) / 200.0f;
-            for (const glm::vec3 p : {glm::vec3(u, 0.0f, -5.0f + 10.0f * float(j) / 200.0f), glm::vec3(u, v, -5.0f)}) {  // ground, back wall
-                if (!shadowed(p)) continue;
-                const float z = glm::dot(p - side.eye, forward);
-                lo = std::min(lo, z), hi = std::max(hi, z);
-                EXPECT_GE(z, cuts.zpass.minViewDepth) << p.x << " " << p.y << " " << p.z;
-                EXPECT_LE(z, cuts.zpass.maxViewDepth) << p.x << " " << p.y << " " << p.z;
-                const float stored = side.nearDist / z;  // reversed Z with the infinite far plane
-                EXPECT_GE(stored, bounds.x);
-                EXPECT_LE(stored, bounds.y);
-                ++samples;
-            }
-        }
-    ASSERT_GT(samples, 1000);
-    float sceneLo = 0.0f, sceneHi = 0.0f;
-    viewDepthRange(scene, side, sceneLo, sceneHi);
-    EXPECT_LT(cuts.zpass.maxViewDepth - cuts.zpass.minViewDepth, 0.8f * (sceneHi - sceneLo)) << "tighter than the scene's";
-    EXPECT_LT(cuts.zpass.maxViewDepth - cuts.zpass.minViewDepth, 2.0f * (hi - lo) + 1.0f);
-    EXPECT_LE(bounds.x, bounds.y);
-    EXPECT_FLOAT_EQ(depthBoundsFor(0.0f, 1e30f, 0.3f).y, 1.0f) << "a range reaching the eye keeps the near end";
-}
-
 TEST(FillMap, LogRampFromBlackToPaleYellow) {
     const std::vector<float> counts = {0.0f, 1.0f, 10.0f, 100.0f, 1000.0f, 0.0f};
     const Image8 img = fillHeatMap(counts, 3, 2);

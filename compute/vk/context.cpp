@@ -163,10 +163,6 @@ void createDevice(Context& ctx) {
     VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
     requireFeatures(f2, f13);
-    VkPhysicalDeviceFeatures2 available{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-    vkGetPhysicalDeviceFeatures2(d.physical, &available);
-    f2.features.depthBounds = available.features.depthBounds;  // optional: the stencil pass's depth bounds
-    d.depthBounds = available.features.depthBounds == VK_TRUE;
     const std::vector<const char*> extensions = requiredDeviceExtensions();
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};
     info.queueCreateInfoCount = 1;

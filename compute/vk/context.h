@@ -24,7 +24,6 @@ struct Device {
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceMemoryProperties memory{};
     PFN_vkCmdPushDescriptorSetKHR cmdPushDescriptorSet = nullptr;
-    bool depthBounds = false;  // the depthBounds feature is enabled (real GPUs; lavapipe has none)
 };
 
 struct ContextOptions {

@@ -1,7 +1,6 @@
 #include "pipeline.h"
 
 #include <string>
-#include <vector>
 
 #include "shaders.h"
 #include "calls.h"
@@ -103,17 +102,10 @@ VkPipeline createGraphicsPipeline(const Device& dev, const GraphicsPipelineDesc&
     VkPipelineColorBlendStateCreateInfo colorBlend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     colorBlend.attachmentCount = uint32_t(d.blend.size());
     colorBlend.pAttachments = d.blend.data();
-    std::vector<VkDynamicState> dynamic = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-    if (d.dynamicStencilReference) dynamic.push_back(VK_DYNAMIC_STATE_STENCIL_REFERENCE);
-    if (d.dynamicDepthBounds) {
-        if (!dev.depthBounds) throw VulkanError("createGraphicsPipeline: depth bounds asked for on a device without the feature");
-        dynamic.push_back(VK_DYNAMIC_STATE_DEPTH_BOUNDS);
-    }
-    VkPipelineDepthStencilStateCreateInfo depthStencil = d.depthStencil;
-    depthStencil.depthBoundsTestEnable = d.dynamicDepthBounds ? VK_TRUE : VK_FALSE;
+    const VkDynamicState dynamic[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_STENCIL_REFERENCE};
     VkPipelineDynamicStateCreateInfo dynamicState{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dynamicState.dynamicStateCount = uint32_t(dynamic.size());
-    dynamicState.pDynamicStates = dynamic.data();
+    dynamicState.dynamicStateCount = d.dynamicStencilReference ? 3 : 2;
+    dynamicState.pDynamicStates = dynamic;
     VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
     rendering.colorAttachmentCount = uint32_t(d.colorFormats.size());
     rendering.pColorAttachmentFormats = d.colorFormats.data();
@@ -128,7 +120,7 @@ VkPipeline createGraphicsPipeline(const Device& dev, const GraphicsPipelineDesc&
     info.pViewportState = &viewport;
     info.pRasterizationState = &raster;
     info.pMultisampleState = &multisample;
-    info.pDepthStencilState = &depthStencil;
+    info.pDepthStencilState = &d.depthStencil;
     info.pColorBlendState = &colorBlend;
     info.pDynamicState = &dynamicState;
     info.layout = d.layout;

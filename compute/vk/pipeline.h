@@ -40,7 +40,6 @@ struct GraphicsPipelineDesc {
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;
     VkFormat stencilFormat = VK_FORMAT_UNDEFINED;
     bool dynamicStencilReference = false;  // stencil reference set per draw
-    bool dynamicDepthBounds = false;       // depth bounds test on, its bounds set per draw (needs the feature)
 };
 
 VkPipeline createGraphicsPipeline(const Device& dev, const GraphicsPipelineDesc& desc);
