@@ -280,7 +280,6 @@ EdgeBuffer buildEdgeBuffer(const TriangleMesh& welded) {
     EdgeBuffer out;
     fillEdges(collectEdgeRefs(welded), out);
     classifyParts(welded, out);
-    out.partBoxes = orientedPartBoxes(welded, out.triPart, out.partBounds.size());
     return out;
 }
 

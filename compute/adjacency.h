@@ -11,7 +11,7 @@
 //    Edge order is deterministic (sorted by (v0, v1)); each edge's triangles are sorted.
 //  - triFlags[t] has SVGEN_TRI_CLOSED when t's connected part (triangles linked through shared
 //    edges) is a closed 2-manifold: every edge of the part has exactly two triangles that traverse it
-//    in opposite directions. partBoxes bound each part tighter where it lies at an angle. An index-degenerate triangle belongs to the part of the edge its two
+//    in opposite directions. An index-degenerate triangle belongs to the part of the edge its two
 //    vertices span (so a closed mesh with zero-area slivers stays closed), else to an open part of
 //    its own. triPart / partBounds name each triangle's part and bound it (the auto method picks
 //    z-pass or z-fail per part).
@@ -21,7 +21,6 @@
 
 #include "gpu_layout.h"
 #include "mesh.h"
-#include "part_box.h"
 
 namespace svgen {
 
@@ -32,7 +31,6 @@ struct EdgeBuffer {
     // Connected parts (occluders): dense ids numbered in order of their first triangle.
     std::vector<uint32_t> triPart;   // one per triangle
     std::vector<Bounds> partBounds;  // one per part
-    std::vector<PartBox> partBoxes;  // one per part: its oriented box (compute/part_box.h)
     std::vector<uint8_t> partClosed; // one per part: 1 when closed (SVGEN_TRI_CLOSED on its triangles)
     uint32_t boundaryEdges = 0;
     uint32_t nonManifoldEdges = 0;

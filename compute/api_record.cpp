@@ -131,16 +131,12 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
                 "svgen::record: instance " + std::to_string(i) + "'s model matrix must be affine with a positive determinant");
         const glm::dmat4 inverse = glm::inverse(model);
         std::vector<Bounds> world;
-        std::vector<PartBox> worldBoxes;  // rigid meshes: the oriented boxes too
-        for (size_t part = 0; part < m.edges.partBounds.size(); ++part) {
+        for (size_t part = 0; part < m.edges.partBounds.size(); ++part)
             world.push_back(transformed(p.partBounds ? p.partBounds[part] : m.edges.partBounds[part], model));
-            if (!p.partBounds && p.policy.orientedBounds) worldBoxes.push_back(transformed(m.edges.partBoxes[part], model));
-        }
         for (uint32_t l = 0; l < p.lightCount; ++l) {
             const glm::vec4 light = p.lights[l].position;
             const glm::vec4 object(inverse * glm::dvec4(light));
-            const std::vector<uint32_t> modes =
-                partModes(world, m.edges.partClosed, p.policy, p.lights[l], p.view.camera, aspect, worldBoxes.empty() ? nullptr : &worldBoxes);
+            const std::vector<uint32_t> modes = partModes(world, m.edges.partClosed, p.policy, p.lights[l], p.view.camera, aspect);
             plans.push_back(planLight(m.gpu, object, modes));
             // The parity sides' facing and bounds come from float coordinates: trusted near the origin only.
             plans.back().viewKnown = glm::length(glm::dvec3(p.view.camera.eye)) < 1e4 && glm::length(glm::dvec3(model[3])) < 1e4;

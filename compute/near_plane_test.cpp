@@ -11,19 +11,11 @@ struct Plane {
     glm::vec3 p;
 };
 
-using Corners = std::array<glm::vec3, 8>;
-
-Corners cornersOf(const Bounds& b) {
-    Corners c;
-    for (int k = 0; k < 8; ++k) c[size_t(k)] = glm::vec3((k & 1) ? b.max.x : b.min.x, (k & 2) ? b.max.y : b.min.y, (k & 4) ? b.max.z : b.min.z);
-    return c;
-}
-
-// True when every corner (so the whole box) lies strictly on the negative side of the plane.
-bool boxOutside(const Corners& corners, const Plane& pl) {
-    for (const glm::vec3& c : corners)
-        if (!(glm::dot(pl.n, c - pl.p) < 0.0f)) return false;
-    return true;
+// True when the whole box lies strictly on the negative side of the plane.
+bool boxOutside(const Bounds& b, const Plane& pl) {
+    const glm::vec3 farthest(pl.n.x >= 0.0f ? b.max.x : b.min.x, pl.n.y >= 0.0f ? b.max.y : b.min.y,
+                             pl.n.z >= 0.0f ? b.max.z : b.min.z);
+    return glm::dot(pl.n, farthest - pl.p) < 0.0f;
 }
 
 Plane oriented(glm::vec3 n, glm::vec3 p, glm::vec3 inside) {
@@ -33,14 +25,7 @@ Plane oriented(glm::vec3 n, glm::vec3 p, glm::vec3 inside) {
 }  // namespace
 
 bool volumeMayCrossNearPlane(const Bounds& occluder, glm::vec4 light, const Camera& cam, float aspect) {
-    return !occluder.empty() && volumeMayCrossNearPlane(cornersOf(occluder), light, cam, aspect);
-}
-
-bool volumeMayCrossNearPlane(const PartBox& occluder, glm::vec4 light, const Camera& cam, float aspect) {
-    return !occluder.empty && volumeMayCrossNearPlane(occluder.corners(), light, cam, aspect);
-}
-
-bool volumeMayCrossNearPlane(const Corners& occluder, glm::vec4 light, const Camera& cam, float aspect) {
+    if (occluder.empty()) return false;
     const glm::vec3 fwd = glm::normalize(cam.target - cam.eye);
     const glm::vec3 right = glm::normalize(glm::cross(fwd, cam.up));
     const glm::vec3 up = glm::cross(right, fwd);
@@ -77,14 +62,7 @@ bool volumeMayCrossNearPlane(const Corners& occluder, glm::vec4 light, const Cam
 }
 
 bool volumeMayIntersectView(const Bounds& b, glm::vec4 light, const Camera& cam, float aspect) {
-    return !b.empty() && volumeMayIntersectView(cornersOf(b), light, cam, aspect);
-}
-
-bool volumeMayIntersectView(const PartBox& b, glm::vec4 light, const Camera& cam, float aspect) {
-    return !b.empty && volumeMayIntersectView(b.corners(), light, cam, aspect);
-}
-
-bool volumeMayIntersectView(const Corners& corners, glm::vec4 light, const Camera& cam, float aspect) {
+    if (b.empty()) return false;
     const glm::vec3 fwd = glm::normalize(cam.target - cam.eye);
     const glm::vec3 right = glm::normalize(glm::cross(fwd, cam.up));
     const glm::vec3 up = glm::cross(right, fwd);
@@ -96,7 +74,7 @@ bool volumeMayIntersectView(const Corners& corners, glm::vec4 light, const Camer
     for (const Plane& pl : planes) {
         bool outside = true;
         for (int c = 0; c < 8 && outside; ++c) {
-            const glm::vec3 corner = corners[size_t(c)];
+            const glm::vec3 corner((c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y, (c & 4) ? b.max.z : b.min.z);
             const glm::vec3 away = glm::vec3(light.w != 0.0f ? corner * light.w - glm::vec3(light) : -glm::vec3(light));
             outside = glm::dot(pl.n, corner - pl.p) < 0.0f && glm::dot(pl.n, away) <= 0.0f;
         }
@@ -111,7 +89,5 @@ bool lightInsideBounds(const Bounds& b, glm::vec4 light) {
     const glm::vec3 pad = 1e-4f * (b.max - b.min) + glm::vec3(1e-6f);
     return glm::all(glm::greaterThanEqual(L, b.min - pad)) && glm::all(glm::lessThanEqual(L, b.max + pad));
 }
-
-bool lightInsideBounds(const PartBox& b, glm::vec4 light) { return light.w != 0.0f && b.holds(glm::vec3(light) / light.w); }
 
 }  // namespace svgen

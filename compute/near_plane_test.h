@@ -7,31 +7,22 @@
 // directional light: the rectangle swept toward the light). Testing the occluder's bounding box
 // against that hull's planes is conservative: "may cross" falls back to z-fail, never the reverse.
 #pragma once
-#include <array>
-
 #include "camera.h"
 #include "mesh.h"
-#include "part_box.h"
 
 namespace svgen {
 
 // aspect = width / height of the view. The rectangle is enlarged slightly to stay conservative.
 bool volumeMayCrossNearPlane(const Bounds& occluder, glm::vec4 light, const Camera& camera, float aspect);
-// The same tests for any convex hull of eight points: an oriented part box (compute/part_box.h).
-bool volumeMayCrossNearPlane(const PartBox& occluder, glm::vec4 light, const Camera& camera, float aspect);
-bool volumeMayCrossNearPlane(const std::array<glm::vec3, 8>& occluder, glm::vec4 light, const Camera& camera, float aspect);
 
 // Shadow-volume culling: false when nothing of the occluder's shadow volume can be inside the view
 // frustum (near plane and four sides; the far plane is at infinity). The volume lies in the hull
 // of the box and its corners extruded away from the light, so a frustum plane with every corner
 // outside and every extrusion direction pointing further out separates them. Conservative.
 bool volumeMayIntersectView(const Bounds& occluder, glm::vec4 light, const Camera& camera, float aspect);
-bool volumeMayIntersectView(const PartBox& occluder, glm::vec4 light, const Camera& camera, float aspect);
-bool volumeMayIntersectView(const std::array<glm::vec3, 8>& occluder, glm::vec4 light, const Camera& camera, float aspect);
 
 // A point light inside (or on) the bounds: the closed-form rule (only light-facing triangles cast)
 // fails for a light inside a closed part, so such parts cast with every triangle.
 bool lightInsideBounds(const Bounds& bounds, glm::vec4 light);
-bool lightInsideBounds(const PartBox& box, glm::vec4 light);
 
 }  // namespace svgen

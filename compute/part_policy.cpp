@@ -7,30 +7,20 @@
 namespace svgen {
 
 std::vector<uint32_t> partModes(const std::vector<Bounds>& partBounds, const std::vector<uint8_t>& partClosed,
-                                const PartPolicy& policy, const Light& lightSource, const Camera& camera, float aspect,
-                                const std::vector<PartBox>* partBoxes) {
+                                const PartPolicy& policy, const Light& lightSource, const Camera& camera, float aspect) {
     const glm::vec4 light = lightSource.position;
-    const bool oriented = policy.orientedBounds && partBoxes && partBoxes->size() == partBounds.size();
     std::vector<uint32_t> modes(std::max<size_t>(1, partBounds.size()), 0u);
     for (size_t p = 0; p < partBounds.size(); ++p) {
-        const PartBox* box = oriented ? &(*partBoxes)[p] : nullptr;
-        const auto mayCross = [&] {
-            return volumeMayCrossNearPlane(partBounds[p], light, camera, aspect) && (!box || volumeMayCrossNearPlane(*box, light, camera, aspect));
-        };
-        const auto mayMeetView = [&] {
-            return volumeMayIntersectView(partBounds[p], light, camera, aspect) && (!box || volumeMayIntersectView(*box, light, camera, aspect));
-        };
-        const auto lightInside = [&] { return lightInsideBounds(partBounds[p], light) && (!box || lightInsideBounds(*box, light)); };
         uint32_t m = 0;
         switch (policy.rule) {
             case VolumeRule::ZPass: break;
             case VolumeRule::Auto:
-                if (mayCross()) m = gpu::SVGEN_PART_ZFAIL;
+                if (volumeMayCrossNearPlane(partBounds[p], light, camera, aspect)) m = gpu::SVGEN_PART_ZFAIL;
                 break;
             case VolumeRule::ZFail: m = gpu::SVGEN_PART_ZFAIL; break;
         }
-        if (policy.openForm || (partClosed[p] && lightInside())) m |= gpu::SVGEN_PART_OPEN;
-        if (policy.cullVolumes && !mayMeetView()) m |= gpu::SVGEN_PART_SKIP;
+        if (policy.openForm || (partClosed[p] && lightInsideBounds(partBounds[p], light))) m |= gpu::SVGEN_PART_OPEN;
+        if (policy.cullVolumes && !volumeMayIntersectView(partBounds[p], light, camera, aspect)) m |= gpu::SVGEN_PART_SKIP;
         if (policy.cullVolumes && beyondRange(partBounds[p], lightSource)) m |= gpu::SVGEN_PART_SKIP;
         modes[p] = m;
     }

@@ -6,16 +6,12 @@
 //    bounds hold a point light (the closed-form rule needs the light outside).
 //  - skipped when the volume cannot meet the view frustum (conservative), or when the part lies
 //    wholly beyond a point light's range: its volume holds only points the light cannot reach.
-// The near-rectangle test, the view culling and the light-inside rule bound each part by its
-// axis-aligned box, and with PartPolicy::orientedBounds also by its oriented box
-// (compute/part_box.h): a test that either bound passes is passed.
 #pragma once
 #include <cstdint>
 #include <vector>
 
 #include "adjacency.h"
 #include "camera.h"
-#include "part_box.h"
 
 namespace svgen {
 
@@ -25,15 +21,12 @@ struct PartPolicy {
     VolumeRule rule = VolumeRule::Auto;
     bool openForm = false;    // every triangle casts, also in closed parts
     bool cullVolumes = true;  // skip parts whose volume misses the view
-    bool orientedBounds = false;  // also test the parts' oriented boxes (rigid meshes: RecordParams::partBounds null)
 };
 
 // One SVGEN_PART_* word per part (at least one word); partBounds in the space of light and
 // camera (world space for instances: the transformed parts' boxes). aspect = width / height.
-// partBoxes (optional, one per part, same space): the oriented boxes, read when policy.orientedBounds.
 std::vector<uint32_t> partModes(const std::vector<Bounds>& partBounds, const std::vector<uint8_t>& partClosed,
-                                const PartPolicy& policy, const Light& light, const Camera& camera, float aspect,
-                                const std::vector<PartBox>* partBoxes = nullptr);
+                                const PartPolicy& policy, const Light& light, const Camera& camera, float aspect);
 inline std::vector<uint32_t> partModes(const std::vector<Bounds>& partBounds, const std::vector<uint8_t>& partClosed,
                                        const PartPolicy& policy, glm::vec4 light, const Camera& camera, float aspect) {
     return partModes(partBounds, partClosed, policy, Light{light}, camera, aspect);

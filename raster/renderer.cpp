@@ -35,7 +35,6 @@ PartPolicy partPolicyFor(const FrameSettings& s) {
     policy.rule = s.method == ShadowMethod::Auto ? VolumeRule::Auto : s.method == ShadowMethod::ZPass ? VolumeRule::ZPass : VolumeRule::ZFail;
     policy.openForm = s.openForm;
     policy.cullVolumes = s.cullVolumes;
-    policy.orientedBounds = s.orientedPartBounds;
     return policy;
 }
 
@@ -44,8 +43,7 @@ PartPolicy partPolicyFor(const FrameSettings& s) {
 const std::vector<Bounds>& partBoundsOf(const SceneGPU& scene) { return scene.partBounds ? *scene.partBounds : scene.edges->partBounds; }
 
 std::vector<uint32_t> partModesFor(const SceneGPU& scene, const FrameSettings& s, const Light& light) {
-    return partModes(partBoundsOf(scene), scene.edges->partClosed, partPolicyFor(s), light, s.camera, float(s.width) / float(s.height),
-                     scene.partBounds ? nullptr : &scene.edges->partBoxes);
+    return partModes(partBoundsOf(scene), scene.edges->partClosed, partPolicyFor(s), light, s.camera, float(s.width) / float(s.height));
 }
 
 struct FrameContext {

@@ -80,9 +80,6 @@ struct FrameSettings {
     // they can be nearer than the visible surface (raster/tile_cull.h). Exact: the masks are the
     // same bit for bit. Needs the D32_SFLOAT_S8_UINT depth format; not with show Volumes.
     TileCulling tileCulling = TileCulling::Auto;
-    // GPU volumes of rigid meshes: the near-rectangle test, the view culling and the light-inside
-    // rule also bound each part by its oriented box (compute/part_box.h). Exact either way.
-    bool orientedPartBounds = false;
     // With the tile pass (tile culling not Off; clamping runs it at any triangle count): per light
     // and tile, the caster clusters none of whose z-pass parts can shadow a visible point of the
     // tile are left out of it (raster/tile_cull.h, volume clamping). Auto only (the z-pass method's

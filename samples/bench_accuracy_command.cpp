@@ -57,7 +57,6 @@ std::vector<Config> allConfigs() {
     variant("auto-castercull", [](FrameSettings& s) { s.cullCasters = true; });
     variant("auto-notilecull", [](FrameSettings& s) { s.tileCulling = TileCulling::Off; });
     variant("auto-primitiveweld", [](FrameSettings&) {}, true);
-    variant("auto-orientedbounds", [](FrameSettings& s) { s.orientedPartBounds = true; });
     variant("auto-volumeclamp", [](FrameSettings& s) { s.clampVolumes = true; });
     variant("auto-tilesonce", [](FrameSettings& s) { s.countTilesOnce = true; });
     return c;

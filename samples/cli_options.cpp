@@ -25,9 +25,6 @@ void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
     app.add_flag("--caster-cull", f.casterCull,
                  "auto, zfail: leave out the volumes of casters whose shadow can only fall where other casters already "
                  "shadow the view (tested on the GPU per light; exact; off by default)");
-    app.add_flag("--oriented-bounds", f.orientedBounds,
-                 "the z-pass/z-fail choice, the view culling and the light-inside rule also bound each part by its "
-                 "oriented (principal-axis) box, not only its axis-aligned one (exact; rigid scenes)");
     app.add_flag("--volume-clamp", f.volumeClamp,
                  "with the tile pass: leave a caster's z-pass volume out of the 64x64 tiles where none of its shadow "
                  "can fall on a visible point (exact; runs the tile pass on small scenes too, not with --tile-cull off)");
@@ -53,7 +50,6 @@ void applyFillCutFlags(const FillCutFlags& f, FrameSettings& s) {
     s.clipVolumeBox = !f.noBoxClip;
     s.truncateVolumes = !f.noTruncation;
     s.cullCasters = f.casterCull;
-    s.orientedPartBounds = f.orientedBounds;
     s.clampVolumes = f.volumeClamp;
     s.countTilesOnce = f.countTilesOnce;
     s.tileCulling = tileCullingFrom(f.tileCull);

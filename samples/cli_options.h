@@ -26,7 +26,6 @@ struct FillCutFlags {
     bool noBoxClip = false;
     bool noTruncation = false;
     bool casterCull = false;
-    bool orientedBounds = false;
     bool volumeClamp = false;
     bool countTilesOnce = false;
     std::string sideDoubling = "auto";

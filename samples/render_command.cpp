@@ -79,7 +79,6 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
     j["far_truncation"] = settings.clipVolumeBox && settings.truncateVolumes;
     j["caster_cull"] = settings.cullCasters;
     j["weld"] = o.fillCuts.weld;
-    j["oriented_bounds"] = settings.orientedPartBounds;
     j["volume_clamp"] = settings.clampVolumes;
     j["count_tiles_once"] = settings.countTilesOnce;
     j["tile_cull"] = settings.tileCulling == TileCulling::Off ? "off" : settings.tileCulling == TileCulling::On ? "on" : "auto";

@@ -195,20 +195,6 @@ TEST(Cli, PerPrimitiveAdjacencyIsASwitchThatKeepsTheMask) {
     EXPECT_NE(bad.err.find("--weld"), std::string::npos) << bad.err;
 }
 
-TEST(Cli, OrientedBoundsIsASwitchThatKeepsTheMask) {
-    const std::string d = outDir();
-    std::vector<svgen::Image8> masks;
-    for (const std::string flag : {"", "--oriented-bounds"}) {
-        const std::string base = d + "/obb" + std::to_string(masks.size());
-        nlohmann::json j;
-        masks.emplace_back();
-        ASSERT_NO_FATAL_FAILURE(
-            renderSwitch(base, "builtin:default --width 128 --height 96 --validate --eye -1.5,0.6,-0.2 --target 0.9,0.5,-1.2 " + flag, masks.back(), j));
-        EXPECT_EQ(j["oriented_bounds"], !flag.empty());
-    }
-    EXPECT_EQ(masks[1].pixels, masks[0].pixels);
-}
-
 TEST(Cli, VolumeClampAndCountingTilesOnceAreSwitchesThatKeepTheMask) {
     const std::string d = outDir();
     std::vector<svgen::Image8> masks;

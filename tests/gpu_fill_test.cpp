@@ -8,7 +8,6 @@
 #include "../raster/tile_cull.h"
 #include "../samples/procedural.h"
 #include "gpu_test_util.h"
-#include "mesh_fixtures.h"
 
 namespace svgen::test {
 namespace {
@@ -392,41 +391,6 @@ TEST_F(GpuFill, CountingTilesOnceLeavesMasksIdenticalAndSkipsCoveredTiles) {
     const FrameResult culled = render(scene, s);
     s.cullCasters = false;
     EXPECT_EQ(culled.masks[0].pixels, render(scene, s).masks[0].pixels);
-}
-
-// Oriented part boxes (FrameSettings::orientedPartBounds): a rod at 45 degrees, seen from inside
-// its axis-aligned box, is z-pass and not z-fail, and seen looking away it is culled; the masks
-// stay the same.
-TEST_F(GpuFill, OrientedPartBoundsLeaveMasksIdenticalAndTightenThePolicy) {
-    TriangleMesh scene = procedural::quad(glm::vec2(0.0f), 6.0f, 6.0f, 0.0f);
-    scene.append(diagonalRod());
-    scene.append(procedural::box(glm::vec3(2.0f, 0.0f, -4.0f), glm::vec3(2.6f, 0.8f, -3.4f)));
-    Camera inBox;  // inside the rod's axis-aligned box, looking at the rod
-    inBox.eye = glm::vec3(2.5f, 1.0f, -2.5f);
-    inBox.target = glm::vec3(0.0f, 0.5f, 0.0f);
-    inBox.nearDist = 0.05f;
-    Camera away;  // looking away from it, at the small box
-    away.eye = glm::vec3(2.8f, 1.0f, -2.8f);
-    away.target = glm::vec3(2.3f, 0.4f, -3.7f);
-    away.nearDist = 0.05f;
-    const std::vector<Light> lights = {Light::point(glm::vec3(0.0f, 8.0f, 0.0f)), Light::directional(glm::vec3(-1.0f, -0.2f, 1.0f)),
-                                       Light::point(glm::vec3(2.3f, 1.0f, -2.3f))};  // in the rod's box, outside the rod
-    for (const Camera* cam : {&inBox, &away}) {
-        FrameSettings s = settingsFor(*cam, lights, 128, 96);
-        s.countFill = true;
-        const FrameResult off = render(scene, s);
-        s.orientedPartBounds = true;
-        const FrameResult on = render(scene, s);
-        for (size_t l = 0; l < lights.size(); ++l) {
-            EXPECT_EQ(on.masks[l].pixels, off.masks[l].pixels) << "light " << l << ", camera " << (cam == &inBox);
-            EXPECT_LE(on.lights[l].stencilFragments, off.lights[l].stencilFragments) << "light " << l;
-        }
-        if (cam == &inBox) {
-            EXPECT_EQ(on.lights[0].zfailParts + 1, off.lights[0].zfailParts) << "the rod goes z-pass";
-        } else {
-            EXPECT_EQ(on.lights[1].culledParts, off.lights[1].culledParts + 1) << "the rod's volume misses the view";
-        }
-    }
 }
 
 }  // namespace

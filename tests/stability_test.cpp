@@ -30,14 +30,14 @@ protected:
         return &cases_[0];
     }
     // cuts: the exact fill cuts that are switches forced on: 1: tile culling, caster culling, volume
-    // clamping, oriented part boxes, per-primitive adjacency; 2: the same with counting tiles once
+    // clamping, per-primitive adjacency; 2: the same with counting tiles once
     // for caster culling (they exclude each other).
     bench::CaseScore score(const std::string& method, int cuts = 0) {
         const SceneTime time = cases_[0].time;
         const auto render = [&](const FrameSettings& s) {
             FrameSettings with = s;
             if (cuts == 0) return scene_->render(with, time);
-            with.tileCulling = TileCulling::On, with.clampVolumes = true, with.orientedPartBounds = true;
+            with.tileCulling = TileCulling::On, with.clampVolumes = true;
             with.cullCasters = cuts == 1;
             with.countTilesOnce = cuts == 2;
             if (!perPrimitive_) perPrimitive_ = std::make_unique<cli::GpuScene>(renderer, scene(), cli::WeldScope::Primitive);
