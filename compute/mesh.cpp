@@ -1,6 +1,5 @@
 #include "mesh.h"
 
-#include <algorithm>
 #include <limits>
 
 namespace svgen {
@@ -27,21 +26,8 @@ Bounds TriangleMesh::bounds() const {
     return b;
 }
 
-uint32_t TriangleMesh::groupCount() const {
-    if (vertexGroups.empty()) return positions.empty() ? 0u : 1u;
-    return *std::max_element(vertexGroups.begin(), vertexGroups.end()) + 1u;
-}
-
 void TriangleMesh::append(const TriangleMesh& other) {
     const uint32_t base = uint32_t(positions.size());
-    if (base == 0 && vertexGroups.empty()) {
-        vertexGroups = other.vertexGroups;
-    } else if (!other.positions.empty()) {
-        const uint32_t next = groupCount();
-        vertexGroups.resize(base, 0u);
-        if (other.vertexGroups.empty()) vertexGroups.resize(base + other.positions.size(), next);
-        for (uint32_t g : other.vertexGroups) vertexGroups.push_back(next + g);
-    }
     const bool colors = !triangleColors.empty() || !other.triangleColors.empty();
     if (colors && triangleColors.size() < triangleCount()) triangleColors.resize(triangleCount(), glm::vec3(0.7f));
     positions.insert(positions.end(), other.positions.begin(), other.positions.end());

@@ -36,17 +36,10 @@ struct TriangleMesh {
     std::vector<uint32_t> indices;
     // Optional, one per triangle: linear RGB albedo (empty means a neutral grey).
     std::vector<glm::vec3> triangleColors;
-    // Optional, one per vertex (empty: every vertex in group 0): the primitive each vertex came
-    // from (a glTF primitive's vertex block, or a piece appended to a non-empty mesh). Per-primitive
-    // adjacency welds and pairs edges only within a group.
-    std::vector<uint32_t> vertexGroups;
 
     uint32_t triangleCount() const { return uint32_t(indices.size() / 3); }
     Bounds bounds() const;
-    // Groups in use: one more than the largest (1 for a non-empty mesh without groups, 0 when empty).
-    uint32_t groupCount() const;
-    // Appends other, offsetting its indices. Colours are kept when either side has them. Appended
-    // to a non-empty mesh, other's vertices become new groups after this one's.
+    // Appends other, offsetting its indices. Colours are kept when either side has them.
     void append(const TriangleMesh& other);
 };
 

@@ -11,7 +11,6 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <optional>
 #include <sstream>
 
 #include "../compute/mask_metric.h"
@@ -30,9 +29,8 @@ struct Config {
     ShadowMethod method;
     ShadowMapSettings shadowMap;
     // The auto-* variants: run only when named; what they change over auto (after the fill-cut
-    // flags); whether they draw the per-primitive upload.
+    // flags).
     void (*variant)(FrameSettings&) = nullptr;
-    bool perPrimitive = false;
 };
 
 std::vector<Config> allConfigs() {
@@ -51,12 +49,9 @@ std::vector<Config> allConfigs() {
     pcf.pcf = true;
     c.push_back({"shadowmap-2048-pcf", ShadowMethod::ShadowMap, pcf});
     // Only when named: exact cuts switched on (or tile culling off), masks compared with auto's.
-    const auto variant = [&](const char* label, void (*apply)(FrameSettings&), bool perPrimitive = false) {
-        c.push_back({label, ShadowMethod::Auto, {}, apply, perPrimitive});
-    };
+    const auto variant = [&](const char* label, void (*apply)(FrameSettings&)) { c.push_back({label, ShadowMethod::Auto, {}, apply}); };
     variant("auto-castercull", [](FrameSettings& s) { s.cullCasters = true; });
     variant("auto-notilecull", [](FrameSettings& s) { s.tileCulling = TileCulling::Off; });
-    variant("auto-primitiveweld", [](FrameSettings&) {}, true);
     variant("auto-volumeclamp", [](FrameSettings& s) { s.clampVolumes = true; });
     variant("auto-tilesonce", [](FrameSettings& s) { s.countTilesOnce = true; });
     return c;
@@ -227,31 +222,18 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
     for (const bench::BenchScene& scene : scenes) {
         if (!selected(o.scenes, scene.name)) continue;
         sceneNames.push_back(scene.name);
-        const WeldScope scope = weldScopeFrom(o.fillCuts.weld);
-        const PreparedMesh mesh = prepareMesh(scene.mesh, scope);
+        const PreparedMesh mesh = prepareMesh(scene.mesh);
         std::string error;
         RaycastScenePtr rt = buildRaycastScene(scene.mesh, error);
         if (!rt) throw std::runtime_error(error);
         std::vector<ReferenceMask> refs;
         for (const Light& l : scene.lights) refs.push_back(raycastMask(*rt, scene.camera, o.width, o.height, l));
-        SceneGPU sceneGpu = uploadScene(gpu.renderer(), mesh.welded, mesh.edges, mesh.weldClasses.empty() ? nullptr : &mesh.weldClasses);
-        // auto-primitiveweld's own upload (adjacency per primitive), when it is named.
-        std::optional<PreparedMesh> perPrimitive;
-        SceneGPU perPrimitiveGpu;
-        if (named("auto-primitiveweld")) {
-            perPrimitive = prepareMesh(scene.mesh, WeldScope::Primitive);
-            perPrimitiveGpu = uploadScene(gpu.renderer(), perPrimitive->welded, perPrimitive->edges,
-                                          perPrimitive->weldClasses.empty() ? nullptr : &perPrimitive->weldClasses);
-            std::cout << scene.name << ": per-primitive adjacency " << perPrimitive->edges.closedParts << " closed and "
-                      << perPrimitive->edges.openParts << " open parts (across the scene: " << mesh.edges.closedParts << " and "
-                      << mesh.edges.openParts << ")\n";
-        }
+        SceneGPU sceneGpu = uploadScene(gpu.renderer(), mesh.welded, mesh.edges);
         // The methods take turns frame by frame (warm-up frames first, then one timed frame of each
         // per round), so a change in the machine's load moves every method's median alike and the
         // ratios within a run stay comparable on a shared, noisy machine.
         struct Timed {
             Config config;
-            SceneGPU* scene;
             FrameSettings fs;
             FrameResult frame;
             std::vector<double> ms, gen, stencil, shade;
@@ -260,7 +242,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
         for (const Config& c : allConfigs()) {
             if (!selected(o.methods, c.label, methodName(c.method))) continue;
             if (c.variant && !named(c.label)) continue;
-            Timed t{c, c.perPrimitive ? &perPrimitiveGpu : &sceneGpu, {}, {}, {}, {}, {}, {}};
+            Timed t{c, {}, {}, {}, {}, {}, {}};
             t.fs.width = o.width;
             t.fs.height = o.height;
             t.fs.camera = scene.camera;
@@ -272,10 +254,10 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             timed.push_back(std::move(t));
         }
         for (int i = 0; i < o.warmup; ++i)
-            for (Timed& t : timed) t.frame = renderFrame(gpu.renderer(), *t.scene, t.fs);
+            for (Timed& t : timed) t.frame = renderFrame(gpu.renderer(), sceneGpu, t.fs);
         for (int i = 0; i < o.repeats; ++i)
             for (Timed& t : timed) {
-                t.frame = renderFrame(gpu.renderer(), *t.scene, t.fs);
+                t.frame = renderFrame(gpu.renderer(), sceneGpu, t.fs);
                 t.ms.push_back(methodMs(t.frame, t.config.method));
                 double g = 0, st = 0, sh = 0;
                 for (const LightStats& l : t.frame.lights) g += l.generateMs, st += l.stencilMs, sh += l.shadeMs;
@@ -305,7 +287,7 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
                 r.cmp += compareMasks(frame.masks[l], refs[l].mask, &refs[l].grazing);
             if (c.method != ShadowMethod::ShadowMap) {  // one more frame, untimed, counting the fill
                 fs.countFill = true;
-                const FrameResult counted = renderFrame(gpu.renderer(), *t.scene, fs);
+                const FrameResult counted = renderFrame(gpu.renderer(), sceneGpu, fs);
                 r.stencilFragments = 0;
                 for (const LightStats& l : counted.lights) r.stencilFragments += std::max<int64_t>(0, l.stencilFragments);
                 std::string error;
@@ -324,7 +306,6 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
             rows.push_back(r);
         }
         destroyScene(gpu.renderer(), sceneGpu);
-        if (perPrimitive) destroyScene(gpu.renderer(), perPrimitiveGpu);
     }
     const std::string csv = o.outDir + "/accuracy.csv", gp = o.outDir + "/accuracy.gp", png = o.outDir + "/accuracy.png";
     const std::string fillGp = o.outDir + "/fill.gp", fillPng = o.outDir + "/fill.png";

@@ -32,13 +32,7 @@ void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
                  "with the tile pass: a z-pass volume triangle that covers a whole 64x64 tile in front of everything "
                  "there is counted once for the tile, not per pixel (exact; runs the tile pass on small scenes too; not "
                  "with --caster-cull or --detect-overflow)");
-    app.add_option("--weld", f.weld,
-                   "adjacency across the scene (default: coincident vertices weld, touching primitives merge into one "
-                   "part) or per primitive (each glTF primitive's parts stay its own, so closed ones cast in closed form)")
-        ->check(CLI::IsMember({"scene", "primitive"}));
 }
-
-WeldScope weldScopeFrom(const std::string& value) { return value == "primitive" ? WeldScope::Primitive : WeldScope::Scene; }
 
 TileCulling tileCullingFrom(const std::string& value) {
     return value == "on" ? TileCulling::On : value == "off" ? TileCulling::Off : TileCulling::Auto;

@@ -6,7 +6,6 @@
 #include <string>
 
 #include "../raster/renderer.h"
-#include "gpu_session.h"
 #include "mask_path.h"
 #include "scene_spec.h"
 #include "usage_error.h"
@@ -30,13 +29,10 @@ struct FillCutFlags {
     bool countTilesOnce = false;
     std::string sideDoubling = "auto";
     std::string tileCull = "auto";
-    std::string weld = "scene";
 };
 void addFillCutFlags(CLI::App& app, FillCutFlags& flags);
 void applyFillCutFlags(const FillCutFlags& flags, FrameSettings& settings);
 // --tile-cull's value (auto, on, off; checked by the option) as the setting.
 TileCulling tileCullingFrom(const std::string& value);
-// --weld's value (scene, primitive; checked by the option) as the scope.
-WeldScope weldScopeFrom(const std::string& value);
 
 }  // namespace svgen::cli

@@ -2,9 +2,9 @@
 
 namespace svgen::cli {
 
-GpuScene::GpuScene(Renderer& r, const Scene& scene, WeldScope scope) : renderer_(r) {
+GpuScene::GpuScene(Renderer& r, const Scene& scene) : renderer_(r) {
     if (scene.animation) {
-        motion_.emplace(r, scene, scope);
+        motion_.emplace(r, scene);
         try {
             gpu_ = uploadScene(r, motion_->mesh().welded, motion_->mesh().edges, &motion_->weldClasses());
         } catch (...) {
@@ -12,8 +12,8 @@ GpuScene::GpuScene(Renderer& r, const Scene& scene, WeldScope scope) : renderer_
             throw;
         }
     } else {
-        static_ = prepareMesh(scene.mesh, scope);
-        gpu_ = uploadScene(r, static_.welded, static_.edges, static_.weldClasses.empty() ? nullptr : &static_.weldClasses);
+        static_ = prepareMesh(scene.mesh);
+        gpu_ = uploadScene(r, static_.welded, static_.edges);
     }
 }
 

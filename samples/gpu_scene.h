@@ -1,6 +1,5 @@
 // A scene on the renderer's device for the CLI's commands: static scenes welded as they are,
-// animated ones through SceneMotion (deformed on the GPU every frame); adjacency across the scene
-// or per primitive (WeldScope).
+// animated ones through SceneMotion (deformed on the GPU every frame).
 #pragma once
 #include <optional>
 
@@ -11,7 +10,7 @@ namespace svgen::cli {
 
 class GpuScene {
 public:
-    GpuScene(Renderer& r, const Scene& scene, WeldScope scope = WeldScope::Scene);
+    GpuScene(Renderer& r, const Scene& scene);
     ~GpuScene();
     GpuScene(const GpuScene&) = delete;
     GpuScene& operator=(const GpuScene&) = delete;

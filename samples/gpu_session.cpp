@@ -53,23 +53,9 @@ int GpuSession::exitStatus(int status) {
     return 4;
 }
 
-std::vector<uint32_t> weldGroups(const TriangleMesh& mesh, WeldScope scope) {
-    if (scope == WeldScope::Scene) return {};
-    if (!mesh.vertexGroups.empty() && mesh.vertexGroups.size() != mesh.positions.size())
-        throw InvalidInput("mesh: " + std::to_string(mesh.vertexGroups.size()) + " vertex groups for " +
-                           std::to_string(mesh.positions.size()) + " vertices");
-    return mesh.vertexGroups;
-}
-
-PreparedMesh prepareMesh(const TriangleMesh& mesh, WeldScope scope) {
+PreparedMesh prepareMesh(const TriangleMesh& mesh) {
     PreparedMesh p;
-    const std::vector<uint32_t> groups = weldGroups(mesh, scope);
-    std::vector<uint32_t> remap;
-    p.welded = weldPositions(mesh, groups.empty() ? nullptr : &groups, &remap);
-    if (!groups.empty()) {
-        p.weldClasses.resize(p.welded.positions.size());
-        for (size_t v = 0; v < remap.size(); ++v) p.weldClasses[remap[v]] = groups[v];
-    }
+    p.welded = weldPositions(mesh);
     p.edges = buildEdgeBuffer(p.welded);
     return p;
 }

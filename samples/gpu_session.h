@@ -35,23 +35,12 @@ private:
     bool closed_ = false;
 };
 
-// Where adjacency is built. Scene: coincident vertices weld whichever primitive they belong to,
-// so touching primitives merge into one part. Primitive: only within a primitive
-// (TriangleMesh::vertexGroups), so each primitive's parts stay its own: a closed primitive casts
-// in closed form however it touches the others, and one edge buffer serves every instance of it.
-enum class WeldScope { Scene, Primitive };
-
 // The mesh the GPU consumes: welded, with its edge buffer.
 struct PreparedMesh {
     TriangleMesh welded;
     EdgeBuffer edges;
-    std::vector<uint32_t> weldClasses;  // per welded vertex its group (WeldScope::Primitive), else empty
 };
-// WeldScope::Primitive throws InvalidInput when mesh.vertexGroups is neither empty nor one per
-// vertex (Scene ignores the groups).
-PreparedMesh prepareMesh(const TriangleMesh& mesh, WeldScope scope = WeldScope::Scene);
-// The weld classes of a soup for the scope: its groups (Primitive), else none (empty).
-std::vector<uint32_t> weldGroups(const TriangleMesh& mesh, WeldScope scope);
+PreparedMesh prepareMesh(const TriangleMesh& mesh);
 
 // Runs gnuplot on a script file (no shell involved); returns its exit status, or -1 when it could
 // not be started.

@@ -78,7 +78,6 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
     j["side_doubling"] = settings.sideDoubling == SideDoubling::Off ? "off" : settings.sideDoubling == SideDoubling::Always ? "always" : "auto";
     j["far_truncation"] = settings.clipVolumeBox && settings.truncateVolumes;
     j["caster_cull"] = settings.cullCasters;
-    j["weld"] = o.fillCuts.weld;
     j["volume_clamp"] = settings.clampVolumes;
     j["count_tiles_once"] = settings.countTilesOnce;
     j["tile_cull"] = settings.tileCulling == TileCulling::Off ? "off" : settings.tileCulling == TileCulling::On ? "on" : "auto";
@@ -173,7 +172,7 @@ int runRender(const RenderOptions& o) {
 
     GpuSession gpu(o.view.device, validationRequested(o.validate));
     gpu.renderer().requestedCapacity = o.indexCapacity;
-    std::optional<GpuScene> sceneGpu(std::in_place, gpu.renderer(), scene, weldScopeFrom(o.fillCuts.weld));  // destroyed before the exit status
+    std::optional<GpuScene> sceneGpu(std::in_place, gpu.renderer(), scene);  // destroyed before the exit status
     const PreparedMesh& mesh = sceneGpu->mesh();
     FrameResult frame;
     const bool countFill = o.countFill || !o.fillMap.empty();

@@ -836,7 +836,6 @@ struct SceneBuilder {
     const Model& model;
     TriangleMesh& out;
     gltf::AnimationBuild* animation = nullptr;  // animated models: every vertex also deforms
-    uint32_t groups = 0;                         // vertex blocks so far (TriangleMesh::vertexGroups)
 
     uint32_t appendPositions(int node, int meshIndex, size_t primitive, int accessor, const glm::dmat4& world) {
         const std::vector<glm::vec3> local = readPositions(model, accessor);
@@ -876,10 +875,7 @@ struct SceneBuilder {
         const int accessor = positionAccessor(mesh, meshIndex, p);
         const std::string key = vertexKey(prim, accessor, animation != nullptr);
         auto base = positionBase.find(key);
-        if (base == positionBase.end()) {
-            base = positionBase.emplace(key, appendPositions(node, meshIndex, p, accessor, world)).first;
-            out.vertexGroups.resize(out.positions.size(), groups++);  // each vertex block its own primitive
-        }
+        if (base == positionBase.end()) base = positionBase.emplace(key, appendPositions(node, meshIndex, p, accessor, world)).first;
         const uint64_t vertexCount = model.accessors[size_t(accessor)].count;
         const std::vector<uint32_t> tris = toTriangleList(readIndices(model, prim.indices, vertexCount), mode);
         for (size_t t = 0; t < tris.size(); t += 3) {

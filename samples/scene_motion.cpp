@@ -1,23 +1,15 @@
 #include "scene_motion.h"
 
-#include <map>
-
 namespace svgen::cli {
 
-SceneMotion::SceneMotion(Renderer& r, const Scene& scene, WeldScope scope) : animation_(scene.animation) {
+SceneMotion::SceneMotion(Renderer& r, const Scene& scene) : animation_(scene.animation) {
     if (!animation_) throw InvalidInput("SceneMotion: the scene has no animation");
     const DeformMesh& soup = animation_->deform;
     if (soup.vertices.size() != scene.mesh.positions.size()) throw InvalidInput("animated scene: one deforming vertex per vertex is needed");
     TriangleMesh bind = scene.mesh;
     for (size_t v = 0; v < bind.positions.size(); ++v)
         bind.positions[v] = glm::vec3(soup.vertices[v].bind.x, soup.vertices[v].bind.y, soup.vertices[v].bind.z);
-    std::vector<uint32_t> soupClasses = deformWeldClasses(soup);
-    const std::vector<uint32_t> groups = weldGroups(scene.mesh, scope);
-    if (!groups.empty()) {  // a class per (deformation, group) pair
-        std::map<std::pair<uint32_t, uint32_t>, uint32_t> pairs;
-        for (size_t v = 0; v < soupClasses.size(); ++v)
-            soupClasses[v] = pairs.emplace(std::make_pair(soupClasses[v], groups[v]), uint32_t(pairs.size())).first->second;
-    }
+    const std::vector<uint32_t> soupClasses = deformWeldClasses(soup);
     std::vector<uint32_t> remap;
     mesh_.welded = weldPositions(bind, &soupClasses, &remap);
     mesh_.edges = buildEdgeBuffer(mesh_.welded);

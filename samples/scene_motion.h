@@ -12,8 +12,8 @@ namespace svgen::cli {
 class SceneMotion {
 public:
     // scene.animation must be set. The returned object owns the deform pass; call destroy before the
-    // renderer goes. scope: adjacency across the scene or per primitive.
-    SceneMotion(Renderer& r, const Scene& scene, WeldScope scope = WeldScope::Scene);
+    // renderer goes.
+    SceneMotion(Renderer& r, const Scene& scene);
     void destroy(Renderer& r);
 
     const PreparedMesh& mesh() const { return mesh_; }  // welded bind pose and its edges

@@ -174,13 +174,11 @@ StabilityCase sphereWithHoleCase(bool quick) {
 
 // ---- 4: degenerate triangles, light in the plane of faces, coplanar overlaps -------------------
 
-// One triangle appended, a primitive of its own (TriangleMesh::vertexGroups).
 void addTriangle(TriangleMesh& m, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
-    TriangleMesh t;
-    t.positions = {a, b, c};
-    t.indices = {0, 1, 2};
-    if (!m.triangleColors.empty()) t.triangleColors = {glm::vec3(0.9f, 0.9f, 0.2f)};
-    m.append(t);
+    const uint32_t base = uint32_t(m.positions.size());
+    m.positions.insert(m.positions.end(), {a, b, c});
+    m.indices.insert(m.indices.end(), {base, base + 1, base + 2});
+    if (!m.triangleColors.empty()) m.triangleColors.push_back(glm::vec3(0.9f, 0.9f, 0.2f));
 }
 
 StabilityCase degenerateCase(bool quick) {

@@ -11,8 +11,6 @@
 
 #include "cli_util.h"
 #include "../raster/image_io.h"
-#include "../samples/gltf_writer.h"
-#include "../samples/procedural.h"
 #include "lights_fixture.h"
 
 namespace {
@@ -134,65 +132,6 @@ TEST(Cli, FarTruncationIsASwitchThatKeepsTheMask) {
         EXPECT_EQ(j["far_truncation"], flag.empty());
     }
     EXPECT_EQ(masks[1].pixels, masks[0].pixels);
-}
-
-// A glTF file of touching boxes, each its own primitive with its own POSITION accessor: one box
-// on another face against face, and a third sharing an edge with the upper one.
-std::string touchingBoxesGltf(const std::string& path) {
-    const std::vector<std::pair<glm::vec3, glm::vec3>> boxes = {
-        {{-0.5f, 0.0f, -0.5f}, {0.5f, 1.0f, 0.5f}}, {{-0.5f, 1.0f, -0.5f}, {0.5f, 2.0f, 0.5f}}, {{0.5f, 2.0f, -0.5f}, {1.5f, 3.0f, 0.5f}}};
-    std::vector<uint8_t> bin;
-    nlohmann::json views = nlohmann::json::array(), accessors = nlohmann::json::array(), primitives = nlohmann::json::array();
-    const auto add = [&](const void* data, size_t bytes, int componentType, size_t count, const char* type) {
-        views.push_back({{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", bytes}});
-        bin.insert(bin.end(), static_cast<const uint8_t*>(data), static_cast<const uint8_t*>(data) + bytes);
-        accessors.push_back({{"bufferView", views.size() - 1}, {"componentType", componentType}, {"count", count}, {"type", type}});
-        return accessors.size() - 1;
-    };
-    for (const auto& [lo, hi] : boxes) {
-        const svgen::TriangleMesh box = svgen::procedural::box(lo, hi);
-        const size_t position = add(box.positions.data(), box.positions.size() * 12, 5126, box.positions.size(), "VEC3");
-        accessors[position]["min"] = {lo.x, lo.y, lo.z};
-        accessors[position]["max"] = {hi.x, hi.y, hi.z};
-        const size_t indices = add(box.indices.data(), box.indices.size() * 4, 5125, box.indices.size(), "SCALAR");
-        primitives.push_back({{"attributes", {{"POSITION", position}}}, {"indices", indices}});
-    }
-    const nlohmann::json doc = {{"asset", {{"version", "2.0"}}},
-                                {"buffers", {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + svgen::base64Encode(bin)}}}},
-                                {"bufferViews", views},
-                                {"accessors", accessors},
-                                {"meshes", {{{"primitives", primitives}}}},
-                                {"nodes", {{{"mesh", 0}}}},
-                                {"scenes", {{{"nodes", {0}}}}}};
-    std::ofstream(path) << doc.dump();
-    return path;
-}
-
-TEST(Cli, PerPrimitiveAdjacencyIsASwitchThatKeepsTheMask) {
-    const std::string d = outDir(), scene = touchingBoxesGltf(d + "/touching-boxes.gltf");
-    std::vector<svgen::Image8> masks;
-    std::vector<nlohmann::json> stats;
-    for (const std::string weld : {"scene", "primitive"}) {
-        const std::string base = d + "/weld_" + weld;
-        const CliRun r = svgen("render " + scene + " --width 128 --height 96 --validate --light point:0.3,6,0.8 --light dir:-0.3,-1,-0.2 --weld " +
-                               weld + " --out " + base + ".png --mask " + base + "_mask.png --stats " + base + ".json");
-        ASSERT_EQ(r.status, 0) << r.err;
-        for (size_t l = 0; l < 2; ++l) masks.push_back(png(base + "_mask_L" + std::to_string(l) + ".png"));
-        std::ifstream f(base + ".json");
-        stats.push_back(nlohmann::json::parse(f));
-        EXPECT_EQ(stats.back()["weld"], weld);
-    }
-    EXPECT_EQ(masks[2].pixels, masks[0].pixels);
-    EXPECT_EQ(masks[3].pixels, masks[1].pixels);
-    EXPECT_EQ(stats[0]["closed_parts"], 0);
-    EXPECT_EQ(stats[0]["open_parts"], 1);
-    EXPECT_EQ(stats[1]["closed_parts"], 3);
-    EXPECT_EQ(stats[1]["open_parts"], 0);
-    for (size_t l = 0; l < 2; ++l)
-        EXPECT_LT(stats[1]["lights"][l]["side_triangles"].get<int>(), stats[0]["lights"][l]["side_triangles"].get<int>()) << "light " << l;
-    const CliRun bad = svgen("render " + scene + " --weld mesh --out " + d + "/bad.png");
-    EXPECT_NE(bad.status, 0);
-    EXPECT_NE(bad.err.find("--weld"), std::string::npos) << bad.err;
 }
 
 TEST(Cli, VolumeClampAndCountingTilesOnceAreSwitchesThatKeepTheMask) {

@@ -99,21 +99,6 @@ TEST_F(GpuAnimation, MasksMatchTheReferenceOverTime) {
     }
 }
 
-// Per-primitive adjacency on deforming scenes: weld classes per (deformation, primitive) pair;
-// the masks stay what scene-wide adjacency gives.
-TEST_F(GpuAnimation, PerPrimitiveAdjacencyKeepsTheMasksOverTime) {
-    for (const std::string& file : animatedFiles()) {
-        SCOPED_TRACE(file);
-        const Scene scene = load(file);
-        const int clip = scene.animation->clips.empty() ? -1 : 0;
-        const FrameSettings s = settingsFor(frameBounds(scene.mesh.bounds(), 4.0f / 3.0f), {defaultLight(scene.mesh.bounds())}, 160, 120);
-        cli::GpuScene acrossScene(renderer, scene, cli::WeldScope::Scene);
-        cli::GpuScene perPrimitive(renderer, scene, cli::WeldScope::Primitive);
-        EXPECT_GE(perPrimitive.mesh().edges.partBounds.size(), acrossScene.mesh().edges.partBounds.size());
-        for (double t : {0.0, 0.9}) EXPECT_EQ(perPrimitive.render(s, {clip, t}).masks[0].pixels, acrossScene.render(s, {clip, t}).masks[0].pixels) << t;
-    }
-}
-
 TEST_F(GpuAnimation, VertexNormalIsRefusedOnDeformingScenes) {
     const Scene scene = load(sceneFile("fold.gltf"));
     cli::GpuScene gpu(renderer, scene);

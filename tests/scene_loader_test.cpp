@@ -10,7 +10,6 @@
 #include <nlohmann/json.hpp>
 
 #include "samples/gltf_writer.h"
-#include "samples/gpu_session.h"
 #include "samples/procedural.h"
 #include "samples/scene.h"
 
@@ -233,7 +232,6 @@ TEST(SceneLoader, NodeHierarchyWithTrsAndMatrix) {
     expectNear(s.mesh.positions[4], {10, 2, 10});
     expectNear(s.mesh.positions[5], {8, 0, 10});
     EXPECT_EQ(s.mesh.indices, (std::vector<uint32_t>{0, 1, 2, 3, 4, 5}));
-    EXPECT_EQ(s.mesh.vertexGroups, (std::vector<uint32_t>{0, 0, 0, 1, 1, 1})) << "each instance its own primitive";
 }
 
 TEST(SceneLoader, NegativeScaleFlipsWinding) {
@@ -332,34 +330,6 @@ TEST(SceneLoader, PrimitivesSharingPositionsShareVertices) {
     const Scene s = mustLoad(g.write("shared.gltf"));
     EXPECT_EQ(s.mesh.positions.size(), 4u);
     EXPECT_EQ(s.mesh.indices, (std::vector<uint32_t>{0, 1, 2, 0, 2, 3}));
-    EXPECT_EQ(s.mesh.vertexGroups, std::vector<uint32_t>(4, 0u)) << "one vertex block, one group";
-}
-
-// Per-primitive adjacency (--weld primitive): primitives with their own POSITION accessors are
-// their own vertex groups, even where their positions coincide; prepareMesh welds across groups
-// only for WeldScope::Scene.
-TEST(SceneLoader, PrimitivesWithTheirOwnPositionsAreVertexGroups) {
-    GltfBuilder g;
-    const std::vector<uint8_t> quad = {0, 1, 2, 0, 2, 3};
-    const int first = g.positions(kQuad), second = g.positions(kQuad);
-    g.single({prim(first, g.accessor(g.view(quad), kU8, 6, "SCALAR")), prim(second, g.accessor(g.view(quad), kU8, 6, "SCALAR"))});
-    const Scene s = mustLoad(g.write("groups.gltf"));
-    ASSERT_EQ(s.mesh.positions.size(), 8u);
-    EXPECT_EQ(s.mesh.vertexGroups, (std::vector<uint32_t>{0, 0, 0, 0, 1, 1, 1, 1}));
-    EXPECT_EQ(s.mesh.groupCount(), 2u);
-    const svgen::cli::PreparedMesh scene = svgen::cli::prepareMesh(s.mesh, svgen::cli::WeldScope::Scene);
-    EXPECT_EQ(scene.welded.positions.size(), 4u);
-    EXPECT_TRUE(scene.weldClasses.empty());
-    EXPECT_EQ(scene.edges.nonManifoldEdges, 1u) << "the coincident quads' diagonal has four triangles";
-    EXPECT_EQ(scene.edges.openParts, 1u);
-    const svgen::cli::PreparedMesh perPrimitive = svgen::cli::prepareMesh(s.mesh, svgen::cli::WeldScope::Primitive);
-    EXPECT_EQ(perPrimitive.welded.positions.size(), 8u);
-    EXPECT_EQ(perPrimitive.weldClasses, (std::vector<uint32_t>{0, 0, 0, 0, 1, 1, 1, 1}));
-    EXPECT_EQ(perPrimitive.edges.nonManifoldEdges, 0u);
-    EXPECT_EQ(perPrimitive.edges.openParts, 2u);
-    svgen::TriangleMesh bad = s.mesh;
-    bad.vertexGroups.pop_back();
-    EXPECT_THROW(svgen::cli::prepareMesh(bad, svgen::cli::WeldScope::Primitive), svgen::InvalidInput);
 }
 
 TEST(SceneLoader, MaterialBaseColour) {

@@ -30,7 +30,7 @@ protected:
         return &cases_[0];
     }
     // cuts: the exact fill cuts that are switches forced on: 1: tile culling, caster culling, volume
-    // clamping, per-primitive adjacency; 2: the same with counting tiles once
+    // clamping; 2: the same with counting tiles once
     // for caster culling (they exclude each other).
     bench::CaseScore score(const std::string& method, int cuts = 0) {
         const SceneTime time = cases_[0].time;
@@ -40,14 +40,12 @@ protected:
             with.tileCulling = TileCulling::On, with.clampVolumes = true;
             with.cullCasters = cuts == 1;
             with.countTilesOnce = cuts == 2;
-            if (!perPrimitive_) perPrimitive_ = std::make_unique<cli::GpuScene>(renderer, scene(), cli::WeldScope::Primitive);
-            return perPrimitive_->render(with, time);
+            return scene_->render(with, time);
         };
         return bench::scoreStabilityCase(render, cases_[0], reference_, bench::stabilityMethod(method));
     }
     void TearDown() override {
         scene_.reset();
-        perPrimitive_.reset();
         GpuTest::TearDown();
     }
 
@@ -60,7 +58,7 @@ private:
     }
     std::vector<bench::StabilityCase> cases_;
     bench::CaseReference reference_;
-    std::unique_ptr<cli::GpuScene> scene_, perPrimitive_;
+    std::unique_ptr<cli::GpuScene> scene_;
 };
 
 std::string describe(const bench::CaseScore& s) {
