@@ -40,11 +40,8 @@ static_assert(sizeof(LightShading) == 32, "two vec4 in std430");
 static_assert(sizeof(InstanceRasterParams) == 128 && offsetof(InstanceRasterParams, light) == 64);
 static_assert(offsetof(InstanceRasterParams, eye) == 80 && offsetof(InstanceRasterParams, maskLight) == 96);
 static_assert(sizeof(CullFrame) == 192 && offsetof(CullFrame, grid) == 128 && offsetof(CullFrame, cells) == 144, "std430 CullFrame");
-static_assert(sizeof(TileFrame) == 272 && offsetof(TileFrame, scissor) == 128 && offsetof(TileFrame, margin) == 176 &&
-                  offsetof(TileFrame, clipToEye) == 192 && offsetof(TileFrame, parts) == 256 && offsetof(TileFrame, countOnce) == 264,
-              "std430 TileFrame");
-static_assert(sizeof(ClampPart) == 208 && offsetof(ClampPart, planeCount) == 192, "std430 ClampPart");
-static_assert(sizeof(TileState) == 48 && offsetof(TileState, countedOnce) == 32, "std430 TileState: the dispatch command first");
+static_assert(sizeof(TileFrame) == 192 && offsetof(TileFrame, scissor) == 128 && offsetof(TileFrame, margin) == 176, "std430 TileFrame");
+static_assert(sizeof(TileState) == 32, "std430 TileState: the dispatch command first");
 // A light's six draw commands: the first bytes of its GenCounters (what caster and tile culling bind).
 constexpr size_t kLightDrawBytes = offsetof(GenCounters, requiredZFail);
 static_assert(kLightDrawBytes == 6 * sizeof(DrawIndexed), "the six draw commands occupy the first 120 bytes");

@@ -28,7 +28,6 @@ FillCounter* createFillCounter(const vk::Device& dev, const RasterPipelines& p) 
         f->volumes = fillPipeline(dev, p, "volume.vert");
         f->vertexNormal = fillPipeline(dev, p, "extrude_normal.vert");
         f->doubling = fillPipeline(dev, p, "doubling_rect.vert", true);
-        f->tileCount = fillPipeline(dev, p, "tile_count.vert");
     } catch (...) {
         destroyFillCounter(dev, f);
         throw;
@@ -38,7 +37,7 @@ FillCounter* createFillCounter(const vk::Device& dev, const RasterPipelines& p) 
 
 void destroyFillCounter(const vk::Device& dev, FillCounter* f) {
     if (!f) return;
-    vk::destroyPipelines(dev, {f->volumes, f->vertexNormal, f->doubling, f->tileCount});  // on the raster passes' layout
+    vk::destroyPipelines(dev, {f->volumes, f->vertexNormal, f->doubling});  // on the raster passes' layout
     vk::destroyImage(dev, f->image);
     vk::destroyBuffer(dev, f->readback);
     delete f;

@@ -20,7 +20,6 @@ struct FillCounter {
     VkPipeline volumes = VK_NULL_HANDLE;       // shaders/volume.vert (GPU volumes, cpu-zfail)
     VkPipeline vertexNormal = VK_NULL_HANDLE;  // shaders/extrude_normal.vert
     VkPipeline doubling = VK_NULL_HANDLE;      // shaders/doubling_rect.vert: the stencil doubling's passes
-    VkPipeline tileCount = VK_NULL_HANDLE;     // shaders/tile_count.vert: tile culling's counts counted once
     vk::Image image;                           // R32F (the count format), cleared per light
     vk::Buffer readback;                       // one image per light
     VkExtent2D extent{};

@@ -20,7 +20,6 @@ struct Targets {
     vk::Buffer countReadback;
     vk::Buffer colorReadback, maskReadback;
     std::vector<VolumeCuts> cuts;          // GPU volumes: per light, the fill cuts of its two streams
-    std::vector<std::vector<uint32_t>> partModes;  // GPU volumes: per light, what svgen::record decides per part
     std::vector<CasterCullPlan> cullPlans; // GPU volumes: per light, the caster culling (inactive: one phase)
     vk::Buffer cpuIndices;                 // cpu-zfail: every light's uploaded volume
     vk::Buffer lightShading;               // per light a gpu::LightShading, lightShadingStride bytes apart

@@ -79,19 +79,6 @@ VkPipeline createPass(const vk::Device& dev, const RasterPipelines& p, Pass pass
     return vk::createGraphicsPipeline(dev, d);
 }
 
-VkPipeline createTileCount(const vk::Device& dev, const RasterPipelines& p, VkStencilOp op) {
-    vk::GraphicsPipelineDesc d;
-    d.layout = p.layout;
-    d.vertexShader = "tile_count.vert";
-    d.depthFormat = d.stencilFormat = p.formats.depthStencil;
-    d.depthStencil.depthTestEnable = VK_FALSE;
-    d.depthStencil.stencilTestEnable = VK_TRUE;
-    d.depthStencil.front = d.depthStencil.back = stencilOps(op, op, VK_COMPARE_OP_ALWAYS);
-    d.colorFormats = {p.formats.color, p.formats.mask};
-    d.blend = {vk::noColorWrites(), vk::noColorWrites()};
-    return vk::createGraphicsPipeline(dev, d);
-}
-
 bool supportsDepthStencil(const vk::Device& dev, VkFormat f) {
     VkFormatProperties props;
     vkGetPhysicalDeviceFormatProperties(dev.physical, f, &props);
@@ -127,15 +114,13 @@ RasterPipelines createRasterPipelines(const vk::Device& dev) {
     p.countVertexNormal = createPass(dev, p, Pass::CountZFail, "count_zfail.frag", "extrude_normal.vert");
     p.stencilDoubling = createStencilDoubling(dev, p.layout, p.formats.depthStencil, {p.formats.color, p.formats.mask});
     p.countDoubling = createCountDoubling(dev, p.layout, p.formats.depthStencil, p.formats.count);
-    p.stencilTileAdd = createTileCount(dev, p, VK_STENCIL_OP_INCREMENT_AND_WRAP);
-    p.stencilTileSubtract = createTileCount(dev, p, VK_STENCIL_OP_DECREMENT_AND_WRAP);
     return p;
 }
 
 void destroyRasterPipelines(const vk::Device& dev, RasterPipelines& p) {
     vk::destroyPipelines(dev,
                          {p.prepass, p.stencilZFail, p.stencilZPass, p.stencilParity, p.stencilVertexNormal, p.light, p.countZFail,
-                          p.countZPass, p.countVertexNormal, p.stencilDoubling, p.countDoubling, p.stencilTileAdd, p.stencilTileSubtract},
+                          p.countZPass, p.countVertexNormal, p.stencilDoubling, p.countDoubling},
                          p.layout, p.setLayout);
     p = RasterPipelines{};
 }

@@ -44,10 +44,6 @@ struct RasterPipelines {
     VkPipeline countVertexNormal = VK_NULL_HANDLE;
     VkPipeline stencilDoubling = VK_NULL_HANDLE;  // bit passes
     VkPipeline countDoubling = VK_NULL_HANDLE;    // count -> 2 count on the R32F crossing count
-    // Tile culling's counting once (tile_cull.h): +1 / -1 on the stencil of every pixel drawn,
-    // depth test off (shaders/tile_count.vert).
-    VkPipeline stencilTileAdd = VK_NULL_HANDLE;
-    VkPipeline stencilTileSubtract = VK_NULL_HANDLE;
 };
 
 RasterFormats chooseFormats(const vk::Device& dev);

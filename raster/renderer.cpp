@@ -183,22 +183,6 @@ void drawTilePieces(const FrameContext& f, VkCommandBuffer cmd, size_t l, const 
 
 enum class VolumePass { Stencil, Crossings, Fill };
 
-// Tile culling's counting once (tile_cull.h), after the light's volumes: per tile of the z-pass
-// stream's scissor, its count draws in the tile's scissor (incrementing, then decrementing).
-void drawTileCounts(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass) {
-    if (!cullsTiles(f, l) || pass == VolumePass::Crossings) return;
-    const TileCullPass& t = *f.r.tileCull;
-    for (uint32_t subtract = 0; subtract < 2; ++subtract) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                          pass == VolumePass::Fill ? f.r.fill->tileCount
-                          : subtract           ? f.r.pipelines.stencilTileSubtract
-                                               : f.r.pipelines.stencilTileAdd);
-        forEachTile(t, cmd, l, [&](uint32_t tx, uint32_t ty) {
-            vkCmdDrawIndirect(cmd, t.countDraws.buffer, tileCountDrawOffset(t, l, tx, ty, subtract), 1, sizeof(VkDrawIndirectCommand));
-        });
-    }
-}
-
 // phase Second: the sides written once for two are drawn twice with the pass's plain pipeline (the
 // parity trick needs a count that starts even, which the first phase leaves undefined).
 void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass = VolumePass::Stencil,
@@ -269,7 +253,6 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
         }
         draw(cuts.zfail, p.stencilZFail, d.zfailDrawOffset);
         draw(cuts.zpass, p.stencilZPass, d.zpassDrawOffset);
-        if (cuts.zpass.draw && phase == VolumePhase::All) drawTileCounts(f, cmd, l, pass);
         applyCut(f, cmd, l, nullptr);  // the passes after the volumes: whole image, no clip
         if (phase != VolumePhase::All) pushRasterBuffers(f, cmd, l);  // the mesh's positions again
     } else if (m == ShadowMethod::CpuZFail) {
@@ -456,7 +439,7 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
             std::vector<TileCullStreams> streams;
             for (const VolumeDraw& d : *f.draws)
                 streams.push_back({d.indirectBuffer, d.zfailDrawOffset, d.indexBuffer, f.r.volumes->out.indices[d.slot].size});
-            recordTileCull(f.r.ctx->dev, cmd, *f.r.tileCull, f.scene.mesh->gpu.genPositions.buffer, f.scene.vertexClusters.buffer, streams);
+            recordTileCull(f.r.ctx->dev, cmd, *f.r.tileCull, f.scene.mesh->gpu.genPositions.buffer, streams);
         }
     }
     for (size_t l = 0; l < f.settings.lights.size(); ++l) {
@@ -579,8 +562,7 @@ void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, F
     if (!scene.edges) throw InvalidInput("GPU volumes need the scene's edge buffer");
     out.lights.resize(s.lights.size());
     for (size_t l = 0; l < s.lights.size(); ++l) {
-        t.partModes.push_back(partModesFor(scene, s, s.lights[l]));
-        const std::vector<uint32_t>& modes = t.partModes.back();
+        const std::vector<uint32_t> modes = partModesFor(scene, s, s.lights[l]);
         for (size_t p = 0; p < modes.size() && p < scene.edges->partBounds.size(); ++p) {
             LightStats& st = out.lights[l];
             ++((modes[p] & gpu::SVGEN_PART_SKIP) ? st.culledParts : (modes[p] & gpu::SVGEN_PART_ZFAIL) ? st.zfailParts : st.zpassParts);
@@ -710,8 +692,7 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
         if (culling && !r.casterCull) r.casterCull = createCasterCullPass(r.ctx->dev);
         // Tile culling: float depths to copy out; the volume view draws the streams themselves.
         const bool wanted = settings.tileCulling == TileCulling::On ||
-                            (settings.tileCulling == TileCulling::Auto &&
-                             (scene.buffers.triangleCount >= kTileCullMinTriangles || settings.clampVolumes || settings.countTilesOnce));
+                            (settings.tileCulling == TileCulling::Auto && scene.buffers.triangleCount >= kTileCullMinTriangles);
         const bool tiling = gpuVolumes && wanted && settings.show != FrameShow::Volumes &&
                             r.pipelines.formats.depthStencil == VK_FORMAT_D32_SFLOAT_S8_UINT;
         if (tiling && !r.tileCull) r.tileCull = createTileCullPass(r.ctx->dev);
@@ -745,23 +726,11 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
             FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings), &draws, pose};
             if (tiling) {
                 std::vector<TileCullLight> tileLights(lights);
-                // Auto only: the clamp needs each z-pass part's count to be zero on the near plane,
-                // which auto's near-rectangle test ensures and the z-pass method does not.
-                const bool clamp = settings.clampVolumes && settings.method == ShadowMethod::Auto && !scene.clusters.partCluster.empty();
-                const double scale = glm::length(glm::dvec3(scene.bounds.max) - glm::dvec3(scene.bounds.min)) +
-                                     glm::length(glm::dvec3(scene.bounds.center()) - glm::dvec3(settings.camera.eye)) + 1e-6;
                 for (size_t l = 0; l < lights; ++l) {
                     const StreamCut& cut = targets.cuts[l].zpass;
-                    tileLights[l] = {cut.draw, volumeParams(f, l, &cut), cut.scissor, {}, 0, false};
-                    tileLights[l].countOnce = settings.countTilesOnce && !settings.detectStencilOverflow &&
-                                              !(l < targets.cullPlans.size() && targets.cullPlans[l].active);
-                    if (!clamp) continue;
-                    tileLights[l].clampParts = clampRecords(partBoundsOf(scene), targets.partModes[l],
-                                                            scene.clusters.partCluster, settings.lights[l].position, settings.camera.eye, scale);
-                    tileLights[l].clusters = scene.clusters.clusterCount;
+                    tileLights[l] = {cut.draw, volumeParams(f, l, &cut), cut.scissor};
                 }
-                prepareTileCull(r.ctx->dev, *r.tileCull, tileLights, extent, targets.depthFloats.buffer,
-                                glm::inverse(frameViewProjection(settings)));
+                prepareTileCull(r.ctx->dev, *r.tileCull, tileLights, extent, targets.depthFloats.buffer);
             }
             VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
             try {
@@ -813,7 +782,6 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
                 const gpu::TileState st = tileState(*r.tileCull, l);
                 out.lights[l].tileSplitTriangles = st.overflow ? 0 : int32_t(st.split);
                 out.lights[l].tileDroppedTriangles = st.overflow ? 0 : int32_t(st.dropped);
-                out.lights[l].tileCountedOnce = st.overflow ? 0 : int32_t(st.countedOnce);
             }
             growTileCapacity(*r.tileCull);
         }

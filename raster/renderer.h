@@ -80,15 +80,6 @@ struct FrameSettings {
     // they can be nearer than the visible surface (raster/tile_cull.h). Exact: the masks are the
     // same bit for bit. Needs the D32_SFLOAT_S8_UINT depth format; not with show Volumes.
     TileCulling tileCulling = TileCulling::Auto;
-    // With the tile pass (tile culling not Off; clamping runs it at any triangle count): per light
-    // and tile, the caster clusters none of whose z-pass parts can shadow a visible point of the
-    // tile are left out of it (raster/tile_cull.h, volume clamping). Auto only (the z-pass method's
-    // parts may hold the near plane, where the argument needs a zero count). Exact.
-    bool clampVolumes = false;
-    // With the tile pass: a tile a z-pass triangle covers wholly, in front of every visible point,
-    // gets the triangle's count added once for the tile, not per pixel (raster/tile_cull.h,
-    // counting once; not with caster culling or detectStencilOverflow). Exact.
-    bool countTilesOnce = false;
     FrameShow show = FrameShow::Shaded;  // Volumes: not for shadowmap or vertex-normal; Counts: not for shadowmap
 };
 
@@ -106,7 +97,6 @@ struct LightStats {
     int32_t culledCasters = -1;  // ... of which the test left out
     int32_t tileSplitTriangles = -1;    // tile culling: z-pass triangles drawn as pieces in some tiles; -1: the light did not
     int32_t tileDroppedTriangles = -1;  // ... and drawn in no tile at all
-    int32_t tileCountedOnce = -1;       // ... (triangle, tile) pairs counted once for the tile
     // GPU timestamps (CPU time for cpu-zfail); negative when unavailable. GPU volumes of all lights
     // are generated in one dispatch: each light reports an equal share of it.
     double generateMs = -1.0;

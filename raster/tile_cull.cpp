@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <cstring>
 
-#include "../compute/error.h"
 #include "../compute/generator.h"
 #include "../compute/vk/barrier.h"
 #include "../compute/vk/calls.h"
 #include "../compute/vk/pipeline.h"
-#include "fill_cuts.h"
 
 namespace svgen {
 namespace {
@@ -21,14 +19,12 @@ constexpr uint32_t kMaxPieces = 2;
 constexpr float kRelativeMargin = 1e-4f, kAbsoluteMargin = 1e-6f;
 
 uint32_t tileCount(const TileCullPass& p) { return p.tilesX * p.tilesY; }
-VkDeviceSize stateBytes(const TileCullPass& p) {
-    return sizeof(gpu::TileState) + (VkDeviceSize(2) * gpu::SVGEN_TILE_RANGES + 1) * tileCount(p) * 4;  // bins, cursors, once counts
-}
+VkDeviceSize stateBytes(const TileCullPass& p) { return sizeof(gpu::TileState) + VkDeviceSize(2) * gpu::SVGEN_TILE_RANGES * tileCount(p) * 4; }
 
 // Binds the kernel, then pushes light l's buffers (lavapipe loses compute push descriptors across
 // a pipeline bind).
 void bindKernel(const vk::Device& dev, VkCommandBuffer cmd, const TileCullPass& p, VkPipeline pipeline, size_t l, VkBuffer positions,
-                VkBuffer clusters, const TileCullStreams& s) {
+                const TileCullStreams& s) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
     const auto whole = [](VkBuffer b) { return VkDescriptorBufferInfo{b, 0, VK_WHOLE_SIZE}; };
     vk::pushStorageBuffers(dev, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout,
@@ -36,10 +32,7 @@ void bindKernel(const vk::Device& dev, VkCommandBuffer cmd, const TileCullPass& 
                             {s.drawBuffer ? s.drawBuffer : p.state.buffer, s.drawBuffer ? s.drawOffset : 0, gpu::kLightDrawBytes},
                             whole(s.indexBuffer ? s.indexBuffer : p.pieces.buffer), whole(positions),
                             {p.state.buffer, p.stateStride * l, stateBytes(p)}, {p.binDraws.buffer, p.binDrawStride * l, p.binDrawStride},
-                            {p.pieces.buffer, p.pieceStride * l, p.pieceStride}, {p.decisions.buffer, p.decisionStride * l, p.decisionStride},
-                            whole(p.range.buffer), {p.clampParts.buffer, p.clampStride * l, p.clampStride},
-                            whole(clusters ? clusters : p.range.buffer), {p.needed.buffer, p.neededStride * l, p.neededStride},
-                            {p.countDraws.buffer, p.countDrawStride * l, p.countDrawStride}});
+                            {p.pieces.buffer, p.pieceStride * l, p.pieceStride}, {p.decisions.buffer, p.decisionStride * l, p.decisionStride}});
 }
 
 VkPipeline splitKernel(const vk::Device& dev, VkPipelineLayout layout, uint32_t mode) {
@@ -60,8 +53,6 @@ TileCullPass* createTileCullPass(const vk::Device& dev) {
         p->count = splitKernel(dev, p->layout, 0);
         p->scan = vk::createComputePipeline(dev, p->layout, "tile_scan.comp");
         p->write = splitKernel(dev, p->layout, 1);
-        p->recount = splitKernel(dev, p->layout, 2);
-        p->clamp = vk::createComputePipeline(dev, p->layout, "tile_clamp.comp");
     } catch (...) {
         destroyTileCullPass(dev, p);
         throw;
@@ -72,15 +63,14 @@ TileCullPass* createTileCullPass(const vk::Device& dev) {
 
 void destroyTileCullPass(const vk::Device& dev, TileCullPass* p) {
     if (!p) return;
-    vk::destroyPipelines(dev, {p->depth, p->args, p->count, p->scan, p->write, p->recount, p->clamp}, p->layout, p->setLayout);
-    for (vk::Buffer* b : {&p->frames, &p->farthest, &p->state, &p->binDraws, &p->pieces, &p->readback, &p->decisions, &p->range,
-                          &p->clampParts, &p->needed, &p->countDraws})
+    vk::destroyPipelines(dev, {p->depth, p->args, p->count, p->scan, p->write}, p->layout, p->setLayout);
+    for (vk::Buffer* b : {&p->frames, &p->farthest, &p->state, &p->binDraws, &p->pieces, &p->readback, &p->decisions})
         vk::destroyBuffer(dev, *b);
     delete p;
 }
 
 void prepareTileCull(const vk::Device& dev, TileCullPass& p, const std::vector<TileCullLight>& lights, VkExtent2D extent,
-                     VkBuffer depth, const glm::mat4& clipToEye) {
+                     VkBuffer depth) {
     const VkDeviceSize align = std::max<VkDeviceSize>(16, dev.properties.limits.minStorageBufferOffsetAlignment);
     const size_t n = std::max<size_t>(lights.size(), 1);
     p.extent = extent;
@@ -95,20 +85,8 @@ void prepareTileCull(const vk::Device& dev, TileCullPass& p, const std::vector<T
     vk::ensureStorageBuffer(dev, p.farthest, VkDeviceSize(tileCount(p)) * 4, vk::MemoryUse::DeviceLocal);
     vk::ensureStorageBuffer(dev, p.state, p.stateStride * n, vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
     vk::ensureStorageBuffer(dev, p.binDraws, p.binDrawStride * n, vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
-    p.countDrawStride = vk::alignUp(VkDeviceSize(2) * tileCount(p) * sizeof(gpu::DrawIndirect), align);
-    vk::ensureStorageBuffer(dev, p.countDraws, p.countDrawStride * n, vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
     vk::ensureStorageBuffer(dev, p.pieces, p.pieceStride * n, vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     vk::ensureStorageBuffer(dev, p.readback, sizeof(gpu::TileState) * n, vk::MemoryUse::Readback);
-    vk::ensureStorageBuffer(dev, p.range, VkDeviceSize(tileCount(p)) * 8, vk::MemoryUse::DeviceLocal);
-    size_t records = 1, clusters = 1;
-    for (const TileCullLight& l : lights) records = std::max(records, l.clampParts.size()), clusters = std::max<size_t>(clusters, l.clusters);
-    p.clampStride = vk::alignUp(records * sizeof(gpu::ClampPart), align);
-    p.neededStride = vk::alignUp(VkDeviceSize(clusters) * (tileCount(p) + 1) * 4, align);
-    vk::ensureStorageBuffer(dev, p.clampParts, p.clampStride * n, vk::MemoryUse::HostVisible);
-    vk::ensureStorageBuffer(dev, p.needed, p.neededStride * n, vk::MemoryUse::DeviceLocal);
-    p.clampCount.assign(lights.size(), 0u);
-    p.depthRange = false;
-    for (const TileCullLight& l : lights) p.depthRange = p.depthRange || (l.clusters > 0 && !l.clampParts.empty()) || l.countOnce;
     std::memset(p.readback.mapped, 0, sizeof(gpu::TileState) * n);
     p.active.assign(lights.size(), false);
     p.scissor.assign(lights.size(), VkRect2D{});
@@ -122,23 +100,13 @@ void prepareTileCull(const vk::Device& dev, TileCullPass& p, const std::vector<T
         f.maxPieces = kMaxPieces;
         f.pieceBase = uint32_t(p.pieceStride * l / 4);  // indirect draws ignore index-buffer bind offsets (lavapipe)
         f.margin = {kRelativeMargin, kAbsoluteMargin, 0.0f, 0.0f};
-        std::memcpy(f.clipToEye.m, &clipToEye[0][0], sizeof(f.clipToEye.m));
-        f.countOnce = lights[l].countOnce ? 1u : 0u;
-        f.depthRange = p.depthRange ? 1u : 0u;
-        if (lights[l].clusters > 0 && !lights[l].clampParts.empty()) {
-            f.parts = uint32_t(lights[l].clampParts.size());
-            f.clusters = lights[l].clusters;
-            std::memcpy(static_cast<char*>(p.clampParts.mapped) + p.clampStride * l, lights[l].clampParts.data(),
-                        lights[l].clampParts.size() * sizeof(gpu::ClampPart));
-            p.clampCount[l] = f.parts;
-        }
         std::memcpy(static_cast<char*>(p.frames.mapped) + p.frameStride * l, &f, sizeof(f));
         p.active[l] = lights[l].active;
         p.scissor[l] = s;
     }
 }
 
-void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& p, VkBuffer positions, VkBuffer vertexClusters,
+void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& p, VkBuffer positions,
                     const std::vector<TileCullStreams>& streams) {
     std::vector<size_t> lights;
     VkDeviceSize triangles = 1;
@@ -155,16 +123,8 @@ void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& p,
                       kShaderRW | VK_ACCESS_2_TRANSFER_WRITE_BIT);
     vkCmdFillBuffer(cmd, p.farthest.buffer, 0, VK_WHOLE_SIZE, 0xffffffffu);
     vkCmdFillBuffer(cmd, p.state.buffer, 0, VK_WHOLE_SIZE, 0u);
-    if (p.depthRange) {  // read only by clamping and counting once
-        vkCmdFillBuffer(cmd, p.range.buffer, 0, VK_WHOLE_SIZE, 0xffffffffu);
-        vkCmdFillBuffer(cmd, p.needed.buffer, 0, VK_WHOLE_SIZE, 0u);
-    }
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kShaderRW);
-    const auto kernel = [&](VkPipeline pipeline, size_t l) { bindKernel(dev, cmd, p, pipeline, l, positions, vertexClusters, streams[l]); };
-    for (size_t l : lights)
-        if (l < p.clampCount.size() && p.clampCount[l] > 0 && !vertexClusters)
-            throw InvalidInput("recordTileCull: volume clamping needs the vertices' clusters");
-    const auto clamping = [&](size_t l) { return l < p.clampCount.size() && p.clampCount[l] > 0; };
+    const auto kernel = [&](VkPipeline pipeline, size_t l) { bindKernel(dev, cmd, p, pipeline, l, positions, streams[l]); };
     const auto between = [&](VkPipelineStageFlags2 next, VkAccessFlags2 access) {
         vk::memoryBarrier(cmd, kCompute, VK_ACCESS_2_SHADER_WRITE_BIT, next, access);
     };
@@ -173,21 +133,8 @@ void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& p,
     vkCmdDispatch(cmd, rows.x, rows.y, 1);
     for (size_t l : lights) kernel(p.args, l), vkCmdDispatch(cmd, 1, 1, 1);
     between(kCompute | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, kShaderRW | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
-    bool clamped = false;
-    for (size_t l : lights)
-        if (clamping(l)) {
-            const Grid pairs = gridFor(p.clampCount[l] * tileCount(p));
-            kernel(p.clamp, l), vkCmdDispatch(cmd, pairs.x, pairs.y, 1);
-            clamped = true;
-        }
-    if (clamped) between(kCompute, kShaderRW);
     for (size_t l : lights) kernel(p.count, l), vkCmdDispatchIndirect(cmd, p.state.buffer, p.stateStride * l);
     between(kCompute, kShaderRW);
-    if (clamped) {
-        for (size_t l : lights)
-            if (clamping(l)) kernel(p.recount, l), vkCmdDispatchIndirect(cmd, p.state.buffer, p.stateStride * l);
-        between(kCompute, kShaderRW);
-    }
     for (size_t l : lights) kernel(p.scan, l), vkCmdDispatch(cmd, 1, 1, 1);
     between(kCompute, kShaderRW);
     for (size_t l : lights) kernel(p.write, l), vkCmdDispatchIndirect(cmd, p.state.buffer, p.stateStride * l);
@@ -199,29 +146,6 @@ void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& p,
         vkCmdCopyBuffer(cmd, p.state.buffer, p.readback.buffer, 1, &region);
     }
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-}
-
-std::vector<gpu::ClampPart> clampRecords(const std::vector<Bounds>& partBounds, const std::vector<uint32_t>& partModes,
-                                         const std::vector<uint32_t>& partCluster, glm::vec4 light, glm::vec3 eye, double sceneScale) {
-    std::vector<gpu::ClampPart> out;
-    for (size_t part = 0; part < partBounds.size() && part < partModes.size() && part < partCluster.size(); ++part) {
-        if (partModes[part] & (gpu::SVGEN_PART_ZFAIL | gpu::SVGEN_PART_SKIP)) continue;
-        gpu::ClampPart c{};
-        c.cluster = partCluster[part];
-        const std::vector<glm::dvec4> planes = shadowHullPlanes(partBounds[part], light, 1e-5 * sceneScale);
-        if (planes.size() <= gpu::SVGEN_CLAMP_PLANES)  // more only when a tolerance let extra ones in: then no bound
-            for (const glm::dvec4& pl : planes) {
-                // Eye-relative, rounded outward to float: inside where dot(n, q) + w >= 0 with q = x - eye.
-                const double w = pl.w + glm::dot(glm::dvec3(pl), glm::dvec3(eye));
-                c.planes[c.planeCount++] = {float(pl.x), float(pl.y), float(pl.z), float(w + 1e-6 * sceneScale)};
-            }
-        out.push_back(c);
-    }
-    return out;
-}
-
-VkDeviceSize tileCountDrawOffset(const TileCullPass& p, size_t light, uint32_t tx, uint32_t ty, uint32_t subtract) {
-    return p.countDrawStride * light + (2 * (VkDeviceSize(ty) * p.tilesX + tx) + subtract) * sizeof(gpu::DrawIndirect);
 }
 
 VkDeviceSize tileDrawOffset(const TileCullPass& p, size_t light, uint32_t command, uint32_t tx, uint32_t ty) {

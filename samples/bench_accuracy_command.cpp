@@ -52,8 +52,6 @@ std::vector<Config> allConfigs() {
     const auto variant = [&](const char* label, void (*apply)(FrameSettings&)) { c.push_back({label, ShadowMethod::Auto, {}, apply}); };
     variant("auto-castercull", [](FrameSettings& s) { s.cullCasters = true; });
     variant("auto-notilecull", [](FrameSettings& s) { s.tileCulling = TileCulling::Off; });
-    variant("auto-volumeclamp", [](FrameSettings& s) { s.clampVolumes = true; });
-    variant("auto-tilesonce", [](FrameSettings& s) { s.countTilesOnce = true; });
     return c;
 }
 

@@ -25,13 +25,6 @@ void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
     app.add_flag("--caster-cull", f.casterCull,
                  "auto, zfail: leave out the volumes of casters whose shadow can only fall where other casters already "
                  "shadow the view (tested on the GPU per light; exact; off by default)");
-    app.add_flag("--volume-clamp", f.volumeClamp,
-                 "with the tile pass: leave a caster's z-pass volume out of the 64x64 tiles where none of its shadow "
-                 "can fall on a visible point (exact; runs the tile pass on small scenes too, not with --tile-cull off)");
-    app.add_flag("--count-tiles-once", f.countTilesOnce,
-                 "with the tile pass: a z-pass volume triangle that covers a whole 64x64 tile in front of everything "
-                 "there is counted once for the tile, not per pixel (exact; runs the tile pass on small scenes too; not "
-                 "with --caster-cull or --detect-overflow)");
 }
 
 TileCulling tileCullingFrom(const std::string& value) {
@@ -44,8 +37,6 @@ void applyFillCutFlags(const FillCutFlags& f, FrameSettings& s) {
     s.clipVolumeBox = !f.noBoxClip;
     s.truncateVolumes = !f.noTruncation;
     s.cullCasters = f.casterCull;
-    s.clampVolumes = f.volumeClamp;
-    s.countTilesOnce = f.countTilesOnce;
     s.tileCulling = tileCullingFrom(f.tileCull);
     s.sideDoubling = f.sideDoubling == "off" ? SideDoubling::Off : f.sideDoubling == "always" ? SideDoubling::Always : SideDoubling::Auto;
 }

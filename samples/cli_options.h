@@ -25,8 +25,6 @@ struct FillCutFlags {
     bool noBoxClip = false;
     bool noTruncation = false;
     bool casterCull = false;
-    bool volumeClamp = false;
-    bool countTilesOnce = false;
     std::string sideDoubling = "auto";
     std::string tileCull = "auto";
 };

@@ -78,8 +78,6 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
     j["side_doubling"] = settings.sideDoubling == SideDoubling::Off ? "off" : settings.sideDoubling == SideDoubling::Always ? "always" : "auto";
     j["far_truncation"] = settings.clipVolumeBox && settings.truncateVolumes;
     j["caster_cull"] = settings.cullCasters;
-    j["volume_clamp"] = settings.clampVolumes;
-    j["count_tiles_once"] = settings.countTilesOnce;
     j["tile_cull"] = settings.tileCulling == TileCulling::Off ? "off" : settings.tileCulling == TileCulling::On ? "on" : "auto";
     nlohmann::json lights = nlohmann::json::array();
     for (size_t l = 0; l < frame.lights.size(); ++l) {
@@ -97,7 +95,6 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
                           {"tested_casters", countOrNull(s.testedCasters)},
                           {"culled_casters", countOrNull(s.culledCasters)},
                           {"tile_split_triangles", countOrNull(s.tileSplitTriangles)},
-                          {"tile_counted_once", countOrNull(s.tileCountedOnce)},
                           {"tile_dropped_triangles", countOrNull(s.tileDroppedTriangles)},
                           {"generation_ms", timing(s.generateMs)},
                           {"stencil_ms", timing(s.stencilMs)},

@@ -124,14 +124,7 @@ SVGEN_CONST uint SVGEN_TILE_STATE = 6u;       // TileState, then per bin its cou
 SVGEN_CONST uint SVGEN_TILE_BIN_DRAWS = 7u;   // DrawIndexed per (command, tile): the pieces, drawn in the tile's scissor
 SVGEN_CONST uint SVGEN_TILE_PIECES = 8u;      // uint indices: the pieces, bin after bin
 SVGEN_CONST uint SVGEN_TILE_DECISIONS = 9u;   // uvec2 per triangle of the split ranges: 0 whole, else kept tiles + 1 and the tiles
-SVGEN_CONST uint SVGEN_TILE_RANGE = 10u;       // uvec2 per tile: bits of the farthest and the nearest depth of its pixels that see geometry
-SVGEN_CONST uint SVGEN_TILE_CLAMP_PARTS = 11u; // ClampPart per part: half-spaces holding its shadow (volume clamping)
-SVGEN_CONST uint SVGEN_TILE_CLUSTERS = 12u;    // uint per vertex: its caster cluster (parts joined by shared vertices)
-SVGEN_CONST uint SVGEN_TILE_NEEDED = 13u;      // uint per (cluster, tile): not 0 where a part of the cluster may shadow a visible point
-SVGEN_CONST uint SVGEN_TILE_COUNT_DRAWS = 14u;  // DrawIndirect per (tile, add / subtract): the counts counted once per tile
-SVGEN_CONST uint SVGEN_TILE_BINDINGS = 15u;
-SVGEN_CONST uint SVGEN_TILE_ONCE_MAX = 4u;     // the most tiles one triangle is counted once in (more are drawn as pieces)
-SVGEN_CONST uint SVGEN_CLAMP_PLANES = 12u;     // half-spaces per ClampPart (fewer bound the shadow less tightly, never wrongly)
+SVGEN_CONST uint SVGEN_TILE_BINDINGS = 10u;
 SVGEN_CONST uint SVGEN_TILE_RANGES = 3u;      // index ranges split: z-pass single sides, doubles counting up, down
 SVGEN_CONST uint SVGEN_TILE_COMMANDS = 5u;    // the commands drawing them: zpass, upParity, downParity, upTwice, downTwice
 SVGEN_CONST uint SVGEN_TILE_SIZE = 64u;       // pixels per tile side (llvmpipe's bins)
@@ -404,21 +397,6 @@ struct TileFrame {
     uint pieceBase;       // the light's first index in the pieces buffer (bound at offset 0 for drawing)
     uint pad0;
     vec4 margin;          // x: relative, y: absolute depth margin of the occlusion test
-    mat4 clipToEye;       // inverse of raster.viewProj: clip space to eye-relative positions
-    uint parts;           // volume clamping: ClampPart records (0: off)
-    uint clusters;        // caster clusters the parts belong to
-    uint countOnce;       // 1: tiles a triangle covers wholly in front of every visible point count it once
-    uint depthRange;      // 1: the depth kernel also writes each tile's range (some light clamps or counts once)
-};
-
-// Volume clamping (raster/tile_cull.h): half-spaces, eye-relative, whose intersection holds every
-// ray leaving the part's box away from the light (inside where dot(xyz, q) + w >= 0).
-struct ClampPart {
-    vec4 planes[SVGEN_CLAMP_PLANES];
-    uint planeCount;      // 0: nothing bounds the part's shadow (it is needed in every tile)
-    uint cluster;
-    uint pad0;
-    uint pad1;
 };
 
 // Written by the kernels: the split kernels' dispatch, then what the frame needed.
@@ -431,10 +409,6 @@ struct TileState {
     uint triangles;     // triangles of the split ranges
     uint split;         // triangles drawn as pieces
     uint dropped;       // triangles drawn in no tile
-    uint countedOnce;   // (triangle, tile) pairs counted once instead of drawn
-    uint pad0;
-    uint pad1;
-    uint pad2;
 };
 
 #ifdef __cplusplus

@@ -4,9 +4,7 @@
 // and the writing split: each bin's first piece (bins in order, so a light's pieces are packed),
 // the write cursors, and the bin draws: per command and tile its range's pieces with the
 // command's instances, or nothing when the bin is empty or the pieces overflowed the buffer (then
-// nothing is split and the stream draws every triangle itself); and per tile the count counted
-// once there (mod 256: the stencil wraps), as instances of a tile-covering triangle drawn adding
-// or subtracting 1 (d <= 128 adds d, else subtracts 256 - d; none after an overflow).
+// nothing is split and the stream draws every triangle itself).
 #include "svgen_shared.h"
 #include "tile_common.glsl"
 
@@ -14,7 +12,6 @@ layout(local_size_x = 1) in;
 
 layout(std430, binding = SVGEN_TILE_DRAWS) readonly buffer Draws { DrawIndexed draws[6]; };
 layout(std430, binding = SVGEN_TILE_BIN_DRAWS) writeonly buffer BinDraws { DrawIndexed binDraws[]; };
-layout(std430, binding = SVGEN_TILE_COUNT_DRAWS) writeonly buffer CountDraws { DrawIndirect countDraws[]; };
 
 void main() {
     uint tiles = tileCount(), binCount = SVGEN_TILE_RANGES * tiles;
@@ -39,16 +36,5 @@ void main() {
             d.firstInstance = source.firstInstance;
             binDraws[c * tiles + tile] = d;
         }
-    }
-    for (uint tile = 0u; tile < tiles; ++tile) {
-        uint d = state.overflow != 0u ? 0u : bins[2u * binCount + tile] & 0xffu;
-        DrawIndirect add, sub;
-        add.vertexCount = sub.vertexCount = 3u;
-        add.firstVertex = sub.firstVertex = 0u;
-        add.firstInstance = sub.firstInstance = 0u;
-        add.instanceCount = d <= 128u ? d : 0u;
-        sub.instanceCount = d > 128u ? 256u - d : 0u;
-        countDraws[2u * tile] = add;
-        countDraws[2u * tile + 1u] = sub;
     }
 }

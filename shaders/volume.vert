@@ -28,11 +28,22 @@ void main() {
     uint base = v * params.positionStride;
     precise vec3 p = vec3(positions[base], positions[base + 1u], positions[base + 2u]) - params.eye.xyz;
     precise vec4 h = volumePoint(index, p, params);
+    vec3 boxMin = params.lightColor.xyz, boxMax = vec3(params.lightColor.w, params.eye.w, params.clipBoxMaxZ);
     worldPos = p;
     precise vec4 clip = volumeClip(h, params);
     gl_Position = clip;
-    // Fill cuts (raster/fill_cuts.h); without flags nothing is clipped.
-    for (uint i = 0u; i < 7u; ++i) gl_ClipDistance[i] = clipDistance(i, h, clip, params);
+    // Fill cuts (raster/fill_cuts.h): clip.w is the view depth (times h.w), and h is eye-relative,
+    // so every plane is linear in h and clips finite and infinite vertices alike. Without flags
+    // nothing is clipped.
+    float depthDistance = 1.0;
+    if ((params.rasterFlags & SVGEN_RASTER_CLIP_FAR) != 0u) depthDistance = params.clipDepth * h.w - clip.w;
+    else if ((params.rasterFlags & SVGEN_RASTER_CLIP_NEAR) != 0u) depthDistance = clip.w - params.clipDepth * h.w;
+    gl_ClipDistance[0] = depthDistance;
+    for (uint axis = 0u; axis < 3u; ++axis) {
+        uint bit = SVGEN_RASTER_CLIP_BOX_SHIFT + 2u * axis;
+        gl_ClipDistance[1u + 2u * axis] = (params.rasterFlags & (1u << bit)) != 0u ? h[axis] - boxMin[axis] * h.w : 1.0;
+        gl_ClipDistance[2u + 2u * axis] = (params.rasterFlags & (2u << bit)) != 0u ? boxMax[axis] * h.w - h[axis] : 1.0;
+    }
     uint phase = (params.rasterFlags & SVGEN_RASTER_PHASE_MASK) >> SVGEN_RASTER_PHASE_SHIFT;
     if (phase != 0u && (floatBitsToUint(positions[base + 3u]) & phase) == 0u) {
         gl_Position = vec4(0.0, 0.0, -1.0, 1.0);

@@ -22,23 +22,6 @@ vec4 volumePoint(uint index, vec3 p, RasterParams rp) {
     return h;
 }
 
-// Clip distance i (0: the depth clip, 1 + 2 axis / 2 + 2 axis: the clip box's min / max face on
-// axis) of eye-relative h with clip position clip: negative where the fill cuts clip
-// (raster/fill_cuts.h); 1 for a plane the flags leave off. clip.w is the view depth (times h.w),
-// and h is eye-relative, so every plane is linear in h and clips finite and infinite vertices alike.
-float clipDistance(uint i, vec4 h, vec4 clip, RasterParams rp) {
-    if (i == 0u) {
-        if ((rp.rasterFlags & SVGEN_RASTER_CLIP_FAR) != 0u) return rp.clipDepth * h.w - clip.w;
-        if ((rp.rasterFlags & SVGEN_RASTER_CLIP_NEAR) != 0u) return clip.w - rp.clipDepth * h.w;
-        return 1.0;
-    }
-    uint axis = (i - 1u) >> 1u;
-    uint bit = (((i - 1u) & 1u) == 0u ? 1u : 2u) << (SVGEN_RASTER_CLIP_BOX_SHIFT + 2u * axis);
-    if ((rp.rasterFlags & bit) == 0u) return 1.0;
-    vec3 boxMin = rp.lightColor.xyz, boxMax = vec3(rp.lightColor.w, rp.eye.w, rp.clipBoxMaxZ);
-    return ((i - 1u) & 1u) == 0u ? axisOf(h.xyz, axis) - axisOf(boxMin, axis) * h.w : axisOf(boxMax, axis) * h.w - axisOf(h.xyz, axis);
-}
-
 // h in clip space; with SVGEN_RASTER_PIN_FAR a point at infinity just inside the far end.
 vec4 volumeClip(vec4 h, RasterParams rp) {
     // precise: no pipeline may fuse these differently (Mesa drops invariant on gl_PerVertex members).

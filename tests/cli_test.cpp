@@ -134,23 +134,6 @@ TEST(Cli, FarTruncationIsASwitchThatKeepsTheMask) {
     EXPECT_EQ(masks[1].pixels, masks[0].pixels);
 }
 
-TEST(Cli, VolumeClampAndCountingTilesOnceAreSwitchesThatKeepTheMask) {
-    const std::string d = outDir();
-    std::vector<svgen::Image8> masks;
-    for (const std::string flag : {"", "--volume-clamp", "--count-tiles-once"}) {
-        const std::string base = d + "/clamp" + std::to_string(masks.size());
-        nlohmann::json j;
-        masks.emplace_back();
-        ASSERT_NO_FATAL_FAILURE(renderSwitch(base, "builtin:default --width 256 --height 192 --validate " + flag, masks.back(), j));
-        EXPECT_EQ(j["volume_clamp"], flag == "--volume-clamp");
-        EXPECT_EQ(j["count_tiles_once"], flag == "--count-tiles-once");
-        EXPECT_EQ(j["lights"][0]["tile_split_triangles"].is_null(), flag.empty()) << "either runs the tile pass";
-        EXPECT_EQ(j["lights"][0]["tile_counted_once"].is_null(), flag.empty());
-    }
-    EXPECT_EQ(masks[1].pixels, masks[0].pixels);
-    EXPECT_EQ(masks[2].pixels, masks[0].pixels);
-}
-
 TEST(Cli, CasterCullingIsASwitchThatKeepsTheMask) {
     const std::string d = outDir();
     std::vector<svgen::Image8> masks;

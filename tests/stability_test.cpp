@@ -29,17 +29,12 @@ protected:
         scene_ = std::make_unique<cli::GpuScene>(renderer, scene());
         return &cases_[0];
     }
-    // cuts: the exact fill cuts that are switches forced on: 1: tile culling, caster culling, volume
-    // clamping; 2: the same with counting tiles once
-    // for caster culling (they exclude each other).
-    bench::CaseScore score(const std::string& method, int cuts = 0) {
+    // cutsOn: the exact fill cuts that are switches forced on (tile culling, caster culling).
+    bench::CaseScore score(const std::string& method, bool cutsOn = false) {
         const SceneTime time = cases_[0].time;
         const auto render = [&](const FrameSettings& s) {
             FrameSettings with = s;
-            if (cuts == 0) return scene_->render(with, time);
-            with.tileCulling = TileCulling::On, with.clampVolumes = true;
-            with.cullCasters = cuts == 1;
-            with.countTilesOnce = cuts == 2;
+            if (cutsOn) with.tileCulling = TileCulling::On, with.cullCasters = true;
             return scene_->render(with, time);
         };
         return bench::scoreStabilityCase(render, cases_[0], reference_, bench::stabilityMethod(method));
@@ -89,13 +84,10 @@ TEST_P(StabilityRobust, ExactCutsForcedOnChangeNoScore) {
     if (!c) GTEST_SKIP() << "mesh file not installed";
     for (const char* method : {"auto", "zfail", "zpass"}) {
         SCOPED_TRACE(method);
-        const bench::CaseScore off = score(method);
-        for (int cuts : {1, 2}) {
-            const bench::CaseScore on = score(method, cuts);
-            EXPECT_EQ(on.interiorMismatches, off.interiorMismatches) << describe(on) << ", cuts " << cuts;
-            EXPECT_EQ(on.totalMismatches, off.totalMismatches) << "cuts " << cuts;
-            EXPECT_EQ(on.flicker, off.flicker) << "cuts " << cuts;
-        }
+        const bench::CaseScore off = score(method), on = score(method, true);
+        EXPECT_EQ(on.interiorMismatches, off.interiorMismatches) << describe(on);
+        EXPECT_EQ(on.totalMismatches, off.totalMismatches);
+        EXPECT_EQ(on.flicker, off.flicker);
     }
 }
 
