@@ -39,14 +39,10 @@ static_assert(SVGEN_GEN_SILHOUETTE_TEXELS + 1 == SVGEN_GEN_BINDINGS && SVGEN_RAS
 static_assert(sizeof(LightShading) == 32, "two vec4 in std430");
 static_assert(sizeof(InstanceRasterParams) == 128 && offsetof(InstanceRasterParams, light) == 64);
 static_assert(offsetof(InstanceRasterParams, eye) == 80 && offsetof(InstanceRasterParams, maskLight) == 96);
-static_assert(sizeof(CullFrame) == 192 && offsetof(CullFrame, grid) == 128 && offsetof(CullFrame, cells) == 144, "std430 CullFrame");
 static_assert(sizeof(TileFrame) == 192 && offsetof(TileFrame, scissor) == 128 && offsetof(TileFrame, margin) == 176, "std430 TileFrame");
 static_assert(sizeof(TileState) == 32, "std430 TileState: the dispatch command first");
-// A light's six draw commands: the first bytes of its GenCounters (what caster and tile culling bind).
+// A light's six draw commands: the first bytes of its GenCounters (what tile culling binds).
 constexpr size_t kLightDrawBytes = offsetof(GenCounters, requiredZFail);
 static_assert(kLightDrawBytes == 6 * sizeof(DrawIndexed), "the six draw commands occupy the first 120 bytes");
 static_assert(SVGEN_TILE_COMMANDS + 1 == 6, "GenCounters' zfail, then the five split commands");
-static_assert(sizeof(CullPart) == 192 && offsetof(CullPart, lines) == 48 && offsetof(CullPart, lineCount) == 176, "std430 CullPart");
-static_assert(SVGEN_CULL_SECOND_DRAWS + 1 == SVGEN_CULL_BINDINGS);
-static_assert((SVGEN_RASTER_PHASE_MASK & (SVGEN_RASTER_TRUNC_MASK | SVGEN_RASTER_CLIP_BOX_MASK)) == 0);
 }  // namespace svgen::gpu

@@ -192,10 +192,8 @@ PixelRect shadowScreenRect(const Bounds& part, const Bounds& receivers, glm::vec
 }
 
 VolumeCuts volumeCuts(const std::vector<Bounds>& partBounds, const std::vector<uint32_t>& modes, const Bounds& receivers,
-                      glm::vec4 light, const Camera& cam, int width, int height, FillCutOptions options,
-                      std::vector<PixelRect>* partRects) {
+                      glm::vec4 light, const Camera& cam, int width, int height, FillCutOptions options) {
     VolumeCuts cuts;
-    if (partRects) partRects->assign(partBounds.size(), PixelRect{0, 0, width, height});
     const VkRect2D whole{{0, 0}, {uint32_t(width), uint32_t(height)}};
     cuts.zfail.scissor = cuts.zpass.scissor = whole;
     if (options.scissor) {
@@ -213,22 +211,21 @@ VolumeCuts volumeCuts(const std::vector<Bounds>& partBounds, const std::vector<u
             merged[s].min = glm::min(merged[s].min, partBounds[p].min);
             merged[s].max = glm::max(merged[s].max, partBounds[p].max);
         }
-        const auto add = [&](int stream, const Bounds& caster, size_t part) {
+        const auto add = [&](int stream, const Bounds& caster) {
             const PixelRect r = shadowScreenRect(caster, receivers, light, cam, width, height);
-            if (partRects && part < partRects->size()) (*partRects)[part] = r;
             if (r.empty()) return;
             PixelRect& acc = u[stream];
             acc = any[stream] ? PixelRect{std::min(acc.x0, r.x0), std::min(acc.y0, r.y0), std::max(acc.x1, r.x1), std::max(acc.y1, r.y1)} : r;
             any[stream] = true;
         };
         for (int st = 0; st < 2; ++st)
-            if (drawn[st] > kMaxParts) add(st, merged[st], size_t(-1));
+            if (drawn[st] > kMaxParts) add(st, merged[st]);
         for (size_t p = 0; p < partBounds.size() && p < modes.size(); ++p) {
             if (modes[p] & gpu::SVGEN_PART_SKIP) continue;
             const int st = (modes[p] & gpu::SVGEN_PART_ZFAIL) ? 0 : 1;
             const PixelRect& acc = u[st];
             if (drawn[st] > kMaxParts || (any[st] && acc.x0 == 0 && acc.y0 == 0 && acc.x1 == width && acc.y1 == height)) continue;
-            add(st, partBounds[p], p);
+            add(st, partBounds[p]);
         }
         StreamCut* streams[2] = {&cuts.zfail, &cuts.zpass};
         for (int s = 0; s < 2; ++s) {

@@ -79,12 +79,8 @@ struct FillCutOptions {
 
 // partModes: one SVGEN_PART_* word per part (as partModesFor gives them): SKIP parts draw nothing,
 // ZFAIL parts go to the z-fail stream, the others to the z-pass stream.
-// partRects (optional): per part the rectangle its shadow can fall in (shadowScreenRect), where the
-// scissor cut computed one; the others are left whole-image.
-struct PixelRect;
 VolumeCuts volumeCuts(const std::vector<Bounds>& partBounds, const std::vector<uint32_t>& partModes, const Bounds& receivers,
-                      glm::vec4 light, const Camera& camera, int width, int height, FillCutOptions options,
-                      std::vector<PixelRect>* partRects = nullptr);
+                      glm::vec4 light, const Camera& camera, int width, int height, FillCutOptions options);
 
 struct PixelRect {
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // [x0, x1) x [y0, y1), row 0 at the top

@@ -33,7 +33,6 @@ void releaseFrameBuffers(const vk::Device& dev, Targets& t) {
     vk::destroyBuffer(dev, t.cpuIndices);
     vk::destroyBuffer(dev, t.lightShading);
     t.cuts.clear();
-    t.cullPlans.clear();
     t.cpuFirst.clear();
     t.cpuCount.clear();
 }

@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "../compute/vk/buffer.h"
-#include "caster_cull.h"
 #include "fill_cuts.h"
 #include "image.h"
 #include "passes.h"
@@ -20,13 +19,11 @@ struct Targets {
     vk::Buffer countReadback;
     vk::Buffer colorReadback, maskReadback;
     std::vector<VolumeCuts> cuts;          // GPU volumes: per light, the fill cuts of its two streams
-    std::vector<CasterCullPlan> cullPlans; // GPU volumes: per light, the caster culling (inactive: one phase)
     vk::Buffer cpuIndices;                 // cpu-zfail: every light's uploaded volume
     vk::Buffer lightShading;               // per light a gpu::LightShading, lightShadingStride bytes apart
     VkDeviceSize lightShadingStride = 0;
     std::vector<uint32_t> cpuFirst, cpuCount;  // per light: first index and count in cpuIndices
-    // Caster and tile culling: the pre-pass depth as floats (D32_SFLOAT_S8_UINT), copied once a
-    // frame (recordDepthFloats), four-pixel aligned (cull_lit.comp reads four at a time).
+    // Tile culling: the pre-pass depth as floats (D32_SFLOAT_S8_UINT), copied once a frame.
     vk::Buffer depthFloats;
 };
 

@@ -17,7 +17,6 @@
 #include "frame_targets.h"
 #include "fill_cuts.h"
 #include "count_view.h"
-#include "caster_cull_pass.h"
 #include "tile_cull.h"
 #include "stencil_readback.h"
 #include "volume_view.h"
@@ -76,11 +75,10 @@ VkDescriptorBufferInfo lightShadingRange(const FrameContext& f, size_t l) {
 
 // shadingLight: the light whose LightShading record the light pass reads.
 // The frame's storage buffers (binding order of RasterPipelines::setLayout).
-// positions: the mesh's (null), or caster culling's float4 copy for a phase's volume draws.
-void pushRasterBuffers(const FrameContext& f, VkCommandBuffer cmd, size_t shadingLight, VkBuffer positions = VK_NULL_HANDLE) {
+void pushRasterBuffers(const FrameContext& f, VkCommandBuffer cmd, size_t shadingLight) {
     const auto whole = [](VkBuffer b) { return VkDescriptorBufferInfo{b, 0, VK_WHOLE_SIZE}; };
     vk::pushStorageBuffers(f.r.ctx->dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, f.r.pipelines.layout,
-                           {whole(positions ? positions : f.scene.buffers.positions), whole(f.scene.buffers.triangles),
+                           {whole(f.scene.buffers.positions), whole(f.scene.buffers.triangles),
                             whole(f.scene.colors.buffer), whole(f.scene.vertexNormals.buffer), lightShadingRange(f, shadingLight)});
 }
 
@@ -105,26 +103,9 @@ bool usesGpuVolumes(ShadowMethod m) {
     return m == ShadowMethod::Auto || m == ShadowMethod::ZFail || m == ShadowMethod::ZPass;
 }
 
-// Caster culling (caster_cull.h): a light that culls draws its volumes in two phases, each keeping
-// only its clusters' vertices (shaders/volume.vert) from the float4 positions of caster_cull_pass.h.
-enum class VolumePhase : uint32_t { All = 0, First = gpu::SVGEN_CLUSTER_FIRST, Second = gpu::SVGEN_CLUSTER_NEEDED };
-
-bool cullsCasters(const FrameContext& f, size_t l) {
-    return f.r.casterCull && l < f.targets.cullPlans.size() && f.targets.cullPlans[l].active;
-}
-
-// The raster buffers with the phase's positions at binding 0.
-void pushVolumeBuffers(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePhase phase) {
-    pushRasterBuffers(f, cmd, l, phase == VolumePhase::All ? VK_NULL_HANDLE : f.r.casterCull->volumePositions.buffer);
-}
-
 // A stream's raster params with its fill cut (fill_cuts.h): clip plane, clip box, truncation face.
-gpu::RasterParams volumeParams(const FrameContext& f, size_t l, const StreamCut* cut, VolumePhase phase = VolumePhase::All) {
+gpu::RasterParams volumeParams(const FrameContext& f, size_t l, const StreamCut* cut) {
     gpu::RasterParams p = rasterParams(f, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
-    if (phase != VolumePhase::All) {
-        p.positionStride = 4;  // caster_cull_pass.h's float4 positions
-        p.rasterFlags |= uint32_t(phase) << gpu::SVGEN_RASTER_PHASE_SHIFT;
-    }
     if (cut) p.rasterFlags |= cut->clipFlags | cut->truncFace << gpu::SVGEN_RASTER_TRUNC_SHIFT, p.clipDepth = cut->clipDepth;
     if (cut && (cut->clipFlags & gpu::SVGEN_RASTER_CLIP_BOX_MASK)) {  // eye-relative, in lightColor (unused by volume draws)
         const glm::dvec3 eye(f.settings.camera.eye), lo = glm::dvec3(cut->clipBox.min) - eye, hi = glm::dvec3(cut->clipBox.max) - eye;
@@ -136,8 +117,8 @@ gpu::RasterParams volumeParams(const FrameContext& f, size_t l, const StreamCut*
 }
 
 // A stream's fill cut: its scissor, and volumeParams in the push constants.
-void applyCut(const FrameContext& f, VkCommandBuffer cmd, size_t l, const StreamCut* cut, VolumePhase phase = VolumePhase::All) {
-    const gpu::RasterParams p = volumeParams(f, l, cut, phase);
+void applyCut(const FrameContext& f, VkCommandBuffer cmd, size_t l, const StreamCut* cut) {
+    const gpu::RasterParams p = volumeParams(f, l, cut);
     const VkRect2D whole{{0, 0}, f.extent};
     vkCmdSetScissor(cmd, 0, 1, cut ? &cut->scissor : &whole);
     vkCmdPushConstants(cmd, f.r.pipelines.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(p), &p);
@@ -183,10 +164,7 @@ void drawTilePieces(const FrameContext& f, VkCommandBuffer cmd, size_t l, const 
 
 enum class VolumePass { Stencil, Crossings, Fill };
 
-// phase Second: the sides written once for two are drawn twice with the pass's plain pipeline (the
-// parity trick needs a count that starts even, which the first phase leaves undefined).
-void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass = VolumePass::Stencil,
-                   VolumePhase phase = VolumePhase::All) {
+void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass = VolumePass::Stencil) {
     const ShadowMethod m = f.settings.method;
     RasterPipelines p = f.r.pipelines;
     if (pass == VolumePass::Crossings) {
@@ -208,24 +186,13 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
         const VolumeCuts& cuts = f.targets.cuts[l];
         const auto draw = [&](const StreamCut& cut, VkPipeline pipeline, VkDeviceSize offset) {
             if (!cut.draw) return;
-            applyCut(f, cmd, l, &cut, phase);
+            applyCut(f, cmd, l, &cut);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-            if (phase == VolumePhase::Second)  // the test's copy of the commands (none when nothing tested is needed)
-                vkCmdDrawIndexedIndirect(cmd, f.r.casterCull->secondDraws.buffer, secondDrawOffset(l) + (offset - d.zfailDrawOffset), 1,
-                                         sizeof(VkDrawIndexedIndirectCommand));
-            else
-                vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, offset, 1, sizeof(VkDrawIndexedIndirectCommand));
+            vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, offset, 1, sizeof(VkDrawIndexedIndirectCommand));
             drawTilePieces(f, cmd, l, d, offset);
         };
-        if (phase != VolumePhase::All) pushVolumeBuffers(f, cmd, l, phase);
         vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
-        if (d.doubleSides && cuts.zpass.draw && phase == VolumePhase::Second) {
-            const VkPipeline plain = p.stencilZPass;  // +1 / -1 a fragment, twice
-            for (VkDeviceSize offset : {d.upParityDrawOffset, d.upParityDrawOffset, d.downParityDrawOffset, d.downParityDrawOffset})
-                draw(cuts.zpass, plain, offset);
-            draw(cuts.zpass, p.stencilZPass, d.upTwiceDrawOffset);
-            draw(cuts.zpass, p.stencilZPass, d.downTwiceDrawOffset);
-        } else if (d.doubleSides && cuts.zpass.draw) {
+        if (d.doubleSides && cuts.zpass.draw) {
             // A bit pass: the rectangle (no vertices when finalize chose to draw them twice), in
             // the z-pass stream's scissor, which holds every fragment of its sides.
             const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
@@ -239,7 +206,7 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
                 else
                     recordParityBit(f.r.ctx->dev, cmd, pass == VolumePass::Fill ? f.r.fill->doubling : f.r.pipelines.stencilDoubling,
                                     f.r.pipelines.layout, stages, rect, bit);
-                pushVolumeBuffers(f, cmd, l, phase);  // the rectangle took binding 0; the draws push their constants
+                pushRasterBuffers(f, cmd, l);  // the rectangle took binding 0; the draws push their constants
                 vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
             };
             const VkPipeline parity = pass == VolumePass::Stencil ? p.stencilParity : p.stencilZPass;
@@ -254,7 +221,6 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
         draw(cuts.zfail, p.stencilZFail, d.zfailDrawOffset);
         draw(cuts.zpass, p.stencilZPass, d.zpassDrawOffset);
         applyCut(f, cmd, l, nullptr);  // the passes after the volumes: whole image, no clip
-        if (phase != VolumePhase::All) pushRasterBuffers(f, cmd, l);  // the mesh's positions again
     } else if (m == ShadowMethod::CpuZFail) {
         if (!f.targets.cpuCount[l]) return;
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZFail);
@@ -266,14 +232,6 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
         vkCmdBindIndexBuffer(cmd, f.scene.closedTriangles.buffer, 0, VK_INDEX_TYPE_UINT32);
         vkCmdDrawIndexed(cmd, f.scene.closedIndexCount, 1, 0, 0, 0);
     }
-}
-
-// A counting pass after the light's stencil pass: what the stencil pass drew, both phases of a
-// culling light (the decisions are in the positions' w by then).
-void recordPhasedVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass) {
-    if (!cullsCasters(f, l)) return recordVolumes(f, cmd, l, pass);
-    recordVolumes(f, cmd, l, pass, VolumePhase::First);
-    recordVolumes(f, cmd, l, pass, VolumePhase::Second);
 }
 
 // Stencil-overflow detection: the light's volumes again, every fragment the stencil pass counted
@@ -290,7 +248,7 @@ void recordCrossingCount(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     beginRenderingOnDepth(cmd, f.targets, f.extent,
                           attachment(img.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR, zero));
     pushRaster(f, cmd, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
-    recordPhasedVolumes(f, cmd, l, VolumePass::Crossings);
+    recordVolumes(f, cmd, l, VolumePass::Crossings);
     vkCmdEndRendering(cmd);
     vk::imageBarrier(cmd, img.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -302,7 +260,7 @@ void recordCrossingCount(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
 void recordFillCount(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     beginFillPass(cmd, *f.r.fill);
     pushRaster(f, cmd, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
-    recordPhasedVolumes(f, cmd, l, VolumePass::Fill);
+    recordVolumes(f, cmd, l, VolumePass::Fill);
     endFillPass(cmd, *f.r.fill, l);
 }
 
@@ -317,26 +275,11 @@ void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     }
     timestamp(f, cmd, q);
 
-    const bool cull = cullsCasters(f, l);
-    if (cull) recordCullVertices(f.r.ctx->dev, cmd, *f.r.casterCull, l, f.scene.buffers.positions, f.scene.vertexClusters.buffer);
     restoreMask(cmd, f.targets);
     beginRendering(cmd, f.targets, f.extent,
                    {VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_CLEAR});
     pushRaster(f, cmd, light.position, glm::vec4(light.color, 0.0f), l);
-    if (cull) {
-        // Caster culling (caster_cull.h): the first clusters, the test on their count, the needed rest.
-        recordVolumes(f, cmd, l, VolumePass::Stencil, VolumePhase::First);
-        vkCmdEndRendering(cmd);
-        const VolumeDraw& d = (*f.draws)[l];
-        recordCasterTest(f.r.ctx->dev, cmd, *f.r.casterCull, l, f.targets.depth.image, f.scene.buffers.positions,
-                         f.scene.vertexClusters.buffer, d.indirectBuffer, d.zfailDrawOffset);
-        beginRendering(cmd, f.targets, f.extent,
-                       {VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_LOAD});
-        pushRaster(f, cmd, light.position, glm::vec4(light.color, 0.0f), l);
-        recordVolumes(f, cmd, l, VolumePass::Stencil, VolumePhase::Second);
-    } else {
-        recordVolumes(f, cmd, l);
-    }
+    recordVolumes(f, cmd, l);
     timestamp(f, cmd, q + 1);
     if (method == ShadowMethod::ShadowMap)
         recordShadowMapLighting(cmd, f.r.ctx->dev, *f.r.shadowMap, f.scene, rasterParams(f, light.position, glm::vec4(light.color, 0.0f)),
@@ -412,7 +355,7 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
     drawMesh(f, cmd, f.r.pipelines.prepass);
     vkCmdEndRendering(cmd);
     toTransferSource(cmd, f.targets.maskBase);  // each light's mask starts as a copy (restoreMask)
-    if (f.targets.depthFloats.buffer) {  // caster or tile culling: one copy for both (the last frame's kernels read it)
+    if (f.targets.depthFloats.buffer) {  // tile culling (the last frame's kernels read it)
         vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_READ_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
                           VK_ACCESS_2_TRANSFER_WRITE_BIT);
         recordAspectCopy(cmd, f.targets.depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, f.extent, f.targets.depthFloats.buffer);
@@ -557,8 +500,7 @@ void writeLightShading(const Renderer& r, const FrameSettings& s, Targets& t) {
     }
 }
 
-void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, FrameResult& out, VkFormat depthFormat,
-                    const CasterCullHistory& history) {
+void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, FrameResult& out) {
     if (!scene.edges) throw InvalidInput("GPU volumes need the scene's edge buffer");
     out.lights.resize(s.lights.size());
     for (size_t l = 0; l < s.lights.size(); ++l) {
@@ -567,33 +509,8 @@ void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, F
             LightStats& st = out.lights[l];
             ++((modes[p] & gpu::SVGEN_PART_SKIP) ? st.culledParts : (modes[p] & gpu::SVGEN_PART_ZFAIL) ? st.zfailParts : st.zpassParts);
         }
-        // Caster culling needs exact counts (auto, zfail, with the far plane at infinity: a finite
-        // one clips z-fail caps) and depths that copy out as floats.
-        const bool cull = s.cullCasters && (s.method == ShadowMethod::Auto || s.method == ShadowMethod::ZFail) && s.farPlane <= 0.0f &&
-                          depthFormat == VK_FORMAT_D32_SFLOAT_S8_UINT && !scene.clusters.partCluster.empty();
-        std::vector<PixelRect> partRects;
         t.cuts.push_back(volumeCuts(partBoundsOf(scene), modes, scene.bounds, s.lights[l].position, s.camera, s.width, s.height,
-                                    {s.scissorVolumes, s.clipVolumeDepth, s.clipVolumeBox, s.truncateVolumes},
-                                    cull ? &partRects : nullptr));
-        t.cullPlans.emplace_back();
-        if (!cull) continue;
-        const std::vector<uint8_t> first = recentlyNeeded(history, l, scene.clusters.clusterCount);
-        CasterCullPlan& plan = t.cullPlans.back();
-        plan = planCasterCull(partBoundsOf(scene), modes, scene.clusters, scene.bounds, s.lights[l].position, s.camera.eye,
-                              first.empty() ? nullptr : &first);
-        if (!plan.active) continue;
-        // The lit test looks only where a tested volume may reach: the union of those parts'
-        // shadow rectangles (fill_cuts.h), within the streams' scissors.
-        int32_t x0 = s.width, y0 = s.height, x1 = 0, y1 = 0;
-        std::vector<uint8_t> tested(scene.clusters.clusterCount, 0);
-        for (const gpu::CullPart& part : plan.parts) tested[part.cluster] = 1;
-        for (size_t p = 0; p < partRects.size() && p < scene.clusters.partCluster.size(); ++p) {
-            const PixelRect& r = partRects[p];
-            if (!tested[scene.clusters.partCluster[p]] || (modes[p] & gpu::SVGEN_PART_SKIP) || r.empty()) continue;
-            x0 = std::min(x0, r.x0), y0 = std::min(y0, r.y0), x1 = std::max(x1, r.x1), y1 = std::max(y1, r.y1);
-        }
-        if (x1 <= x0 || y1 <= y0) plan = CasterCullPlan{};  // no tested volume reaches the view: nothing to decide
-        else plan.frame.rect = {uint32_t(x0), uint32_t(y0), uint32_t(x1), uint32_t(y1)};
+                                    {s.scissorVolumes, s.clipVolumeDepth, s.clipVolumeBox, s.truncateVolumes}));
     }
 }
 
@@ -648,7 +565,6 @@ void destroyRenderer(Renderer& r) {
     destroyFillCounter(dev, r.fill);
     destroyVolumeView(dev, r.volumeView);
     destroyStencilReadback(dev, r.stencilReadback);
-    destroyCasterCullPass(dev, r.casterCull);
     destroyTileCullPass(dev, r.tileCull);
     if (r.targets) {
         destroyTargets(dev, r.targets->targets);
@@ -681,15 +597,7 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
     const bool gpuVolumes = usesGpuVolumes(settings.method);
     try {
         writeLightShading(r, settings, targets);
-        CasterCullHistory& history = r.cullHistory;
-        if (history.scene != scene.mesh || history.neededAt.size() != lights) {
-            history = CasterCullHistory{};
-            history.scene = scene.mesh;
-            history.neededAt.assign(lights, std::vector<uint64_t>(scene.clusters.clusterCount, 0));
-        }
-        if (gpuVolumes) writePartModes(scene, settings, targets, out, r.pipelines.formats.depthStencil, history);
-        const bool culling = std::any_of(targets.cullPlans.begin(), targets.cullPlans.end(), [](const CasterCullPlan& p) { return p.active; });
-        if (culling && !r.casterCull) r.casterCull = createCasterCullPass(r.ctx->dev);
+        if (gpuVolumes) writePartModes(scene, settings, targets, out);
         // Tile culling: float depths to copy out; the volume view draws the streams themselves.
         const bool wanted = settings.tileCulling == TileCulling::On ||
                             (settings.tileCulling == TileCulling::Auto && scene.buffers.triangleCount >= kTileCullMinTriangles);
@@ -697,9 +605,8 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
                             r.pipelines.formats.depthStencil == VK_FORMAT_D32_SFLOAT_S8_UINT;
         if (tiling && !r.tileCull) r.tileCull = createTileCullPass(r.ctx->dev);
         if (!tiling && r.tileCull) r.tileCull->active.assign(lights, false);
-        if (culling || tiling)
-            vk::ensureStorageBuffer(r.ctx->dev, targets.depthFloats, vk::alignUp(VkDeviceSize(extent.width) * extent.height, 4) * 4,
-                                    vk::MemoryUse::DeviceLocal);
+        if (tiling)
+            vk::ensureStorageBuffer(r.ctx->dev, targets.depthFloats, VkDeviceSize(extent.width) * extent.height * 4, vk::MemoryUse::DeviceLocal);
         else
             vk::destroyBuffer(r.ctx->dev, targets.depthFloats);  // no copy this frame
         if (gpuVolumes && (!r.volumes || r.volumesCapacity != r.requestedCapacity)) {
@@ -719,10 +626,6 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
         if (settings.show == FrameShow::Counts) r.stencilReadback = prepareStencilReadback(r.ctx->dev, r.stencilReadback, extent, lights);
         std::vector<VolumeDraw> draws;
         for (;;) {
-            // Every recording starts from the plans' flags (a regenerated frame must not see the last one's decisions).
-            if (culling)
-                prepareCasterCull(r.ctx->dev, *r.casterCull, targets.cullPlans, extent, scene.buffers.vertexCount, scene.clusters.clusterCount,
-                                  glm::inverse(frameViewProjection(settings)), targets.depthFloats.buffer);
             FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings), &draws, pose};
             if (tiling) {
                 std::vector<TileCullLight> tileLights(lights);
@@ -760,22 +663,6 @@ FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSetti
             ++out.regenerations;
         }
         readTimings(r, out, settings.method == ShadowMethod::CpuZFail, gpuVolumes, pose != nullptr);
-        for (size_t l = 0; l < lights && l < targets.cullPlans.size(); ++l) {
-            const CasterCullPlan& plan = targets.cullPlans[l];
-            if (!plan.active || !r.casterCull) continue;
-            const uint32_t* flags = cullFlags(*r.casterCull, l);
-            std::vector<uint8_t> seen(scene.clusters.clusterCount, 0);
-            out.lights[l].testedCasters = out.lights[l].culledCasters = 0;
-            for (const gpu::CullPart& part : plan.parts) {
-                if (seen[part.cluster]) continue;
-                seen[part.cluster] = 1;
-                ++out.lights[l].testedCasters;
-                const bool needed = flags[part.cluster] & gpu::SVGEN_CLUSTER_NEEDED;
-                out.lights[l].culledCasters += needed ? 0 : 1;
-                if (needed && part.cluster < r.cullHistory.neededAt[l].size()) r.cullHistory.neededAt[l][part.cluster] = r.cullHistory.frame + 1;
-            }
-        }
-        ++r.cullHistory.frame;
         if (tiling) {
             for (size_t l = 0; l < lights; ++l) {
                 if (!r.tileCull->active[l]) continue;

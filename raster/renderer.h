@@ -16,7 +16,6 @@
 #include "../compute/generator.h"
 #include "../compute/svgen.h"
 #include "image.h"
-#include "caster_cull.h"
 #include "passes.h"
 #include "shadowmap.h"
 
@@ -72,10 +71,6 @@ struct FrameSettings {
     bool clipVolumeBox = true;    // z-pass / z-fail clipped to the scene box's faces on the eye's / the far side
     bool truncateVolumes = true;  // with clipVolumeBox: z-pass far vertices stopped on a clipped face, not at w = 0
     SideDoubling sideDoubling = SideDoubling::Auto;  // sides of multiplicity 2 drawn once for two (stencil_doubling.h)
-    // auto and zfail: per light, volumes of casters whose shadow can only fall where the scene is
-    // shadowed already are left out (raster/caster_cull.h). Off by default: exact and a seventh
-    // less fill on the engine, but no faster on lavapipe, where the test's passes cost what it saves.
-    bool cullCasters = false;
     // GPU volumes: per light, z-pass volume triangles drawn only in the 64x64 screen tiles where
     // they can be nearer than the visible surface (raster/tile_cull.h). Exact: the masks are the
     // same bit for bit. Needs the D32_SFLOAT_S8_UINT depth format; not with show Volumes.
@@ -93,8 +88,6 @@ struct LightStats {
     uint32_t culledParts = 0;  // parts whose volume misses the view frustum or lies beyond the range: nothing generated
     int64_t stencilOverflowPixels = -1;  // with detectStencilOverflow; -1 when not measured
     int64_t stencilFragments = -1;       // with countFill: fragments the stencil pass rasterized (the doubling's included); -1 when not measured
-    int32_t testedCasters = -1;  // caster culling: clusters of parts the test decided on; -1 when the light did not cull
-    int32_t culledCasters = -1;  // ... of which the test left out
     int32_t tileSplitTriangles = -1;    // tile culling: z-pass triangles drawn as pieces in some tiles; -1: the light did not
     int32_t tileDroppedTriangles = -1;  // ... and drawn in no tile at all
     // GPU timestamps (CPU time for cpu-zfail); negative when unavailable. GPU volumes of all lights
@@ -134,10 +127,6 @@ struct SceneGPU {
     // The CPU copies the scene was uploaded from (cpu-zfail); they must outlive the SceneGPU.
     const TriangleMesh* welded = nullptr;
     const EdgeBuffer* edges = nullptr;
-    // Caster culling (raster/caster_cull.h): parts joined by shared vertices; empty when the
-    // API's vertices are not the welded mesh's (culling is then off).
-    CasterClusters clusters;
-    vk::Buffer vertexClusters;  // uint per vertex
 };
 
 struct Renderer;
@@ -149,7 +138,6 @@ struct RenderTargetsCache;  // renderer.cpp: images and read-back buffers reused
 struct FillCounter;         // fill_count.h
 struct VolumeView;          // volume_view.h
 struct StencilReadback;     // stencil_readback.h
-struct CasterCullPass;      // caster_cull_pass.h
 struct TileCullPass;        // tile_cull.h
 
 struct Renderer {
@@ -165,8 +153,6 @@ struct Renderer {
     FillCounter* fill = nullptr;         // created on first use (countFill)
     VolumeView* volumeView = nullptr;    // created on first use (FrameShow::Volumes)
     StencilReadback* stencilReadback = nullptr;  // created on first use (FrameShow::Counts)
-    CasterCullPass* casterCull = nullptr;        // created on first use (FrameSettings::cullCasters)
-    CasterCullHistory cullHistory;
     TileCullPass* tileCull = nullptr;            // created on first use (FrameSettings::tileCulling)
     RenderTargetsCache* targets = nullptr;  // created on first frame, rebuilt when size or light count changes
     VkQueryPool timestamps = VK_NULL_HANDLE;

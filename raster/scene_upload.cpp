@@ -62,18 +62,12 @@ SceneGPU uploadScene(Renderer& r, const TriangleMesh& welded, const EdgeBuffer& 
         if (edges.triFlags[t] & gpu::SVGEN_TRI_CLOSED) closed.insert(closed.end(), &welded.indices[3 * t], &welded.indices[3 * t] + 3);
     s.closedIndexCount = uint32_t(closed.size());
     s.closedTriangles = vk::createStorageBuffer(ctx, closed.data(), closed.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-    // The generator's vertex ids are the API mesh's welded vertices: the same as welded's exactly
-    // when welding found nothing to merge (it keeps first occurrences in order).
-    if (s.buffers.vertexCount == welded.positions.size() && !edges.triPart.empty()) {
-        s.clusters = buildCasterClusters(welded, edges);
-        s.vertexClusters = vk::createStorageBuffer(ctx, s.clusters.vertexCluster.data(), s.clusters.vertexCluster.size() * 4);
-    }
     return s;
 }
 
 void destroyScene(Renderer& r, SceneGPU& s) {
     destroyMesh(r.api, s.mesh);
-    for (vk::Buffer* b : {&s.colors, &s.vertexNormals, &s.closedTriangles, &s.vertexClusters}) vk::destroyBuffer(r.ctx->dev, *b);
+    for (vk::Buffer* b : {&s.colors, &s.vertexNormals, &s.closedTriangles}) vk::destroyBuffer(r.ctx->dev, *b);
     s = SceneGPU{};
 }
 

@@ -50,7 +50,6 @@ std::vector<Config> allConfigs() {
     c.push_back({"shadowmap-2048-pcf", ShadowMethod::ShadowMap, pcf});
     // Only when named: exact cuts switched on (or tile culling off), masks compared with auto's.
     const auto variant = [&](const char* label, void (*apply)(FrameSettings&)) { c.push_back({label, ShadowMethod::Auto, {}, apply}); };
-    variant("auto-castercull", [](FrameSettings& s) { s.cullCasters = true; });
     variant("auto-notilecull", [](FrameSettings& s) { s.tileCulling = TileCulling::Off; });
     return c;
 }

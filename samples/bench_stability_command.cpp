@@ -283,7 +283,6 @@ void runCase(GpuSession& gpu, Table& t, size_t ci, const BenchStabilityOptions& 
     const bench::RenderCall render = [&](const FrameSettings& s) {
         FrameSettings with = s;
         with.tileCulling = tileCullingFrom(o.tileCull);
-        with.cullCasters = with.cullCasters || o.casterCull;
         return gpuScene.render(with, c.time);
     };
     for (size_t mi = 0; mi < t.methods.size(); ++mi) {
@@ -310,7 +309,6 @@ void addBenchStabilityCommand(CLI::App& app, BenchStabilityOptions& o) {
     app.add_option("--case", o.cases, "only these cases (repeatable), e.g. 1-eye-in-volume");
     app.add_option("--tile-cull", o.tileCull, "tile culling for the volume methods: auto (default), on, off (the committed table: auto)")
         ->check(CLI::IsMember({"auto", "on", "off"}));
-    app.add_flag("--caster-cull", o.casterCull, "caster culling on for auto and zfail (off by default)");
     addDeviceOptions(app, o.device, o.validate);
 }
 

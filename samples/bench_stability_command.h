@@ -13,8 +13,7 @@ struct BenchStabilityOptions {
     std::vector<std::string> cases;    // empty: all
     std::string device;
     bool validate = false;
-    std::string tileCull = "auto";  // the exact fill cuts that are switches, to run the cases with them on
-    bool casterCull = false;
+    std::string tileCull = "auto";  // tile culling (an exact fill cut that is a switch), to run the cases with it on
 };
 
 // `svgen bench-stability`: every method on every stability case, scored against the ray-traced

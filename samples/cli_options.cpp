@@ -22,9 +22,6 @@ void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
                    "z-pass volume triangles drawn only in the 64x64 screen tiles where they can be nearer than the "
                    "visible surface (exact): auto (default: scenes of at least 50,000 triangles), on, off")
         ->check(CLI::IsMember({"auto", "on", "off"}));
-    app.add_flag("--caster-cull", f.casterCull,
-                 "auto, zfail: leave out the volumes of casters whose shadow can only fall where other casters already "
-                 "shadow the view (tested on the GPU per light; exact; off by default)");
 }
 
 TileCulling tileCullingFrom(const std::string& value) {
@@ -36,7 +33,6 @@ void applyFillCutFlags(const FillCutFlags& f, FrameSettings& s) {
     s.clipVolumeDepth = !f.noDepthClip;
     s.clipVolumeBox = !f.noBoxClip;
     s.truncateVolumes = !f.noTruncation;
-    s.cullCasters = f.casterCull;
     s.tileCulling = tileCullingFrom(f.tileCull);
     s.sideDoubling = f.sideDoubling == "off" ? SideDoubling::Off : f.sideDoubling == "always" ? SideDoubling::Always : SideDoubling::Auto;
 }

@@ -24,7 +24,6 @@ struct FillCutFlags {
     bool noDepthClip = false;
     bool noBoxClip = false;
     bool noTruncation = false;
-    bool casterCull = false;
     std::string sideDoubling = "auto";
     std::string tileCull = "auto";
 };

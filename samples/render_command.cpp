@@ -77,7 +77,6 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
     j["volume_box_clip"] = settings.clipVolumeBox;
     j["side_doubling"] = settings.sideDoubling == SideDoubling::Off ? "off" : settings.sideDoubling == SideDoubling::Always ? "always" : "auto";
     j["far_truncation"] = settings.clipVolumeBox && settings.truncateVolumes;
-    j["caster_cull"] = settings.cullCasters;
     j["tile_cull"] = settings.tileCulling == TileCulling::Off ? "off" : settings.tileCulling == TileCulling::On ? "on" : "auto";
     nlohmann::json lights = nlohmann::json::array();
     for (size_t l = 0; l < frame.lights.size(); ++l) {
@@ -92,8 +91,6 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
                           {"culled_parts", s.culledParts},
                           {"stencil_overflow_pixels", countOrNull(s.stencilOverflowPixels)},
                           {"stencil_fragments", countOrNull(s.stencilFragments)},
-                          {"tested_casters", countOrNull(s.testedCasters)},
-                          {"culled_casters", countOrNull(s.culledCasters)},
                           {"tile_split_triangles", countOrNull(s.tileSplitTriangles)},
                           {"tile_dropped_triangles", countOrNull(s.tileDroppedTriangles)},
                           {"generation_ms", timing(s.generateMs)},

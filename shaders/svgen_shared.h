@@ -65,16 +65,6 @@ SVGEN_CONST uint SVGEN_RASTER_CLIP_BOX_MASK = 63u << 3u;
 // numbering, stored + 1; 0: none): everything beyond it is clipped anyway.
 SVGEN_CONST uint SVGEN_RASTER_TRUNC_SHIFT = 9u;
 SVGEN_CONST uint SVGEN_RASTER_TRUNC_MASK = 7u << 9u;
-// Caster culling (raster/caster_cull.h): a volume draw with a phase reads float4 positions whose w
-// holds the vertex's cluster flags (SVGEN_CLUSTER_*, as bits) and keeps only the vertices with
-// this phase's bit; every triangle of the others is clipped away whole (a cluster's triangles
-// share no vertex with another's). 0: every vertex is drawn.
-SVGEN_CONST uint SVGEN_RASTER_PHASE_SHIFT = 12u;
-SVGEN_CONST uint SVGEN_RASTER_PHASE_MASK = 3u << 12u;
-SVGEN_CONST uint SVGEN_CLUSTER_FIRST = 1u;   // drawn in the first phase, before the test
-SVGEN_CONST uint SVGEN_CLUSTER_NEEDED = 2u;  // the test found a lit point its volume may hold: drawn in the second
-SVGEN_CONST uint SVGEN_CULL_GRID_MAX = 1024u;  // light-space grid cells per side
-SVGEN_CONST uint SVGEN_CULL_HULL_LINES = 8u;   // edges of a part's light-space footprint
 
 // Descriptor bindings, named once for GLSL (layout(binding = ...)) and C++ (the set layouts).
 // Generation kernels (shaders/generator_common.glsl, compute/generator.cpp):
@@ -100,19 +90,6 @@ SVGEN_CONST uint SVGEN_RASTER_COLORS = 2u;        // float3 per triangle
 SVGEN_CONST uint SVGEN_RASTER_NORMALS = 3u;       // float3 per vertex (vertex-normal extrusion)
 SVGEN_CONST uint SVGEN_RASTER_LIGHT = 4u;         // LightShading of the light being shaded (light pass)
 SVGEN_CONST uint SVGEN_RASTER_BUFFERS = 5u;
-// Caster-culling kernels (shaders/cull_{vertices,lit,parts,draws}.comp; raster/caster_cull_pass.cpp):
-SVGEN_CONST uint SVGEN_CULL_FRAME = 0u;           // CullFrame
-SVGEN_CONST uint SVGEN_CULL_DEPTH = 1u;           // float per pixel: the pre-pass depth (copied)
-SVGEN_CONST uint SVGEN_CULL_STENCIL = 2u;         // byte per pixel, four to a word: the first phase's stencil (copied)
-SVGEN_CONST uint SVGEN_CULL_MAP = 3u;             // uint per grid cell, then one: farthest lit depth + 1 (0: none)
-SVGEN_CONST uint SVGEN_CULL_PARTS = 4u;           // CullPart per tested part
-SVGEN_CONST uint SVGEN_CULL_FLAGS = 5u;           // uint per cluster: SVGEN_CLUSTER_* bits
-SVGEN_CONST uint SVGEN_CULL_POSITIONS = 6u;       // float3 per vertex: the mesh's positions
-SVGEN_CONST uint SVGEN_CULL_CLUSTERS = 7u;        // uint per vertex: its cluster
-SVGEN_CONST uint SVGEN_CULL_VOLUME_POSITIONS = 8u;  // float4 per vertex: position, w the cluster's flags (bits)
-SVGEN_CONST uint SVGEN_CULL_DRAWS = 9u;           // the light's six DrawIndexed commands (GenCounters' first 120 bytes)
-SVGEN_CONST uint SVGEN_CULL_SECOND_DRAWS = 10u;   // ... as the second phase draws them: none when no tested cluster is needed
-SVGEN_CONST uint SVGEN_CULL_BINDINGS = 11u;
 // Tile culling (raster/tile_cull.h; shaders/tile_{depth,args,split,scan}.comp, raster/tile_cull_pass.cpp):
 SVGEN_CONST uint SVGEN_TILE_FRAME = 0u;       // TileFrame
 SVGEN_CONST uint SVGEN_TILE_DEPTH = 1u;       // float per pixel: the pre-pass depth (copied)
@@ -346,42 +323,6 @@ struct RasterParams {
     uint rasterFlags;  // SVGEN_RASTER_*
     float clipDepth;   // with SVGEN_RASTER_CLIP_FAR / _NEAR: the clip plane's view depth
     float clipBoxMaxZ; // with clip-box bits: max.z - eye.z
-};
-
-// Caster culling (raster/caster_cull.h): the light-space frame both kernels share. A point q
-// (eye-relative) has depth z = dot(q - origin, axis) and grid coordinates
-// s = (dot(q - origin, u), dot(q - origin, v)) / z for a point light (origin: the light), s the
-// same without the division for a directional one (origin: on the plane z = 0 before every
-// receiver); cell = floor((s - lo) * cellsPerUnit).
-struct CullFrame {
-    mat4 clipToEye;    // inverse of RasterParams.viewProj: clip space to eye-relative positions
-    vec4 origin;       // xyz; w = 1 for a point light, 0 for a directional one
-    vec4 axis;         // unit
-    vec4 u;            // unit, orthogonal to axis and v
-    vec4 v;
-    vec4 grid;         // lo.x, lo.y, cells per unit s (x and y alike), relative depth margin
-    uint cells;        // per side, at most SVGEN_CULL_GRID_MAX
-    uint width;        // pixels
-    uint height;
-    uint partCount;    // CullPart records
-    uint vertexCount;  // the mesh's (cull_vertices.comp)
-    uint clusterCount; // flags[clusterCount]: 1 when any tested cluster is needed
-    uint pad1;
-    uint pad2;
-    uvec4 rect;        // x0, y0, x1, y1 (exclusive): the pixels any tested volume may reach (the tested parts' shadow rectangles)
-};
-
-// One part the test decides on: its volume is needed when some lit point (first phase) lies in a
-// cell of its footprint at or beyond where the footprint's rays enter its box.
-struct CullPart {
-    uvec4 cells;       // x0, y0, x1, y1: the footprint's cell range, inclusive (widened by a cell)
-    vec4 boxMin;       // eye-relative; w: the smallest depth z of the box's corners
-    vec4 boxMax;       // eye-relative; w: the absolute depth margin
-    vec4 lines[SVGEN_CULL_HULL_LINES];  // footprint edges in cell units: inside where dot(c, xy) >= z (widened by a cell)
-    uint lineCount;
-    uint cluster;
-    uint pad0;
-    uint pad1;
 };
 
 // Tile culling (raster/tile_cull.h): one light's z-pass streams split by screen tiles.

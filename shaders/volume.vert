@@ -10,9 +10,6 @@
 // Eye-relative: params.eye is subtracted first (exact for nearby floats, Sterbenz), and viewProj
 // and params.light are eye-relative too, so scenes far from the origin keep their precision.
 // worldPos carries the eye-relative position to the fragment shaders.
-// A phase (caster culling, raster/caster_cull.h) reads float4 positions (positionStride 4) whose w
-// holds the vertex's cluster flags: a vertex without the phase's bit goes behind the near plane
-// and outside every clip plane, so each triangle of its cluster is rejected whole.
 #include "raster_common.glsl"
 #include "volume_transform.glsl"
 
@@ -43,10 +40,5 @@ void main() {
         uint bit = SVGEN_RASTER_CLIP_BOX_SHIFT + 2u * axis;
         gl_ClipDistance[1u + 2u * axis] = (params.rasterFlags & (1u << bit)) != 0u ? h[axis] - boxMin[axis] * h.w : 1.0;
         gl_ClipDistance[2u + 2u * axis] = (params.rasterFlags & (2u << bit)) != 0u ? boxMax[axis] * h.w - h[axis] : 1.0;
-    }
-    uint phase = (params.rasterFlags & SVGEN_RASTER_PHASE_MASK) >> SVGEN_RASTER_PHASE_SHIFT;
-    if (phase != 0u && (floatBitsToUint(positions[base + 3u]) & phase) == 0u) {
-        gl_Position = vec4(0.0, 0.0, -1.0, 1.0);
-        for (uint i = 0u; i < 7u; ++i) gl_ClipDistance[i] = -1.0;
     }
 }

@@ -134,20 +134,6 @@ TEST(Cli, FarTruncationIsASwitchThatKeepsTheMask) {
     EXPECT_EQ(masks[1].pixels, masks[0].pixels);
 }
 
-TEST(Cli, CasterCullingIsASwitchThatKeepsTheMask) {
-    const std::string d = outDir();
-    std::vector<svgen::Image8> masks;
-    for (const std::string flag : {"", "--caster-cull"}) {
-        const std::string base = d + "/cull" + std::to_string(masks.size());
-        nlohmann::json j;
-        masks.emplace_back();
-        ASSERT_NO_FATAL_FAILURE(renderSwitch(base, "builtin:default --width 128 --height 96 --validate --repeat 1 " + flag, masks.back(), j));
-        EXPECT_EQ(j["caster_cull"], !flag.empty());
-        EXPECT_EQ(j["lights"][0]["tested_casters"].is_null(), flag.empty());
-    }
-    EXPECT_EQ(masks[1].pixels, masks[0].pixels);
-}
-
 TEST(Cli, TileCullingIsASwitchThatKeepsTheMask) {
     const std::string d = outDir();
     std::vector<svgen::Image8> masks;

@@ -29,12 +29,12 @@ protected:
         scene_ = std::make_unique<cli::GpuScene>(renderer, scene());
         return &cases_[0];
     }
-    // cutsOn: the exact fill cuts that are switches forced on (tile culling, caster culling).
+    // cutsOn: the exact fill cuts that are switches forced on (tile culling).
     bench::CaseScore score(const std::string& method, bool cutsOn = false) {
         const SceneTime time = cases_[0].time;
         const auto render = [&](const FrameSettings& s) {
             FrameSettings with = s;
-            if (cutsOn) with.tileCulling = TileCulling::On, with.cullCasters = true;
+            if (cutsOn) with.tileCulling = TileCulling::On;
             return scene_->render(with, time);
         };
         return bench::scoreStabilityCase(render, cases_[0], reference_, bench::stabilityMethod(method));
