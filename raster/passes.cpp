@@ -56,10 +56,9 @@ void setDepthStencil(Pass pass, VkPipelineDepthStencilStateCreateInfo& ds) {
 }
 
 VkPipeline createPass(const vk::Device& dev, const RasterPipelines& p, Pass pass, const char* fragment,
-                      const char* vertex = "volume.vert", bool depthBounds = false) {
+                      const char* vertex = "volume.vert") {
     vk::GraphicsPipelineDesc d;
     d.layout = p.layout;
-    d.dynamicDepthBounds = depthBounds;
     d.vertexShader = vertex;
     d.fragmentShader = fragment;
     setDepthStencil(pass, d.depthStencil);
@@ -77,19 +76,6 @@ VkPipeline createPass(const vk::Device& dev, const RasterPipelines& p, Pass pass
         case Pass::Light: d.blend = {vk::additiveRgb(), vk::maxOf(VK_COLOR_COMPONENT_R_BIT)}; break;  // light.frag: no discard
         default: d.blend = {vk::noColorWrites(), vk::noColorWrites()};
     }
-    return vk::createGraphicsPipeline(dev, d);
-}
-
-VkPipeline createTileCount(const vk::Device& dev, const RasterPipelines& p, VkStencilOp op) {
-    vk::GraphicsPipelineDesc d;
-    d.layout = p.layout;
-    d.vertexShader = "tile_count.vert";
-    d.depthFormat = d.stencilFormat = p.formats.depthStencil;
-    d.depthStencil.depthTestEnable = VK_FALSE;
-    d.depthStencil.stencilTestEnable = VK_TRUE;
-    d.depthStencil.front = d.depthStencil.back = stencilOps(op, op, VK_COMPARE_OP_ALWAYS);
-    d.colorFormats = {p.formats.color, p.formats.mask};
-    d.blend = {vk::noColorWrites(), vk::noColorWrites()};
     return vk::createGraphicsPipeline(dev, d);
 }
 
@@ -121,11 +107,6 @@ RasterPipelines createRasterPipelines(const vk::Device& dev) {
     p.stencilZFail = createPass(dev, p, Pass::StencilZFail, nullptr);
     p.stencilZPass = createPass(dev, p, Pass::StencilZPass, nullptr);
     p.stencilParity = createPass(dev, p, Pass::StencilParity, nullptr);
-    if (dev.depthBounds) {
-        p.boundedZFail = createPass(dev, p, Pass::StencilZFail, nullptr, "volume.vert", true);
-        p.boundedZPass = createPass(dev, p, Pass::StencilZPass, nullptr, "volume.vert", true);
-        p.boundedParity = createPass(dev, p, Pass::StencilParity, nullptr, "volume.vert", true);
-    }
     p.stencilVertexNormal = createPass(dev, p, Pass::StencilZFail, nullptr, "extrude_normal.vert");
     p.light = createPass(dev, p, Pass::Light, "light.frag");
     p.countZFail = createPass(dev, p, Pass::CountZFail, "count_zfail.frag");
@@ -133,16 +114,13 @@ RasterPipelines createRasterPipelines(const vk::Device& dev) {
     p.countVertexNormal = createPass(dev, p, Pass::CountZFail, "count_zfail.frag", "extrude_normal.vert");
     p.stencilDoubling = createStencilDoubling(dev, p.layout, p.formats.depthStencil, {p.formats.color, p.formats.mask});
     p.countDoubling = createCountDoubling(dev, p.layout, p.formats.depthStencil, p.formats.count);
-    p.stencilTileAdd = createTileCount(dev, p, VK_STENCIL_OP_INCREMENT_AND_WRAP);
-    p.stencilTileSubtract = createTileCount(dev, p, VK_STENCIL_OP_DECREMENT_AND_WRAP);
     return p;
 }
 
 void destroyRasterPipelines(const vk::Device& dev, RasterPipelines& p) {
     vk::destroyPipelines(dev,
                          {p.prepass, p.stencilZFail, p.stencilZPass, p.stencilParity, p.stencilVertexNormal, p.light, p.countZFail,
-                          p.countZPass, p.countVertexNormal, p.stencilDoubling, p.countDoubling, p.stencilTileAdd, p.stencilTileSubtract,
-                          p.boundedZFail, p.boundedZPass, p.boundedParity},
+                          p.countZPass, p.countVertexNormal, p.stencilDoubling, p.countDoubling},
                          p.layout, p.setLayout);
     p = RasterPipelines{};
 }

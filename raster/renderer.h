@@ -16,7 +16,6 @@
 #include "../compute/generator.h"
 #include "../compute/svgen.h"
 #include "image.h"
-#include "caster_cull.h"
 #include "passes.h"
 #include "shadowmap.h"
 
@@ -72,32 +71,10 @@ struct FrameSettings {
     bool clipVolumeBox = true;    // z-pass / z-fail clipped to the scene box's faces on the eye's / the far side
     bool truncateVolumes = true;  // with clipVolumeBox: z-pass far vertices stopped on a clipped face, not at w = 0
     SideDoubling sideDoubling = SideDoubling::Auto;  // sides of multiplicity 2 drawn once for two (stencil_doubling.h)
-    // auto and zfail: per light, volumes of casters whose shadow can only fall where the scene is
-    // shadowed already are left out (raster/caster_cull.h). Off by default: exact and a seventh
-    // less fill on the engine, but no faster on lavapipe, where the test's passes cost what it saves.
-    bool cullCasters = false;
     // GPU volumes: per light, z-pass volume triangles drawn only in the 64x64 screen tiles where
     // they can be nearer than the visible surface (raster/tile_cull.h). Exact: the masks are the
     // same bit for bit. Needs the D32_SFLOAT_S8_UINT depth format; not with show Volumes.
     TileCulling tileCulling = TileCulling::Auto;
-    // GPU volumes of rigid meshes: the near-rectangle test, the view culling and the light-inside
-    // rule also bound each part by its oriented box (compute/part_box.h). Exact either way.
-    bool orientedPartBounds = false;
-    // With the tile pass (tile culling not Off; clamping runs it at any triangle count): per light
-    // and tile, the caster clusters none of whose z-pass parts can shadow a visible point of the
-    // tile are left out of it (raster/tile_cull.h, volume clamping). Auto only (the z-pass method's
-    // parts may hold the near plane, where the argument needs a zero count). Exact.
-    bool clampVolumes = false;
-    // With the tile pass: a tile a z-pass triangle covers wholly, in front of every visible point,
-    // gets the triangle's count added once for the tile, not per pixel (raster/tile_cull.h,
-    // counting once; not with caster culling or detectStencilOverflow). Exact.
-    bool countTilesOnce = false;
-    // GPU volumes: per light and stream, the depth bounds test keeps only the pixels whose visible
-    // depth lies in the range the stream's shadows can fall at (fill_cuts.h, StreamCut's view
-    // depth range); the z-pass stream only under auto. Needs the device's depthBounds feature
-    // (lavapipe has none: InvalidInput) and the infinite far plane; counting tiles once is off
-    // with it. Exact.
-    bool depthBounds = false;
     FrameShow show = FrameShow::Shaded;  // Volumes: not for shadowmap or vertex-normal; Counts: not for shadowmap
 };
 
@@ -111,11 +88,8 @@ struct LightStats {
     uint32_t culledParts = 0;  // parts whose volume misses the view frustum or lies beyond the range: nothing generated
     int64_t stencilOverflowPixels = -1;  // with detectStencilOverflow; -1 when not measured
     int64_t stencilFragments = -1;       // with countFill: fragments the stencil pass rasterized (the doubling's included); -1 when not measured
-    int32_t testedCasters = -1;  // caster culling: clusters of parts the test decided on; -1 when the light did not cull
-    int32_t culledCasters = -1;  // ... of which the test left out
     int32_t tileSplitTriangles = -1;    // tile culling: z-pass triangles drawn as pieces in some tiles; -1: the light did not
     int32_t tileDroppedTriangles = -1;  // ... and drawn in no tile at all
-    int32_t tileCountedOnce = -1;       // ... (triangle, tile) pairs counted once for the tile
     // GPU timestamps (CPU time for cpu-zfail); negative when unavailable. GPU volumes of all lights
     // are generated in one dispatch: each light reports an equal share of it.
     double generateMs = -1.0;
@@ -153,10 +127,6 @@ struct SceneGPU {
     // The CPU copies the scene was uploaded from (cpu-zfail); they must outlive the SceneGPU.
     const TriangleMesh* welded = nullptr;
     const EdgeBuffer* edges = nullptr;
-    // Caster culling (raster/caster_cull.h): parts joined by shared vertices; empty when the
-    // API's vertices are not the welded mesh's (culling is then off).
-    CasterClusters clusters;
-    vk::Buffer vertexClusters;  // uint per vertex
 };
 
 struct Renderer;
@@ -168,7 +138,6 @@ struct RenderTargetsCache;  // renderer.cpp: images and read-back buffers reused
 struct FillCounter;         // fill_count.h
 struct VolumeView;          // volume_view.h
 struct StencilReadback;     // stencil_readback.h
-struct CasterCullPass;      // caster_cull_pass.h
 struct TileCullPass;        // tile_cull.h
 
 struct Renderer {
@@ -184,8 +153,6 @@ struct Renderer {
     FillCounter* fill = nullptr;         // created on first use (countFill)
     VolumeView* volumeView = nullptr;    // created on first use (FrameShow::Volumes)
     StencilReadback* stencilReadback = nullptr;  // created on first use (FrameShow::Counts)
-    CasterCullPass* casterCull = nullptr;        // created on first use (FrameSettings::cullCasters)
-    CasterCullHistory cullHistory;
     TileCullPass* tileCull = nullptr;            // created on first use (FrameSettings::tileCulling)
     RenderTargetsCache* targets = nullptr;  // created on first frame, rebuilt when size or light count changes
     VkQueryPool timestamps = VK_NULL_HANDLE;

@@ -22,29 +22,7 @@ void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
                    "z-pass volume triangles drawn only in the 64x64 screen tiles where they can be nearer than the "
                    "visible surface (exact): auto (default: scenes of at least 50,000 triangles), on, off")
         ->check(CLI::IsMember({"auto", "on", "off"}));
-    app.add_flag("--caster-cull", f.casterCull,
-                 "auto, zfail: leave out the volumes of casters whose shadow can only fall where other casters already "
-                 "shadow the view (tested on the GPU per light; exact; off by default)");
-    app.add_flag("--oriented-bounds", f.orientedBounds,
-                 "the z-pass/z-fail choice, the view culling and the light-inside rule also bound each part by its "
-                 "oriented (principal-axis) box, not only its axis-aligned one (exact; rigid scenes)");
-    app.add_flag("--volume-clamp", f.volumeClamp,
-                 "with the tile pass: leave a caster's z-pass volume out of the 64x64 tiles where none of its shadow "
-                 "can fall on a visible point (exact; runs the tile pass on small scenes too, not with --tile-cull off)");
-    app.add_flag("--count-tiles-once", f.countTilesOnce,
-                 "with the tile pass: a z-pass volume triangle that covers a whole 64x64 tile in front of everything "
-                 "there is counted once for the tile, not per pixel (exact; runs the tile pass on small scenes too; not "
-                 "with --caster-cull or --detect-overflow)");
-    app.add_flag("--depth-bounds", f.depthBounds,
-                 "the stencil pass's depth bounds test keeps only pixels at the depths each light's shadows can fall at "
-                 "(exact; needs a device with the depthBounds feature: lavapipe has none)");
-    app.add_option("--weld", f.weld,
-                   "adjacency across the scene (default: coincident vertices weld, touching primitives merge into one "
-                   "part) or per primitive (each glTF primitive's parts stay its own, so closed ones cast in closed form)")
-        ->check(CLI::IsMember({"scene", "primitive"}));
 }
-
-WeldScope weldScopeFrom(const std::string& value) { return value == "primitive" ? WeldScope::Primitive : WeldScope::Scene; }
 
 TileCulling tileCullingFrom(const std::string& value) {
     return value == "on" ? TileCulling::On : value == "off" ? TileCulling::Off : TileCulling::Auto;
@@ -55,11 +33,6 @@ void applyFillCutFlags(const FillCutFlags& f, FrameSettings& s) {
     s.clipVolumeDepth = !f.noDepthClip;
     s.clipVolumeBox = !f.noBoxClip;
     s.truncateVolumes = !f.noTruncation;
-    s.cullCasters = f.casterCull;
-    s.orientedPartBounds = f.orientedBounds;
-    s.clampVolumes = f.volumeClamp;
-    s.countTilesOnce = f.countTilesOnce;
-    s.depthBounds = f.depthBounds;
     s.tileCulling = tileCullingFrom(f.tileCull);
     s.sideDoubling = f.sideDoubling == "off" ? SideDoubling::Off : f.sideDoubling == "always" ? SideDoubling::Always : SideDoubling::Auto;
 }

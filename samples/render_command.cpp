@@ -78,12 +78,6 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
     j["volume_box_clip"] = settings.clipVolumeBox;
     j["side_doubling"] = settings.sideDoubling == SideDoubling::Off ? "off" : settings.sideDoubling == SideDoubling::Always ? "always" : "auto";
     j["far_truncation"] = settings.clipVolumeBox && settings.truncateVolumes;
-    j["caster_cull"] = settings.cullCasters;
-    j["weld"] = o.fillCuts.weld;
-    j["oriented_bounds"] = settings.orientedPartBounds;
-    j["volume_clamp"] = settings.clampVolumes;
-    j["count_tiles_once"] = settings.countTilesOnce;
-    j["depth_bounds"] = settings.depthBounds;
     j["tile_cull"] = settings.tileCulling == TileCulling::Off ? "off" : settings.tileCulling == TileCulling::On ? "on" : "auto";
     nlohmann::json lights = nlohmann::json::array();
     for (size_t l = 0; l < frame.lights.size(); ++l) {
@@ -98,10 +92,7 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
                           {"culled_parts", s.culledParts},
                           {"stencil_overflow_pixels", countOrNull(s.stencilOverflowPixels)},
                           {"stencil_fragments", countOrNull(s.stencilFragments)},
-                          {"tested_casters", countOrNull(s.testedCasters)},
-                          {"culled_casters", countOrNull(s.culledCasters)},
                           {"tile_split_triangles", countOrNull(s.tileSplitTriangles)},
-                          {"tile_counted_once", countOrNull(s.tileCountedOnce)},
                           {"tile_dropped_triangles", countOrNull(s.tileDroppedTriangles)},
                           {"generation_ms", timing(s.generateMs)},
                           {"stencil_ms", timing(s.stencilMs)},
@@ -181,7 +172,7 @@ int runRender(const RenderOptions& o) {
 
     GpuSession gpu(o.view.device, validationRequested(o.validate));
     gpu.renderer().requestedCapacity = o.indexCapacity;
-    std::optional<GpuScene> sceneGpu(std::in_place, gpu.renderer(), scene, weldScopeFrom(o.fillCuts.weld));  // destroyed before the exit status
+    std::optional<GpuScene> sceneGpu(std::in_place, gpu.renderer(), scene);  // destroyed before the exit status
     const PreparedMesh& mesh = sceneGpu->mesh();
     FrameResult frame;
     const bool countFill = o.countFill || !o.fillMap.empty();

@@ -65,16 +65,6 @@ SVGEN_CONST uint SVGEN_RASTER_CLIP_BOX_MASK = 63u << 3u;
 // numbering, stored + 1; 0: none): everything beyond it is clipped anyway.
 SVGEN_CONST uint SVGEN_RASTER_TRUNC_SHIFT = 9u;
 SVGEN_CONST uint SVGEN_RASTER_TRUNC_MASK = 7u << 9u;
-// Caster culling (raster/caster_cull.h): a volume draw with a phase reads float4 positions whose w
-// holds the vertex's cluster flags (SVGEN_CLUSTER_*, as bits) and keeps only the vertices with
-// this phase's bit; every triangle of the others is clipped away whole (a cluster's triangles
-// share no vertex with another's). 0: every vertex is drawn.
-SVGEN_CONST uint SVGEN_RASTER_PHASE_SHIFT = 12u;
-SVGEN_CONST uint SVGEN_RASTER_PHASE_MASK = 3u << 12u;
-SVGEN_CONST uint SVGEN_CLUSTER_FIRST = 1u;   // drawn in the first phase, before the test
-SVGEN_CONST uint SVGEN_CLUSTER_NEEDED = 2u;  // the test found a lit point its volume may hold: drawn in the second
-SVGEN_CONST uint SVGEN_CULL_GRID_MAX = 1024u;  // light-space grid cells per side
-SVGEN_CONST uint SVGEN_CULL_HULL_LINES = 8u;   // edges of a part's light-space footprint
 
 // Descriptor bindings, named once for GLSL (layout(binding = ...)) and C++ (the set layouts).
 // Generation kernels (shaders/generator_common.glsl, compute/generator.cpp):
@@ -100,19 +90,6 @@ SVGEN_CONST uint SVGEN_RASTER_COLORS = 2u;        // float3 per triangle
 SVGEN_CONST uint SVGEN_RASTER_NORMALS = 3u;       // float3 per vertex (vertex-normal extrusion)
 SVGEN_CONST uint SVGEN_RASTER_LIGHT = 4u;         // LightShading of the light being shaded (light pass)
 SVGEN_CONST uint SVGEN_RASTER_BUFFERS = 5u;
-// Caster-culling kernels (shaders/cull_{vertices,lit,parts,draws}.comp; raster/caster_cull_pass.cpp):
-SVGEN_CONST uint SVGEN_CULL_FRAME = 0u;           // CullFrame
-SVGEN_CONST uint SVGEN_CULL_DEPTH = 1u;           // float per pixel: the pre-pass depth (copied)
-SVGEN_CONST uint SVGEN_CULL_STENCIL = 2u;         // byte per pixel, four to a word: the first phase's stencil (copied)
-SVGEN_CONST uint SVGEN_CULL_MAP = 3u;             // uint per grid cell, then one: farthest lit depth + 1 (0: none)
-SVGEN_CONST uint SVGEN_CULL_PARTS = 4u;           // CullPart per tested part
-SVGEN_CONST uint SVGEN_CULL_FLAGS = 5u;           // uint per cluster: SVGEN_CLUSTER_* bits
-SVGEN_CONST uint SVGEN_CULL_POSITIONS = 6u;       // float3 per vertex: the mesh's positions
-SVGEN_CONST uint SVGEN_CULL_CLUSTERS = 7u;        // uint per vertex: its cluster
-SVGEN_CONST uint SVGEN_CULL_VOLUME_POSITIONS = 8u;  // float4 per vertex: position, w the cluster's flags (bits)
-SVGEN_CONST uint SVGEN_CULL_DRAWS = 9u;           // the light's six DrawIndexed commands (GenCounters' first 120 bytes)
-SVGEN_CONST uint SVGEN_CULL_SECOND_DRAWS = 10u;   // ... as the second phase draws them: none when no tested cluster is needed
-SVGEN_CONST uint SVGEN_CULL_BINDINGS = 11u;
 // Tile culling (raster/tile_cull.h; shaders/tile_{depth,args,split,scan}.comp, raster/tile_cull_pass.cpp):
 SVGEN_CONST uint SVGEN_TILE_FRAME = 0u;       // TileFrame
 SVGEN_CONST uint SVGEN_TILE_DEPTH = 1u;       // float per pixel: the pre-pass depth (copied)
@@ -124,14 +101,7 @@ SVGEN_CONST uint SVGEN_TILE_STATE = 6u;       // TileState, then per bin its cou
 SVGEN_CONST uint SVGEN_TILE_BIN_DRAWS = 7u;   // DrawIndexed per (command, tile): the pieces, drawn in the tile's scissor
 SVGEN_CONST uint SVGEN_TILE_PIECES = 8u;      // uint indices: the pieces, bin after bin
 SVGEN_CONST uint SVGEN_TILE_DECISIONS = 9u;   // uvec2 per triangle of the split ranges: 0 whole, else kept tiles + 1 and the tiles
-SVGEN_CONST uint SVGEN_TILE_RANGE = 10u;       // uvec2 per tile: bits of the farthest and the nearest depth of its pixels that see geometry
-SVGEN_CONST uint SVGEN_TILE_CLAMP_PARTS = 11u; // ClampPart per part: half-spaces holding its shadow (volume clamping)
-SVGEN_CONST uint SVGEN_TILE_CLUSTERS = 12u;    // uint per vertex: its caster cluster (parts joined by shared vertices)
-SVGEN_CONST uint SVGEN_TILE_NEEDED = 13u;      // uint per (cluster, tile): not 0 where a part of the cluster may shadow a visible point
-SVGEN_CONST uint SVGEN_TILE_COUNT_DRAWS = 14u;  // DrawIndirect per (tile, add / subtract): the counts counted once per tile
-SVGEN_CONST uint SVGEN_TILE_BINDINGS = 15u;
-SVGEN_CONST uint SVGEN_TILE_ONCE_MAX = 4u;     // the most tiles one triangle is counted once in (more are drawn as pieces)
-SVGEN_CONST uint SVGEN_CLAMP_PLANES = 12u;     // half-spaces per ClampPart (fewer bound the shadow less tightly, never wrongly)
+SVGEN_CONST uint SVGEN_TILE_BINDINGS = 10u;
 SVGEN_CONST uint SVGEN_TILE_RANGES = 3u;      // index ranges split: z-pass single sides, doubles counting up, down
 SVGEN_CONST uint SVGEN_TILE_COMMANDS = 5u;    // the commands drawing them: zpass, upParity, downParity, upTwice, downTwice
 SVGEN_CONST uint SVGEN_TILE_SIZE = 64u;       // pixels per tile side (llvmpipe's bins)
@@ -355,42 +325,6 @@ struct RasterParams {
     float clipBoxMaxZ; // with clip-box bits: max.z - eye.z
 };
 
-// Caster culling (raster/caster_cull.h): the light-space frame both kernels share. A point q
-// (eye-relative) has depth z = dot(q - origin, axis) and grid coordinates
-// s = (dot(q - origin, u), dot(q - origin, v)) / z for a point light (origin: the light), s the
-// same without the division for a directional one (origin: on the plane z = 0 before every
-// receiver); cell = floor((s - lo) * cellsPerUnit).
-struct CullFrame {
-    mat4 clipToEye;    // inverse of RasterParams.viewProj: clip space to eye-relative positions
-    vec4 origin;       // xyz; w = 1 for a point light, 0 for a directional one
-    vec4 axis;         // unit
-    vec4 u;            // unit, orthogonal to axis and v
-    vec4 v;
-    vec4 grid;         // lo.x, lo.y, cells per unit s (x and y alike), relative depth margin
-    uint cells;        // per side, at most SVGEN_CULL_GRID_MAX
-    uint width;        // pixels
-    uint height;
-    uint partCount;    // CullPart records
-    uint vertexCount;  // the mesh's (cull_vertices.comp)
-    uint clusterCount; // flags[clusterCount]: 1 when any tested cluster is needed
-    uint pad1;
-    uint pad2;
-    uvec4 rect;        // x0, y0, x1, y1 (exclusive): the pixels any tested volume may reach (the tested parts' shadow rectangles)
-};
-
-// One part the test decides on: its volume is needed when some lit point (first phase) lies in a
-// cell of its footprint at or beyond where the footprint's rays enter its box.
-struct CullPart {
-    uvec4 cells;       // x0, y0, x1, y1: the footprint's cell range, inclusive (widened by a cell)
-    vec4 boxMin;       // eye-relative; w: the smallest depth z of the box's corners
-    vec4 boxMax;       // eye-relative; w: the absolute depth margin
-    vec4 lines[SVGEN_CULL_HULL_LINES];  // footprint edges in cell units: inside where dot(c, xy) >= z (widened by a cell)
-    uint lineCount;
-    uint cluster;
-    uint pad0;
-    uint pad1;
-};
-
 // Tile culling (raster/tile_cull.h): one light's z-pass streams split by screen tiles.
 struct TileFrame {
     RasterParams raster;  // the z-pass stream's, as shaders/volume.vert gets them (positionStride 3)
@@ -404,21 +338,6 @@ struct TileFrame {
     uint pieceBase;       // the light's first index in the pieces buffer (bound at offset 0 for drawing)
     uint pad0;
     vec4 margin;          // x: relative, y: absolute depth margin of the occlusion test
-    mat4 clipToEye;       // inverse of raster.viewProj: clip space to eye-relative positions
-    uint parts;           // volume clamping: ClampPart records (0: off)
-    uint clusters;        // caster clusters the parts belong to
-    uint countOnce;       // 1: tiles a triangle covers wholly in front of every visible point count it once
-    uint depthRange;      // 1: the depth kernel also writes each tile's range (some light clamps or counts once)
-};
-
-// Volume clamping (raster/tile_cull.h): half-spaces, eye-relative, whose intersection holds every
-// ray leaving the part's box away from the light (inside where dot(xyz, q) + w >= 0).
-struct ClampPart {
-    vec4 planes[SVGEN_CLAMP_PLANES];
-    uint planeCount;      // 0: nothing bounds the part's shadow (it is needed in every tile)
-    uint cluster;
-    uint pad0;
-    uint pad1;
 };
 
 // Written by the kernels: the split kernels' dispatch, then what the frame needed.
@@ -431,10 +350,6 @@ struct TileState {
     uint triangles;     // triangles of the split ranges
     uint split;         // triangles drawn as pieces
     uint dropped;       // triangles drawn in no tile
-    uint countedOnce;   // (triangle, tile) pairs counted once instead of drawn
-    uint pad0;
-    uint pad1;
-    uint pad2;
 };
 
 #ifdef __cplusplus

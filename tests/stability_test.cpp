@@ -29,25 +29,18 @@ protected:
         scene_ = std::make_unique<cli::GpuScene>(renderer, scene());
         return &cases_[0];
     }
-    // cuts: the exact fill cuts that are switches forced on: 1: tile culling, caster culling, volume
-    // clamping, oriented part boxes, per-primitive adjacency; 2: the same with counting tiles once
-    // for caster culling (they exclude each other).
-    bench::CaseScore score(const std::string& method, int cuts = 0) {
+    // cutsOn: the exact fill cuts that are switches forced on (tile culling).
+    bench::CaseScore score(const std::string& method, bool cutsOn = false) {
         const SceneTime time = cases_[0].time;
         const auto render = [&](const FrameSettings& s) {
             FrameSettings with = s;
-            if (cuts == 0) return scene_->render(with, time);
-            with.tileCulling = TileCulling::On, with.clampVolumes = true, with.orientedPartBounds = true;
-            with.cullCasters = cuts == 1;
-            with.countTilesOnce = cuts == 2;
-            if (!perPrimitive_) perPrimitive_ = std::make_unique<cli::GpuScene>(renderer, scene(), cli::WeldScope::Primitive);
-            return perPrimitive_->render(with, time);
+            if (cutsOn) with.tileCulling = TileCulling::On;
+            return scene_->render(with, time);
         };
         return bench::scoreStabilityCase(render, cases_[0], reference_, bench::stabilityMethod(method));
     }
     void TearDown() override {
         scene_.reset();
-        perPrimitive_.reset();
         GpuTest::TearDown();
     }
 
@@ -60,7 +53,7 @@ private:
     }
     std::vector<bench::StabilityCase> cases_;
     bench::CaseReference reference_;
-    std::unique_ptr<cli::GpuScene> scene_, perPrimitive_;
+    std::unique_ptr<cli::GpuScene> scene_;
 };
 
 std::string describe(const bench::CaseScore& s) {
@@ -91,13 +84,10 @@ TEST_P(StabilityRobust, ExactCutsForcedOnChangeNoScore) {
     if (!c) GTEST_SKIP() << "mesh file not installed";
     for (const char* method : {"auto", "zfail", "zpass"}) {
         SCOPED_TRACE(method);
-        const bench::CaseScore off = score(method);
-        for (int cuts : {1, 2}) {
-            const bench::CaseScore on = score(method, cuts);
-            EXPECT_EQ(on.interiorMismatches, off.interiorMismatches) << describe(on) << ", cuts " << cuts;
-            EXPECT_EQ(on.totalMismatches, off.totalMismatches) << "cuts " << cuts;
-            EXPECT_EQ(on.flicker, off.flicker) << "cuts " << cuts;
-        }
+        const bench::CaseScore off = score(method), on = score(method, true);
+        EXPECT_EQ(on.interiorMismatches, off.interiorMismatches) << describe(on);
+        EXPECT_EQ(on.totalMismatches, off.totalMismatches);
+        EXPECT_EQ(on.flicker, off.flicker);
     }
 }
 
