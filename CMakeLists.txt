@@ -93,19 +93,18 @@ endforeach()
 configure_file(${SVGEN_DIR}/compute/vk/shader_table.cpp.in ${SVGEN_SPV_DIR}/shader_table.cpp @ONLY)
 add_custom_target(svgen_shaders DEPENDS ${SVGEN_SPV_HEADERS})
 
-# --- svgen::svgen: the generator, adjacency, CPU generators and raster passes; Vulkan only -------
-set(SVGEN_EVAL_SOURCES ${SVGEN_DIR}/compute/raycast.cpp ${SVGEN_DIR}/compute/mask_metric.cpp
-                       ${SVGEN_DIR}/raster/image_io.cpp)
+# --- svgen::svgen: the generator (compute/) and the stencil stage (raster/); Vulkan only ----------
+set(SVGEN_EVAL_SOURCES ${SVGEN_DIR}/samples/eval/raycast.cpp ${SVGEN_DIR}/samples/eval/mask_metric.cpp
+                       ${SVGEN_DIR}/samples/eval/image_io.cpp)
 file(GLOB SVGEN_CORE_SOURCES CONFIGURE_DEPENDS
   ${SVGEN_DIR}/compute/*.cpp ${SVGEN_DIR}/compute/vk/*.cpp ${SVGEN_DIR}/raster/*.cpp)
-list(REMOVE_ITEM SVGEN_CORE_SOURCES ${SVGEN_EVAL_SOURCES})
 add_library(svgen STATIC ${SVGEN_CORE_SOURCES} ${SVGEN_SPV_DIR}/shader_table.cpp)
 add_library(svgen::svgen ALIAS svgen)
 add_dependencies(svgen svgen_shaders)
 svgen_target_defaults(svgen)
-# Headers keep their source layout and are included as <svgen/compute/generator.h>,
-# <svgen/raster/renderer.h>, ...: from include/ in an install, and through a link named svgen to
-# the source root in the build tree (add_subdirectory). svgen's own files include by relative path.
+# Headers keep their source layout and are included as <svgen/compute/svgen.h>: from include/ in
+# an install (the public header and the three it includes), and through a link named svgen to the
+# source root in the build tree (add_subdirectory). svgen's own files include by relative path.
 set(SVGEN_BUILD_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include)
 file(MAKE_DIRECTORY ${SVGEN_BUILD_INCLUDE})
 file(CREATE_LINK ${SVGEN_DIR} ${SVGEN_BUILD_INCLUDE}/svgen SYMBOLIC)
@@ -126,13 +125,13 @@ set(SVGEN_SCENE_SOURCES
   ${SVGEN_DIR}/samples/procedural.cpp ${SVGEN_DIR}/samples/scene_spec.cpp ${SVGEN_DIR}/samples/view_options.cpp
   ${SVGEN_DIR}/samples/mask_path.cpp ${SVGEN_DIR}/samples/animation.cpp ${SVGEN_DIR}/samples/gltf_animation.cpp
   ${SVGEN_DIR}/samples/gltf_lights_cameras.cpp ${SVGEN_DIR}/samples/scene_view.cpp ${SVGEN_DIR}/samples/numbers.cpp
-  ${SVGEN_DIR}/samples/output_files.cpp)
+  ${SVGEN_DIR}/samples/output_files.cpp ${SVGEN_DIR}/samples/deform.cpp)
 set(SVGEN_SCENE_HEADERS
   ${SVGEN_DIR}/samples/scene.h ${SVGEN_DIR}/samples/mesh_import.h ${SVGEN_DIR}/samples/load_guard.h
   ${SVGEN_DIR}/samples/procedural.h ${SVGEN_DIR}/samples/scene_spec.h ${SVGEN_DIR}/samples/view_options.h
   ${SVGEN_DIR}/samples/mask_path.h ${SVGEN_DIR}/samples/usage_error.h ${SVGEN_DIR}/samples/view_flags.h
   ${SVGEN_DIR}/samples/animation.h ${SVGEN_DIR}/samples/scene_lights_cameras.h ${SVGEN_DIR}/samples/scene_view.h
-  ${SVGEN_DIR}/samples/numbers.h ${SVGEN_DIR}/samples/output_files.h)
+  ${SVGEN_DIR}/samples/numbers.h ${SVGEN_DIR}/samples/output_files.h ${SVGEN_DIR}/samples/deform.h)
 if(SVGEN_BUILD_SCENE)
   find_package(TinyGLTF REQUIRED)
   find_package(nlohmann_json REQUIRED)
@@ -170,7 +169,7 @@ if(SVGEN_BUILD_CLI OR SVGEN_BUILD_TESTS)
   target_link_libraries(svgen_eval PUBLIC svgen PRIVATE embree svgen_oiio Threads::Threads)
 
   # --- Scenes and the CLI -----------------------------------------------------------------------
-  file(GLOB SVGEN_APP_SOURCES CONFIGURE_DEPENDS ${SVGEN_DIR}/samples/*.cpp)
+  file(GLOB SVGEN_APP_SOURCES CONFIGURE_DEPENDS ${SVGEN_DIR}/samples/*.cpp ${SVGEN_DIR}/samples/render/*.cpp)
   list(FILTER SVGEN_APP_SOURCES EXCLUDE REGEX ".*/samples/(main|view_flags)\\.cpp$")
   list(REMOVE_ITEM SVGEN_APP_SOURCES ${SVGEN_SCENE_SOURCES})
   add_library(svgen_app STATIC ${SVGEN_APP_SOURCES})
@@ -190,16 +189,16 @@ if(SVGEN_INSTALL)
   include(GNUInstallDirs)
   include(CMakePackageConfigHelpers)
   install(TARGETS svgen EXPORT svgenTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  foreach(dir compute compute/vk raster)
-    file(GLOB headers CONFIGURE_DEPENDS ${SVGEN_DIR}/${dir}/*.h)
-    list(FILTER headers EXCLUDE REGEX "/(raycast|mask_metric|image_io)\\.h$")  # svgen_eval's
-    install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/${dir})
-  endforeach()
-  install(FILES ${SVGEN_DIR}/shaders/svgen_shared.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/shaders)
+  # svgen::svgen's public header and the three it includes; nothing internal.
+  install(FILES ${SVGEN_DIR}/compute/svgen.h ${SVGEN_DIR}/compute/camera.h ${SVGEN_DIR}/compute/error.h
+                ${SVGEN_DIR}/compute/mesh.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/compute)
   set(SVGEN_PACKAGE_SCENE ${SVGEN_BUILD_SCENE})  # svgenConfig.cmake: look for CLI11 for svgen::view_flags
   if(SVGEN_BUILD_SCENE)
     install(TARGETS svgen_scene svgen_view_flags EXPORT svgenTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
     install(FILES ${SVGEN_SCENE_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/samples)
+    # What the scene headers include besides the public ones (the deform kernel's vertex layout).
+    install(FILES ${SVGEN_DIR}/compute/text.h ${SVGEN_DIR}/compute/gpu_layout.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/compute)
+    install(FILES ${SVGEN_DIR}/shaders/svgen_shared.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/shaders)
   endif()
   install(EXPORT svgenTargets NAMESPACE svgen:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/svgen)
   configure_package_config_file(${SVGEN_DIR}/cmake/svgenConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/svgenConfig.cmake

@@ -4,6 +4,7 @@
 
 #include "adjacency.h"
 #include "generator.h"
+#include "part_policy.h"
 #include "svgen.h"
 #include "vk/buffer.h"
 

@@ -12,16 +12,9 @@
 
 #include "adjacency.h"
 #include "camera.h"
+#include "svgen.h"  // VolumeRule, PartPolicy
 
 namespace svgen {
-
-enum class VolumeRule { Auto, ZFail, ZPass };
-
-struct PartPolicy {
-    VolumeRule rule = VolumeRule::Auto;
-    bool openForm = false;    // every triangle casts, also in closed parts
-    bool cullVolumes = true;  // skip parts whose volume misses the view
-};
 
 // One SVGEN_PART_* word per part (at least one word); partBounds in the space of light and
 // camera (world space for instances: the transformed parts' boxes). aspect = width / height.

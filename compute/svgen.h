@@ -38,9 +38,21 @@
 #include "camera.h"
 #include "error.h"
 #include "mesh.h"
-#include "part_policy.h"
 
 namespace svgen {
+
+// How each part's volume is counted (compute/part_policy.h decides it per part and light).
+enum class VolumeRule {
+    Auto,   // z-pass where Kilgard's near-rectangle test shows the volume misses the near plane, else z-fail
+    ZFail,  // every part z-fail, with caps
+    ZPass,  // every part z-pass (wrong where the eye is inside a volume: for comparison)
+};
+
+struct PartPolicy {
+    VolumeRule rule = VolumeRule::Auto;
+    bool openForm = false;    // every triangle casts, also in closed parts
+    bool cullVolumes = true;  // skip parts whose volume misses the view
+};
 
 // The caller's device, as it was created.
 struct DeviceInfo {

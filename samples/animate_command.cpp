@@ -12,7 +12,7 @@
 #include <iostream>
 #include <optional>
 
-#include "../raster/image_io.h"
+#include "eval/image_io.h"
 #include "area_light.h"
 #include "median.h"
 #include "mask_path.h"

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "../compute/deform.h"
+#include "deform.h"
 #include "scene_lights_cameras.h"
 
 namespace svgen {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "../compute/mesh.h"
-#include "../raster/image.h"
+#include "eval/image.h"
 
 namespace svgen::cli {
 

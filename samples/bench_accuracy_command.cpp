@@ -13,10 +13,10 @@
 #include <iostream>
 #include <sstream>
 
-#include "../compute/mask_metric.h"
-#include "../compute/raycast.h"
-#include "../raster/image_io.h"
-#include "../raster/fill_map.h"
+#include "eval/mask_metric.h"
+#include "eval/raycast.h"
+#include "eval/image_io.h"
+#include "render/fill_map.h"
 #include "bench_scenes.h"
 #include "cli_options.h"
 #include "gpu_session.h"

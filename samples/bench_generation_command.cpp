@@ -25,8 +25,8 @@
 #include <sstream>
 #include <thread>
 
-#include "../compute/cpu_generator.h"
-#include "../compute/reference_generator.h"
+#include "render/cpu_generator.h"
+#include "render/reference_generator.h"
 #include "../compute/vk/barrier.h"
 #include "cli_options.h"
 #include "device_bandwidth.h"

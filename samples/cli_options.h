@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "../raster/renderer.h"
+#include "render/renderer.h"
 #include "mask_path.h"
 #include "scene_spec.h"
 #include "usage_error.h"

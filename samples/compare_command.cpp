@@ -3,8 +3,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "../compute/mask_metric.h"
-#include "../raster/image_io.h"
+#include "eval/mask_metric.h"
+#include "eval/image_io.h"
 #include "cli_options.h"
 #include "output_files.h"
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "../compute/adjacency.h"
-#include "../raster/renderer.h"
+#include "render/renderer.h"
 #include "output_files.h"
 
 namespace svgen::cli {

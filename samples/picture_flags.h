@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "../raster/renderer.h"
+#include "render/renderer.h"
 
 namespace svgen::cli {
 

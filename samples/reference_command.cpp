@@ -3,8 +3,8 @@
 #include <chrono>
 #include <iostream>
 
-#include "../compute/raycast.h"
-#include "../raster/image_io.h"
+#include "eval/raycast.h"
+#include "eval/image_io.h"
 #include "output_files.h"
 #include "scene_view.h"
 

@@ -11,8 +11,8 @@
 #include <optional>
 #include <nlohmann/json.hpp>
 
-#include "../raster/fill_map.h"
-#include "../raster/image_io.h"
+#include "render/fill_map.h"
+#include "eval/image_io.h"
 #include "area_light.h"
 #include "gpu_session.h"
 #include "output_files.h"

@@ -3,7 +3,7 @@
 // pose, the deform pass (compute/deform_pass.h) over the welded vertices, and per frame the pose,
 // its part bounds and, for cpu-zfail, the posed mesh on the CPU.
 #pragma once
-#include "../raster/renderer.h"
+#include "render/renderer.h"
 #include "gpu_session.h"
 #include "scene.h"
 

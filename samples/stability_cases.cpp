@@ -17,7 +17,7 @@
 #include <functional>
 #include <stdexcept>
 
-#include "../compute/mask_metric.h"
+#include "eval/mask_metric.h"
 #include "cli_options.h"
 #include "procedural.h"
 

@@ -11,8 +11,8 @@
 
 #include "../compute/camera.h"
 #include "../compute/mesh.h"
-#include "../compute/raycast.h"
-#include "../raster/renderer.h"
+#include "eval/raycast.h"
+#include "render/renderer.h"
 #include "scene.h"
 
 namespace svgen::bench {

@@ -61,7 +61,8 @@ endif()
 # built against it and run.
 add_test(NAME Package.InstallAndFindPackage
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/package-test
-          -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run.cmake)
+          -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package -DCXX=${CMAKE_CXX_COMPILER}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run.cmake)
 
 # samples/embed against the installed package: built with find_package(svgen) only, run on a few
 # scenes (several lights included) next to `svgen render` with the same arguments; the masks must

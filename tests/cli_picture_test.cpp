@@ -2,7 +2,7 @@
 // coloured lights, with their usage errors.
 #include <gtest/gtest.h>
 
-#include "../raster/count_view.h"
+#include "../samples/render/count_view.h"
 #include "cli_util.h"
 
 namespace {

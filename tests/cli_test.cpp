@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_util.h"
-#include "../raster/image_io.h"
+#include "../samples/eval/image_io.h"
 #include "lights_fixture.h"
 
 namespace {

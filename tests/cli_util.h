@@ -10,7 +10,7 @@
 #include <fstream>
 #include <string>
 
-#include "../raster/image_io.h"
+#include "../samples/eval/image_io.h"
 
 namespace cli_test {
 

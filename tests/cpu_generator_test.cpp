@@ -3,8 +3,8 @@
 // meshes, point and directional lights, compared as multisets once placeholders are dropped.
 #include <gtest/gtest.h>
 
-#include "../compute/cpu_generator.h"
-#include "../compute/reference_generator.h"
+#include "../samples/render/cpu_generator.h"
+#include "../samples/render/reference_generator.h"
 #include "../samples/procedural.h"
 
 namespace svgen {

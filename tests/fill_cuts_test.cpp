@@ -5,7 +5,7 @@
 
 #include "../compute/gpu_layout.h"
 #include "../raster/fill_cuts.h"
-#include "../raster/fill_map.h"
+#include "../samples/render/fill_map.h"
 
 namespace svgen {
 namespace {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "../compute/generation_layout.h"
-#include "../compute/reference_generator.h"
+#include "../samples/render/reference_generator.h"
 #include "../samples/procedural.h"
 #include "gpu_test_util.h"
 #include "mesh_fixtures.h"

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "../raster/count_view.h"
+#include "../samples/render/count_view.h"
 #include "../samples/procedural.h"
 #include "gpu_test_util.h"
 

@@ -6,9 +6,9 @@
 #include <memory>
 
 #include "../compute/adjacency.h"
-#include "../compute/mask_metric.h"
-#include "../compute/raycast.h"
-#include "../raster/renderer.h"
+#include "../samples/eval/mask_metric.h"
+#include "../samples/eval/raycast.h"
+#include "../samples/render/renderer.h"
 
 namespace svgen::test {
 

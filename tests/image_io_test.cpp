@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "raster/image_io.h"
+#include "samples/eval/image_io.h"
 
 namespace svgen {
 namespace {

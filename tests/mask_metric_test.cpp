@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "compute/mask_metric.h"
+#include "samples/eval/mask_metric.h"
 
 namespace svgen {
 namespace {

@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <limits>
 
-#include "compute/mask_metric.h"
-#include "compute/raycast.h"
-#include "raster/image_io.h"
+#include "samples/eval/mask_metric.h"
+#include "samples/eval/raycast.h"
+#include "samples/eval/image_io.h"
 
 namespace svgen {
 namespace {

@@ -1,4 +1,4 @@
-#include "compute/reference_generator.h"
+#include "samples/render/reference_generator.h"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "../../raster/image_io.h"
+#include "../../samples/eval/image_io.h"
 
 int main(int argc, char** argv) {
     if (argc != 3) {

@@ -11,7 +11,7 @@
 #include <cstring>
 
 #include "compute/adjacency.h"
-#include "compute/deform.h"
+#include "samples/deform.h"
 #include "compute/error.h"
 #include "fuzz_input_file.h"
 #include "samples/scene.h"

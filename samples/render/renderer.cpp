@@ -1,0 +1,698 @@
+#include "renderer.h"
+#include "../../raster/stencil_doubling.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "../../compute/api_internal.h"
+#include "../../compute/part_policy.h"
+#include "reference_generator.h"
+
+#include "../../compute/vk/barrier.h"
+#include "../../compute/vk/pipeline.h"
+#include "fill_count.h"
+#include "frame_targets.h"
+#include "../../raster/fill_cuts.h"
+#include "count_view.h"
+#include "../../raster/tile_cull.h"
+#include "stencil_readback.h"
+#include "volume_view.h"
+#include "../../compute/vk/calls.h"
+#include "../../compute/error.h"
+
+namespace svgen {
+namespace {
+
+constexpr uint32_t kMaxRegenerations = 4;
+
+// Per part, for one light: z-fail (with caps) or z-pass, and whether every triangle must cast.
+PartPolicy partPolicyFor(const FrameSettings& s) {
+    PartPolicy policy;
+    policy.rule = s.method == ShadowMethod::Auto ? VolumeRule::Auto : s.method == ShadowMethod::ZPass ? VolumeRule::ZPass : VolumeRule::ZFail;
+    policy.openForm = s.openForm;
+    policy.cullVolumes = s.cullVolumes;
+    return policy;
+}
+
+// What svgen::record decides for each part (the same call on the same bounds), for the fill cuts
+// and the stats.
+const std::vector<Bounds>& partBoundsOf(const SceneGPU& scene) { return scene.partBounds ? *scene.partBounds : scene.edges->partBounds; }
+
+std::vector<uint32_t> partModesFor(const SceneGPU& scene, const FrameSettings& s, const Light& light) {
+    return partModes(partBoundsOf(scene), scene.edges->partClosed, partPolicyFor(s), light, s.camera, float(s.width) / float(s.height));
+}
+
+struct FrameContext {
+    Renderer& r;
+    const SceneGPU& scene;
+    const FrameSettings& settings;
+    const Targets& targets;
+    VkExtent2D extent;
+    glm::mat4 viewProj;
+    std::vector<VolumeDraw>* draws;  // GPU volumes: svgen::record's draws, one per light
+    const ScenePose* pose;           // deforming scenes
+};
+
+gpu::RasterParams rasterParams(const FrameContext& f, glm::vec4 light, glm::vec4 lightColor) {
+    gpu::RasterParams p{};
+    std::memcpy(p.viewProj.m, &f.viewProj[0][0], sizeof(p.viewProj.m));
+    const glm::dvec3 rel = glm::dvec3(light) - glm::dvec3(f.settings.camera.eye) * double(light.w);
+    p.light = {float(rel.x), float(rel.y), float(rel.z), light.w};
+    p.lightColor = {lightColor.x, lightColor.y, lightColor.z, lightColor.w};
+    p.eye = {f.settings.camera.eye.x, f.settings.camera.eye.y, f.settings.camera.eye.z, 1.0f};
+    p.positionStride = 3;  // svgen::meshBuffers: tightly packed float3
+    p.rasterFlags = f.settings.farPlane > 0.0f ? 0u : gpu::SVGEN_RASTER_PIN_FAR;
+    return p;
+}
+
+// Light l's gpu::LightShading record in the frame's buffer.
+VkDescriptorBufferInfo lightShadingRange(const FrameContext& f, size_t l) {
+    return {f.targets.lightShading.buffer, f.targets.lightShadingStride * l, sizeof(gpu::LightShading)};
+}
+
+// shadingLight: the light whose LightShading record the light pass reads.
+// The frame's storage buffers (binding order of RasterPipelines::setLayout).
+void pushRasterBuffers(const FrameContext& f, VkCommandBuffer cmd, size_t shadingLight) {
+    const auto whole = [](VkBuffer b) { return VkDescriptorBufferInfo{b, 0, VK_WHOLE_SIZE}; };
+    vk::pushStorageBuffers(f.r.ctx->dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, f.r.pipelines.layout,
+                           {whole(f.scene.buffers.positions), whole(f.scene.buffers.triangles),
+                            whole(f.scene.colors.buffer), whole(f.scene.vertexNormals.buffer), lightShadingRange(f, shadingLight)});
+}
+
+void pushRaster(const FrameContext& f, VkCommandBuffer cmd, glm::vec4 light, glm::vec4 lightColor, size_t shadingLight = 0) {
+    const gpu::RasterParams p = rasterParams(f, light, lightColor);
+    const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    vkCmdPushConstants(cmd, f.r.pipelines.layout, stages, 0, sizeof(p), &p);
+    pushRasterBuffers(f, cmd, shadingLight);
+}
+
+void drawMesh(const FrameContext& f, VkCommandBuffer cmd, VkPipeline pipeline) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdBindIndexBuffer(cmd, f.scene.buffers.triangles, 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, f.scene.buffers.triangleCount * 3, 1, 0, 0, 0);
+}
+
+void timestamp(const FrameContext& f, VkCommandBuffer cmd, uint32_t query) {
+    if (f.r.timestamps) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, f.r.timestamps, query);
+}
+
+bool usesGpuVolumes(ShadowMethod m) {
+    return m == ShadowMethod::Auto || m == ShadowMethod::ZFail || m == ShadowMethod::ZPass;
+}
+
+// A stream's raster params with its fill cut (fill_cuts.h): clip plane, clip box, truncation face.
+gpu::RasterParams volumeParams(const FrameContext& f, size_t l, const StreamCut* cut) {
+    gpu::RasterParams p = rasterParams(f, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
+    if (cut) p.rasterFlags |= cut->clipFlags | cut->truncFace << gpu::SVGEN_RASTER_TRUNC_SHIFT, p.clipDepth = cut->clipDepth;
+    if (cut && (cut->clipFlags & gpu::SVGEN_RASTER_CLIP_BOX_MASK)) {  // eye-relative, in lightColor (unused by volume draws)
+        const glm::dvec3 eye(f.settings.camera.eye), lo = glm::dvec3(cut->clipBox.min) - eye, hi = glm::dvec3(cut->clipBox.max) - eye;
+        p.lightColor = {float(lo.x), float(lo.y), float(lo.z), float(hi.x)};
+        p.eye.w = float(hi.y);
+        p.clipBoxMaxZ = float(hi.z);
+    }
+    return p;
+}
+
+// A stream's fill cut: its scissor, and volumeParams in the push constants.
+void applyCut(const FrameContext& f, VkCommandBuffer cmd, size_t l, const StreamCut* cut) {
+    const gpu::RasterParams p = volumeParams(f, l, cut);
+    const VkRect2D whole{{0, 0}, f.extent};
+    vkCmdSetScissor(cmd, 0, 1, cut ? &cut->scissor : &whole);
+    vkCmdPushConstants(cmd, f.r.pipelines.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(p), &p);
+}
+
+bool cullsTiles(const FrameContext& f, size_t l) {
+    return f.r.tileCull && l < f.r.tileCull->active.size() && f.r.tileCull->active[l];
+}
+
+// Each tile of light l's z-pass scissor, its scissor set to the tile (within the stream's), then
+// visit(tx, ty); the stream's scissor again at the end.
+template <typename Visit>
+void forEachTile(const TileCullPass& t, VkCommandBuffer cmd, size_t l, Visit&& visit) {
+    const VkRect2D s = t.scissor[l];
+    const int32_t size = int32_t(gpu::SVGEN_TILE_SIZE);
+    const int32_t sx1 = s.offset.x + int32_t(s.extent.width), sy1 = s.offset.y + int32_t(s.extent.height);
+    for (int32_t ty = s.offset.y / size; ty * size < sy1; ++ty)
+        for (int32_t tx = s.offset.x / size; tx * size < sx1; ++tx) {
+            const int32_t x0 = std::max(tx * size, s.offset.x), y0 = std::max(ty * size, s.offset.y);
+            const int32_t x1 = std::min((tx + 1) * size, sx1), y1 = std::min((ty + 1) * size, sy1);
+            const VkRect2D tile{{x0, y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
+            vkCmdSetScissor(cmd, 0, 1, &tile);
+            visit(uint32_t(tx), uint32_t(ty));
+        }
+    vkCmdSetScissor(cmd, 0, 1, &s);
+}
+
+// Tile culling (tile_cull.h): after a z-pass command, its pieces, bin by bin in the tiles of the
+// stream's scissor, each in its tile's scissor; then the stream's index buffer and scissor again.
+void drawTilePieces(const FrameContext& f, VkCommandBuffer cmd, size_t l, const VolumeDraw& d, VkDeviceSize offset) {
+    const VkDeviceSize commands[gpu::SVGEN_TILE_COMMANDS] = {d.zpassDrawOffset, d.upParityDrawOffset, d.downParityDrawOffset,
+                                                             d.upTwiceDrawOffset, d.downTwiceDrawOffset};
+    const VkDeviceSize* c = std::find(commands, commands + gpu::SVGEN_TILE_COMMANDS, offset);
+    if (!cullsTiles(f, l) || c == commands + gpu::SVGEN_TILE_COMMANDS) return;
+    const TileCullPass& t = *f.r.tileCull;
+    vkCmdBindIndexBuffer(cmd, t.pieces.buffer, 0, VK_INDEX_TYPE_UINT32);  // bins carry the light's region in firstIndex
+    forEachTile(t, cmd, l, [&](uint32_t tx, uint32_t ty) {
+        vkCmdDrawIndexedIndirect(cmd, t.binDraws.buffer, tileDrawOffset(t, l, uint32_t(c - commands), tx, ty), 1,
+                                 sizeof(VkDrawIndexedIndirectCommand));
+    });
+    vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
+}
+
+enum class VolumePass { Stencil, Crossings, Fill };
+
+void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass = VolumePass::Stencil) {
+    const ShadowMethod m = f.settings.method;
+    RasterPipelines p = f.r.pipelines;
+    if (pass == VolumePass::Crossings) {
+        p.stencilZFail = p.countZFail;
+        p.stencilZPass = p.countZPass;
+        p.stencilVertexNormal = p.countVertexNormal;
+    } else if (pass == VolumePass::Fill) {
+        p.stencilZFail = p.stencilZPass = f.r.fill->volumes;
+        p.stencilVertexNormal = f.r.fill->vertexNormal;
+    }
+    if (usesGpuVolumes(m)) {
+        // Every stream of this light's range, each with its own counting rule, adds into one
+        // stencil count: the sides written once for two (z-pass; by parity around the bit passes,
+        // or drawn twice: stencil_doubling.h), then caps and the other sides. The index buffer is
+        // bound at 0 (indirect draws ignore bind offsets on lavapipe); the draw commands carry
+        // firstIndex. The counting passes repeat it: crossings double their unwrapped count after
+        // the parity draws, the fill count adds the bit passes' fragments.
+        const VolumeDraw& d = (*f.draws)[l];
+        const VolumeCuts& cuts = f.targets.cuts[l];
+        const auto draw = [&](const StreamCut& cut, VkPipeline pipeline, VkDeviceSize offset) {
+            if (!cut.draw) return;
+            applyCut(f, cmd, l, &cut);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+            vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, offset, 1, sizeof(VkDrawIndexedIndirectCommand));
+            drawTilePieces(f, cmd, l, d, offset);
+        };
+        vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
+        if (d.doubleSides && cuts.zpass.draw) {
+            // A bit pass: the rectangle (no vertices when finalize chose to draw them twice), in
+            // the z-pass stream's scissor, which holds every fragment of its sides.
+            const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+            const std::vector<DoublingRect> rect = {{d.indirectBuffer, d.slot, d.doublingDrawOffset}};
+            // The crossing count has no bits to flip: it doubles its unwrapped count after both ranges.
+            const bool crossings = pass == VolumePass::Crossings;
+            const auto rectPass = [&](uint32_t bit) {  // its vertex shader reads only the slot it pushes
+                vkCmdSetScissor(cmd, 0, 1, &cuts.zpass.scissor);
+                if (crossings)
+                    recordCountDoubling(f.r.ctx->dev, cmd, f.r.pipelines.countDoubling, f.r.pipelines.layout, stages, rect);
+                else
+                    recordParityBit(f.r.ctx->dev, cmd, pass == VolumePass::Fill ? f.r.fill->doubling : f.r.pipelines.stencilDoubling,
+                                    f.r.pipelines.layout, stages, rect, bit);
+                pushRasterBuffers(f, cmd, l);  // the rectangle took binding 0; the draws push their constants
+                vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
+            };
+            const VkPipeline parity = pass == VolumePass::Stencil ? p.stencilParity : p.stencilZPass;
+            if (!crossings) rectPass(1);
+            draw(cuts.zpass, parity, d.upParityDrawOffset);
+            if (!crossings) rectPass(0);
+            draw(cuts.zpass, parity, d.downParityDrawOffset);
+            if (crossings) rectPass(0);
+            draw(cuts.zpass, p.stencilZPass, d.upTwiceDrawOffset);
+            draw(cuts.zpass, p.stencilZPass, d.downTwiceDrawOffset);
+        }
+        draw(cuts.zfail, p.stencilZFail, d.zfailDrawOffset);
+        draw(cuts.zpass, p.stencilZPass, d.zpassDrawOffset);
+        applyCut(f, cmd, l, nullptr);  // the passes after the volumes: whole image, no clip
+    } else if (m == ShadowMethod::CpuZFail) {
+        if (!f.targets.cpuCount[l]) return;
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZFail);
+        vkCmdBindIndexBuffer(cmd, f.targets.cpuIndices.buffer, 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(cmd, f.targets.cpuCount[l], 1, f.targets.cpuFirst[l], 0, 0);
+    } else if (m == ShadowMethod::VertexNormal) {
+        if (!f.scene.closedIndexCount) return;
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilVertexNormal);
+        vkCmdBindIndexBuffer(cmd, f.scene.closedTriangles.buffer, 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(cmd, f.scene.closedIndexCount, 1, 0, 0, 0);
+    }
+}
+
+// Stencil-overflow detection: the light's volumes again, every fragment the stencil pass counted
+// adding its +1 / -1 into an R32F image, so the signed count is known without wrapping.
+void recordCrossingCount(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
+    const vk::Image& img = f.targets.count;
+    vk::imageBarrier(cmd, img.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+    const VkClearValue zero{};
+    beginRenderingOnDepth(cmd, f.targets, f.extent,
+                          attachment(img.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR, zero));
+    pushRaster(f, cmd, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
+    recordVolumes(f, cmd, l, VolumePass::Crossings);
+    vkCmdEndRendering(cmd);
+    vk::imageBarrier(cmd, img.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    copyImageToBuffer(cmd, img, f.targets.countReadback, VkDeviceSize(f.extent.width) * f.extent.height * 4 * l);
+}
+
+// Stencil-pass fill (fill_count.h): the light's volumes again, +1 per rasterized fragment.
+void recordFillCount(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
+    beginFillPass(cmd, *f.r.fill);
+    pushRaster(f, cmd, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
+    recordVolumes(f, cmd, l, VolumePass::Fill);
+    endFillPass(cmd, *f.r.fill, l);
+}
+
+void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
+    const Light& light = f.settings.lights[l];
+    const ShadowMethod method = f.settings.method;
+    const uint32_t q = 2 + 3 * uint32_t(l);
+
+    // GPU volumes of every light were generated in one dispatch before the first light.
+    if (method == ShadowMethod::ShadowMap) {
+        recordShadowMap(cmd, f.r.ctx->dev, *f.r.shadowMap, f.scene, light, f.settings.shadowMap);
+    }
+    timestamp(f, cmd, q);
+
+    restoreMask(cmd, f.targets);
+    beginRendering(cmd, f.targets, f.extent,
+                   {VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_CLEAR});
+    pushRaster(f, cmd, light.position, glm::vec4(light.color, 0.0f), l);
+    recordVolumes(f, cmd, l);
+    timestamp(f, cmd, q + 1);
+    if (method == ShadowMethod::ShadowMap)
+        recordShadowMapLighting(cmd, f.r.ctx->dev, *f.r.shadowMap, f.scene, rasterParams(f, light.position, glm::vec4(light.color, 0.0f)),
+                                lightShadingRange(f, l), f.settings.shadowMap);
+    else
+        drawMesh(f, cmd, f.r.pipelines.light);
+    vkCmdEndRendering(cmd);
+    timestamp(f, cmd, q + 2);
+
+    toTransferSource(cmd, f.targets.mask);
+    copyImageToBuffer(cmd, f.targets.mask, f.targets.maskReadback, VkDeviceSize(f.extent.width) * f.extent.height * l);
+    if (f.targets.count.image) recordCrossingCount(f, cmd, l);
+    if (f.settings.countFill && f.r.fill && method != ShadowMethod::ShadowMap) recordFillCount(f, cmd, l);
+    if (f.settings.show == FrameShow::Counts) recordStencilCopy(cmd, *f.r.stencilReadback, f.targets.depth.image, l);
+}
+
+// Doom 3 style: the CPU finds every light's silhouettes and caps (the reference generator's rules)
+// and writes them straight into a host-visible index buffer the GPU reads.
+void generateOnCpu(const Renderer& r, const SceneGPU& scene, const FrameSettings& s, Targets& t, FrameResult& out) {
+    if (!scene.welded || !scene.edges) throw InvalidInput("cpu-zfail needs the scene's CPU mesh");
+    std::vector<ReferenceVolume> volumes;
+    std::vector<double> ms;
+    size_t total = 0;
+    for (const Light& light : s.lights) {
+        const auto start = std::chrono::steady_clock::now();
+        volumes.push_back(generateReferenceVolume(*scene.welded, *scene.edges, light.position, partModesFor(scene, s, light)));
+        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        total += volumes.back().indices.size();
+    }
+    t.cpuIndices = vk::createBuffer(r.ctx->dev, std::max<size_t>(4, total * 4), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                                    vk::MemoryUse::HostVisible);
+    out.lights.resize(s.lights.size());
+    size_t at = 0;
+    for (size_t l = 0; l < volumes.size(); ++l) {
+        const auto start = std::chrono::steady_clock::now();
+        const std::vector<uint32_t>& idx = volumes[l].indices;
+        std::memcpy(static_cast<uint32_t*>(t.cpuIndices.mapped) + at, idx.data(), idx.size() * 4);
+        t.cpuFirst.push_back(uint32_t(at));
+        t.cpuCount.push_back(uint32_t(idx.size()));
+        at += idx.size();
+        LightStats& st = out.lights[l];
+        st.generateMs = ms[l] + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        st.silhouetteEdges = volumes[l].silhouetteEdges;
+        st.sideTriangles = volumes[l].sideTriangles;
+        st.capTriangles = volumes[l].capTriangles;
+        st.indices = uint32_t(idx.size());
+    }
+}
+
+void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
+    if (f.r.timestamps) vkCmdResetQueryPool(cmd, f.r.timestamps, 0, f.r.timestampCount);
+    const VkPipelineStageFlags2 none = VK_PIPELINE_STAGE_2_NONE;
+    for (const vk::Image* img : {&f.targets.color, &f.targets.maskBase})  // the mask: restoreMask, per light
+        vk::imageBarrier(cmd, img->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, none, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+    vk::imageBarrier(cmd, f.targets.depth.image, VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT,
+                     VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, none, 0,
+                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+    if (f.pose) {
+        const uint32_t d = 2 + 3 * uint32_t(f.settings.lights.size());
+        timestamp(f, cmd, d);
+        recordDeform(cmd, f.r.ctx->dev, *f.pose->deform);
+        updatePositions(f.r.api, f.scene.mesh, cmd, PositionBuffer{f.pose->deform->positions.buffer, 0, 12});
+        timestamp(f, cmd, d + 1);
+    }
+    timestamp(f, cmd, 0);
+    beginRendering(cmd, f.targets, f.extent,
+                   {VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR},
+                   true);
+    pushRaster(f, cmd, glm::vec4(0.0f), glm::vec4(0.0f, 0.0f, 0.0f, f.settings.ambient));
+    drawMesh(f, cmd, f.r.pipelines.prepass);
+    vkCmdEndRendering(cmd);
+    toTransferSource(cmd, f.targets.maskBase);  // each light's mask starts as a copy (restoreMask)
+    if (f.targets.depthFloats.buffer) {  // tile culling (the last frame's kernels read it)
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_READ_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                          VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        recordAspectCopy(cmd, f.targets.depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, f.extent, f.targets.depthFloats.buffer);
+    }
+    timestamp(f, cmd, 1);
+
+    if (usesGpuVolumes(f.settings.method)) {
+        // All lights at once, through the public API: the mesh is read once, each light gets its
+        // own slot and draws.
+        RecordParams p;
+        p.mesh = f.scene.mesh;
+        p.lights = f.settings.lights.data();
+        p.lightCount = uint32_t(f.settings.lights.size());
+        p.view = {f.settings.camera, uint32_t(f.settings.width), uint32_t(f.settings.height)};
+        p.policy = partPolicyFor(f.settings);
+        p.partBounds = f.scene.partBounds ? f.scene.partBounds->data() : nullptr;
+        p.frame = f.r.frame;
+        p.sideDoubling = f.settings.sideDoubling;
+        std::vector<glm::vec3> farNormals;
+        for (const VolumeCuts& c : f.targets.cuts) farNormals.push_back(c.zpass.truncNormal);
+        if (farNormals.size() == p.lightCount) p.farNormals = farNormals.data();
+        *f.draws = record(f.r.api, f.r.volumes, cmd, p);
+        if (f.r.tileCull) {
+            std::vector<TileCullStreams> streams;
+            for (const VolumeDraw& d : *f.draws)
+                streams.push_back({d.indirectBuffer, d.zfailDrawOffset, d.indexBuffer, f.r.volumes->out.indices[d.slot].size});
+            recordTileCull(f.r.ctx->dev, cmd, *f.r.tileCull, f.scene.mesh->gpu.genPositions.buffer, streams);
+        }
+    }
+    for (size_t l = 0; l < f.settings.lights.size(); ++l) {
+        // The next rendering loads depth/colour the previous one stored.
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT,
+                          VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
+                              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+        recordLight(f, cmd, l);
+    }
+    if (f.settings.show == FrameShow::Volumes)
+        recordVolumeView(cmd, f.r.ctx->dev, *f.r.volumeView, f.targets, f.extent, f.scene, *f.draws, f.settings.lights,
+                         [&](size_t l) { return rasterParams(f, f.settings.lights[l].position, glm::vec4(0.0f)); });
+    toTransferSource(cmd, f.targets.color);
+    copyImageToBuffer(cmd, f.targets.color, f.targets.colorReadback, 0);
+    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                      VK_ACCESS_2_HOST_READ_BIT);
+}
+
+void ensureTimestamps(Renderer& r, uint32_t count) {
+    if (r.timestampCount >= count) return;
+    if (r.timestamps) vkDestroyQueryPool(r.ctx->dev.device, r.timestamps, nullptr);
+    r.timestamps = VK_NULL_HANDLE;
+    r.timestampCount = 0;
+    uint32_t n = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(r.ctx->dev.physical, &n, nullptr);
+    std::vector<VkQueueFamilyProperties> families(n);
+    vkGetPhysicalDeviceQueueFamilyProperties(r.ctx->dev.physical, &n, families.data());
+    if (families[r.ctx->dev.queueFamily].timestampValidBits == 0) return;
+    VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    info.queryCount = count;
+    VK_CHECK(vkCreateQueryPool(r.ctx->dev.device, &info, nullptr, &r.timestamps));
+    r.timestampCount = count;
+}
+
+// GPU volumes: every light is generated in one dispatch before the first light's stencil pass,
+// so each light reports an equal share of that dispatch's time.
+void readTimings(const Renderer& r, FrameResult& out, bool cpuGeneration, bool sharedGeneration, bool deformed) {
+    if (!r.timestamps) return;
+    const uint32_t count = 2 + 3 * uint32_t(out.lights.size());
+    std::vector<uint64_t> t(count + 2);
+    VK_CHECK(vkGetQueryPoolResults(r.ctx->dev.device, r.timestamps, 0, count + (deformed ? 2 : 0), (count + 2) * 8, t.data(), 8,
+                                   VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    const double ms = r.ctx->dev.properties.limits.timestampPeriod * 1e-6;
+    if (deformed) out.deformMs = double(t[count + 1] - t[count]) * ms;
+    out.prepassMs = double(t[1] - t[0]) * ms;
+    out.frameMs = double(t[count - 1] - t[0]) * ms;
+    for (size_t l = 0; l < out.lights.size(); ++l) {
+        const uint32_t q = 2 + 3 * uint32_t(l);
+        if (sharedGeneration) out.lights[l].generateMs = double(t[2] - t[1]) * ms / double(out.lights.size());
+        else if (!cpuGeneration) out.lights[l].generateMs = double(t[q] - t[q - 1]) * ms;
+        out.lights[l].stencilMs = double(t[q + 1] - t[q]) * ms;
+        out.lights[l].shadeMs = double(t[q + 2] - t[q + 1]) * ms;
+    }
+}
+
+void validate(const FrameSettings& s) {
+    if (s.width <= 0 || s.height <= 0 || s.width > 16384 || s.height > 16384)
+        throw InvalidInput("image size must be between 1 and 16384 pixels");
+    if (s.lights.empty()) throw InvalidInput("at least one light is needed");
+    // Read-back buffers hold every light's mask (and, when detecting overflow, an R32F count).
+    if (uint64_t(s.width) * uint64_t(s.height) * s.lights.size() > (uint64_t(1) << 27))
+        throw InvalidInput("width x height x lights must stay within 134M pixels");
+    if (s.lights.size() > gpu::SVGEN_MAX_LIGHTS)
+        throw InvalidInput("at most " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " lights");
+    for (const Light& light : s.lights)
+        if (!(light.range >= 0.0f && std::isfinite(light.range)) || !(light.spotCosInner > light.spotCosOuter))
+            throw InvalidInput("a light's range must be finite and not negative, its spot's inner cone narrower than its outer");
+    if (s.farPlane != 0.0f && !(s.farPlane > s.camera.nearDist)) throw InvalidInput("far plane must lie beyond the near plane");
+    if (s.show != FrameShow::Shaded && s.method == ShadowMethod::ShadowMap)
+        throw InvalidInput("showing volumes or stencil counts needs a shadow-volume method, not shadowmap");
+    if (s.show == FrameShow::Volumes && s.method == ShadowMethod::VertexNormal)
+        throw InvalidInput("showing volumes needs generated volumes; vertex-normal extrudes in its vertex shader");
+    const std::string camera = cameraProblem(s.camera);
+    if (!camera.empty()) throw InvalidInput(camera);
+}
+
+// Wrapping 8-bit stencil arithmetic keeps the count modulo 256, so it is exact while the true
+// signed count stays within +-255; pixels past that may alias (a multiple of 256 reads as lit).
+void countOverflows(const Targets& t, const FrameSettings& s, FrameResult& out) {
+    const size_t pixels = size_t(s.width) * s.height;
+    const float* counts = static_cast<const float*>(t.countReadback.mapped);
+    for (size_t l = 0; l < s.lights.size(); ++l) {
+        int64_t n = 0;
+        for (size_t i = 0; i < pixels; ++i) n += std::abs(counts[l * pixels + i]) >= 255.5f;
+        out.lights[l].stencilOverflowPixels = n;
+    }
+}
+
+gpu::LightShading lightShading(const Light& light) {
+    gpu::LightShading s{{0.0f, 0.0f, 0.0f, 1.0f}, {0.0f, 0.0f, 0.0f, 0.0f}};
+    if (light.position.w == 0.0f) return s;
+    s.range.x = std::max(light.range, 0.0f);
+    const float axis = glm::length(light.spotDirection);
+    if (axis > 0.0f) {
+        // glTF's lightAngleScale and lightAngleOffset.
+        const float scale = 1.0f / std::max(1e-3f, light.spotCosInner - light.spotCosOuter);
+        const glm::vec3 d = light.spotDirection / axis * scale;
+        s.spot = {d.x, d.y, d.z, -light.spotCosOuter * scale};
+    }
+    return s;
+}
+
+// Every light's LightShading record, each at an offset a storage descriptor may start at.
+void writeLightShading(const Renderer& r, const FrameSettings& s, Targets& t) {
+    const VkDeviceSize align = std::max<VkDeviceSize>(16, r.ctx->dev.properties.limits.minStorageBufferOffsetAlignment);
+    t.lightShadingStride = vk::alignUp(sizeof(gpu::LightShading), align);
+    t.lightShading = vk::createBuffer(r.ctx->dev, t.lightShadingStride * s.lights.size(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                      vk::MemoryUse::HostVisible);
+    for (size_t l = 0; l < s.lights.size(); ++l) {
+        const gpu::LightShading record = lightShading(s.lights[l]);
+        std::memcpy(static_cast<char*>(t.lightShading.mapped) + t.lightShadingStride * l, &record, sizeof(record));
+    }
+}
+
+void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, FrameResult& out) {
+    if (!scene.edges) throw InvalidInput("GPU volumes need the scene's edge buffer");
+    out.lights.resize(s.lights.size());
+    for (size_t l = 0; l < s.lights.size(); ++l) {
+        const std::vector<uint32_t> modes = partModesFor(scene, s, s.lights[l]);
+        for (size_t p = 0; p < modes.size() && p < scene.edges->partBounds.size(); ++p) {
+            LightStats& st = out.lights[l];
+            ++((modes[p] & gpu::SVGEN_PART_SKIP) ? st.culledParts : (modes[p] & gpu::SVGEN_PART_ZFAIL) ? st.zfailParts : st.zpassParts);
+        }
+        t.cuts.push_back(volumeCuts(partBoundsOf(scene), modes, scene.bounds, s.lights[l].position, s.camera, s.width, s.height,
+                                    {s.scissorVolumes, s.clipVolumeDepth, s.clipVolumeBox, s.truncateVolumes}));
+    }
+}
+
+}  // namespace
+
+glm::mat4 frameViewProjection(const FrameSettings& s) {
+    const float aspect = float(s.width) / float(s.height);
+    Camera relative = s.camera;  // eye-relative, as shaders/volume.vert transforms
+    relative.target = glm::vec3(glm::dvec3(s.camera.target) - glm::dvec3(s.camera.eye));
+    relative.eye = glm::vec3(0.0f);
+    const glm::mat4 proj = s.farPlane > 0.0f ? finiteProjection(s.camera.fovYDegrees, aspect, s.camera.nearDist, s.farPlane)
+                                             : infiniteProjection(s.camera.fovYDegrees, aspect, s.camera.nearDist);
+    return proj * viewMatrix(relative);
+}
+
+Renderer createRenderer(vk::Context& ctx) {
+    Renderer r;
+    r.ctx = &ctx;
+    r.pipelines = createRasterPipelines(ctx.dev);
+    // The CLI's owning context is one caller of the public API: its device enabled exactly what
+    // svgen asks for (vk/requirements.h).
+    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
+    requireFeatures(f2, f13);
+    const std::vector<const char*> extensions = requiredDeviceExtensions();
+    DeviceInfo info;
+    info.instance = ctx.instance;
+    info.physicalDevice = ctx.dev.physical;
+    info.device = ctx.dev.device;
+    info.queueFamily = ctx.dev.queueFamily;
+    info.getInstanceProcAddr = ctx.getInstanceProcAddr;
+    info.getDeviceProcAddr = vkGetDeviceProcAddr;
+    info.enabledFeatures = &f2;
+    info.enabledExtensions = extensions.data();
+    info.enabledExtensionCount = uint32_t(extensions.size());
+    try {
+        r.api = createContext(info);
+    } catch (...) {
+        destroyRasterPipelines(ctx.dev, r.pipelines);
+        throw;
+    }
+    return r;
+}
+
+void destroyRenderer(Renderer& r) {
+    if (!r.ctx) return;
+    const vk::Device& dev = r.ctx->dev;
+    vkDeviceWaitIdle(dev.device);
+    destroyVolumes(r.api, r.volumes);
+    if (r.timestamps) vkDestroyQueryPool(dev.device, r.timestamps, nullptr);
+    if (r.shadowMap) destroyShadowMapPass(dev, r.shadowMap);
+    destroyFillCounter(dev, r.fill);
+    destroyVolumeView(dev, r.volumeView);
+    destroyStencilReadback(dev, r.stencilReadback);
+    destroyTileCullPass(dev, r.tileCull);
+    if (r.targets) {
+        destroyTargets(dev, r.targets->targets);
+        delete r.targets;
+    }
+    destroyContext(r.api);
+    destroyRasterPipelines(dev, r.pipelines);
+    r = Renderer{};
+}
+
+FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSettings& settings, const ScenePose* pose) {
+    validate(settings);
+    SceneGPU scene = bindScene;
+    if (pose) {
+        if (!pose->deform) throw InvalidInput("a deforming frame needs its deform pass");
+        if (settings.method == ShadowMethod::VertexNormal)
+            throw InvalidInput("vertex-normal extrudes the bind pose's vertex normals; it cannot shadow a deforming scene");
+        if (!scene.edges || pose->partBounds.size() != scene.edges->partBounds.size())
+            throw InvalidInput("a deforming frame needs one box per part of the scene");
+        scene.bounds = pose->bounds;
+        scene.partBounds = &pose->partBounds;
+        scene.welded = pose->welded;
+    }
+    const VkExtent2D extent{uint32_t(settings.width), uint32_t(settings.height)};
+    const size_t lights = settings.lights.size();
+    ensureTimestamps(r, 2 + 3 * uint32_t(lights) + 2);
+    const bool counting = settings.detectStencilOverflow && settings.method != ShadowMethod::ShadowMap;
+    Targets& targets = acquireTargets(r, extent, lights, counting);
+    FrameResult out;
+    const bool gpuVolumes = usesGpuVolumes(settings.method);
+    try {
+        writeLightShading(r, settings, targets);
+        if (gpuVolumes) writePartModes(scene, settings, targets, out);
+        // Tile culling: float depths to copy out; the volume view draws the streams themselves.
+        const bool wanted = settings.tileCulling == TileCulling::On ||
+                            (settings.tileCulling == TileCulling::Auto && scene.buffers.triangleCount >= kTileCullMinTriangles);
+        const bool tiling = gpuVolumes && wanted && settings.show != FrameShow::Volumes &&
+                            r.pipelines.formats.depthStencil == VK_FORMAT_D32_SFLOAT_S8_UINT;
+        if (tiling && !r.tileCull) r.tileCull = createTileCullPass(r.ctx->dev);
+        if (!tiling && r.tileCull) r.tileCull->active.assign(lights, false);
+        if (tiling)
+            vk::ensureStorageBuffer(r.ctx->dev, targets.depthFloats, VkDeviceSize(extent.width) * extent.height * 4, vk::MemoryUse::DeviceLocal);
+        else
+            vk::destroyBuffer(r.ctx->dev, targets.depthFloats);  // no copy this frame
+        if (gpuVolumes && (!r.volumes || r.volumesCapacity != r.requestedCapacity)) {
+            // An explicitly requested capacity is honoured exactly, so tests can force the overflow path.
+            destroyVolumes(r.api, r.volumes);
+            r.volumes = nullptr;
+            r.volumes = createVolumes(r.api, r.requestedCapacity);
+            r.volumesCapacity = r.requestedCapacity;
+        }
+        if (settings.method == ShadowMethod::CpuZFail) generateOnCpu(r, scene, settings, targets, out);
+        if (settings.method == ShadowMethod::ShadowMap && !r.shadowMap)
+            r.shadowMap = createShadowMapPass(r.ctx->dev, r.pipelines.formats);
+        const bool countFill = settings.countFill && settings.method != ShadowMethod::ShadowMap;
+        if (countFill && !r.fill) r.fill = createFillCounter(r.ctx->dev, r.pipelines);
+        if (countFill) prepareFillTargets(r.ctx->dev, *r.fill, r.pipelines.formats, extent, lights);
+        if (settings.show == FrameShow::Volumes && !r.volumeView) r.volumeView = createVolumeView(r.ctx->dev, r.pipelines);
+        if (settings.show == FrameShow::Counts) r.stencilReadback = prepareStencilReadback(r.ctx->dev, r.stencilReadback, extent, lights);
+        std::vector<VolumeDraw> draws;
+        for (;;) {
+            FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings), &draws, pose};
+            if (tiling) {
+                std::vector<TileCullLight> tileLights(lights);
+                for (size_t l = 0; l < lights; ++l) {
+                    const StreamCut& cut = targets.cuts[l].zpass;
+                    tileLights[l] = {cut.draw, volumeParams(f, l, &cut), cut.scissor};
+                }
+                prepareTileCull(r.ctx->dev, *r.tileCull, tileLights, extent, targets.depthFloats.buffer);
+            }
+            VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
+            try {
+                recordFrame(f, cmd);
+            } catch (...) {
+                vkFreeCommandBuffers(r.ctx->dev.device, r.ctx->commandPool, 1, &cmd);
+                throw;
+            }
+            vk::submitAndWait(*r.ctx, cmd);
+            const uint64_t frame = r.frame++;
+            out.lights.resize(lights);
+            if (!gpuVolumes) break;
+            // The API's way: the frame's counters are read after its fence, and an overflowed
+            // frame (which drew no volume of the light) is drawn again with grown streams.
+            const FrameStatus st = collect(r.api, r.volumes, frame);
+            if (!st.overflowed || out.regenerations >= kMaxRegenerations) {
+                if (st.overflowed) throw vk::VulkanError("shadow volume buffer still overflowing after regeneration");
+                for (size_t l = 0; l < lights && l < st.slots.size(); ++l) {
+                    out.lights[l].silhouetteEdges = st.slots[l].silhouetteEdges;
+                    out.lights[l].sideTriangles = st.slots[l].sideTriangles;
+                    out.lights[l].capTriangles = st.slots[l].capTriangles;
+                    out.lights[l].indices = st.slots[l].indices;
+                }
+                out.indexCapacity = st.capacity;
+                break;
+            }
+            ++out.regenerations;
+        }
+        readTimings(r, out, settings.method == ShadowMethod::CpuZFail, gpuVolumes, pose != nullptr);
+        if (tiling) {
+            for (size_t l = 0; l < lights; ++l) {
+                if (!r.tileCull->active[l]) continue;
+                const gpu::TileState st = tileState(*r.tileCull, l);
+                out.lights[l].tileSplitTriangles = st.overflow ? 0 : int32_t(st.split);
+                out.lights[l].tileDroppedTriangles = st.overflow ? 0 : int32_t(st.dropped);
+            }
+            growTileCapacity(*r.tileCull);
+        }
+        if (counting) countOverflows(targets, settings, out);
+        if (countFill) {
+            std::vector<int64_t> perLight;
+            readFillCounts(*r.fill, lights, perLight, out.fill);
+            for (size_t l = 0; l < lights; ++l) out.lights[l].stencilFragments = perLight[l];
+        }
+        out.color = imageFrom(targets.colorReadback, 0, settings.width, settings.height, 4);
+        for (size_t l = 0; l < lights; ++l)
+            out.masks.push_back(imageFrom(targets.maskReadback, VkDeviceSize(settings.width) * settings.height * l,
+                                          settings.width, settings.height, 1));
+        if (settings.show == FrameShow::Counts) {
+            out.stencilCounts = sumStencilCounts(*r.stencilReadback);
+            out.color = countView(out.color, out.stencilCounts);
+        }
+    } catch (...) {
+        vkDeviceWaitIdle(r.ctx->dev.device);
+        releaseFrameBuffers(r.ctx->dev, targets);
+        throw;
+    }
+    releaseFrameBuffers(r.ctx->dev, targets);
+    return out;
+}
+
+}  // namespace svgen
