@@ -76,6 +76,14 @@ add_test(NAME Embed.MasksMatchSvgenRender
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed/run.cmake)
 set_tests_properties(Embed.MasksMatchSvgenRender PROPERTIES ENVIRONMENT "${SVGEN_TEST_ENV}" TIMEOUT 300)
 
+# samples/hello, the minimal example, against the installed package: built with find_package(svgen)
+# only, run with the validation layer; its mask must hold shadow, lit and background pixels.
+add_test(NAME Hello.BuildsAgainstTheInstalledPackageAndDrawsAShadow
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/hello-test
+          -DHELLO_DIR=${SVGEN_DIR}/samples/hello -P ${CMAKE_CURRENT_SOURCE_DIR}/hello/run.cmake)
+set_tests_properties(Hello.BuildsAgainstTheInstalledPackageAndDrawsAShadow PROPERTIES
+  ENVIRONMENT "${SVGEN_TEST_ENV};VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation" TIMEOUT 300)
+
 # svgen taken in with add_subdirectory by a host project: svgen::svgen alone, the host's build
 # type, none of svgen's CLI or tests, no Vulkan loader on the host's link line.
 add_test(NAME Package.AddSubdirectory

@@ -1,6 +1,6 @@
 # Shared by the ctest drivers that build a project against an installed svgen (package/run.cmake,
-# embed/run.cmake). run(COMMAND...) fails the test with the command's output unless it exits 0, and
-# leaves its standard output in run_out. build_against_install(SOURCE_DIR) starts from an empty
+# embed/run.cmake, hello/run.cmake). run(COMMAND...) fails the test with the command's output unless
+# it exits 0, and leaves its standard output in run_out and its standard error in run_err. build_against_install(SOURCE_DIR) starts from an empty
 # WORK_DIR, installs BUILD_DIR into WORK_DIR/prefix and configures and builds SOURCE_DIR against it
 # in WORK_DIR/build (find_package only).
 function(run)
@@ -9,6 +9,7 @@ function(run)
     message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
   endif()
   set(run_out "${out}" PARENT_SCOPE)
+  set(run_err "${err}" PARENT_SCOPE)
 endfunction()
 
 function(build_against_install source_dir)
