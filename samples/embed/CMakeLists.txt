@@ -1,7 +1,8 @@
 # An embedding renderer's view of svgen: a standalone project that finds the installed package,
 # makes its own Vulkan instance and device, and draws shadow masks with the public API
 # (compute/svgen.h). It links svgen::svgen, svgen::scene (what `svgen render` loads) and
-# svgen::view_flags (the same flags), and stb for the PNG; never Embree or OpenImageIO.
+# svgen::view_flags (the same flags), stb for the PNG and nlohmann_json (header only) for --stats;
+# never Embree or OpenImageIO.
 #
 #   cmake -S samples/embed -B build-embed -DCMAKE_PREFIX_PATH=/opt/svgen && cmake --build build-embed
 #   build-embed/svgen_embed builtin:default --mask mask.png
@@ -14,6 +15,7 @@ endif()
 find_package(svgen 0.1 REQUIRED)
 find_package(Vulkan REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)  # Debian's nlohmann-json3-dev
 # Debian's libstb-dev: /usr/include/stb/stb_image_write.h, used header-only.
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 
@@ -22,4 +24,4 @@ target_compile_features(svgen_embed PRIVATE cxx_std_17)
 set_target_properties(svgen_embed PROPERTIES CXX_EXTENSIONS OFF)
 target_compile_options(svgen_embed PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 target_include_directories(svgen_embed SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(svgen_embed PRIVATE svgen::svgen svgen::scene svgen::view_flags Vulkan::Vulkan)
+target_link_libraries(svgen_embed PRIVATE svgen::svgen svgen::scene svgen::view_flags Vulkan::Vulkan nlohmann_json::nlohmann_json)

@@ -5,18 +5,29 @@
 //   svgen_embed SCENE --mask MASK.png [--width 640] [--height 480] [--eye X,Y,Z --target X,Y,Z
 //               --up X,Y,Z --fov DEGREES --near DIST] [--light point:X,Y,Z | --light dir:X,Y,Z]...
 //               [--method auto|zfail|zpass] [--max-triangles N] [--max-scene-mb MB]
-//               [--device NAME] [--validate]
+//               [--device NAME] [--validate] [--repeat N] [--stats STATS.json]
 //
 // The scene, camera, light and size flags are svgen render's (svgen::view_flags), the scene is
 // loaded as svgen render loads it (svgen::scene), and the masks follow its contract and naming
 // (MASK_L<i>.png with several lights): 0 in shadow or facing away, 255 lit, 128 no geometry.
+// --repeat N (0 to 10000) draws the same frame N more times after the first (record, submit, wait
+// for the fence each), as `svgen render --repeat N` does; the masks are the first frame's. --stats
+// writes JSON: frame_ms, the median of the N warm frames' GPU times (the first frame's with N = 0;
+// null without timestamps), measured as svgen render measures its frame_ms (ShadowMasks::draw),
+// warm_frame_ms (each warm frame's), repeat, width, height, lights (per light {"light": [x,y,z,w]},
+// as svgen render's), triangles (after welding), method, device and scene. Every output (masks,
+// stats) is written only when the whole run succeeds.
 // Exit status: 0 success, 2 bad arguments or unreadable input (svgen::InvalidInput included), 3
 // device failure, 4 validation messages (--validate or SVGEN_VALIDATION=1).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include <svgen/samples/mask_path.h>
 #include <svgen/samples/output_files.h>
@@ -47,6 +58,17 @@ svgen::PartPolicy policyFor(const std::string& method) {
     return policy;
 }
 
+// The median `svgen render --repeat` reports (samples/median.h, not installed): the mean of the
+// middle two for an even count.
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+nlohmann::json timing(double ms) { return ms < 0.0 ? nlohmann::json(nullptr) : nlohmann::json(ms); }
+
 bool validationRequested(bool flag) {
     const char* env = std::getenv("SVGEN_VALIDATION");
     return flag || (env && std::string(env) == "1");
@@ -58,13 +80,16 @@ int main(int argc, char** argv) {
     setenv("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1", 0);  // lavapipe's banner is not an error
     CLI::App app{"svgen_embed: shadow masks with svgen's public API on a device of its own"};
     svgen::cli::ViewOptions view;
-    std::string mask, method = "auto";
+    std::string mask, method = "auto", stats;
     bool validate = false;
+    int repeat = 0;
     svgen::cli::addViewOptions(app, view);
     app.add_option("--mask", mask, "per-light shadow mask (PNG; MASK_L<i>.png with several lights)")->required();
     app.add_option("--method", method, "auto (default), zfail or zpass");
     app.add_option("--device", view.device, "Vulkan device name (substring); default: a discrete GPU, else integrated, else any");
     app.add_flag("--validate", validate, "enable Vulkan validation; any message fails the run (also SVGEN_VALIDATION=1)");
+    app.add_option("--repeat", repeat, "draw the frame N more times; --stats gives their median time")->check(CLI::Range(0, 10000));
+    app.add_option("--stats", stats, "frame time and run facts (JSON)");
     svgen::cli::applyNumberRule(app);  // svgen render's rule for every number
     try {
         app.parse(argc, argv);
@@ -75,8 +100,9 @@ int main(int argc, char** argv) {
     }
     try {
         const svgen::PartPolicy policy = policyFor(method);
-        svgen::cli::OutputFiles outputs;  // the masks, all or none (written when the run succeeds)
+        svgen::cli::OutputFiles outputs;  // the masks and stats, all or none (written when the run succeeds)
         svgen::cli::OutputFiles::check(mask, "--mask");
+        if (!stats.empty()) svgen::cli::OutputFiles::check(stats, "--stats");
         // An animated glTF is posed on the CPU at --time: the positions this caller writes into its buffer.
         const svgen::Scene scene = svgen::cli::loadPosedScene(view);
         for (const std::string& note : scene.notes) std::cerr << "note: " << note << "\n";
@@ -87,9 +113,35 @@ int main(int argc, char** argv) {
         const std::vector<svgen::Light>& lights = resolved.lights;
 
         embed::CallerDevice dev(view.device, validationRequested(validate));
-        const std::vector<std::vector<uint8_t>> masks = embed::drawShadowMasks(dev, scene.mesh, v, lights, policy);
+        embed::ShadowMasks frame(dev, scene.mesh, v, lights, policy);
+        const double firstMs = frame.draw();
+        const std::vector<std::vector<uint8_t>> masks = frame.masks();
+        std::vector<double> warmMs;
+        for (int i = 0; i < repeat; ++i) warmMs.push_back(frame.draw());
         for (size_t l = 0; l < masks.size(); ++l)
             embed::writeMaskPng(outputs.add(svgen::cli::maskPath(mask, l, masks.size())), masks[l], v.width, v.height);
+        if (!stats.empty()) {
+            const bool timed = firstMs >= 0.0 && std::all_of(warmMs.begin(), warmMs.end(), [](double ms) { return ms >= 0.0; });
+            nlohmann::json j;
+            j["scene"] = view.scene;
+            j["device"] = dev.name();
+            j["method"] = method;
+            j["width"] = v.width;
+            j["height"] = v.height;
+            j["triangles"] = frame.triangles();
+            nlohmann::json perLight = nlohmann::json::array();
+            for (const svgen::Light& light : lights) {
+                const glm::vec4 p = light.position;
+                perLight.push_back({{"light", {p.x, p.y, p.z, p.w}}});
+            }
+            j["lights"] = perLight;
+            j["repeat"] = repeat;  // 0: frame_ms is the first (cold) frame's; N: the median of N warm frames after it
+            j["frame_ms"] = timed ? nlohmann::json(warmMs.empty() ? firstMs : median(warmMs)) : nlohmann::json(nullptr);
+            nlohmann::json warm = nlohmann::json::array();
+            for (double ms : warmMs) warm.push_back(timing(ms));
+            j["warm_frame_ms"] = warm;
+            svgen::cli::writeText(outputs.add(stats), j.dump(2) + "\n");
+        }
         std::cout << "wrote " << masks.size() << " mask(s) to " << mask << " (" << v.width << "x" << v.height << ", "
                   << scene.mesh.triangleCount() << " triangles, " << method << ", " << dev.name() << ")\n";
         if (dev.validationMessages()) {

@@ -19,13 +19,15 @@ struct SvgenObjects {
     }
 };
 
-// The caller's own buffers and images, likewise.
+// The caller's own buffers, images and queries, likewise.
 struct Resources {
     const CallerDevice& dev;
     HostBuffer positions, readback;
     Image depthStencil, mask;
+    VkQueryPool timestamps = VK_NULL_HANDLE;  // 2 queries; none when the queue family has no timestamps
     ~Resources() {
         vkDeviceWaitIdle(dev.device());
+        if (timestamps) vkDestroyQueryPool(dev.device(), timestamps, nullptr);
         destroy(dev, positions);
         destroy(dev, readback);
         destroy(dev, depthStencil);
@@ -57,9 +59,9 @@ VkFormat depthStencilFormat(const CallerDevice& dev) {
 }
 
 // The light's pass: depth and stencil cleared, the mask cleared to 128 (no geometry), pre-pass,
-// stencil count of this light's slots, mask; then the mask is copied to readback at offset.
+// stencil count of this light's slots, mask.
 void recordLight(VkCommandBuffer cmd, const SvgenObjects& s, const Resources& r, const std::vector<svgen::VolumeDraw>& draws,
-                 const svgen::View& view, const svgen::Light& light, uint32_t index, VkDeviceSize offset) {
+                 const svgen::View& view, const svgen::Light& light, uint32_t index) {
     const uint32_t w = view.width, h = view.height;
     const VkPipelineStageFlags2 tests = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
     imageBarrier(cmd, r.depthStencil.image, VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
@@ -99,6 +101,11 @@ void recordLight(VkCommandBuffer cmd, const SvgenObjects& s, const Resources& r,
     svgen::recordStencilVolumes(s.ctx, s.pass, cmd, s.mesh, mine, viewProj);
     svgen::recordShadowMask(s.ctx, s.pass, cmd, s.mesh, identity, viewProj, view.camera.eye, light);
     vkCmdEndRendering(cmd);
+}
+
+// The light's mask, copied to readback at offset (after recordLight).
+void recordMaskCopy(VkCommandBuffer cmd, const Resources& r, const svgen::View& view, VkDeviceSize offset) {
+    const uint32_t w = view.width, h = view.height;
     imageBarrier(cmd, r.mask.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
                  VK_ACCESS_2_TRANSFER_READ_BIT);
@@ -111,11 +118,30 @@ void recordLight(VkCommandBuffer cmd, const SvgenObjects& s, const Resources& r,
 
 }  // namespace
 
-std::vector<std::vector<uint8_t>> drawShadowMasks(const CallerDevice& dev, const svgen::TriangleMesh& scene, const svgen::View& view,
-                                                  const std::vector<svgen::Light>& lights, const svgen::PartPolicy& policy) {
+struct ShadowMasks::State {
+    // Destroyed in reverse: r (waits for the device) before s.
+    SvgenObjects s;
+    Resources r;
+    svgen::View view;
+    std::vector<svgen::Light> lights;
+    svgen::PositionBuffer positions;
+    svgen::RecordParams params;
+    uint64_t nextFrame = 0;       // RecordParams::frame: the API's frame number, one per submission
+    double msPerTick = 0.0;       // timestampPeriod, in milliseconds
+    uint64_t tickMask = ~0ull;    // the queue family's timestampValidBits
+    explicit State(const CallerDevice& dev) : r{dev} {}
+};
+
+ShadowMasks::ShadowMasks(const CallerDevice& dev, const svgen::TriangleMesh& scene, const svgen::View& view,
+                         const std::vector<svgen::Light>& lights, const svgen::PartPolicy& policy)
+    : s_(std::make_unique<State>(dev)) {
+    State& st = *s_;
+    SvgenObjects& s = st.s;
+    Resources& r = st.r;
+    st.view = view;
+    st.lights = lights;
     const uint32_t w = view.width, h = view.height;
     const VkDeviceSize pixels = VkDeviceSize(w) * h;
-    SvgenObjects s;
     s.ctx = svgen::createContext(dev.info());
 
     // The mesh from CPU arrays: svgen welds it and builds its edge buffer once.
@@ -138,16 +164,32 @@ std::vector<std::vector<uint8_t>> drawShadowMasks(const CallerDevice& dev, const
 
     // This renderer's own vertex buffer (host-visible here; host writes before the submit are
     // visible to it): what svgen reads the frame's positions from.
-    Resources r{dev};
     r.positions = createHostBuffer(dev, scene.positions.size() * sizeof(glm::vec3), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     std::memcpy(r.positions.mapped, scene.positions.data(), scene.positions.size() * sizeof(glm::vec3));
-    const svgen::PositionBuffer positions{r.positions.buffer, 0, sizeof(glm::vec3)};
+    st.positions = svgen::PositionBuffer{r.positions.buffer, 0, sizeof(glm::vec3)};
     r.readback = createHostBuffer(dev, pixels * lights.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
     const VkFormat dsFormat = depthStencilFormat(dev);
     r.depthStencil = createImage(dev, dsFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT,
                                  w, h);
     r.mask = createImage(dev, VK_FORMAT_R8_UNORM, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                          VK_IMAGE_ASPECT_COLOR_BIT, w, h);
+
+    // The frame's two timestamps, where the queue family writes them.
+    uint32_t familyCount = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(dev.physical(), &familyCount, nullptr);
+    std::vector<VkQueueFamilyProperties> families(familyCount);
+    vkGetPhysicalDeviceQueueFamilyProperties(dev.physical(), &familyCount, families.data());
+    const uint32_t validBits = families.at(dev.info().queueFamily).timestampValidBits;
+    if (validBits > 0) {
+        VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+        qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
+        qi.queryCount = 2;
+        check(vkCreateQueryPool(dev.device(), &qi, nullptr, &r.timestamps), "vkCreateQueryPool");
+        VkPhysicalDeviceProperties props;
+        vkGetPhysicalDeviceProperties(dev.physical(), &props);
+        st.msPerTick = double(props.limits.timestampPeriod) * 1e-6;
+        st.tickMask = validBits >= 64 ? ~0ull : (1ull << validBits) - 1;
+    }
 
     svgen::StencilTarget target;
     target.depthStencilFormat = dsFormat;
@@ -156,22 +198,40 @@ std::vector<std::vector<uint8_t>> drawShadowMasks(const CallerDevice& dev, const
     s.pass = svgen::createStencilPass(s.ctx, target);
     s.volumes = svgen::createVolumes(s.ctx);
 
-    svgen::RecordParams p;
+    svgen::RecordParams& p = st.params;
     p.mesh = s.mesh;
-    p.positions = &positions;
-    p.lights = lights.data();
-    p.lightCount = uint32_t(lights.size());
+    p.positions = &st.positions;
+    p.lights = st.lights.data();
+    p.lightCount = uint32_t(st.lights.size());
     p.view = view;
     p.policy = policy;
+}
+
+ShadowMasks::~ShadowMasks() = default;
+
+double ShadowMasks::draw() {
+    State& st = *s_;
+    const CallerDevice& dev = st.r.dev;
+    const VkDeviceSize pixels = VkDeviceSize(st.view.width) * st.view.height;
     // An overflowed frame draws no volumes (flagged, never wrong); record grows the streams, so
     // the next frame fits. A few tries are plenty: growth takes what the kernels asked for.
-    constexpr uint64_t kTries = 4;
-    for (uint64_t frame = 0; frame < kTries; ++frame) {
-        p.frame = frame;
+    constexpr uint32_t kTries = 4;
+    for (uint32_t attempt = 0; attempt < kTries; ++attempt) {
+        const uint64_t frame = st.nextFrame++;
+        st.params.frame = frame;
         VkCommandBuffer cmd = dev.begin();
         try {
-            const std::vector<svgen::VolumeDraw> draws = svgen::record(s.ctx, s.volumes, cmd, p);
-            for (uint32_t l = 0; l < p.lightCount; ++l) recordLight(cmd, s, r, draws, view, lights[l], l, pixels * l);
+            if (st.r.timestamps) {
+                vkCmdResetQueryPool(cmd, st.r.timestamps, 0, 2);
+                vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, st.r.timestamps, 0);
+            }
+            const std::vector<svgen::VolumeDraw> draws = svgen::record(st.s.ctx, st.s.volumes, cmd, st.params);
+            for (uint32_t l = 0; l < st.params.lightCount; ++l) {
+                recordLight(cmd, st.s, st.r, draws, st.view, st.lights[l], l);
+                if (st.r.timestamps && l + 1 == st.params.lightCount)
+                    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, st.r.timestamps, 1);
+                recordMaskCopy(cmd, st.r, st.view, pixels * l);
+            }
         } catch (...) {
             dev.discard(cmd);
             throw;
@@ -184,13 +244,25 @@ std::vector<std::vector<uint8_t>> drawShadowMasks(const CallerDevice& dev, const
         d.pMemoryBarriers = &toHost;
         vkCmdPipelineBarrier2(cmd, &d);
         dev.submitAndWait(cmd);
-        if (svgen::collect(s.ctx, s.volumes, frame).overflowed) continue;
-        std::vector<std::vector<uint8_t>> masks(lights.size());
-        const auto* bytes = static_cast<const uint8_t*>(r.readback.mapped);
-        for (size_t l = 0; l < lights.size(); ++l) masks[l].assign(bytes + pixels * l, bytes + pixels * (l + 1));
-        return masks;
+        if (svgen::collect(st.s.ctx, st.s.volumes, frame).overflowed) continue;
+        if (!st.r.timestamps) return -1.0;
+        uint64_t t[2] = {0, 0};
+        check(vkGetQueryPoolResults(dev.device(), st.r.timestamps, 0, 2, sizeof(t), t, sizeof(uint64_t),
+                                    VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
+              "vkGetQueryPoolResults");
+        return double((t[1] - t[0]) & st.tickMask) * st.msPerTick;
     }
     throw DeviceError("the volume streams still overflowed after " + std::to_string(kTries) + " frames");
 }
+
+std::vector<std::vector<uint8_t>> ShadowMasks::masks() const {
+    const VkDeviceSize pixels = VkDeviceSize(s_->view.width) * s_->view.height;
+    std::vector<std::vector<uint8_t>> out(s_->lights.size());
+    const auto* bytes = static_cast<const uint8_t*>(s_->r.readback.mapped);
+    for (size_t l = 0; l < out.size(); ++l) out[l].assign(bytes + pixels * l, bytes + pixels * (l + 1));
+    return out;
+}
+
+uint32_t ShadowMasks::triangles() const { return svgen::meshInfo(s_->s.mesh).triangles; }
 
 }  // namespace embed

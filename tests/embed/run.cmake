@@ -1,6 +1,7 @@
 # ctest driver for samples/embed: install the svgen build into a fresh prefix, configure and build
 # the example against it (find_package only), run it and `svgen render` with the same arguments on
-# a few scenes, and hold the masks to at most MAX_DIFF differing pixels per mask.
+# a few scenes, and hold the masks to at most MAX_DIFF differing pixels per mask; check --repeat and
+# --stats (the JSON's frame_ms, a bad path refused before any mask is written).
 #   -DBUILD_DIR (the svgen build) -DWORK_DIR (scratch) -DEMBED_DIR (samples/embed) -DSVGEN (the CLI)
 #   -DMASK_DIFF (svgen_mask_diff) -DSOURCE_DIR (svgen's source root) -DMAX_DIFF
 include(${CMAKE_CURRENT_LIST_DIR}/../install_consumer.cmake)
@@ -14,12 +15,41 @@ if(link_line MATCHES "embree|OpenImageIO")
 endif()
 
 # Bad input: a clear one-line error and exit 2, as svgen render.
-foreach(bad "builtin:nope" "builtin:default;--light;sun:0,1,0" "builtin:default;--method;shadowmap" "${WORK_DIR}/missing.gltf")
+foreach(bad "builtin:nope" "builtin:default;--light;sun:0,1,0" "builtin:default;--method;shadowmap" "${WORK_DIR}/missing.gltf"
+            "builtin:default;--repeat;10001" "builtin:default;--repeat;-1" "builtin:default;--repeat;nan")
   execute_process(COMMAND ${EMBED} ${bad} --mask ${WORK_DIR}/bad.png RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
   if(NOT rc EQUAL 2 OR NOT err MATCHES "^svgen_embed: error: [^\n]+\n$")
     message(FATAL_ERROR "svgen_embed ${bad}: expected one error line and exit 2, got ${rc}: ${err}")
   endif()
 endforeach()
+
+# --stats: a path in a missing folder is refused before any work (exit 2, no mask written).
+execute_process(COMMAND ${EMBED} builtin:default --width 64 --height 48 --mask ${WORK_DIR}/stats_bad.png
+                        --stats ${WORK_DIR}/missing/stats.json
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "^svgen_embed: error: [^\n]+\n$" OR EXISTS ${WORK_DIR}/stats_bad.png)
+  message(FATAL_ERROR "svgen_embed --stats in a missing folder: expected one error line, exit 2 and no mask, got ${rc}: ${err}")
+endif()
+
+# --repeat 2 --stats: the JSON holds frame_ms (the median of the two warm frames; null only where
+# the queue has no timestamps), both warm frames' times and the run's facts.
+run(${EMBED} builtin:default --width 160 --height 120 --repeat 2 --stats ${WORK_DIR}/stats.json --mask ${WORK_DIR}/stats.png)
+if(NOT EXISTS ${WORK_DIR}/stats.json OR NOT EXISTS ${WORK_DIR}/stats.png)
+  message(FATAL_ERROR "svgen_embed --repeat 2 --stats: wrote no stats.json or no mask")
+endif()
+file(READ ${WORK_DIR}/stats.json stats)
+string(FIND "${stats}" "\"frame_ms\"" at)
+if(at LESS 0)
+  message(FATAL_ERROR "svgen_embed --stats: no frame_ms in ${stats}")
+endif()
+string(JSON frame_type TYPE "${stats}" frame_ms)
+string(JSON warm LENGTH "${stats}" warm_frame_ms)
+string(JSON repeat GET "${stats}" repeat)
+string(JSON width GET "${stats}" width)
+string(JSON light_count LENGTH "${stats}" lights)
+if(NOT frame_type MATCHES "^(NUMBER|NULL)$" OR NOT warm EQUAL 2 OR NOT repeat EQUAL 2 OR NOT width EQUAL 160 OR NOT light_count EQUAL 1)
+  message(FATAL_ERROR "svgen_embed --repeat 2 --stats: unexpected stats ${stats}")
+endif()
 
 # name|lights|arguments (space-separated; --mask is added)
 set(cases
