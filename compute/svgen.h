@@ -21,12 +21,19 @@
 //    MVP = viewProj * model composed in double as recordDepthPrepass does).
 //  - The stencil attachment has 8 bits and is cleared to 0 before recordStencilVolumes; afterwards a
 //    pixel is lit by a light exactly where its count for that light is 0 (modulo 256).
-//  - The shadow mask (recordShadowMask) follows `svgen render --mask`'s contract (raster/image.h):
+//  - The shadow mask (recordShadowMask) follows `svgen render --mask`'s contract:
 //    255 lit, 0 in shadow or facing away from the light, 128 (the caller's clear) no geometry.
 //
 // Errors: every function throws svgen::Error (compute/error.h: InvalidInput for bad arguments,
 // vk::VulkanError for the device) with what went wrong and what to do; it never prints or aborts. Preconditions are also asserted in debug
 // builds.
+//
+// Versions (the package's, svgenConfigVersion.cmake; a minor version change may break the API):
+//  0.2  The install holds this header and the three it includes (camera.h, error.h, mesh.h) and
+//       nothing internal: adjacency.h, generator.h, part_policy.h and the raster/ headers are
+//       gone from include/svgen. VolumeRule and PartPolicy are defined here. The CLI's renderer
+//       is no longer part of svgen::svgen (samples/render/).
+//  0.1  The first public API.
 #pragma once
 #include <vulkan/vulkan.h>
 
