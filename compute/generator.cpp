@@ -252,24 +252,57 @@ void destroyGeneratorOutput(const vk::Device& dev, GeneratorOutput& o) {
 
 VkDeviceSize countersOffset(uint32_t slot, size_t member) { return sizeof(gpu::GenCounters) * slot + member; }
 
-void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
-                    const GeneratorOutput& out, const std::vector<LightPlan>& plans, const GenerateOptions& options) {
-    const uint32_t lights = uint32_t(plans.size());
-    if (mesh.positionStride != 3) throw InvalidInput("recordGenerate: the position view needs 3 floats a vertex");
-    if (lights == 0 || lights > out.lightSlots) throw InvalidInput("recordGenerate: 1 to lightSlots lights");
-    if (out.codesCapacity < mesh.triangleCount) throw InvalidInput("recordGenerate: output made for a smaller mesh");
-    bool mixed = false;
-    for (const LightPlan& p : plans) mixed |= !p.uniform;
-    if (mixed && mesh.partCount * lights > out.partLightCapacity) throw InvalidInput("recordGenerate: part table too small");
-    // Sides drawn once for two happen only where a light casts a part in open form.
-    uint32_t doubles = 0;
-    if (options.sideDoubling != gpu::SVGEN_SIDES_TWICE)
-        for (const LightPlan& p : plans) doubles |= castsOpenForm(p) ? 1u : 0u;
-    uint32_t cap6 = 0;
-    for (const LightPlan& p : plans)
-        for (const gpu::PartLight& pl : p.parts) cap6 |= capStride(pl.flags) == 6 ? 1u : 0u;
-    const uint32_t mix = mixed ? 1u : 0u;
+namespace {
 
+// The kernels' specialization (createVariant): what this record's lights need.
+struct Variant {
+    uint32_t lights = 0;
+    uint32_t mixed = 0;    // some light casts parts by different rules: the part table is read
+    uint32_t cap6 = 0;     // some part's caps take 6 indices a triangle
+    uint32_t fans = 0;     // the mesh has fan edges
+    uint32_t doubles = 0;  // sides written once for two
+};
+
+Variant chooseVariant(const GeneratorMesh& mesh, const GeneratorOutput& out, const std::vector<LightPlan>& plans,
+                      const GenerateOptions& options) {
+    Variant v;
+    v.lights = uint32_t(plans.size());
+    if (mesh.positionStride != 3) throw InvalidInput("recordGenerate: the position view needs 3 floats a vertex");
+    if (v.lights == 0 || v.lights > out.lightSlots) throw InvalidInput("recordGenerate: 1 to lightSlots lights");
+    if (out.codesCapacity < mesh.triangleCount) throw InvalidInput("recordGenerate: output made for a smaller mesh");
+    for (const LightPlan& p : plans) v.mixed |= !p.uniform ? 1u : 0u;
+    if (v.mixed && mesh.partCount * v.lights > out.partLightCapacity) throw InvalidInput("recordGenerate: part table too small");
+    // Sides drawn once for two happen only where a light casts a part in open form.
+    if (options.sideDoubling != gpu::SVGEN_SIDES_TWICE)
+        for (const LightPlan& p : plans) v.doubles |= castsOpenForm(p) ? 1u : 0u;
+    for (const LightPlan& p : plans)
+        for (const gpu::PartLight& pl : p.parts) v.cap6 |= capStride(pl.flags) == 6 ? 1u : 0u;
+    v.fans = mesh.fanEdgeCount ? 1u : 0u;
+    return v;
+}
+
+gpu::GenLight genLight(const LightPlan& p) {
+    gpu::GenLight g{};
+    g.position = {p.position.x, p.position.y, p.position.z, p.position.w};
+    g.capBase = p.parts.empty() ? 0 : p.parts[0].capBase;
+    g.flags = p.parts.empty() ? 0u : p.parts[0].flags;
+    g.capSlots = p.capSlots;
+    g.viewKnown = p.viewKnown ? 1u : 0u;
+    g.group = p.group;
+    std::memcpy(g.clipFromObject.m, &p.clipFromObject[0][0], sizeof(g.clipFromObject.m));
+    if (p.farNormal != glm::vec3(0.0f)) g.farNormal = {p.farNormal.x, p.farNormal.y, p.farNormal.z, 1.0f};
+    if (p.viewKnown) {  // a perspective projection takes the eye to (0, 0, z, 0)
+        const glm::dvec4 e = glm::inverse(glm::dmat4(p.clipFromObject)) * glm::dvec4(0.0, 0.0, 1.0, 0.0);
+        g.eye = {float(e.x / e.w), float(e.y / e.w), float(e.z / e.w), 1.0f};
+    }
+    return g;
+}
+
+// The lights (and for mixed parts the part table) written, the counters and the silhouette
+// list's header cleared, all visible to the kernels.
+void uploadLights(VkCommandBuffer cmd, const GeneratorMesh& mesh, const GeneratorOutput& out, const std::vector<LightPlan>& plans,
+                  bool mixed) {
+    const uint32_t lights = uint32_t(plans.size());
     // Earlier users of the output: the previous frame's stencil draws and counter copies.
     vk::memoryBarrier(cmd,
                       VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT |
@@ -278,21 +311,7 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
                       VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                       VK_ACCESS_2_MEMORY_WRITE_BIT);
     std::vector<gpu::GenLight> gl(gpu::SVGEN_MAX_LIGHTS, gpu::GenLight{});
-    for (uint32_t l = 0; l < lights; ++l) {
-        const LightPlan& p = plans[l];
-        gl[l].position = {p.position.x, p.position.y, p.position.z, p.position.w};
-        gl[l].capBase = p.parts.empty() ? 0 : p.parts[0].capBase;
-        gl[l].flags = p.parts.empty() ? 0u : p.parts[0].flags;
-        gl[l].capSlots = p.capSlots;
-        gl[l].viewKnown = p.viewKnown ? 1u : 0u;
-        gl[l].group = p.group;
-        std::memcpy(gl[l].clipFromObject.m, &p.clipFromObject[0][0], sizeof(gl[l].clipFromObject.m));
-        if (p.farNormal != glm::vec3(0.0f)) gl[l].farNormal = {p.farNormal.x, p.farNormal.y, p.farNormal.z, 1.0f};
-        if (p.viewKnown) {  // a perspective projection takes the eye to (0, 0, z, 0)
-            const glm::dvec4 e = glm::inverse(glm::dmat4(p.clipFromObject)) * glm::dvec4(0.0, 0.0, 1.0, 0.0);
-            gl[l].eye = {float(e.x / e.w), float(e.y / e.w), float(e.z / e.w), 1.0f};
-        }
-    }
+    for (uint32_t l = 0; l < lights; ++l) gl[l] = genLight(plans[l]);
     updateBuffer(cmd, out.lights, gl.data(), gl.size() * sizeof(gpu::GenLight));
     if (mixed) {
         std::vector<gpu::PartLight> table(size_t(mesh.partCount) * lights);
@@ -305,7 +324,10 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                       VK_ACCESS_2_UNIFORM_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+}
 
+void pushBindings(VkCommandBuffer cmd, const vk::Device& dev, const VolumeGenerator& gen, const GeneratorMesh& mesh,
+                  const GeneratorOutput& out) {
     VkDescriptorBufferInfo buffers[gpu::SVGEN_GEN_BINDINGS] = {};
     VkBufferView views[gpu::SVGEN_GEN_BINDINGS] = {};
     buffers[gpu::SVGEN_GEN_LIGHTS] = whole(out.lights);
@@ -334,7 +356,10 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
         writes.push_back(w);
     }
     dev.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, gen.layout, 0, uint32_t(writes.size()), writes.data());
+}
 
+void pushParams(VkCommandBuffer cmd, const VolumeGenerator& gen, const GeneratorMesh& mesh, const GeneratorOutput& out,
+                const Variant& v, const GenerateOptions& options) {
     gpu::GenParams params{};
     params.triangleCount = mesh.triangleCount;
     params.pairEdgeCount = mesh.pairEdgeCount;
@@ -342,8 +367,8 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
     params.zfailCapacity = out.zfailCapacity;
     params.zpassCapacity = out.zpassCapacity;
     params.positionStride = mesh.positionStride;
-    params.lightCount = lights;
-    params.mixedParts = mixed ? 1u : 0u;
+    params.lightCount = v.lights;
+    params.mixedParts = v.mixed;
     params.sideDoubling = options.sideDoubling;
     params.silhouetteCapacity = out.silhouetteCapacity;
     if (options.viewportWidth && options.viewportHeight) {
@@ -352,9 +377,14 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
         params.viewportPixels = std::min(options.viewportWidth, 0xffffu) | std::min(options.viewportHeight, 0xffffu) << 16;
     }
     vkCmdPushConstants(cmd, gen.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
+}
+
+// Triangles, fan edges, the sides' dispatch arguments, sides, finalize: each reads what the one
+// before wrote; the last leaves the draws and counters to the stencil pass and the copies.
+void dispatchKernels(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
+                     const GeneratorOutput& out, const Variant& v) {
     const auto bind = [&](Kernel k) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
-                          variant(dev, gen, k, lights, mix, cap6, mesh.fanEdgeCount ? 1u : 0u, doubles));
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, variant(dev, gen, k, v.lights, v.mixed, v.cap6, v.fans, v.doubles));
     };
     const auto dispatch = [&](Kernel k, uint32_t items) {
         const Grid g = gridFor(items);
@@ -381,6 +411,17 @@ void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator&
     vk::memoryBarrier(cmd, cs, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                       VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
+}
+
+}  // namespace
+
+void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
+                    const GeneratorOutput& out, const std::vector<LightPlan>& plans, const GenerateOptions& options) {
+    const Variant v = chooseVariant(mesh, out, plans, options);
+    uploadLights(cmd, mesh, out, plans, v.mixed != 0);
+    pushBindings(cmd, dev, gen, mesh, out);
+    pushParams(cmd, gen, mesh, out, v, options);
+    dispatchKernels(cmd, dev, gen, mesh, out, v);
 }
 
 }  // namespace svgen

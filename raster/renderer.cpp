@@ -164,8 +164,8 @@ void drawTilePieces(const FrameContext& f, VkCommandBuffer cmd, size_t l, const 
 
 enum class VolumePass { Stencil, Crossings, Fill };
 
-void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass = VolumePass::Stencil) {
-    const ShadowMethod m = f.settings.method;
+// The stencil pass's pipelines, or the counting passes' in their place.
+RasterPipelines volumePipelines(const FrameContext& f, VolumePass pass) {
     RasterPipelines p = f.r.pipelines;
     if (pass == VolumePass::Crossings) {
         p.stencilZFail = p.countZFail;
@@ -175,52 +175,71 @@ void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumeP
         p.stencilZFail = p.stencilZPass = f.r.fill->volumes;
         p.stencilVertexNormal = f.r.fill->vertexNormal;
     }
-    if (usesGpuVolumes(m)) {
-        // Every stream of this light's range, each with its own counting rule, adds into one
-        // stencil count: the sides written once for two (z-pass; by parity around the bit passes,
-        // or drawn twice: stencil_doubling.h), then caps and the other sides. The index buffer is
-        // bound at 0 (indirect draws ignore bind offsets on lavapipe); the draw commands carry
-        // firstIndex. The counting passes repeat it: crossings double their unwrapped count after
-        // the parity draws, the fill count adds the bit passes' fragments.
-        const VolumeDraw& d = (*f.draws)[l];
-        const VolumeCuts& cuts = f.targets.cuts[l];
-        const auto draw = [&](const StreamCut& cut, VkPipeline pipeline, VkDeviceSize offset) {
-            if (!cut.draw) return;
-            applyCut(f, cmd, l, &cut);
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-            vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, offset, 1, sizeof(VkDrawIndexedIndirectCommand));
-            drawTilePieces(f, cmd, l, d, offset);
-        };
+    return p;
+}
+
+// One stream of light l's volumes in its fill cut, then its tile pieces.
+void drawStream(const FrameContext& f, VkCommandBuffer cmd, size_t l, const StreamCut& cut, VkPipeline pipeline,
+                VkDeviceSize offset) {
+    if (!cut.draw) return;
+    const VolumeDraw& d = (*f.draws)[l];
+    applyCut(f, cmd, l, &cut);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, offset, 1, sizeof(VkDrawIndexedIndirectCommand));
+    drawTilePieces(f, cmd, l, d, offset);
+}
+
+// The z-pass sides written once for two, between the bit passes: the rectangle (no vertices
+// when finalize chose to draw them twice), in the z-pass stream's scissor, which holds every
+// fragment of its sides.
+void recordDoubledSides(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass, const RasterPipelines& p) {
+    const VolumeDraw& d = (*f.draws)[l];
+    const StreamCut& zpass = f.targets.cuts[l].zpass;
+    const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    const std::vector<DoublingRect> rect = {{d.indirectBuffer, d.slot, d.doublingDrawOffset}};
+    // The crossing count has no bits to flip: it doubles its unwrapped count after both ranges.
+    const bool crossings = pass == VolumePass::Crossings;
+    const auto rectPass = [&](uint32_t bit) {  // its vertex shader reads only the slot it pushes
+        vkCmdSetScissor(cmd, 0, 1, &zpass.scissor);
+        if (crossings)
+            recordCountDoubling(f.r.ctx->dev, cmd, f.r.pipelines.countDoubling, f.r.pipelines.layout, stages, rect);
+        else
+            recordParityBit(f.r.ctx->dev, cmd, pass == VolumePass::Fill ? f.r.fill->doubling : f.r.pipelines.stencilDoubling,
+                            f.r.pipelines.layout, stages, rect, bit);
+        pushRasterBuffers(f, cmd, l);  // the rectangle took binding 0; the draws push their constants
         vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
-        if (d.doubleSides && cuts.zpass.draw) {
-            // A bit pass: the rectangle (no vertices when finalize chose to draw them twice), in
-            // the z-pass stream's scissor, which holds every fragment of its sides.
-            const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-            const std::vector<DoublingRect> rect = {{d.indirectBuffer, d.slot, d.doublingDrawOffset}};
-            // The crossing count has no bits to flip: it doubles its unwrapped count after both ranges.
-            const bool crossings = pass == VolumePass::Crossings;
-            const auto rectPass = [&](uint32_t bit) {  // its vertex shader reads only the slot it pushes
-                vkCmdSetScissor(cmd, 0, 1, &cuts.zpass.scissor);
-                if (crossings)
-                    recordCountDoubling(f.r.ctx->dev, cmd, f.r.pipelines.countDoubling, f.r.pipelines.layout, stages, rect);
-                else
-                    recordParityBit(f.r.ctx->dev, cmd, pass == VolumePass::Fill ? f.r.fill->doubling : f.r.pipelines.stencilDoubling,
-                                    f.r.pipelines.layout, stages, rect, bit);
-                pushRasterBuffers(f, cmd, l);  // the rectangle took binding 0; the draws push their constants
-                vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
-            };
-            const VkPipeline parity = pass == VolumePass::Stencil ? p.stencilParity : p.stencilZPass;
-            if (!crossings) rectPass(1);
-            draw(cuts.zpass, parity, d.upParityDrawOffset);
-            if (!crossings) rectPass(0);
-            draw(cuts.zpass, parity, d.downParityDrawOffset);
-            if (crossings) rectPass(0);
-            draw(cuts.zpass, p.stencilZPass, d.upTwiceDrawOffset);
-            draw(cuts.zpass, p.stencilZPass, d.downTwiceDrawOffset);
-        }
-        draw(cuts.zfail, p.stencilZFail, d.zfailDrawOffset);
-        draw(cuts.zpass, p.stencilZPass, d.zpassDrawOffset);
-        applyCut(f, cmd, l, nullptr);  // the passes after the volumes: whole image, no clip
+    };
+    const VkPipeline parity = pass == VolumePass::Stencil ? p.stencilParity : p.stencilZPass;
+    if (!crossings) rectPass(1);
+    drawStream(f, cmd, l, zpass, parity, d.upParityDrawOffset);
+    if (!crossings) rectPass(0);
+    drawStream(f, cmd, l, zpass, parity, d.downParityDrawOffset);
+    if (crossings) rectPass(0);
+    drawStream(f, cmd, l, zpass, p.stencilZPass, d.upTwiceDrawOffset);
+    drawStream(f, cmd, l, zpass, p.stencilZPass, d.downTwiceDrawOffset);
+}
+
+// Every stream of this light's range, each with its own counting rule, adds into one stencil
+// count: the sides written once for two (z-pass; by parity around the bit passes, or drawn
+// twice: stencil_doubling.h), then caps and the other sides. The index buffer is bound at 0
+// (indirect draws ignore bind offsets on lavapipe); the draw commands carry firstIndex. The
+// counting passes repeat it: crossings double their unwrapped count after the parity draws, the
+// fill count adds the bit passes' fragments.
+void recordVolumeStreams(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass, const RasterPipelines& p) {
+    const VolumeDraw& d = (*f.draws)[l];
+    const VolumeCuts& cuts = f.targets.cuts[l];
+    vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
+    if (d.doubleSides && cuts.zpass.draw) recordDoubledSides(f, cmd, l, pass, p);
+    drawStream(f, cmd, l, cuts.zfail, p.stencilZFail, d.zfailDrawOffset);
+    drawStream(f, cmd, l, cuts.zpass, p.stencilZPass, d.zpassDrawOffset);
+    applyCut(f, cmd, l, nullptr);  // the passes after the volumes: whole image, no clip
+}
+
+void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass = VolumePass::Stencil) {
+    const ShadowMethod m = f.settings.method;
+    const RasterPipelines p = volumePipelines(f, pass);
+    if (usesGpuVolumes(m)) {
+        recordVolumeStreams(f, cmd, l, pass, p);
     } else if (m == ShadowMethod::CpuZFail) {
         if (!f.targets.cpuCount[l]) return;
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.stencilZFail);
@@ -329,8 +348,8 @@ void generateOnCpu(const Renderer& r, const SceneGPU& scene, const FrameSettings
     }
 }
 
-void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
-    if (f.r.timestamps) vkCmdResetQueryPool(cmd, f.r.timestamps, 0, f.r.timestampCount);
+// Every attachment from UNDEFINED: the pre-pass clears them.
+void prepareAttachments(const FrameContext& f, VkCommandBuffer cmd) {
     const VkPipelineStageFlags2 none = VK_PIPELINE_STAGE_2_NONE;
     for (const vk::Image* img : {&f.targets.color, &f.targets.maskBase})  // the mask: restoreMask, per light
         vk::imageBarrier(cmd, img->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
@@ -340,13 +359,17 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
                      VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, none, 0,
                      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
-    if (f.pose) {
-        const uint32_t d = 2 + 3 * uint32_t(f.settings.lights.size());
-        timestamp(f, cmd, d);
-        recordDeform(cmd, f.r.ctx->dev, *f.pose->deform);
-        updatePositions(f.r.api, f.scene.mesh, cmd, PositionBuffer{f.pose->deform->positions.buffer, 0, 12});
-        timestamp(f, cmd, d + 1);
-    }
+}
+
+void recordPose(const FrameContext& f, VkCommandBuffer cmd) {
+    const uint32_t d = 2 + 3 * uint32_t(f.settings.lights.size());
+    timestamp(f, cmd, d);
+    recordDeform(cmd, f.r.ctx->dev, *f.pose->deform);
+    updatePositions(f.r.api, f.scene.mesh, cmd, PositionBuffer{f.pose->deform->positions.buffer, 0, 12});
+    timestamp(f, cmd, d + 1);
+}
+
+void recordDepthPrepass(const FrameContext& f, VkCommandBuffer cmd) {
     timestamp(f, cmd, 0);
     beginRendering(cmd, f.targets, f.extent,
                    {VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_LOAD_OP_CLEAR},
@@ -361,30 +384,33 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
         recordAspectCopy(cmd, f.targets.depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, f.extent, f.targets.depthFloats.buffer);
     }
     timestamp(f, cmd, 1);
+}
 
-    if (usesGpuVolumes(f.settings.method)) {
-        // All lights at once, through the public API: the mesh is read once, each light gets its
-        // own slot and draws.
-        RecordParams p;
-        p.mesh = f.scene.mesh;
-        p.lights = f.settings.lights.data();
-        p.lightCount = uint32_t(f.settings.lights.size());
-        p.view = {f.settings.camera, uint32_t(f.settings.width), uint32_t(f.settings.height)};
-        p.policy = partPolicyFor(f.settings);
-        p.partBounds = f.scene.partBounds ? f.scene.partBounds->data() : nullptr;
-        p.frame = f.r.frame;
-        p.sideDoubling = f.settings.sideDoubling;
-        std::vector<glm::vec3> farNormals;
-        for (const VolumeCuts& c : f.targets.cuts) farNormals.push_back(c.zpass.truncNormal);
-        if (farNormals.size() == p.lightCount) p.farNormals = farNormals.data();
-        *f.draws = record(f.r.api, f.r.volumes, cmd, p);
-        if (f.r.tileCull) {
-            std::vector<TileCullStreams> streams;
-            for (const VolumeDraw& d : *f.draws)
-                streams.push_back({d.indirectBuffer, d.zfailDrawOffset, d.indexBuffer, f.r.volumes->out.indices[d.slot].size});
-            recordTileCull(f.r.ctx->dev, cmd, *f.r.tileCull, f.scene.mesh->gpu.genPositions.buffer, streams);
-        }
+// All lights at once, through the public API: the mesh is read once, each light gets its own
+// slot and draws; then tile culling's kernels on the z-pass streams.
+void recordGeneration(const FrameContext& f, VkCommandBuffer cmd) {
+    RecordParams p;
+    p.mesh = f.scene.mesh;
+    p.lights = f.settings.lights.data();
+    p.lightCount = uint32_t(f.settings.lights.size());
+    p.view = {f.settings.camera, uint32_t(f.settings.width), uint32_t(f.settings.height)};
+    p.policy = partPolicyFor(f.settings);
+    p.partBounds = f.scene.partBounds ? f.scene.partBounds->data() : nullptr;
+    p.frame = f.r.frame;
+    p.sideDoubling = f.settings.sideDoubling;
+    std::vector<glm::vec3> farNormals;
+    for (const VolumeCuts& c : f.targets.cuts) farNormals.push_back(c.zpass.truncNormal);
+    if (farNormals.size() == p.lightCount) p.farNormals = farNormals.data();
+    *f.draws = record(f.r.api, f.r.volumes, cmd, p);
+    if (f.r.tileCull) {
+        std::vector<TileCullStreams> streams;
+        for (const VolumeDraw& d : *f.draws)
+            streams.push_back({d.indirectBuffer, d.zfailDrawOffset, d.indexBuffer, f.r.volumes->out.indices[d.slot].size});
+        recordTileCull(f.r.ctx->dev, cmd, *f.r.tileCull, f.scene.mesh->gpu.genPositions.buffer, streams);
     }
+}
+
+void recordLights(const FrameContext& f, VkCommandBuffer cmd) {
     for (size_t l = 0; l < f.settings.lights.size(); ++l) {
         // The next rendering loads depth/colour the previous one stored.
         vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
@@ -394,6 +420,15 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
                               VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
         recordLight(f, cmd, l);
     }
+}
+
+void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
+    if (f.r.timestamps) vkCmdResetQueryPool(cmd, f.r.timestamps, 0, f.r.timestampCount);
+    prepareAttachments(f, cmd);
+    if (f.pose) recordPose(f, cmd);
+    recordDepthPrepass(f, cmd);
+    if (usesGpuVolumes(f.settings.method)) recordGeneration(f, cmd);
+    recordLights(f, cmd);
     if (f.settings.show == FrameShow::Volumes)
         recordVolumeView(cmd, f.r.ctx->dev, *f.r.volumeView, f.targets, f.extent, f.scene, *f.draws, f.settings.lights,
                          [&](size_t l) { return rasterParams(f, f.settings.lights[l].position, glm::vec4(0.0f)); });
@@ -575,117 +610,174 @@ void destroyRenderer(Renderer& r) {
     r = Renderer{};
 }
 
+namespace {
+
+// A frame's choices, fixed before anything is recorded.
+struct FramePlan {
+    VkExtent2D extent;
+    size_t lights;
+    bool counting;    // stencil-overflow detection
+    bool gpuVolumes;  // svgen::record's volumes
+    bool tiling;
+    bool countFill;
+};
+
+// A deforming frame shadows its pose: the pose's bounds, part boxes and CPU mesh replace the bind pose's.
+SceneGPU posedScene(const SceneGPU& bindScene, const FrameSettings& settings, const ScenePose* pose) {
+    SceneGPU scene = bindScene;
+    if (!pose) return scene;
+    if (!pose->deform) throw InvalidInput("a deforming frame needs its deform pass");
+    if (settings.method == ShadowMethod::VertexNormal)
+        throw InvalidInput("vertex-normal extrudes the bind pose's vertex normals; it cannot shadow a deforming scene");
+    if (!scene.edges || pose->partBounds.size() != scene.edges->partBounds.size())
+        throw InvalidInput("a deforming frame needs one box per part of the scene");
+    scene.bounds = pose->bounds;
+    scene.partBounds = &pose->partBounds;
+    scene.welded = pose->welded;
+    return scene;
+}
+
+FramePlan planFrame(const Renderer& r, const SceneGPU& scene, const FrameSettings& settings) {
+    FramePlan plan;
+    plan.extent = {uint32_t(settings.width), uint32_t(settings.height)};
+    plan.lights = settings.lights.size();
+    plan.counting = settings.detectStencilOverflow && settings.method != ShadowMethod::ShadowMap;
+    plan.gpuVolumes = usesGpuVolumes(settings.method);
+    // Tile culling: float depths to copy out; the volume view draws the streams themselves.
+    const bool wanted = settings.tileCulling == TileCulling::On ||
+                        (settings.tileCulling == TileCulling::Auto && scene.buffers.triangleCount >= kTileCullMinTriangles);
+    plan.tiling = plan.gpuVolumes && wanted && settings.show != FrameShow::Volumes &&
+                  r.pipelines.formats.depthStencil == VK_FORMAT_D32_SFLOAT_S8_UINT;
+    plan.countFill = settings.countFill && settings.method != ShadowMethod::ShadowMap;
+    return plan;
+}
+
+// The frame's buffers, and the passes its settings use (created on first use); cpu-zfail
+// generates its volumes here.
+void prepareFrame(Renderer& r, const SceneGPU& scene, const FrameSettings& settings, const FramePlan& plan, Targets& targets,
+                  FrameResult& out) {
+    writeLightShading(r, settings, targets);
+    if (plan.gpuVolumes) writePartModes(scene, settings, targets, out);
+    if (plan.tiling && !r.tileCull) r.tileCull = createTileCullPass(r.ctx->dev);
+    if (!plan.tiling && r.tileCull) r.tileCull->active.assign(plan.lights, false);
+    if (plan.tiling)
+        vk::ensureStorageBuffer(r.ctx->dev, targets.depthFloats, VkDeviceSize(plan.extent.width) * plan.extent.height * 4,
+                                vk::MemoryUse::DeviceLocal);
+    else
+        vk::destroyBuffer(r.ctx->dev, targets.depthFloats);  // no copy this frame
+    if (plan.gpuVolumes && (!r.volumes || r.volumesCapacity != r.requestedCapacity)) {
+        // An explicitly requested capacity is honoured exactly, so tests can force the overflow path.
+        destroyVolumes(r.api, r.volumes);
+        r.volumes = nullptr;
+        r.volumes = createVolumes(r.api, r.requestedCapacity);
+        r.volumesCapacity = r.requestedCapacity;
+    }
+    if (settings.method == ShadowMethod::CpuZFail) generateOnCpu(r, scene, settings, targets, out);
+    if (settings.method == ShadowMethod::ShadowMap && !r.shadowMap) r.shadowMap = createShadowMapPass(r.ctx->dev, r.pipelines.formats);
+    if (plan.countFill && !r.fill) r.fill = createFillCounter(r.ctx->dev, r.pipelines);
+    if (plan.countFill) prepareFillTargets(r.ctx->dev, *r.fill, r.pipelines.formats, plan.extent, plan.lights);
+    if (settings.show == FrameShow::Volumes && !r.volumeView) r.volumeView = createVolumeView(r.ctx->dev, r.pipelines);
+    if (settings.show == FrameShow::Counts)
+        r.stencilReadback = prepareStencilReadback(r.ctx->dev, r.stencilReadback, plan.extent, plan.lights);
+}
+
+void prepareTiles(const FrameContext& f, size_t lights) {
+    std::vector<TileCullLight> tileLights(lights);
+    for (size_t l = 0; l < lights; ++l) {
+        const StreamCut& cut = f.targets.cuts[l].zpass;
+        tileLights[l] = {cut.draw, volumeParams(f, l, &cut), cut.scissor};
+    }
+    prepareTileCull(f.r.ctx->dev, *f.r.tileCull, tileLights, f.extent, f.targets.depthFloats.buffer);
+}
+
+void submitFrame(const FrameContext& f) {
+    VkCommandBuffer cmd = vk::beginOneShot(*f.r.ctx);
+    try {
+        recordFrame(f, cmd);
+    } catch (...) {
+        vkFreeCommandBuffers(f.r.ctx->dev.device, f.r.ctx->commandPool, 1, &cmd);
+        throw;
+    }
+    vk::submitAndWait(*f.r.ctx, cmd);
+}
+
+// The API's way: the frame's counters are read after its fence, and an overflowed frame (which
+// drew no volume of the light) is drawn again with grown streams. False: draw it again.
+bool collectVolumes(Renderer& r, uint64_t frame, size_t lights, FrameResult& out) {
+    const FrameStatus st = collect(r.api, r.volumes, frame);
+    if (st.overflowed && out.regenerations < kMaxRegenerations) {
+        ++out.regenerations;
+        return false;
+    }
+    if (st.overflowed) throw vk::VulkanError("shadow volume buffer still overflowing after regeneration");
+    for (size_t l = 0; l < lights && l < st.slots.size(); ++l) {
+        out.lights[l].silhouetteEdges = st.slots[l].silhouetteEdges;
+        out.lights[l].sideTriangles = st.slots[l].sideTriangles;
+        out.lights[l].capTriangles = st.slots[l].capTriangles;
+        out.lights[l].indices = st.slots[l].indices;
+    }
+    out.indexCapacity = st.capacity;
+    return true;
+}
+
+// Records, submits and waits for the frame, again while the GPU volumes overflow.
+void drawFrame(Renderer& r, const SceneGPU& scene, const FrameSettings& settings, const ScenePose* pose, const FramePlan& plan,
+               const Targets& targets, FrameResult& out) {
+    std::vector<VolumeDraw> draws;
+    for (;;) {
+        const FrameContext f{r, scene, settings, targets, plan.extent, frameViewProjection(settings), &draws, pose};
+        if (plan.tiling) prepareTiles(f, plan.lights);
+        submitFrame(f);
+        const uint64_t frame = r.frame++;
+        out.lights.resize(plan.lights);
+        if (!plan.gpuVolumes || collectVolumes(r, frame, plan.lights, out)) return;
+    }
+}
+
+void readTileStats(TileCullPass& t, size_t lights, FrameResult& out) {
+    for (size_t l = 0; l < lights; ++l) {
+        if (!t.active[l]) continue;
+        const gpu::TileState st = tileState(t, l);
+        out.lights[l].tileSplitTriangles = st.overflow ? 0 : int32_t(st.split);
+        out.lights[l].tileDroppedTriangles = st.overflow ? 0 : int32_t(st.dropped);
+    }
+    growTileCapacity(t);
+}
+
+// The submitted frame's timings, counts, image and masks.
+void readFrame(Renderer& r, const FrameSettings& settings, const FramePlan& plan, const Targets& targets, bool deformed,
+               FrameResult& out) {
+    readTimings(r, out, settings.method == ShadowMethod::CpuZFail, plan.gpuVolumes, deformed);
+    if (plan.tiling) readTileStats(*r.tileCull, plan.lights, out);
+    if (plan.counting) countOverflows(targets, settings, out);
+    if (plan.countFill) {
+        std::vector<int64_t> perLight;
+        readFillCounts(*r.fill, plan.lights, perLight, out.fill);
+        for (size_t l = 0; l < plan.lights; ++l) out.lights[l].stencilFragments = perLight[l];
+    }
+    out.color = imageFrom(targets.colorReadback, 0, settings.width, settings.height, 4);
+    for (size_t l = 0; l < plan.lights; ++l)
+        out.masks.push_back(imageFrom(targets.maskReadback, VkDeviceSize(settings.width) * settings.height * l, settings.width,
+                                      settings.height, 1));
+    if (settings.show == FrameShow::Counts) {
+        out.stencilCounts = sumStencilCounts(*r.stencilReadback);
+        out.color = countView(out.color, out.stencilCounts);
+    }
+}
+
+}  // namespace
+
 FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSettings& settings, const ScenePose* pose) {
     validate(settings);
-    SceneGPU scene = bindScene;
-    if (pose) {
-        if (!pose->deform) throw InvalidInput("a deforming frame needs its deform pass");
-        if (settings.method == ShadowMethod::VertexNormal)
-            throw InvalidInput("vertex-normal extrudes the bind pose's vertex normals; it cannot shadow a deforming scene");
-        if (!scene.edges || pose->partBounds.size() != scene.edges->partBounds.size())
-            throw InvalidInput("a deforming frame needs one box per part of the scene");
-        scene.bounds = pose->bounds;
-        scene.partBounds = &pose->partBounds;
-        scene.welded = pose->welded;
-    }
-    const VkExtent2D extent{uint32_t(settings.width), uint32_t(settings.height)};
-    const size_t lights = settings.lights.size();
-    ensureTimestamps(r, 2 + 3 * uint32_t(lights) + 2);
-    const bool counting = settings.detectStencilOverflow && settings.method != ShadowMethod::ShadowMap;
-    Targets& targets = acquireTargets(r, extent, lights, counting);
+    const SceneGPU scene = posedScene(bindScene, settings, pose);
+    const FramePlan plan = planFrame(r, scene, settings);
+    ensureTimestamps(r, 2 + 3 * uint32_t(plan.lights) + 2);
+    Targets& targets = acquireTargets(r, plan.extent, plan.lights, plan.counting);
     FrameResult out;
-    const bool gpuVolumes = usesGpuVolumes(settings.method);
     try {
-        writeLightShading(r, settings, targets);
-        if (gpuVolumes) writePartModes(scene, settings, targets, out);
-        // Tile culling: float depths to copy out; the volume view draws the streams themselves.
-        const bool wanted = settings.tileCulling == TileCulling::On ||
-                            (settings.tileCulling == TileCulling::Auto && scene.buffers.triangleCount >= kTileCullMinTriangles);
-        const bool tiling = gpuVolumes && wanted && settings.show != FrameShow::Volumes &&
-                            r.pipelines.formats.depthStencil == VK_FORMAT_D32_SFLOAT_S8_UINT;
-        if (tiling && !r.tileCull) r.tileCull = createTileCullPass(r.ctx->dev);
-        if (!tiling && r.tileCull) r.tileCull->active.assign(lights, false);
-        if (tiling)
-            vk::ensureStorageBuffer(r.ctx->dev, targets.depthFloats, VkDeviceSize(extent.width) * extent.height * 4, vk::MemoryUse::DeviceLocal);
-        else
-            vk::destroyBuffer(r.ctx->dev, targets.depthFloats);  // no copy this frame
-        if (gpuVolumes && (!r.volumes || r.volumesCapacity != r.requestedCapacity)) {
-            // An explicitly requested capacity is honoured exactly, so tests can force the overflow path.
-            destroyVolumes(r.api, r.volumes);
-            r.volumes = nullptr;
-            r.volumes = createVolumes(r.api, r.requestedCapacity);
-            r.volumesCapacity = r.requestedCapacity;
-        }
-        if (settings.method == ShadowMethod::CpuZFail) generateOnCpu(r, scene, settings, targets, out);
-        if (settings.method == ShadowMethod::ShadowMap && !r.shadowMap)
-            r.shadowMap = createShadowMapPass(r.ctx->dev, r.pipelines.formats);
-        const bool countFill = settings.countFill && settings.method != ShadowMethod::ShadowMap;
-        if (countFill && !r.fill) r.fill = createFillCounter(r.ctx->dev, r.pipelines);
-        if (countFill) prepareFillTargets(r.ctx->dev, *r.fill, r.pipelines.formats, extent, lights);
-        if (settings.show == FrameShow::Volumes && !r.volumeView) r.volumeView = createVolumeView(r.ctx->dev, r.pipelines);
-        if (settings.show == FrameShow::Counts) r.stencilReadback = prepareStencilReadback(r.ctx->dev, r.stencilReadback, extent, lights);
-        std::vector<VolumeDraw> draws;
-        for (;;) {
-            FrameContext f{r, scene, settings, targets, extent, frameViewProjection(settings), &draws, pose};
-            if (tiling) {
-                std::vector<TileCullLight> tileLights(lights);
-                for (size_t l = 0; l < lights; ++l) {
-                    const StreamCut& cut = targets.cuts[l].zpass;
-                    tileLights[l] = {cut.draw, volumeParams(f, l, &cut), cut.scissor};
-                }
-                prepareTileCull(r.ctx->dev, *r.tileCull, tileLights, extent, targets.depthFloats.buffer);
-            }
-            VkCommandBuffer cmd = vk::beginOneShot(*r.ctx);
-            try {
-                recordFrame(f, cmd);
-            } catch (...) {
-                vkFreeCommandBuffers(r.ctx->dev.device, r.ctx->commandPool, 1, &cmd);
-                throw;
-            }
-            vk::submitAndWait(*r.ctx, cmd);
-            const uint64_t frame = r.frame++;
-            out.lights.resize(lights);
-            if (!gpuVolumes) break;
-            // The API's way: the frame's counters are read after its fence, and an overflowed
-            // frame (which drew no volume of the light) is drawn again with grown streams.
-            const FrameStatus st = collect(r.api, r.volumes, frame);
-            if (!st.overflowed || out.regenerations >= kMaxRegenerations) {
-                if (st.overflowed) throw vk::VulkanError("shadow volume buffer still overflowing after regeneration");
-                for (size_t l = 0; l < lights && l < st.slots.size(); ++l) {
-                    out.lights[l].silhouetteEdges = st.slots[l].silhouetteEdges;
-                    out.lights[l].sideTriangles = st.slots[l].sideTriangles;
-                    out.lights[l].capTriangles = st.slots[l].capTriangles;
-                    out.lights[l].indices = st.slots[l].indices;
-                }
-                out.indexCapacity = st.capacity;
-                break;
-            }
-            ++out.regenerations;
-        }
-        readTimings(r, out, settings.method == ShadowMethod::CpuZFail, gpuVolumes, pose != nullptr);
-        if (tiling) {
-            for (size_t l = 0; l < lights; ++l) {
-                if (!r.tileCull->active[l]) continue;
-                const gpu::TileState st = tileState(*r.tileCull, l);
-                out.lights[l].tileSplitTriangles = st.overflow ? 0 : int32_t(st.split);
-                out.lights[l].tileDroppedTriangles = st.overflow ? 0 : int32_t(st.dropped);
-            }
-            growTileCapacity(*r.tileCull);
-        }
-        if (counting) countOverflows(targets, settings, out);
-        if (countFill) {
-            std::vector<int64_t> perLight;
-            readFillCounts(*r.fill, lights, perLight, out.fill);
-            for (size_t l = 0; l < lights; ++l) out.lights[l].stencilFragments = perLight[l];
-        }
-        out.color = imageFrom(targets.colorReadback, 0, settings.width, settings.height, 4);
-        for (size_t l = 0; l < lights; ++l)
-            out.masks.push_back(imageFrom(targets.maskReadback, VkDeviceSize(settings.width) * settings.height * l,
-                                          settings.width, settings.height, 1));
-        if (settings.show == FrameShow::Counts) {
-            out.stencilCounts = sumStencilCounts(*r.stencilReadback);
-            out.color = countView(out.color, out.stencilCounts);
-        }
+        prepareFrame(r, scene, settings, plan, targets, out);
+        drawFrame(r, scene, settings, pose, plan, targets, out);
+        readFrame(r, settings, plan, targets, pose != nullptr, out);
     } catch (...) {
         vkDeviceWaitIdle(r.ctx->dev.device);
         releaseFrameBuffers(r.ctx->dev, targets);

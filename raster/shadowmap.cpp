@@ -350,22 +350,24 @@ void destroyShadowMapPass(const vk::Device& dev, ShadowMapPass* pass) {
     delete pass;
 }
 
-void recordShadowMap(VkCommandBuffer cmd, const vk::Device& dev, ShadowMapPass& pass, const SceneGPU& scene,
-                     const Light& light, const ShadowMapSettings& settings) {
-    const VkPhysicalDeviceLimits& limits = dev.properties.limits;
-    const bool point = light.position.w != 0.0f;
-    const uint32_t maxSize = point ? limits.maxImageDimensionCube : limits.maxImageDimension2D;
-    if (settings.size == 0 || settings.size > maxSize)
-        throw InvalidInput("shadow map size must be between 1 and " + std::to_string(maxSize));
-    if (!std::isfinite(settings.depthBias) || !std::isfinite(settings.slopeBias))
-        throw InvalidInput("shadow map biases must be finite");
-    // Settings are per frame and the renderer waits for every frame, so a map is never in use
-    // when a frame of another size records.
-    MapImage& map = ensureMap(dev, pass, settings.size, point);
-    const LightMatrices m = fitLight(scene.bounds, light, settings);
+namespace {
 
-    // Wait for the previous light's fragment-shader reads (map, placeholders, ShadowData) before
-    // overwriting; the map's old contents are discarded (UNDEFINED), it is cleared anyway.
+VkBufferMemoryBarrier2 shadowDataBarrier(const ShadowMapPass& pass, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                                         VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+    VkBufferMemoryBarrier2 b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
+    b.srcStageMask = srcStage;
+    b.srcAccessMask = srcAccess;
+    b.dstStageMask = dstStage;
+    b.dstAccessMask = dstAccess;
+    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.buffer = pass.shadowData.buffer;
+    b.size = VK_WHOLE_SIZE;
+    return b;
+}
+
+// Wait for the previous light's fragment-shader reads (map, placeholders, ShadowData) before
+// overwriting; the map's old contents are discarded (UNDEFINED), it is cleared anyway.
+void barrierBeforeMapRender(VkCommandBuffer cmd, const ShadowMapPass& pass, const MapImage& map) {
     VkImageMemoryBarrier2 toWrite[3]{};
     const MapImage* images[3] = {&map, &pass.cubePlaceholder, &pass.sunPlaceholder};
     for (int i = 0; i < 3; ++i) {
@@ -387,24 +389,20 @@ void recordShadowMap(VkCommandBuffer cmd, const vk::Device& dev, ShadowMapPass& 
             b.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
         }
     }
-    VkBufferMemoryBarrier2 dataWar{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
-    dataWar.srcStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-    dataWar.srcAccessMask = VK_ACCESS_2_NONE;
-    dataWar.dstStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
-    dataWar.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    dataWar.srcQueueFamilyIndex = dataWar.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    dataWar.buffer = pass.shadowData.buffer;
-    dataWar.size = VK_WHOLE_SIZE;
+    const VkBufferMemoryBarrier2 dataWar = shadowDataBarrier(pass, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
+                                                             VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
     VkDependencyInfo before{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
     before.bufferMemoryBarrierCount = 1;
     before.pBufferMemoryBarriers = &dataWar;
     before.imageMemoryBarrierCount = 3;
     before.pImageMemoryBarriers = toWrite;
     vkCmdPipelineBarrier2(cmd, &before);
+}
 
-    vkCmdUpdateBuffer(cmd, pass.shadowData.buffer, 0, sizeof(ShadowData), &m.data);
-
-    const VkExtent2D extent{settings.size, settings.size};
+// Each face cleared to 1, then the scene's triangles at depth LESS.
+void renderMapFaces(VkCommandBuffer cmd, const vk::Device& dev, const ShadowMapPass& pass, const SceneGPU& scene,
+                    const Light& light, const MapImage& map, const LightMatrices& m) {
+    const VkExtent2D extent{map.size, map.size};
     gpu::RasterParams params{};
     params.light = {light.position.x, light.position.y, light.position.z, light.position.w};
     params.lightColor = {m.invFar, 0.0f, 0.0f, 0.0f};  // shadowmap_depth.frag: 1 / far
@@ -434,8 +432,10 @@ void recordShadowMap(VkCommandBuffer cmd, const vk::Device& dev, ShadowMapPass& 
         }
         vkCmdEndRendering(cmd);
     }
+}
 
-    // Depth writes and the uniform update -> fragment-shader reads of the light pass.
+// Depth writes and the uniform update -> fragment-shader reads of the light pass.
+void barrierMapToRead(VkCommandBuffer cmd, const ShadowMapPass& pass, const MapImage& map) {
     VkImageMemoryBarrier2 toRead{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
     toRead.srcStageMask = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
     toRead.srcAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
@@ -446,17 +446,35 @@ void recordShadowMap(VkCommandBuffer cmd, const vk::Device& dev, ShadowMapPass& 
     toRead.srcQueueFamilyIndex = toRead.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     toRead.image = map.image;
     toRead.subresourceRange = allLayers(map);
-    VkBufferMemoryBarrier2 dataRaw = dataWar;
-    dataRaw.srcStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
-    dataRaw.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    dataRaw.dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-    dataRaw.dstAccessMask = VK_ACCESS_2_UNIFORM_READ_BIT;
+    const VkBufferMemoryBarrier2 dataRaw = shadowDataBarrier(pass, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                                             VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_UNIFORM_READ_BIT);
     VkDependencyInfo after{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
     after.bufferMemoryBarrierCount = 1;
     after.pBufferMemoryBarriers = &dataRaw;
     after.imageMemoryBarrierCount = 1;
     after.pImageMemoryBarriers = &toRead;
     vkCmdPipelineBarrier2(cmd, &after);
+}
+
+}  // namespace
+
+void recordShadowMap(VkCommandBuffer cmd, const vk::Device& dev, ShadowMapPass& pass, const SceneGPU& scene,
+                     const Light& light, const ShadowMapSettings& settings) {
+    const VkPhysicalDeviceLimits& limits = dev.properties.limits;
+    const bool point = light.position.w != 0.0f;
+    const uint32_t maxSize = point ? limits.maxImageDimensionCube : limits.maxImageDimension2D;
+    if (settings.size == 0 || settings.size > maxSize)
+        throw InvalidInput("shadow map size must be between 1 and " + std::to_string(maxSize));
+    if (!std::isfinite(settings.depthBias) || !std::isfinite(settings.slopeBias))
+        throw InvalidInput("shadow map biases must be finite");
+    // Settings are per frame and the renderer waits for every frame, so a map is never in use
+    // when a frame of another size records.
+    MapImage& map = ensureMap(dev, pass, settings.size, point);
+    const LightMatrices m = fitLight(scene.bounds, light, settings);
+    barrierBeforeMapRender(cmd, pass, map);
+    vkCmdUpdateBuffer(cmd, pass.shadowData.buffer, 0, sizeof(ShadowData), &m.data);
+    renderMapFaces(cmd, dev, pass, scene, light, map, m);
+    barrierMapToRead(cmd, pass, map);
 }
 
 void recordShadowMapLighting(VkCommandBuffer cmd, const vk::Device& dev, ShadowMapPass& pass, const SceneGPU& scene,

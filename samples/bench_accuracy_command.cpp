@@ -179,6 +179,174 @@ std::string fillChartScript(const std::vector<Row>& rows, const std::vector<std:
     return s.str();
 }
 
+void checkNames(const BenchAccuracyOptions& o) {
+    for (const std::string& m : o.methods) {
+        bool known = false;
+        for (const Config& c : allConfigs()) known |= c.label == m || methodName(c.method) == m;
+        if (!known) throw UsageError("unknown benchmark method '" + m + "'");
+    }
+    for (const std::string& s : o.scenes) {
+        const std::vector<std::string> known = bench::accuracySceneNames();
+        if (std::find(known.begin(), known.end(), s) == known.end()) throw UsageError("unknown benchmark scene '" + s + "'");
+    }
+}
+
+// What every scene's run shares.
+struct BenchRun {
+    const BenchAccuracyOptions& o;
+    GpuSession& gpu;
+    OutputFiles& outputs;
+};
+
+// A scene ready to render and score: its mesh, one ray-traced reference per light, its GPU copy.
+struct LoadedScene {
+    const bench::BenchScene& scene;
+    PreparedMesh mesh;
+    std::vector<ReferenceMask> refs;
+    SceneGPU gpu;
+};
+
+LoadedScene loadBenchScene(const BenchRun& run, const bench::BenchScene& scene) {
+    LoadedScene s{scene, prepareMesh(scene.mesh), {}, {}};
+    std::string error;
+    RaycastScenePtr rt = buildRaycastScene(scene.mesh, error);
+    if (!rt) throw std::runtime_error(error);
+    for (const Light& l : scene.lights) s.refs.push_back(raycastMask(*rt, scene.camera, run.o.width, run.o.height, l));
+    s.gpu = uploadScene(run.gpu.renderer(), s.mesh.welded, s.mesh.edges);
+    return s;
+}
+
+struct Timed {
+    Config config;
+    FrameSettings fs;
+    FrameResult frame;  // the last timed frame
+    std::vector<double> ms, gen, stencil, shade;
+};
+
+// The selected methods' settings on the scene; the auto-* variants only when named.
+std::vector<Timed> methodsToTime(const BenchAccuracyOptions& o, const bench::BenchScene& scene) {
+    const auto named = [&](const std::string& label) { return std::find(o.methods.begin(), o.methods.end(), label) != o.methods.end(); };
+    std::vector<Timed> timed;
+    for (const Config& c : allConfigs()) {
+        if (!selected(o.methods, c.label, methodName(c.method))) continue;
+        if (c.variant && !named(c.label)) continue;
+        Timed t{c, {}, {}, {}, {}, {}, {}};
+        t.fs.width = o.width;
+        t.fs.height = o.height;
+        t.fs.camera = scene.camera;
+        t.fs.lights = scene.lights;
+        t.fs.method = c.method;
+        t.fs.shadowMap = c.shadowMap;
+        applyFillCutFlags(o.fillCuts, t.fs);
+        if (c.variant) c.variant(t.fs);
+        timed.push_back(std::move(t));
+    }
+    return timed;
+}
+
+// The methods take turns frame by frame (warm-up frames first, then one timed frame of each per
+// round), so a change in the machine's load moves every method's median alike and the ratios
+// within a run stay comparable on a shared, noisy machine.
+void timeMethods(const BenchRun& run, const SceneGPU& scene, std::vector<Timed>& timed) {
+    Renderer& renderer = run.gpu.renderer();
+    for (int i = 0; i < run.o.warmup; ++i)
+        for (Timed& t : timed) t.frame = renderFrame(renderer, scene, t.fs);
+    for (int i = 0; i < run.o.repeats; ++i)
+        for (Timed& t : timed) {
+            t.frame = renderFrame(renderer, scene, t.fs);
+            t.ms.push_back(methodMs(t.frame, t.config.method));
+            double g = 0, st = 0, sh = 0;
+            for (const LightStats& l : t.frame.lights) g += l.generateMs, st += l.stencilMs, sh += l.shadeMs;
+            t.gen.push_back(g), t.stencil.push_back(st), t.shade.push_back(sh);
+        }
+}
+
+// The variants (the exact cuts that are switches) must leave auto's masks alone: the pixels whose
+// mask differs from auto's; -1: not compared.
+int64_t masksDifferingFromAuto(const Timed& t, const std::vector<Timed>& timed) {
+    const auto plain = std::find_if(timed.begin(), timed.end(), [](const Timed& p) { return p.config.label == "auto"; });
+    if (plain == timed.end() || !t.config.variant) return -1;
+    int64_t differing = 0;
+    for (size_t l = 0; l < t.frame.masks.size() && l < plain->frame.masks.size(); ++l)
+        for (size_t i = 0; i < t.frame.masks[l].pixels.size() && i < plain->frame.masks[l].pixels.size(); ++i)
+            differing += t.frame.masks[l].pixels[i] != plain->frame.masks[l].pixels[i];
+    return differing;
+}
+
+// The method's times, its error against the reference and, for the volume methods, the fill of
+// one more frame, untimed (and its heat map with --fill-maps).
+Row scoreMethod(const BenchRun& run, const LoadedScene& s, const Timed& t) {
+    const Config& c = t.config;
+    Row r;
+    r.scene = s.scene.name;
+    r.config = c.label;
+    r.triangles = s.mesh.welded.triangleCount();
+    r.medianMs = median(t.ms);
+    r.minMs = *std::min_element(t.ms.begin(), t.ms.end());
+    r.generateMs = median(t.gen), r.stencilMs = median(t.stencil), r.shadeMs = median(t.shade);
+    for (size_t l = 0; l < s.refs.size(); ++l) r.cmp += compareMasks(t.frame.masks[l], s.refs[l].mask, &s.refs[l].grazing);
+    if (c.method == ShadowMethod::ShadowMap) return r;
+    FrameSettings fs = t.fs;
+    fs.countFill = true;
+    const FrameResult counted = renderFrame(run.gpu.renderer(), s.gpu, fs);
+    r.stencilFragments = 0;
+    for (const LightStats& l : counted.lights) r.stencilFragments += std::max<int64_t>(0, l.stencilFragments);
+    std::string error;
+    const std::string map = run.o.outDir + "/fill-" + s.scene.name + "-" + c.label + ".png";
+    if (run.o.fillMaps && !writePng(run.outputs.add(map), fillHeatMap(counted.fill, run.o.width, run.o.height), error))
+        throw UsageError(error);
+    return r;
+}
+
+void printRow(const Row& r, int64_t differing) {
+    std::cout << std::left << std::setw(18) << r.scene << std::setw(20) << r.config << std::right << std::fixed
+              << std::setprecision(2) << std::setw(10) << r.medianMs << " ms  interior error " << std::setprecision(4)
+              << r.cmp.interiorErrorPercent() << " %  boundary " << std::setprecision(2) << r.cmp.boundaryErrorPercent()
+              << " %  total " << std::setprecision(4) << r.cmp.totalErrorPercent() << " %";
+    if (r.stencilFragments >= 0) std::cout << "  stencil fragments " << r.stencilFragments;
+    if (differing == 0) std::cout << "  masks = auto's";
+    if (differing > 0) std::cout << "  MASKS DIFFER from auto's in " << differing << " pixels";
+    std::cout << "\n";
+}
+
+// One scene: every selected method timed, then scored and printed, one row each.
+void benchScene(const BenchRun& run, const bench::BenchScene& scene, std::vector<Row>& rows) {
+    LoadedScene s = loadBenchScene(run, scene);
+    std::vector<Timed> timed = methodsToTime(run.o, scene);
+    timeMethods(run, s.gpu, timed);
+    for (const Timed& t : timed) {
+        const int64_t differing = masksDifferingFromAuto(t, timed);
+        const Row r = scoreMethod(run, s, t);
+        printRow(r, differing);
+        rows.push_back(r);
+    }
+    destroyScene(run.gpu.renderer(), s.gpu);
+}
+
+// The CSV and both charts; outputs.commit() keeps them (and the fill maps) only when the run
+// stands.
+int writeOutputs(const BenchRun& run, const std::vector<Row>& rows, const std::vector<std::string>& sceneNames,
+                 const std::vector<std::string>& configNames) {
+    const BenchAccuracyOptions& o = run.o;
+    const std::string csv = o.outDir + "/accuracy.csv", gp = o.outDir + "/accuracy.gp", png = o.outDir + "/accuracy.png";
+    const std::string fillGp = o.outDir + "/fill.gp", fillPng = o.outDir + "/fill.png";
+    writeCsv(run.outputs.add(csv), rows);
+    const std::string device = run.gpu.deviceName();
+    int rc = plotChart(run.outputs, gp, png, [&](const std::string& to) {
+        return chartScript(rows, sceneNames, configNames, to, device, o.width, o.height);
+    });
+    const int fillRc = plotChart(run.outputs, fillGp, fillPng, [&](const std::string& to) {
+        return fillChartScript(rows, sceneNames, configNames, to, device, o.width, o.height);
+    });
+    if (rc == 0) rc = fillRc;
+    // A chart gnuplot could not draw still leaves the measurements and the scripts (exit 3).
+    const int status = run.gpu.exitStatus(rc == 0 ? 0 : 3);
+    if (status == 0 || status == 3) run.outputs.commit();
+    std::cout << "wrote " << csv << (rc == 0 ? ", " + png + " and " + fillPng : " (gnuplot failed; chart scripts in " + o.outDir + ")")
+              << "\n";
+    return status;
+}
+
 }  // namespace
 
 void addBenchAccuracyCommand(CLI::App& app, BenchAccuracyOptions& o) {
@@ -195,131 +363,25 @@ void addBenchAccuracyCommand(CLI::App& app, BenchAccuracyOptions& o) {
 }
 
 int runBenchAccuracy(const BenchAccuracyOptions& o) {
-    for (const std::string& m : o.methods) {
-        bool known = false;
-        for (const Config& c : allConfigs()) known |= c.label == m || methodName(c.method) == m;
-        if (!known) throw UsageError("unknown benchmark method '" + m + "'");
-    }
-    for (const std::string& s : o.scenes) {
-        const std::vector<std::string> known = bench::accuracySceneNames();
-        if (std::find(known.begin(), known.end(), s) == known.end()) throw UsageError("unknown benchmark scene '" + s + "'");
-    }
+    checkNames(o);
+    // Checked before the work; written only at the end, all or none.
     OutputFiles outputs;
     outputs.folder(o.outDir, "--out-dir");
     std::vector<std::string> skipped;
     const std::vector<bench::BenchScene> scenes = bench::accuracyScenes(float(o.width) / float(o.height), &skipped, o.scenes);
     for (const std::string& s : skipped) std::cerr << "note: scene '" << s << "' skipped: its mesh file is not installed\n";
     GpuSession gpu(o.device, validationRequested(o.validate));
+    const BenchRun run{o, gpu, outputs};
     std::vector<Row> rows;
     std::vector<std::string> sceneNames, configNames;
     for (const Config& c : allConfigs())
         if (selected(o.methods, c.label, methodName(c.method))) configNames.push_back(c.label);
-    const auto named = [&](const std::string& label) { return std::find(o.methods.begin(), o.methods.end(), label) != o.methods.end(); };
     for (const bench::BenchScene& scene : scenes) {
         if (!selected(o.scenes, scene.name)) continue;
         sceneNames.push_back(scene.name);
-        const PreparedMesh mesh = prepareMesh(scene.mesh);
-        std::string error;
-        RaycastScenePtr rt = buildRaycastScene(scene.mesh, error);
-        if (!rt) throw std::runtime_error(error);
-        std::vector<ReferenceMask> refs;
-        for (const Light& l : scene.lights) refs.push_back(raycastMask(*rt, scene.camera, o.width, o.height, l));
-        SceneGPU sceneGpu = uploadScene(gpu.renderer(), mesh.welded, mesh.edges);
-        // The methods take turns frame by frame (warm-up frames first, then one timed frame of each
-        // per round), so a change in the machine's load moves every method's median alike and the
-        // ratios within a run stay comparable on a shared, noisy machine.
-        struct Timed {
-            Config config;
-            FrameSettings fs;
-            FrameResult frame;
-            std::vector<double> ms, gen, stencil, shade;
-        };
-        std::vector<Timed> timed;
-        for (const Config& c : allConfigs()) {
-            if (!selected(o.methods, c.label, methodName(c.method))) continue;
-            if (c.variant && !named(c.label)) continue;
-            Timed t{c, {}, {}, {}, {}, {}, {}};
-            t.fs.width = o.width;
-            t.fs.height = o.height;
-            t.fs.camera = scene.camera;
-            t.fs.lights = scene.lights;
-            t.fs.method = c.method;
-            t.fs.shadowMap = c.shadowMap;
-            applyFillCutFlags(o.fillCuts, t.fs);
-            if (c.variant) c.variant(t.fs);
-            timed.push_back(std::move(t));
-        }
-        for (int i = 0; i < o.warmup; ++i)
-            for (Timed& t : timed) t.frame = renderFrame(gpu.renderer(), sceneGpu, t.fs);
-        for (int i = 0; i < o.repeats; ++i)
-            for (Timed& t : timed) {
-                t.frame = renderFrame(gpu.renderer(), sceneGpu, t.fs);
-                t.ms.push_back(methodMs(t.frame, t.config.method));
-                double g = 0, st = 0, sh = 0;
-                for (const LightStats& l : t.frame.lights) g += l.generateMs, st += l.stencilMs, sh += l.shadeMs;
-                t.gen.push_back(g), t.stencil.push_back(st), t.shade.push_back(sh);
-            }
-        // The variants (the exact cuts that are switches) must leave auto's masks alone.
-        const auto plain = std::find_if(timed.begin(), timed.end(), [](const Timed& t) { return t.config.label == "auto"; });
-        for (Timed& t : timed) {
-            const Config& c = t.config;
-            FrameSettings& fs = t.fs;
-            const FrameResult& frame = t.frame;
-            int64_t differing = -1;  // pixels whose mask differs from auto's; -1: not compared
-            if (plain != timed.end() && c.variant) {
-                differing = 0;
-                for (size_t l = 0; l < frame.masks.size() && l < plain->frame.masks.size(); ++l)
-                    for (size_t i = 0; i < frame.masks[l].pixels.size() && i < plain->frame.masks[l].pixels.size(); ++i)
-                        differing += frame.masks[l].pixels[i] != plain->frame.masks[l].pixels[i];
-            }
-            Row r;
-            r.scene = scene.name;
-            r.config = c.label;
-            r.triangles = mesh.welded.triangleCount();
-            r.medianMs = median(t.ms);
-            r.minMs = *std::min_element(t.ms.begin(), t.ms.end());
-            r.generateMs = median(t.gen), r.stencilMs = median(t.stencil), r.shadeMs = median(t.shade);
-            for (size_t l = 0; l < refs.size(); ++l)
-                r.cmp += compareMasks(frame.masks[l], refs[l].mask, &refs[l].grazing);
-            if (c.method != ShadowMethod::ShadowMap) {  // one more frame, untimed, counting the fill
-                fs.countFill = true;
-                const FrameResult counted = renderFrame(gpu.renderer(), sceneGpu, fs);
-                r.stencilFragments = 0;
-                for (const LightStats& l : counted.lights) r.stencilFragments += std::max<int64_t>(0, l.stencilFragments);
-                std::string error;
-                const std::string map = o.outDir + "/fill-" + scene.name + "-" + c.label + ".png";
-                if (o.fillMaps && !writePng(outputs.add(map), fillHeatMap(counted.fill, o.width, o.height), error)) throw UsageError(error);
-            }
-            std::cout << std::left << std::setw(18) << scene.name << std::setw(20) << c.label << std::right << std::fixed
-                      << std::setprecision(2) << std::setw(10) << r.medianMs << " ms  interior error " << std::setprecision(4)
-                      << r.cmp.interiorErrorPercent() << " %  boundary " << std::setprecision(2)
-                      << r.cmp.boundaryErrorPercent() << " %  total " << std::setprecision(4)
-                      << r.cmp.totalErrorPercent() << " %";
-            if (r.stencilFragments >= 0) std::cout << "  stencil fragments " << r.stencilFragments;
-            if (differing == 0) std::cout << "  masks = auto's";
-            if (differing > 0) std::cout << "  MASKS DIFFER from auto's in " << differing << " pixels";
-            std::cout << "\n";
-            rows.push_back(r);
-        }
-        destroyScene(gpu.renderer(), sceneGpu);
+        benchScene(run, scene, rows);
     }
-    const std::string csv = o.outDir + "/accuracy.csv", gp = o.outDir + "/accuracy.gp", png = o.outDir + "/accuracy.png";
-    const std::string fillGp = o.outDir + "/fill.gp", fillPng = o.outDir + "/fill.png";
-    writeCsv(outputs.add(csv), rows);
-    const std::string device = gpu.deviceName();
-    int rc = plotChart(outputs, gp, png, [&](const std::string& to) {
-        return chartScript(rows, sceneNames, configNames, to, device, o.width, o.height);
-    });
-    const int fillRc = plotChart(outputs, fillGp, fillPng, [&](const std::string& to) {
-        return fillChartScript(rows, sceneNames, configNames, to, device, o.width, o.height);
-    });
-    if (rc == 0) rc = fillRc;
-    // A chart gnuplot could not draw still leaves the measurements and the scripts (exit 3).
-    const int status = gpu.exitStatus(rc == 0 ? 0 : 3);
-    if (status == 0 || status == 3) outputs.commit();
-    std::cout << "wrote " << csv << (rc == 0 ? ", " + png + " and " + fillPng : " (gnuplot failed; chart scripts in " + o.outDir + ")")
-              << "\n";
-    return status;
+    return writeOutputs(run, rows, sceneNames, configNames);
 }
 
 }  // namespace svgen::cli
