@@ -51,6 +51,25 @@ TEST(AnimationChannels, LinearStepAndClamping) {
     EXPECT_EQ(sampleChannel(step, 1.7), (std::vector<float>{2, 2, 2}));
 }
 
+// A non-finite time is refused, never looked up (a NaN once read past the keyframe array);
+// every finite time, however far out, lands on a keyframe interval that exists.
+TEST(AnimationChannels, NonFiniteTimesAreRefusedAndAnyFiniteTimeIsSafe) {
+    const AnimationChannel lin = channel(Path::Translation, Interp::Linear, {1, 2, 3}, {0, 0, 0, 2, -1, 4, 4, -2, 8}, 3);
+    const AnimationChannel cubic = channel(Path::Translation, Interp::CubicSpline, {0, 1}, std::vector<float>(18, 1.0f), 3);
+    for (double t : {std::nan(""), -std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+        EXPECT_THROW(sampleChannel(lin, t), svgen::InvalidInput) << t;
+        EXPECT_THROW(sampleChannel(cubic, t), svgen::InvalidInput) << t;
+    }
+    for (double t : {-1e308, -1.0, 1.0, 1.0000001, 2.9999999, 3.0, 1e308, std::nextafter(3.0, 0.0)})
+        EXPECT_EQ(sampleChannel(lin, t).size(), 3u) << t;
+    const Scene s = mustLoad(sceneFile("orbit.gltf"));
+    ASSERT_TRUE(s.animation);
+    EXPECT_THROW(evaluatePose(*s.animation, 0, std::nan("")), svgen::InvalidInput);
+    EXPECT_THROW(nodeWorlds(*s.animation, -1, HUGE_VAL), svgen::InvalidInput);
+    Scene posed = s;
+    EXPECT_THROW(poseScene(posed, {0, std::nan("")}), svgen::InvalidInput);
+}
+
 TEST(AnimationChannels, CubicSplineIsHermiteWithScaledTangents) {
     // One component from 0 to 1 over [0, 2] with out-tangent 1 and in-tangent 0 (per second).
     const AnimationChannel c = channel(Path::Translation, Interp::CubicSpline, {0.0f, 2.0f},

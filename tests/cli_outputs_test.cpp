@@ -116,6 +116,8 @@ TEST(CliOutputs, ABadOutputLeavesNoOtherOutput) {
                          "/m.png",
                      "--mask");
     expectUsageError("render " + view + " --out " + d, "folder");
+    expectUsageError("write-scene builtin:cube-on-plane --out " + d + "/missing/s.glb", "missing/s.glb");
+    expectUsageError("bench-accuracy --scene fence-grazing --method auto --repeats 1 --out-dir /proc/svgen-bench", "/proc/svgen-bench");
     EXPECT_EQ(entries(d), 0u);
     // The benchmark fails before it measures anything.
     const auto start = std::chrono::steady_clock::now();
