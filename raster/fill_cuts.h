@@ -1,5 +1,5 @@
 // Fill cuts: the stencil pass may skip volume fragments that can never change a count a visible
-// pixel reads, and stay exact. Three cuts, each switchable (FrameSettings::scissorVolumes,
+// pixel reads, and stay exact. Three cuts, each switchable (FillCutSettings::scissorVolumes,
 // clipVolumeDepth, clipVolumeBox), all only for GPU volumes (auto, zfail, zpass).
 //
 // Why they are exact. A visible pixel reads the stencil count of its visible point p, and p lies
@@ -37,7 +37,7 @@
 // in front of p: z-fail volumes keep only the inner side of every such face. With the eye above a
 // ground plane this removes every z-pass fragment under the ground.
 //
-// Far truncation (shaders/volume.vert, a fourth switch, FrameSettings::truncateVolumes, with the box
+// Far truncation (shaders/volume.vert, a fourth switch, FillCutSettings::truncateVolumes, with the box
 // clip). Of the faces the z-pass stream clips at, the one most rays from the light leave through
 // (the bottom, for a light above a ground) is also given to the generator (RecordParams::
 // farNormals): a z-pass far vertex whose ray leaves through it is stopped on it, finite, instead

@@ -121,10 +121,10 @@ int runAnimate(const AnimateOptions& o) {
     const auto viewAt = [&](int i) {
         poseViewpoints(scene, timeOf(i));
         const ResolvedView view = resolveView(r.view, scene, &all);
-        settings.width = view.width;
-        settings.height = view.height;
-        settings.camera = view.camera;
-        settings.lights = pictureLights(r.picture, view.lights, all, settings.width, settings.height);
+        settings.view.width = view.width;
+        settings.view.height = view.height;
+        settings.view.camera = view.camera;
+        settings.view.lights = pictureLights(r.picture, view.lights, all, settings.view.width, settings.view.height);
         return view;
     };
     for (const std::string& note : viewAt(0).notes) std::cerr << "note: " << note << "\n";
@@ -149,8 +149,8 @@ int runAnimate(const AnimateOptions& o) {
         if (terminal) progress(i + 1, count);
     }
     std::cout << "animated " << count << " frames of '" << r.view.scene << "' (" << (clip && !clip->name.empty() ? clip->name : "clip " + std::to_string(time.clip))
-              << ", t = " << start << " .. " << start + double(count - 1) / o.fps << " s, " << settings.width << "x" << settings.height << ", "
-              << settings.lights.size() << " light(s), " << r.method << ", " << gpu.deviceName() << ")\n";
+              << ", t = " << start << " .. " << start + double(count - 1) / o.fps << " s, " << settings.view.width << "x"
+              << settings.view.height << ", " << settings.view.lights.size() << " light(s), " << r.method << ", " << gpu.deviceName() << ")\n";
     std::cout << "median per frame (all lights): deform " << ms(measuredMedian(deform)) << ", generation " << ms(measuredMedian(generate)) << ", stencil "
               << ms(measuredMedian(stencil)) << ", shading " << ms(measuredMedian(shade)) << ", frame " << ms(measuredMedian(frame)) << "\n";
     sceneGpu.reset();

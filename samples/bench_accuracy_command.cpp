@@ -50,7 +50,7 @@ std::vector<Config> allConfigs() {
     c.push_back({"shadowmap-2048-pcf", ShadowMethod::ShadowMap, pcf});
     // Only when named: exact cuts switched on (or tile culling off), masks compared with auto's.
     const auto variant = [&](const char* label, void (*apply)(FrameSettings&)) { c.push_back({label, ShadowMethod::Auto, {}, apply}); };
-    variant("auto-notilecull", [](FrameSettings& s) { s.tileCulling = TileCulling::Off; });
+    variant("auto-notilecull", [](FrameSettings& s) { s.cuts.tileCulling = TileCulling::Off; });
     return c;
 }
 
@@ -231,13 +231,13 @@ std::vector<Timed> methodsToTime(const BenchAccuracyOptions& o, const bench::Ben
         if (!selected(o.methods, c.label, methodName(c.method))) continue;
         if (c.variant && !named(c.label)) continue;
         Timed t{c, {}, {}, {}, {}, {}, {}};
-        t.fs.width = o.width;
-        t.fs.height = o.height;
-        t.fs.camera = scene.camera;
-        t.fs.lights = scene.lights;
+        t.fs.view.width = o.width;
+        t.fs.view.height = o.height;
+        t.fs.view.camera = scene.camera;
+        t.fs.view.lights = scene.lights;
         t.fs.method = c.method;
         t.fs.shadowMap = c.shadowMap;
-        applyFillCutFlags(o.fillCuts, t.fs);
+        applyFillCutFlags(o.fillCuts, t.fs.cuts);
         if (c.variant) c.variant(t.fs);
         timed.push_back(std::move(t));
     }
@@ -287,7 +287,7 @@ Row scoreMethod(const BenchRun& run, const LoadedScene& s, const Timed& t) {
     for (size_t l = 0; l < s.refs.size(); ++l) r.cmp += compareMasks(t.frame.masks[l], s.refs[l].mask, &s.refs[l].grazing);
     if (c.method == ShadowMethod::ShadowMap) return r;
     FrameSettings fs = t.fs;
-    fs.countFill = true;
+    fs.diagnostics.countFill = true;
     const FrameResult counted = renderFrame(run.gpu.renderer(), s.gpu, fs);
     r.stencilFragments = 0;
     for (const LightStats& l : counted.lights) r.stencilFragments += std::max<int64_t>(0, l.stencilFragments);

@@ -282,7 +282,7 @@ void runCase(GpuSession& gpu, Table& t, size_t ci, const BenchStabilityOptions& 
     GpuScene gpuScene(gpu.renderer(), scene);
     const bench::RenderCall render = [&](const FrameSettings& s) {
         FrameSettings with = s;
-        with.tileCulling = tileCullingFrom(o.tileCull);
+        with.cuts.tileCulling = tileCullingFrom(o.tileCull);
         return gpuScene.render(with, c.time);
     };
     for (size_t mi = 0; mi < t.methods.size(); ++mi) {

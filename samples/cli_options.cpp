@@ -28,13 +28,13 @@ TileCulling tileCullingFrom(const std::string& value) {
     return value == "on" ? TileCulling::On : value == "off" ? TileCulling::Off : TileCulling::Auto;
 }
 
-void applyFillCutFlags(const FillCutFlags& f, FrameSettings& s) {
-    s.scissorVolumes = !f.noVolumeScissor;
-    s.clipVolumeDepth = !f.noDepthClip;
-    s.clipVolumeBox = !f.noBoxClip;
-    s.truncateVolumes = !f.noTruncation;
-    s.tileCulling = tileCullingFrom(f.tileCull);
-    s.sideDoubling = f.sideDoubling == "off" ? SideDoubling::Off : f.sideDoubling == "always" ? SideDoubling::Always : SideDoubling::Auto;
+void applyFillCutFlags(const FillCutFlags& f, FillCutSettings& cuts) {
+    cuts.scissorVolumes = !f.noVolumeScissor;
+    cuts.clipVolumeDepth = !f.noDepthClip;
+    cuts.clipVolumeBox = !f.noBoxClip;
+    cuts.truncateVolumes = !f.noTruncation;
+    cuts.tileCulling = tileCullingFrom(f.tileCull);
+    cuts.sideDoubling = f.sideDoubling == "off" ? SideDoubling::Off : f.sideDoubling == "always" ? SideDoubling::Always : SideDoubling::Auto;
 }
 
 }  // namespace svgen::cli

@@ -28,7 +28,7 @@ struct FillCutFlags {
     std::string tileCull = "auto";
 };
 void addFillCutFlags(CLI::App& app, FillCutFlags& flags);
-void applyFillCutFlags(const FillCutFlags& flags, FrameSettings& settings);
+void applyFillCutFlags(const FillCutFlags& flags, FillCutSettings& cuts);
 // --tile-cull's value (auto, on, off; checked by the option) as the setting.
 TileCulling tileCullingFrom(const std::string& value);
 

@@ -55,8 +55,8 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
     j["scene"] = o.view.scene;
     j["device"] = device;
     j["method"] = o.method;
-    j["width"] = settings.width;
-    j["height"] = settings.height;
+    j["width"] = settings.view.width;
+    j["height"] = settings.view.height;
     j["animation"] = time.clip < 0 ? nlohmann::json(nullptr) : nlohmann::json(time.clip);  // null: a static scene or the rest pose
     j["time"] = time.seconds;
     j["deform_ms"] = timing(frame.deformMs);
@@ -73,16 +73,17 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
     j["frame_ms"] = timing(frame.frameMs);
     j["repeats"] = o.repeat;  // 0: timings of the first (cold) frame; N: median of N warm frames after it
     j["frame_ms_repeats"] = warmFrameMs;
-    j["volume_scissor"] = settings.scissorVolumes;
-    j["volume_depth_clip"] = settings.clipVolumeDepth;
-    j["volume_box_clip"] = settings.clipVolumeBox;
-    j["side_doubling"] = settings.sideDoubling == SideDoubling::Off ? "off" : settings.sideDoubling == SideDoubling::Always ? "always" : "auto";
-    j["far_truncation"] = settings.clipVolumeBox && settings.truncateVolumes;
-    j["tile_cull"] = settings.tileCulling == TileCulling::Off ? "off" : settings.tileCulling == TileCulling::On ? "on" : "auto";
+    const FillCutSettings& cuts = settings.cuts;
+    j["volume_scissor"] = cuts.scissorVolumes;
+    j["volume_depth_clip"] = cuts.clipVolumeDepth;
+    j["volume_box_clip"] = cuts.clipVolumeBox;
+    j["side_doubling"] = cuts.sideDoubling == SideDoubling::Off ? "off" : cuts.sideDoubling == SideDoubling::Always ? "always" : "auto";
+    j["far_truncation"] = cuts.clipVolumeBox && cuts.truncateVolumes;
+    j["tile_cull"] = cuts.tileCulling == TileCulling::Off ? "off" : cuts.tileCulling == TileCulling::On ? "on" : "auto";
     nlohmann::json lights = nlohmann::json::array();
     for (size_t l = 0; l < frame.lights.size(); ++l) {
         const LightStats& s = frame.lights[l];
-        const glm::vec4 p = settings.lights[l].position;
+        const glm::vec4 p = settings.view.lights[l].position;
         lights.push_back({{"light", {p.x, p.y, p.z, p.w}},
                           {"silhouette_edges", s.silhouetteEdges},
                           {"side_triangles", s.sideTriangles},
@@ -143,13 +144,13 @@ FrameSettings frameSettings(const RenderOptions& o) {
     settings.shadowMap.depthBias = o.depthBias;
     settings.shadowMap.slopeBias = o.slopeBias;
     settings.shadowMap.pcf = o.pcf;
-    settings.detectStencilOverflow = o.detectOverflow;
+    settings.diagnostics.detectStencilOverflow = o.detectOverflow;
     if (!o.fillMap.empty() && settings.method == ShadowMethod::ShadowMap)
         throw UsageError("--fill-map needs a shadow-volume method (shadowmap has no stencil pass)");
-    applyFillCutFlags(o.fillCuts, settings);
-    settings.show = parseShow(o.picture, settings.method);
-    settings.width = o.view.width;
-    settings.height = o.view.height;
+    applyFillCutFlags(o.fillCuts, settings.cuts);
+    settings.diagnostics.show = parseShow(o.picture, settings.method);
+    settings.view.width = o.view.width;
+    settings.view.height = o.view.height;
     return settings;
 }
 
@@ -165,10 +166,10 @@ int runRender(const RenderOptions& o) {
     for (const std::string& note : scene.notes) std::cerr << "note: " << note << "\n";
     const ResolvedView view = resolveView(o.view, scene);
     for (const std::string& note : view.notes) std::cerr << "note: " << note << "\n";
-    settings.width = view.width;
-    settings.height = view.height;
-    settings.camera = view.camera;
-    settings.lights = pictureLights(o.picture, view.lights, scene.mesh.bounds(), settings.width, settings.height);
+    settings.view.width = view.width;
+    settings.view.height = view.height;
+    settings.view.camera = view.camera;
+    settings.view.lights = pictureLights(o.picture, view.lights, scene.mesh.bounds(), settings.view.width, settings.view.height);
 
     GpuSession gpu(o.view.device, validationRequested(o.validate));
     gpu.renderer().requestedCapacity = o.indexCapacity;
@@ -185,7 +186,7 @@ int runRender(const RenderOptions& o) {
         for (const FrameResult& w : warm) warmFrameMs.push_back(w.frameMs);
         if (countFill) {  // untimed: the counting passes would add to the frame time
             FrameSettings counted = settings;
-            counted.countFill = true;
+            counted.diagnostics.countFill = true;
             const FrameResult c = sceneGpu->render(counted, time);
             for (size_t l = 0; l < frame.lights.size(); ++l) frame.lights[l].stencilFragments = c.lights[l].stencilFragments;
             frame.fill = c.fill;
@@ -196,10 +197,10 @@ int runRender(const RenderOptions& o) {
     const std::vector<Image8> masks = clusterMasks(frame.masks, o.picture.areaLight);
     if (!o.mask.empty())
         for (size_t l = 0; l < masks.size(); ++l) writeImage(outputs.add(maskPath(o.mask, l, masks.size())), masks[l]);
-    if (!o.fillMap.empty()) writeImage(outputs.add(o.fillMap), fillHeatMap(frame.fill, settings.width, settings.height));
+    if (!o.fillMap.empty()) writeImage(outputs.add(o.fillMap), fillHeatMap(frame.fill, settings.view.width, settings.view.height));
     if (!o.stats.empty()) writeText(outputs.add(o.stats), statsJson(o, mesh, time, settings, frame, warmFrameMs, gpu.deviceName()).dump(2) + "\n");
-    std::cout << "rendered " << o.out << " (" << settings.width << "x" << settings.height << ", "
-              << mesh.welded.triangleCount() << " triangles, " << settings.lights.size() << " light(s), " << o.method
+    std::cout << "rendered " << o.out << " (" << settings.view.width << "x" << settings.view.height << ", "
+              << mesh.welded.triangleCount() << " triangles, " << settings.view.lights.size() << " light(s), " << o.method
               << ", " << gpu.deviceName() << ")\n";
     for (size_t l = 0; l < frame.lights.size(); ++l)
         if (frame.lights[l].stencilOverflowPixels > 0)

@@ -517,14 +517,14 @@ float finiteFarPlane(const StabilityCase& c) {
 
 FrameSettings stabilitySettings(const StabilityCase& c, const StabilityMethod& m, std::vector<Light> lights) {
     FrameSettings s;
-    s.width = c.width;
-    s.height = c.height;
-    s.camera = c.camera;
-    s.lights = std::move(lights);
+    s.view.width = c.width;
+    s.view.height = c.height;
+    s.view.camera = c.camera;
+    s.view.lights = std::move(lights);
     s.method = m.method;
     s.shadowMap = m.shadowMap;
-    s.farPlane = m.finiteFar ? finiteFarPlane(c) : 0.0f;
-    s.detectStencilOverflow = c.measureOverflow && isVolumeMethod(m.method);
+    s.view.farPlane = m.finiteFar ? finiteFarPlane(c) : 0.0f;
+    s.diagnostics.detectStencilOverflow = c.measureOverflow && isVolumeMethod(m.method);
     return s;
 }
 

@@ -31,7 +31,7 @@ struct StabilityCase {
     float farPlane = 0.0f;
     bool analytic = false;  // procedural boxes/spheres/planes: volume methods must be exact
     // Case 6: more than 255 volume layers cover some pixels, so 8-bit stencil counts may wrap
-    // (exactness is not claimed; detection via FrameSettings::detectStencilOverflow is).
+    // (exactness is not claimed; detection via FrameDiagnostics::detectStencilOverflow is).
     bool beyondStencilLimit = false;
     bool measureOverflow = false;  // run volume methods with detectStencilOverflow
     // Case 7: the scene was moved by this offset; the reference is traced with it moved back (the

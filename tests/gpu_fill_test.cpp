@@ -1,4 +1,4 @@
-// The stencil pass's fill, measured (FrameSettings::countFill), and the fill cuts that must leave
+// The stencil pass's fill, measured (FrameDiagnostics::countFill), and the fill cuts that must leave
 // every mask unchanged (scissorVolumes, clipVolumeDepth).
 #include <gtest/gtest.h>
 
@@ -23,9 +23,9 @@ FrameSettings tileSettings(const Camera& cam, const std::vector<Light>& lights, 
                            SideDoubling doubling) {
     FrameSettings s = settingsFor(cam, lights, width, height);
     s.method = method;
-    s.sideDoubling = doubling;
-    s.countFill = true;
-    s.tileCulling = TileCulling::Off;
+    s.cuts.sideDoubling = doubling;
+    s.diagnostics.countFill = true;
+    s.cuts.tileCulling = TileCulling::Off;
     return s;
 }
 
@@ -41,7 +41,7 @@ struct SquareUnderSun {
     FrameSettings settings(ShadowMethod m) const {
         FrameSettings f = settingsFor(topDown(camH, fov), {Light::directional(glm::vec3(0.0f, -1.0f, 0.0f))}, size, size);
         f.method = m;
-        f.countFill = true;
+        f.diagnostics.countFill = true;
         return f;
     }
 };
@@ -53,8 +53,8 @@ TEST_F(GpuFill, FragmentsOfASquareUnderTheSunAreItsProjectedPixels) {
         FrameSettings zpass = c.settings(ShadowMethod::Auto);
         // Alone in the scene the square is the only receiver: the depth clip would (rightly) cut its
         // sides just below it, so the exact count is taken without it.
-        zpass.clipVolumeDepth = zpass.clipVolumeBox = false;
-        zpass.scissorVolumes = cuts;
+        zpass.cuts.clipVolumeDepth = zpass.cuts.clipVolumeBox = false;
+        zpass.cuts.scissorVolumes = cuts;
         const FrameResult a = render(square, zpass);
         ASSERT_EQ(a.lights[0].zpassParts, 1u);
         EXPECT_EQ(a.lights[0].stencilFragments, c.pixels()) << "scissor " << cuts;
@@ -80,7 +80,7 @@ TEST_F(GpuFill, CountingChangesNoMaskAndIsOffByDefault) {
     const FrameResult plain = render(m, s);
     EXPECT_EQ(plain.lights[0].stencilFragments, -1);
     EXPECT_TRUE(plain.fill.empty());
-    s.countFill = true;
+    s.diagnostics.countFill = true;
     const FrameResult counted = render(m, s);
     EXPECT_EQ(counted.masks[0].pixels, plain.masks[0].pixels);
     EXPECT_GT(counted.lights[0].stencilFragments, 0);
@@ -91,19 +91,19 @@ TEST_F(GpuFill, CountingChangesNoMaskAndIsOffByDefault) {
 void GpuFill::expectCutsExact(const TriangleMesh& m, FrameSettings s, const char* what) {
     for (ShadowMethod method : {ShadowMethod::Auto, ShadowMethod::ZFail, ShadowMethod::ZPass}) {
         s.method = method;
-        s.countFill = true;
-        s.scissorVolumes = s.clipVolumeDepth = s.clipVolumeBox = s.truncateVolumes = false;
-        s.sideDoubling = SideDoubling::Off;
+        s.diagnostics.countFill = true;
+        s.cuts.scissorVolumes = s.cuts.clipVolumeDepth = s.cuts.clipVolumeBox = s.cuts.truncateVolumes = false;
+        s.cuts.sideDoubling = SideDoubling::Off;
         const FrameResult off = render(m, s);
         for (int cut = 1; cut < 32; ++cut) {
-            s.scissorVolumes = cut & 1;
-            s.clipVolumeDepth = cut & 2;
-            s.clipVolumeBox = cut & 4;
-            s.truncateVolumes = cut & 16;  // far vertices stopped on a clipped face (with the box clip)
+            s.cuts.scissorVolumes = cut & 1;
+            s.cuts.clipVolumeDepth = cut & 2;
+            s.cuts.clipVolumeBox = cut & 4;
+            s.cuts.truncateVolumes = cut & 16;  // far vertices stopped on a clipped face (with the box clip)
             // Sides drawn once for two: the cost rule's choice, and the stencil doubling forced.
-            s.sideDoubling = (cut & 8) ? (cut & 1 ? SideDoubling::Always : SideDoubling::Auto) : SideDoubling::Off;
+            s.cuts.sideDoubling = (cut & 8) ? (cut & 1 ? SideDoubling::Always : SideDoubling::Auto) : SideDoubling::Off;
             const FrameResult on = render(m, s);
-            for (size_t l = 0; l < s.lights.size(); ++l) {
+            for (size_t l = 0; l < s.view.lights.size(); ++l) {
                 size_t differ = 0;
                 for (size_t i = 0; i < on.masks[l].pixels.size(); ++i) differ += on.masks[l].pixels[i] != off.masks[l].pixels[i];
                 EXPECT_EQ(differ, 0u) << what << ", " << methodName(method) << ", cuts " << cut << ", light " << l;
@@ -132,10 +132,10 @@ TEST_F(GpuFill, CutsLeaveMasksIdenticalAndOnlyRemoveFragments) {
     expectCutsExact(scene, settingsFor(inShadow, {Light::point(glm::vec3(0.0f, 3.0f, -2.0f))}, 96, 72), "eye in volume");
     // The scissor cut must actually cut where the shadow covers little of the view.
     FrameSettings s = settingsFor(side, {Light::point(glm::vec3(0.0f, 8.0f, 0.0f))}, 128, 96);
-    s.countFill = true;
-    s.scissorVolumes = s.clipVolumeDepth = s.clipVolumeBox = false;
+    s.diagnostics.countFill = true;
+    s.cuts.scissorVolumes = s.cuts.clipVolumeDepth = s.cuts.clipVolumeBox = false;
     const int64_t off = render(scene, s).lights[0].stencilFragments;
-    s.scissorVolumes = s.clipVolumeDepth = s.clipVolumeBox = true;
+    s.cuts.scissorVolumes = s.cuts.clipVolumeDepth = s.cuts.clipVolumeBox = true;
     EXPECT_LT(render(scene, s).lights[0].stencilFragments, off);
 }
 
@@ -166,7 +166,7 @@ TEST_F(GpuFill, TileCullingLeavesMasksIdenticalAndSplitsHiddenTriangles) {
             for (SideDoubling doubling : {SideDoubling::Auto, SideDoubling::Always, SideDoubling::Off}) {
                 FrameSettings s = tileSettings(cam, lights, 320, 240, method, doubling);  // 5 x 4 tiles
                 const FrameResult off = render(scene, s);
-                s.tileCulling = TileCulling::On;
+                s.cuts.tileCulling = TileCulling::On;
                 const FrameResult on = render(scene, s);
                 const std::string what = std::string(methodName(method)) + ", doubling " + std::to_string(int(doubling)) + (&cam == &side ? ", side" : ", under");
                 int32_t split = 0;
@@ -187,9 +187,9 @@ TEST_F(GpuFill, TileCullingLeavesMasksIdenticalAndSplitsHiddenTriangles) {
             }
     // Pieces overflowing their buffer: nothing is split that frame, the next has room.
     FrameSettings s = settingsFor(side, lights, 320, 240);
-    s.tileCulling = TileCulling::Off;
+    s.cuts.tileCulling = TileCulling::Off;
     const FrameResult off = render(scene, s);
-    s.tileCulling = TileCulling::On;
+    s.cuts.tileCulling = TileCulling::On;
     ASSERT_GT(render(scene, s).lights[0].tileSplitTriangles, 0);
     ASSERT_NE(renderer.tileCull, nullptr);
     renderer.tileCull->capacity = 3;
@@ -203,17 +203,17 @@ TEST_F(GpuFill, TileCullingLeavesMasksIdenticalAndSplitsHiddenTriangles) {
         EXPECT_EQ(grown.masks[l].pixels, off.masks[l].pixels) << "light " << l;
     }
     // The counting diagnostics draw the pieces too.
-    s.detectStencilOverflow = true;
+    s.diagnostics.detectStencilOverflow = true;
     const FrameResult counted = render(scene, s);
     EXPECT_EQ(counted.lights[0].stencilOverflowPixels, 0);
-    s.detectStencilOverflow = false;
-    s.show = FrameShow::Counts;
+    s.diagnostics.detectStencilOverflow = false;
+    s.diagnostics.show = FrameShow::Counts;
     const FrameResult shown = render(scene, s);
     EXPECT_EQ(shown.masks[0].pixels, off.masks[0].pixels);
     EXPECT_EQ(counted.masks[0].pixels, off.masks[0].pixels);
     // Auto culls only big scenes: this one has too few triangles.
-    s.show = FrameShow::Shaded;
-    s.tileCulling = TileCulling::Auto;
+    s.diagnostics.show = FrameShow::Shaded;
+    s.cuts.tileCulling = TileCulling::Auto;
     EXPECT_EQ(render(scene, s).lights[0].tileSplitTriangles, -1);
 }
 

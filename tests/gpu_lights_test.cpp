@@ -25,7 +25,7 @@ TEST_F(GpuLights, SpotConeDarkensTheColourOutsideItAndLeavesTheMaskAlone) {
     const TriangleMesh mesh = lightsSceneMesh();
     const FrameSettings point = settingsFor(topDown(20.0f, 60.0f), {Light::point(kSpotAt)}, 160, 160);
     FrameSettings spot = point;
-    spot.lights = {spotDown(kSpotAt)};
+    spot.view.lights = {spotDown(kSpotAt)};
     const FrameResult a = render(mesh, point), b = render(mesh, spot);
     EXPECT_EQ(a.masks[0].pixels, b.masks[0].pixels);
     EXPECT_GT(countValue(a.masks[0], kMaskLit), 5000u);
@@ -34,7 +34,7 @@ TEST_F(GpuLights, SpotConeDarkensTheColourOutsideItAndLeavesTheMaskAlone) {
     EXPECT_NEAR(red(a.color, 80, 80), red(b.color, 80, 80), 1);
     EXPECT_GT(red(a.color, 4, 4), red(b.color, 4, 4) + 40);
     FrameSettings dark = point;
-    dark.lights[0].color = glm::vec3(0.0f);
+    dark.view.lights[0].color = glm::vec3(0.0f);
     EXPECT_NEAR(red(render(mesh, dark).color, 4, 4), red(b.color, 4, 4), 1);
 }
 
@@ -48,7 +48,7 @@ TEST_F(GpuLights, RangeBoundsTheMaskLikeTheReferenceAndItsCullingChangesNothing)
     ranged.range = kSpotRange;
     FrameSettings unbounded = settingsFor(cam, {Light::point(kSpotAt)}, 240, 160);
     FrameSettings bounded = unbounded;
-    bounded.lights = {ranged};
+    bounded.view.lights = {ranged};
     FrameSettings uncut = bounded;
     uncut.cullVolumes = false;
     for (ShadowMethod method : {ShadowMethod::Auto, ShadowMethod::ZFail, ShadowMethod::CpuZFail}) {

@@ -45,7 +45,7 @@ constexpr float kGroundHalf = 8.0f;
 // The number of volumes the ground point seen through pixel (i, j) lies in: for every light, the
 // slabs between it and the light. -1 where the pixel does not see the ground.
 int groundCount(const FrameSettings& s, const CameraBasis& basis, int i, int j) {
-    const glm::dvec3 eye(s.camera.eye), d(pixelRayDirection(basis, i, j, s.width, s.height));
+    const glm::dvec3 eye(s.view.camera.eye), d(pixelRayDirection(basis, i, j, s.view.width, s.view.height));
     if (d.y >= 0.0) return -1;
     const double t = -eye.y / d.y;
     const glm::dvec3 g = eye + t * d;
@@ -53,7 +53,7 @@ int groundCount(const FrameSettings& s, const CameraBasis& basis, int i, int j) 
     for (const Box& b : kSlabs)
         if (enter(b, eye, d, t) < t) return -1;
     int count = 0;
-    for (const Light& l : s.lights) {
+    for (const Light& l : s.view.lights) {
         const glm::dvec3 toLight = l.position.w == 0.0f ? glm::dvec3(l.position) : glm::dvec3(l.position) - g;
         const double reach = l.position.w == 0.0f ? std::numeric_limits<double>::infinity() : 1.0;
         for (const Box& b : kSlabs) count += enter(b, g, toLight, reach) < reach;
@@ -71,25 +71,25 @@ TEST_F(GpuPicture, StencilCountsAreTheVolumesEachVisiblePointLiesIn) {
     cam.nearDist = 0.1f;
     FrameSettings s = settingsFor(cam, {Light::directional(glm::vec3(0.9f, -1.0f, 0.2f)), Light::point(glm::vec3(-2.0f, 5.0f, -2.5f))},
                                   200, 150);
-    const CameraBasis basis = cameraBasis(s.camera, s.width, s.height);
+    const CameraBasis basis = cameraBasis(s.view.camera, s.view.width, s.view.height);
     for (ShadowMethod method : {ShadowMethod::Auto, ShadowMethod::ZFail, ShadowMethod::CpuZFail}) {
         SCOPED_TRACE(methodName(method));
         s.method = method;
-        s.show = FrameShow::Shaded;
+        s.diagnostics.show = FrameShow::Shaded;
         const FrameResult shaded = render(m, s);
-        s.show = FrameShow::Counts;
+        s.diagnostics.show = FrameShow::Counts;
         const FrameResult counts = render(m, s);
-        ASSERT_EQ(counts.stencilCounts.size(), size_t(s.width) * s.height);
+        ASSERT_EQ(counts.stencilCounts.size(), size_t(s.view.width) * s.view.height);
         EXPECT_TRUE(shaded.stencilCounts.empty());
         size_t seen[5] = {}, mismatches = 0;
-        for (int j = 1; j + 1 < s.height; ++j)
-            for (int i = 1; i + 1 < s.width; ++i) {
+        for (int j = 1; j + 1 < s.view.height; ++j)
+            for (int i = 1; i + 1 < s.view.width; ++i) {
                 const int c = groundCount(s, basis, i, j);
                 if (c < 0 || groundCount(s, basis, i - 1, j) != c || groundCount(s, basis, i + 1, j) != c ||
                     groundCount(s, basis, i, j - 1) != c || groundCount(s, basis, i, j + 1) != c)
                     continue;  // not the ground, or next to a shadow edge
                 ++seen[c];
-                mismatches += counts.stencilCounts[size_t(j) * s.width + i] != c;
+                mismatches += counts.stencilCounts[size_t(j) * s.view.width + i] != c;
             }
         EXPECT_EQ(mismatches, 0u);
         for (int c = 0; c <= 3; ++c)
@@ -138,10 +138,10 @@ double signedDistance(const std::vector<glm::dvec2>& poly, glm::dvec2 q) {
 
 // Image position (pixel units, centres at + 0.5) of a point (w = 1) or of a direction's vanishing point (w = 0).
 glm::dvec2 project(const FrameSettings& s, const CameraBasis& b, glm::dvec4 p) {
-    const glm::dvec3 v = glm::dvec3(p) - glm::dvec3(s.camera.eye) * p.w;
+    const glm::dvec3 v = glm::dvec3(p) - glm::dvec3(s.view.camera.eye) * p.w;
     const double z = glm::dot(v, glm::dvec3(b.forward));
     const double x = glm::dot(v, glm::dvec3(b.right)) / (z * b.tanHalfX), y = glm::dot(v, glm::dvec3(b.up)) / (z * b.tanHalfY);
-    return {(x + 1.0) * 0.5 * s.width, (1.0 - y) * 0.5 * s.height};
+    return {(x + 1.0) * 0.5 * s.view.width, (1.0 - y) * 0.5 * s.view.height};
 }
 
 TEST_F(GpuPicture, VolumeOverlayTintsExactlyTheVolumesOutlineInTheLightsColour) {
@@ -160,7 +160,7 @@ TEST_F(GpuPicture, VolumeOverlayTintsExactlyTheVolumesOutlineInTheLightsColour) 
     Light sun = Light::directional(glm::vec3(travel));
     sun.color = glm::vec3(0.5f, 0.175f, 0.05f);  // the overlay scales it to (1, 0.35, 0.1)
     FrameSettings s = settingsFor(cam, {sun}, 200, 150);
-    const CameraBasis basis = cameraBasis(s.camera, s.width, s.height);
+    const CameraBasis basis = cameraBasis(s.view.camera, s.view.width, s.view.height);
     std::vector<glm::dvec2> corners, swept;
     for (int c = 0; c < 8; ++c) {
         const glm::dvec3 p(c & 1 ? box.hi.x : box.lo.x, c & 2 ? box.hi.y : box.lo.y, c & 4 ? box.hi.z : box.lo.z);
@@ -172,22 +172,22 @@ TEST_F(GpuPicture, VolumeOverlayTintsExactlyTheVolumesOutlineInTheLightsColour) 
     for (ShadowMethod method : {ShadowMethod::Auto, ShadowMethod::ZFail, ShadowMethod::ZPass, ShadowMethod::CpuZFail}) {
         SCOPED_TRACE(methodName(method));
         s.method = method;
-        s.show = FrameShow::Shaded;
+        s.diagnostics.show = FrameShow::Shaded;
         const Image8 shaded = render(m, s).color;
-        s.show = FrameShow::Volumes;
+        s.diagnostics.show = FrameShow::Volumes;
         const Image8 shown = render(m, s).color;
         size_t tinted = 0, untouched = 0, wrong = 0;
-        for (int j = 0; j < s.height; ++j)
-            for (int i = 0; i < s.width; ++i) {
+        for (int j = 0; j < s.view.height; ++j)
+            for (int i = 0; i < s.view.width; ++i) {
                 const glm::dvec2 q(i + 0.5, j + 0.5);
                 if (signedDistance(boxOutline, q) < 1.5) continue;  // the box itself
-                const glm::dvec3 ray(pixelRayDirection(basis, i, j, s.width, s.height)), eye(s.camera.eye);
+                const glm::dvec3 ray(pixelRayDirection(basis, i, j, s.view.width, s.view.height)), eye(s.view.camera.eye);
                 const glm::dvec3 ground = eye - (eye.y / ray.y) * ray;
                 if (ray.y >= 0.0 || std::max(std::abs(ground.x), std::abs(ground.z)) > kGroundHalf - 1.0)
                     continue;  // the ground's own volume hangs from its rim
                 const double d = signedDistance(volumeOutline, q);
-                const uint8_t* a = &shaded.pixels[4 * (size_t(j) * s.width + i)];
-                const uint8_t* b = &shown.pixels[4 * (size_t(j) * s.width + i)];
+                const uint8_t* a = &shaded.pixels[4 * (size_t(j) * s.view.width + i)];
+                const uint8_t* b = &shown.pixels[4 * (size_t(j) * s.view.width + i)];
                 if (d > 1.5) {
                     ++untouched;
                     wrong += a[0] != b[0] || a[1] != b[1] || a[2] != b[2];
@@ -205,12 +205,12 @@ TEST_F(GpuPicture, VolumeOverlayTintsExactlyTheVolumesOutlineInTheLightsColour) 
 TEST_F(GpuPicture, ViewsAreRefusedWhereTheMethodHasNoVolumesOrStencil) {
     const Uploaded& u = upload(procedural::sampleScene("cube-on-plane"));
     FrameSettings s = settingsFor(topDown(10.0f, 30.0f), {Light::point(glm::vec3(0.0f, 4.0f, 0.0f))}, 32, 24);
-    s.show = FrameShow::Volumes;
+    s.diagnostics.show = FrameShow::Volumes;
     for (ShadowMethod method : {ShadowMethod::ShadowMap, ShadowMethod::VertexNormal}) {
         s.method = method;
         EXPECT_THROW(renderFrame(renderer, u.gpu, s), InvalidInput) << methodName(method);
     }
-    s.show = FrameShow::Counts;
+    s.diagnostics.show = FrameShow::Counts;
     s.method = ShadowMethod::ShadowMap;
     EXPECT_THROW(renderFrame(renderer, u.gpu, s), InvalidInput);
     s.method = ShadowMethod::VertexNormal;  // its stencil counts are there to show

@@ -47,7 +47,7 @@ TEST_F(GpuRender, DirectionalShadowOfRaisedCubeMatchesFootprint) {
     EXPECT_EQ(countValue(f.masks[0], kMaskShadow), 0u);
     // Tilt the sun: a sheared footprint appears beside the cube.
     FrameSettings tilted = s;
-    tilted.lights = {Light::directional(glm::vec3(1.0f, -1.0f, 0.0f))};
+    tilted.view.lights = {Light::directional(glm::vec3(1.0f, -1.0f, 0.0f))};
     const FrameResult g = render(cubeOverPlane(2.0f), tilted);
     EXPECT_GT(countValue(g.masks[0], kMaskShadow), 100u);
 }
@@ -66,7 +66,7 @@ TEST_F(GpuRender, MasksMatchRayTracedReferenceOnClosedOpenAndNonManifoldScenes) 
             settingsFor(cam, {Light::point(b.center() + b.radius() * glm::vec3(-0.4f, 1.1f, 0.3f)),
                               Light::directional(glm::vec3(0.5f, -1.0f, -0.3f))}, 200, 150);
         const FrameResult f = render(m, s);
-        for (size_t l = 0; l < s.lights.size(); ++l) {
+        for (size_t l = 0; l < s.view.lights.size(); ++l) {
             Image8 grazing;
             const Image8 ref = reference(m, s, l, &grazing);
             const MaskComparison c = compareMasks(f.masks[l], ref, &grazing);
@@ -174,7 +174,7 @@ TEST_F(GpuRender, StencilOverflowIsDetectedPastTheEightBitLimit) {
     cam.target = glm::vec3(0.0f);
     FrameSettings s = settingsFor(cam, {Light::point(glm::vec3(0.3f, 5.0f, 0.2f))}, 96, 72);
     s.method = ShadowMethod::ZFail;
-    s.detectStencilOverflow = true;
+    s.diagnostics.detectStencilOverflow = true;
     const FrameResult within = render(stackedSlabs(100), s);
     EXPECT_EQ(within.lights[0].stencilOverflowPixels, 0);
     Image8 grazing;
@@ -182,7 +182,7 @@ TEST_F(GpuRender, StencilOverflowIsDetectedPastTheEightBitLimit) {
 
     const FrameResult beyond = render(stackedSlabs(300), s);
     EXPECT_GT(beyond.lights[0].stencilOverflowPixels, 20);
-    s.detectStencilOverflow = false;
+    s.diagnostics.detectStencilOverflow = false;
     EXPECT_EQ(render(stackedSlabs(300), s).lights[0].stencilOverflowPixels, -1);
 }
 

@@ -45,17 +45,17 @@ Image8 GpuTest::reference(const TriangleMesh& mesh, const FrameSettings& s, size
     RaycastScenePtr scene = buildRaycastScene(mesh, error);
     EXPECT_TRUE(scene) << error;
     if (!scene) return {};
-    ReferenceMask ref = raycastMask(*scene, s.camera, s.width, s.height, s.lights[light]);
+    ReferenceMask ref = raycastMask(*scene, s.view.camera, s.view.width, s.view.height, s.view.lights[light]);
     if (grazing) *grazing = ref.grazing;
     return ref.mask;
 }
 
 FrameSettings settingsFor(Camera camera, std::vector<Light> lights, int width, int height) {
     FrameSettings s;
-    s.camera = camera;
-    s.lights = std::move(lights);
-    s.width = width;
-    s.height = height;
+    s.view.camera = camera;
+    s.view.lights = std::move(lights);
+    s.view.width = width;
+    s.view.height = height;
     return s;
 }
 

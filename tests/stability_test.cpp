@@ -34,7 +34,7 @@ protected:
         const SceneTime time = cases_[0].time;
         const auto render = [&](const FrameSettings& s) {
             FrameSettings with = s;
-            if (cutsOn) with.tileCulling = TileCulling::On;
+            if (cutsOn) with.cuts.tileCulling = TileCulling::On;
             return scene_->render(with, time);
         };
         return bench::scoreStabilityCase(render, cases_[0], reference_, bench::stabilityMethod(method));

@@ -1,4 +1,4 @@
-// Stencil-pass fill, measured (FrameSettings::countFill): after a light's stencil pass, its
+// Stencil-pass fill, measured (FrameDiagnostics::countFill): after a light's stencil pass, its
 // volumes are drawn again with the same vertex shader, push constants, viewport, scissor and clip
 // planes, but no depth or stencil test and no culling, each fragment adding 1 to an R32F image.
 // So every fragment the stencil pass rasterizes is counted once, whether its depth test passes or

@@ -42,7 +42,8 @@ PartPolicy partPolicyFor(const FrameSettings& s) {
 const std::vector<Bounds>& partBoundsOf(const SceneGPU& scene) { return scene.partBounds ? *scene.partBounds : scene.edges->partBounds; }
 
 std::vector<uint32_t> partModesFor(const SceneGPU& scene, const FrameSettings& s, const Light& light) {
-    return partModes(partBoundsOf(scene), scene.edges->partClosed, partPolicyFor(s), light, s.camera, float(s.width) / float(s.height));
+    const FrameView& v = s.view;
+    return partModes(partBoundsOf(scene), scene.edges->partClosed, partPolicyFor(s), light, v.camera, float(v.width) / float(v.height));
 }
 
 struct FrameContext {
@@ -59,12 +60,12 @@ struct FrameContext {
 gpu::RasterParams rasterParams(const FrameContext& f, glm::vec4 light, glm::vec4 lightColor) {
     gpu::RasterParams p{};
     std::memcpy(p.viewProj.m, &f.viewProj[0][0], sizeof(p.viewProj.m));
-    const glm::dvec3 rel = glm::dvec3(light) - glm::dvec3(f.settings.camera.eye) * double(light.w);
+    const glm::dvec3 rel = glm::dvec3(light) - glm::dvec3(f.settings.view.camera.eye) * double(light.w);
     p.light = {float(rel.x), float(rel.y), float(rel.z), light.w};
     p.lightColor = {lightColor.x, lightColor.y, lightColor.z, lightColor.w};
-    p.eye = {f.settings.camera.eye.x, f.settings.camera.eye.y, f.settings.camera.eye.z, 1.0f};
+    p.eye = {f.settings.view.camera.eye.x, f.settings.view.camera.eye.y, f.settings.view.camera.eye.z, 1.0f};
     p.positionStride = 3;  // svgen::meshBuffers: tightly packed float3
-    p.rasterFlags = f.settings.farPlane > 0.0f ? 0u : gpu::SVGEN_RASTER_PIN_FAR;
+    p.rasterFlags = f.settings.view.farPlane > 0.0f ? 0u : gpu::SVGEN_RASTER_PIN_FAR;
     return p;
 }
 
@@ -105,10 +106,10 @@ bool usesGpuVolumes(ShadowMethod m) {
 
 // A stream's raster params with its fill cut (fill_cuts.h): clip plane, clip box, truncation face.
 gpu::RasterParams volumeParams(const FrameContext& f, size_t l, const StreamCut* cut) {
-    gpu::RasterParams p = rasterParams(f, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
+    gpu::RasterParams p = rasterParams(f, f.settings.view.lights[l].position, glm::vec4(f.settings.view.lights[l].color, 0.0f));
     if (cut) p.rasterFlags |= cut->clipFlags | cut->truncFace << gpu::SVGEN_RASTER_TRUNC_SHIFT, p.clipDepth = cut->clipDepth;
     if (cut && (cut->clipFlags & gpu::SVGEN_RASTER_CLIP_BOX_MASK)) {  // eye-relative, in lightColor (unused by volume draws)
-        const glm::dvec3 eye(f.settings.camera.eye), lo = glm::dvec3(cut->clipBox.min) - eye, hi = glm::dvec3(cut->clipBox.max) - eye;
+        const glm::dvec3 eye(f.settings.view.camera.eye), lo = glm::dvec3(cut->clipBox.min) - eye, hi = glm::dvec3(cut->clipBox.max) - eye;
         p.lightColor = {float(lo.x), float(lo.y), float(lo.z), float(hi.x)};
         p.eye.w = float(hi.y);
         p.clipBoxMaxZ = float(hi.z);
@@ -266,7 +267,7 @@ void recordCrossingCount(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     const VkClearValue zero{};
     beginRenderingOnDepth(cmd, f.targets, f.extent,
                           attachment(img.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR, zero));
-    pushRaster(f, cmd, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
+    pushRaster(f, cmd, f.settings.view.lights[l].position, glm::vec4(f.settings.view.lights[l].color, 0.0f));
     recordVolumes(f, cmd, l, VolumePass::Crossings);
     vkCmdEndRendering(cmd);
     vk::imageBarrier(cmd, img.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
@@ -278,13 +279,13 @@ void recordCrossingCount(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
 // Stencil-pass fill (fill_count.h): the light's volumes again, +1 per rasterized fragment.
 void recordFillCount(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     beginFillPass(cmd, *f.r.fill);
-    pushRaster(f, cmd, f.settings.lights[l].position, glm::vec4(f.settings.lights[l].color, 0.0f));
+    pushRaster(f, cmd, f.settings.view.lights[l].position, glm::vec4(f.settings.view.lights[l].color, 0.0f));
     recordVolumes(f, cmd, l, VolumePass::Fill);
     endFillPass(cmd, *f.r.fill, l);
 }
 
 void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
-    const Light& light = f.settings.lights[l];
+    const Light& light = f.settings.view.lights[l];
     const ShadowMethod method = f.settings.method;
     const uint32_t q = 2 + 3 * uint32_t(l);
 
@@ -311,8 +312,8 @@ void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     toTransferSource(cmd, f.targets.mask);
     copyImageToBuffer(cmd, f.targets.mask, f.targets.maskReadback, VkDeviceSize(f.extent.width) * f.extent.height * l);
     if (f.targets.count.image) recordCrossingCount(f, cmd, l);
-    if (f.settings.countFill && f.r.fill && method != ShadowMethod::ShadowMap) recordFillCount(f, cmd, l);
-    if (f.settings.show == FrameShow::Counts) recordStencilCopy(cmd, *f.r.stencilReadback, f.targets.depth.image, l);
+    if (f.settings.diagnostics.countFill && f.r.fill && method != ShadowMethod::ShadowMap) recordFillCount(f, cmd, l);
+    if (f.settings.diagnostics.show == FrameShow::Counts) recordStencilCopy(cmd, *f.r.stencilReadback, f.targets.depth.image, l);
 }
 
 // Doom 3 style: the CPU finds every light's silhouettes and caps (the reference generator's rules)
@@ -322,7 +323,7 @@ void generateOnCpu(const Renderer& r, const SceneGPU& scene, const FrameSettings
     std::vector<ReferenceVolume> volumes;
     std::vector<double> ms;
     size_t total = 0;
-    for (const Light& light : s.lights) {
+    for (const Light& light : s.view.lights) {
         const auto start = std::chrono::steady_clock::now();
         volumes.push_back(generateReferenceVolume(*scene.welded, *scene.edges, light.position, partModesFor(scene, s, light)));
         ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
@@ -330,7 +331,7 @@ void generateOnCpu(const Renderer& r, const SceneGPU& scene, const FrameSettings
     }
     t.cpuIndices = vk::createBuffer(r.ctx->dev, std::max<size_t>(4, total * 4), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
                                     vk::MemoryUse::HostVisible);
-    out.lights.resize(s.lights.size());
+    out.lights.resize(s.view.lights.size());
     size_t at = 0;
     for (size_t l = 0; l < volumes.size(); ++l) {
         const auto start = std::chrono::steady_clock::now();
@@ -362,7 +363,7 @@ void prepareAttachments(const FrameContext& f, VkCommandBuffer cmd) {
 }
 
 void recordPose(const FrameContext& f, VkCommandBuffer cmd) {
-    const uint32_t d = 2 + 3 * uint32_t(f.settings.lights.size());
+    const uint32_t d = 2 + 3 * uint32_t(f.settings.view.lights.size());
     timestamp(f, cmd, d);
     recordDeform(cmd, f.r.ctx->dev, *f.pose->deform);
     updatePositions(f.r.api, f.scene.mesh, cmd, PositionBuffer{f.pose->deform->positions.buffer, 0, 12});
@@ -391,13 +392,13 @@ void recordDepthPrepass(const FrameContext& f, VkCommandBuffer cmd) {
 void recordGeneration(const FrameContext& f, VkCommandBuffer cmd) {
     RecordParams p;
     p.mesh = f.scene.mesh;
-    p.lights = f.settings.lights.data();
-    p.lightCount = uint32_t(f.settings.lights.size());
-    p.view = {f.settings.camera, uint32_t(f.settings.width), uint32_t(f.settings.height)};
+    p.lights = f.settings.view.lights.data();
+    p.lightCount = uint32_t(f.settings.view.lights.size());
+    p.view = {f.settings.view.camera, uint32_t(f.settings.view.width), uint32_t(f.settings.view.height)};
     p.policy = partPolicyFor(f.settings);
     p.partBounds = f.scene.partBounds ? f.scene.partBounds->data() : nullptr;
     p.frame = f.r.frame;
-    p.sideDoubling = f.settings.sideDoubling;
+    p.sideDoubling = f.settings.cuts.sideDoubling;
     std::vector<glm::vec3> farNormals;
     for (const VolumeCuts& c : f.targets.cuts) farNormals.push_back(c.zpass.truncNormal);
     if (farNormals.size() == p.lightCount) p.farNormals = farNormals.data();
@@ -411,7 +412,7 @@ void recordGeneration(const FrameContext& f, VkCommandBuffer cmd) {
 }
 
 void recordLights(const FrameContext& f, VkCommandBuffer cmd) {
-    for (size_t l = 0; l < f.settings.lights.size(); ++l) {
+    for (size_t l = 0; l < f.settings.view.lights.size(); ++l) {
         // The next rendering loads depth/colour the previous one stored.
         vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
@@ -429,9 +430,9 @@ void recordFrame(const FrameContext& f, VkCommandBuffer cmd) {
     recordDepthPrepass(f, cmd);
     if (usesGpuVolumes(f.settings.method)) recordGeneration(f, cmd);
     recordLights(f, cmd);
-    if (f.settings.show == FrameShow::Volumes)
-        recordVolumeView(cmd, f.r.ctx->dev, *f.r.volumeView, f.targets, f.extent, f.scene, *f.draws, f.settings.lights,
-                         [&](size_t l) { return rasterParams(f, f.settings.lights[l].position, glm::vec4(0.0f)); });
+    if (f.settings.diagnostics.show == FrameShow::Volumes)
+        recordVolumeView(cmd, f.r.ctx->dev, *f.r.volumeView, f.targets, f.extent, f.scene, *f.draws, f.settings.view.lights,
+                         [&](size_t l) { return rasterParams(f, f.settings.view.lights[l].position, glm::vec4(0.0f)); });
     toTransferSource(cmd, f.targets.color);
     copyImageToBuffer(cmd, f.targets.color, f.targets.colorReadback, 0);
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
@@ -477,32 +478,33 @@ void readTimings(const Renderer& r, FrameResult& out, bool cpuGeneration, bool s
 }
 
 void validate(const FrameSettings& s) {
-    if (s.width <= 0 || s.height <= 0 || s.width > 16384 || s.height > 16384)
+    const FrameView& v = s.view;
+    if (v.width <= 0 || v.height <= 0 || v.width > 16384 || v.height > 16384)
         throw InvalidInput("image size must be between 1 and 16384 pixels");
-    if (s.lights.empty()) throw InvalidInput("at least one light is needed");
+    if (v.lights.empty()) throw InvalidInput("at least one light is needed");
     // Read-back buffers hold every light's mask (and, when detecting overflow, an R32F count).
-    if (uint64_t(s.width) * uint64_t(s.height) * s.lights.size() > (uint64_t(1) << 27))
+    if (uint64_t(v.width) * uint64_t(v.height) * v.lights.size() > (uint64_t(1) << 27))
         throw InvalidInput("width x height x lights must stay within 134M pixels");
-    if (s.lights.size() > gpu::SVGEN_MAX_LIGHTS)
+    if (v.lights.size() > gpu::SVGEN_MAX_LIGHTS)
         throw InvalidInput("at most " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " lights");
-    for (const Light& light : s.lights)
+    for (const Light& light : v.lights)
         if (!(light.range >= 0.0f && std::isfinite(light.range)) || !(light.spotCosInner > light.spotCosOuter))
             throw InvalidInput("a light's range must be finite and not negative, its spot's inner cone narrower than its outer");
-    if (s.farPlane != 0.0f && !(s.farPlane > s.camera.nearDist)) throw InvalidInput("far plane must lie beyond the near plane");
-    if (s.show != FrameShow::Shaded && s.method == ShadowMethod::ShadowMap)
+    if (v.farPlane != 0.0f && !(v.farPlane > v.camera.nearDist)) throw InvalidInput("far plane must lie beyond the near plane");
+    if (s.diagnostics.show != FrameShow::Shaded && s.method == ShadowMethod::ShadowMap)
         throw InvalidInput("showing volumes or stencil counts needs a shadow-volume method, not shadowmap");
-    if (s.show == FrameShow::Volumes && s.method == ShadowMethod::VertexNormal)
+    if (s.diagnostics.show == FrameShow::Volumes && s.method == ShadowMethod::VertexNormal)
         throw InvalidInput("showing volumes needs generated volumes; vertex-normal extrudes in its vertex shader");
-    const std::string camera = cameraProblem(s.camera);
+    const std::string camera = cameraProblem(v.camera);
     if (!camera.empty()) throw InvalidInput(camera);
 }
 
 // Wrapping 8-bit stencil arithmetic keeps the count modulo 256, so it is exact while the true
 // signed count stays within +-255; pixels past that may alias (a multiple of 256 reads as lit).
 void countOverflows(const Targets& t, const FrameSettings& s, FrameResult& out) {
-    const size_t pixels = size_t(s.width) * s.height;
+    const size_t pixels = size_t(s.view.width) * s.view.height;
     const float* counts = static_cast<const float*>(t.countReadback.mapped);
-    for (size_t l = 0; l < s.lights.size(); ++l) {
+    for (size_t l = 0; l < s.view.lights.size(); ++l) {
         int64_t n = 0;
         for (size_t i = 0; i < pixels; ++i) n += std::abs(counts[l * pixels + i]) >= 255.5f;
         out.lights[l].stencilOverflowPixels = n;
@@ -527,37 +529,40 @@ gpu::LightShading lightShading(const Light& light) {
 void writeLightShading(const Renderer& r, const FrameSettings& s, Targets& t) {
     const VkDeviceSize align = std::max<VkDeviceSize>(16, r.ctx->dev.properties.limits.minStorageBufferOffsetAlignment);
     t.lightShadingStride = vk::alignUp(sizeof(gpu::LightShading), align);
-    t.lightShading = vk::createBuffer(r.ctx->dev, t.lightShadingStride * s.lights.size(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+    t.lightShading = vk::createBuffer(r.ctx->dev, t.lightShadingStride * s.view.lights.size(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                       vk::MemoryUse::HostVisible);
-    for (size_t l = 0; l < s.lights.size(); ++l) {
-        const gpu::LightShading record = lightShading(s.lights[l]);
+    for (size_t l = 0; l < s.view.lights.size(); ++l) {
+        const gpu::LightShading record = lightShading(s.view.lights[l]);
         std::memcpy(static_cast<char*>(t.lightShading.mapped) + t.lightShadingStride * l, &record, sizeof(record));
     }
 }
 
 void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, FrameResult& out) {
     if (!scene.edges) throw InvalidInput("GPU volumes need the scene's edge buffer");
-    out.lights.resize(s.lights.size());
-    for (size_t l = 0; l < s.lights.size(); ++l) {
-        const std::vector<uint32_t> modes = partModesFor(scene, s, s.lights[l]);
+    out.lights.resize(s.view.lights.size());
+    for (size_t l = 0; l < s.view.lights.size(); ++l) {
+        const std::vector<uint32_t> modes = partModesFor(scene, s, s.view.lights[l]);
         for (size_t p = 0; p < modes.size() && p < scene.edges->partBounds.size(); ++p) {
             LightStats& st = out.lights[l];
             ++((modes[p] & gpu::SVGEN_PART_SKIP) ? st.culledParts : (modes[p] & gpu::SVGEN_PART_ZFAIL) ? st.zfailParts : st.zpassParts);
         }
-        t.cuts.push_back(volumeCuts(partBoundsOf(scene), modes, scene.bounds, s.lights[l].position, s.camera, s.width, s.height,
-                                    {s.scissorVolumes, s.clipVolumeDepth, s.clipVolumeBox, s.truncateVolumes}));
+        const FrameView& v = s.view;
+        const FillCutSettings& c = s.cuts;
+        t.cuts.push_back(volumeCuts(partBoundsOf(scene), modes, scene.bounds, v.lights[l].position, v.camera, v.width, v.height,
+                                    {c.scissorVolumes, c.clipVolumeDepth, c.clipVolumeBox, c.truncateVolumes}));
     }
 }
 
 }  // namespace
 
 glm::mat4 frameViewProjection(const FrameSettings& s) {
-    const float aspect = float(s.width) / float(s.height);
-    Camera relative = s.camera;  // eye-relative, as shaders/volume.vert transforms
-    relative.target = glm::vec3(glm::dvec3(s.camera.target) - glm::dvec3(s.camera.eye));
+    const FrameView& v = s.view;
+    const float aspect = float(v.width) / float(v.height);
+    Camera relative = v.camera;  // eye-relative, as shaders/volume.vert transforms
+    relative.target = glm::vec3(glm::dvec3(v.camera.target) - glm::dvec3(v.camera.eye));
     relative.eye = glm::vec3(0.0f);
-    const glm::mat4 proj = s.farPlane > 0.0f ? finiteProjection(s.camera.fovYDegrees, aspect, s.camera.nearDist, s.farPlane)
-                                             : infiniteProjection(s.camera.fovYDegrees, aspect, s.camera.nearDist);
+    const glm::mat4 proj = v.farPlane > 0.0f ? finiteProjection(v.camera.fovYDegrees, aspect, v.camera.nearDist, v.farPlane)
+                                        : infiniteProjection(v.camera.fovYDegrees, aspect, v.camera.nearDist);
     return proj * viewMatrix(relative);
 }
 
@@ -639,16 +644,16 @@ SceneGPU posedScene(const SceneGPU& bindScene, const FrameSettings& settings, co
 
 FramePlan planFrame(const Renderer& r, const SceneGPU& scene, const FrameSettings& settings) {
     FramePlan plan;
-    plan.extent = {uint32_t(settings.width), uint32_t(settings.height)};
-    plan.lights = settings.lights.size();
-    plan.counting = settings.detectStencilOverflow && settings.method != ShadowMethod::ShadowMap;
+    plan.extent = {uint32_t(settings.view.width), uint32_t(settings.view.height)};
+    plan.lights = settings.view.lights.size();
+    plan.counting = settings.diagnostics.detectStencilOverflow && settings.method != ShadowMethod::ShadowMap;
     plan.gpuVolumes = usesGpuVolumes(settings.method);
     // Tile culling: float depths to copy out; the volume view draws the streams themselves.
-    const bool wanted = settings.tileCulling == TileCulling::On ||
-                        (settings.tileCulling == TileCulling::Auto && scene.buffers.triangleCount >= kTileCullMinTriangles);
-    plan.tiling = plan.gpuVolumes && wanted && settings.show != FrameShow::Volumes &&
+    const bool wanted = settings.cuts.tileCulling == TileCulling::On ||
+                        (settings.cuts.tileCulling == TileCulling::Auto && scene.buffers.triangleCount >= kTileCullMinTriangles);
+    plan.tiling = plan.gpuVolumes && wanted && settings.diagnostics.show != FrameShow::Volumes &&
                   r.pipelines.formats.depthStencil == VK_FORMAT_D32_SFLOAT_S8_UINT;
-    plan.countFill = settings.countFill && settings.method != ShadowMethod::ShadowMap;
+    plan.countFill = settings.diagnostics.countFill && settings.method != ShadowMethod::ShadowMap;
     return plan;
 }
 
@@ -676,8 +681,8 @@ void prepareFrame(Renderer& r, const SceneGPU& scene, const FrameSettings& setti
     if (settings.method == ShadowMethod::ShadowMap && !r.shadowMap) r.shadowMap = createShadowMapPass(r.ctx->dev, r.pipelines.formats);
     if (plan.countFill && !r.fill) r.fill = createFillCounter(r.ctx->dev, r.pipelines);
     if (plan.countFill) prepareFillTargets(r.ctx->dev, *r.fill, r.pipelines.formats, plan.extent, plan.lights);
-    if (settings.show == FrameShow::Volumes && !r.volumeView) r.volumeView = createVolumeView(r.ctx->dev, r.pipelines);
-    if (settings.show == FrameShow::Counts)
+    if (settings.diagnostics.show == FrameShow::Volumes && !r.volumeView) r.volumeView = createVolumeView(r.ctx->dev, r.pipelines);
+    if (settings.diagnostics.show == FrameShow::Counts)
         r.stencilReadback = prepareStencilReadback(r.ctx->dev, r.stencilReadback, plan.extent, plan.lights);
 }
 
@@ -755,11 +760,11 @@ void readFrame(Renderer& r, const FrameSettings& settings, const FramePlan& plan
         readFillCounts(*r.fill, plan.lights, perLight, out.fill);
         for (size_t l = 0; l < plan.lights; ++l) out.lights[l].stencilFragments = perLight[l];
     }
-    out.color = imageFrom(targets.colorReadback, 0, settings.width, settings.height, 4);
+    const int width = settings.view.width, height = settings.view.height;
+    out.color = imageFrom(targets.colorReadback, 0, width, height, 4);
     for (size_t l = 0; l < plan.lights; ++l)
-        out.masks.push_back(imageFrom(targets.maskReadback, VkDeviceSize(settings.width) * settings.height * l, settings.width,
-                                      settings.height, 1));
-    if (settings.show == FrameShow::Counts) {
+        out.masks.push_back(imageFrom(targets.maskReadback, VkDeviceSize(width) * height * l, width, height, 1));
+    if (settings.diagnostics.show == FrameShow::Counts) {
         out.stencilCounts = sumStencilCounts(*r.stencilReadback);
         out.color = countView(out.color, out.stencilCounts);
     }

@@ -46,36 +46,53 @@ enum class FrameShow {
     Counts,   // the stencil counts of all lights, summed per pixel, on a discrete ramp (raster/count_view.h)
 };
 
-struct FrameSettings {
+// The image and what it sees: its size, the camera and the lights.
+struct FrameView {
     int width = 640;
     int height = 480;
     Camera camera;
     std::vector<Light> lights;
-    ShadowMethod method = ShadowMethod::Auto;
-    float ambient = 0.12f;
-    bool openForm = false;  // every triangle casts, also in closed parts
-    bool cullVolumes = true;  // GPU volumes: generate nothing for parts whose volume misses the view
     // 0: infinite far plane (Pinf, the robust default). > 0: a conventional far plane at this
     // distance, to show what it does to z-fail volumes (their far caps get clipped).
     float farPlane = 0.0f;
-    ShadowMapSettings shadowMap;
-    // Volume methods: also sum, per pixel, the stencil pass's signed increments without wrapping,
-    // and report pixels whose count leaves +-255, where the 8-bit stencil wraps.
-    bool detectStencilOverflow = false;
-    // Volume methods: count the fragments the stencil pass rasterizes, per light and per pixel
-    // (raster/fill_count.h). A diagnostic: the frame's timings then include the counting passes.
-    bool countFill = false;
-    // GPU volumes: fill cuts that drop only fragments no visible count depends on (raster/fill_cuts.h).
+};
+
+// GPU volumes: the fill cuts, each a switch that drops only fragments no visible count depends on
+// (raster/fill_cuts.h, raster/tile_cull.h, raster/stencil_doubling.h).
+struct FillCutSettings {
     bool scissorVolumes = true;   // per light and stream, the screen rectangle where shadows can fall on the scene
     bool clipVolumeDepth = true;  // z-pass clipped just beyond the scene's farthest depth, z-fail just before its nearest
     bool clipVolumeBox = true;    // z-pass / z-fail clipped to the scene box's faces on the eye's / the far side
     bool truncateVolumes = true;  // with clipVolumeBox: z-pass far vertices stopped on a clipped face, not at w = 0
     SideDoubling sideDoubling = SideDoubling::Auto;  // sides of multiplicity 2 drawn once for two (stencil_doubling.h)
-    // GPU volumes: per light, z-pass volume triangles drawn only in the 64x64 screen tiles where
-    // they can be nearer than the visible surface (raster/tile_cull.h). Exact: the masks are the
-    // same bit for bit. Needs the D32_SFLOAT_S8_UINT depth format; not with show Volumes.
+    // Per light, z-pass volume triangles drawn only in the 64x64 screen tiles where they can be
+    // nearer than the visible surface (raster/tile_cull.h). Exact: the masks are the same bit for
+    // bit. Needs the D32_SFLOAT_S8_UINT depth format; not with show Volumes.
     TileCulling tileCulling = TileCulling::Auto;
+};
+
+// What the frame measures and shows besides its masks: overflow detection, fill counts, the view mode.
+struct FrameDiagnostics {
+    // Volume methods: also sum, per pixel, the stencil pass's signed increments without wrapping,
+    // and report pixels whose count leaves +-255, where the 8-bit stencil wraps.
+    bool detectStencilOverflow = false;
+    // Volume methods: count the fragments the stencil pass rasterizes, per light and per pixel
+    // (fill_count.h). A diagnostic: the frame's timings then include the counting passes.
+    bool countFill = false;
     FrameShow show = FrameShow::Shaded;  // Volumes: not for shadowmap or vertex-normal; Counts: not for shadowmap
+};
+
+// One frame's settings: 8 fields, kept at most 10 (issue 25). A new switch joins a group (view,
+// cuts, diagnostics, shadowMap) rather than taking a field of its own here.
+struct FrameSettings {
+    FrameView view;
+    ShadowMethod method = ShadowMethod::Auto;
+    float ambient = 0.12f;
+    bool openForm = false;    // every triangle casts, also in closed parts
+    bool cullVolumes = true;  // GPU volumes: generate nothing for parts whose volume misses the view
+    ShadowMapSettings shadowMap;
+    FillCutSettings cuts;
+    FrameDiagnostics diagnostics;
 };
 
 struct LightStats {
@@ -153,7 +170,7 @@ struct Renderer {
     FillCounter* fill = nullptr;         // created on first use (countFill)
     VolumeView* volumeView = nullptr;    // created on first use (FrameShow::Volumes)
     StencilReadback* stencilReadback = nullptr;  // created on first use (FrameShow::Counts)
-    TileCullPass* tileCull = nullptr;            // created on first use (FrameSettings::tileCulling)
+    TileCullPass* tileCull = nullptr;            // created on first use (FillCutSettings::tileCulling)
     RenderTargetsCache* targets = nullptr;  // created on first frame, rebuilt when size or light count changes
     VkQueryPool timestamps = VK_NULL_HANDLE;
     uint32_t timestampCount = 0;
