@@ -30,7 +30,6 @@ const std::string kModels = "/usr/share/assimp/models/";
 const std::string kWuson = kModels + "OFF/Wuson.off";
 const std::string kSphereWithHole = kModels + "STL/sphereWithHole.stl";
 const glm::vec3 kGroundColor(0.75f, 0.75f, 0.72f);
-constexpr float kPi = 3.14159265358979323846f;
 
 struct Size {
     int width, height;
