@@ -37,6 +37,9 @@ struct Volumes {
     StreamCapacity grow;  // non-zero after an overflow was collected: the capacity the next record makes
     uint32_t initialIndices = 0;
     vk::Buffer readback;
+    // Per slot, the z-fail and the z-pass stream's gpu::InstanceCut (the fill cuts), written by
+    // every record (vkCmdUpdateBuffer).
+    vk::Buffer cuts;
     std::array<uint64_t, kReadbackFrames> frame{};
     std::array<uint32_t, kReadbackFrames> slots{};  // 0: nothing recorded there (or collected)
 };

@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <limits>
 
+#include "../raster/fill_cuts.h"
 #include "api_internal.h"
 #include "vk/barrier.h"
 #include "vk/pipeline.h"
@@ -39,6 +40,12 @@ void validate(const RecordParams& p) {
                     "svgen::record: partBounds[" + std::to_string(part) + "] is not finite");
         }
     if (p.positions) validatePositions(*p.positions, "svgen::record");
+    if (p.receivers) {
+        const Bounds& b = *p.receivers;
+        require(std::isfinite(b.min.x) && std::isfinite(b.min.y) && std::isfinite(b.min.z) && std::isfinite(b.max.x) &&
+                    std::isfinite(b.max.y) && std::isfinite(b.max.z) && !b.empty(),
+                "svgen::record: receivers is not a finite, non-empty box");
+    }
 }
 
 VkDescriptorBufferInfo positionRange(const Context& ctx, const Mesh& m, const PositionBuffer& pb, uint32_t& wordOffset) {
@@ -80,6 +87,39 @@ bool fits(const Volumes& v, const Mesh& m, uint32_t slots) {
            o.partLightCapacity >= std::max<uint32_t>(1, m.gpu.partCount) * slots;
 }
 
+// A world-space plane (n, d), kept where dot(n, x) + d * w >= 0, in the object space of model
+// (affine): x = A h + t h.w gives (A^T n, dot(n, t) + d).
+gpu::vec4 objectPlane(const glm::dmat4& model, const glm::dvec3& n, double d) {
+    const glm::dvec3 o = glm::transpose(glm::dmat3(model)) * n;
+    return {float(o.x), float(o.y), float(o.z), float(glm::dot(n, glm::dvec3(model[3])) + d)};
+}
+
+// The stream's cut (fill_cuts.h) as instance_volume_cut.vert applies it, in the instance's object
+// space: the depth plane, then the clip box's min / max face of each axis, and the truncation face.
+gpu::InstanceCut instanceCut(const StreamCut& cut, const glm::dmat4& model, const Camera& camera, bool truncate) {
+    gpu::InstanceCut c{};
+    const glm::dvec3 eye(camera.eye), forward = glm::normalize(glm::dvec3(camera.target) - eye);
+    const double eyeDepth = glm::dot(eye, forward), depth = cut.clipDepth;
+    if (cut.clipFlags & gpu::SVGEN_RASTER_CLIP_FAR) c.planes[0] = objectPlane(model, -forward, depth + eyeDepth), c.flags.x |= 1u;
+    else if (cut.clipFlags & gpu::SVGEN_RASTER_CLIP_NEAR) c.planes[0] = objectPlane(model, forward, -depth - eyeDepth), c.flags.x |= 1u;
+    const auto face = [&](uint32_t axis, uint32_t side) {  // side 0: keep x[axis] >= min, 1: x[axis] <= max
+        glm::dvec3 n(0.0);
+        n[axis] = side == 0 ? 1.0 : -1.0;
+        return objectPlane(model, n, side == 0 ? -double(cut.clipBox.min[axis]) : double(cut.clipBox.max[axis]));
+    };
+    for (uint32_t axis = 0; axis < 3; ++axis)
+        for (uint32_t side = 0; side < 2; ++side)
+            if (cut.clipFlags & (1u << (gpu::SVGEN_RASTER_CLIP_BOX_SHIFT + 2 * axis + side))) {
+                c.planes[1 + 2 * axis + side] = face(axis, side);
+                c.flags.x |= 1u << (1 + 2 * axis + side);
+            }
+    if (truncate && cut.truncFace != 0) {  // 1 + 2 axis + (0: min, 1: max)
+        c.trunc = face((cut.truncFace - 1) / 2, (cut.truncFace - 1) % 2);
+        c.flags.y = 1;
+    }
+    return c;
+}
+
 }  // namespace
 
 void updatePositions(Context* ctx, Mesh* mesh, VkCommandBuffer cmd, const PositionBuffer& positions) {
@@ -104,8 +144,16 @@ Volumes* createVolumes(Context* ctx, uint32_t initialIndices) {
     require(ctx != nullptr, "svgen::createVolumes: context is null");
     auto* v = new Volumes;
     v->initialIndices = initialIndices;
-    v->readback = vk::createBuffer(ctx->dev, sizeof(gpu::GenCounters) * kMaxSlots * kReadbackFrames, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                   vk::MemoryUse::Readback);
+    try {
+        v->readback = vk::createBuffer(ctx->dev, sizeof(gpu::GenCounters) * kMaxSlots * kReadbackFrames,
+                                       VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
+        v->cuts = vk::createBuffer(ctx->dev, sizeof(gpu::InstanceCut) * 2 * kMaxSlots,
+                                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::DeviceLocal);
+    } catch (...) {
+        if (v->readback.buffer) vk::destroyBuffer(ctx->dev, v->readback);
+        delete v;
+        throw;
+    }
     return v;
 }
 
@@ -113,6 +161,7 @@ void destroyVolumes(Context* ctx, Volumes* v) {
     if (!v) return;
     if (!v->out.indices.empty()) destroyGeneratorOutput(ctx->dev, v->out);
     vk::destroyBuffer(ctx->dev, v->readback);
+    vk::destroyBuffer(ctx->dev, v->cuts);
     delete v;
 }
 
@@ -124,31 +173,66 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
     const glm::dmat4 viewProj = viewProjection(p.view);
     std::vector<LightPlan> plans;
     std::vector<VolumeDraw> draws;
+    // Every instance's part boxes in world space, and the receivers' box (fill cuts).
+    const size_t parts = m.edges.partBounds.size();
+    std::vector<Bounds> world;
+    world.reserve(parts * p.instanceCount);
+    Bounds receivers = Bounds::none();
     for (uint32_t i = 0; i < p.instanceCount; ++i) {
         const glm::dmat4 model = p.instances ? glm::dmat4(p.instances[i].model) : glm::dmat4(1.0);
         const double det = glm::determinant(glm::dmat3(model));
         require(det > 0.0 && model[0][3] == 0.0 && model[1][3] == 0.0 && model[2][3] == 0.0 && model[3][3] == 1.0,
                 "svgen::record: instance " + std::to_string(i) + "'s model matrix must be affine with a positive determinant");
-        const glm::dmat4 inverse = glm::inverse(model);
-        std::vector<Bounds> world;
-        for (size_t part = 0; part < m.edges.partBounds.size(); ++part)
+        for (size_t part = 0; part < parts; ++part) {
             world.push_back(transformed(p.partBounds ? p.partBounds[part] : m.edges.partBounds[part], model));
+            receivers.grow(world.back());
+        }
+    }
+    if (p.receivers) receivers = *p.receivers;
+    const RecordParams::Cuts& cuts = p.cuts;
+    const bool anyCut = cuts.scissor || cuts.depthClip || cuts.boxClip;
+    const bool truncate = cuts.truncate && cuts.boxClip && !p.farNormals;
+    const FillCutOptions cutOptions{cuts.scissor, cuts.depthClip, cuts.boxClip, truncate};
+    const VkRect2D whole{{0, 0}, {p.view.width, p.view.height}};
+    std::array<gpu::InstanceCut, 2 * kMaxSlots> cutRecords{};
+    std::vector<Bounds> instanceWorld(parts);
+    for (uint32_t i = 0; i < p.instanceCount; ++i) {
+        const glm::dmat4 model = p.instances ? glm::dmat4(p.instances[i].model) : glm::dmat4(1.0);
+        const glm::dmat4 inverse = glm::inverse(model);
+        std::copy(world.begin() + ptrdiff_t(parts * i), world.begin() + ptrdiff_t(parts * (i + 1)), instanceWorld.begin());
         for (uint32_t l = 0; l < p.lightCount; ++l) {
             const glm::vec4 light = p.lights[l].position;
             const glm::vec4 object(inverse * glm::dvec4(light));
-            const std::vector<uint32_t> modes = partModes(world, m.edges.partClosed, p.policy, p.lights[l], p.view.camera, aspect);
-            plans.push_back(planLight(m.gpu, object, modes));
-            // The parity sides' facing and bounds come from float coordinates: trusted near the origin only.
-            plans.back().viewKnown = glm::length(glm::dvec3(p.view.camera.eye)) < 1e4 && glm::length(glm::dvec3(model[3])) < 1e4;
-            plans.back().clipFromObject = glm::mat4(viewProj * model);
-            plans.back().group = l;  // every instance's slot of light l is counted into that light's stencil
-            if (p.farNormals && p.farNormals[l] != glm::vec3(0.0f))  // a covector: n . (M d) = (M^T n) . d
-                plans.back().farNormal = glm::vec3(glm::transpose(glm::dmat3(model)) * glm::dvec3(p.farNormals[l]));
+            const std::vector<uint32_t> modes =
+                partModes(instanceWorld, m.edges.partClosed, p.policy, p.lights[l], p.view.camera, aspect);
             VolumeDraw d;
             d.instance = i;
             d.light = l;
             d.model = model;
             d.objectLight = object;
+            d.zfailScissor = d.zpassScissor = whole;
+            d.viewExtent = whole.extent;
+            glm::vec3 truncNormal(0.0f);
+            if (anyCut && !receivers.empty()) {
+                const VolumeCuts vc = volumeCuts(instanceWorld, modes, receivers, light, p.view.camera, int(p.view.width),
+                                                 int(p.view.height), cutOptions);
+                d.zfailDrawn = vc.zfail.draw;
+                d.zpassDrawn = vc.zpass.draw;
+                d.zfailScissor = vc.zfail.scissor;
+                d.zpassScissor = vc.zpass.scissor;
+                const size_t slot = plans.size();
+                cutRecords[2 * slot] = instanceCut(vc.zfail, model, p.view.camera, false);
+                cutRecords[2 * slot + 1] = instanceCut(vc.zpass, model, p.view.camera, truncate);
+                if (truncate && cutRecords[2 * slot + 1].flags.y) truncNormal = vc.zpass.truncNormal;
+            }
+            plans.push_back(planLight(m.gpu, object, modes));
+            // The parity sides' facing and bounds come from float coordinates: trusted near the origin only.
+            plans.back().viewKnown = glm::length(glm::dvec3(p.view.camera.eye)) < 1e4 && glm::length(glm::dvec3(model[3])) < 1e4;
+            plans.back().clipFromObject = glm::mat4(viewProj * model);
+            plans.back().group = l;  // every instance's slot of light l is counted into that light's stencil
+            const glm::vec3 farNormal = p.farNormals ? p.farNormals[l] : truncNormal;
+            if (farNormal != glm::vec3(0.0f))  // a covector: n . (M d) = (M^T n) . d
+                plans.back().farNormal = glm::vec3(glm::transpose(glm::dmat3(model)) * glm::dvec3(farNormal));
             draws.push_back(d);
         }
     }
@@ -172,6 +256,13 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
     options.viewportWidth = p.view.width;
     options.viewportHeight = p.view.height;
     recordGenerate(cmd, ctx->dev, ctx->generator, m.gpu, vol->out, plans, options);
+    if (anyCut) {  // the cut records: after the previous frame's volume draws read them, before this frame's
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT,
+                          VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        vkCmdUpdateBuffer(cmd, vol->cuts.buffer, 0, sizeof(gpu::InstanceCut) * 2 * plans.size(), cutRecords.data());
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                          VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    }
     const uint32_t ring = uint32_t(p.frame % kReadbackFrames);
     const VkBufferCopy copy{0, VkDeviceSize(ring) * kMaxSlots * sizeof(gpu::GenCounters), slots * sizeof(gpu::GenCounters)};
     vkCmdCopyBuffer(cmd, vol->out.counters.buffer, vol->readback.buffer, 1, &copy);
@@ -189,6 +280,9 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
         draws[s].downTwiceDrawOffset = countersOffset(s, offsetof(gpu::GenCounters, downTwice));
         draws[s].doublingDrawOffset = countersOffset(s, offsetof(gpu::GenCounters, doubling));
         draws[s].slot = s;
+        draws[s].cutBuffer = anyCut ? vol->cuts.buffer : VK_NULL_HANDLE;  // none: the uncut pipelines
+        draws[s].zfailCutOffset = VkDeviceSize(2 * s) * sizeof(gpu::InstanceCut);
+        draws[s].zpassCutOffset = VkDeviceSize(2 * s + 1) * sizeof(gpu::InstanceCut);
         draws[s].doubleSides = p.sideDoubling != SideDoubling::Off && castsOpenForm(plans[s]);
     }
     return draws;

@@ -39,6 +39,7 @@ static_assert(SVGEN_GEN_SILHOUETTE_TEXELS + 1 == SVGEN_GEN_BINDINGS && SVGEN_RAS
 static_assert(sizeof(LightShading) == 32, "two vec4 in std430");
 static_assert(sizeof(InstanceRasterParams) == 128 && offsetof(InstanceRasterParams, light) == 64);
 static_assert(offsetof(InstanceRasterParams, eye) == 80 && offsetof(InstanceRasterParams, maskLight) == 96);
+static_assert(sizeof(InstanceCut) == 144 && offsetof(InstanceCut, trunc) == 112 && offsetof(InstanceCut, flags) == 128);
 static_assert(sizeof(TileFrame) == 192 && offsetof(TileFrame, scissor) == 128 && offsetof(TileFrame, margin) == 176, "std430 TileFrame");
 static_assert(sizeof(TileState) == 32, "std430 TileState: the dispatch command first");
 // A light's six draw commands: the first bytes of its GenCounters (what tile culling binds).

@@ -29,6 +29,8 @@
 // builds.
 //
 // Versions (the package's, svgenConfigVersion.cmake; a minor version change may break the API):
+//  0.3  Fill cuts in the API (RecordParams::cuts, receivers; VolumeDraw's scissors, stream flags
+//       and cut records; recordStencilVolumes's callerScissor), on by default.
 //  0.2  The install holds this header and the three it includes (camera.h, error.h, mesh.h) and
 //       nothing internal: adjacency.h, generator.h, part_policy.h and the raster/ headers are
 //       gone from include/svgen. VolumeRule and PartPolicy are defined here. The CLI's renderer
@@ -214,6 +216,28 @@ struct RecordParams {
     // a vertex shader may stop them on the plane. recordStencilVolumes ignores the bit. Null, or a
     // zero normal: no bit.
     const glm::vec3* farNormals = nullptr;
+    // Fill cuts (on by default; switch them off to measure): record computes, per slot and stream,
+    // the volume fragments that can never change a count a visible pixel reads, and
+    // recordStencilVolumes skips them; the counts at visible pixels stay exactly the same. A visible
+    // pixel must show a point of the receiver box (receivers below): draw nothing else in the pass
+    // that reads the stencil.
+    //   scissor    one screen rectangle per stream (VolumeDraw::zfailScissor, zpassScissor) holding
+    //              every pixel where its parts' shadow can fall on the receivers; a stream whose
+    //              shadow falls on none is not drawn (zfailDrawn, zpassDrawn false).
+    //   depthClip  z-pass streams clipped beyond the receivers' farthest view depth, z-fail streams
+    //              before their nearest (gl_ClipDistance).
+    //   boxClip    the streams clipped at the receiver box's faces where no fragment beyond can count.
+    //   truncate   (with boxClip, and only without farNormals above) z-pass far vertices whose rays
+    //              leave the box through its face most of them leave through stop on that face
+    //              instead of at infinity: what changes lies beyond the face, clipped anyway.
+    struct Cuts {
+        bool scissor = true, depthClip = true, boxClip = true, truncate = true;
+    } cuts;
+    // World space: a box holding every surface whose count the stencil is read at (the receivers).
+    // Null: the union of the recorded instances' boxes (partBounds, or the registration's, moved by
+    // each model), so surfaces drawn in the pass that are not instances of this record are not
+    // covered: give their box here (the union with the instances' is up to the caller).
+    const Bounds* receivers = nullptr;
 };
 
 // One slot's draws. Indices are uint32 in indexBuffer, bound at offset 0 (the draw commands carry
@@ -246,6 +270,17 @@ struct VolumeDraw {
     uint32_t slot = 0;
     glm::dmat4 model{1.0};
     glm::vec4 objectLight{0.0f};  // the light in the instance's object space
+    // Fill cuts (RecordParams::cuts): whether each stream can change a visible count at all, and the
+    // screen rectangle (pixels, row 0 at the top) that holds every fragment of it that can; the
+    // whole view where the scissor cut is off. The parity and twice draws are z-pass. The clip
+    // planes and truncation face recordStencilVolumes's vertex shader applies sit in cutBuffer
+    // (svgen's own layout, at the offsets; valid until the next record with these volumes): a
+    // caller drawing the volumes with its own pipelines may use the scissors and flags alone.
+    bool zfailDrawn = true, zpassDrawn = true;
+    VkRect2D zfailScissor{}, zpassScissor{};
+    VkBuffer cutBuffer = VK_NULL_HANDLE;
+    VkDeviceSize zfailCutOffset = 0, zpassCutOffset = 0;
+    VkExtent2D viewExtent{};  // record's view: width, height
 };
 
 // Records, into cmd (outside any rendering pass): the position gather (when positions is set), the
@@ -296,11 +331,15 @@ void recordDepthPrepass(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, co
 // Counts draws (from one record) into the stencil: z-fail streams with depth-fail ops, z-pass
 // streams with depth-pass ops, two-sided, wrapping, in VolumeDraw's order (the sides written once
 // for two around two stencil bit passes over their screen bounds, within the caller's scissor).
-// viewProj must be viewProjection(record's view), the viewport of positive height. Draw one
-// light's slots per stencil clear (to 0) to get that light's shadow. It leaves the stencil
-// reference dynamic state undefined.
+// viewProj must be viewProjection(record's view), the viewport of positive height and the size of
+// record's view. Draw one light's slots per stencil clear (to 0) to get that light's shadow.
+// Fill cuts (RecordParams::cuts): each stream is drawn in its scissor intersected with the
+// caller's (callerScissor; null: the whole view, (0, 0, view.width, view.height)), clipped by its
+// planes, or not at all. Dynamic state left behind: the scissor is set back to callerScissor (or
+// the whole view); the stencil reference is undefined.
 void recordStencilVolumes(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, const Mesh* mesh,
-                          const std::vector<VolumeDraw>& draws, const glm::dmat4& viewProj);
+                          const std::vector<VolumeDraw>& draws, const glm::dmat4& viewProj,
+                          const VkRect2D* callerScissor = nullptr);
 // The light's shadow mask of one instance, into colour attachment 0 (pass made with shadowMask),
 // after recordDepthPrepass (every instance) and recordStencilVolumes (this light's slots) in the
 // same pass, same viewProj. On the pixels where this instance is the visible surface (depth EQUAL

@@ -8,6 +8,7 @@
 #include "../compute/api_internal.h"
 #include "../compute/vk/pipeline.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include "../compute/vk/calls.h"
@@ -19,6 +20,10 @@ struct StencilPass {
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkPipeline prepass = VK_NULL_HANDLE, zfail = VK_NULL_HANDLE, zpass = VK_NULL_HANDLE, parity = VK_NULL_HANDLE, doubling = VK_NULL_HANDLE;
+    // The volumes with their fill cuts (instance_volume_cut.vert): positions and the cut records.
+    VkDescriptorSetLayout cutSetLayout = VK_NULL_HANDLE;
+    VkPipelineLayout cutLayout = VK_NULL_HANDLE;
+    VkPipeline cutZFail = VK_NULL_HANDLE, cutZPass = VK_NULL_HANDLE, cutParity = VK_NULL_HANDLE;
     // StencilTarget::shadowMask only: positions and triangles for the fragment stage too.
     VkDescriptorSetLayout maskSetLayout = VK_NULL_HANDLE;
     VkPipelineLayout maskLayout = VK_NULL_HANDLE;
@@ -48,10 +53,11 @@ VkStencilOpState testZero(VkCompareOp compare) {
 
 enum class Kind { Prepass, ZFail, ZPass, Parity, MaskShadowed, MaskTested };
 
-VkPipeline createPipeline(const vk::Device& dev, const StencilPass& p, const StencilTarget& t, Kind kind) {
+// cut: the volume kinds with their fill cuts (instance_volume_cut.vert, cutLayout).
+VkPipeline createPipeline(const vk::Device& dev, const StencilPass& p, const StencilTarget& t, Kind kind, bool cut = false) {
     vk::GraphicsPipelineDesc d;
-    d.layout = p.layout;
-    d.vertexShader = "instance_volume.vert";
+    d.layout = cut ? p.cutLayout : p.layout;
+    d.vertexShader = cut ? "instance_volume_cut.vert" : "instance_volume.vert";
     d.depthFormat = d.stencilFormat = t.depthStencilFormat;
     d.colorFormats = t.colorFormats;
     d.blend.assign(t.colorFormats.size(), vk::noColorWrites());
@@ -113,6 +119,7 @@ double objectRange(const glm::dmat4& model, const Light& light) {
 
 void destroyPartial(const Context& ctx, StencilPass* p) {
     vk::destroyPipelines(ctx.dev, {p->prepass, p->zfail, p->zpass, p->parity, p->doubling}, p->layout, p->setLayout);
+    vk::destroyPipelines(ctx.dev, {p->cutZFail, p->cutZPass, p->cutParity}, p->cutLayout, p->cutSetLayout);
     vk::destroyPipelines(ctx.dev, {p->maskShadowed, p->maskTested}, p->maskLayout, p->maskSetLayout);
     delete p;
 }
@@ -139,6 +146,11 @@ StencilPass* createStencilPass(Context* ctx, const StencilTarget& target) {
         p->zpass = createPipeline(ctx->dev, *p, target, Kind::ZPass);
         p->parity = createPipeline(ctx->dev, *p, target, Kind::Parity);
         p->doubling = createStencilDoubling(ctx->dev, p->layout, target.depthStencilFormat, target.colorFormats);
+        p->cutSetLayout = vk::createStorageSetLayout(ctx->dev, 2, VK_SHADER_STAGE_VERTEX_BIT);
+        p->cutLayout = vk::createPipelineLayout(ctx->dev, p->cutSetLayout, sizeof(gpu::InstanceRasterParams), VK_SHADER_STAGE_VERTEX_BIT);
+        p->cutZFail = createPipeline(ctx->dev, *p, target, Kind::ZFail, true);
+        p->cutZPass = createPipeline(ctx->dev, *p, target, Kind::ZPass, true);
+        p->cutParity = createPipeline(ctx->dev, *p, target, Kind::Parity, true);
         if (target.shadowMask) {
             const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
             p->maskSetLayout = vk::createStorageSetLayout(ctx->dev, 2, stages);
@@ -166,37 +178,97 @@ void recordDepthPrepass(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const
     vkCmdDrawIndexed(cmd, m->gpu.triangleCount * 3, 1, 0, 0, 0);
 }
 
+namespace {
+
+VkRect2D intersect(const VkRect2D& a, const VkRect2D& b) {
+    const int32_t x0 = std::max(a.offset.x, b.offset.x), y0 = std::max(a.offset.y, b.offset.y);
+    const int64_t x1 = std::min<int64_t>(int64_t(a.offset.x) + a.extent.width, int64_t(b.offset.x) + b.extent.width);
+    const int64_t y1 = std::min<int64_t>(int64_t(a.offset.y) + a.extent.height, int64_t(b.offset.y) + b.extent.height);
+    return {{x0, y0}, {uint32_t(std::max<int64_t>(0, x1 - x0)), uint32_t(std::max<int64_t>(0, y1 - y0))}};
+}
+
+VkRect2D unite(const VkRect2D& a, const VkRect2D& b) {
+    if (a.extent.width == 0 || a.extent.height == 0) return b;
+    if (b.extent.width == 0 || b.extent.height == 0) return a;
+    const int32_t x0 = std::min(a.offset.x, b.offset.x), y0 = std::min(a.offset.y, b.offset.y);
+    const int64_t x1 = std::max<int64_t>(int64_t(a.offset.x) + a.extent.width, int64_t(b.offset.x) + b.extent.width);
+    const int64_t y1 = std::max<int64_t>(int64_t(a.offset.y) + a.extent.height, int64_t(b.offset.y) + b.extent.height);
+    return {{x0, y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
+}
+
+bool isEmpty(const VkRect2D& r) { return r.extent.width == 0 || r.extent.height == 0; }
+
+}  // namespace
+
 void recordStencilVolumes(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const Mesh* m, const std::vector<VolumeDraw>& draws,
-                          const glm::dmat4& viewProj) {
+                          const glm::dmat4& viewProj, const VkRect2D* callerScissor) {
     require(ctx && p && cmd && m, "svgen::recordStencilVolumes: context, pass, command buffer and mesh are required");
     // VolumeDraw's order: the sides written once for two (the parity draws around the bit passes,
-    // then the twice draws), then every slot's caps and other sides.
-    bool doubling = false;
+    // then the twice draws), then every slot's caps and other sides. Each stream in its fill cut
+    // (RecordParams::cuts): its scissor within the caller's, its clip planes (the cut pipelines,
+    // for draws whose record made cut records), or not at all.
+    bool doubling = false, scissorSet = false;
+    VkRect2D whole{};  // the caller's scissor, or record's whole view
+    VkRect2D bitScissor{};  // the bit passes: the union of the doubling slots' z-pass scissors
     std::vector<DoublingRect> rects;
     for (const VolumeDraw& d : draws) {
         require(d.indexBuffer && d.indirectBuffer, "svgen::recordStencilVolumes: a draw does not come from record()");
-        doubling |= d.doubleSides;
-        if (d.doubleSides) rects.push_back({d.indirectBuffer, d.slot, d.doublingDrawOffset});
+        whole = unite(whole, {{0, 0}, d.viewExtent});
     }
-    const auto drawAll = [&](VkPipeline pipeline, VkDeviceSize VolumeDraw::*first, VkDeviceSize VolumeDraw::*second, bool doublesOnly) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    if (callerScissor) whole = *callerScissor;
+    for (const VolumeDraw& d : draws) {
+        if (!d.doubleSides || !d.zpassDrawn) continue;
+        const VkRect2D s = intersect(d.zpassScissor, whole);
+        if (isEmpty(s)) continue;
+        doubling = true;
+        bitScissor = unite(bitScissor, s);
+        rects.push_back({d.indirectBuffer, d.slot, d.doublingDrawOffset});
+    }
+    const auto setScissor = [&](const VkRect2D& r) {
+        vkCmdSetScissor(cmd, 0, 1, &r);
+        scissorSet = true;
+    };
+    const auto drawAll = [&](bool zfail, VkDeviceSize VolumeDraw::*first, VkDeviceSize VolumeDraw::*second, bool doublesOnly,
+                             bool parity) {
+        VkPipeline bound = VK_NULL_HANDLE;
         for (const VolumeDraw& d : draws) {
             if (doublesOnly && !d.doubleSides) continue;
-            push(*ctx, *p, cmd, *m, viewProj * d.model, d.objectLight);
+            if (!(zfail ? d.zfailDrawn : d.zpassDrawn)) continue;
+            const VkRect2D s = intersect(zfail ? d.zfailScissor : d.zpassScissor, whole);
+            if (isEmpty(s)) continue;
+            const bool cut = d.cutBuffer != VK_NULL_HANDLE;
+            const VkPipeline pipeline = parity ? (cut ? p->cutParity : p->parity)
+                                               : zfail ? (cut ? p->cutZFail : p->zfail) : (cut ? p->cutZPass : p->zpass);
+            if (pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline), bound = pipeline;
+            if (cut) {
+                gpu::InstanceRasterParams params = rasterParams(viewProj * d.model, d.objectLight);
+                const uint32_t record = uint32_t((zfail ? d.zfailCutOffset : d.zpassCutOffset) / sizeof(gpu::InstanceCut));
+                std::memcpy(&params.maskRange.y, &record, sizeof(record));
+                vkCmdPushConstants(cmd, p->cutLayout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(params), &params);
+                vk::pushStorageBuffers(ctx->dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p->cutLayout,
+                                       {{m->gpu.positions.buffer, 0, VK_WHOLE_SIZE}, {d.cutBuffer, 0, VK_WHOLE_SIZE}});
+            } else {
+                push(*ctx, *p, cmd, *m, viewProj * d.model, d.objectLight);
+            }
+            setScissor(s);
             vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
             for (VkDeviceSize VolumeDraw::*offset : {first, second})
                 if (offset) vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, d.*offset, 1, sizeof(VkDrawIndexedIndirectCommand));
         }
     };
     if (doubling) {
+        // The bit passes cover every parity draw's scissor: outside them they leave bit 0 as it was.
+        setScissor(bitScissor);
         recordParityBit(ctx->dev, cmd, p->doubling, p->layout, VK_SHADER_STAGE_VERTEX_BIT, rects, 1);
-        drawAll(p->parity, &VolumeDraw::upParityDrawOffset, nullptr, true);
+        drawAll(false, &VolumeDraw::upParityDrawOffset, nullptr, true, true);
+        setScissor(bitScissor);
         recordParityBit(ctx->dev, cmd, p->doubling, p->layout, VK_SHADER_STAGE_VERTEX_BIT, rects, 0);
-        drawAll(p->parity, &VolumeDraw::downParityDrawOffset, nullptr, true);
-        drawAll(p->zpass, &VolumeDraw::upTwiceDrawOffset, &VolumeDraw::downTwiceDrawOffset, true);
+        drawAll(false, &VolumeDraw::downParityDrawOffset, nullptr, true, true);
+        drawAll(false, &VolumeDraw::upTwiceDrawOffset, &VolumeDraw::downTwiceDrawOffset, true, false);
     }
-    drawAll(p->zfail, &VolumeDraw::zfailDrawOffset, nullptr, false);
-    drawAll(p->zpass, &VolumeDraw::zpassDrawOffset, nullptr, false);
+    drawAll(true, &VolumeDraw::zfailDrawOffset, nullptr, false, false);
+    drawAll(false, &VolumeDraw::zpassDrawOffset, nullptr, false, false);
+    if (scissorSet) vkCmdSetScissor(cmd, 0, 1, &whole);
 }
 
 void recordShadowMask(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const Mesh* m, const Instance& instance,

@@ -46,6 +46,11 @@
 // drops it anyway: the same fragments up to the face, with less for the clipper to do. The
 // interpolated depths differ in the last bits, which can move a pixel where a side grazes a
 // receiver (README, far truncation).
+//
+// The public API applies the same cuts (RecordParams::cuts, on by default): record computes every
+// slot's VolumeCuts with the receivers' box the union of its instances' (or RecordParams::
+// receivers), and recordStencilVolumes draws each stream in its scissor with its planes, moved to
+// the instance's object space, as clip distances (shaders/instance_volume_cut.vert).
 #pragma once
 #include <vulkan/vulkan.h>
 

@@ -298,8 +298,21 @@ struct InstanceRasterParams {
     vec4 light;      // homogeneous, object space (extrusion of SVGEN_FAR_BIT vertices)
     vec4 eye;        // object-space eye (w = 1); positions reach the fragments relative to it
     vec4 maskLight;  // shadow mask: the object-space light relative to the eye, (L.xyz - eye * L.w, L.w)
-    vec4 maskRange;  // shadow mask: x = the point light's range in object space (0: unbounded)
+    // shadow mask: x = the point light's range in object space (0: unbounded). Volume draws
+    // (instance_volume_cut.vert): y = the bits of the stream's InstanceCut index.
+    vec4 maskRange;
 };
+
+// A volume stream's fill cut for the API's stencil pass (raster/fill_cuts.h; compute/api_record.cpp
+// writes one per slot and stream, shaders/instance_volume_cut.vert reads it), in the instance's
+// object space. Plane (n, d): the homogeneous point h is kept where dot(n, h.xyz) + d * h.w >= 0.
+struct InstanceCut {
+    vec4 planes[7];  // gl_ClipDistance[i] where bit i of flags.x is set (else 1: nothing clipped)
+    vec4 trunc;      // flags.y != 0: far vertices with SVGEN_TRUNC_BIT whose ray leaves through this plane stop on it
+    uvec4 flags;
+};
+// The API's volume draws (raster/api_stencil.cpp): binding 0 SVGEN_RASTER_POSITIONS, then this.
+SVGEN_CONST uint SVGEN_API_VOLUME_CUTS = 1u;  // storage InstanceCut[]
 
 // What shading.glsl's shadeLit adds to the Lambert term of one light (std430, one record per light).
 // Cone (glTF KHR_lights_punctual): clamp(dot(spot.xyz, direction from the light) + spot.w, 0, 1)^2,

@@ -522,6 +522,99 @@ TEST_F(Api, WeldClassesPartsAndPositionUpdates) {
     }
 }
 
+// The fill cuts (RecordParams::cuts: scissor, depth clip, box clip, far truncation) drop only
+// fragments that cannot change a visible count: on closed, open and non-manifold geometry over a
+// ground, two lights, the camera above and inside a shadow, every rule and instances, the masks
+// are bit-identical with every cut on, each alone, and all off, and so are the counts at every
+// geometry pixel. And they cut: some stream's scissor is smaller than the view.
+TEST_F(Api, FillCutsLeaveTheMasksExact) {
+    TriangleMesh m = procedural::quad(glm::vec2(0.0f), 4.0f, 4.0f, 0.0f);
+    m.append(procedural::box(glm::vec3(-0.6f, 0.0f, -0.4f), glm::vec3(0.4f, 1.2f, 0.5f)));
+    m.append(procedural::uvSphere(glm::vec3(1.5f, 0.9f, 0.8f), 0.55f, 12, 16));
+    m.append(procedural::openBox(glm::vec3(1.0f, 0.2f, -1.6f), glm::vec3(1.8f, 0.9f, -0.9f)));
+    m.append(procedural::quad(glm::vec2(-1.4f, 1.3f), 0.5f, 0.4f, 1.4f));  // a floating open card
+    TriangleMesh fin = procedural::nonManifoldFin();
+    for (glm::vec3& q : fin.positions) q += glm::vec3(-1.8f, 0.25f, -1.4f);
+    m.append(fin);
+    Mesh* mesh = registerMesh(m);
+    const std::vector<Light> lights = {Light::point(glm::vec3(2.0f, 6.0f, 1.0f)), Light::directional(glm::vec3(0.35f, -1.0f, -0.25f))};
+    Camera inside;  // under the box, in the point light's shadow of it, looking across the ground
+    inside.eye = glm::vec3(-0.9f, 0.3f, -0.5f);
+    inside.target = glm::vec3(1.5f, 0.2f, 1.2f);
+    Camera high;  // far above, looking down at the whole ground
+    high.eye = glm::vec3(0.5f, 9.0f, 3.0f);
+    high.target = glm::vec3(0.0f, 0.0f, 0.0f);
+    const Instance instances[2] = {Instance{}, Instance{glm::translate(glm::mat4(1.0f), glm::vec3(0.6f, 0.0f, 5.0f))}};
+    Volumes* volumes = createVolumes(ctx);
+    uint64_t frame = 0;
+    const auto frameOk = [&](const RecordParams& p) {
+        Frame f = draw(volumes, p, frame++);
+        if (f.status.overflowed) f = draw(volumes, p, frame++);
+        EXPECT_FALSE(f.status.overflowed);
+        return f;
+    };
+    RecordParams::Cuts off;
+    off.scissor = off.depthClip = off.boxClip = off.truncate = false;
+    std::vector<RecordParams::Cuts> variants(5, off);
+    variants[0] = RecordParams::Cuts{};  // all on (the default)
+    variants[1].scissor = true;
+    variants[2].depthClip = true;
+    variants[3].boxClip = true;
+    variants[4].boxClip = variants[4].truncate = true;
+    bool scissorCut = false;
+    size_t cases = 0;
+    const Camera cameras[3] = {oblique(), inside, high};
+    for (size_t c = 0; c < 3; ++c)
+        for (VolumeRule rule : {VolumeRule::Auto, VolumeRule::ZFail, VolumeRule::ZPass})
+            for (uint32_t instanceCount : {1u, 2u}) {
+                if (rule == VolumeRule::ZPass && c != 2) continue;  // the eye may be in a volume: z-pass is wrong there
+                RecordParams p = frameOf(mesh, lights, rule);
+                p.view.camera = cameras[c];
+                p.instances = instances;
+                p.instanceCount = instanceCount;
+                p.cuts = off;
+                const Frame reference = frameOk(p);
+                size_t shadowed = 0, geometry = 0;
+                const size_t pixels = size_t(p.view.width) * p.view.height;
+                for (size_t i = 0; i < reference.mask.size(); ++i) {
+                    geometry += reference.mask[i] != kMaskEmpty;
+                    shadowed += reference.mask[i] == 0;
+                }
+                EXPECT_GT(shadowed, 100u) << "the view has shadows to keep";
+                for (size_t v = 0; v < variants.size(); ++v) {
+                    p.cuts = variants[v];
+                    const Frame cut = frameOk(p);
+                    const std::string what = "camera " + std::to_string(c) + ", rule " + std::to_string(int(rule)) + ", " +
+                                             std::to_string(instanceCount) + " instances, cuts " + std::to_string(v);
+                    size_t maskDiffer = 0, countDiffer = 0;
+                    for (size_t i = 0; i < reference.mask.size(); ++i) {
+                        maskDiffer += cut.mask[i] != reference.mask[i];
+                        countDiffer += reference.mask[i] != kMaskEmpty && cut.stencil[i] != reference.stencil[i];
+                    }
+                    EXPECT_EQ(maskDiffer, 0u) << what;
+                    EXPECT_EQ(countDiffer, 0u) << what << " (of " << geometry << " geometry pixels, " << pixels << " per light)";
+                }
+                // The draws record returns: some stream's scissor cuts the view.
+                p.cuts = RecordParams::Cuts{};
+                VkCommandBuffer cmd = dev().begin();
+                p.frame = frame++;
+                const std::vector<VolumeDraw> draws = record(ctx, volumes, cmd, p);
+                dev().submitAndWait(cmd);
+                collect(ctx, volumes, p.frame);
+                for (const VolumeDraw& d : draws) {
+                    EXPECT_EQ(d.viewExtent.width, p.view.width);
+                    EXPECT_NE(d.cutBuffer, VK_NULL_HANDLE);
+                    for (const auto& [drawn, r] : {std::pair{d.zfailDrawn, d.zfailScissor}, std::pair{d.zpassDrawn, d.zpassScissor}})
+                        if (drawn && uint64_t(r.extent.width) * r.extent.height < pixels) scissorCut = true;
+                }
+                ++cases;
+            }
+    EXPECT_TRUE(scissorCut) << "some stream's scissor is smaller than the view";
+    EXPECT_EQ(cases, 14u);
+    destroyVolumes(ctx, volumes);
+    destroyMesh(ctx, mesh);
+}
+
 TEST_F(Api, ErrorsNameWhatIsWrong) {
     // A device that (as far as its creation info says) lacks a feature and the extension.
     VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};

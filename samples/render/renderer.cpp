@@ -399,6 +399,9 @@ void recordGeneration(const FrameContext& f, VkCommandBuffer cmd) {
     p.partBounds = f.scene.partBounds ? f.scene.partBounds->data() : nullptr;
     p.frame = f.r.frame;
     p.sideDoubling = f.settings.cuts.sideDoubling;
+    // The renderer computes and applies its own fill cuts (writePartModes, drawStream): record's are
+    // for recordStencilVolumes, which it does not use.
+    p.cuts.scissor = p.cuts.depthClip = p.cuts.boxClip = p.cuts.truncate = false;
     std::vector<glm::vec3> farNormals;
     for (const VolumeCuts& c : f.targets.cuts) farNormals.push_back(c.zpass.truncNormal);
     if (farNormals.size() == p.lightCount) p.farNormals = farNormals.data();
