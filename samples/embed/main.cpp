@@ -5,7 +5,7 @@
 //   svgen_embed SCENE --mask MASK.png [--width 640] [--height 480] [--eye X,Y,Z --target X,Y,Z
 //               --up X,Y,Z --fov DEGREES --near DIST] [--light point:X,Y,Z | --light dir:X,Y,Z]...
 //               [--method auto|zfail|zpass] [--max-triangles N] [--max-scene-mb MB]
-//               [--device NAME] [--validate] [--repeat N] [--stats STATS.json] [--no-fill-cuts]
+//               [--device NAME] [--validate] [--repeat N] [--stats STATS.json] [--fill-cuts LIST]
 //
 // The scene, camera, light and size flags are svgen render's (svgen::view_flags), the scene is
 // loaded as svgen render loads it (svgen::scene), and the masks follow its contract and naming
@@ -17,8 +17,8 @@
 // warm_frame_ms (each warm frame's), repeat, width, height, lights (per light {"light": [x,y,z,w]},
 // as svgen render's), triangles (after welding), method, device and scene. Every output (masks,
 // stats) is written only when the whole run succeeds.
-// --no-fill-cuts turns RecordParams::cuts off (scissor, depth and box clip, far truncation: on by
-// default, the masks are the same either way), for measuring what they save.
+// --fill-cuts picks RecordParams::cuts, for measuring what they save: all (the default), none, or
+// a comma-separated list of scissor, depth, box, truncate (truncate needs box).
 // Exit status: 0 success, 2 bad arguments or unreadable input (svgen::InvalidInput included), 3
 // device failure, 4 validation messages (--validate or SVGEN_VALIDATION=1).
 #include <CLI/CLI.hpp>
@@ -60,6 +60,26 @@ svgen::PartPolicy policyFor(const std::string& method) {
     return policy;
 }
 
+// --fill-cuts: all, none, or a comma-separated list of the cuts to keep on.
+svgen::RecordParams::Cuts cutsFor(const std::string& list) {
+    svgen::RecordParams::Cuts c;
+    if (list == "all") return c;
+    c.scissor = c.depthClip = c.boxClip = c.truncate = false;
+    if (list == "none") return c;
+    size_t start = 0;
+    while (start <= list.size()) {
+        const size_t end = std::min(list.find(',', start), list.size());
+        const std::string name = list.substr(start, end - start);
+        if (name == "scissor") c.scissor = true;
+        else if (name == "depth") c.depthClip = true;
+        else if (name == "box") c.boxClip = true;
+        else if (name == "truncate") c.truncate = true;
+        else throw svgen::cli::UsageError("--fill-cuts takes all, none or a list of scissor, depth, box, truncate; got '" + list + "'");
+        start = end + 1;
+    }
+    return c;
+}
+
 // The median `svgen render --repeat` reports (samples/median.h, not installed): the mean of the
 // middle two for an even count.
 double median(std::vector<double> v) {
@@ -83,7 +103,8 @@ int main(int argc, char** argv) {
     CLI::App app{"svgen_embed: shadow masks with svgen's public API on a device of its own"};
     svgen::cli::ViewOptions view;
     std::string mask, method = "auto", stats;
-    bool validate = false, noFillCuts = false;
+    bool validate = false;
+    std::string fillCuts = "all";
     int repeat = 0;
     svgen::cli::addViewOptions(app, view);
     app.add_option("--mask", mask, "per-light shadow mask (PNG; MASK_L<i>.png with several lights)")->required();
@@ -92,7 +113,7 @@ int main(int argc, char** argv) {
     app.add_flag("--validate", validate, "enable Vulkan validation; any message fails the run (also SVGEN_VALIDATION=1)");
     app.add_option("--repeat", repeat, "draw the frame N more times; --stats gives their median time")->check(CLI::Range(0, 10000));
     app.add_option("--stats", stats, "frame time and run facts (JSON)");
-    app.add_flag("--no-fill-cuts", noFillCuts, "record without the fill cuts (RecordParams::cuts), for measurement");
+    app.add_option("--fill-cuts", fillCuts, "all (default), none, or a list of scissor,depth,box,truncate (RecordParams::cuts)");
     svgen::cli::applyNumberRule(app);  // svgen render's rule for every number
     try {
         app.parse(argc, argv);
@@ -103,6 +124,7 @@ int main(int argc, char** argv) {
     }
     try {
         const svgen::PartPolicy policy = policyFor(method);
+        const svgen::RecordParams::Cuts cuts = cutsFor(fillCuts);
         svgen::cli::OutputFiles outputs;  // the masks and stats, all or none (written when the run succeeds)
         svgen::cli::OutputFiles::check(mask, "--mask");
         if (!stats.empty()) svgen::cli::OutputFiles::check(stats, "--stats");
@@ -116,7 +138,7 @@ int main(int argc, char** argv) {
         const std::vector<svgen::Light>& lights = resolved.lights;
 
         embed::CallerDevice dev(view.device, validationRequested(validate));
-        embed::ShadowMasks frame(dev, scene.mesh, v, lights, policy, !noFillCuts);
+        embed::ShadowMasks frame(dev, scene.mesh, v, lights, policy, cuts);
         const double firstMs = frame.draw();
         const std::vector<std::vector<uint8_t>> masks = frame.masks();
         std::vector<double> warmMs;
@@ -129,7 +151,7 @@ int main(int argc, char** argv) {
             j["scene"] = view.scene;
             j["device"] = dev.name();
             j["method"] = method;
-            j["fill_cuts"] = !noFillCuts;
+            j["fill_cuts"] = fillCuts;
             j["width"] = v.width;
             j["height"] = v.height;
             j["triangles"] = frame.triangles();

@@ -133,7 +133,7 @@ struct ShadowMasks::State {
 };
 
 ShadowMasks::ShadowMasks(const CallerDevice& dev, const svgen::TriangleMesh& scene, const svgen::View& view,
-                         const std::vector<svgen::Light>& lights, const svgen::PartPolicy& policy, bool fillCuts)
+                         const std::vector<svgen::Light>& lights, const svgen::PartPolicy& policy, const svgen::RecordParams::Cuts& cuts)
     : s_(std::make_unique<State>(dev)) {
     State& st = *s_;
     SvgenObjects& s = st.s;
@@ -205,7 +205,7 @@ ShadowMasks::ShadowMasks(const CallerDevice& dev, const svgen::TriangleMesh& sce
     p.lightCount = uint32_t(st.lights.size());
     p.view = view;
     p.policy = policy;
-    if (!fillCuts) p.cuts.scissor = p.cuts.depthClip = p.cuts.boxClip = p.cuts.truncate = false;
+    p.cuts = cuts;
 }
 
 ShadowMasks::~ShadowMasks() = default;

@@ -21,7 +21,7 @@ namespace embed {
 class ShadowMasks {
 public:
     ShadowMasks(const CallerDevice& dev, const svgen::TriangleMesh& scene, const svgen::View& view, const std::vector<svgen::Light>& lights,
-                const svgen::PartPolicy& policy, bool fillCuts = true);  // fillCuts: RecordParams::cuts all on, else all off
+                const svgen::PartPolicy& policy, const svgen::RecordParams::Cuts& cuts = {});
     ~ShadowMasks();  // waits for the device
     ShadowMasks(const ShadowMasks&) = delete;
     ShadowMasks& operator=(const ShadowMasks&) = delete;

@@ -16,7 +16,8 @@ endif()
 
 # Bad input: a clear one-line error and exit 2, as svgen render.
 foreach(bad "builtin:nope" "builtin:default;--light;sun:0,1,0" "builtin:default;--method;shadowmap" "${WORK_DIR}/missing.gltf"
-            "builtin:default;--repeat;10001" "builtin:default;--repeat;-1" "builtin:default;--repeat;nan")
+            "builtin:default;--repeat;10001" "builtin:default;--repeat;-1" "builtin:default;--repeat;nan"
+            "builtin:default;--fill-cuts;nope" "builtin:default;--fill-cuts;scissor,,box")
   execute_process(COMMAND ${EMBED} ${bad} --mask ${WORK_DIR}/bad.png RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
   if(NOT rc EQUAL 2 OR NOT err MATCHES "^svgen_embed: error: [^\n]+\n$")
     message(FATAL_ERROR "svgen_embed ${bad}: expected one error line and exit 2, got ${rc}: ${err}")
