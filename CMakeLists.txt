@@ -131,7 +131,8 @@ set(SVGEN_SCENE_HEADERS
   ${SVGEN_DIR}/samples/procedural.h ${SVGEN_DIR}/samples/scene_spec.h ${SVGEN_DIR}/samples/view_options.h
   ${SVGEN_DIR}/samples/mask_path.h ${SVGEN_DIR}/samples/usage_error.h ${SVGEN_DIR}/samples/view_flags.h
   ${SVGEN_DIR}/samples/animation.h ${SVGEN_DIR}/samples/scene_lights_cameras.h ${SVGEN_DIR}/samples/scene_view.h
-  ${SVGEN_DIR}/samples/numbers.h ${SVGEN_DIR}/samples/output_files.h ${SVGEN_DIR}/samples/deform.h)
+  ${SVGEN_DIR}/samples/numbers.h ${SVGEN_DIR}/samples/output_files.h ${SVGEN_DIR}/samples/deform.h
+  ${SVGEN_DIR}/samples/median.h)
 if(SVGEN_BUILD_SCENE)
   find_package(TinyGLTF REQUIRED)
   find_package(nlohmann_json REQUIRED)

@@ -25,16 +25,14 @@ struct OutputFiles::Entry {
 
 namespace {
 
-std::atomic<OutputFiles::Entry*>& head() {
-    static std::atomic<OutputFiles::Entry*> h{nullptr};
-    return h;
-}
+// The one OutputFiles alive (its newest entry) and whether there is one: what the handler reads.
+std::atomic<OutputFiles::Entry*> g_head{nullptr};
 std::atomic<bool> g_alive{false};
 struct sigaction g_previous[2];
 constexpr int kSignals[2] = {SIGINT, SIGTERM};
 
 void removeTemporaries(int sig) {
-    for (OutputFiles::Entry* e = head().load(); e; e = e->next)
+    for (OutputFiles::Entry* e = g_head.load(); e; e = e->next)
         if (e->live.load()) unlink(e->temp.c_str());  // async-signal-safe
     signal(sig, SIG_DFL);
     raise(sig);
@@ -59,7 +57,7 @@ OutputFiles::~OutputFiles() {
     for (Entry* e = entries_; e; e = e->next)
         if (e->live.exchange(false)) unlink(e->temp.c_str());
     for (int i = 0; i < 2; ++i) sigaction(kSignals[i], &g_previous[i], nullptr);
-    head().store(nullptr);
+    g_head.store(nullptr);
     if (!committed_)
         for (auto it = madeFolders_.rbegin(); it != madeFolders_.rend(); ++it) {
             std::error_code ec;
@@ -116,7 +114,7 @@ std::string OutputFiles::add(const std::string& target) {
     e->temp = (folderOf(target) / name).string();
     e->next = entries_;
     entries_ = e;
-    head().store(e);
+    g_head.store(e);
     return e->temp;
 }
 

@@ -18,13 +18,14 @@ std::string withoutFlag(const std::string& message, const std::string& flag) {
     return message.rfind(flag + " ", 0) == 0 ? message.substr(flag.size() + 1) : message;
 }
 
-// The numbers inside a value, checked while parsing (before any scene is loaded) by the same
-// parsers that read them later.
-CLI::Validator vectorCheck(const std::string& flag) {
+// The numbers inside a value, checked while parsing (before any scene is loaded) by the parser
+// that reads them later; its UsageError is the check's message.
+template <typename Parse>
+CLI::Validator parsedBy(const std::string& flag, Parse parse) {
     return CLI::Validator(
-        [flag](std::string& text) {
+        [flag, parse](std::string& text) {
             try {
-                parseVec3(text, flag);
+                parse(text);
             } catch (const UsageError& e) {
                 return withoutFlag(e.what(), flag);
             }
@@ -33,17 +34,8 @@ CLI::Validator vectorCheck(const std::string& flag) {
         "");
 }
 
-CLI::Validator lightCheck() {
-    return CLI::Validator(
-        [](std::string& text) {
-            try {
-                parseLight(text);
-            } catch (const UsageError& e) {
-                return withoutFlag(e.what(), "--light");
-            }
-            return std::string();
-        },
-        "");
+CLI::Validator vectorCheck(const std::string& flag) {
+    return parsedBy(flag, [flag](const std::string& text) { parseVec3(text, flag); });
 }
 
 // lo < value < hi (CLI::Range includes its ends).
@@ -68,12 +60,6 @@ CLI::Validator numberCheck() {
     return CLI::Validator([](std::string& text) { return numberProblem(text); }, "");
 }
 
-void applyNumberRuleTo(CLI::App& app) {
-    for (CLI::Option* option : app.get_options())
-        if (isNumericOption(*option)) option->check(numberCheck());
-    for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) applyNumberRuleTo(*sub);
-}
-
 }  // namespace
 
 bool isNumericOption(const CLI::Option& option) {
@@ -85,7 +71,11 @@ bool isNumericOption(const CLI::Option& option) {
     return false;
 }
 
-void applyNumberRule(CLI::App& app) { applyNumberRuleTo(app); }
+void applyNumberRule(CLI::App& app) {
+    for (CLI::Option* option : app.get_options())
+        if (isNumericOption(*option)) option->check(numberCheck());
+    for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) applyNumberRule(*sub);
+}
 
 void addViewOptions(CLI::App& app, ViewOptions& o) {
     app.add_option("scene", o.scene, "glTF 2.0 scene (.gltf/.glb), a mesh (.obj/.off/.stl/.ply), or builtin:NAME")->required();
@@ -99,7 +89,7 @@ void addViewOptions(CLI::App& app, ViewOptions& o) {
     app.add_option("--fov", o.fov, "vertical field of view in degrees")->check(openInterval(0.0, 180.0));
     app.add_option("--near", o.nearDist, "near plane distance")->check(positive());
     app.add_option("--light", o.lights, "point:X,Y,Z (position) or dir:X,Y,Z (direction the rays travel), optionally @R,G,B (linear colour, default 1,1,1; lights add); repeatable")
-        ->check(lightCheck())
+        ->check(parsedBy("--light", [](const std::string& text) { parseLight(text); }))
         ->type_name(kLightType);
     app.add_option("--time", o.time, "animated glTF: seconds on the animation's timeline (clamped to each sampler's range)")
         ->check(CLI::Range(-1e9, 1e9));

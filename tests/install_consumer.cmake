@@ -12,6 +12,15 @@ function(run)
   set(run_err "${err}" PARENT_SCOPE)
 endfunction()
 
+# Fails the test when the link line of TARGET, built in BUILD (a build folder), matches PATTERN;
+# WHY says what that would mean.
+function(forbid_in_link_line build target pattern why)
+  file(READ ${build}/CMakeFiles/${target}.dir/link.txt link_line)
+  if(link_line MATCHES "${pattern}")
+    message(FATAL_ERROR "${target} ${why}: ${link_line}")
+  endif()
+endfunction()
+
 function(build_against_install source_dir)
   file(REMOVE_RECURSE ${WORK_DIR})
   run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)

@@ -32,6 +32,7 @@
 #include <nlohmann/json.hpp>
 
 #include <svgen/samples/mask_path.h>
+#include <svgen/samples/median.h>
 #include <svgen/samples/output_files.h>
 #include <svgen/samples/scene_spec.h>
 #include <svgen/samples/scene_view.h>
@@ -78,15 +79,6 @@ svgen::RecordParams::Cuts cutsFor(const std::string& list) {
         start = end + 1;
     }
     return c;
-}
-
-// The median `svgen render --repeat` reports (samples/median.h, not installed): the mean of the
-// middle two for an even count.
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    const size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 nlohmann::json timing(double ms) { return ms < 0.0 ? nlohmann::json(nullptr) : nlohmann::json(ms); }
@@ -162,7 +154,7 @@ int main(int argc, char** argv) {
             }
             j["lights"] = perLight;
             j["repeat"] = repeat;  // 0: frame_ms is the first (cold) frame's; N: the median of N warm frames after it
-            j["frame_ms"] = timed ? nlohmann::json(warmMs.empty() ? firstMs : median(warmMs)) : nlohmann::json(nullptr);
+            j["frame_ms"] = timed ? nlohmann::json(warmMs.empty() ? firstMs : svgen::cli::median(warmMs)) : nlohmann::json(nullptr);
             nlohmann::json warm = nlohmann::json::array();
             for (double ms : warmMs) warm.push_back(timing(ms));
             j["warm_frame_ms"] = warm;

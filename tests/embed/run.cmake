@@ -9,10 +9,7 @@ build_against_install(${EMBED_DIR})
 set(EMBED ${WORK_DIR}/build/svgen_embed)
 
 # What an embedding renderer never links.
-file(READ ${WORK_DIR}/build/CMakeFiles/svgen_embed.dir/link.txt link_line)
-if(link_line MATCHES "embree|OpenImageIO")
-  message(FATAL_ERROR "svgen_embed links Embree or OpenImageIO: ${link_line}")
-endif()
+forbid_in_link_line(${WORK_DIR}/build svgen_embed "embree|OpenImageIO" "links Embree or OpenImageIO")
 
 # Bad input: a clear one-line error and exit 2, as svgen render.
 foreach(bad "builtin:nope" "builtin:default;--light;sun:0,1,0" "builtin:default;--method;shadowmap" "${WORK_DIR}/missing.gltf"

@@ -7,10 +7,8 @@ build_against_install(${HELLO_DIR})
 set(HELLO ${WORK_DIR}/build/svgen_hello)
 
 # svgen::svgen and the Vulkan loader only.
-file(READ ${WORK_DIR}/build/CMakeFiles/svgen_hello.dir/link.txt link_line)
-if(link_line MATCHES "svgen_scene|svgen_view_flags|embree|OpenImageIO")
-  message(FATAL_ERROR "svgen_hello links more than svgen::svgen and Vulkan: ${link_line}")
-endif()
+forbid_in_link_line(${WORK_DIR}/build svgen_hello "svgen_scene|svgen_view_flags|embree|OpenImageIO"
+                    "links more than svgen::svgen and Vulkan")
 
 run(${HELLO} ${WORK_DIR}/hello_mask.png)
 if(run_out MATCHES "VUID-|Validation (Error|Warning)" OR run_err MATCHES "VUID-|Validation (Error|Warning)")
