@@ -315,10 +315,10 @@ void addBenchStabilityCommand(CLI::App& app, BenchStabilityOptions& o) {
 int runBenchStability(const BenchStabilityOptions& o) {
     Table t;
     t.methods = selectedMethods(o.methods);
+    OutputFiles outputs;  // checked before the cases' meshes are loaded
+    outputs.folder(o.outDir, "--out-dir");
     t.cases = selectedCases(o);
     if (t.cases.empty()) throw UsageError("no stability case to run");
-    OutputFiles outputs;
-    outputs.folder(o.outDir, "--out-dir");
     GpuSession gpu(o.device, validationRequested(o.validate));
     t.cells.assign(t.cases.size(), std::vector<Cell>(t.methods.size()));
     for (size_t ci = 0; ci < t.cases.size(); ++ci) runCase(gpu, t, ci, o);

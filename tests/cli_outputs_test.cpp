@@ -118,6 +118,8 @@ TEST(CliOutputs, ABadOutputLeavesNoOtherOutput) {
     expectUsageError("render " + view + " --out " + d, "folder");
     expectUsageError("write-scene builtin:cube-on-plane --out " + d + "/missing/s.glb", "missing/s.glb");
     expectUsageError("bench-accuracy --scene fence-grazing --method auto --repeats 1 --out-dir /proc/svgen-bench", "/proc/svgen-bench");
+    expectUsageError("bench-stability --quick --case 1-eye-in-volume --method auto --out-dir /proc/svgen-stability",
+                     "/proc/svgen-stability");
     EXPECT_EQ(entries(d), 0u);
     // The benchmark fails before it measures anything.
     const auto start = std::chrono::steady_clock::now();
