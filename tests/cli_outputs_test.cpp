@@ -150,14 +150,14 @@ TEST(CliOutputs, AFailedRunLeavesAnExistingTargetAsItWas) {
     EXPECT_EQ(entries(d), 2u);
 }
 
-// SIGTERM in the middle of an animation: no frame, no temporary. The shell waits until the first
-// temporary exists, so the signal lands while frames are being written.
-TEST(CliOutputs, SigtermLeavesNoTemporaryFiles) {
-    const std::string d = freshDir("sigterm");
+// SIGTERM or SIGINT in the middle of an animation: no frame, no temporary. The shell waits until
+// the first temporary exists, so the signal lands while frames are being written.
+static void expectSignalLeavesNothing(const std::string& name, const std::string& signal, int status) {
+    const std::string d = freshDir(name);
     const std::string cmd = std::string(SVGEN_CLI_PATH) + " animate " + sceneFile("orbit.gltf") +
                             " --width 64 --height 48 --frames 5000 --out " + d + "/f_%05d.png 2>/dev/null & pid=$!; " +
                             "seen=no; for i in $(seq 600); do if ls " + d + "/.svgen-* >/dev/null 2>&1; then seen=yes; break; fi; " +
-                            "sleep 0.1; done; kill -TERM $pid; wait $pid; echo \"status=$? seen=$seen\"";
+                            "sleep 0.1; done; kill -" + signal + " $pid; wait $pid; echo \"status=$? seen=$seen\"";
     FILE* p = popen(("bash -c '" + cmd + "'").c_str(), "r");
     ASSERT_TRUE(p);
     std::string out;
@@ -165,6 +165,10 @@ TEST(CliOutputs, SigtermLeavesNoTemporaryFiles) {
     while (fgets(buf, sizeof buf, p)) out += buf;
     pclose(p);
     EXPECT_NE(out.find("seen=yes"), std::string::npos) << out;
-    EXPECT_NE(out.find("status=143"), std::string::npos) << out;  // 128 + SIGTERM: it died of the signal
+    EXPECT_NE(out.find("status=" + std::to_string(status)), std::string::npos) << out;  // 128 + the signal: it died of it
     EXPECT_EQ(entries(d), 0u);
 }
+
+TEST(CliOutputs, SigtermLeavesNoTemporaryFiles) { expectSignalLeavesNothing("sigterm", "TERM", 143); }
+
+TEST(CliOutputs, SigintLeavesNoTemporaryFiles) { expectSignalLeavesNothing("sigint", "INT", 130); }
