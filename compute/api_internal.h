@@ -10,6 +10,8 @@
 
 namespace svgen {
 
+struct TileCullPass;  // raster/tile_cull.h
+
 struct Context {
     VkInstance instance = VK_NULL_HANDLE;  // its entry points are acquired (vk/dispatch.h)
     vk::Device dev;
@@ -42,6 +44,8 @@ struct Volumes {
     vk::Buffer cuts;
     std::array<uint64_t, kReadbackFrames> frame{};
     std::array<uint32_t, kReadbackFrames> slots{};  // 0: nothing recorded there (or collected)
+    std::array<bool, kReadbackFrames> tiled{};      // the frame there ran tile culling
+    TileCullPass* tiles = nullptr;  // tile culling's kernels and buffers, made at its first use
 };
 
 // Throws InvalidInput(message) when cond is false.

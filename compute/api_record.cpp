@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "../raster/fill_cuts.h"
+#include "../raster/tile_cull.h"
 #include "api_internal.h"
 #include "vk/barrier.h"
 #include "vk/pipeline.h"
@@ -40,6 +41,14 @@ void validate(const RecordParams& p) {
                     "svgen::record: partBounds[" + std::to_string(part) + "] is not finite");
         }
     if (p.positions) validatePositions(*p.positions, "svgen::record");
+    const RecordParams::Cuts& c = p.cuts;
+    require(c.tiles == TileCulling::Off || c.tiles == TileCulling::Auto || c.tiles == TileCulling::On,
+            "svgen::record: cuts.tiles is not a TileCulling value");
+    require(c.tileSize >= 8 && c.tileSize <= 1024, "svgen::record: cuts.tileSize must lie in 8 .. 1024 pixels, not " +
+                                                       std::to_string(c.tileSize));
+    require(!p.depthImage || p.depthFormat != VK_FORMAT_UNDEFINED, "svgen::record: depthImage is given without its depthFormat");
+    require(c.tiles != TileCulling::On || (p.depthImage && p.depthFormat == VK_FORMAT_D32_SFLOAT_S8_UINT),
+            "svgen::record: tile culling (cuts.tiles On) needs depthImage in VK_FORMAT_D32_SFLOAT_S8_UINT (the pre-pass depth it reads)");
     if (p.receivers) {
         const Bounds& b = *p.receivers;
         require(std::isfinite(b.min.x) && std::isfinite(b.min.y) && std::isfinite(b.min.z) && std::isfinite(b.max.x) &&
@@ -87,37 +96,54 @@ bool fits(const Volumes& v, const Mesh& m, uint32_t slots) {
            o.partLightCapacity >= std::max<uint32_t>(1, m.gpu.partCount) * slots;
 }
 
-// A world-space plane (n, d), kept where dot(n, x) + d * w >= 0, in the object space of model
-// (affine): x = A h + t h.w gives (A^T n, dot(n, t) + d).
-gpu::vec4 objectPlane(const glm::dmat4& model, const glm::dvec3& n, double d) {
-    const glm::dvec3 o = glm::transpose(glm::dmat3(model)) * n;
-    return {float(o.x), float(o.y), float(o.z), float(glm::dot(n, glm::dvec3(model[3])) + d)};
-}
-
-// The stream's cut (fill_cuts.h) as instance_volume_cut.vert applies it, in the instance's object
-// space: the depth plane, then the clip box's min / max face of each axis, and the truncation face.
+// The stream's cut (fill_cuts.h) as instance_volume_cut.vert applies it: volume.vert's flags,
+// depth and clip box relative to the eye (the same floats svgen render pushes), and the model's
+// linear part that takes eye-relative object points to eye-relative world ones.
 gpu::InstanceCut instanceCut(const StreamCut& cut, const glm::dmat4& model, const Camera& camera, bool truncate) {
     gpu::InstanceCut c{};
-    const glm::dvec3 eye(camera.eye), forward = glm::normalize(glm::dvec3(camera.target) - eye);
-    const double eyeDepth = glm::dot(eye, forward), depth = cut.clipDepth;
-    if (cut.clipFlags & gpu::SVGEN_RASTER_CLIP_FAR) c.planes[0] = objectPlane(model, -forward, depth + eyeDepth), c.flags.x |= 1u;
-    else if (cut.clipFlags & gpu::SVGEN_RASTER_CLIP_NEAR) c.planes[0] = objectPlane(model, forward, -depth - eyeDepth), c.flags.x |= 1u;
-    const auto face = [&](uint32_t axis, uint32_t side) {  // side 0: keep x[axis] >= min, 1: x[axis] <= max
-        glm::dvec3 n(0.0);
-        n[axis] = side == 0 ? 1.0 : -1.0;
-        return objectPlane(model, n, side == 0 ? -double(cut.clipBox.min[axis]) : double(cut.clipBox.max[axis]));
-    };
-    for (uint32_t axis = 0; axis < 3; ++axis)
-        for (uint32_t side = 0; side < 2; ++side)
-            if (cut.clipFlags & (1u << (gpu::SVGEN_RASTER_CLIP_BOX_SHIFT + 2 * axis + side))) {
-                c.planes[1 + 2 * axis + side] = face(axis, side);
-                c.flags.x |= 1u << (1 + 2 * axis + side);
-            }
-    if (truncate && cut.truncFace != 0) {  // 1 + 2 axis + (0: min, 1: max)
-        c.trunc = face((cut.truncFace - 1) / 2, (cut.truncFace - 1) % 2);
-        c.flags.y = 1;
+    const glm::mat4 linear = glm::mat4(glm::mat3(glm::mat4(model)));
+    std::memcpy(c.worldFromObject.m, &linear[0][0], sizeof(c.worldFromObject.m));
+    c.flags.x = cut.clipFlags | (truncate ? cut.truncFace << gpu::SVGEN_RASTER_TRUNC_SHIFT : 0u);
+    c.depth.x = cut.clipDepth;
+    if (cut.clipFlags & gpu::SVGEN_RASTER_CLIP_BOX_MASK) {
+        const glm::dvec3 eye(camera.eye), lo = glm::dvec3(cut.clipBox.min) - eye, hi = glm::dvec3(cut.clipBox.max) - eye;
+        c.boxMin = {float(lo.x), float(lo.y), float(lo.z), 0.0f};
+        c.boxMax = {float(hi.x), float(hi.y), float(hi.z), 0.0f};
     }
     return c;
+}
+
+// The homogeneous object-space light relative to the eye, as the helpers push it.
+glm::vec4 lightFromEye(const glm::vec4& objectLight, const glm::vec3& eye) {
+    const glm::dvec3 rel = glm::dvec3(objectLight) - glm::dvec3(eye) * double(objectLight.w);
+    return {float(rel.x), float(rel.y), float(rel.z), objectLight.w};
+}
+
+// Slot (instance, light)'s tile-culling transform (tile_split.comp): the draw's, with the z-pass
+// stream's truncation face as a plane (n, d) in eye-relative object space.
+gpu::TileFrame tileTransform(const InstanceTransform& t, const glm::dmat4& model, const Camera& camera, const glm::vec4& objectLight,
+                             const StreamCut& zpass, bool truncate) {
+    gpu::TileFrame f{};
+    std::memcpy(f.clipFromEye.m, &t.clipFromEye[0][0], sizeof(f.clipFromEye.m));
+    f.eye = {t.eye.x, t.eye.y, t.eye.z, 1.0f};
+    const glm::vec4 light = lightFromEye(objectLight, t.eye);
+    f.light = {light.x, light.y, light.z, light.w};
+    if (truncate && zpass.truncFace != 0) {
+        const uint32_t axis = (zpass.truncFace - 1) / 2, side = (zpass.truncFace - 1) % 2;  // 0: keep x >= min, 1: x <= max
+        glm::dvec3 n(0.0);
+        n[axis] = side == 0 ? 1.0 : -1.0;
+        const double d = (side == 0 ? -double(zpass.clipBox.min[axis]) : double(zpass.clipBox.max[axis])) + glm::dot(n, glm::dvec3(camera.eye));
+        const glm::dvec3 o = glm::transpose(glm::dmat3(model)) * n;
+        f.trunc = {float(o.x), float(o.y), float(o.z), float(d)};
+        f.truncate = 1;
+    }
+    return f;
+}
+
+// Whether this record culls tiles (RecordParams::Cuts::tiles; validate refused On without a usable depth).
+bool tilesWanted(const RecordParams& p) {
+    if (!p.depthImage || p.depthFormat != VK_FORMAT_D32_SFLOAT_S8_UINT) return false;
+    return p.cuts.tiles == TileCulling::On || (p.cuts.tiles == TileCulling::Auto && p.mesh->gpu.triangleCount >= p.cuts.tileMinTriangles);
 }
 
 }  // namespace
@@ -126,6 +152,21 @@ void updatePositions(Context* ctx, Mesh* mesh, VkCommandBuffer cmd, const Positi
     require(ctx && mesh && cmd, "svgen::updatePositions: context, mesh and command buffer are required");
     validatePositions(positions, "svgen::updatePositions");
     recordGather(*ctx, *mesh, cmd, positions);
+}
+
+InstanceTransform instanceTransform(const View& view, const glm::mat4& model) {
+    const Camera& c = view.camera;
+    InstanceTransform t;
+    const glm::mat4 rel = eyeRelativeViewProjection(c, float(view.width) / float(view.height));
+    if (model == glm::mat4(1.0f)) {  // exactly svgen render's matrix and eye
+        t.clipFromEye = rel;
+        t.eye = c.eye;
+        return t;
+    }
+    const glm::dmat4 m(model);
+    t.clipFromEye = glm::mat4(glm::dmat4(rel) * glm::dmat4(glm::dmat3(m)));
+    t.eye = glm::vec3(glm::inverse(m) * glm::dvec4(glm::dvec3(c.eye), 1.0));
+    return t;
 }
 
 glm::dmat4 viewProjection(const View& view) {
@@ -162,6 +203,7 @@ void destroyVolumes(Context* ctx, Volumes* v) {
     if (!v->out.indices.empty()) destroyGeneratorOutput(ctx->dev, v->out);
     vk::destroyBuffer(ctx->dev, v->readback);
     vk::destroyBuffer(ctx->dev, v->cuts);
+    destroyTileCullPass(ctx->dev, v->tiles);
     delete v;
 }
 
@@ -195,6 +237,8 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
     const FillCutOptions cutOptions{cuts.scissor, cuts.depthClip, cuts.boxClip, truncate};
     const VkRect2D whole{{0, 0}, {p.view.width, p.view.height}};
     std::array<gpu::InstanceCut, 2 * kMaxSlots> cutRecords{};
+    const bool tiling = tilesWanted(p);
+    std::vector<TileCullSlot> tileSlots;
     std::vector<Bounds> instanceWorld(parts);
     for (uint32_t i = 0; i < p.instanceCount; ++i) {
         const glm::dmat4 model = p.instances ? glm::dmat4(p.instances[i].model) : glm::dmat4(1.0);
@@ -213,6 +257,8 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
             d.zfailScissor = d.zpassScissor = whole;
             d.viewExtent = whole.extent;
             glm::vec3 truncNormal(0.0f);
+            StreamCut zpassCut;
+            d.transform = instanceTransform(p.view, glm::mat4(model));
             if (anyCut && !receivers.empty()) {
                 const VolumeCuts vc = volumeCuts(instanceWorld, modes, receivers, light, p.view.camera, int(p.view.width),
                                                  int(p.view.height), cutOptions);
@@ -223,8 +269,11 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
                 const size_t slot = plans.size();
                 cutRecords[2 * slot] = instanceCut(vc.zfail, model, p.view.camera, false);
                 cutRecords[2 * slot + 1] = instanceCut(vc.zpass, model, p.view.camera, truncate);
-                if (truncate && cutRecords[2 * slot + 1].flags.y) truncNormal = vc.zpass.truncNormal;
+                if (truncate && vc.zpass.truncFace != 0) truncNormal = vc.zpass.truncNormal;
+                zpassCut = vc.zpass;
             }
+            if (tiling)
+                tileSlots.push_back({d.zpassDrawn, tileTransform(d.transform, model, p.view.camera, object, zpassCut, truncate), d.zpassScissor});
             plans.push_back(planLight(m.gpu, object, modes));
             // The parity sides' facing and bounds come from float coordinates: trusted near the origin only.
             plans.back().viewKnown = glm::length(glm::dvec3(p.view.camera.eye)) < 1e4 && glm::length(glm::dvec3(model[3])) < 1e4;
@@ -264,6 +313,19 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
                           VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
     }
     const uint32_t ring = uint32_t(p.frame % kReadbackFrames);
+    if (tiling) {
+        if (!vol->tiles) {
+            vol->tiles = createTileCullPass(ctx->dev, kReadbackFrames, kMaxSlots);
+            if (vol->initialIndices) vol->tiles->capacity = vol->initialIndices;  // exercises the pieces' overflow path
+        }
+        prepareTileCull(ctx->dev, *vol->tiles, tileSlots, {p.view.width, p.view.height}, p.cuts.tileSize);
+        std::vector<TileCullStreams> streams;
+        for (uint32_t s = 0; s < slots; ++s)
+            streams.push_back({vol->out.counters.buffer, countersOffset(s, offsetof(gpu::GenCounters, zfail)), vol->out.indices[s].buffer,
+                               vol->out.indices[s].size});
+        recordTileCull(ctx->dev, cmd, *vol->tiles, p.depthImage, m.gpu.genPositions.buffer, streams, ring);
+    }
+    vol->tiled[ring] = tiling;
     const VkBufferCopy copy{0, VkDeviceSize(ring) * kMaxSlots * sizeof(gpu::GenCounters), slots * sizeof(gpu::GenCounters)};
     vkCmdCopyBuffer(cmd, vol->out.counters.buffer, vol->readback.buffer, 1, &copy);
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
@@ -284,6 +346,16 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
         draws[s].zfailCutOffset = VkDeviceSize(2 * s) * sizeof(gpu::InstanceCut);
         draws[s].zpassCutOffset = VkDeviceSize(2 * s + 1) * sizeof(gpu::InstanceCut);
         draws[s].doubleSides = p.sideDoubling != SideDoubling::Off && castsOpenForm(plans[s]);
+        if (tiling && tileSlots[s].active) {
+            const TileCullPass& t = *vol->tiles;
+            draws[s].tiled = true;
+            draws[s].tileIndexBuffer = t.pieces.buffer;
+            draws[s].tileDrawBuffer = t.binDraws.buffer;
+            draws[s].tileDrawBase = tileDrawBase(t, s);
+            draws[s].tileSize = t.tileSize;
+            draws[s].tilesX = t.tilesX;
+            draws[s].tilesY = t.tilesY;
+        }
     }
     return draws;
 }
@@ -315,10 +387,17 @@ FrameStatus collect(Context* ctx, Volumes* vol, uint64_t frame) {
         k.sideTriangles = c[s].sideTriangles;
         k.capTriangles = c[s].capTriangles;
         k.indices = c[s].zfail.indexCount + c[s].zpass.indexCount + c[s].upParity.indexCount + c[s].downParity.indexCount;
+        if (vol->tiled[ring] && vol->tiles) {
+            const gpu::TileState t = tileState(*vol->tiles, ring, s);
+            k.tileOverflowed = t.overflow != 0;
+            k.tileSplitTriangles = t.overflow ? 0 : t.split;
+            k.tileDroppedTriangles = t.overflow ? 0 : t.dropped;
+        }
         st.slots.push_back(k);
     }
     st.requiredIndices = required.zfail + required.zpass;
     st.capacity = vol->out.zfailCapacity + vol->out.zpassCapacity;
+    if (vol->tiled[ring] && vol->tiles) growTileCapacity(*vol->tiles, ring, vol->slots[ring]);
     vol->slots[ring] = 0;
     if (st.overflowed && vol->sizedFor) {
         const uint64_t worst = vol->sizedFor->gpu.worstCaseIndices;

@@ -64,4 +64,13 @@ glm::mat4 finiteProjection(float fovYDegrees, float aspect, float n, float f) {
     return p;
 }
 
+glm::mat4 eyeRelativeViewProjection(const Camera& cam, float aspect, float farDist) {
+    Camera relative = cam;
+    relative.target = glm::vec3(glm::dvec3(cam.target) - glm::dvec3(cam.eye));
+    relative.eye = glm::vec3(0.0f);
+    const glm::mat4 proj = farDist > 0.0f ? finiteProjection(cam.fovYDegrees, aspect, cam.nearDist, farDist)
+                                          : infiniteProjection(cam.fovYDegrees, aspect, cam.nearDist);
+    return proj * viewMatrix(relative);
+}
+
 }  // namespace svgen

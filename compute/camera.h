@@ -38,6 +38,11 @@ glm::mat4 viewMatrix(const Camera& cam);
 // in a Vulkan framebuffer (row 0 at the top).
 glm::mat4 infiniteProjection(float fovYDegrees, float aspect, float nearDist);
 
+// Eye-relative world to clip space: projection * rotation of the view, no translation, so points
+// are taken relative to the eye first (scenes far from the origin keep their precision). farDist 0:
+// infiniteProjection. The one float matrix every volume and pre-pass draw derives from.
+glm::mat4 eyeRelativeViewProjection(const Camera& cam, float aspect, float farDist = 0.0f);
+
 // Conventional finite-far projection, same conventions (reversed: 1 near, 0 far), for comparisons
 // and failure cases.
 glm::mat4 finiteProjection(float fovYDegrees, float aspect, float nearDist, float farDist);

@@ -38,9 +38,12 @@ static_assert(sizeof(DeformParams) == 16);
 static_assert(SVGEN_GEN_SILHOUETTE_TEXELS + 1 == SVGEN_GEN_BINDINGS && SVGEN_RASTER_LIGHT + 1 == SVGEN_RASTER_BUFFERS);
 static_assert(sizeof(LightShading) == 32, "two vec4 in std430");
 static_assert(sizeof(InstanceRasterParams) == 128 && offsetof(InstanceRasterParams, light) == 64);
-static_assert(offsetof(InstanceRasterParams, eye) == 80 && offsetof(InstanceRasterParams, maskLight) == 96);
-static_assert(sizeof(InstanceCut) == 144 && offsetof(InstanceCut, trunc) == 112 && offsetof(InstanceCut, flags) == 128);
-static_assert(sizeof(TileFrame) == 192 && offsetof(TileFrame, scissor) == 128 && offsetof(TileFrame, margin) == 176, "std430 TileFrame");
+static_assert(offsetof(InstanceRasterParams, eye) == 80 && offsetof(InstanceRasterParams, range) == 96);
+static_assert(sizeof(InstanceCut) == 128 && offsetof(InstanceCut, boxMin) == 64 && offsetof(InstanceCut, flags) == 96 &&
+              offsetof(InstanceCut, depth) == 112);
+static_assert(sizeof(TileFrame) == 192 && offsetof(TileFrame, scissor) == 112 && offsetof(TileFrame, tileSize) == 156 &&
+                  offsetof(TileFrame, margin) == 176,
+              "std430 TileFrame");
 static_assert(sizeof(TileState) == 32, "std430 TileState: the dispatch command first");
 // A light's six draw commands: the first bytes of its GenCounters (what tile culling binds).
 constexpr size_t kLightDrawBytes = offsetof(GenCounters, requiredZFail);

@@ -17,8 +17,7 @@
 //    vertices (w = 0) are pinned just inside depth 0, so no far plane clips them; the caller's
 //    rasterizer must keep depth clipping on (depthClampEnable = VK_FALSE).
 //  - Caps (z-fail) must rasterise to exactly the depths of the depth pre-pass: draw the pre-pass with
-//    recordDepthPrepass, or with the same vertex transform (clip = MVP * vec4(p, 1), precise,
-//    MVP = viewProj * model composed in double as recordDepthPrepass does).
+//    recordDepthPrepass, or with the same vertex transform (InstanceTransform: eye-relative, precise).
 //  - The stencil attachment has 8 bits and is cleared to 0 before recordStencilVolumes; afterwards a
 //    pixel is lit by a light exactly where its count for that light is 0 (modulo 256).
 //  - The shadow mask (recordShadowMask) follows `svgen render --mask`'s contract:
@@ -29,6 +28,11 @@
 // builds.
 //
 // Versions (the package's, svgenConfigVersion.cmake; a minor version change may break the API):
+//  0.4  Tile culling in the API (RecordParams::Cuts::tiles, tileSize, tileMinTriangles; depthImage,
+//       depthFormat; VolumeDraw's tile fields and tileDrawOffset; SlotCounters' tile counts), on
+//       by default for meshes from 50k triangles when the pre-pass depth is given. One eye-relative
+//       transform (InstanceTransform, instanceTransform, VolumeDraw::transform), svgen render's:
+//       recordDepthPrepass and recordShadowMask take the View, recordStencilVolumes no viewProj.
 //  0.3  Fill cuts in the API (RecordParams::cuts, receivers; VolumeDraw's scissors, stream flags
 //       and cut records; recordStencilVolumes's callerScissor), on by default.
 //  0.2  The install holds this header and the three it includes (camera.h, error.h, mesh.h) and
@@ -165,6 +169,19 @@ struct View {
 // World to clip space, reversed depth with an infinite far plane (compute/camera.h conventions).
 glm::dmat4 viewProjection(const View& view);
 
+// The transform every helper below draws with (svgen render's too): eye-relative, so scenes far
+// from the origin keep their precision. An object-space point p of an instance lands at
+//   clip = clipFromEye * vec4(p - eye, 1)
+// and a vertex extruded from the light at clipFromEye * vec4((p - eye) * L.w - (L.xyz - eye * L.w), 0)
+// (L the object-space light), with z then set to w * 2^-30 (just inside the far end). A caller
+// that draws the pre-pass with its own pipeline repeats this exactly (GLSL precise: no fused
+// multiply-adds), so the caps land on its depths.
+struct InstanceTransform {
+    glm::mat4 clipFromEye{1.0f};  // camera.h's eyeRelativeViewProjection times the model's linear part
+    glm::vec3 eye{0.0f};          // the eye in the instance's object space
+};
+InstanceTransform instanceTransform(const View& view, const glm::mat4& model);
+
 // Records, into cmd (outside any rendering pass), the copy of the caller's positions into the
 // mesh's position streams (what record does first when RecordParams::positions is set), for frames
 // whose raster passes read meshBuffers(mesh).positions before, or without, a record. Barriers: it
@@ -175,7 +192,7 @@ void updatePositions(Context* ctx, Mesh* mesh, VkCommandBuffer cmd, const Positi
 struct Volumes;
 // initialIndices: 0 sizes each slot's streams and the silhouette list from the mesh at the first
 // record; otherwise both streams start with that many indices (a small value exercises the
-// overflow path) and the list with one entry per edge.
+// overflow path) and the list with one entry per edge; so do tile culling's pieces (per slot).
 Volumes* createVolumes(Context* ctx, uint32_t initialIndices = 0);
 // The caller makes sure no submitted frame that used the volumes is still pending.
 void destroyVolumes(Context* ctx, Volumes* volumes);
@@ -191,6 +208,9 @@ enum class SideDoubling : uint32_t {
                  // drawing them twice (VolumeDraw); z-fail ones written twice
     Always = 2,  // as Auto, always the parity passes (tests and measurements)
 };
+
+// Tile culling of the z-pass streams (RecordParams::Cuts::tiles).
+enum class TileCulling : uint32_t { Off, Auto, On };
 
 struct RecordParams {
     Mesh* mesh = nullptr;
@@ -230,14 +250,36 @@ struct RecordParams {
     //   truncate   (with boxClip, and only without farNormals above) z-pass far vertices whose rays
     //              leave the box through its face most of them leave through stop on that face
     //              instead of at infinity: what changes lies beyond the face, clipped anyway.
+    //   tiles      tile culling (raster/tile_cull.h): the z-pass streams' triangles are drawn only
+    //              in the screen tiles where the caller's depth pre-pass (depthImage below) leaves
+    //              a fragment of theirs able to count (Aila & Akenine-Moller 2004); exact, as the
+    //              pieces are drawn in pixel-exact tile scissors. Auto: for meshes of at least
+    //              tileMinTriangles triangles. It needs depthImage in VK_FORMAT_D32_SFLOAT_S8_UINT:
+    //              without it, or with another format, Auto is off (VolumeDraw::tiled says so) and
+    //              On is an error. tileSize: pixels per tile side. 64 is llvmpipe's bin, where a
+    //              piece outside its bin costs nothing; a GPU has no such bins, and there a larger
+    //              tile (128 or 256) keeps the per-tile draws few.
     struct Cuts {
         bool scissor = true, depthClip = true, boxClip = true, truncate = true;
+        TileCulling tiles = TileCulling::Auto;
+        uint32_t tileMinTriangles = 50000;
+        uint32_t tileSize = 64;  // 8 to 1024
     } cuts;
     // World space: a box holding every surface whose count the stencil is read at (the receivers).
     // Null: the union of the recorded instances' boxes (partBounds, or the registration's, moved by
     // each model), so surfaces drawn in the pass that are not instances of this record are not
     // covered: give their box here (the union with the instances' is up to the caller).
     const Bounds* receivers = nullptr;
+    // Tile culling's input: the caller's depth/stencil image after its depth pre-pass of this view
+    // (recordDepthPrepass, every receiver drawn). Barrier contract: record is then recorded after
+    // that pass's rendering has ended, with the image in VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL
+    // and created with VK_IMAGE_USAGE_TRANSFER_SRC_BIT, at the view's size. record waits for the
+    // pre-pass's depth writes (early and late fragment tests), copies the depth aspect out (the image
+    // passes through TRANSFER_SRC_OPTIMAL) and leaves the image in DEPTH_STENCIL_ATTACHMENT_OPTIMAL
+    // with its contents, its copy done before any later fragment test reads or writes it. The
+    // depth must stay as copied until the frame's recordStencilVolumes (the stencil may be cleared).
+    VkImage depthImage = VK_NULL_HANDLE;
+    VkFormat depthFormat = VK_FORMAT_UNDEFINED;
 };
 
 // One slot's draws. Indices are uint32 in indexBuffer, bound at offset 0 (the draw commands carry
@@ -254,7 +296,7 @@ struct RecordParams {
 //      twice instead, else 0);
 //   6. every slot's zfail and zpass draws.
 // The parity draws hold z-pass sides of multiplicity 2 sorted by the facing record's view sees:
-// draw them with viewProjection(record's view) and a viewport of positive height.
+// draw them with the draw's transform and a viewport of positive height.
 struct VolumeDraw {
     uint32_t instance = 0, light = 0;
     VkBuffer indexBuffer = VK_NULL_HANDLE;
@@ -270,6 +312,7 @@ struct VolumeDraw {
     uint32_t slot = 0;
     glm::dmat4 model{1.0};
     glm::vec4 objectLight{0.0f};  // the light in the instance's object space
+    InstanceTransform transform;  // instanceTransform(record's view, model)
     // Fill cuts (RecordParams::cuts): whether each stream can change a visible count at all, and the
     // screen rectangle (pixels, row 0 at the top) that holds every fragment of it that can; the
     // whole view where the scissor cut is off. The parity and twice draws are z-pass. The clip
@@ -281,7 +324,24 @@ struct VolumeDraw {
     VkBuffer cutBuffer = VK_NULL_HANDLE;
     VkDeviceSize zfailCutOffset = 0, zpassCutOffset = 0;
     VkExtent2D viewExtent{};  // record's view: width, height
+    // Tile culling (RecordParams::Cuts::tiles): where tiled, the z-pass commands (zpass, upParity,
+    // downParity, upTwice, downTwice: command 0 to 4) draw only the triangles that stayed whole;
+    // the others are pieces in per-tile bins. After drawing command c (with its pipeline and
+    // state), draw, for each tile (tx, ty) of the tilesX x tilesY grid of tileSize pixels that
+    // meets zpassScissor, in the scissor of that tile within zpassScissor (and the caller's), the
+    // indexed indirect command at tileDrawOffset(*this, c, tx, ty) in tileDrawBuffer with
+    // tileIndexBuffer bound at offset 0 (the commands carry firstIndex). recordStencilVolumes does.
+    bool tiled = false;
+    VkBuffer tileIndexBuffer = VK_NULL_HANDLE;
+    VkBuffer tileDrawBuffer = VK_NULL_HANDLE;
+    VkDeviceSize tileDrawBase = 0;
+    uint32_t tileSize = 0, tilesX = 0, tilesY = 0;
 };
+
+// The bin draw of z-pass command c (0 zpass, 1 upParity, 2 downParity, 3 upTwice, 4 downTwice) for tile (tx, ty).
+inline VkDeviceSize tileDrawOffset(const VolumeDraw& d, uint32_t command, uint32_t tx, uint32_t ty) {
+    return d.tileDrawBase + (VkDeviceSize(command) * d.tilesX * d.tilesY + VkDeviceSize(ty) * d.tilesX + tx) * 20;
+}
 
 // Records, into cmd (outside any rendering pass): the position gather (when positions is set), the
 // generation kernels for every slot, and a copy of the counters into the read-back ring. Barriers:
@@ -289,8 +349,10 @@ struct VolumeDraw {
 // transfer reads); after, the streams and draw commands are visible to index input, indirect and
 // vertex-shader reads. record (re)allocates the streams on first use, for another mesh, for more
 // slots than before, when the caps alone need more than a z-fail stream holds, and after a
-// collected overflow; then every frame recorded before with these volumes must have completed
-// (one frame in flight, or collect before record).
+// collected overflow; so do tile culling's buffers at its first use, for a larger view or more
+// slots, and after a collected overflow of its pieces. Then every frame recorded before with these
+// volumes must have completed (one frame in flight, or collect before record). With
+// RecordParams::depthImage, record also reads the pre-pass depth: see there for its barriers.
 std::vector<VolumeDraw> record(Context* ctx, Volumes* volumes, VkCommandBuffer cmd, const RecordParams& params);
 
 struct SlotCounters {
@@ -298,6 +360,9 @@ struct SlotCounters {
     uint32_t sideTriangles = 0;
     uint32_t capTriangles = 0;
     uint32_t indices = 0;          // written (every stream; a side drawn once for two counts once)
+    uint32_t tileSplitTriangles = 0;    // tile culling: z-pass triangles drawn as pieces in some tiles
+    uint32_t tileDroppedTriangles = 0;  // and drawn in none (0 when the pieces overflowed: then none was split)
+    bool tileOverflowed = false;        // the pieces did not fit (drawn whole; the next record has room)
 };
 struct FrameStatus {
     bool recorded = false;    // frame was recorded by these volumes and not yet collected
@@ -324,32 +389,33 @@ struct StencilPass;
 StencilPass* createStencilPass(Context* ctx, const StencilTarget& target);
 void destroyStencilPass(Context* ctx, StencilPass* pass);
 
-// Inside the caller's rendering pass, with viewport and scissor set by the caller.
-// Depth pre-pass of the mesh (depth writes, GREATER), the transform the caps repeat exactly.
+// Inside the caller's rendering pass, with viewport and scissor set by the caller (the viewport
+// the size of view, of positive height).
+// Depth pre-pass of the mesh (depth writes, GREATER), with instanceTransform(view, model): the
+// transform the caps repeat exactly.
 void recordDepthPrepass(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, const Mesh* mesh, const Instance& instance,
-                        const glm::dmat4& viewProj);
+                        const View& view);
 // Counts draws (from one record) into the stencil: z-fail streams with depth-fail ops, z-pass
 // streams with depth-pass ops, two-sided, wrapping, in VolumeDraw's order (the sides written once
 // for two around two stencil bit passes over their screen bounds, within the caller's scissor).
-// viewProj must be viewProjection(record's view), the viewport of positive height and the size of
-// record's view. Draw one light's slots per stencil clear (to 0) to get that light's shadow.
+// Each draw with its transform (VolumeDraw::transform); the viewport of positive height and the
+// size of record's view. Draw one light's slots per stencil clear (to 0) to get that light's shadow.
 // Fill cuts (RecordParams::cuts): each stream is drawn in its scissor intersected with the
 // caller's (callerScissor; null: the whole view, (0, 0, view.width, view.height)), clipped by its
 // planes, or not at all. Dynamic state left behind: the scissor is set back to callerScissor (or
 // the whole view); the stencil reference is undefined.
 void recordStencilVolumes(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, const Mesh* mesh,
-                          const std::vector<VolumeDraw>& draws, const glm::dmat4& viewProj,
-                          const VkRect2D* callerScissor = nullptr);
+                          const std::vector<VolumeDraw>& draws, const VkRect2D* callerScissor = nullptr);
 // The light's shadow mask of one instance, into colour attachment 0 (pass made with shadowMask),
 // after recordDepthPrepass (every instance) and recordStencilVolumes (this light's slots) in the
-// same pass, same viewProj. On the pixels where this instance is the visible surface (depth EQUAL
+// same pass, same view. On the pixels where this instance is the visible surface (depth EQUAL
 // the pre-pass; same transform as recordDepthPrepass): 1.0 (255) where the stencil is 0 and the
-// triangle faces the light (its geometric normal turned toward eye, the camera position in world
-// space, has a positive dot product with the direction to the light) and lies within the light's
+// triangle faces the light (its geometric normal turned toward the camera's eye has a positive dot
+// product with the direction to the light) and lies within the light's
 // range (Light::range; then the instance's model must scale uniformly), else 0.0. Other pixels keep
 // their value: clear the attachment to 128/255 (kMaskEmpty) for the contract's "no geometry".
 // Draw each instance once per light; the mask of another light needs a fresh stencil count.
 void recordShadowMask(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, const Mesh* mesh, const Instance& instance,
-                      const glm::dmat4& viewProj, const glm::vec3& eye, const Light& light);
+                      const View& view, const Light& light);
 
 }  // namespace svgen

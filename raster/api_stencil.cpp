@@ -89,17 +89,19 @@ VkPipeline createPipeline(const vk::Device& dev, const StencilPass& p, const Ste
     return vk::createGraphicsPipeline(dev, d);
 }
 
-gpu::InstanceRasterParams rasterParams(const glm::dmat4& mvp, glm::vec4 light) {
+// The helpers' push constants: the instance's transform and the light relative to its eye (as
+// svgen render's volume.vert gets them: the same floats for the identity model).
+gpu::InstanceRasterParams rasterParams(const InstanceTransform& t, glm::vec4 objectLight) {
     gpu::InstanceRasterParams params{};
-    const glm::mat4 f(mvp);
-    std::memcpy(params.mvp.m, &f[0][0], sizeof(params.mvp.m));
-    params.light = {light.x, light.y, light.z, light.w};
-    params.eye = {0.0f, 0.0f, 0.0f, 1.0f};
+    std::memcpy(params.clipFromEye.m, &t.clipFromEye[0][0], sizeof(params.clipFromEye.m));
+    const glm::dvec3 rel = glm::dvec3(objectLight) - glm::dvec3(t.eye) * double(objectLight.w);
+    params.light = {float(rel.x), float(rel.y), float(rel.z), objectLight.w};
+    params.eye = {t.eye.x, t.eye.y, t.eye.z, 1.0f};
     return params;
 }
 
-void push(const Context& ctx, const StencilPass& p, VkCommandBuffer cmd, const Mesh& m, const glm::dmat4& mvp, glm::vec4 light) {
-    const gpu::InstanceRasterParams params = rasterParams(mvp, light);
+void push(const Context& ctx, const StencilPass& p, VkCommandBuffer cmd, const Mesh& m, const InstanceTransform& t, glm::vec4 light) {
+    const gpu::InstanceRasterParams params = rasterParams(t, light);
     vkCmdPushConstants(cmd, p.layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(params), &params);
     vk::pushStorageBuffers(ctx.dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, {{m.gpu.positions.buffer, 0, VK_WHOLE_SIZE}});
 }
@@ -169,11 +171,11 @@ void destroyStencilPass(Context* ctx, StencilPass* p) {
     if (p) destroyPartial(*ctx, p);
 }
 
-void recordDepthPrepass(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const Mesh* m, const Instance& instance,
-                        const glm::dmat4& viewProj) {
+void recordDepthPrepass(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const Mesh* m, const Instance& instance, const View& view) {
     require(ctx && p && cmd && m, "svgen::recordDepthPrepass: context, pass, command buffer and mesh are required");
+    require(view.width > 0 && view.height > 0, "svgen::recordDepthPrepass: the view has no pixels");
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p->prepass);
-    push(*ctx, *p, cmd, *m, viewProj * glm::dmat4(instance.model), glm::vec4(0.0f));
+    push(*ctx, *p, cmd, *m, instanceTransform(view, instance.model), glm::vec4(0.0f));
     vkCmdBindIndexBuffer(cmd, m->gpu.triangles.buffer, 0, VK_INDEX_TYPE_UINT32);
     vkCmdDrawIndexed(cmd, m->gpu.triangleCount * 3, 1, 0, 0, 0);
 }
@@ -198,10 +200,36 @@ VkRect2D unite(const VkRect2D& a, const VkRect2D& b) {
 
 bool isEmpty(const VkRect2D& r) { return r.extent.width == 0 || r.extent.height == 0; }
 
+// The z-pass command a VolumeDraw offset names, in tileDrawOffset's numbering.
+uint32_t tileCommand(VkDeviceSize VolumeDraw::*offset) {
+    if (offset == &VolumeDraw::upParityDrawOffset) return 1;
+    if (offset == &VolumeDraw::downParityDrawOffset) return 2;
+    if (offset == &VolumeDraw::upTwiceDrawOffset) return 3;
+    if (offset == &VolumeDraw::downTwiceDrawOffset) return 4;
+    return 0;
+}
+
+// Tile culling: command c's pieces, bin by bin over the tiles that meet scissor (the stream's,
+// within the caller's), each in its tile's part of it; then the stream's index buffer and scissor again.
+void drawTilePieces(VkCommandBuffer cmd, const VolumeDraw& d, uint32_t command, const VkRect2D& scissor) {
+    const int64_t size = d.tileSize, x1 = int64_t(scissor.offset.x) + scissor.extent.width, y1 = int64_t(scissor.offset.y) + scissor.extent.height;
+    vkCmdBindIndexBuffer(cmd, d.tileIndexBuffer, 0, VK_INDEX_TYPE_UINT32);
+    for (int64_t ty = scissor.offset.y / size; ty * size < y1 && ty < int64_t(d.tilesY); ++ty)
+        for (int64_t tx = scissor.offset.x / size; tx * size < x1 && tx < int64_t(d.tilesX); ++tx) {
+            const VkRect2D tile = intersect({{int32_t(tx * size), int32_t(ty * size)}, {d.tileSize, d.tileSize}}, scissor);
+            if (isEmpty(tile)) continue;
+            vkCmdSetScissor(cmd, 0, 1, &tile);
+            vkCmdDrawIndexedIndirect(cmd, d.tileDrawBuffer, tileDrawOffset(d, command, uint32_t(tx), uint32_t(ty)), 1,
+                                     sizeof(VkDrawIndexedIndirectCommand));
+        }
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
+}
+
 }  // namespace
 
 void recordStencilVolumes(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const Mesh* m, const std::vector<VolumeDraw>& draws,
-                          const glm::dmat4& viewProj, const VkRect2D* callerScissor) {
+                          const VkRect2D* callerScissor) {
     require(ctx && p && cmd && m, "svgen::recordStencilVolumes: context, pass, command buffer and mesh are required");
     // VolumeDraw's order: the sides written once for two (the parity draws around the bit passes,
     // then the twice draws), then every slot's caps and other sides. Each stream in its fill cut
@@ -241,19 +269,22 @@ void recordStencilVolumes(Context* ctx, StencilPass* p, VkCommandBuffer cmd, con
                                                : zfail ? (cut ? p->cutZFail : p->zfail) : (cut ? p->cutZPass : p->zpass);
             if (pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline), bound = pipeline;
             if (cut) {
-                gpu::InstanceRasterParams params = rasterParams(viewProj * d.model, d.objectLight);
+                gpu::InstanceRasterParams params = rasterParams(d.transform, d.objectLight);
                 const uint32_t record = uint32_t((zfail ? d.zfailCutOffset : d.zpassCutOffset) / sizeof(gpu::InstanceCut));
-                std::memcpy(&params.maskRange.y, &record, sizeof(record));
+                std::memcpy(&params.range.y, &record, sizeof(record));
                 vkCmdPushConstants(cmd, p->cutLayout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(params), &params);
                 vk::pushStorageBuffers(ctx->dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p->cutLayout,
                                        {{m->gpu.positions.buffer, 0, VK_WHOLE_SIZE}, {d.cutBuffer, 0, VK_WHOLE_SIZE}});
             } else {
-                push(*ctx, *p, cmd, *m, viewProj * d.model, d.objectLight);
+                push(*ctx, *p, cmd, *m, d.transform, d.objectLight);
             }
             setScissor(s);
             vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
-            for (VkDeviceSize VolumeDraw::*offset : {first, second})
-                if (offset) vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, d.*offset, 1, sizeof(VkDrawIndexedIndirectCommand));
+            for (VkDeviceSize VolumeDraw::*offset : {first, second}) {
+                if (!offset) continue;
+                vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, d.*offset, 1, sizeof(VkDrawIndexedIndirectCommand));
+                if (!zfail && d.tiled) drawTilePieces(cmd, d, tileCommand(offset), s);
+            }
         }
     };
     if (doubling) {
@@ -271,19 +302,15 @@ void recordStencilVolumes(Context* ctx, StencilPass* p, VkCommandBuffer cmd, con
     if (scissorSet) vkCmdSetScissor(cmd, 0, 1, &whole);
 }
 
-void recordShadowMask(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const Mesh* m, const Instance& instance,
-                      const glm::dmat4& viewProj, const glm::vec3& eye, const Light& light) {
+void recordShadowMask(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const Mesh* m, const Instance& instance, const View& view,
+                      const Light& light) {
     require(ctx && p && cmd && m, "svgen::recordShadowMask: context, pass, command buffer and mesh are required");
     require(p->maskTested != VK_NULL_HANDLE, "svgen::recordShadowMask: the stencil pass was created without StencilTarget::shadowMask");
+    require(view.width > 0 && view.height > 0, "svgen::recordShadowMask: the view has no pixels");
     const glm::dmat4 model(instance.model);
-    const glm::dmat4 inverse = glm::inverse(model);
-    const glm::dvec3 objectEye(inverse * glm::dvec4(glm::dvec3(eye), 1.0));
-    const glm::dvec4 objectLight = inverse * glm::dvec4(light.position);
-    const glm::dvec3 relative = glm::dvec3(objectLight) - objectEye * objectLight.w;
-    gpu::InstanceRasterParams params = rasterParams(viewProj * model, glm::vec4(0.0f));
-    params.eye = {float(objectEye.x), float(objectEye.y), float(objectEye.z), 1.0f};
-    params.maskLight = {float(relative.x), float(relative.y), float(relative.z), float(objectLight.w)};
-    params.maskRange = {float(objectRange(model, light)), 0.0f, 0.0f, 0.0f};
+    const glm::vec4 objectLight(glm::inverse(model) * glm::dvec4(light.position));
+    gpu::InstanceRasterParams params = rasterParams(instanceTransform(view, instance.model), objectLight);
+    params.range = {float(objectRange(model, light)), 0.0f, 0.0f, 0.0f};
     vkCmdPushConstants(cmd, p->maskLayout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(params), &params);
     vk::pushStorageBuffers(ctx->dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p->maskLayout,
                            {{m->gpu.positions.buffer, 0, VK_WHOLE_SIZE}, {m->gpu.triangles.buffer, 0, VK_WHOLE_SIZE}});

@@ -28,7 +28,7 @@ void bindKernel(const vk::Device& dev, VkCommandBuffer cmd, const TileCullPass& 
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
     const auto whole = [](VkBuffer b) { return VkDescriptorBufferInfo{b, 0, VK_WHOLE_SIZE}; };
     vk::pushStorageBuffers(dev, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout,
-                           {{p.frames.buffer, p.frameStride * l, sizeof(gpu::TileFrame)}, whole(p.depthFloats), whole(p.farthest.buffer),
+                           {{p.frames.buffer, p.frameStride * l, sizeof(gpu::TileFrame)}, whole(p.depthFloats.buffer), whole(p.farthest.buffer),
                             {s.drawBuffer ? s.drawBuffer : p.state.buffer, s.drawBuffer ? s.drawOffset : 0, gpu::kLightDrawBytes},
                             whole(s.indexBuffer ? s.indexBuffer : p.pieces.buffer), whole(positions),
                             {p.state.buffer, p.stateStride * l, stateBytes(p)}, {p.binDraws.buffer, p.binDrawStride * l, p.binDrawStride},
@@ -43,8 +43,10 @@ VkPipeline splitKernel(const vk::Device& dev, VkPipelineLayout layout, uint32_t 
 
 }  // namespace
 
-TileCullPass* createTileCullPass(const vk::Device& dev) {
+TileCullPass* createTileCullPass(const vk::Device& dev, uint32_t rings, uint32_t slots) {
     auto* p = new TileCullPass;
+    p->rings = std::max(rings, 1u);
+    p->ringSlots = std::max(slots, 1u);
     try {
         p->setLayout = vk::createStorageSetLayout(dev, gpu::SVGEN_TILE_BINDINGS, VK_SHADER_STAGE_COMPUTE_BIT);
         p->layout = vk::createPipelineLayout(dev, p->setLayout, 0, 0);
@@ -58,56 +60,62 @@ TileCullPass* createTileCullPass(const vk::Device& dev) {
         throw;
     }
     p->capacity = kInitialCapacity;
+    try {
+        p->readback = vk::createBuffer(dev, sizeof(gpu::TileState) * p->rings * p->ringSlots, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                       vk::MemoryUse::Readback);
+        std::memset(p->readback.mapped, 0, sizeof(gpu::TileState) * p->rings * p->ringSlots);
+    } catch (...) {
+        destroyTileCullPass(dev, p);
+        throw;
+    }
     return p;
 }
 
 void destroyTileCullPass(const vk::Device& dev, TileCullPass* p) {
     if (!p) return;
     vk::destroyPipelines(dev, {p->depth, p->args, p->count, p->scan, p->write}, p->layout, p->setLayout);
-    for (vk::Buffer* b : {&p->frames, &p->farthest, &p->state, &p->binDraws, &p->pieces, &p->readback, &p->decisions})
+    for (vk::Buffer* b : {&p->frames, &p->depthFloats, &p->farthest, &p->state, &p->binDraws, &p->pieces, &p->readback, &p->decisions})
         vk::destroyBuffer(dev, *b);
     delete p;
 }
 
-void prepareTileCull(const vk::Device& dev, TileCullPass& p, const std::vector<TileCullLight>& lights, VkExtent2D extent,
-                     VkBuffer depth) {
+void prepareTileCull(const vk::Device& dev, TileCullPass& p, const std::vector<TileCullSlot>& slots, VkExtent2D extent,
+                     uint32_t tileSize) {
     const VkDeviceSize align = std::max<VkDeviceSize>(16, dev.properties.limits.minStorageBufferOffsetAlignment);
-    const size_t n = std::max<size_t>(lights.size(), 1);
+    const size_t n = std::max<size_t>(slots.size(), 1);
     p.extent = extent;
-    p.depthFloats = depth;
-    p.tilesX = (extent.width + gpu::SVGEN_TILE_SIZE - 1) / gpu::SVGEN_TILE_SIZE;
-    p.tilesY = (extent.height + gpu::SVGEN_TILE_SIZE - 1) / gpu::SVGEN_TILE_SIZE;
+    p.tileSize = tileSize;
+    p.tilesX = (extent.width + tileSize - 1) / tileSize;
+    p.tilesY = (extent.height + tileSize - 1) / tileSize;
     p.frameStride = vk::alignUp(sizeof(gpu::TileFrame), align);
     p.stateStride = vk::alignUp(stateBytes(p), align);
     p.binDrawStride = vk::alignUp(VkDeviceSize(gpu::SVGEN_TILE_COMMANDS) * tileCount(p) * sizeof(gpu::DrawIndexed), align);
     p.pieceStride = vk::alignUp(VkDeviceSize(p.capacity) * 4, align);
-    vk::ensureStorageBuffer(dev, p.frames, p.frameStride * n, vk::MemoryUse::HostVisible);
+    vk::ensureStorageBuffer(dev, p.frames, p.frameStride * n, vk::MemoryUse::DeviceLocal);
+    vk::ensureStorageBuffer(dev, p.depthFloats, VkDeviceSize(extent.width) * extent.height * 4, vk::MemoryUse::DeviceLocal);
     vk::ensureStorageBuffer(dev, p.farthest, VkDeviceSize(tileCount(p)) * 4, vk::MemoryUse::DeviceLocal);
     vk::ensureStorageBuffer(dev, p.state, p.stateStride * n, vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
     vk::ensureStorageBuffer(dev, p.binDraws, p.binDrawStride * n, vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
     vk::ensureStorageBuffer(dev, p.pieces, p.pieceStride * n, vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-    vk::ensureStorageBuffer(dev, p.readback, sizeof(gpu::TileState) * n, vk::MemoryUse::Readback);
-    std::memset(p.readback.mapped, 0, sizeof(gpu::TileState) * n);
-    p.active.assign(lights.size(), false);
-    p.scissor.assign(lights.size(), VkRect2D{});
-    for (size_t l = 0; l < lights.size(); ++l) {
-        gpu::TileFrame f{};
-        f.raster = lights[l].raster;
-        const VkRect2D& s = lights[l].scissor;
+    p.active.assign(slots.size(), false);
+    p.frameData.assign(slots.size(), gpu::TileFrame{});
+    for (size_t l = 0; l < slots.size(); ++l) {
+        gpu::TileFrame& f = p.frameData[l];
+        f = slots[l].transform;
+        const VkRect2D& s = slots[l].scissor;
         f.scissor = {uint32_t(s.offset.x), uint32_t(s.offset.y), uint32_t(s.offset.x) + s.extent.width, uint32_t(s.offset.y) + s.extent.height};
         f.width = extent.width, f.height = extent.height, f.tilesX = p.tilesX, f.tilesY = p.tilesY;
         f.capacity = p.capacity;
         f.maxPieces = kMaxPieces;
         f.pieceBase = uint32_t(p.pieceStride * l / 4);  // indirect draws ignore index-buffer bind offsets (lavapipe)
+        f.tileSize = tileSize;
         f.margin = {kRelativeMargin, kAbsoluteMargin, 0.0f, 0.0f};
-        std::memcpy(static_cast<char*>(p.frames.mapped) + p.frameStride * l, &f, sizeof(f));
-        p.active[l] = lights[l].active;
-        p.scissor[l] = s;
+        p.active[l] = slots[l].active;
     }
 }
 
-void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& p, VkBuffer positions,
-                    const std::vector<TileCullStreams>& streams) {
+void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& p, VkImage depthStencil, VkBuffer positions,
+                    const std::vector<TileCullStreams>& streams, uint32_t ring) {
     std::vector<size_t> lights;
     VkDeviceSize triangles = 1;
     for (size_t l = 0; l < p.active.size() && l < streams.size(); ++l)
@@ -116,11 +124,27 @@ void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& p,
     const VkDeviceSize align = std::max<VkDeviceSize>(16, dev.properties.limits.minStorageBufferOffsetAlignment);
     p.decisionStride = vk::alignUp(triangles * 8, align);
     vk::ensureStorageBuffer(dev, p.decisions, p.decisionStride * p.active.size(), vk::MemoryUse::DeviceLocal);
-    // The generation's commands and streams and the frame's depth copy are read (the streams
-    // rewritten) here; the previous frame's draws are long done (one frame in flight).
+    // The generation's commands and streams are read (the streams rewritten) here; the earlier
+    // frames' kernels and draws that read these buffers come before in submission order.
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_SHADER_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
                       kCompute | VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_CLEAR_BIT,
                       kShaderRW | VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT,
+                      VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    // The caller's pre-pass depth, as floats: its depth writes done, the image back for the stencil pass after.
+    const VkImageAspectFlags both = VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT;
+    const VkPipelineStageFlags2 tests = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    vk::imageBarrier(cmd, depthStencil, both, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, tests,
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
+    region.imageExtent = {p.extent.width, p.extent.height, 1};
+    vkCmdCopyImageToBuffer(cmd, depthStencil, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, p.depthFloats.buffer, 1, &region);
+    vk::imageBarrier(cmd, depthStencil, both, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE, tests,
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+    for (size_t l : lights)
+        vkCmdUpdateBuffer(cmd, p.frames.buffer, p.frameStride * l, sizeof(gpu::TileFrame), &p.frameData[l]);
     vkCmdFillBuffer(cmd, p.farthest.buffer, 0, VK_WHOLE_SIZE, 0xffffffffu);
     vkCmdFillBuffer(cmd, p.state.buffer, 0, VK_WHOLE_SIZE, 0u);
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kShaderRW);
@@ -141,28 +165,30 @@ void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& p,
     between(VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
                 VK_PIPELINE_STAGE_2_COPY_BIT,
             VK_ACCESS_2_INDEX_READ_BIT | VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
+    vkCmdFillBuffer(cmd, p.readback.buffer, sizeof(gpu::TileState) * p.ringSlots * ring, sizeof(gpu::TileState) * p.ringSlots, 0u);
+    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                      VK_ACCESS_2_TRANSFER_WRITE_BIT);
     for (size_t l : lights) {
-        const VkBufferCopy region{p.stateStride * l, sizeof(gpu::TileState) * l, sizeof(gpu::TileState)};
-        vkCmdCopyBuffer(cmd, p.state.buffer, p.readback.buffer, 1, &region);
+        const VkBufferCopy copy{p.stateStride * l, sizeof(gpu::TileState) * (p.ringSlots * ring + l), sizeof(gpu::TileState)};
+        vkCmdCopyBuffer(cmd, p.state.buffer, p.readback.buffer, 1, &copy);
     }
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 }
 
-VkDeviceSize tileDrawOffset(const TileCullPass& p, size_t light, uint32_t command, uint32_t tx, uint32_t ty) {
-    return p.binDrawStride * light + (VkDeviceSize(command) * tileCount(p) + VkDeviceSize(ty) * p.tilesX + tx) * sizeof(gpu::DrawIndexed);
-}
+VkDeviceSize tileDrawBase(const TileCullPass& p, size_t slot) { return p.binDrawStride * slot; }
 
-gpu::TileState tileState(const TileCullPass& p, size_t light) {
+gpu::TileState tileState(const TileCullPass& p, uint32_t ring, size_t slot) {
     gpu::TileState s{};
-    std::memcpy(&s, static_cast<const char*>(p.readback.mapped) + sizeof(gpu::TileState) * light, sizeof(s));
+    if (ring >= p.rings || slot >= p.ringSlots) return s;
+    std::memcpy(&s, static_cast<const char*>(p.readback.mapped) + sizeof(gpu::TileState) * (p.ringSlots * ring + slot), sizeof(s));
     return s;
 }
 
-bool growTileCapacity(TileCullPass& p) {
+bool growTileCapacity(TileCullPass& p, uint32_t ring, uint32_t slots) {
     uint32_t required = 0;
-    for (size_t l = 0; l < p.active.size(); ++l) {
-        const gpu::TileState s = tileState(p, l);
-        if (p.active[l] && s.overflow) required = std::max(required, s.required);
+    for (uint32_t l = 0; l < slots && l < p.ringSlots; ++l) {
+        const gpu::TileState s = tileState(p, ring, l);
+        if (s.overflow) required = std::max(required, s.required);
     }
     if (!required) return false;
     const uint32_t grown = std::min(kMaxCapacity, std::max(p.capacity * 2, required + required / 4));

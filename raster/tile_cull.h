@@ -3,7 +3,7 @@
 // Shadow Volume Algorithm", Graphics Hardware 2004, applied to whole tiles, before rasterization).
 //
 // A z-pass fragment changes the stencil only where it is nearer than the visible surface. Each
-// 64x64 tile (llvmpipe's bins) knows its farthest visible depth from the pre-pass. A triangle whose
+// tile (64x64 by default: llvmpipe's bins) knows its farthest visible depth from the pre-pass. A triangle whose
 // depth over a tile (the affine depth plane's largest value over the tile's part of the triangle's
 // box, and at most its nearest vertex) stays beyond that, less a relative and an absolute margin,
 // has no fragment there that counts. Such tiles are left out: the triangle becomes pieces, the same
@@ -18,15 +18,21 @@
 // for two (their parity and twice commands both get bins); the z-fail stream is not (its fragments
 // count behind the surface, and its caps reach infinity).
 //
-// On the GPU, per frame: from the frame's depth copy, each tile's farthest depth (tile_depth.comp);
-// per light: the dispatch size (tile_args.comp), the pieces counted per bin (tile_split.comp, mode
-// 0), packed (tile_scan.comp: bins in order, one light's pieces contiguous), written and the stream
-// rewritten (mode 1). When the pieces would overflow their buffer, nothing is split (the stream
-// draws every triangle, the bins nothing) and the next frame's buffer holds what was required.
-// Every command and bin is decided on the GPU: no read-back within the frame.
+// On the GPU, per frame: the caller's depth pre-pass copied out as floats, each tile's farthest
+// depth (tile_depth.comp); per slot: the dispatch size (tile_args.comp), the pieces counted per
+// bin (tile_split.comp, mode 0), packed (tile_scan.comp: bins in order, one slot's pieces
+// contiguous), written and the stream rewritten (mode 1). When the pieces would overflow their
+// buffer, nothing is split (the stream draws every triangle, the bins nothing) and, once the frame
+// is collected, the buffer grows to what was required. Every command and bin is decided on the
+// GPU: no read-back within the frame. svgen::record runs it (compute/api_record.cpp).
 //
-// Needs the D32_SFLOAT_S8_UINT depth format (its depth copies out as floats) and TRANSFER_SRC on
-// the depth/stencil image. The generator's index streams are storage buffers already.
+// The tile size is a parameter (RecordParams::Cuts::tileSize): 64 matches llvmpipe's 64x64 bins,
+// where a piece outside a bin costs nothing. A GPU's rasterizer has no such bins; there the
+// tiles only bound the triangle setups a split costs against the fragments it saves, and a
+// larger tile (128 or 256) keeps the bin draws few.
+//
+// Needs the D32_SFLOAT_S8_UINT depth format (its depth aspect copies out as floats) and
+// TRANSFER_SRC on the depth/stencil image. The generator's index streams are storage buffers already.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -40,57 +46,60 @@ struct TileCullPass {
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkPipeline depth = VK_NULL_HANDLE, args = VK_NULL_HANDLE, count = VK_NULL_HANDLE, scan = VK_NULL_HANDLE, write = VK_NULL_HANDLE;
-    // Per frame (prepareTileCull): one region per light in frames, state, binDraws and pieces.
-    vk::Buffer frames;                 // host-visible TileFrame per light
-    VkBuffer depthFloats = VK_NULL_HANDLE;  // the frame's depth as floats (Targets::depthFloats; not owned)
+    // Per frame (prepareTileCull): one region per slot in frames, state, binDraws, pieces and decisions.
+    std::vector<gpu::TileFrame> frameData;  // written into frames by recordTileCull (vkCmdUpdateBuffer)
+    vk::Buffer frames;                 // TileFrame per slot
+    vk::Buffer depthFloats;            // the frame's depth as floats
     vk::Buffer farthest;               // each tile's farthest depth
-    vk::Buffer state;                  // per light TileState and its bins (device-local, also dispatch args)
-    vk::Buffer binDraws;               // per light SVGEN_TILE_COMMANDS x tiles DrawIndexed
-    vk::Buffer pieces;                 // per light `capacity` indices
-    vk::Buffer readback;               // per light its TileState, copied after the split
-    vk::Buffer decisions;              // per light a uvec2 per triangle its streams can hold
+    vk::Buffer state;                  // per slot TileState and its bins (also dispatch args)
+    vk::Buffer binDraws;               // per slot SVGEN_TILE_COMMANDS x tiles DrawIndexed
+    vk::Buffer pieces;                 // per slot `capacity` indices
+    vk::Buffer readback;               // per (ring, slot) its TileState, copied after the split
+    vk::Buffer decisions;              // per slot a uvec2 per triangle its streams can hold
     VkDeviceSize frameStride = 0, stateStride = 0, binDrawStride = 0, pieceStride = 0, decisionStride = 0;
-    std::vector<bool> active;          // per light: it culls this frame
-    std::vector<VkRect2D> scissor;     // per light: the z-pass stream's scissor
+    std::vector<bool> active;          // per slot: it culls this frame
     VkExtent2D extent{};
-    uint32_t tilesX = 0, tilesY = 0;
-    uint32_t capacity = 0;             // indices of pieces per light; grows after an overflow
+    uint32_t tileSize = 64, tilesX = 0, tilesY = 0;
+    uint32_t capacity = 0;             // indices of pieces per slot; grows after an overflow
+    uint32_t rings = 1, ringSlots = 1; // the read-back ring: rings x ringSlots TileStates
 };
 
-struct TileCullLight {
-    bool active = false;               // split this light's z-pass streams
-    gpu::RasterParams raster{};        // the z-pass stream's raster params (volume.vert's)
-    VkRect2D scissor{};                // and its scissor
+struct TileCullSlot {
+    bool active = false;               // split this slot's z-pass streams
+    gpu::TileFrame transform{};        // its clipFromEye, eye, light, trunc and truncate (the rest is filled in)
+    VkRect2D scissor{};                // the z-pass stream's scissor
 };
 
-TileCullPass* createTileCullPass(const vk::Device& dev);
+// rings x slots: the frames in flight whose TileStates are kept, and the most slots of one.
+TileCullPass* createTileCullPass(const vk::Device& dev, uint32_t rings, uint32_t slots);
 void destroyTileCullPass(const vk::Device& dev, TileCullPass* pass);
 
-// Writes every light's TileFrame and sizes the buffers (capacity grown to what the last frame
-// required when it overflowed). depth: the frame's depth as floats (Targets::depthFloats).
-void prepareTileCull(const vk::Device& dev, TileCullPass& pass, const std::vector<TileCullLight>& lights, VkExtent2D extent,
-                     VkBuffer depth);
+// Fills every slot's TileFrame and sizes the buffers for the frame (their contents are lost where
+// they grow: no frame recorded before may still be pending then).
+void prepareTileCull(const vk::Device& dev, TileCullPass& pass, const std::vector<TileCullSlot>& slots, VkExtent2D extent,
+                     uint32_t tileSize);
 
-// After the depth pre-pass and the generation (outside a rendering): every active light's streams
-// split. streams: per light the buffer and offset of its six commands (GenCounters) and its index
-// stream; positions: the generator's vec4 copy of the mesh's.
+// After the depth pre-pass and the generation (outside a rendering): the depth copied from the
+// caller's image (in DEPTH_STENCIL_ATTACHMENT_OPTIMAL, left so), then every active slot's streams
+// split. streams: per slot the buffer and offset of its six commands (GenCounters) and its index
+// stream; positions: the generator's vec4 copy of the mesh's. ring: where in the read-back ring
+// this frame's TileStates go.
 struct TileCullStreams {
     VkBuffer drawBuffer = VK_NULL_HANDLE;
     VkDeviceSize drawOffset = 0;
     VkBuffer indexBuffer = VK_NULL_HANDLE;
     VkDeviceSize indexBytes = 0;  // the stream buffer's size: it holds at most indexBytes / 12 triangles
 };
-void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& pass, VkBuffer positions,
-                    const std::vector<TileCullStreams>& streams);
+void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& pass, VkImage depthStencil, VkBuffer positions,
+                    const std::vector<TileCullStreams>& streams, uint32_t ring);
 
-// Where command c (0: zpass, 1: upParity, 2: downParity, 3: upTwice, 4: downTwice) of light l's
-// bin for tile (tx, ty) lies in binDraws; its pieces draw with the command's pipeline in that
-// tile's scissor.
-VkDeviceSize tileDrawOffset(const TileCullPass& pass, size_t light, uint32_t command, uint32_t tx, uint32_t ty);
+// Where command c (0: zpass, 1: upParity, 2: downParity, 3: upTwice, 4: downTwice) of slot s's
+// bin for tile (tx, ty) lies in binDraws: tileDrawBase(s) + (c * tiles + ty * tilesX + tx) * 20.
+VkDeviceSize tileDrawBase(const TileCullPass& pass, size_t slot);
 
-// After the frame completed: light l's TileState (split and dropped triangles, overflow).
-gpu::TileState tileState(const TileCullPass& pass, size_t light);
-// Grows the capacity after an overflowed frame; true when one did.
-bool growTileCapacity(TileCullPass& pass);
+// After the frame completed: slot s's TileState (split and dropped triangles, overflow) in ring r.
+gpu::TileState tileState(const TileCullPass& pass, uint32_t ring, size_t slot);
+// Grows the capacity after an overflowed frame (slots of ring r); true when it did.
+bool growTileCapacity(TileCullPass& pass, uint32_t ring, uint32_t slots);
 
 }  // namespace svgen

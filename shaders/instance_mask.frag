@@ -23,7 +23,7 @@ void main() {
     vec3 c = fetchPosition(triangles[3u * t + 2u]);
     vec3 n = cross(b - a, c - a);
     n = dot(n, -relPos) < 0.0 ? -n : n;
-    vec3 l = params.maskLight.xyz - relPos * params.maskLight.w;
-    bool inRange = !(params.maskRange.x > 0.0 && length(l) > params.maskRange.x * abs(params.maskLight.w));
+    vec3 l = params.light.xyz - relPos * params.light.w;
+    bool inRange = !(params.range.x > 0.0 && length(l) > params.range.x * abs(params.light.w));
     outMask = dot(normalize(n), normalize(l)) > 0.0 && inRange ? 1.0 : 0.0;
 }

@@ -104,7 +104,6 @@ SVGEN_CONST uint SVGEN_TILE_DECISIONS = 9u;   // uvec2 per triangle of the split
 SVGEN_CONST uint SVGEN_TILE_BINDINGS = 10u;
 SVGEN_CONST uint SVGEN_TILE_RANGES = 3u;      // index ranges split: z-pass single sides, doubles counting up, down
 SVGEN_CONST uint SVGEN_TILE_COMMANDS = 5u;    // the commands drawing them: zpass, upParity, downParity, upTwice, downTwice
-SVGEN_CONST uint SVGEN_TILE_SIZE = 64u;       // pixels per tile side (llvmpipe's bins)
 SVGEN_CONST uint SVGEN_TILE_MAX_PIECES = 2u;  // the most tiles a split triangle is drawn in (TileFrame::maxPieces at most)
 // ... and the shadow-map light pass adds:
 SVGEN_CONST uint SVGEN_SHADOW_CUBE_MAP = 3u;
@@ -292,24 +291,29 @@ struct DeformParams {
     uint pad0;
 };
 
-// Push constants of shaders/instance_volume.vert and instance_mask.frag (public API helpers).
+// Push constants of shaders/instance_volume.vert and instance_mask.frag (public API helpers). The
+// transform is volume.vert's, eye-relative, in the instance's object space: clip = clipFromEye *
+// (p - eye), so for the identity model it is svgen render's, bit for bit.
 struct InstanceRasterParams {
-    mat4 mvp;        // object space to clip space
-    vec4 light;      // homogeneous, object space (extrusion of SVGEN_FAR_BIT vertices)
-    vec4 eye;        // object-space eye (w = 1); positions reach the fragments relative to it
-    vec4 maskLight;  // shadow mask: the object-space light relative to the eye, (L.xyz - eye * L.w, L.w)
+    mat4 clipFromEye;  // eyeRelativeViewProjection * the model's linear part
+    vec4 light;        // the object-space light relative to the eye, (L.xyz - eye * L.w, L.w)
+    vec4 eye;          // object-space eye (w = 1)
     // shadow mask: x = the point light's range in object space (0: unbounded). Volume draws
     // (instance_volume_cut.vert): y = the bits of the stream's InstanceCut index.
-    vec4 maskRange;
+    vec4 range;
+    vec4 pad0;
 };
 
 // A volume stream's fill cut for the API's stencil pass (raster/fill_cuts.h; compute/api_record.cpp
-// writes one per slot and stream, shaders/instance_volume_cut.vert reads it), in the instance's
-// object space. Plane (n, d): the homogeneous point h is kept where dot(n, h.xyz) + d * h.w >= 0.
+// writes one per slot and stream, shaders/instance_volume_cut.vert reads it), as volume.vert
+// applies it: the depth plane against clip.w, the clip box's faces and the truncation face in
+// eye-relative world coordinates (worldFromObject times the eye-relative object point).
 struct InstanceCut {
-    vec4 planes[7];  // gl_ClipDistance[i] where bit i of flags.x is set (else 1: nothing clipped)
-    vec4 trunc;      // flags.y != 0: far vertices with SVGEN_TRUNC_BIT whose ray leaves through this plane stop on it
-    uvec4 flags;
+    mat4 worldFromObject;  // the model's linear part (the translation column 0)
+    vec4 boxMin;           // the clip box relative to the eye
+    vec4 boxMax;
+    uvec4 flags;           // x: SVGEN_RASTER_CLIP_* bits and the truncation face (SVGEN_RASTER_TRUNC_*)
+    vec4 depth;            // x: the depth plane's view depth (SVGEN_RASTER_CLIP_FAR / _NEAR)
 };
 // The API's volume draws (raster/api_stencil.cpp): binding 0 SVGEN_RASTER_POSITIONS, then this.
 SVGEN_CONST uint SVGEN_API_VOLUME_CUTS = 1u;  // storage InstanceCut[]
@@ -338,18 +342,27 @@ struct RasterParams {
     float clipBoxMaxZ; // with clip-box bits: max.z - eye.z
 };
 
-// Tile culling (raster/tile_cull.h): one light's z-pass streams split by screen tiles.
+// Tile culling (raster/tile_cull.h): one slot's z-pass streams split by screen tiles. The
+// triangles are projected as the API's volume draws place them (instance_volume.glsl), from the
+// instance's object space taken relative to its eye, so large coordinates keep their precision.
 struct TileFrame {
-    RasterParams raster;  // the z-pass stream's, as shaders/volume.vert gets them (positionStride 3)
+    mat4 clipFromEye;     // viewProjection * model * translate(eye): clip space from eye-relative object space
+    vec4 eye;             // the eye in object space
+    vec4 light;           // the object-space light relative to the eye: (L.xyz - eye * L.w, L.w)
+    vec4 trunc;           // with truncate: the z-pass stream's truncation plane (n, d) relative to the eye
     uvec4 scissor;        // x0, y0, x1, y1 (exclusive): the z-pass stream's scissor
     uint width;           // pixels
     uint height;
-    uint tilesX;          // tiles of SVGEN_TILE_SIZE pixels per row (the image's)
+    uint tilesX;          // tiles of tileSize pixels per row (the image's)
     uint tilesY;
     uint capacity;        // indices the pieces buffer holds
     uint maxPieces;       // a triangle kept in more tiles than this is drawn whole
-    uint pieceBase;       // the light's first index in the pieces buffer (bound at offset 0 for drawing)
+    uint pieceBase;       // the slot's first index in the pieces buffer (bound at offset 0 for drawing)
+    uint tileSize;        // pixels per tile side
+    uint truncate;        // 1: far vertices with SVGEN_TRUNC_BIT whose ray leaves through trunc stop on it
     uint pad0;
+    uint pad1;
+    uint pad2;
     vec4 margin;          // x: relative, y: absolute depth margin of the occlusion test
 };
 

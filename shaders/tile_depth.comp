@@ -15,8 +15,8 @@ void main() {
     uint item = gl_WorkGroupID.y * gl_NumWorkGroups.x * SVGEN_GROUP_SIZE + gl_GlobalInvocationID.x;
     uint y = item / frame.tilesX, tx = item % frame.tilesX;
     if (y >= frame.height) return;
-    uint x0 = tx * SVGEN_TILE_SIZE, x1 = min(x0 + SVGEN_TILE_SIZE, frame.width);
+    uint x0 = tx * frame.tileSize, x1 = min(x0 + frame.tileSize, frame.width);
     float least = 1.0e30;
     for (uint x = x0; x < x1; ++x) least = min(least, depth[y * frame.width + x]);
-    atomicMin(farthest[(y / SVGEN_TILE_SIZE) * frame.tilesX + tx], floatBitsToUint(max(least, 0.0)));
+    atomicMin(farthest[(y / frame.tileSize) * frame.tilesX + tx], floatBitsToUint(max(least, 0.0)));
 }

@@ -1,7 +1,7 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // Tile culling, kernels 3 and 5 (raster/tile_cull.h), one invocation per triangle of the light's
-// z-pass ranges. The triangle is projected as volume.vert projects it, and each tile its bounding
+// z-pass ranges. The triangle is projected as the API's volume draws project it, and each tile its bounding
 // box touches is tested: a z-pass fragment counts only where it is nearer than the visible
 // surface, so a tile where the triangle's depth plane (bounded over the tile, and by its
 // vertices) stays beyond the tile's farthest visible depth, less a margin, holds no fragment of
@@ -15,7 +15,6 @@
 // overflowed) writes them, as decided, and rewrites the stream.
 #include "svgen_shared.h"
 #include "tile_common.glsl"
-#include "volume_transform.glsl"
 
 layout(local_size_x = SVGEN_GROUP_SIZE) in;
 layout(constant_id = 0) const uint MODE = 0u;
@@ -27,11 +26,18 @@ layout(std430, binding = SVGEN_TILE_POSITIONS) readonly buffer Positions { vec4 
 layout(std430, binding = SVGEN_TILE_PIECES) writeonly buffer Pieces { uint pieces[]; };
 layout(std430, binding = SVGEN_TILE_DECISIONS) buffer Decisions { uvec2 decisions[]; };
 
-// The screen position (pixels) and depth of a stream index; false when it is not in front of the eye.
-bool project(uint index, RasterParams rp, out vec3 s) {
+// The screen position (pixels) and depth of a stream index, placed as instance_volume.glsl places
+// it (relative to the eye here); false when it is not in front of the eye.
+bool project(uint index, out vec3 s) {
     uint v = index & ~(SVGEN_FAR_BIT | SVGEN_TRUNC_BIT);
-    vec3 p = positions[v].xyz - rp.eye.xyz;
-    vec4 clip = volumeClip(volumePoint(index, p, rp), rp);
+    vec3 p = positions[v].xyz - frame.eye.xyz;
+    vec4 h = (index & SVGEN_FAR_BIT) != 0u ? vec4(p * frame.light.w - frame.light.xyz, 0.0) : vec4(p, 1.0);
+    if ((index & SVGEN_TRUNC_BIT) != 0u && frame.truncate != 0u) {
+        float along = dot(frame.trunc.xyz, h.xyz);
+        if (along < 0.0) h = vec4(p + max(-(dot(frame.trunc.xyz, p) + frame.trunc.w) / along, 0.0) * h.xyz, 1.0);
+    }
+    vec4 clip = frame.clipFromEye * h;
+    if (h.w == 0.0) clip.z = clip.w * (1.0 / 1073741824.0);  // just inside the far end, as drawn
     if (!(clip.w > 1e-6 * max(abs(clip.x), abs(clip.y)))) return false;
     vec3 ndc = clip.xyz / clip.w;
     s = vec3((ndc.x * 0.5 + 0.5) * float(frame.width), (ndc.y * 0.5 + 0.5) * float(frame.height), ndc.z);
@@ -56,13 +62,13 @@ void addSpan(vec2 p, vec2 q, float y0, float y1, inout vec2 span) {
 bool classify(uvec3 tri, out uint tile0, out uint tile1, out uint kept) {
     kept = 0u, tile0 = 0u, tile1 = 0u;
     vec3 a, b, c;
-    RasterParams rp = frame.raster;  // loaded once
-    if (!project(tri.x, rp, a) || !project(tri.y, rp, b) || !project(tri.z, rp, c)) return false;
+    if (!project(tri.x, a) || !project(tri.y, b) || !project(tri.z, c)) return false;
     // A pixel wider: snapping to the rasterizer's subpixel grid may move a vertex onto a pixel centre.
     vec2 lo = max(min(min(a.xy, b.xy), c.xy) - 1.0, vec2(frame.scissor.xy));
     vec2 hi = min(max(max(a.xy, b.xy), c.xy) + 1.0, vec2(frame.scissor.zw));
     if (any(greaterThanEqual(lo, hi))) return false;
-    uvec2 t0 = uvec2(lo) / SVGEN_TILE_SIZE, t1 = min(uvec2(hi) / SVGEN_TILE_SIZE, uvec2(frame.tilesX, frame.tilesY) - 1u);
+    uint size = frame.tileSize;
+    uvec2 t0 = uvec2(lo) / size, t1 = min(uvec2(hi) / size, uvec2(frame.tilesX, frame.tilesY) - 1u);
     // Depth over the screen: d = A x + B y + C (affine in screen space over a planar triangle).
     vec2 ab = b.xy - a.xy, ac = c.xy - a.xy;
     float area = ab.x * ac.y - ac.x * ab.y;
@@ -75,16 +81,16 @@ bool classify(uvec3 tri, out uint tile0, out uint tile1, out uint kept) {
     bool hiddenSomewhere = false;
     for (uint ty = t0.y; ty <= t1.y; ++ty) {
         // The triangle's x-span within the tile row's band (a pixel taller), a pixel wider.
-        float y0 = max(float(ty * SVGEN_TILE_SIZE), lo.y), y1 = min(float((ty + 1u) * SVGEN_TILE_SIZE), hi.y);
+        float y0 = max(float(ty * size), lo.y), y1 = min(float((ty + 1u) * size), hi.y);
         vec2 span = vec2(1e30, -1e30);
         addSpan(a.xy, b.xy, y0 - 1.0, y1 + 1.0, span);
         addSpan(b.xy, c.xy, y0 - 1.0, y1 + 1.0, span);
         addSpan(c.xy, a.xy, y0 - 1.0, y1 + 1.0, span);
         float sx0 = max(span.x - 1.0, lo.x), sx1 = min(span.y + 1.0, hi.x);
         if (sx0 > sx1) continue;
-        uint tx1 = min(uint(sx1) / SVGEN_TILE_SIZE, t1.x);
-        for (uint tx = max(uint(sx0) / SVGEN_TILE_SIZE, t0.x); tx <= tx1; ++tx) {
-            vec2 r0 = vec2(max(float(tx * SVGEN_TILE_SIZE), sx0), y0), r1 = vec2(min(float((tx + 1u) * SVGEN_TILE_SIZE), sx1), y1);
+        uint tx1 = min(uint(sx1) / size, t1.x);
+        for (uint tx = max(uint(sx0) / size, t0.x); tx <= tx1; ++tx) {
+            vec2 r0 = vec2(max(float(tx * size), sx0), y0), r1 = vec2(min(float((tx + 1u) * size), sx1), y1);
             float bound = nearest;
             if (plane) bound = min(bound, max(A * r0.x, A * r1.x) + max(B * r0.y, B * r1.y) + C);
             float far = uintBitsToFloat(farthest[ty * frame.tilesX + tx]);

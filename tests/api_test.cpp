@@ -119,7 +119,6 @@ protected:
         p.frame = frame;
         VkCommandBuffer cmd = dev().begin();
         const std::vector<VolumeDraw> draws = record(ctx, volumes, cmd, p);
-        const glm::dmat4 vp = viewProjection(p.view);
         const VkPipelineStageFlags2 tests = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
         const VkAccessFlags2 rw = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
         for (uint32_t l = 0; l < p.lightCount; ++l) {
@@ -152,13 +151,13 @@ protected:
             vkCmdSetViewport(cmd, 0, 1, &viewport);
             vkCmdSetScissor(cmd, 0, 1, &scissor);
             for (uint32_t i = 0; i < p.instanceCount; ++i)
-                recordDepthPrepass(ctx, pass, cmd, p.mesh, p.instances ? p.instances[i] : Instance{}, vp);
+                recordDepthPrepass(ctx, pass, cmd, p.mesh, p.instances ? p.instances[i] : Instance{}, p.view);
             std::vector<VolumeDraw> mine;
             for (const VolumeDraw& d : draws)
                 if (d.light == l) mine.push_back(d);
-            if (countVolumes) recordStencilVolumes(ctx, pass, cmd, p.mesh, mine, vp);
+            if (countVolumes) recordStencilVolumes(ctx, pass, cmd, p.mesh, mine);
             for (uint32_t i = 0; i < p.instanceCount; ++i)
-                recordShadowMask(ctx, pass, cmd, p.mesh, p.instances ? p.instances[i] : Instance{}, vp, p.view.camera.eye, p.lights[l]);
+                recordShadowMask(ctx, pass, cmd, p.mesh, p.instances ? p.instances[i] : Instance{}, p.view, p.lights[l]);
             vkCmdEndRendering(cmd);
             vk::imageBarrier(cmd, maskTarget.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                              VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -439,7 +438,7 @@ TEST_F(Api, ShadowMaskFollowsTheRenderersContract) {
     // Without StencilTarget::shadowMask there are no mask pipelines: a clear error.
     StencilPass* plain = createStencilPass(ctx, StencilTarget{});
     VkCommandBuffer cmd = dev().begin();
-    EXPECT_THROW(recordShadowMask(ctx, plain, cmd, ground, Instance{}, glm::dmat4(1.0), glm::vec3(0.0f), lights[0]), Error);
+    EXPECT_THROW(recordShadowMask(ctx, plain, cmd, ground, Instance{}, View{Camera{}, 64, 64}, lights[0]), Error);
     dev().submitAndWait(cmd);
     destroyStencilPass(ctx, plain);
     StencilTarget wrong;

@@ -191,13 +191,15 @@ TEST_F(GpuFill, TileCullingLeavesMasksIdenticalAndSplitsHiddenTriangles) {
     const FrameResult off = render(scene, s);
     s.cuts.tileCulling = TileCulling::On;
     ASSERT_GT(render(scene, s).lights[0].tileSplitTriangles, 0);
-    ASSERT_NE(renderer.tileCull, nullptr);
-    renderer.tileCull->capacity = 3;
+    // Volumes made with 3 indices a stream (svgen::createVolumes): the streams overflow and grow
+    // within the frame's regenerations, then the pieces overflow once and grow.
+    renderer.requestedCapacity = 3;
     const FrameResult overflowed = render(scene, s);
-    EXPECT_EQ(overflowed.lights[0].tileSplitTriangles, 0);
-    EXPECT_GT(renderer.tileCull->capacity, 3u) << "grown after the overflow";
+    EXPECT_GT(overflowed.regenerations, 0);
+    EXPECT_EQ(overflowed.lights[0].tileSplitTriangles, 0) << "the pieces overflowed: nothing split";
     const FrameResult grown = render(scene, s);
-    EXPECT_GT(grown.lights[0].tileSplitTriangles, 0);
+    EXPECT_GT(grown.lights[0].tileSplitTriangles, 0) << "grown after the overflow";
+    renderer.requestedCapacity = 0;
     for (size_t l = 0; l < lights.size(); ++l) {
         EXPECT_EQ(overflowed.masks[l].pixels, off.masks[l].pixels) << "light " << l;
         EXPECT_EQ(grown.masks[l].pixels, off.masks[l].pixels) << "light " << l;

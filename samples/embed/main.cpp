@@ -18,7 +18,8 @@
 // as svgen render's), triangles (after welding), method, device and scene. Every output (masks,
 // stats) is written only when the whole run succeeds.
 // --fill-cuts picks RecordParams::cuts, for measuring what they save: all (the default), none, or
-// a comma-separated list of scissor, depth, box, truncate (truncate needs box).
+// a comma-separated list of scissor, depth, box, truncate (truncate needs box), tiles (tile
+// culling, Auto: from 50k triangles).
 // Exit status: 0 success, 2 bad arguments or unreadable input (svgen::InvalidInput included), 3
 // device failure, 4 validation messages (--validate or SVGEN_VALIDATION=1).
 #include <CLI/CLI.hpp>
@@ -66,6 +67,7 @@ svgen::RecordParams::Cuts cutsFor(const std::string& list) {
     svgen::RecordParams::Cuts c;
     if (list == "all") return c;
     c.scissor = c.depthClip = c.boxClip = c.truncate = false;
+    c.tiles = svgen::TileCulling::Off;
     if (list == "none") return c;
     size_t start = 0;
     while (start <= list.size()) {
@@ -75,7 +77,9 @@ svgen::RecordParams::Cuts cutsFor(const std::string& list) {
         else if (name == "depth") c.depthClip = true;
         else if (name == "box") c.boxClip = true;
         else if (name == "truncate") c.truncate = true;
-        else throw svgen::cli::UsageError("--fill-cuts takes all, none or a list of scissor, depth, box, truncate; got '" + list + "'");
+        else if (name == "tiles") c.tiles = svgen::TileCulling::Auto;
+        else throw svgen::cli::UsageError("--fill-cuts takes all, none or a list of scissor, depth, box, truncate, tiles; got '" + list +
+                                          "'");
         start = end + 1;
     }
     return c;
@@ -105,7 +109,7 @@ int main(int argc, char** argv) {
     app.add_flag("--validate", validate, "enable Vulkan validation; any message fails the run (also SVGEN_VALIDATION=1)");
     app.add_option("--repeat", repeat, "draw the frame N more times; --stats gives their median time")->check(CLI::Range(0, 10000));
     app.add_option("--stats", stats, "frame time and run facts (JSON)");
-    app.add_option("--fill-cuts", fillCuts, "all (default), none, or a list of scissor,depth,box,truncate (RecordParams::cuts)");
+    app.add_option("--fill-cuts", fillCuts, "all (default), none, or a list of scissor,depth,box,truncate,tiles (RecordParams::cuts)");
     svgen::cli::applyNumberRule(app);  // svgen render's rule for every number
     try {
         app.parse(argc, argv);

@@ -58,48 +58,83 @@ VkFormat depthStencilFormat(const CallerDevice& dev) {
     throw DeviceError("the device has no depth format with 8 stencil bits");
 }
 
-// The light's pass: depth and stencil cleared, the mask cleared to 128 (no geometry), pre-pass,
-// stencil count of this light's slots, mask.
-void recordLight(VkCommandBuffer cmd, const SvgenObjects& s, const Resources& r, const std::vector<svgen::VolumeDraw>& draws,
-                 const svgen::View& view, const svgen::Light& light, uint32_t index) {
+VkRenderingAttachmentInfo attachmentInfo(VkImageView view, VkImageLayout layout, VkAttachmentLoadOp load, VkAttachmentStoreOp store) {
+    VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    a.imageView = view;
+    a.imageLayout = layout;
+    a.loadOp = load;
+    a.storeOp = store;
+    return a;
+}
+
+// A rendering over the view with the mask as colour attachment 0 and the depth/stencil image, its
+// viewport and scissor set.
+void beginRendering(VkCommandBuffer cmd, const svgen::View& view, const VkRenderingAttachmentInfo& color,
+                    const VkRenderingAttachmentInfo& depth, const VkRenderingAttachmentInfo& stencil) {
     const uint32_t w = view.width, h = view.height;
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {w, h}};
+    ri.layerCount = 1;
+    ri.colorAttachmentCount = 1;
+    ri.pColorAttachments = &color;
+    ri.pDepthAttachment = &depth;
+    ri.pStencilAttachment = &stencil;
+    vkCmdBeginRendering(cmd, &ri);
+    const VkViewport viewport{0.0f, 0.0f, float(w), float(h), 0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, {w, h}};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+// The frame's depth pre-pass, once for every light: depth cleared, the mesh drawn (the mask
+// attachment is there for the pipelines' formats; nothing writes it).
+void recordPrepass(VkCommandBuffer cmd, const SvgenObjects& s, const Resources& r, const svgen::View& view) {
     const VkPipelineStageFlags2 tests = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
     imageBarrier(cmd, r.depthStencil.image, VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                  VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, tests,
                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
     imageBarrier(cmd, r.mask.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                  VK_PIPELINE_STAGE_2_COPY_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = r.mask.view;
-    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    color.clearValue.color.float32[0] = 128.0f / 255.0f;  // kMaskEmpty
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = r.depthStencil.view;
-    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    const VkImageLayout ds = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+    VkRenderingAttachmentInfo depth = attachmentInfo(r.depthStencil.view, ds, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_STORE);
     depth.clearValue.depthStencil = {0.0f, 0};  // reversed depth: 0 is infinitely far
-    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    ri.renderArea = {{0, 0}, {w, h}};
-    ri.layerCount = 1;
-    ri.colorAttachmentCount = 1;
-    ri.pColorAttachments = &color;
-    ri.pDepthAttachment = ri.pStencilAttachment = &depth;
-    vkCmdBeginRendering(cmd, &ri);
-    const VkViewport viewport{0.0f, 0.0f, float(w), float(h), 0.0f, 1.0f};
-    const VkRect2D scissor{{0, 0}, {w, h}};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-    const glm::dmat4 viewProj = svgen::viewProjection(view);
-    const svgen::Instance identity;
-    svgen::recordDepthPrepass(s.ctx, s.pass, cmd, s.mesh, identity, viewProj);
+    beginRendering(cmd, view,
+                   attachmentInfo(r.mask.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_DONT_CARE,
+                                  VK_ATTACHMENT_STORE_OP_DONT_CARE),
+                   depth, depth);
+    svgen::recordDepthPrepass(s.ctx, s.pass, cmd, s.mesh, svgen::Instance{}, view);
+    vkCmdEndRendering(cmd);
+}
+
+// The light's pass, on the pre-pass's depth: stencil cleared, the mask cleared to 128 (no
+// geometry), stencil count of this light's slots, mask.
+void recordLight(VkCommandBuffer cmd, const SvgenObjects& s, const Resources& r, const std::vector<svgen::VolumeDraw>& draws,
+                 const svgen::View& view, const svgen::Light& light, uint32_t index) {
+    const VkPipelineStageFlags2 tests = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    const VkAccessFlags2 dsAccess = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    VkMemoryBarrier2 previous{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};  // the last light's stencil writes
+    previous.srcStageMask = tests, previous.srcAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    previous.dstStageMask = tests, previous.dstAccessMask = dsAccess;
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.memoryBarrierCount = 1;
+    dep.pMemoryBarriers = &previous;
+    vkCmdPipelineBarrier2(cmd, &dep);
+    if (index > 0)  // the first light's mask is in that layout since the pre-pass
+        imageBarrier(cmd, r.mask.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_COPY_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    VkRenderingAttachmentInfo color = attachmentInfo(r.mask.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR,
+                                                     VK_ATTACHMENT_STORE_OP_STORE);
+    color.clearValue.color.float32[0] = 128.0f / 255.0f;  // kMaskEmpty
+    const VkImageLayout ds = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+    const VkRenderingAttachmentInfo depth = attachmentInfo(r.depthStencil.view, ds, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_STORE_OP_STORE);
+    VkRenderingAttachmentInfo stencil = attachmentInfo(r.depthStencil.view, ds, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_DONT_CARE);
+    stencil.clearValue.depthStencil = {0.0f, 0};
+    beginRendering(cmd, view, color, depth, stencil);
     std::vector<svgen::VolumeDraw> mine;
     for (const svgen::VolumeDraw& d : draws)
         if (d.light == index) mine.push_back(d);
-    svgen::recordStencilVolumes(s.ctx, s.pass, cmd, s.mesh, mine, viewProj);
-    svgen::recordShadowMask(s.ctx, s.pass, cmd, s.mesh, identity, viewProj, view.camera.eye, light);
+    svgen::recordStencilVolumes(s.ctx, s.pass, cmd, s.mesh, mine);
+    svgen::recordShadowMask(s.ctx, s.pass, cmd, s.mesh, svgen::Instance{}, view, light);
     vkCmdEndRendering(cmd);
 }
 
@@ -169,8 +204,9 @@ ShadowMasks::ShadowMasks(const CallerDevice& dev, const svgen::TriangleMesh& sce
     st.positions = svgen::PositionBuffer{r.positions.buffer, 0, sizeof(glm::vec3)};
     r.readback = createHostBuffer(dev, pixels * lights.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
     const VkFormat dsFormat = depthStencilFormat(dev);
-    r.depthStencil = createImage(dev, dsFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT,
-                                 w, h);
+    // TRANSFER_SRC: svgen::record copies the pre-pass depth out for tile culling.
+    r.depthStencil = createImage(dev, dsFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                 VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT, w, h);
     r.mask = createImage(dev, VK_FORMAT_R8_UNORM, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                          VK_IMAGE_ASPECT_COLOR_BIT, w, h);
 
@@ -206,6 +242,8 @@ ShadowMasks::ShadowMasks(const CallerDevice& dev, const svgen::TriangleMesh& sce
     p.view = view;
     p.policy = policy;
     p.cuts = cuts;
+    p.depthImage = r.depthStencil.image;
+    p.depthFormat = dsFormat;
 }
 
 ShadowMasks::~ShadowMasks() = default;
@@ -226,6 +264,8 @@ double ShadowMasks::draw() {
                 vkCmdResetQueryPool(cmd, st.r.timestamps, 0, 2);
                 vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, st.r.timestamps, 0);
             }
+            // The pre-pass first: record reads its depth for tile culling (RecordParams::depthImage).
+            recordPrepass(cmd, st.s, st.r, st.view);
             const std::vector<svgen::VolumeDraw> draws = svgen::record(st.s.ctx, st.s.volumes, cmd, st.params);
             for (uint32_t l = 0; l < st.params.lightCount; ++l) {
                 recordLight(cmd, st.s, st.r, draws, st.view, st.lights[l], l);

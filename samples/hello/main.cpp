@@ -119,7 +119,6 @@ void run(const char* path) {
     const svgen::Light light = svgen::Light::point({3.0f, 3.0f, 1.5f});
     const uint32_t W = 320, H = 240;
     svgen::View view{{/*eye*/ {0.0f, 3.0f, 6.0f}, /*target*/ {0.0f, 0.5f, 0.0f}}, W, H};
-    const glm::dmat4 viewProj = svgen::viewProjection(view);  // reversed depth, infinite far plane
     const VkFormat dsFormat = VK_FORMAT_D32_SFLOAT_S8_UINT;    // 8 stencil bits; supported by desktop GPUs and lavapipe
     Image depth = createImage(dsFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT, W, H);
     Image mask = createImage(VK_FORMAT_R8_UNORM, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT, W, H);
@@ -153,9 +152,9 @@ void run(const char* path) {
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &ri.renderArea);
     const svgen::Instance identity;
-    svgen::recordDepthPrepass(ctx, pass, cmd, mesh, identity, viewProj);
-    svgen::recordStencilVolumes(ctx, pass, cmd, mesh, draws, viewProj);  // one light: all draws; else one light's per stencil clear
-    svgen::recordShadowMask(ctx, pass, cmd, mesh, identity, viewProj, view.camera.eye, light);
+    svgen::recordDepthPrepass(ctx, pass, cmd, mesh, identity, view);
+    svgen::recordStencilVolumes(ctx, pass, cmd, mesh, draws);  // one light: all draws; else one light's per stencil clear
+    svgen::recordShadowMask(ctx, pass, cmd, mesh, identity, view, light);
     vkCmdEndRendering(cmd);
     barrier(cmd, mask.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
     const VkBufferImageCopy region{0, 0, 0, {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1}, {0, 0, 0}, {W, H, 1}};

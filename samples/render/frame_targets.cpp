@@ -40,7 +40,7 @@ void releaseFrameBuffers(const vk::Device& dev, Targets& t) {
 void destroyTargets(const vk::Device& dev, Targets& t) {
     for (vk::Image* i : {&t.color, &t.mask, &t.maskBase, &t.depth, &t.count}) vk::destroyImage(dev, *i);
     vk::destroyBuffer(dev, t.countReadback);
-    for (vk::Buffer* b : {&t.colorReadback, &t.maskReadback, &t.cpuIndices, &t.lightShading, &t.depthFloats}) vk::destroyBuffer(dev, *b);
+    for (vk::Buffer* b : {&t.colorReadback, &t.maskReadback, &t.cpuIndices, &t.lightShading}) vk::destroyBuffer(dev, *b);
 }
 
 Targets& acquireTargets(Renderer& r, VkExtent2D extent, size_t lights, bool counting) {

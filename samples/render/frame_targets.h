@@ -23,8 +23,6 @@ struct Targets {
     vk::Buffer lightShading;               // per light a gpu::LightShading, lightShadingStride bytes apart
     VkDeviceSize lightShadingStride = 0;
     std::vector<uint32_t> cpuFirst, cpuCount;  // per light: first index and count in cpuIndices
-    // Tile culling: the pre-pass depth as floats (D32_SFLOAT_S8_UINT), copied once a frame.
-    vk::Buffer depthFloats;
 };
 
 // Render targets and read-back buffers, kept between frames of the same size and light count.

@@ -7,7 +7,6 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "../../compute/api_internal.h"
 #include "../../compute/part_policy.h"
 #include "reference_generator.h"
 
@@ -17,7 +16,6 @@
 #include "frame_targets.h"
 #include "../../raster/fill_cuts.h"
 #include "count_view.h"
-#include "../../raster/tile_cull.h"
 #include "stencil_readback.h"
 #include "volume_view.h"
 #include "../../compute/vk/calls.h"
@@ -55,6 +53,7 @@ struct FrameContext {
     glm::mat4 viewProj;
     std::vector<VolumeDraw>* draws;  // GPU volumes: svgen::record's draws, one per light
     const ScenePose* pose;           // deforming scenes
+    bool tiling;                     // tile culling may run (FramePlan::tiling)
 };
 
 gpu::RasterParams rasterParams(const FrameContext& f, glm::vec4 light, glm::vec4 lightColor) {
@@ -125,41 +124,28 @@ void applyCut(const FrameContext& f, VkCommandBuffer cmd, size_t l, const Stream
     vkCmdPushConstants(cmd, f.r.pipelines.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(p), &p);
 }
 
-bool cullsTiles(const FrameContext& f, size_t l) {
-    return f.r.tileCull && l < f.r.tileCull->active.size() && f.r.tileCull->active[l];
-}
-
-// Each tile of light l's z-pass scissor, its scissor set to the tile (within the stream's), then
-// visit(tx, ty); the stream's scissor again at the end.
-template <typename Visit>
-void forEachTile(const TileCullPass& t, VkCommandBuffer cmd, size_t l, Visit&& visit) {
-    const VkRect2D s = t.scissor[l];
-    const int32_t size = int32_t(gpu::SVGEN_TILE_SIZE);
-    const int32_t sx1 = s.offset.x + int32_t(s.extent.width), sy1 = s.offset.y + int32_t(s.extent.height);
-    for (int32_t ty = s.offset.y / size; ty * size < sy1; ++ty)
-        for (int32_t tx = s.offset.x / size; tx * size < sx1; ++tx) {
-            const int32_t x0 = std::max(tx * size, s.offset.x), y0 = std::max(ty * size, s.offset.y);
-            const int32_t x1 = std::min((tx + 1) * size, sx1), y1 = std::min((ty + 1) * size, sy1);
-            const VkRect2D tile{{x0, y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
-            vkCmdSetScissor(cmd, 0, 1, &tile);
-            visit(uint32_t(tx), uint32_t(ty));
-        }
-    vkCmdSetScissor(cmd, 0, 1, &s);
-}
-
-// Tile culling (tile_cull.h): after a z-pass command, its pieces, bin by bin in the tiles of the
-// stream's scissor, each in its tile's scissor; then the stream's index buffer and scissor again.
+// Tile culling (svgen::record, VolumeDraw's tile fields): after a z-pass command, its pieces, bin
+// by bin over the tiles of the stream's scissor, each in its tile's part of it; then the stream's
+// index buffer and scissor again.
 void drawTilePieces(const FrameContext& f, VkCommandBuffer cmd, size_t l, const VolumeDraw& d, VkDeviceSize offset) {
     const VkDeviceSize commands[gpu::SVGEN_TILE_COMMANDS] = {d.zpassDrawOffset, d.upParityDrawOffset, d.downParityDrawOffset,
                                                              d.upTwiceDrawOffset, d.downTwiceDrawOffset};
     const VkDeviceSize* c = std::find(commands, commands + gpu::SVGEN_TILE_COMMANDS, offset);
-    if (!cullsTiles(f, l) || c == commands + gpu::SVGEN_TILE_COMMANDS) return;
-    const TileCullPass& t = *f.r.tileCull;
-    vkCmdBindIndexBuffer(cmd, t.pieces.buffer, 0, VK_INDEX_TYPE_UINT32);  // bins carry the light's region in firstIndex
-    forEachTile(t, cmd, l, [&](uint32_t tx, uint32_t ty) {
-        vkCmdDrawIndexedIndirect(cmd, t.binDraws.buffer, tileDrawOffset(t, l, uint32_t(c - commands), tx, ty), 1,
-                                 sizeof(VkDrawIndexedIndirectCommand));
-    });
+    if (!d.tiled || c == commands + gpu::SVGEN_TILE_COMMANDS) return;
+    const VkRect2D s = f.targets.cuts[l].zpass.scissor;
+    const int32_t size = int32_t(d.tileSize);
+    const int32_t sx1 = s.offset.x + int32_t(s.extent.width), sy1 = s.offset.y + int32_t(s.extent.height);
+    vkCmdBindIndexBuffer(cmd, d.tileIndexBuffer, 0, VK_INDEX_TYPE_UINT32);  // bins carry the slot's region in firstIndex
+    for (int32_t ty = s.offset.y / size; ty * size < sy1 && ty < int32_t(d.tilesY); ++ty)
+        for (int32_t tx = s.offset.x / size; tx * size < sx1 && tx < int32_t(d.tilesX); ++tx) {
+            const int32_t x0 = std::max(tx * size, s.offset.x), y0 = std::max(ty * size, s.offset.y);
+            const int32_t x1 = std::min((tx + 1) * size, sx1), y1 = std::min((ty + 1) * size, sy1);
+            const VkRect2D tile{{x0, y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
+            vkCmdSetScissor(cmd, 0, 1, &tile);
+            vkCmdDrawIndexedIndirect(cmd, d.tileDrawBuffer, tileDrawOffset(d, uint32_t(c - commands), uint32_t(tx), uint32_t(ty)), 1,
+                                     sizeof(VkDrawIndexedIndirectCommand));
+        }
+    vkCmdSetScissor(cmd, 0, 1, &s);
     vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
 }
 
@@ -379,16 +365,11 @@ void recordDepthPrepass(const FrameContext& f, VkCommandBuffer cmd) {
     drawMesh(f, cmd, f.r.pipelines.prepass);
     vkCmdEndRendering(cmd);
     toTransferSource(cmd, f.targets.maskBase);  // each light's mask starts as a copy (restoreMask)
-    if (f.targets.depthFloats.buffer) {  // tile culling (the last frame's kernels read it)
-        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_READ_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
-                          VK_ACCESS_2_TRANSFER_WRITE_BIT);
-        recordAspectCopy(cmd, f.targets.depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, f.extent, f.targets.depthFloats.buffer);
-    }
     timestamp(f, cmd, 1);
 }
 
 // All lights at once, through the public API: the mesh is read once, each light gets its own
-// slot and draws; then tile culling's kernels on the z-pass streams.
+// slot and draws, and, after the depth pre-pass, the z-pass streams are tile culled.
 void recordGeneration(const FrameContext& f, VkCommandBuffer cmd) {
     RecordParams p;
     p.mesh = f.scene.mesh;
@@ -398,20 +379,20 @@ void recordGeneration(const FrameContext& f, VkCommandBuffer cmd) {
     p.policy = partPolicyFor(f.settings);
     p.partBounds = f.scene.partBounds ? f.scene.partBounds->data() : nullptr;
     p.frame = f.r.frame;
-    p.sideDoubling = f.settings.cuts.sideDoubling;
-    // The renderer computes and applies its own fill cuts (writePartModes, drawStream): record's are
-    // for recordStencilVolumes, which it does not use.
-    p.cuts.scissor = p.cuts.depthClip = p.cuts.boxClip = p.cuts.truncate = false;
-    std::vector<glm::vec3> farNormals;
-    for (const VolumeCuts& c : f.targets.cuts) farNormals.push_back(c.zpass.truncNormal);
-    if (farNormals.size() == p.lightCount) p.farNormals = farNormals.data();
+    const FillCutSettings& c = f.settings.cuts;
+    p.sideDoubling = c.sideDoubling;
+    // The same cuts as the renderer's own (writePartModes: the same boxes and receivers), which it
+    // applies with its pipelines; record marks the truncated vertices and culls tiles with them.
+    p.cuts.scissor = c.scissorVolumes;
+    p.cuts.depthClip = c.clipVolumeDepth;
+    p.cuts.boxClip = c.clipVolumeBox;
+    p.cuts.truncate = c.truncateVolumes;
+    p.cuts.tiles = f.tiling ? c.tileCulling : TileCulling::Off;
+    p.cuts.tileSize = c.tileSize;
+    p.receivers = &f.scene.bounds;
+    p.depthImage = f.targets.depth.image;
+    p.depthFormat = f.r.pipelines.formats.depthStencil;
     *f.draws = record(f.r.api, f.r.volumes, cmd, p);
-    if (f.r.tileCull) {
-        std::vector<TileCullStreams> streams;
-        for (const VolumeDraw& d : *f.draws)
-            streams.push_back({d.indirectBuffer, d.zfailDrawOffset, d.indexBuffer, f.r.volumes->out.indices[d.slot].size});
-        recordTileCull(f.r.ctx->dev, cmd, *f.r.tileCull, f.scene.mesh->gpu.genPositions.buffer, streams);
-    }
 }
 
 void recordLights(const FrameContext& f, VkCommandBuffer cmd) {
@@ -559,14 +540,8 @@ void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, F
 }  // namespace
 
 glm::mat4 frameViewProjection(const FrameSettings& s) {
-    const FrameView& v = s.view;
-    const float aspect = float(v.width) / float(v.height);
-    Camera relative = v.camera;  // eye-relative, as shaders/volume.vert transforms
-    relative.target = glm::vec3(glm::dvec3(v.camera.target) - glm::dvec3(v.camera.eye));
-    relative.eye = glm::vec3(0.0f);
-    const glm::mat4 proj = v.farPlane > 0.0f ? finiteProjection(v.camera.fovYDegrees, aspect, v.camera.nearDist, v.farPlane)
-                                        : infiniteProjection(v.camera.fovYDegrees, aspect, v.camera.nearDist);
-    return proj * viewMatrix(relative);
+    const FrameView& v = s.view;  // eye-relative, as shaders/volume.vert transforms
+    return eyeRelativeViewProjection(v.camera, float(v.width) / float(v.height), v.farPlane);
 }
 
 Renderer createRenderer(vk::Context& ctx) {
@@ -608,7 +583,6 @@ void destroyRenderer(Renderer& r) {
     destroyFillCounter(dev, r.fill);
     destroyVolumeView(dev, r.volumeView);
     destroyStencilReadback(dev, r.stencilReadback);
-    destroyTileCullPass(dev, r.tileCull);
     if (r.targets) {
         destroyTargets(dev, r.targets->targets);
         delete r.targets;
@@ -645,16 +619,15 @@ SceneGPU posedScene(const SceneGPU& bindScene, const FrameSettings& settings, co
     return scene;
 }
 
-FramePlan planFrame(const Renderer& r, const SceneGPU& scene, const FrameSettings& settings) {
+FramePlan planFrame(const Renderer& r, const FrameSettings& settings) {
     FramePlan plan;
     plan.extent = {uint32_t(settings.view.width), uint32_t(settings.view.height)};
     plan.lights = settings.view.lights.size();
     plan.counting = settings.diagnostics.detectStencilOverflow && settings.method != ShadowMethod::ShadowMap;
     plan.gpuVolumes = usesGpuVolumes(settings.method);
-    // Tile culling: float depths to copy out; the volume view draws the streams themselves.
-    const bool wanted = settings.cuts.tileCulling == TileCulling::On ||
-                        (settings.cuts.tileCulling == TileCulling::Auto && scene.buffers.triangleCount >= kTileCullMinTriangles);
-    plan.tiling = plan.gpuVolumes && wanted && settings.diagnostics.show != FrameShow::Volumes &&
+    // Tile culling: svgen::record decides Auto by the mesh's triangles; it reads the pre-pass depth,
+    // which must be D32_SFLOAT_S8_UINT. The volume view draws the streams themselves, uncut.
+    plan.tiling = plan.gpuVolumes && settings.cuts.tileCulling != TileCulling::Off && settings.diagnostics.show != FrameShow::Volumes &&
                   r.pipelines.formats.depthStencil == VK_FORMAT_D32_SFLOAT_S8_UINT;
     plan.countFill = settings.diagnostics.countFill && settings.method != ShadowMethod::ShadowMap;
     return plan;
@@ -666,13 +639,6 @@ void prepareFrame(Renderer& r, const SceneGPU& scene, const FrameSettings& setti
                   FrameResult& out) {
     writeLightShading(r, settings, targets);
     if (plan.gpuVolumes) writePartModes(scene, settings, targets, out);
-    if (plan.tiling && !r.tileCull) r.tileCull = createTileCullPass(r.ctx->dev);
-    if (!plan.tiling && r.tileCull) r.tileCull->active.assign(plan.lights, false);
-    if (plan.tiling)
-        vk::ensureStorageBuffer(r.ctx->dev, targets.depthFloats, VkDeviceSize(plan.extent.width) * plan.extent.height * 4,
-                                vk::MemoryUse::DeviceLocal);
-    else
-        vk::destroyBuffer(r.ctx->dev, targets.depthFloats);  // no copy this frame
     if (plan.gpuVolumes && (!r.volumes || r.volumesCapacity != r.requestedCapacity)) {
         // An explicitly requested capacity is honoured exactly, so tests can force the overflow path.
         destroyVolumes(r.api, r.volumes);
@@ -689,15 +655,6 @@ void prepareFrame(Renderer& r, const SceneGPU& scene, const FrameSettings& setti
         r.stencilReadback = prepareStencilReadback(r.ctx->dev, r.stencilReadback, plan.extent, plan.lights);
 }
 
-void prepareTiles(const FrameContext& f, size_t lights) {
-    std::vector<TileCullLight> tileLights(lights);
-    for (size_t l = 0; l < lights; ++l) {
-        const StreamCut& cut = f.targets.cuts[l].zpass;
-        tileLights[l] = {cut.draw, volumeParams(f, l, &cut), cut.scissor};
-    }
-    prepareTileCull(f.r.ctx->dev, *f.r.tileCull, tileLights, f.extent, f.targets.depthFloats.buffer);
-}
-
 void submitFrame(const FrameContext& f) {
     VkCommandBuffer cmd = vk::beginOneShot(*f.r.ctx);
     try {
@@ -711,7 +668,7 @@ void submitFrame(const FrameContext& f) {
 
 // The API's way: the frame's counters are read after its fence, and an overflowed frame (which
 // drew no volume of the light) is drawn again with grown streams. False: draw it again.
-bool collectVolumes(Renderer& r, uint64_t frame, size_t lights, FrameResult& out) {
+bool collectVolumes(Renderer& r, uint64_t frame, size_t lights, const std::vector<VolumeDraw>& draws, FrameResult& out) {
     const FrameStatus st = collect(r.api, r.volumes, frame);
     if (st.overflowed && out.regenerations < kMaxRegenerations) {
         ++out.regenerations;
@@ -723,6 +680,10 @@ bool collectVolumes(Renderer& r, uint64_t frame, size_t lights, FrameResult& out
         out.lights[l].sideTriangles = st.slots[l].sideTriangles;
         out.lights[l].capTriangles = st.slots[l].capTriangles;
         out.lights[l].indices = st.slots[l].indices;
+        if (l < draws.size() && draws[l].tiled) {
+            out.lights[l].tileSplitTriangles = int32_t(st.slots[l].tileSplitTriangles);
+            out.lights[l].tileDroppedTriangles = int32_t(st.slots[l].tileDroppedTriangles);
+        }
     }
     out.indexCapacity = st.capacity;
     return true;
@@ -733,30 +694,18 @@ void drawFrame(Renderer& r, const SceneGPU& scene, const FrameSettings& settings
                const Targets& targets, FrameResult& out) {
     std::vector<VolumeDraw> draws;
     for (;;) {
-        const FrameContext f{r, scene, settings, targets, plan.extent, frameViewProjection(settings), &draws, pose};
-        if (plan.tiling) prepareTiles(f, plan.lights);
+        const FrameContext f{r, scene, settings, targets, plan.extent, frameViewProjection(settings), &draws, pose, plan.tiling};
         submitFrame(f);
         const uint64_t frame = r.frame++;
         out.lights.resize(plan.lights);
-        if (!plan.gpuVolumes || collectVolumes(r, frame, plan.lights, out)) return;
+        if (!plan.gpuVolumes || collectVolumes(r, frame, plan.lights, draws, out)) return;
     }
-}
-
-void readTileStats(TileCullPass& t, size_t lights, FrameResult& out) {
-    for (size_t l = 0; l < lights; ++l) {
-        if (!t.active[l]) continue;
-        const gpu::TileState st = tileState(t, l);
-        out.lights[l].tileSplitTriangles = st.overflow ? 0 : int32_t(st.split);
-        out.lights[l].tileDroppedTriangles = st.overflow ? 0 : int32_t(st.dropped);
-    }
-    growTileCapacity(t);
 }
 
 // The submitted frame's timings, counts, image and masks.
 void readFrame(Renderer& r, const FrameSettings& settings, const FramePlan& plan, const Targets& targets, bool deformed,
                FrameResult& out) {
     readTimings(r, out, settings.method == ShadowMethod::CpuZFail, plan.gpuVolumes, deformed);
-    if (plan.tiling) readTileStats(*r.tileCull, plan.lights, out);
     if (plan.counting) countOverflows(targets, settings, out);
     if (plan.countFill) {
         std::vector<int64_t> perLight;
@@ -778,7 +727,7 @@ void readFrame(Renderer& r, const FrameSettings& settings, const FramePlan& plan
 FrameResult renderFrame(Renderer& r, const SceneGPU& bindScene, const FrameSettings& settings, const ScenePose* pose) {
     validate(settings);
     const SceneGPU scene = posedScene(bindScene, settings, pose);
-    const FramePlan plan = planFrame(r, scene, settings);
+    const FramePlan plan = planFrame(r, settings);
     ensureTimestamps(r, 2 + 3 * uint32_t(plan.lights) + 2);
     Targets& targets = acquireTargets(r, plan.extent, plan.lights, plan.counting);
     FrameResult out;

@@ -34,10 +34,10 @@ enum class ShadowMethod {
 const char* methodName(ShadowMethod m);
 bool parseMethodName(const std::string& name, ShadowMethod& out);
 
-// Tile culling (raster/tile_cull.h). Auto: on for scenes of at least kTileCullMinTriangles
-// triangles, where the volumes' fill outweighs its fixed cost (on lavapipe about 3 ms a frame).
-enum class TileCulling { Off, Auto, On };
-constexpr uint32_t kTileCullMinTriangles = 50000;
+// Tile culling (svgen::TileCulling, RecordParams::Cuts::tiles). Auto: on for scenes of at least
+// kTileCullMinTriangles triangles (the API's default), where the volumes' fill outweighs its fixed
+// cost (on lavapipe about 3 ms a frame).
+constexpr uint32_t kTileCullMinTriangles = RecordParams::Cuts{}.tileMinTriangles;
 
 // What the colour image shows (svgen render --show).
 enum class FrameShow {
@@ -65,10 +65,11 @@ struct FillCutSettings {
     bool clipVolumeBox = true;    // z-pass / z-fail clipped to the scene box's faces on the eye's / the far side
     bool truncateVolumes = true;  // with clipVolumeBox: z-pass far vertices stopped on a clipped face, not at w = 0
     SideDoubling sideDoubling = SideDoubling::Auto;  // sides of multiplicity 2 drawn once for two (stencil_doubling.h)
-    // Per light, z-pass volume triangles drawn only in the 64x64 screen tiles where they can be
-    // nearer than the visible surface (raster/tile_cull.h). Exact: the masks are the same bit for
-    // bit. Needs the D32_SFLOAT_S8_UINT depth format; not with show Volumes.
+    // Per light, z-pass volume triangles drawn only in the screen tiles (tileSize pixels a side)
+    // where they can be nearer than the visible surface (svgen::record's tile culling). Exact: the
+    // masks are the same bit for bit. Needs the D32_SFLOAT_S8_UINT depth format; not with show Volumes.
     TileCulling tileCulling = TileCulling::Auto;
+    uint32_t tileSize = RecordParams::Cuts{}.tileSize;
 };
 
 // What the frame measures and shows besides its masks: overflow detection, fill counts, the view mode.
@@ -155,7 +156,6 @@ struct RenderTargetsCache;  // renderer.cpp: images and read-back buffers reused
 struct FillCounter;         // fill_count.h
 struct VolumeView;          // volume_view.h
 struct StencilReadback;     // stencil_readback.h
-struct TileCullPass;        // tile_cull.h
 
 struct Renderer {
     vk::Context* ctx = nullptr;
@@ -170,7 +170,6 @@ struct Renderer {
     FillCounter* fill = nullptr;         // created on first use (countFill)
     VolumeView* volumeView = nullptr;    // created on first use (FrameShow::Volumes)
     StencilReadback* stencilReadback = nullptr;  // created on first use (FrameShow::Counts)
-    TileCullPass* tileCull = nullptr;            // created on first use (FillCutSettings::tileCulling)
     RenderTargetsCache* targets = nullptr;  // created on first frame, rebuilt when size or light count changes
     VkQueryPool timestamps = VK_NULL_HANDLE;
     uint32_t timestampCount = 0;
