@@ -67,31 +67,37 @@ function(svgen_target_defaults target)
 endfunction()
 
 # --- Shaders: GLSL compiled to SPIR-V at build time and embedded as uint32_t arrays -------------
-file(GLOB SVGEN_SHADER_SOURCES CONFIGURE_DEPENDS
-  ${SVGEN_DIR}/shaders/*.comp ${SVGEN_DIR}/shaders/*.vert ${SVGEN_DIR}/shaders/*.frag)
-file(GLOB SVGEN_SHADER_HEADERS CONFIGURE_DEPENDS ${SVGEN_DIR}/shaders/*.h ${SVGEN_DIR}/shaders/*.glsl)
+# svgen_embed_shaders(TARGET DIR NAMESPACE): every .comp/.vert/.frag in DIR compiled, and OUT_TABLE
+# a generated .cpp whose NAMESPACE::findShader(name) returns them (compute/vk/shaders.h). svgen::svgen
+# embeds shaders/ (the generator and the stencil stage); the CLI its own, shaders/cli/.
 set(SVGEN_SPV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spv)
 file(MAKE_DIRECTORY ${SVGEN_SPV_DIR})
-set(SVGEN_SPV_HEADERS)
-set(SVGEN_SPV_INCLUDES "")
-set(SVGEN_SPV_TABLE "")
-foreach(src ${SVGEN_SHADER_SOURCES})
-  get_filename_component(name ${src} NAME_WE)
-  get_filename_component(ext ${src} LAST_EXT)
-  string(SUBSTRING ${ext} 1 -1 stage)
-  set(var spv_${name}_${stage})
-  set(out ${SVGEN_SPV_DIR}/${name}_${stage}.h)
-  add_custom_command(OUTPUT ${out}
-    COMMAND ${GLSLANG_VALIDATOR} --quiet -V --target-env vulkan1.2 -I${SVGEN_DIR}/shaders
-            --vn ${var} -o ${out} ${src}
-    DEPENDS ${src} ${SVGEN_SHADER_HEADERS}
-    COMMENT "glslangValidator ${name}.${stage}" VERBATIM)
-  list(APPEND SVGEN_SPV_HEADERS ${out})
-  string(APPEND SVGEN_SPV_INCLUDES "#include \"${name}_${stage}.h\"\n")
-  string(APPEND SVGEN_SPV_TABLE "    {\"${name}.${stage}\", ${var}, sizeof(${var})},\n")
-endforeach()
-configure_file(${SVGEN_DIR}/compute/vk/shader_table.cpp.in ${SVGEN_SPV_DIR}/shader_table.cpp @ONLY)
-add_custom_target(svgen_shaders DEPENDS ${SVGEN_SPV_HEADERS})
+function(svgen_embed_shaders target dir namespace out_table)
+  file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.comp ${dir}/*.vert ${dir}/*.frag)
+  file(GLOB headers CONFIGURE_DEPENDS ${SVGEN_DIR}/shaders/*.h ${SVGEN_DIR}/shaders/*.glsl ${dir}/*.h ${dir}/*.glsl)
+  set(spv_headers)
+  set(SVGEN_SPV_INCLUDES "")
+  set(SVGEN_SPV_TABLE "")
+  set(SVGEN_SPV_NAMESPACE ${namespace})
+  foreach(src ${sources})
+    get_filename_component(name ${src} NAME_WE)
+    get_filename_component(ext ${src} LAST_EXT)
+    string(SUBSTRING ${ext} 1 -1 stage)
+    set(var spv_${name}_${stage})
+    set(out ${SVGEN_SPV_DIR}/${name}_${stage}.h)
+    add_custom_command(OUTPUT ${out}
+      COMMAND ${GLSLANG_VALIDATOR} --quiet -V --target-env vulkan1.2 -I${SVGEN_DIR}/shaders
+              --vn ${var} -o ${out} ${src}
+      DEPENDS ${src} ${headers}
+      COMMENT "glslangValidator ${name}.${stage}" VERBATIM)
+    list(APPEND spv_headers ${out})
+    string(APPEND SVGEN_SPV_INCLUDES "#include \"${name}_${stage}.h\"\n")
+    string(APPEND SVGEN_SPV_TABLE "    {\"${name}.${stage}\", ${var}, sizeof(${var})},\n")
+  endforeach()
+  configure_file(${SVGEN_DIR}/compute/vk/shader_table.cpp.in ${out_table} @ONLY)
+  add_custom_target(${target} DEPENDS ${spv_headers})
+endfunction()
+svgen_embed_shaders(svgen_shaders ${SVGEN_DIR}/shaders svgen::vk ${SVGEN_SPV_DIR}/shader_table.cpp)
 
 # --- svgen::svgen: the generator (compute/) and the stencil stage (raster/); Vulkan only ----------
 set(SVGEN_EVAL_SOURCES ${SVGEN_DIR}/samples/eval/raycast.cpp ${SVGEN_DIR}/samples/eval/mask_metric.cpp
@@ -173,7 +179,10 @@ if(SVGEN_BUILD_CLI OR SVGEN_BUILD_TESTS)
   file(GLOB SVGEN_APP_SOURCES CONFIGURE_DEPENDS ${SVGEN_DIR}/samples/*.cpp ${SVGEN_DIR}/samples/render/*.cpp)
   list(FILTER SVGEN_APP_SOURCES EXCLUDE REGEX ".*/samples/(main|view_flags)\\.cpp$")
   list(REMOVE_ITEM SVGEN_APP_SOURCES ${SVGEN_SCENE_SOURCES})
-  add_library(svgen_app STATIC ${SVGEN_APP_SOURCES})
+  svgen_embed_shaders(svgen_cli_shaders ${SVGEN_DIR}/shaders/cli svgen::cli ${SVGEN_SPV_DIR}/cli_shader_table.cpp)
+  add_library(svgen_app STATIC ${SVGEN_APP_SOURCES} ${SVGEN_SPV_DIR}/cli_shader_table.cpp)
+  add_dependencies(svgen_app svgen_cli_shaders)
+  target_include_directories(svgen_app PRIVATE ${SVGEN_SPV_DIR})
   svgen_target_defaults(svgen_app)
   target_link_libraries(svgen_app PUBLIC svgen svgen_scene svgen_view_flags svgen_eval Vulkan::Vulkan CLI11::CLI11
                         nlohmann_json::nlohmann_json Threads::Threads)
@@ -198,8 +207,9 @@ if(SVGEN_INSTALL)
     install(TARGETS svgen_scene svgen_view_flags EXPORT svgenTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
     install(FILES ${SVGEN_SCENE_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/samples)
     # What the scene headers include besides the public ones (the deform kernel's vertex layout).
-    install(FILES ${SVGEN_DIR}/compute/text.h ${SVGEN_DIR}/compute/gpu_layout.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/compute)
+    install(FILES ${SVGEN_DIR}/compute/text.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/compute)
     install(FILES ${SVGEN_DIR}/shaders/svgen_shared.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/shaders)
+    install(FILES ${SVGEN_DIR}/shaders/cli/deform_layout.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/shaders/cli)
   endif()
   install(EXPORT svgenTargets NAMESPACE svgen:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/svgen)
   configure_package_config_file(${SVGEN_DIR}/cmake/svgenConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/svgenConfig.cmake

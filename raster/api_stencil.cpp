@@ -13,6 +13,7 @@
 #include <cstring>
 #include "../compute/vk/calls.h"
 #include "stencil_doubling.h"
+#include "stencil_gpu_layout.h"
 
 namespace svgen {
 

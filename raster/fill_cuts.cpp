@@ -5,7 +5,7 @@
 #include <array>
 #include <cmath>
 
-#include "../compute/gpu_layout.h"
+#include "stencil_gpu_layout.h"
 
 namespace svgen {
 namespace {

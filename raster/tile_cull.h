@@ -37,7 +37,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "../compute/gpu_layout.h"
+#include "stencil_gpu_layout.h"
 #include "../compute/vk/buffer.h"
 
 namespace svgen {

@@ -3,7 +3,7 @@
 // matrix in the palette), so one kernel (shaders/deform.comp) serves skins, morphs and moving nodes.
 //
 // Contract:
-//  - DeformMesh holds one gpu::DeformVertex per vertex (layout in shaders/svgen_shared.h) and the
+//  - DeformMesh holds one gpu::DeformVertex per vertex (layout in shaders/cli/deform_layout.h) and the
 //    morph deltas they name; every joint < paletteSize, every morph weight index < morphWeights,
 //    deltas in range, weights finite and summing to 1 (checkDeformMesh says which vertex is not).
 //  - A Pose gives paletteSize matrices and morphWeights floats for one frame.
@@ -19,10 +19,17 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "../compute/gpu_layout.h"
+#include <cstddef>
+
 #include "../compute/mesh.h"
+#include "../shaders/cli/deform_layout.h"
 
 namespace svgen {
+namespace gpu {
+static_assert(sizeof(DeformVertex) == 80 && offsetof(DeformVertex, jointPairs0) == 16 && offsetof(DeformVertex, weights0) == 32 &&
+              offsetof(DeformVertex, morphFirst) == 64, "std430 layout of shaders/deform.comp's DeformVertex");
+static_assert(sizeof(DeformParams) == 16);
+}  // namespace gpu
 
 constexpr uint32_t kMaxInfluences = 8;
 constexpr uint32_t kMaxPalette = 65536;  // joints are 16-bit

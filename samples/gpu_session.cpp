@@ -1,4 +1,5 @@
 #include "gpu_session.h"
+#include "render/cli_shaders.h"
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -18,6 +19,7 @@ bool validationRequested(bool flag) {
 GpuSession::GpuSession(const std::string& device, bool validation) {
     vk::ContextOptions options;
     options.getInstanceProcAddr = vkGetInstanceProcAddr;
+    options.extraShaders = cli::findShader;
     options.validation = validation;
     options.deviceName = device;
     try {

@@ -3,7 +3,7 @@
 // The stencil doubling's rectangle (raster/stencil_doubling.h): two triangles over the NDC
 // rectangle finalize.comp wrote for the slot, a superset of the pixels its sides drawn once for
 // two can touch. No attributes; the draw is indirect, 6 vertices or none.
-#include "svgen_shared.h"
+#include "stencil_layout.h"
 
 layout(push_constant) uniform Push { uint slot; } push;
 layout(std430, binding = 0) readonly buffer Counters { GenCounters counters[]; };

@@ -5,7 +5,7 @@
 // else 0; 0 too beyond a point light's range. The facing and range rules are shaders/shading.glsl's shadeLit: the geometric normal, turned toward
 // the eye, against the direction to the light, both relative to the eye. The draw for the
 // stencil != 0 pixels uses the same shader with a blend that writes 0.
-#include "svgen_shared.h"
+#include "stencil_layout.h"
 
 layout(push_constant) uniform Push { InstanceRasterParams params; };
 layout(std430, binding = SVGEN_RASTER_POSITIONS) readonly buffer Positions { float positions[]; };

@@ -11,7 +11,7 @@
 // InstanceCut as clip distances and the far truncation, as volume.vert applies them, in the
 // eye-relative world coordinates worldFromObject gives). Both compute gl_Position from h by the
 // same expression, so finite vertices (the caps) get the pre-pass's positions either way.
-#include "svgen_shared.h"
+#include "stencil_layout.h"
 
 layout(push_constant) uniform Push { InstanceRasterParams params; };
 layout(std430, binding = SVGEN_RASTER_POSITIONS) readonly buffer Positions { float positions[]; };

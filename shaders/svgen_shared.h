@@ -1,5 +1,8 @@
-// Buffer layouts and limits shared by the C++ host code and the GLSL kernels.
-// The C++ side static_asserts every size and offset (compute/gpu_layout.h), so the two cannot drift.
+// Buffer layouts and limits shared by the C++ host code and the GLSL kernels: what every stage
+// shares (the index encoding, DrawIndexed) and the generator's own layouts. The stencil stage's are
+// in stencil_layout.h, the CLI's passes' in cli/cli_shared.h. The C++ side static_asserts every
+// size and offset (compute/gpu_layout.h, raster/stencil_gpu_layout.h,
+// samples/render/cli_gpu_layout.h), so the two cannot drift.
 //
 // Index encoding of generated volume geometry (Doom 3's doubled-vertex idea without doubling the
 // vertex buffer): an index i < SVGEN_FAR_BIT names mesh vertex i at w = 1; i | SVGEN_FAR_BIT names
@@ -49,23 +52,6 @@ SVGEN_CONST uint SVGEN_MAX_LIGHTS = 16u;
 SVGEN_CONST uint SVGEN_SIDES_TWICE = 0u;     // written twice into the single draws
 SVGEN_CONST uint SVGEN_SIDES_AUTO = 1u;      // written once; per light a stencil doubling or a second instance, the cheaper
 SVGEN_CONST uint SVGEN_SIDES_DOUBLING = 2u;  // written once; always the stencil doubling
-// Raster flags (RasterParams.rasterFlags).
-// Vertices at infinity get z_clip = w_clip * 2^-30, a depth just inside the far end of the
-// reversed range (Pinf gives them exactly 0, on the clip boundary, which clippers need not keep;
-// only surfaces farther than 2^30 near distances compare as beyond them).
-SVGEN_CONST uint SVGEN_RASTER_PIN_FAR = 1u;
-// Fill cuts (raster/fill_cuts.h): clip volume geometry farther / nearer than RasterParams.clipDepth
-// along the view direction (gl_ClipDistance in volume.vert), where no fragment can change a count.
-SVGEN_CONST uint SVGEN_RASTER_CLIP_FAR = 2u;
-SVGEN_CONST uint SVGEN_RASTER_CLIP_NEAR = 4u;
-// ... and keep only the inner side of these faces of the clip box (RasterParams: volume draws).
-SVGEN_CONST uint SVGEN_RASTER_CLIP_BOX_SHIFT = 3u;  // bit SHIFT + 2 * axis + (0: min face, 1: max face)
-SVGEN_CONST uint SVGEN_RASTER_CLIP_BOX_MASK = 63u << 3u;
-// ... and a far vertex with SVGEN_TRUNC_BIT stops where its ray meets this clip-box face (same
-// numbering, stored + 1; 0: none): everything beyond it is clipped anyway.
-SVGEN_CONST uint SVGEN_RASTER_TRUNC_SHIFT = 9u;
-SVGEN_CONST uint SVGEN_RASTER_TRUNC_MASK = 7u << 9u;
-
 // Descriptor bindings, named once for GLSL (layout(binding = ...)) and C++ (the set layouts).
 // Generation kernels (shaders/generator_common.glsl, compute/generator.cpp):
 SVGEN_CONST uint SVGEN_GEN_LIGHTS = 0u;           // uniform GenLight[SVGEN_MAX_LIGHTS]
@@ -83,34 +69,6 @@ SVGEN_CONST uint SVGEN_GEN_SILHOUETTES = 11u;     // storage uvec4[] (the silhou
 SVGEN_CONST uint SVGEN_GEN_CODE_TEXELS = 12u;     // uniform texel buffer, R32UI view of the codes
 SVGEN_CONST uint SVGEN_GEN_SILHOUETTE_TEXELS = 13u;  // uniform texel buffer, RGBA32UI view of the list
 SVGEN_CONST uint SVGEN_GEN_BINDINGS = 14u;
-// Raster passes (shaders/*.vert, *.frag; raster/passes.cpp, raster/shadowmap.cpp), storage buffers:
-SVGEN_CONST uint SVGEN_RASTER_POSITIONS = 0u;     // float3 per vertex
-SVGEN_CONST uint SVGEN_RASTER_TRIANGLES = 1u;     // uint3 per triangle
-SVGEN_CONST uint SVGEN_RASTER_COLORS = 2u;        // float3 per triangle
-SVGEN_CONST uint SVGEN_RASTER_NORMALS = 3u;       // float3 per vertex (vertex-normal extrusion)
-SVGEN_CONST uint SVGEN_RASTER_LIGHT = 4u;         // LightShading of the light being shaded (light pass)
-SVGEN_CONST uint SVGEN_RASTER_BUFFERS = 5u;
-// Tile culling (raster/tile_cull.h; shaders/tile_{depth,args,split,scan}.comp, raster/tile_cull_pass.cpp):
-SVGEN_CONST uint SVGEN_TILE_FRAME = 0u;       // TileFrame
-SVGEN_CONST uint SVGEN_TILE_DEPTH = 1u;       // float per pixel: the pre-pass depth (copied)
-SVGEN_CONST uint SVGEN_TILE_FARTHEST = 2u;    // uint per tile: the bits of its farthest visible depth (the smallest)
-SVGEN_CONST uint SVGEN_TILE_DRAWS = 3u;       // the light's six DrawIndexed commands (GenCounters' first 120 bytes)
-SVGEN_CONST uint SVGEN_TILE_INDICES = 4u;     // the light's index stream: split and dropped triangles rewritten (a, a, a)
-SVGEN_CONST uint SVGEN_TILE_POSITIONS = 5u;   // vec4 per vertex: the generator's copy of the positions (one 16-byte load)
-SVGEN_CONST uint SVGEN_TILE_STATE = 6u;       // TileState, then per bin its count of pieces, then per bin its cursor
-SVGEN_CONST uint SVGEN_TILE_BIN_DRAWS = 7u;   // DrawIndexed per (command, tile): the pieces, drawn in the tile's scissor
-SVGEN_CONST uint SVGEN_TILE_PIECES = 8u;      // uint indices: the pieces, bin after bin
-SVGEN_CONST uint SVGEN_TILE_DECISIONS = 9u;   // uvec2 per triangle of the split ranges: 0 whole, else kept tiles + 1 and the tiles
-SVGEN_CONST uint SVGEN_TILE_BINDINGS = 10u;
-SVGEN_CONST uint SVGEN_TILE_RANGES = 3u;      // index ranges split: z-pass single sides, doubles counting up, down
-SVGEN_CONST uint SVGEN_TILE_COMMANDS = 5u;    // the commands drawing them: zpass, upParity, downParity, upTwice, downTwice
-SVGEN_CONST uint SVGEN_TILE_MAX_PIECES = 2u;  // the most tiles a split triangle is drawn in (TileFrame::maxPieces at most)
-// ... and the shadow-map light pass adds:
-SVGEN_CONST uint SVGEN_SHADOW_CUBE_MAP = 3u;
-SVGEN_CONST uint SVGEN_SHADOW_SUN_MAP = 4u;
-SVGEN_CONST uint SVGEN_SHADOW_DATA = 5u;
-SVGEN_CONST uint SVGEN_SHADOW_LIGHT = 6u;         // LightShading, as SVGEN_RASTER_LIGHT
-
 struct GpuEdge {
     uint v0;         // canonical: v0 < v1
     uint v1;
@@ -263,119 +221,6 @@ struct GatherParams {
     uint strideWords;
     uint vertexCount;  // welded vertices
     uint pad0;
-};
-
-// One vertex of a deforming mesh (shaders/deform.comp, compute/deform.h). Its position is
-//   sum_i weight_i * palette[joint_i] * (bind + sum_k morphWeights[weightBase + k] * deltas[morphFirst + k])
-// over eight influences: joint i is the 16-bit half (low first) of jointPairs[i / 2]; weights0
-// holds influences 0-3, weights1 4-7, summing to 1. A rigid vertex has one joint of weight 1.
-struct DeformVertex {
-    vec4 bind;         // xyz; w = 1
-    uint jointPairs0;
-    uint jointPairs1;
-    uint jointPairs2;
-    uint jointPairs3;
-    vec4 weights0;
-    vec4 weights1;
-    uint morphFirst;   // first delta (three floats each) of this vertex's morphCount deltas
-    uint morphCount;
-    uint weightBase;   // first of its morphCount morph weights
-    uint pad0;
-};
-
-// Push constants of shaders/deform.comp.
-struct DeformParams {
-    uint vertexCount;
-    uint outWordOffset;   // vertex 0's float3 in the output binding, in 4-byte words
-    uint outStrideWords;
-    uint pad0;
-};
-
-// Push constants of shaders/instance_volume.vert and instance_mask.frag (public API helpers). The
-// transform is volume.vert's, eye-relative, in the instance's object space: clip = clipFromEye *
-// (p - eye), so for the identity model it is svgen render's, bit for bit.
-struct InstanceRasterParams {
-    mat4 clipFromEye;  // eyeRelativeViewProjection * the model's linear part
-    vec4 light;        // the object-space light relative to the eye, (L.xyz - eye * L.w, L.w)
-    vec4 eye;          // object-space eye (w = 1)
-    // shadow mask: x = the point light's range in object space (0: unbounded). Volume draws
-    // (instance_volume_cut.vert): y = the bits of the stream's InstanceCut index.
-    vec4 range;
-    vec4 pad0;
-};
-
-// A volume stream's fill cut for the API's stencil pass (raster/fill_cuts.h; compute/api_record.cpp
-// writes one per slot and stream, shaders/instance_volume_cut.vert reads it), as volume.vert
-// applies it: the depth plane against clip.w, the clip box's faces and the truncation face in
-// eye-relative world coordinates (worldFromObject times the eye-relative object point).
-struct InstanceCut {
-    mat4 worldFromObject;  // the model's linear part (the translation column 0)
-    vec4 boxMin;           // the clip box relative to the eye
-    vec4 boxMax;
-    uvec4 flags;           // x: SVGEN_RASTER_CLIP_* bits and the truncation face (SVGEN_RASTER_TRUNC_*)
-    vec4 depth;            // x: the depth plane's view depth (SVGEN_RASTER_CLIP_FAR / _NEAR)
-};
-// The API's volume draws (raster/api_stencil.cpp): binding 0 SVGEN_RASTER_POSITIONS, then this.
-SVGEN_CONST uint SVGEN_API_VOLUME_CUTS = 1u;  // storage InstanceCut[]
-
-// What shading.glsl's shadeLit adds to the Lambert term of one light (std430, one record per light).
-// Cone (glTF KHR_lights_punctual): clamp(dot(spot.xyz, direction from the light) + spot.w, 0, 1)^2,
-// spot.xyz the spot's axis times 1 / (cos inner - cos outer), spot.w = -cos outer times the same;
-// (0, 0, 0, 1) for no cone. range.x > 0: unlit (mask 0) farther than that from the light, glTF's
-// window clamp(1 - (d / range)^4, 0, 1) nearer; 0: unbounded.
-struct LightShading {
-    vec4 spot;
-    vec4 range;
-};
-
-// Push constants of the raster passes.
-struct RasterParams {
-    mat4 viewProj;     // eye-relative: projection * rotation of the view (no translation)
-    vec4 light;        // homogeneous light position relative to the eye: (L.xyz - eye * L.w, L.w)
-    // rgb, a = ambient factor in the depth pre-pass. Volume draws (no shading) with clip-box bits
-    // reuse it: the clip box relative to the eye, (min.x, min.y, min.z, max.x).
-    vec4 lightColor;
-    vec4 eye;          // world-space eye position (subtracted from positions first); w: clip box max.y - eye.y
-    uint positionStride;
-    uint rasterFlags;  // SVGEN_RASTER_*
-    float clipDepth;   // with SVGEN_RASTER_CLIP_FAR / _NEAR: the clip plane's view depth
-    float clipBoxMaxZ; // with clip-box bits: max.z - eye.z
-};
-
-// Tile culling (raster/tile_cull.h): one slot's z-pass streams split by screen tiles. The
-// triangles are projected as the API's volume draws place them (instance_volume.glsl), from the
-// instance's object space taken relative to its eye, so large coordinates keep their precision.
-struct TileFrame {
-    mat4 clipFromEye;     // viewProjection * model * translate(eye): clip space from eye-relative object space
-    vec4 eye;             // the eye in object space
-    vec4 light;           // the object-space light relative to the eye: (L.xyz - eye * L.w, L.w)
-    vec4 trunc;           // with truncate: the z-pass stream's truncation plane (n, d) relative to the eye
-    uvec4 scissor;        // x0, y0, x1, y1 (exclusive): the z-pass stream's scissor
-    uint width;           // pixels
-    uint height;
-    uint tilesX;          // tiles of tileSize pixels per row (the image's)
-    uint tilesY;
-    uint capacity;        // indices the pieces buffer holds
-    uint maxPieces;       // a triangle kept in more tiles than this is drawn whole
-    uint pieceBase;       // the slot's first index in the pieces buffer (bound at offset 0 for drawing)
-    uint tileSize;        // pixels per tile side
-    uint truncate;        // 1: far vertices with SVGEN_TRUNC_BIT whose ray leaves through trunc stop on it
-    uint pad0;
-    uint pad1;
-    uint pad2;
-    vec4 margin;          // x: relative, y: absolute depth margin of the occlusion test
-};
-
-// Written by the kernels: the split kernels' dispatch, then what the frame needed.
-struct TileState {
-    uint groupsX;       // VkDispatchIndirectCommand of the split kernels
-    uint groupsY;
-    uint groupsZ;
-    uint overflow;      // 1: the pieces did not fit: nothing was split, no bin draws
-    uint required;      // indices the pieces needed
-    uint triangles;     // triangles of the split ranges
-    uint split;         // triangles drawn as pieces
-    uint dropped;       // triangles drawn in no tile
 };
 
 #ifdef __cplusplus

@@ -3,7 +3,7 @@
 // Tile culling, kernel 2 (raster/tile_cull.h), one invocation per light: the split kernels'
 // dispatch, one invocation per triangle of the ranges the light draws (a range whose commands
 // all have 0 instances is left alone).
-#include "svgen_shared.h"
+#include "stencil_layout.h"
 #include "tile_common.glsl"
 
 layout(local_size_x = 1) in;

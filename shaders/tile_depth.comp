@@ -3,7 +3,7 @@
 // Tile culling, kernel 1 (raster/tile_cull.h), once a frame: each tile's farthest visible depth
 // (reversed Z: the smallest; 0 where a pixel sees nothing). One invocation per row of a tile;
 // depths are >= 0, so their bits order as the floats and atomicMin keeps the least.
-#include "svgen_shared.h"
+#include "stencil_layout.h"
 #include "tile_common.glsl"
 
 layout(local_size_x = SVGEN_GROUP_SIZE) in;

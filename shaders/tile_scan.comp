@@ -5,7 +5,7 @@
 // the write cursors, and the bin draws: per command and tile its range's pieces with the
 // command's instances, or nothing when the bin is empty or the pieces overflowed the buffer (then
 // nothing is split and the stream draws every triangle itself).
-#include "svgen_shared.h"
+#include "stencil_layout.h"
 #include "tile_common.glsl"
 
 layout(local_size_x = 1) in;

@@ -13,7 +13,7 @@
 // maxPieces tiles stays as it is.
 // MODE 0 decides and counts each bin's pieces; MODE 1 (after tile_scan.comp, unless the pieces
 // overflowed) writes them, as decided, and rewrites the stream.
-#include "svgen_shared.h"
+#include "stencil_layout.h"
 #include "tile_common.glsl"
 
 layout(local_size_x = SVGEN_GROUP_SIZE) in;

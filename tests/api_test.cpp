@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "../compute/svgen.h"
+#include "../samples/render/cli_shaders.h"
 #include "../compute/vk/barrier.h"
 #include "../samples/embed/caller_device.h"
 #include "../samples/procedural.h"
@@ -49,6 +50,7 @@ FrameResult cliRender(const TriangleMesh& mesh, const FrameSettings& settings) {
     vk::Context owning;
     vk::ContextOptions options;
     options.getInstanceProcAddr = vkGetInstanceProcAddr;
+    options.extraShaders = cli::findShader;
     options.validation = true;
     vk::createContext(owning, options);
     Renderer renderer = createRenderer(owning);
@@ -663,6 +665,7 @@ TEST_F(Api, ErrorsNameWhatIsWrong) {
     vk::Context owning;
     vk::ContextOptions options;
     options.getInstanceProcAddr = vkGetInstanceProcAddr;
+    options.extraShaders = cli::findShader;
     try {
         vk::createContext(owning, options);
         FAIL() << "a second live instance was accepted";

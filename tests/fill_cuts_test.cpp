@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "../compute/gpu_layout.h"
+#include "../raster/stencil_gpu_layout.h"
 #include "../raster/fill_cuts.h"
 #include "../samples/render/fill_map.h"
 

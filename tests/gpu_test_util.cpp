@@ -1,4 +1,5 @@
 #include "gpu_test_util.h"
+#include "../samples/render/cli_shaders.h"
 
 #include <algorithm>
 
@@ -7,6 +8,7 @@ namespace svgen::test {
 void GpuTest::SetUp() {
     vk::ContextOptions options;
     options.getInstanceProcAddr = vkGetInstanceProcAddr;
+    options.extraShaders = cli::findShader;
     options.validation = true;
     vk::createContext(ctx, options);
     renderer = createRenderer(ctx);

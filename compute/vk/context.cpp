@@ -182,6 +182,7 @@ void createContext(Context& ctx, const ContextOptions& options) {
     ctx.getInstanceProcAddr = options.getInstanceProcAddr;
     createInstance(ctx, options.validation, options.getInstanceProcAddr);
     ctx.dev.physical = pickDevice(ctx.instance, options.deviceName);
+    ctx.dev.extraShaders = options.extraShaders;
     createDevice(ctx);
     VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "check.h"
+#include "shaders.h"
 
 namespace svgen::vk {
 
@@ -24,6 +25,9 @@ struct Device {
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceMemoryProperties memory{};
     PFN_vkCmdPushDescriptorSetKHR cmdPushDescriptorSet = nullptr;
+    // A caller's own embedded shaders, looked up after svgen's (createShaderModule): the CLI's
+    // (shaders/cli/, svgen::cli::findShader). Null: svgen's only.
+    ShaderLookup extraShaders = nullptr;
 };
 
 struct ContextOptions {
@@ -32,6 +36,7 @@ struct ContextOptions {
     PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
     bool validation = false;  // VK_LAYER_KHRONOS_validation + a messenger that counts messages
     std::string deviceName;   // substring of the device name; empty: a real GPU if any, else lavapipe
+    ShaderLookup extraShaders = nullptr;  // Device::extraShaders
 };
 
 struct Context {

@@ -9,6 +9,7 @@ namespace svgen::vk {
 
 VkShaderModule createShaderModule(const Device& dev, const char* name) {
     const EmbeddedShader* s = findShader(name);
+    if (!s && dev.extraShaders) s = dev.extraShaders(name);
     if (!s) throw VulkanError(std::string("shader not embedded: ") + name);
     VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     info.codeSize = s->size;

@@ -10,4 +10,5 @@ struct EmbeddedShader {
 };
 // nullptr when no such shader was compiled into the binary.
 const EmbeddedShader* findShader(const char* name);
+using ShaderLookup = const EmbeddedShader* (*)(const char* name);
 }  // namespace svgen::vk

@@ -1,6 +1,6 @@
 #include "passes.h"
 
-#include "../../compute/gpu_layout.h"
+#include "cli_gpu_layout.h"
 #include "../../compute/vk/pipeline.h"
 #include "../../compute/vk/calls.h"
 #include "../../raster/stencil_doubling.h"

@@ -285,7 +285,14 @@ void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
     beginRendering(cmd, f.targets, f.extent,
                    {VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_CLEAR});
     pushRaster(f, cmd, light.position, glm::vec4(light.color, 0.0f), l);
-    recordVolumes(f, cmd, l);
+    if (usesGpuVolumes(method)) {
+        // The public API counts svgen::record's volumes (their cuts and tile pieces) into the stencil.
+        recordStencilVolumes(f.r.api, f.r.stencil, cmd, f.scene.mesh, {(*f.draws)[l]});
+        vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, 0);  // the light pass tests stencil == 0
+        pushRaster(f, cmd, light.position, glm::vec4(light.color, 0.0f), l);
+    } else {
+        recordVolumes(f, cmd, l);
+    }
     timestamp(f, cmd, q + 1);
     if (method == ShadowMethod::ShadowMap)
         recordShadowMapLighting(cmd, f.r.ctx->dev, *f.r.shadowMap, f.scene, rasterParams(f, light.position, glm::vec4(light.color, 0.0f)),
@@ -566,7 +573,9 @@ Renderer createRenderer(vk::Context& ctx) {
     info.enabledExtensionCount = uint32_t(extensions.size());
     try {
         r.api = createContext(info);
+        r.stencil = createStencilPass(r.api, {r.pipelines.formats.depthStencil, {r.pipelines.formats.color, r.pipelines.formats.mask}, false});
     } catch (...) {
+        destroyContext(r.api);
         destroyRasterPipelines(ctx.dev, r.pipelines);
         throw;
     }
@@ -587,6 +596,7 @@ void destroyRenderer(Renderer& r) {
         destroyTargets(dev, r.targets->targets);
         delete r.targets;
     }
+    destroyStencilPass(r.api, r.stencil);
     destroyContext(r.api);
     destroyRasterPipelines(dev, r.pipelines);
     r = Renderer{};

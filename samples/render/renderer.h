@@ -161,6 +161,7 @@ struct Renderer {
     vk::Context* ctx = nullptr;
     RasterPipelines pipelines;
     Context* api = nullptr;          // svgen's public API on ctx's device
+    StencilPass* stencil = nullptr;  // the API's stencil counting, in the light pass's formats
     Volumes* volumes = nullptr;      // one slot per light, shared by every mesh; grows on demand
     uint32_t requestedCapacity = 0;  // 0: sized from the mesh; else each stream exactly this at first
     uint32_t requestedSilhouettes = 0;  // generateAndReadBack: the silhouette list's entries (0: as record sizes it)

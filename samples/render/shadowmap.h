@@ -4,7 +4,7 @@
 #pragma once
 #include <vulkan/vulkan.h>
 
-#include "../../compute/gpu_layout.h"
+#include "cli_gpu_layout.h"
 #include "../../compute/mesh.h"
 #include "passes.h"
 

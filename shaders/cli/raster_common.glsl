@@ -1,3 +1,3 @@
-#include "svgen_shared.h"
+#include "cli_shared.h"
 
 layout(push_constant) uniform Push { RasterParams params; };

@@ -1,5 +1,7 @@
-// Public API (compute/svgen.h): per-frame generation for instances and lights, and the overflow
-// read-back a frame later.
+// Public API (compute/svgen.h): per-frame generation for instances and lights, the stencil stage's
+// fill cuts and tile culling of those volumes, and the overflow read-back a frame later. record
+// lives with the stencil stage: it runs the generator (compute/generator.h), then decides how each
+// slot's streams are cut and split for drawing.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -7,12 +9,13 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <limits>
 
-#include "../raster/fill_cuts.h"
-#include "../raster/tile_cull.h"
-#include "api_internal.h"
-#include "vk/barrier.h"
-#include "vk/pipeline.h"
-#include "vk/calls.h"
+#include "../compute/api_internal.h"
+#include "../compute/vk/barrier.h"
+#include "../compute/vk/calls.h"
+#include "../compute/vk/pipeline.h"
+#include "fill_cuts.h"
+#include "stencil_gpu_layout.h"
+#include "tile_cull.h"
 
 namespace svgen {
 namespace {

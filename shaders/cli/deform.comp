@@ -3,7 +3,7 @@
 // Vertex deformation (compute/deform.h): morph targets, then linear-blend skinning over the
 // frame's matrix palette, one invocation per vertex, written as float3 into the position buffer
 // the generator and the raster passes read. The arithmetic order matches deformOnCpu.
-#include "svgen_shared.h"
+#include "cli_shared.h"
 
 layout(local_size_x = SVGEN_GROUP_SIZE) in;
 layout(push_constant) uniform Push { DeformParams params; };

@@ -1,0 +1,16 @@
+// C++ view of shaders/cli/cli_shared.h (the CLI's raster passes' layouts) with compile-time checks
+// against the std430 / push-constant layouts the GLSL side declares.
+#pragma once
+#include <cstddef>
+
+#include "../../raster/stencil_gpu_layout.h"
+#include "../../shaders/cli/cli_shared.h"
+
+namespace svgen::gpu {
+static_assert(sizeof(RasterParams) == 128, "push constants must stay within the guaranteed 128 bytes");
+static_assert(offsetof(RasterParams, light) == 64);
+static_assert(offsetof(RasterParams, eye) == 96);
+static_assert(offsetof(RasterParams, positionStride) == 112);
+static_assert(SVGEN_RASTER_LIGHT + 1 == SVGEN_RASTER_BUFFERS);
+static_assert(sizeof(LightShading) == 32, "two vec4 in std430");
+}  // namespace svgen::gpu
