@@ -271,8 +271,9 @@ TEST_F(Api, CountsMatchTheRenderersMasksOnTheCallersDevice) {
         const FrameResult ref = cliRender(m, s);
         for (size_t l = 0; l < lights.size(); ++l) {
             size_t shadowed = 0;
-            EXPECT_LE(mismatches(frames[r], ref.masks[l], l, &shadowed), 3u) << "rule " << r << ", light " << l;
-            EXPECT_LE(maskMismatches(frames[r], ref.masks[l], l), 3u) << "rule " << r << ", light " << l;
+            // One transform (InstanceTransform): the identity instance is the renderer's, bit for bit.
+            EXPECT_EQ(mismatches(frames[r], ref.masks[l], l, &shadowed), 0u) << "rule " << r << ", light " << l;
+            EXPECT_EQ(maskMismatches(frames[r], ref.masks[l], l), 0u) << "rule " << r << ", light " << l;
             EXPECT_GT(shadowed, 200u) << "the scene has shadows to get right";
         }
     }
@@ -473,7 +474,7 @@ TEST_F(Api, ShadowMaskFollowsTheRenderersContract) {
             EXPECT_GT(lit, 500u);
             EXPECT_GT(shadow, 500u);
             EXPECT_GT(empty, 500u);
-            EXPECT_LE(maskMismatches(f, ref.masks[l], l), 3u) << "rule " << r << ", light " << l;
+            EXPECT_EQ(maskMismatches(f, ref.masks[l], l), 0u) << "rule " << r << ", light " << l;
         }
     }
 }

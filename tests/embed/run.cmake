@@ -57,6 +57,12 @@ set(cases
 if(EXISTS /usr/share/assimp/models/PLY/Wuson.ply)
   list(APPEND cases "wuson-ply|1|/usr/share/assimp/models/PLY/Wuson.ply --width 256 --height 192")
 endif()
+# Heavy enough for tile culling (121k triangles: auto culls from 50k), and the city bench scene.
+set(engine /usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb)
+if(EXISTS ${engine})
+  list(APPEND cases "engine-tiles|1|${engine} --width 480 --height 270")
+endif()
+list(APPEND cases "city|1|builtin:city-400 --width 480 --height 270")
 set(report "")
 foreach(c ${cases})
   string(REPLACE "|" ";" parts "${c}")
