@@ -8,15 +8,22 @@
 
 namespace svgen {
 
-inline uint32_t facingOf(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec4 light) {
+// The unnormalised normal, once per triangle; facingFrom then costs one dot product per light.
+inline glm::vec3 facingNormal(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
     const glm::vec3 e1 = b - a;
     const glm::vec3 e2 = c - a;
-    const glm::vec3 n(e1.y * e2.z - e2.y * e1.z, e1.z * e2.x - e2.z * e1.x, e1.x * e2.y - e2.x * e1.y);
+    return glm::vec3(e1.y * e2.z - e2.y * e1.z, e1.z * e2.x - e2.z * e1.x, e1.x * e2.y - e2.x * e1.y);
+}
+
+// Facing from the normal n = facingNormal(a, b, c) and the triangle's first vertex a.
+inline uint32_t facingFrom(glm::vec3 n, glm::vec3 a, glm::vec4 light) {
     const glm::vec3 toLight = glm::vec3(light) - a * light.w;
     const float s = (n.x * toLight.x + n.y * toLight.y) + n.z * toLight.z;
     if (s > 0.0f) return gpu::SVGEN_FACING_FRONT;
     if (s < 0.0f) return gpu::SVGEN_FACING_BACK;
     return gpu::SVGEN_FACING_NONE;
 }
+
+inline uint32_t facingOf(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec4 light) { return facingFrom(facingNormal(a, b, c), a, light); }
 
 }  // namespace svgen

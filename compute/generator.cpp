@@ -18,6 +18,13 @@
 namespace svgen {
 namespace {
 
+thread_local const GeneratorTimestamps* tTimestamps = nullptr;
+
+void timestamp(VkCommandBuffer cmd, uint32_t k) {
+    if (tTimestamps && tTimestamps->pool)
+        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, tTimestamps->pool, tTimestamps->first + k);
+}
+
 // Every binding of the generation kernels (named in svgen_shared.h): its descriptor type and
 // count. Mesh streams are texel views (shaders/generator_common.glsl says why).
 struct BindingKind {
@@ -394,30 +401,38 @@ void dispatchKernels(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator
     const VkPipelineStageFlags2 cs = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
     const VkAccessFlags2 rw =
         VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
+    timestamp(cmd, 1);
     dispatch(kTriangles, mesh.triangleCount);
     vk::memoryBarrier(cmd, cs, rw, cs, rw);
+    timestamp(cmd, 2);
     if (mesh.fanEdgeCount) {
         dispatch(kEdges, mesh.fanEdgeCount);
         vk::memoryBarrier(cmd, cs, rw, cs, rw);
     }
+    timestamp(cmd, 3);
     bind(kArgs);
     vkCmdDispatch(cmd, 1, 1, 1);
     vk::memoryBarrier(cmd, cs, rw, cs | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, rw | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
     bind(kSides);
     vkCmdDispatchIndirect(cmd, out.silhouettes.buffer, 4);
     vk::memoryBarrier(cmd, cs, rw, cs, rw);
+    timestamp(cmd, 4);
     bind(kFinalize);
     vkCmdDispatch(cmd, 1, 1, 1);
     vk::memoryBarrier(cmd, cs, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                       VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
+    timestamp(cmd, 5);
 }
 
 }  // namespace
 
+void setGeneratorTimestamps(const GeneratorTimestamps* t) { tTimestamps = t; }
+
 void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
                     const GeneratorOutput& out, const std::vector<LightPlan>& plans, const GenerateOptions& options) {
     const Variant v = chooseVariant(mesh, out, plans, options);
+    timestamp(cmd, 0);
     uploadLights(cmd, mesh, out, plans, v.mixed != 0);
     pushBindings(cmd, dev, gen, mesh, out);
     pushParams(cmd, gen, mesh, out, v, options);

@@ -151,6 +151,19 @@ struct GenerateOptions {
 void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
                     const GeneratorOutput& out, const std::vector<LightPlan>& plans, const GenerateOptions& options);
 
+// Instrumentation for svgen bench-generation (the public API is unchanged): while a pool is set on
+// the calling thread, recordGenerate writes kGeneratorTimestamps timestamps into it, from query
+// `first` (the caller resets them): 0 at its start, 1 after the lights' upload, then after the
+// triangle kernel (2), the fan-edge kernel (3; right after 2 when the mesh has none), the side
+// kernel with its argument pass (4) and finalize (5). Each follows the barrier after its kernel.
+struct GeneratorTimestamps {
+    VkQueryPool pool = VK_NULL_HANDLE;
+    uint32_t first = 0;
+};
+constexpr uint32_t kGeneratorTimestamps = 6;
+// nullptr (or a null pool): no timestamps. The caller keeps *t alive while it is set.
+void setGeneratorTimestamps(const GeneratorTimestamps* t);
+
 // Bytes into out.counters of slot's GenCounters member at offsetof(gpu::GenCounters, member): its
 // draw commands (zfail, zpass, upParity, downParity, upTwice, downTwice) and the bit passes'
 // rectangle draw (doubling).

@@ -4,8 +4,6 @@
 // boxes); positions are deformed, volumes generated and shadows drawn on the GPU.
 #include "animate_command.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +15,7 @@
 #include "median.h"
 #include "mask_path.h"
 #include "output_files.h"
+#include "progress.h"
 #include "scene_view.h"
 
 namespace svgen::cli {
@@ -33,14 +32,6 @@ std::string ms(double v) {
     char text[32];
     std::snprintf(text, sizeof text, "%.3f ms", v);
     return text;
-}
-
-void progress(int done, int total) {
-    constexpr int kWidth = 40;
-    const int filled = total ? done * kWidth / total : kWidth;
-    std::cerr << "\r[" << std::string(size_t(filled), '#') << std::string(size_t(kWidth - filled), ' ') << "] " << done << "/" << total
-              << std::flush;
-    if (done == total) std::cerr << "\n";
 }
 
 void write(const std::string& path, const Image8& image) {
@@ -129,7 +120,7 @@ int runAnimate(const AnimateOptions& o) {
     };
     for (const std::string& note : viewAt(0).notes) std::cerr << "note: " << note << "\n";
 
-    const bool terminal = isatty(STDERR_FILENO);
+    Progress progress(count);  // on a terminal only
     std::vector<double> deform, generate, stencil, shade, frame;
     for (int i = 0; i < count; ++i) {
         if (i > 0) viewAt(i);
@@ -146,7 +137,7 @@ int runAnimate(const AnimateOptions& o) {
         generate.push_back(f.lights.empty() || f.lights[0].generateMs < 0.0 ? -1.0 : g);
         stencil.push_back(s);
         shade.push_back(h);
-        if (terminal) progress(i + 1, count);
+        progress.show(i + 1, "frame " + std::to_string(i));
     }
     std::cout << "animated " << count << " frames of '" << r.view.scene << "' (" << (clip && !clip->name.empty() ? clip->name : "clip " + std::to_string(time.clip))
               << ", t = " << start << " .. " << start + double(count - 1) / o.fps << " s, " << settings.view.width << "x"

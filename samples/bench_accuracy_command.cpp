@@ -2,11 +2,20 @@
 // for every method) + per light volume generation, stencil and shading, or shadow-map render and
 // lookup; cpu-zfail adds its CPU generation time. The per-pass columns are kept in the CSV, but on
 // lavapipe (deferred rasterization) they shift time between passes. Compare ratios within one run.
+// raycast is the exact CPU peer: the Embree mask itself (one primary ray per pixel and one shadow
+// ray per lit-facing hit, per light) on as many threads as lavapipe runs (LP_NUM_THREADS, else its
+// default), timed per frame like the others and taking turns with them; its masks are the
+// reference's own, so its error is zero by construction and its value is its time. build_ms is the
+// work done once per scene and kept out of frame_ms: the BVH build for raycast, the weld and
+// adjacency for the volume methods.
 #include "median.h"
 #include "bench_accuracy_command.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -20,6 +29,7 @@
 #include "bench_scenes.h"
 #include "cli_options.h"
 #include "gpu_session.h"
+#include "progress.h"
 
 namespace svgen::cli {
 namespace {
@@ -31,6 +41,9 @@ struct Config {
     // The auto-* variants: run only when named; what they change over auto (after the fill-cut
     // flags).
     void (*variant)(FrameSettings&) = nullptr;
+    bool raycast = false;  // the Embree mask on the CPU, not a GPU method
+    // The name --method also accepts (the method's own; none for raycast).
+    std::string alt() const { return raycast ? std::string() : methodName(method); }
 };
 
 std::vector<Config> allConfigs() {
@@ -51,6 +64,9 @@ std::vector<Config> allConfigs() {
     // Only when named: exact cuts switched on (or tile culling off), masks compared with auto's.
     const auto variant = [&](const char* label, void (*apply)(FrameSettings&)) { c.push_back({label, ShadowMethod::Auto, {}, apply}); };
     variant("auto-notilecull", [](FrameSettings& s) { s.cuts.tileCulling = TileCulling::Off; });
+    Config raycast{"raycast", ShadowMethod::Auto, {}};
+    raycast.raycast = true;
+    c.push_back(raycast);
     return c;
 }
 
@@ -73,6 +89,7 @@ struct Row {
     std::string scene, config;
     uint32_t triangles = 0;
     double medianMs = 0, minMs = 0, generateMs = 0, stencilMs = 0, shadeMs = 0;
+    double buildMs = -1;  // once per scene, outside frame_ms; -1: none (shadow maps)
     int64_t stencilFragments = -1;  // summed over lights, from an untimed counting frame; -1: no stencil pass
     MaskComparison cmp;
 };
@@ -81,7 +98,7 @@ void writeCsv(const std::string& path, const std::vector<Row>& rows) {
     std::ostringstream f;
     f << "scene,method,triangles,frame_ms_median,frame_ms_min,generate_ms,stencil_ms,shade_ms,interior_error_pct,"
          "interior_mismatches,interior_pixels,boundary_error_pct,boundary_mismatches,boundary_pixels,shadow_error_pct,"
-         "excluded_grazing,total_error_pct,total_mismatches,geometry_pixels,stencil_fragments\n";
+         "excluded_grazing,total_error_pct,total_mismatches,geometry_pixels,stencil_fragments,build_ms\n";
     f << std::setprecision(6);
     for (const Row& r : rows) {
         f << r.scene << "," << r.config << "," << r.triangles << "," << r.medianMs << "," << r.minMs << "," << r.generateMs
@@ -90,6 +107,8 @@ void writeCsv(const std::string& path, const std::vector<Row>& rows) {
           << r.cmp.boundaryPixels << "," << r.cmp.shadowErrorPercent() << "," << r.cmp.excludedGrazing << ","
           << r.cmp.totalErrorPercent() << "," << r.cmp.totalMismatches() << "," << r.cmp.geometryPixels << ",";
         if (r.stencilFragments >= 0) f << r.stencilFragments;
+        f << ",";
+        if (r.buildMs >= 0) f << r.buildMs;
         f << "\n";
     }
     writeText(path, f.str());
@@ -179,10 +198,22 @@ std::string fillChartScript(const std::vector<Row>& rows, const std::vector<std:
     return s.str();
 }
 
+// The threads lavapipe rasterizes on: LP_NUM_THREADS when set (as llvmpipe reads it, clamped to
+// its 0..16), else its default of one per CPU, at most 16; at least 1 either way.
+unsigned lavapipeThreads() {
+    constexpr unsigned kLlvmpipeMax = 16;
+    if (const char* v = std::getenv("LP_NUM_THREADS"); v && *v) {
+        char* end = nullptr;
+        const long n = std::strtol(v, &end, 10);
+        if (end && *end == '\0') return unsigned(std::clamp<long>(n, 1, kLlvmpipeMax));
+    }
+    return std::clamp(std::thread::hardware_concurrency(), 1u, kLlvmpipeMax);
+}
+
 void checkNames(const BenchAccuracyOptions& o) {
     for (const std::string& m : o.methods) {
         bool known = false;
-        for (const Config& c : allConfigs()) known |= c.label == m || methodName(c.method) == m;
+        for (const Config& c : allConfigs()) known |= c.label == m || c.alt() == m;
         if (!known) throw UsageError("unknown benchmark method '" + m + "'");
     }
     for (const std::string& s : o.scenes) {
@@ -196,22 +227,36 @@ struct BenchRun {
     const BenchAccuracyOptions& o;
     GpuSession& gpu;
     OutputFiles& outputs;
+    unsigned raycastThreads;  // lavapipe's thread count
+    Progress& progress;
+    int& done;  // frames rendered so far, of progress.total()
 };
 
-// A scene ready to render and score: its mesh, one ray-traced reference per light, its GPU copy.
+// A scene ready to render and score: its mesh, one ray-traced reference per light, its GPU copy,
+// and the Embree scene the references came from (the raycast method traces the same one).
 struct LoadedScene {
     const bench::BenchScene& scene;
     PreparedMesh mesh;
     std::vector<ReferenceMask> refs;
     SceneGPU gpu;
+    RaycastScenePtr rt;
+    double prepareMs = 0, bvhMs = 0;  // weld and adjacency; the BVH build
 };
 
+double msSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 LoadedScene loadBenchScene(const BenchRun& run, const bench::BenchScene& scene) {
-    LoadedScene s{scene, prepareMesh(scene.mesh), {}, {}};
+    const auto prepareStart = std::chrono::steady_clock::now();
+    LoadedScene s{scene, prepareMesh(scene.mesh), {}, {}, nullptr};
+    s.prepareMs = msSince(prepareStart);
     std::string error;
-    RaycastScenePtr rt = buildRaycastScene(scene.mesh, error);
-    if (!rt) throw std::runtime_error(error);
-    for (const Light& l : scene.lights) s.refs.push_back(raycastMask(*rt, scene.camera, run.o.width, run.o.height, l));
+    const auto bvhStart = std::chrono::steady_clock::now();
+    s.rt = buildRaycastScene(scene.mesh, error, run.raycastThreads);
+    s.bvhMs = msSince(bvhStart);
+    if (!s.rt) throw std::runtime_error(error);
+    for (const Light& l : scene.lights) s.refs.push_back(raycastMask(*s.rt, scene.camera, run.o.width, run.o.height, l));
     s.gpu = uploadScene(run.gpu.renderer(), s.mesh.welded, s.mesh.edges);
     return s;
 }
@@ -228,7 +273,7 @@ std::vector<Timed> methodsToTime(const BenchAccuracyOptions& o, const bench::Ben
     const auto named = [&](const std::string& label) { return std::find(o.methods.begin(), o.methods.end(), label) != o.methods.end(); };
     std::vector<Timed> timed;
     for (const Config& c : allConfigs()) {
-        if (!selected(o.methods, c.label, methodName(c.method))) continue;
+        if (!selected(o.methods, c.label, c.alt())) continue;
         if (c.variant && !named(c.label)) continue;
         Timed t{c, {}, {}, {}, {}, {}, {}};
         t.fs.view.width = o.width;
@@ -247,14 +292,33 @@ std::vector<Timed> methodsToTime(const BenchAccuracyOptions& o, const bench::Ben
 // The methods take turns frame by frame (warm-up frames first, then one timed frame of each per
 // round), so a change in the machine's load moves every method's median alike and the ratios
 // within a run stay comparable on a shared, noisy machine.
-void timeMethods(const BenchRun& run, const SceneGPU& scene, std::vector<Timed>& timed) {
+// raycast's frame: every light's Embree mask, as the reference makes it; the time is the wall time
+// of the whole frame on the scene's threads.
+FrameResult raycastFrame(const BenchRun& run, const LoadedScene& s, double& ms) {
+    const auto start = std::chrono::steady_clock::now();
+    FrameResult f;
+    for (const Light& l : s.scene.lights) f.masks.push_back(raycastMask(*s.rt, s.scene.camera, run.o.width, run.o.height, l).mask);
+    ms = msSince(start);
+    return f;
+}
+
+void timeMethods(const BenchRun& run, const LoadedScene& s, std::vector<Timed>& timed) {
     Renderer& renderer = run.gpu.renderer();
+    const int frames = run.o.warmup + run.o.repeats;
+    const auto render = [&](Timed& t, int i) {
+        run.progress.show(run.done++, s.scene.name + ": " + t.config.label + (i < run.o.warmup ? " (warm-up " : " (frame ") +
+                                          std::to_string(i < run.o.warmup ? i + 1 : i - run.o.warmup + 1) + "/" +
+                                          std::to_string(i < run.o.warmup ? run.o.warmup : run.o.repeats) + ")");
+        double ms = 0.0;
+        if (t.config.raycast) t.frame = raycastFrame(run, s, ms);
+        else t.frame = renderFrame(renderer, s.gpu, t.fs), ms = methodMs(t.frame, t.config.method);
+        return ms;
+    };
     for (int i = 0; i < run.o.warmup; ++i)
-        for (Timed& t : timed) t.frame = renderFrame(renderer, scene, t.fs);
-    for (int i = 0; i < run.o.repeats; ++i)
+        for (Timed& t : timed) render(t, i);
+    for (int i = run.o.warmup; i < frames; ++i)
         for (Timed& t : timed) {
-            t.frame = renderFrame(renderer, scene, t.fs);
-            t.ms.push_back(methodMs(t.frame, t.config.method));
+            t.ms.push_back(render(t, i));
             double g = 0, st = 0, sh = 0;
             for (const LightStats& l : t.frame.lights) g += l.generateMs, st += l.stencilMs, sh += l.shadeMs;
             t.gen.push_back(g), t.stencil.push_back(st), t.shade.push_back(sh);
@@ -285,7 +349,9 @@ Row scoreMethod(const BenchRun& run, const LoadedScene& s, const Timed& t) {
     r.minMs = *std::min_element(t.ms.begin(), t.ms.end());
     r.generateMs = median(t.gen), r.stencilMs = median(t.stencil), r.shadeMs = median(t.shade);
     for (size_t l = 0; l < s.refs.size(); ++l) r.cmp += compareMasks(t.frame.masks[l], s.refs[l].mask, &s.refs[l].grazing);
-    if (c.method == ShadowMethod::ShadowMap) return r;
+    if (c.raycast) r.buildMs = s.bvhMs;
+    if (c.raycast || c.method == ShadowMethod::ShadowMap) return r;
+    r.buildMs = s.prepareMs;
     FrameSettings fs = t.fs;
     fs.diagnostics.countFill = true;
     const FrameResult counted = renderFrame(run.gpu.renderer(), s.gpu, fs);
@@ -311,12 +377,15 @@ void printRow(const Row& r, int64_t differing) {
 
 // One scene: every selected method timed, then scored and printed, one row each.
 void benchScene(const BenchRun& run, const bench::BenchScene& scene, std::vector<Row>& rows) {
+    run.progress.show(run.done, scene.name + ": reference and BVH");
     LoadedScene s = loadBenchScene(run, scene);
     std::vector<Timed> timed = methodsToTime(run.o, scene);
-    timeMethods(run, s.gpu, timed);
+    timeMethods(run, s, timed);
     for (const Timed& t : timed) {
         const int64_t differing = masksDifferingFromAuto(t, timed);
+        run.progress.show(run.done, scene.name + ": scoring " + t.config.label);
         const Row r = scoreMethod(run, s, t);
+        run.progress.interrupt();
         printRow(r, differing);
         rows.push_back(r);
     }
@@ -371,16 +440,26 @@ int runBenchAccuracy(const BenchAccuracyOptions& o) {
     const std::vector<bench::BenchScene> scenes = bench::accuracyScenes(float(o.width) / float(o.height), &skipped, o.scenes);
     for (const std::string& s : skipped) std::cerr << "note: scene '" << s << "' skipped: its mesh file is not installed\n";
     GpuSession gpu(o.device, validationRequested(o.validate));
-    const BenchRun run{o, gpu, outputs};
+    const unsigned threads = lavapipeThreads();
+    if (o.methods.empty() || std::find(o.methods.begin(), o.methods.end(), "raycast") != o.methods.end())
+        std::cout << "raycast: Embree on " << threads << " thread" << (threads == 1 ? "" : "s")
+                  << " (lavapipe's: LP_NUM_THREADS, else its default), BVH build apart from frame_ms\n";
+    int frames = 0;
+    for (const bench::BenchScene& scene : scenes)
+        if (selected(o.scenes, scene.name)) frames += int(methodsToTime(o, scene).size()) * (o.warmup + o.repeats);
+    Progress progress(frames);  // on a terminal only
+    int done = 0;
+    const BenchRun run{o, gpu, outputs, threads, progress, done};
     std::vector<Row> rows;
     std::vector<std::string> sceneNames, configNames;
     for (const Config& c : allConfigs())
-        if (selected(o.methods, c.label, methodName(c.method))) configNames.push_back(c.label);
+        if (selected(o.methods, c.label, c.alt())) configNames.push_back(c.label);
     for (const bench::BenchScene& scene : scenes) {
         if (!selected(o.scenes, scene.name)) continue;
         sceneNames.push_back(scene.name);
         benchScene(run, scene, rows);
     }
+    progress.show(frames, "done");
     return writeOutputs(run, rows, sceneNames, configNames);
 }
 

@@ -32,11 +32,15 @@
 #include "device_bandwidth.h"
 #include "gpu_session.h"
 #include "procedural.h"
+#include "progress.h"
+#include "../compute/generator.h"
 
 namespace svgen::cli {
 namespace {
 
 const char* kEngine = "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+// Many small closed parts: 10,000 boxes (12 triangles each) on a ground quad (samples/procedural.h).
+const char* kBoxes = "builtin:city-10000";
 
 // Streaming read bandwidth in GB/s: the best of several sums over `bytes`, split across threads.
 double streamReadGBps(const std::vector<uint64_t>& data, unsigned threads) {
@@ -136,18 +140,31 @@ uint64_t inputBytes(const BenchMesh& m) {
 struct Timing {
     double medianMs = 0, minMs = 0;
     uint64_t indices = 0;  // of the volumes over all lights (multiplicity counted)
+    // gpu only, medians over the timed runs (ms; negative: not measured): the lights' upload, the
+    // kernels (compute/generator.h's timestamps) and the position gather (svgen::updatePositions,
+    // timed before the record and not part of medianMs).
+    double uploadMs = -1, trianglesMs = -1, edgesMs = -1, sidesMs = -1, finalizeMs = -1, gatherMs = -1;
 };
 
+// Queries of timeGpu's pool: the gather's start, the record's start, the generator's own
+// (kGeneratorTimestamps), the record's end.
+constexpr uint32_t kGatherQuery = 0, kRecordQuery = 1, kGeneratorQuery = 2, kEndQuery = kGeneratorQuery + kGeneratorTimestamps,
+                   kQueries = kEndQuery + 1;
+
 // GPU: every light in one svgen::record (the public API: z-fail rule, no culling), timed by
-// timestamps around it. The first runs may overflow and grow the streams; the timed runs never do.
-Timing timeGpu(GpuSession& gpu, Mesh* mesh, const std::vector<Light>& lights, int repeats) {
+// timestamps around it, with the generator's per-kernel timestamps in between; before it, in the
+// same command buffer, svgen::updatePositions (the per-frame gather of a caller's positions),
+// timed on its own. The first runs may overflow and grow the streams; the timed runs never do.
+Timing timeGpu(GpuSession& gpu, Mesh* mesh, const std::vector<glm::vec3>& positions, const std::vector<Light>& lights, int repeats) {
     vk::Context& ctx = gpu.context();
     Renderer& r = gpu.renderer();
     VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    qi.queryCount = 2;
+    qi.queryCount = kQueries;
     VkQueryPool pool;
     VK_CHECK(vkCreateQueryPool(ctx.dev.device, &qi, nullptr, &pool));
+    vk::Buffer source = vk::createStorageBuffer(ctx, positions.data(), positions.size() * sizeof(glm::vec3));
+    const GeneratorTimestamps kernels{pool, kGeneratorQuery};
     Volumes* volumes = createVolumes(r.api);
     RecordParams p;
     p.mesh = mesh;
@@ -157,23 +174,37 @@ Timing timeGpu(GpuSession& gpu, Mesh* mesh, const std::vector<Light>& lights, in
     p.policy.rule = VolumeRule::ZFail;
     p.policy.cullVolumes = false;
     FrameStatus last;
-    const auto run = [&]() {
+    const double period = ctx.dev.properties.limits.timestampPeriod * 1e-6;
+    std::vector<double> ms, upload, tri, edges, sides, fin, gather;
+    const auto run = [&](bool keep) {
         VkCommandBuffer cmd = vk::beginOneShot(ctx);
-        vkCmdResetQueryPool(cmd, pool, 0, 2);
-        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool, 0);
+        vkCmdResetQueryPool(cmd, pool, 0, kQueries);
+        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool, kGatherQuery);
+        updatePositions(r.api, mesh, cmd, PositionBuffer{source.buffer, 0, 12});
+        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool, kRecordQuery);
+        setGeneratorTimestamps(&kernels);
         record(r.api, volumes, cmd, p);
-        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool, 1);
+        setGeneratorTimestamps(nullptr);
+        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool, kEndQuery);
         vk::submitAndWait(ctx, cmd);
         last = collect(r.api, volumes, p.frame++);
-        uint64_t t[2];
-        VK_CHECK(vkGetQueryPoolResults(ctx.dev.device, pool, 0, 2, sizeof(t), t, 8, VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
-        return double(t[1] - t[0]) * ctx.dev.properties.limits.timestampPeriod * 1e-6;
+        uint64_t t[kQueries];
+        VK_CHECK(vkGetQueryPoolResults(ctx.dev.device, pool, 0, kQueries, sizeof(t), t, 8, VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+        if (!keep) return;
+        const auto between = [&](uint32_t a, uint32_t b) { return double(t[b] - t[a]) * period; };
+        const uint32_t g = kGeneratorQuery;
+        ms.push_back(between(kRecordQuery, kEndQuery));
+        gather.push_back(between(kGatherQuery, kRecordQuery));
+        upload.push_back(between(g, g + 1));
+        tri.push_back(between(g + 1, g + 2));
+        edges.push_back(between(g + 2, g + 3));
+        sides.push_back(between(g + 3, g + 4));
+        fin.push_back(between(g + 4, g + 5));
     };
-    run();
-    for (int grow = 0; last.overflowed && grow < 4; ++grow) run();
-    run();  // warm-up at the final size
-    std::vector<double> ms;
-    for (int i = 0; i < repeats; ++i) ms.push_back(run());
+    run(false);
+    for (int grow = 0; last.overflowed && grow < 4; ++grow) run(false);
+    run(false);  // warm-up at the final size
+    for (int i = 0; i < repeats; ++i) run(true);
     if (last.overflowed) throw std::runtime_error("bench-generation: GPU output overflowed after resizing");
     Timing t;
     // The volume's indices, as the CPU loop emits them: a side the GPU writes once for two (open
@@ -181,7 +212,10 @@ Timing timeGpu(GpuSession& gpu, Mesh* mesh, const std::vector<Light>& lights, in
     for (const SlotCounters& c : last.slots) t.indices += 3ull * (c.sideTriangles + c.capTriangles);
     t.medianMs = median(ms);
     t.minMs = *std::min_element(ms.begin(), ms.end());
+    t.uploadMs = median(upload), t.trianglesMs = median(tri), t.edgesMs = median(edges), t.sidesMs = median(sides);
+    t.finalizeMs = median(fin), t.gatherMs = median(gather);
     destroyVolumes(r.api, volumes);
+    vk::destroyBuffer(ctx.dev, source);
     vkDestroyQueryPool(ctx.dev.device, pool, nullptr);
     return t;
 }
@@ -206,22 +240,32 @@ struct Row {
     std::string mesh, method;
     uint64_t triangles = 0;
     int lights = 0;
-    double medianMs = 0, minMs = 0;
-    uint64_t minBytes = 0, indices = 0;
+    Timing t;
+    uint64_t minBytes = 0;
 };
+
+// A per-kernel column: empty where the method does not measure it.
+std::string msCell(double ms) {
+    if (ms < 0.0) return "";
+    std::ostringstream s;
+    s << std::setprecision(6) << ms;
+    return s.str();
+}
 
 void writeCsv(const std::string& path, const std::vector<Row>& rows, const Bandwidth& bw, const DeviceBandwidth& dbw,
               const std::string& device, int repeats) {
     std::ostringstream f;
     f << "triangles,lights,method,median_ms,min_bytes,gbps,floor1_ratio,floorN_ratio,mesh,min_ms,repeats,indices,"
-         "bw1_gbps,bwN_gbps,threads,device,bwdev_gbps,floordev_ratio\n";
+         "bw1_gbps,bwN_gbps,threads,device,bwdev_gbps,floordev_ratio,upload_ms,triangles_ms,edges_ms,sides_ms,finalize_ms,"
+         "gather_ms\n";
     f << std::setprecision(6);
     for (const Row& r : rows) {
-        const double gbps = double(r.minBytes) / (r.medianMs * 1e-3) / 1e9;
-        f << r.triangles << ',' << r.lights << ',' << r.method << ',' << r.medianMs << ',' << r.minBytes << ',' << gbps << ','
-          << bw.one / gbps << ',' << bw.all / gbps << ',' << r.mesh << ',' << r.minMs << ',' << repeats << ',' << r.indices << ','
+        const double gbps = double(r.minBytes) / (r.t.medianMs * 1e-3) / 1e9;
+        f << r.triangles << ',' << r.lights << ',' << r.method << ',' << r.t.medianMs << ',' << r.minBytes << ',' << gbps << ','
+          << bw.one / gbps << ',' << bw.all / gbps << ',' << r.mesh << ',' << r.t.minMs << ',' << repeats << ',' << r.t.indices << ','
           << bw.one << ',' << bw.all << ',' << bw.threads << ",\"" << device << "\"," << dbw.gbps << ',';
         if (r.method == "gpu" && dbw.gbps > 0.0) f << dbw.gbps / gbps;  // the kernels against their own device's read floor
+        for (double ms : {r.t.uploadMs, r.t.trianglesMs, r.t.edgesMs, r.t.sidesMs, r.t.finalizeMs, r.t.gatherMs}) f << ',' << msCell(ms);
         f << '\n';
     }
     writeText(path, f.str());
@@ -245,7 +289,7 @@ std::string plotScript(const std::string& png, const std::vector<Row>& rows, con
             for (const Row& r : rows)
                 if (r.mesh == "torus" && r.method == methods[mi] && r.lights == lights[li]) pts.push_back(&r);
             if (pts.empty()) continue;
-            for (const Row* r : pts) data << r->triangles << ' ' << r->medianMs << '\n';
+            for (const Row* r : pts) data << r->triangles << ' ' << r->t.medianMs << '\n';
             data << "\n\n";
             std::ostringstream p;
             p << "$data index " << block++ << " using 1:2 with linespoints lc rgb '" << colours[mi] << "' dt " << (li + 1)
@@ -284,6 +328,7 @@ void addBenchGenerationCommand(CLI::App& app, BenchGenerationOptions& o) {
     app.add_option("--repeats", o.repeats, "timed runs per row (median and minimum reported)")->check(CLI::Range(1, 1000));
     app.add_option("--plot", o.plot, "log-log chart of time against triangles (PNG, needs gnuplot)");
     app.add_flag("--no-engine", o.noEngine, "leave out the rows of the 121k-triangle engine mesh");
+    app.add_flag("--no-boxes", o.noBoxes, "leave out the rows of builtin:city-10000 (boxes10k: 10,000 closed boxes, 120k triangles)");
     addDeviceOptions(app, o.device, o.validate);
 }
 
@@ -313,33 +358,49 @@ int runBenchGeneration(const BenchGenerationOptions& o) {
         if (std::filesystem::exists(kEngine)) meshes.emplace_back("engine", kEngine);
         else std::cout << "note: " << kEngine << " not installed (assimp-testmodels); engine rows left out\n";
     }
+    if (!o.noBoxes) meshes.emplace_back("boxes10k", kBoxes);
     std::vector<Row> rows;
-    std::cout << std::left << std::setw(8) << "mesh" << std::right << std::setw(10) << "triangles" << std::setw(7) << "lights"
+    std::cout << std::left << std::setw(9) << "mesh" << std::right << std::setw(10) << "triangles" << std::setw(7) << "lights"
               << std::setw(7) << "method" << std::setw(11) << "median ms" << std::setw(11) << "min_bytes" << std::setw(8) << "GB/s"
-              << std::setw(11) << "x 1T floor" << std::setw(11) << "x NT floor" << "\n";
+              << std::setw(11) << "x 1T floor" << std::setw(11) << "x NT floor"
+              << "   gpu kernels ms: upload triangles edges sides finalize (gather)\n";
+    Progress progress(int(meshes.size() * lights.size() * 3));  // on a terminal only
+    int done = 0;
     for (const auto& [name, source] : meshes) {
         BenchMesh m;
         m.name = name;
+        progress.show(done, name + ": preparing the mesh");
         prepare(m, name == "torus" ? torusOf(std::stoull(source)) : loadScene(source).mesh);
         SceneGPU scene = uploadScene(gpu.renderer(), m.welded, m.edges);
         for (int l : lights) {
             const std::vector<Light> lightSet = lightsFor(m, l);
             const std::vector<LightPlan> plans = plansFor(m, lightSet);
-            const Timing g = timeGpu(gpu, scene.mesh, lightSet, o.repeats);
+            const std::string what = name + " " + std::to_string(m.welded.triangleCount()) + " tris, " + std::to_string(l) +
+                                     " light" + (l > 1 ? "s" : "") + ": ";
+            progress.show(done++, what + "gpu");
+            const Timing g = timeGpu(gpu, scene.mesh, m.welded.positions, lightSet, o.repeats);
+            progress.show(done++, what + "cpu1");
             const Timing c1 = timeCpu(m, plans, 1, o.repeats);
+            progress.show(done++, what + "cpuN");
             const Timing cn = timeCpu(m, plans, bw.threads, o.repeats);
+            progress.show(done, what + "done");
             if (g.indices != c1.indices || cn.indices != c1.indices)
                 throw std::runtime_error("bench-generation: gpu and cpu emitted different index counts (" + std::to_string(g.indices) +
                                          " vs " + std::to_string(c1.indices) + ")");
             const uint64_t minBytes = inputBytes(m) + 4ull * c1.indices;
+            progress.interrupt();
             for (const auto& [method, t] : {std::pair<const char*, Timing>{"gpu", g}, {"cpu1", c1}, {"cpuN", cn}}) {
-                Row r{m.name, method, m.welded.triangleCount(), l, t.medianMs, t.minMs, minBytes, t.indices};
+                Row r{m.name, method, m.welded.triangleCount(), l, t, minBytes};
                 rows.push_back(r);
                 const double gbps = double(minBytes) / (t.medianMs * 1e-3) / 1e9;
-                std::cout << std::left << std::setw(8) << r.mesh << std::right << std::setw(10) << r.triangles << std::setw(7) << l
+                std::cout << std::left << std::setw(9) << r.mesh << std::right << std::setw(10) << r.triangles << std::setw(7) << l
                           << std::setw(7) << method << std::setw(11) << std::setprecision(3) << t.medianMs << std::setw(11)
                           << minBytes << std::setw(8) << std::setprecision(2) << gbps << std::setw(11) << bw.one / gbps
-                          << std::setw(11) << bw.all / gbps << std::endl;
+                          << std::setw(11) << bw.all / gbps;
+                if (t.trianglesMs >= 0.0)
+                    std::cout << std::setprecision(3) << "   " << t.uploadMs << " " << t.trianglesMs << " " << t.edgesMs << " " << t.sidesMs
+                              << " " << t.finalizeMs << " (" << t.gatherMs << ")";
+                std::cout << std::endl;
             }
         }
         destroyScene(gpu.renderer(), scene);

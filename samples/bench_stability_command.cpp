@@ -23,6 +23,7 @@
 
 #include "cli_options.h"
 #include "gpu_session.h"
+#include "progress.h"
 #include "stability_cases.h"
 
 namespace svgen::cli {
@@ -273,8 +274,10 @@ std::vector<bench::StabilityCase> selectedCases(const BenchStabilityOptions& o) 
     return cases;
 }
 
-void runCase(GpuSession& gpu, Table& t, size_t ci, const BenchStabilityOptions& o) {
+void runCase(GpuSession& gpu, Table& t, size_t ci, const BenchStabilityOptions& o, Progress& progress) {
     bench::StabilityCase& c = t.cases[ci];
+    const int before = int(ci * t.methods.size());
+    progress.show(before, c.id + ": reference");
     const bench::CaseReference ref = bench::stabilityReference(c);
     Scene scene;
     scene.mesh = c.mesh;
@@ -288,11 +291,13 @@ void runCase(GpuSession& gpu, Table& t, size_t ci, const BenchStabilityOptions& 
     for (size_t mi = 0; mi < t.methods.size(); ++mi) {
         Cell& cell = t.cells[ci][mi];
         cell.ran = true;
+        progress.show(before + int(mi), c.id + ": " + t.methods[mi].label);
         try {
             cell.score = bench::scoreStabilityCase(render, c, ref, t.methods[mi]);
         } catch (const std::exception& e) {
             cell.error = e.what();
         }
+        progress.interrupt();
         printCell(c, t.methods[mi], cell);
     }
     c.mesh = {};  // keep the metadata only
@@ -321,7 +326,9 @@ int runBenchStability(const BenchStabilityOptions& o) {
     if (t.cases.empty()) throw UsageError("no stability case to run");
     GpuSession gpu(o.device, validationRequested(o.validate));
     t.cells.assign(t.cases.size(), std::vector<Cell>(t.methods.size()));
-    for (size_t ci = 0; ci < t.cases.size(); ++ci) runCase(gpu, t, ci, o);
+    Progress progress(int(t.cases.size() * t.methods.size()));  // on a terminal only
+    for (size_t ci = 0; ci < t.cases.size(); ++ci) runCase(gpu, t, ci, o, progress);
+    progress.show(progress.total(), "done");
     const std::string csv = o.outDir + "/stability.csv", md = o.outDir + "/stability.md", gp = o.outDir + "/stability.gp",
                       png = o.outDir + "/stability.png";
     writeCsv(outputs.add(csv), t);

@@ -28,7 +28,7 @@ std::map<std::string, std::string> baseArguments(const std::string& d) {
         {"animate", sceneFile("orbit.gltf") + view + " --frames 1 --out " + d + "/n_%d.png"},
         {"reference", "builtin:cube-on-plane" + view + " --mask " + d + "/n_ref.png"},
         {"bench-accuracy", "--scene fence-grazing --method auto --repeats 1 --warmup 0 --width 16 --height 16 --out-dir " + d + "/n_bench"},
-        {"bench-generation", "--triangles 1000 --lights 1 --repeats 1 --no-engine --csv " + d + "/n.csv"},
+        {"bench-generation", "--triangles 1000 --lights 1 --repeats 1 --no-engine --no-boxes --csv " + d + "/n.csv"},
     };
 }
 

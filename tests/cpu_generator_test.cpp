@@ -81,6 +81,22 @@ TEST(CpuGenerator, DegenerateTrianglesFillTheirSlotsWithPlaceholders) {
     expectMatches(m, {uniformPartModes(edges, gpu::SVGEN_GEN_CAPS)});
 }
 
+// Inconsistent winding: neighbours that run their shared edge the same way (SVGEN_ADJ_SAME), where
+// the single pass over the adjacency records negates the neighbour's weight; a directional light
+// and a point light, closed and open forms.
+TEST(CpuGenerator, InconsistentWindingMatchesReference) {
+    TriangleMesh m = procedural::uvSphere(glm::vec3(0.0f, 1.0f, 0.0f), 0.8f, 9, 14);
+    for (size_t t = 0; t < m.indices.size() / 3; t += 5) std::swap(m.indices[3 * t + 1], m.indices[3 * t + 2]);
+    const TriangleMesh welded = weldPositions(m);
+    const EdgeBuffer edges = buildEdgeBuffer(welded);
+    const GenerationLayout layout = buildGenerationLayout(welded, edges);
+    uint32_t same = 0;
+    for (const glm::uvec2& e : layout.pairEdges) same += e.y != gpu::SVGEN_NO_TRIANGLE && (e.y & 1u);
+    ASSERT_GT(same, 0u) << "the flipped triangles share edges run the same way";
+    for (uint32_t flags : {gpu::SVGEN_GEN_CAPS, gpu::SVGEN_GEN_CAPS | gpu::SVGEN_GEN_OPEN_FORM, 0u})
+        expectMatches(m, {uniformPartModes(edges, flags)});
+}
+
 // The triangle kernel's adjacency records: every pair edge is owned by exactly one triangle (its
 // first), no fan edge is, and each record rebuilds the neighbour's own vertex order exactly (so
 // the kernel's retest of the neighbour's facing is bitwise the neighbour's own).

@@ -53,6 +53,7 @@ struct RaycastScene {
     std::vector<uint32_t> indices;
     std::mutex errorMutex;
     std::string deviceError;
+    unsigned threads = 0;  // 0: every hardware thread
 
     ~RaycastScene() {
         if (scene) rtcReleaseScene(scene);
@@ -111,12 +112,14 @@ void attachTriangles(RaycastScene& s) {
 
 }  // namespace
 
-RaycastScenePtr buildRaycastScene(const TriangleMesh& mesh, std::string& error) {
+RaycastScenePtr buildRaycastScene(const TriangleMesh& mesh, std::string& error, unsigned threads) {
     if (!validateMesh(mesh, error)) return nullptr;
     RaycastScenePtr s(new RaycastScene);
     s->positions = mesh.positions;
     s->indices = mesh.indices;
-    s->device = rtcNewDevice(nullptr);
+    s->threads = threads;
+    const std::string config = threads ? "threads=" + std::to_string(threads) : std::string();
+    s->device = rtcNewDevice(threads ? config.c_str() : nullptr);
     if (!s->device) {
         error = "raycast: rtcNewDevice failed (" + std::to_string(int(rtcGetDeviceError(nullptr))) + ")";
         return nullptr;
@@ -279,6 +282,7 @@ PixelResult shadeHit(const RaycastScene& s, const ShadeParams& sp, glm::vec3 eye
 
 struct RowJob {
     const RaycastScene* scene;
+    unsigned threads;
     const Camera* camera;
     CameraBasis basis;
     ShadeParams shade;
@@ -305,7 +309,8 @@ void traceRows(const RowJob& job) {
     auto worker = [&] {
         for (int j = nextRow++; j < job.height; j = nextRow++) traceRow(job, j);
     };
-    const unsigned threads = std::max(1u, std::min(std::thread::hardware_concurrency(), unsigned(job.height)));
+    const unsigned wanted = job.threads ? job.threads : std::thread::hardware_concurrency();
+    const unsigned threads = std::max(1u, std::min(wanted, unsigned(job.height)));
     std::vector<std::thread> pool;
     for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
     worker();
@@ -342,7 +347,7 @@ ReferenceMask raycastMask(const RaycastScene& scene, const Camera& camera, int w
     m.mask = blankMask(width, height, kMaskEmpty);
     m.grazing = blankMask(width, height, 0);
     const ShadeParams shade{light.position, std::sin(glm::radians(double(grazingDegrees))), double(light.range)};
-    const RowJob job{&scene, &camera, cameraBasis(camera, width, height), shade, width, height, &m};
+    const RowJob job{&scene, scene.threads, &camera, cameraBasis(camera, width, height), shade, width, height, &m};
     traceRows(job);
     countPixels(m);
     return m;

@@ -23,7 +23,9 @@ using RaycastScenePtr = std::unique_ptr<RaycastScene, RaycastSceneDeleter>;
 
 // Validates the mesh (indices in range, finite positions) and builds a robust, high-quality BVH.
 // Returns null with a one-line message in error on failure. An empty mesh gives an empty scene.
-RaycastScenePtr buildRaycastScene(const TriangleMesh& mesh, std::string& error);
+// threads > 0: Embree builds on that many threads ("threads=N") and raycastMask traces on as many;
+// 0: every hardware thread.
+RaycastScenePtr buildRaycastScene(const TriangleMesh& mesh, std::string& error, unsigned threads = 0);
 
 struct ReferenceMask {
     Image8 mask;     // 1 channel: kMaskLit, kMaskShadow or kMaskEmpty
@@ -36,7 +38,8 @@ struct ReferenceMask {
 };
 
 // The light's range counts (beyond it: kMaskShadow, as the rasterizer's mask); its spot cone does
-// not. Throws std::invalid_argument when width or height is not positive.
+// not. Traces on the scene's thread count (buildRaycastScene), one primary ray per pixel and at
+// most one shadow ray. Throws std::invalid_argument when width or height is not positive.
 ReferenceMask raycastMask(const RaycastScene& scene, const Camera& camera, int width, int height,
                           const Light& light, float grazingDegrees = 2.0f);
 

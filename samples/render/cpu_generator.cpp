@@ -30,47 +30,15 @@ inline void put3(uint32_t* at, uint32_t a, uint32_t b, uint32_t c) {
     at[2] = c;
 }
 
-// Triangles [begin, end): codes and caps. Returns placeholder triangles per light.
-void trianglePass(uint32_t begin, uint32_t end, const GenerationLayout& g, const glm::vec3* pos,
-                  const std::vector<LightView>& lights, CpuGeneration& out, uint32_t* placeholders) {
-    const uint32_t nl = uint32_t(lights.size());
-    for (uint32_t t = begin; t < end; ++t) {
-        const uint32_t* v = &g.triangles[3 * size_t(t)];
-        const uint32_t ia = v[0], ib = v[1], ic = v[2];
-        const glm::vec3 a = pos[ia], b = pos[ib], c = pos[ic];
-        const uint32_t part = g.triPart[t];
-        uint32_t code = 0;
-        for (uint32_t l = 0; l < nl; ++l) {
-            const gpu::PartLight pl = lights[l].parts[lights[l].uniform ? 0 : part];
-            const uint32_t f = facingOf(a, b, c, lights[l].position);
-            const bool closedForm = pl.flags & gpu::SVGEN_LIGHT_CLOSED_FORM;
-            const bool skip = pl.flags & gpu::SVGEN_LIGHT_SKIP;
-            uint32_t w = gpu::SVGEN_WEIGHT_ZERO;
-            if (!skip && f == gpu::SVGEN_FACING_FRONT) w = gpu::SVGEN_WEIGHT_PLUS;
-            if (!skip && f == gpu::SVGEN_FACING_BACK && !closedForm) w = gpu::SVGEN_WEIGHT_MINUS;
-            code |= w << (2 * l);
-            const uint32_t stride = capStride(pl.flags);
-            if (!stride) continue;
-            uint32_t* at = out.lights[l].caps.data() + (int64_t(pl.capBase) + int64_t(t) * stride);
-            const bool front = f == gpu::SVGEN_FACING_FRONT;
-            if (f == gpu::SVGEN_FACING_NONE) {
-                put3(at, ia, ia, ia);
-                if (stride == 6) put3(at + 3, ia, ia, ia);
-                placeholders[l] += stride / 3;
-            } else if (closedForm) {
-                if (front) put3(at, ia, ib, ic);
-                else put3(at, ia | kFar, ib | kFar, ic | kFar);
-            } else if (front) {
-                put3(at, ia, ib, ic);
-                put3(at + 3, ia | kFar, ic | kFar, ib | kFar);
-            } else {
-                put3(at, ia, ic, ib);
-                put3(at + 3, ia | kFar, ib | kFar, ic | kFar);
-            }
-        }
-        out.codes[t] = code;
-    }
+inline uint32_t weightFor(uint32_t f, uint32_t flags) {
+    if (flags & gpu::SVGEN_LIGHT_SKIP) return gpu::SVGEN_WEIGHT_ZERO;
+    if (f == gpu::SVGEN_FACING_FRONT) return gpu::SVGEN_WEIGHT_PLUS;
+    if (f == gpu::SVGEN_FACING_BACK && !(flags & gpu::SVGEN_LIGHT_CLOSED_FORM)) return gpu::SVGEN_WEIGHT_MINUS;
+    return gpu::SVGEN_WEIGHT_ZERO;
 }
+
+// The code with every 2-bit weight negated (+1 <-> -1).
+inline uint32_t negated(uint32_t code) { return ((code & 0x55555555u) << 1) | ((code >> 1) & 0x55555555u); }
 
 void emitQuads(std::vector<uint32_t>& out, uint32_t p, uint32_t q, int32_t m) {
     for (int32_t i = 0; i < m; ++i) {
@@ -94,30 +62,101 @@ void emitEdge(uint32_t l, int32_t m, uint32_t p, uint32_t q, uint32_t flags, Cpu
     counts.sides[l] += 2 * n;
 }
 
-// Pair edges [begin, end) and then fan edges [fanBegin, fanEnd).
-void edgePass(uint32_t begin, uint32_t end, uint32_t fanBegin, uint32_t fanEnd, const GenerationLayout& g,
-              const std::vector<LightView>& lights, CpuGeneration& out, unsigned worker, SideCounts& counts) {
+// Triangles [begin, end), one pass over the same streams the GPU's triangle kernel reads
+// (shaders/generate_triangles.comp): per triangle its vertices and 16-byte adjacency record;
+// facing, code and caps for every light, then the silhouette test of each edge it owns, the
+// neighbour's facing recomputed from the neighbour's own vertex order (the same operations the
+// neighbour uses for itself, so both agree bitwise). Code words are stored only when fan edges
+// read them afterwards. Returns placeholder triangles per light.
+void trianglePass(uint32_t begin, uint32_t end, const GenerationLayout& g, const glm::vec3* pos,
+                  const std::vector<LightView>& lights, bool storeCodes, CpuGeneration& out, unsigned worker, uint32_t* placeholders,
+                  SideCounts& counts) {
+    const uint32_t nl = uint32_t(lights.size());
+    bool uniform = true;
+    for (const LightView& lv : lights) uniform = uniform && lv.uniform;
+    uint32_t flagsOf[gpu::SVGEN_MAX_LIGHTS];
+    int32_t capBaseOf[gpu::SVGEN_MAX_LIGHTS];
+    glm::vec4 lightOf[gpu::SVGEN_MAX_LIGHTS];
+    uint32_t* capsOf[gpu::SVGEN_MAX_LIGHTS];
+    for (uint32_t l = 0; l < nl; ++l) {
+        flagsOf[l] = lights[l].parts[0].flags;
+        capBaseOf[l] = lights[l].parts[0].capBase;
+        lightOf[l] = lights[l].position;
+        capsOf[l] = out.lights[l].caps.data();
+    }
+    uint32_t lastPart = uniform ? 0u : ~0u;
+    for (uint32_t t = begin; t < end; ++t) {
+        const uint32_t* v = &g.triangles[3 * size_t(t)];
+        const uint32_t ia = v[0], ib = v[1], ic = v[2];
+        const glm::vec3 p[3] = {pos[ia], pos[ib], pos[ic]};
+        if (!uniform && g.triPart[t] != lastPart) {
+            lastPart = g.triPart[t];
+            for (uint32_t l = 0; l < nl; ++l) {
+                const gpu::PartLight pl = lights[l].parts[lights[l].uniform ? 0 : lastPart];
+                flagsOf[l] = pl.flags;
+                capBaseOf[l] = pl.capBase;
+            }
+        }
+        const glm::vec3 n = facingNormal(p[0], p[1], p[2]);
+        uint32_t code = 0;
+        for (uint32_t l = 0; l < nl; ++l) {
+            const uint32_t flags = flagsOf[l];
+            const uint32_t f = facingFrom(n, p[0], lightOf[l]);
+            code |= weightFor(f, flags) << (2 * l);
+            const uint32_t stride = capStride(flags);
+            if (!stride) continue;
+            uint32_t* at = capsOf[l] + (int64_t(capBaseOf[l]) + int64_t(t) * stride);
+            const bool front = f == gpu::SVGEN_FACING_FRONT;
+            if (f == gpu::SVGEN_FACING_NONE) {
+                put3(at, ia, ia, ia);
+                if (stride == 6) put3(at + 3, ia, ia, ia);
+                placeholders[l] += stride / 3;
+            } else if (flags & gpu::SVGEN_LIGHT_CLOSED_FORM) {
+                if (front) put3(at, ia, ib, ic);
+                else put3(at, ia | kFar, ib | kFar, ic | kFar);
+            } else if (front) {
+                put3(at, ia, ib, ic);
+                put3(at + 3, ia | kFar, ic | kFar, ib | kFar);
+            } else {
+                put3(at, ia, ic, ib);
+                put3(at + 3, ia | kFar, ib | kFar, ic | kFar);
+            }
+        }
+        if (storeCodes) out.codes[t] = code;
+        const glm::uvec4 adj = g.triAdjacency[t];
+        for (uint32_t k = 0; k < 3; ++k) {
+            const uint32_t bits = (adj.w >> (gpu::SVGEN_ADJ_EDGE_BITS * k)) & 0xffu;
+            if (!(bits & gpu::SVGEN_ADJ_OWNED)) continue;
+            const uint32_t k2 = k == 2 ? 0 : k + 1;
+            uint32_t code1 = 0;
+            if (bits & gpu::SVGEN_ADJ_PAIR) {
+                const bool same = bits & gpu::SVGEN_ADJ_SAME;
+                const uint32_t k1 = (bits >> gpu::SVGEN_ADJ_K1_SHIFT) & 3u;
+                // The neighbour holds first at its vertex k1, second at k1 + 1 and r at k1 + 2.
+                const glm::vec3 first = same ? p[k] : p[k2], second = same ? p[k2] : p[k], r = pos[adj[k]];
+                glm::vec3 x[3];
+                x[k1] = first;
+                x[(k1 + 1) % 3] = second;
+                x[(k1 + 2) % 3] = r;
+                const glm::vec3 n1 = facingNormal(x[0], x[1], x[2]);
+                for (uint32_t l = 0; l < nl; ++l) code1 |= weightFor(facingFrom(n1, x[0], lightOf[l]), flagsOf[l]) << (2 * l);
+                if (!same) code1 = negated(code1);
+            }
+            if ((code | code1) == 0) continue;  // no light sees either triangle cast
+            for (uint32_t l = 0; l < nl; ++l) {
+                const int32_t m = weightOf(code, l) + weightOf(code1, l);
+                if (m != 0) emitEdge(l, m, v[k], v[k2], flagsOf[l], out, worker, counts);
+            }
+        }
+    }
+}
+
+// Fan edges [begin, end), from the code words the triangle pass stored.
+void fanPass(uint32_t begin, uint32_t end, const GenerationLayout& g, const std::vector<LightView>& lights, CpuGeneration& out,
+             unsigned worker, SideCounts& counts) {
     const uint32_t nl = uint32_t(lights.size());
     const uint32_t* codes = out.codes.data();
     for (uint32_t e = begin; e < end; ++e) {
-        const glm::uvec2 rec = g.pairEdges[e];
-        const uint32_t t0 = rec.x >> 2;
-        const uint32_t c0 = codes[t0];
-        const bool pair = rec.y != gpu::SVGEN_NO_TRIANGLE;
-        const uint32_t c1 = pair ? codes[rec.y >> 1] : 0u;
-        if ((c0 | c1) == 0) continue;  // no light sees either triangle cast
-        const bool same = rec.y & 1u;
-        for (uint32_t l = 0; l < nl; ++l) {
-            const int32_t w1 = weightOf(c1, l);
-            const int32_t m = weightOf(c0, l) + (same ? w1 : -w1);
-            if (m == 0) continue;
-            const uint32_t k = rec.x & 3u;
-            const uint32_t a = g.triangles[3 * size_t(t0) + k], b = g.triangles[3 * size_t(t0) + (k + 1) % 3];
-            const uint32_t flags = lights[l].parts[lights[l].uniform ? 0 : g.triPart[t0]].flags;
-            emitEdge(l, m, a, b, flags, out, worker, counts);
-        }
-    }
-    for (uint32_t e = fanBegin; e < fanEnd; ++e) {
         const gpu::GpuEdge& f = g.fanEdges[e];
         for (uint32_t l = 0; l < nl; ++l) {
             int32_t m = 0;
@@ -173,7 +212,7 @@ void generateOnCpu(CpuGeneration& out, const GenerationLayout& g, const std::vec
     static const gpu::PartLight kNone{0, 0};
     std::vector<LightView> lights;
     for (const LightPlan& p : plans) lights.push_back({p.position, p.parts.empty() ? &kNone : p.parts.data(), p.uniform || p.parts.empty()});
-    if (out.codes.size() != n) out.codes.resize(n);
+    if (!g.fanEdges.empty() && out.codes.size() != n) out.codes.resize(n);
     out.lights.resize(plans.size());
     for (size_t l = 0; l < plans.size(); ++l) {
         CpuLightOutput& o = out.lights[l];
@@ -183,16 +222,16 @@ void generateOnCpu(CpuGeneration& out, const GenerationLayout& g, const std::vec
         for (unsigned w = 0; w < threads; ++w) o.zfailSides[w].clear(), o.zpassSides[w].clear();
     }
     std::vector<uint32_t> placeholders(size_t(threads) * gpu::SVGEN_MAX_LIGHTS, 0u);
-    parallel(threads, [&](unsigned w) {
-        trianglePass(rangeStart(n, w, threads), rangeStart(n, w + 1, threads), g, positions.data(), lights, out,
-                     &placeholders[size_t(w) * gpu::SVGEN_MAX_LIGHTS]);
-    });
     std::vector<SideCounts> counts(threads);
-    const uint32_t pairs = uint32_t(g.pairEdges.size()), fans = uint32_t(g.fanEdges.size());
+    const uint32_t fans = uint32_t(g.fanEdges.size());
     parallel(threads, [&](unsigned w) {
-        edgePass(rangeStart(pairs, w, threads), rangeStart(pairs, w + 1, threads), rangeStart(fans, w, threads),
-                 rangeStart(fans, w + 1, threads), g, lights, out, w, counts[w]);
+        trianglePass(rangeStart(n, w, threads), rangeStart(n, w + 1, threads), g, positions.data(), lights, fans != 0, out, w,
+                     &placeholders[size_t(w) * gpu::SVGEN_MAX_LIGHTS], counts[w]);
     });
+    if (fans)
+        parallel(threads, [&](unsigned w) {
+            fanPass(rangeStart(fans, w, threads), rangeStart(fans, w + 1, threads), g, lights, out, w, counts[w]);
+        });
     for (size_t l = 0; l < plans.size(); ++l) {
         CpuLightOutput& o = out.lights[l];
         o.silhouetteEdges = o.sideTriangles = o.capPlaceholders = 0;
