@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 #include "../../compute/facing.h"
 #include "../../compute/error.h"
@@ -68,10 +69,12 @@ void emitEdge(uint32_t l, int32_t m, uint32_t p, uint32_t q, uint32_t flags, Cpu
 // neighbour's facing recomputed from the neighbour's own vertex order (the same operations the
 // neighbour uses for itself, so both agree bitwise). Code words are stored only when fan edges
 // read them afterwards. Returns placeholder triangles per light.
+// kLights: the light count as a constant (every light loop unrolls), or 0 for lights.size().
+template <uint32_t kLights>
 void trianglePass(uint32_t begin, uint32_t end, const GenerationLayout& g, const glm::vec3* pos,
                   const std::vector<LightView>& lights, bool storeCodes, CpuGeneration& out, unsigned worker, uint32_t* placeholders,
                   SideCounts& counts) {
-    const uint32_t nl = uint32_t(lights.size());
+    const uint32_t nl = kLights ? kLights : uint32_t(lights.size());
     bool uniform = true;
     for (const LightView& lv : lights) uniform = uniform && lv.uniform;
     uint32_t flagsOf[gpu::SVGEN_MAX_LIGHTS];
@@ -133,13 +136,14 @@ void trianglePass(uint32_t begin, uint32_t end, const GenerationLayout& g, const
                 const bool same = bits & gpu::SVGEN_ADJ_SAME;
                 const uint32_t k1 = (bits >> gpu::SVGEN_ADJ_K1_SHIFT) & 3u;
                 // The neighbour holds first at its vertex k1, second at k1 + 1 and r at k1 + 2.
-                const glm::vec3 first = same ? p[k] : p[k2], second = same ? p[k2] : p[k], r = pos[adj[k]];
-                glm::vec3 x[3];
-                x[k1] = first;
-                x[(k1 + 1) % 3] = second;
-                x[(k1 + 2) % 3] = r;
-                const glm::vec3 n1 = facingNormal(x[0], x[1], x[2]);
-                for (uint32_t l = 0; l < nl; ++l) code1 |= weightFor(facingFrom(n1, x[0], lightOf[l]), flagsOf[l]) << (2 * l);
+                const glm::vec3& first = same ? p[k] : p[k2];
+                const glm::vec3& second = same ? p[k2] : p[k];
+                const glm::vec3& r = pos[adj[k]];
+                const glm::vec3& x0 = k1 == 0 ? first : (k1 == 1 ? r : second);
+                const glm::vec3& x1 = k1 == 0 ? second : (k1 == 1 ? first : r);
+                const glm::vec3& x2 = k1 == 0 ? r : (k1 == 1 ? second : first);
+                const glm::vec3 n1 = facingNormal(x0, x1, x2);
+                for (uint32_t l = 0; l < nl; ++l) code1 |= weightFor(facingFrom(n1, x0, lightOf[l]), flagsOf[l]) << (2 * l);
                 if (!same) code1 = negated(code1);
             }
             if ((code | code1) == 0) continue;  // no light sees either triangle cast
@@ -149,6 +153,15 @@ void trianglePass(uint32_t begin, uint32_t end, const GenerationLayout& g, const
             }
         }
     }
+}
+
+using TrianglePass = void (*)(uint32_t, uint32_t, const GenerationLayout&, const glm::vec3*, const std::vector<LightView>&, bool,
+                              CpuGeneration&, unsigned, uint32_t*, SideCounts&);
+
+template <uint32_t... N>
+TrianglePass trianglePassFor(uint32_t lights, std::integer_sequence<uint32_t, N...>) {
+    constexpr TrianglePass passes[] = {&trianglePass<N>...};
+    return lights < sizeof...(N) ? passes[lights] : &trianglePass<0>;
 }
 
 // Fan edges [begin, end), from the code words the triangle pass stored.
@@ -224,8 +237,10 @@ void generateOnCpu(CpuGeneration& out, const GenerationLayout& g, const std::vec
     std::vector<uint32_t> placeholders(size_t(threads) * gpu::SVGEN_MAX_LIGHTS, 0u);
     std::vector<SideCounts> counts(threads);
     const uint32_t fans = uint32_t(g.fanEdges.size());
+    const TrianglePass pass =
+        trianglePassFor(uint32_t(plans.size()), std::make_integer_sequence<uint32_t, gpu::SVGEN_MAX_LIGHTS + 1>{});
     parallel(threads, [&](unsigned w) {
-        trianglePass(rangeStart(n, w, threads), rangeStart(n, w + 1, threads), g, positions.data(), lights, fans != 0, out, w,
+        pass(rangeStart(n, w, threads), rangeStart(n, w + 1, threads), g, positions.data(), lights, fans != 0, out, w,
                      &placeholders[size_t(w) * gpu::SVGEN_MAX_LIGHTS], counts[w]);
     });
     if (fans)
