@@ -36,7 +36,7 @@ constexpr VkDescriptorType kUniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kStorag
                            kTexel = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
 constexpr BindingKind kBindings[] = {
     {gpu::SVGEN_GEN_LIGHTS, kUniform, 1},          {gpu::SVGEN_GEN_POSITIONS, kTexel, 1},
-    {gpu::SVGEN_GEN_TRIANGLES, kTexel, 1},         {gpu::SVGEN_GEN_PART_LIGHTS, kStorage, 1},
+    {gpu::SVGEN_GEN_TRIANGLES, kTexel, 1},         {gpu::SVGEN_GEN_PART_LIGHTS, kTexel, 1},
     {gpu::SVGEN_GEN_ADJACENCY, kTexel, 1},         {gpu::SVGEN_GEN_FAN_EDGES, kStorage, 1},
     {gpu::SVGEN_GEN_FAN_REFS, kStorage, 1},        {gpu::SVGEN_GEN_CODES, kStorage, 1},
     {gpu::SVGEN_GEN_COUNTERS, kStorage, 1},        {gpu::SVGEN_GEN_OUT_INDICES, kStorage, gpu::SVGEN_MAX_LIGHTS},
@@ -67,18 +67,18 @@ const char* const kKernels[] = {"generate_triangles.comp", "generate_edges.comp"
 enum Kernel : uint32_t { kTriangles, kEdges, kArgs, kSides, kFinalize };
 
 VkPipeline createVariant(const vk::Device& dev, VkPipelineLayout layout, const char* shader, uint32_t lights, uint32_t mixed,
-                         uint32_t cap6, uint32_t fans, uint32_t doubles) {
-    const uint32_t values[5] = {lights, mixed, cap6, fans, doubles};
-    const VkSpecializationMapEntry entries[5] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}, {4, 16, 4}};
-    const VkSpecializationInfo spec{5, entries, sizeof(values), values};
+                         uint32_t cap6, uint32_t fans, uint32_t doubles, uint32_t trunc) {
+    const uint32_t values[6] = {lights, mixed, cap6, fans, doubles, trunc};
+    const VkSpecializationMapEntry entries[6] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}, {4, 16, 4}, {5, 20, 4}};
+    const VkSpecializationInfo spec{6, entries, sizeof(values), values};
     return vk::createComputePipeline(dev, layout, shader, &spec);
 }
 
 VkPipeline variant(const vk::Device& dev, VolumeGenerator& gen, Kernel k, uint32_t lights, uint32_t mixed, uint32_t cap6,
-                   uint32_t fans, uint32_t doubles) {
-    const uint32_t key = (uint32_t(k) << 12) | (doubles << 8) | (lights << 3) | (fans << 2) | (mixed << 1) | cap6;
+                   uint32_t fans, uint32_t doubles, uint32_t trunc) {
+    const uint32_t key = (uint32_t(k) << 12) | (trunc << 9) | (doubles << 8) | (lights << 3) | (fans << 2) | (mixed << 1) | cap6;
     VkPipeline& p = gen.variants[key];
-    if (!p) p = createVariant(dev, gen.layout, kKernels[k], lights, mixed, cap6, fans, doubles);
+    if (!p) p = createVariant(dev, gen.layout, kKernels[k], lights, mixed, cap6, fans, doubles, trunc);
     return p;
 }
 
@@ -244,13 +244,14 @@ GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh
                                   vk::MemoryUse::DeviceLocal);
     o.lights = vk::createBuffer(dev, sizeof(gpu::GenLight) * gpu::SVGEN_MAX_LIGHTS,
                                 VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::DeviceLocal);
-    o.partLights = vk::createBuffer(dev, sizeof(gpu::PartLight) * o.partLightCapacity, storage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                    vk::MemoryUse::DeviceLocal);
+    o.partLights = vk::createBuffer(dev, sizeof(gpu::PartLight) * o.partLightCapacity,
+                                    VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::DeviceLocal);
+    o.partLightView = texelView(dev, o.partLights, VK_FORMAT_R32G32_UINT, sizeof(gpu::PartLight), o.partLightCapacity);
     return o;
 }
 
 void destroyGeneratorOutput(const vk::Device& dev, GeneratorOutput& o) {
-    for (VkBufferView v : {o.codeView, o.silhouetteView})
+    for (VkBufferView v : {o.codeView, o.silhouetteView, o.partLightView})
         if (v) vkDestroyBufferView(dev.device, v, nullptr);
     for (vk::Buffer& b : o.indices) vk::destroyBuffer(dev, b);
     for (vk::Buffer* b : {&o.codes, &o.silhouettes, &o.counters, &o.lights, &o.partLights}) vk::destroyBuffer(dev, *b);
@@ -268,6 +269,7 @@ struct Variant {
     uint32_t cap6 = 0;     // some part's caps take 6 indices a triangle
     uint32_t fans = 0;     // the mesh has fan edges
     uint32_t doubles = 0;  // sides written once for two
+    uint32_t trunc = 0;    // some light has a far plane (z-pass far vertices truncated)
 };
 
 Variant chooseVariant(const GeneratorMesh& mesh, const GeneratorOutput& out, const std::vector<LightPlan>& plans,
@@ -279,12 +281,16 @@ Variant chooseVariant(const GeneratorMesh& mesh, const GeneratorOutput& out, con
     if (out.codesCapacity < mesh.triangleCount) throw InvalidInput("recordGenerate: output made for a smaller mesh");
     for (const LightPlan& p : plans) v.mixed |= !p.uniform ? 1u : 0u;
     if (v.mixed && mesh.partCount * v.lights > out.partLightCapacity) throw InvalidInput("recordGenerate: part table too small");
-    // Sides drawn once for two happen only where a light casts a part in open form.
+    // Sides drawn once for two happen only where a light casts a part in open form by z-pass (the
+    // side kernel writes z-fail sides as often as they count): only then is that code compiled in.
     if (options.sideDoubling != gpu::SVGEN_SIDES_TWICE)
-        for (const LightPlan& p : plans) v.doubles |= castsOpenForm(p) ? 1u : 0u;
+        for (const LightPlan& p : plans)
+            for (const gpu::PartLight& pl : p.parts)
+                v.doubles |= (pl.flags & (gpu::SVGEN_LIGHT_CLOSED_FORM | gpu::SVGEN_LIGHT_SKIP | gpu::SVGEN_LIGHT_ZFAIL)) == 0 ? 1u : 0u;
     for (const LightPlan& p : plans)
         for (const gpu::PartLight& pl : p.parts) v.cap6 |= capStride(pl.flags) == 6 ? 1u : 0u;
     v.fans = mesh.fanEdgeCount ? 1u : 0u;
+    for (const LightPlan& p : plans) v.trunc |= p.farNormal != glm::vec3(0.0f) ? 1u : 0u;
     return v;
 }
 
@@ -338,7 +344,6 @@ void pushBindings(VkCommandBuffer cmd, const vk::Device& dev, const VolumeGenera
     VkDescriptorBufferInfo buffers[gpu::SVGEN_GEN_BINDINGS] = {};
     VkBufferView views[gpu::SVGEN_GEN_BINDINGS] = {};
     buffers[gpu::SVGEN_GEN_LIGHTS] = whole(out.lights);
-    buffers[gpu::SVGEN_GEN_PART_LIGHTS] = whole(out.partLights);
     buffers[gpu::SVGEN_GEN_FAN_EDGES] = whole(mesh.fanEdges);
     buffers[gpu::SVGEN_GEN_FAN_REFS] = whole(mesh.fanRefs);
     buffers[gpu::SVGEN_GEN_CODES] = whole(out.codes);
@@ -348,6 +353,7 @@ void pushBindings(VkCommandBuffer cmd, const vk::Device& dev, const VolumeGenera
     views[gpu::SVGEN_GEN_TRIANGLES] = mesh.triangleView;
     views[gpu::SVGEN_GEN_ADJACENCY] = mesh.adjacencyView;
     views[gpu::SVGEN_GEN_CODE_TEXELS] = out.codeView;
+    views[gpu::SVGEN_GEN_PART_LIGHTS] = out.partLightView;
     views[gpu::SVGEN_GEN_SILHOUETTE_TEXELS] = out.silhouetteView;
     // Unused output slots name light 0's buffer: the pipeline variant never writes them.
     VkDescriptorBufferInfo outIndices[gpu::SVGEN_MAX_LIGHTS];
@@ -391,7 +397,7 @@ void pushParams(VkCommandBuffer cmd, const VolumeGenerator& gen, const Generator
 void dispatchKernels(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
                      const GeneratorOutput& out, const Variant& v) {
     const auto bind = [&](Kernel k) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, variant(dev, gen, k, v.lights, v.mixed, v.cap6, v.fans, v.doubles));
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, variant(dev, gen, k, v.lights, v.mixed, v.cap6, v.fans, v.doubles, v.trunc));
     };
     const auto dispatch = [&](Kernel k, uint32_t items) {
         const Grid g = gridFor(items);

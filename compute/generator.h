@@ -88,6 +88,7 @@ struct GeneratorOutput {
     vk::Buffer counters;    // GenCounters per light slot
     vk::Buffer lights;      // GenLight[SVGEN_MAX_LIGHTS] (uniform)
     vk::Buffer partLights;  // PartLight per part and light
+    VkBufferView partLightView = VK_NULL_HANDLE;  // RG32UI: the kernels read the part table through it
     uint32_t zfailCapacity = 0;  // per light
     uint32_t zpassCapacity = 0;  // per light
     uint32_t silhouetteCapacity = 0;  // entries after the list's header

@@ -85,16 +85,16 @@ bool leaves(uint l, vec3 x) {
 // indices fold, where a loop the compiler kept would run all 16 cases of store3).
 void emitLight(uint l, bool valid, int ml, uint a, uint b, uint part) {
     uint count = valid ? uint(abs(ml)) : 0u;
-    uint flags = MIXED != 0u ? partLights[part * LIGHTS + l].flags : lights[l].flags;
+    uint flags = MIXED != 0u ? partLightOf(part, l).flags : lights[l].flags;
     bool zfail = (flags & SVGEN_LIGHT_ZFAIL) != 0u;
     uint p = ml > 0 ? a : b;
     uint q = ml > 0 ? b : a;
     // Unless sides are written twice, a z-pass |m| = 2k + r: r single quads and k quads written once
     // into the range of their facing, each fragment of which the stencil pass counts twice
     // (raster/stencil_doubling.h). z-fail sides, and quads of unclear facing, are written |m| times.
-    bool truncating = !zfail && lights[l].farNormal.w != 0.0;
+    bool truncating = TRUNC != 0u && !zfail && lights[l].farNormal.w != 0.0;
     vec3 pp = vec3(0.0), pq = vec3(0.0);
-    if (DOUBLES != 0u || truncating) pp = vertexPosition(p), pq = vertexPosition(q);
+    if (DOUBLES != 0u || TRUNC != 0u) pp = vertexPosition(p), pq = vertexPosition(q);
     int facing = DOUBLES != 0u && !zfail && count >= 2u ? quadFacing(l, pp, pq) : 0;
     // Far truncation is decided per vertex (every quad through a vertex's ray then shares the same
     // far vertex, so shared edges stay watertight). A quad with one vertex stopped and one at
@@ -106,7 +106,10 @@ void emitLight(uint l, bool valid, int ml, uint a, uint b, uint part) {
     uint singles = count - 2u * doubles;
     uint ns = per * singles, nd = per * doubles;
     // Lanes of one subgroup may feed different streams (mixed parts): every stream its own scan.
-    uint sF = reserve(zfail ? ns : 0u, l, 0u), sP = reserve(zfail ? 0u : ns, l, 1u);
+    // Without mixed parts the light's stream is the same for every lane: one scan.
+    uint sF = 0u, sP = 0u;
+    if (MIXED != 0u) sF = reserve(zfail ? ns : 0u, l, 0u), sP = reserve(zfail ? 0u : ns, l, 1u);
+    else sF = sP = reserve(ns, l, zfail ? 0u : 1u);
     uint dF = 0u, dP = 0u;
     if (DOUBLES != 0u) dF = reserve(facing < 0 ? nd : 0u, l, 2u), dP = reserve(facing > 0 ? nd : 0u, l, 3u);
     uint edges = subgroupAdd(count != 0u ? 1u : 0u);
@@ -134,23 +137,24 @@ void emitLight(uint l, bool valid, int ml, uint a, uint b, uint part) {
     uint doubleEnd = facing < 0 ? params.zfailCapacity : params.zfailCapacity + params.zpassCapacity;
     uint atD = d + nd <= (facing < 0 ? zfailRoom : params.zpassCapacity) ? doubleEnd - (d + nd) : 0xffffffffu;
     uint pInf = p | SVGEN_FAR_BIT, qInf = q | SVGEN_FAR_BIT, pStop = pInf | SVGEN_TRUNC_BIT, qStop = qInf | SVGEN_TRUNC_BIT;
+    // Every branch costs on lavapipe, taken or not: the quad's triangles are chosen by selects and
+    // written by two store3 calls (three where truncation is compiled in).
+    //   both or neither stopped: (p, p', q') (p, q', q)
+    //   p stopped: p -> p_t -> p' -> q' -> q, fanned from q: (q, p, p_t) (q, p_t, p') (q, p', q')
+    //   q stopped: p -> p' -> q' -> q_t -> q, fanned from p: (p, p', q') (p, q', q_t) (p, q_t, q)
+    uint pFar = stopP ? pStop : pInf, qFar = stopQ ? qStop : qInf;
+    bool onlyP = stopP && !stopQ, onlyQ = stopQ && !stopP;
+    uvec3 t0 = onlyP ? uvec3(q, p, pStop) : onlyQ ? uvec3(p, pInf, qInf) : uvec3(p, pFar, qFar);
+    uvec3 t1 = onlyP ? uvec3(q, pStop, pInf) : onlyQ ? uvec3(p, qInf, qStop) : uvec3(p, qFar, q);
+    uvec3 t2 = onlyP ? uvec3(q, pInf, qInf) : uvec3(p, qStop, q);
     for (uint k = 0u; k < singles + doubles; ++k) {
         bool single = k < singles;
         uint at = single ? atS : atD;
         if (at == 0xffffffffu) continue;
         at += per * (single ? k : k - singles);
-        if (stopP == stopQ) {  // (p, p', q') (p, q', q)
-            store3(l, at, p, stopP ? pStop : pInf, stopQ ? qStop : qInf);
-            store3(l, at + 3u, p, stopQ ? qStop : qInf, q);
-        } else if (stopP) {  // p -> p_t -> p' -> q' -> q, fanned from q
-            store3(l, at, q, p, pStop);
-            store3(l, at + 3u, q, pStop, pInf);
-            store3(l, at + 6u, q, pInf, qInf);
-        } else {  // p -> p' -> q' -> q_t -> q, fanned from p
-            store3(l, at, p, pInf, qInf);
-            store3(l, at + 3u, p, qInf, qStop);
-            store3(l, at + 6u, p, qStop, q);
-        }
+        store3(l, at, t0.x, t0.y, t0.z);
+        store3(l, at + 3u, t1.x, t1.y, t1.z);
+        if (TRUNC != 0u && per == 9u) store3(l, at + 6u, t2.x, t2.y, t2.z);
     }
 }
 

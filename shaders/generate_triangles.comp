@@ -63,7 +63,7 @@ void main() {
         int capBase = lights[l].capBase;
         uint flags = lights[l].flags;
         if (MIXED != 0u) {
-            PartLight pl = partLights[part * LIGHTS + l];
+            PartLight pl = partLightOf(part, l);
             capBase = pl.capBase;
             flags = pl.flags;
         }

@@ -28,7 +28,9 @@ layout(std140, binding = SVGEN_GEN_LIGHTS) uniform Lights { GenLight lights[SVGE
 // 16-byte texels: RGB32 ones fetch measurably slower.
 layout(binding = SVGEN_GEN_POSITIONS) uniform samplerBuffer positions;   // RGBA32F: one vertex a texel, w unused
 layout(binding = SVGEN_GEN_TRIANGLES) uniform usamplerBuffer triangles;  // RGBA32UI: (a, b, c, part), generator order
-layout(std430, binding = SVGEN_GEN_PART_LIGHTS) readonly buffer PartLights { PartLight partLights[]; };
+// The part table (mixed parts: PartLight per part and light, part-major) is read per triangle and
+// light, at divergent parts: a texel fetch, not a divergent SSBO load.
+layout(binding = SVGEN_GEN_PART_LIGHTS) uniform usamplerBuffer partLightTexels;  // RG32UI: (capBase, flags)
 layout(binding = SVGEN_GEN_ADJACENCY) uniform usamplerBuffer adjacency;  // RGBA32UI: one triangle's SVGEN_ADJ_* record a texel
 layout(std430, binding = SVGEN_GEN_FAN_EDGES) readonly buffer FanEdges { GpuEdge fanEdges[]; };
 layout(std430, binding = SVGEN_GEN_FAN_REFS) readonly buffer FanRefs { uint fanRefs[]; };
@@ -54,6 +56,9 @@ layout(constant_id = 3) const uint FANS = 0u;
 // 1: some light casts a part in open form and sides of multiplicity 2 are written once (the side
 // kernel's double ranges and their screen bounds); else that code is compiled out.
 layout(constant_id = 4) const uint DOUBLES = 0u;
+// 1: some light of the dispatch has a far plane (GenLight::farNormal): the side kernel's
+// truncation of z-pass far vertices; else compiled out.
+layout(constant_id = 5) const uint TRUNC = 0u;
 
 // Item of a 2D dispatch (maxComputeWorkGroupCount[0] may be 65535).
 uint itemIndex() { return gl_WorkGroupID.y * gl_NumWorkGroups.x * SVGEN_GROUP_SIZE + gl_GlobalInvocationID.x; }
@@ -62,6 +67,11 @@ vec3 vertexPosition(uint v) { return texelFetch(positions, int(v)).xyz; }
 uvec4 triangleAt(uint t) { return texelFetch(triangles, int(t)); }  // (a, b, c, part)
 uint codeOf(uint t) { return texelFetch(codeTexels, int(t)).x; }
 uvec4 adjacencyOf(uint t) { return texelFetch(adjacency, int(t)); }
+
+PartLight partLightOf(uint part, uint l) {
+    uvec2 v = texelFetch(partLightTexels, int(part * LIGHTS + l)).xy;
+    return PartLight(int(v.x), v.y);
+}
 
 uint capStrideOf(uint flags) {
     if ((flags & (SVGEN_LIGHT_ZFAIL | SVGEN_LIGHT_SKIP)) != SVGEN_LIGHT_ZFAIL) return 0u;
