@@ -328,7 +328,9 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
                                vol->out.indices[s].size});
         recordTileCull(ctx->dev, cmd, *vol->tiles, p.depthImage, m.gpu.genPositions.buffer, streams, ring);
     }
-    vol->tiled[ring] = tiling;
+    // collect reads this frame's TileStates only where its kernels ran (recordTileCull runs none
+    // when no slot's z-pass stream is drawn).
+    vol->tiled[ring] = tiling && std::any_of(tileSlots.begin(), tileSlots.end(), [](const TileCullSlot& t) { return t.active; });
     const VkBufferCopy copy{0, VkDeviceSize(ring) * kMaxSlots * sizeof(gpu::GenCounters), slots * sizeof(gpu::GenCounters)};
     vkCmdCopyBuffer(cmd, vol->out.counters.buffer, vol->readback.buffer, 1, &copy);
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
