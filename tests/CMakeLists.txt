@@ -3,7 +3,8 @@ include(GoogleTest)
 
 file(GLOB SVGEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 # The API tests' caller device is samples/embed's own (made without svgen).
-add_executable(svgen_tests ${SVGEN_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/samples/embed/caller_device.cpp)
+add_executable(svgen_tests ${SVGEN_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/samples/embed/caller_device.cpp
+                           ${PROJECT_SOURCE_DIR}/samples/embed/shadow_masks.cpp)
 target_link_libraries(svgen_tests PRIVATE svgen_app GTest::gtest GTest::gtest_main)
 target_compile_options(svgen_tests PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 svgen_instrument(svgen_tests)

@@ -3,6 +3,8 @@
 // shadow masks (recordShadowMask) must give the shadows the CLI's renderer gives for the same scene.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <limits>
 
 #include <cstring>
@@ -12,6 +14,7 @@
 #include "../samples/render/cli_shaders.h"
 #include "../compute/vk/barrier.h"
 #include "../samples/embed/caller_device.h"
+#include "../samples/embed/shadow_masks.h"
 #include "../samples/procedural.h"
 #include "gpu_test_util.h"
 
@@ -617,6 +620,42 @@ TEST_F(Api, FillCutsLeaveTheMasksExact) {
     destroyMesh(ctx, mesh);
 }
 
+// Tile culling through the API (RecordParams::cuts.tiles, depthImage; samples/embed's frame: the
+// pre-pass, then record, then the light passes): the masks are those without it, bit for bit,
+// with hidden z-pass triangles split or dropped; without it no slot is tiled.
+TEST_F(Api, TileCullingLeavesTheMasksExact) {
+    destroyContext(ctx);  // the frames below make their own contexts on this device
+    ctx = nullptr;
+    const TriangleMesh scene = procedural::city(300);
+    Camera street;  // low over the city: z-pass sides behind the near boxes
+    street.eye = glm::vec3(0.0f, 6.0f, 38.0f);
+    street.target = glm::vec3(0.0f, 0.0f, 0.0f);
+    const View view{street, 320, 240};
+    const std::vector<Light> lights = {Light::point(glm::vec3(8.0f, 30.0f, 10.0f)), Light::directional(glm::vec3(0.3f, -1.0f, -0.4f))};
+    for (VolumeRule rule : {VolumeRule::Auto, VolumeRule::ZPass}) {
+        PartPolicy policy;
+        policy.rule = rule;
+        RecordParams::Cuts on, off;
+        on.tiles = TileCulling::On;
+        off.tiles = TileCulling::Off;
+        embed::ShadowMasks culled(dev(), scene, view, lights, policy, on);
+        embed::ShadowMasks whole(dev(), scene, view, lights, policy, off);
+        culled.draw();
+        whole.draw();
+        const std::vector<std::vector<uint8_t>> a = culled.masks(), b = whole.masks();
+        ASSERT_EQ(a.size(), lights.size());
+        uint32_t split = 0;
+        for (size_t l = 0; l < lights.size(); ++l) {
+            EXPECT_EQ(a[l], b[l]) << "rule " << int(rule) << ", light " << l;
+            EXPECT_GT(std::count(b[l].begin(), b[l].end(), uint8_t(kMaskShadow)), 2000) << "the city casts shadows";
+            split += culled.status().slots.at(l).tileSplitTriangles + culled.status().slots.at(l).tileDroppedTriangles;
+            EXPECT_EQ(whole.status().slots.at(l).tileSplitTriangles + whole.status().slots.at(l).tileDroppedTriangles, 0u);
+            EXPECT_FALSE(culled.status().slots.at(l).tileOverflowed);
+        }
+        EXPECT_GT(split, 0u) << "rule " << int(rule) << ": sides pass behind the boxes nearest the eye";
+    }
+}
+
 TEST_F(Api, ErrorsNameWhatIsWrong) {
     // A device that (as far as its creation info says) lacks a feature and the extension.
     VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
@@ -659,6 +698,26 @@ TEST_F(Api, ErrorsNameWhatIsWrong) {
     const Instance mirrored{glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f))};
     p.instances = &mirrored;
     EXPECT_THROW(record(ctx, volumes, cmd, p), Error);
+    p.instances = nullptr;
+    // Tile culling: On needs the pre-pass depth in D32_SFLOAT_S8_UINT; the tile size its range.
+    const auto message = [&](const RecordParams& q) {
+        try {
+            record(ctx, volumes, cmd, q);
+        } catch (const InvalidInput& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    p.cuts.tiles = TileCulling::On;
+    EXPECT_NE(message(p).find("D32_SFLOAT_S8_UINT"), std::string::npos) << message(p);
+    p.depthImage = reinterpret_cast<VkImage>(uintptr_t(1));  // never reached: refused first
+    p.depthFormat = VK_FORMAT_D24_UNORM_S8_UINT;
+    EXPECT_NE(message(p).find("D32_SFLOAT_S8_UINT"), std::string::npos) << message(p);
+    p.depthImage = VK_NULL_HANDLE;
+    p.depthFormat = VK_FORMAT_UNDEFINED;
+    p.cuts.tiles = TileCulling::Auto;
+    p.cuts.tileSize = 4;
+    EXPECT_NE(message(p).find("tileSize"), std::string::npos) << message(p);
     dev().submitAndWait(cmd);
     destroyVolumes(ctx, volumes);
     destroyMesh(ctx, mesh);

@@ -166,6 +166,7 @@ struct ShadowMasks::State {
     svgen::PositionBuffer positions;
     svgen::RecordParams params;
     uint64_t nextFrame = 0;       // RecordParams::frame: the API's frame number, one per submission
+    svgen::FrameStatus status;    // the last frame's
     double msPerTick = 0.0;       // timestampPeriod, in milliseconds
     uint64_t tickMask = ~0ull;    // the queue family's timestampValidBits
     explicit State(const CallerDevice& dev) : r{dev} {}
@@ -284,7 +285,8 @@ double ShadowMasks::draw() {
         memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
                       VK_ACCESS_2_HOST_READ_BIT);
         dev.submitAndWait(cmd);
-        if (svgen::collect(st.s.ctx, st.s.volumes, frame).overflowed) continue;
+        st.status = svgen::collect(st.s.ctx, st.s.volumes, frame);
+        if (st.status.overflowed) continue;
         if (!st.r.timestamps) return -1.0;
         uint64_t t[2] = {0, 0};
         check(vkGetQueryPoolResults(dev.device(), st.r.timestamps, 0, 2, sizeof(t), t, sizeof(uint64_t),
@@ -304,5 +306,7 @@ std::vector<std::vector<uint8_t>> ShadowMasks::masks() const {
 }
 
 uint32_t ShadowMasks::triangles() const { return svgen::meshInfo(s_->s.mesh).triangles; }
+
+const svgen::FrameStatus& ShadowMasks::status() const { return s_->status; }
 
 }  // namespace embed

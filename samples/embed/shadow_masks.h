@@ -30,7 +30,7 @@ public:
     // frame redrawn (a few tries, then DeviceError). Returns the frame's GPU time in milliseconds,
     // measured as `svgen render` measures frameMs (raster/renderer.cpp): two timestamps at
     // VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT in the frame's command buffer, one before its first
-    // work (here svgen's record(), the volume generation) and one after the last light's rendering
+    // work (the depth pre-pass, then svgen's record()) and one after the last light's rendering
     // pass ends, before that light's mask copy; an overflowed try is not counted, the redrawn frame
     // is. Negative when the queue family has no timestamps (svgen render then reports null).
     double draw();
@@ -41,6 +41,10 @@ public:
 
     // The mesh svgen drew: its triangles after welding (svgen render's stats "triangles").
     uint32_t triangles() const;
+
+    // svgen::collect's status of the last frame drawn (per slot: silhouettes, tile culling's split
+    // and dropped triangles).
+    const svgen::FrameStatus& status() const;
 
     struct State;
 
