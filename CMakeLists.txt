@@ -125,7 +125,9 @@ set(SVGEN_SCENE_SOURCES
   ${SVGEN_DIR}/samples/procedural.cpp ${SVGEN_DIR}/samples/scene_spec.cpp ${SVGEN_DIR}/samples/view_options.cpp
   ${SVGEN_DIR}/samples/mask_path.cpp ${SVGEN_DIR}/samples/animation.cpp ${SVGEN_DIR}/samples/gltf_animation.cpp
   ${SVGEN_DIR}/samples/gltf_lights_cameras.cpp ${SVGEN_DIR}/samples/scene_view.cpp ${SVGEN_DIR}/samples/numbers.cpp
-  ${SVGEN_DIR}/samples/output_files.cpp ${SVGEN_DIR}/samples/deform.cpp)
+  ${SVGEN_DIR}/samples/output_files.cpp ${SVGEN_DIR}/samples/deform.cpp ${SVGEN_DIR}/samples/gltf_extensions.cpp
+  ${SVGEN_DIR}/samples/gltf_ext_value.cpp ${SVGEN_DIR}/samples/gltf_meshopt.cpp ${SVGEN_DIR}/samples/gltf_draco.cpp
+  ${SVGEN_DIR}/samples/gltf_instancing.cpp)
 set(SVGEN_SCENE_HEADERS
   ${SVGEN_DIR}/samples/scene.h ${SVGEN_DIR}/samples/mesh_import.h ${SVGEN_DIR}/samples/load_guard.h
   ${SVGEN_DIR}/samples/procedural.h ${SVGEN_DIR}/samples/scene_spec.h ${SVGEN_DIR}/samples/view_options.h
@@ -137,6 +139,8 @@ if(SVGEN_BUILD_SCENE)
   find_package(TinyGLTF REQUIRED)
   find_package(nlohmann_json REQUIRED)
   find_package(CLI11 REQUIRED)
+  find_package(meshoptimizer REQUIRED CONFIG)  # libmeshoptimizer-dev: EXT_/KHR_meshopt_compression
+  find_package(draco REQUIRED CONFIG)          # libdraco-dev: KHR_draco_mesh_compression
   add_library(svgen_scene STATIC ${SVGEN_SCENE_SOURCES})
   add_library(svgen::scene ALIAS svgen_scene)
   set_target_properties(svgen_scene PROPERTIES EXPORT_NAME scene)
@@ -145,6 +149,9 @@ if(SVGEN_BUILD_SCENE)
   target_include_directories(svgen_scene SYSTEM PRIVATE $<TARGET_PROPERTY:TinyGLTF::TinyGLTF,INTERFACE_INCLUDE_DIRECTORIES>)
   target_include_directories(svgen_scene SYSTEM PRIVATE $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)
   target_link_libraries(svgen_scene PUBLIC svgen)
+  # The glTF decoders, private: no svgen header includes theirs (a static library still names
+  # them in its link interface, so svgenConfig.cmake finds them).
+  target_link_libraries(svgen_scene PRIVATE meshoptimizer::meshoptimizer draco::draco)
 
   add_library(svgen_view_flags STATIC ${SVGEN_DIR}/samples/view_flags.cpp)
   add_library(svgen::view_flags ALIAS svgen_view_flags)

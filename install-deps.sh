@@ -6,7 +6,7 @@ pkgs=(
   build-essential cmake pkg-config
   clang libclang-rt-14-dev llvm
   mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools glslang-tools
-  libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
+  libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libmeshoptimizer-dev libdraco-dev
   libopenimageio-dev openimageio-tools
   libembree-dev libtbb-dev
   googletest libgtest-dev libbenchmark-dev libcli11-dev

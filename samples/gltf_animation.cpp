@@ -234,7 +234,7 @@ void AnimationBuild::appendPrimitive(int node, int meshIndex, size_t primitive, 
         for (uint32_t k = 0; k < targets; ++k) {
             const auto it = prim.targets[k].find("POSITION");
             if (it == prim.targets[k].end()) continue;
-            deltas[k] = readFloats(model_, it->second, TINYGLTF_TYPE_VEC3, false, where + " morph target " + std::to_string(k));
+            deltas[k] = readQuantizedFloats(model_, it->second, TINYGLTF_TYPE_VEC3, false, where + " morph target " + std::to_string(k));
             if (deltas[k].size() != 3 * count) fail(where + " morph target " + std::to_string(k) + ": POSITION count differs from the primitive's");
         }
         for (size_t v = 0; v < count; ++v)

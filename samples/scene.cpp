@@ -24,7 +24,11 @@
 #include "scene.h"
 
 #include "gltf_animation.h"
+#include "gltf_draco.h"
+#include "gltf_extensions.h"
+#include "gltf_instancing.h"
 #include "gltf_lights_cameras.h"
+#include "gltf_meshopt.h"
 #include "load_guard.h"
 
 #include <algorithm>
@@ -138,12 +142,6 @@ constexpr size_t kMaxJsonDepth = 64;
 
 // Collections that glTF 1.0 writes as objects keyed by id and glTF 2.0 as arrays.
 constexpr const char* kCollections[] = {"accessors", "buffers", "bufferViews", "materials", "meshes", "nodes", "scenes"};
-
-// Required extensions svgen honours by ignoring them (textures are never read, and these leave
-// geometry and the base colour factor as they are) or reads (KHR_lights_punctual).
-constexpr const char* kIgnorableRequiredExtensions[] = {"KHR_texture_transform", "KHR_texture_basisu", "EXT_texture_webp",
-                                                        "MSFT_texture_dds", "KHR_materials_unlit",
-                                                        "KHR_materials_emissive_strength", "KHR_lights_punctual"};
 
 // A SAX pass over the document that keeps only what the verdict needs: no DOM is built.
 class DocumentScan : public nlohmann::json_sax<nlohmann::json> {
@@ -281,11 +279,6 @@ std::string documentText(const std::string& path, bool binary) {
     return text;
 }
 
-bool isIgnorable(const std::string& extension) {
-    return std::any_of(std::begin(kIgnorableRequiredExtensions), std::end(kIgnorableRequiredExtensions),
-                       [&](const char* e) { return extension == e; });
-}
-
 void judgeVersion(const DocumentScan& scan, const std::string& where) {
     const std::string only = "; only glTF 2.0 is read";
     if (!scan.version) {
@@ -305,10 +298,7 @@ void judgeVersion(const DocumentScan& scan, const std::string& where) {
 
 void judgeExtensions(const DocumentScan& scan, const std::string& where) {
     constexpr size_t kNamesListed = 5;
-    std::set<std::string> seen;
-    std::vector<std::string> missing;
-    for (const std::string& e : scan.required)
-        if (!isIgnorable(e) && seen.insert(e).second) missing.push_back(e);
+    const std::vector<std::string> missing = gltf::unsupportedRequired(scan.required);
     if (missing.empty()) return;
     std::string names;
     for (size_t i = 0; i < missing.size() && i < kNamesListed; ++i) names += (i ? ", " : "") + missing[i];
@@ -331,6 +321,46 @@ void preflight(const std::string& path, bool binary) {
     if (!scan.typeProblem.empty()) fail(where + scan.typeProblem);
 }
 
+uint32_t le32(const std::string& bytes, size_t at) {
+    uint32_t v = 0;
+    std::memcpy(&v, bytes.data() + at, 4);
+    return v;
+}
+void appendLe32(std::string& out, uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); }
+
+// The file as tinygltf 2.7 can load it when it has meshopt fallback buffers with no uri
+// (gltf_meshopt.h) or Draco primitives (gltf_draco.h): false, and nothing read beyond the JSON,
+// when it has neither. A GLB is
+// reassembled around the rewritten JSON chunk, its other chunks as they were.
+bool prepareDocument(const std::string& path, bool binary, std::string& out) {
+    const std::string text = documentText(path, binary);
+    // Only files that name either extension are parsed into a DOM (the preflight scan builds none).
+    if (text.empty() || (text.find("meshopt_compression") == std::string::npos &&
+                         text.find("KHR_draco_mesh_compression") == std::string::npos))
+        return false;
+    nlohmann::json document = nlohmann::json::parse(text, nullptr, false);
+    if (document.is_discarded()) return false;
+    const bool fallbacks = gltf::prepareMeshoptFallbacks(document);
+    if (!gltf::prepareDracoPrimitives(document) && !fallbacks) return false;
+    std::string json = document.dump();
+    if (!binary) {
+        out = std::move(json);
+        return true;
+    }
+    std::ifstream in(path, std::ios::binary);
+    const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const size_t rest = 20 + size_t(le32(file, 12));  // documentText checked the JSON chunk's length
+    while (json.size() % 4) json += ' ';
+    out = "glTF";
+    appendLe32(out, 2);
+    appendLe32(out, uint32_t(12 + 8 + json.size() + (file.size() - rest)));
+    appendLe32(out, uint32_t(json.size()));
+    appendLe32(out, 0x4E4F534Au);
+    out += json;
+    out.append(file, rest, std::string::npos);
+    return true;
+}
+
 void parseFile(const std::string& path, Model& model, std::vector<std::string>& notes) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) fail("cannot read '" + path + "': it is a folder, not a file");
@@ -340,13 +370,28 @@ void parseFile(const std::string& path, Model& model, std::vector<std::string>& 
     tinygltf::TinyGLTF parser;
     parser.SetImageLoader(&ignoreImage, nullptr);
     std::string err, warn;
-    const bool ok = binary ? parser.LoadBinaryFromFile(&model, &err, &warn, path)
-                           : parser.LoadASCIIFromFile(&model, &err, &warn, path);
+    std::string prepared;  // the file with meshopt fallback buffers made loadable, when it has any
+    const bool rewritten = prepareDocument(path, binary, prepared);
+    const std::string baseDir = std::filesystem::path(path).parent_path().string();
+    const auto* bytes = reinterpret_cast<const unsigned char*>(prepared.data());
+    const bool ok = rewritten ? (binary ? parser.LoadBinaryFromMemory(&model, &err, &warn, bytes, unsigned(prepared.size()), baseDir)
+                                        : parser.LoadASCIIFromString(&model, &err, &warn, prepared.data(),
+                                                                     unsigned(prepared.size()), baseDir))
+                              : binary ? parser.LoadBinaryFromFile(&model, &err, &warn, path)
+                                       : parser.LoadASCIIFromFile(&model, &err, &warn, path);
     if (!ok) {
         const std::string why = oneLine(err.empty() ? warn : err);
         fail("cannot read '" + path + "': " + (why.empty() ? "unknown tinygltf error" : why));
     }
     if (!oneLine(warn).empty()) notes.push_back("tinygltf: " + oneLine(warn));
+    for (const std::string& note : gltf::usedExtensionNotes(model.extensionsUsed)) notes.push_back(note);
+}
+
+// Decoded next to tinygltf, once its container is parsed: compressed buffer views, then Draco
+// primitives (whose streams may sit in decoded views).
+void decodeCompressed(Model& model, const SceneBudget& budget) {
+    gltf::decodeMeshoptViews(model, budget);
+    gltf::decodeDracoPrimitives(model, budget);
 }
 
 // --- Validated accessor layouts: every range checked, nothing allocated ------------------------
@@ -457,7 +502,11 @@ AccessorLayout positionLayout(const Model& model, int index) {
     if (index < 0 || size_t(index) >= model.accessors.size()) fail("missing POSITION accessor " + std::to_string(index));
     const Accessor& accessor = model.accessors[size_t(index)];
     if (accessor.type != TINYGLTF_TYPE_VEC3) fail("POSITION accessor " + std::to_string(index) + " is not VEC3");
-    if (accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) fail("unsupported POSITION component type");
+    const int c = accessor.componentType;
+    if (c != TINYGLTF_COMPONENT_TYPE_FLOAT && c != TINYGLTF_COMPONENT_TYPE_BYTE && c != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+        c != TINYGLTF_COMPONENT_TYPE_SHORT && c != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)
+        fail("unsupported POSITION component type " + std::to_string(c) +
+             " (float, or 8- and 16-bit integers as KHR_mesh_quantization allows)");
     return accessorLayout(model, index);
 }
 
@@ -502,14 +551,52 @@ void decodeInto(const AccessorLayout& layout, int index, unsigned char* out) {
     }
 }
 
+// One component as float: FLOAT as stored, integers as their value or, normalized, mapped to
+// [0, 1] or [-1, 1] as glTF specifies.
+float componentValue(const unsigned char* p, int componentType, bool normalized) {
+    switch (componentType) {
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+            float v;
+            std::memcpy(&v, p, 4);
+            return v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? float(*p) / 255.0f : float(*p);
+        case TINYGLTF_COMPONENT_TYPE_BYTE: {
+            const float v = float(int8_t(*p));
+            return normalized ? std::max(v / 127.0f, -1.0f) : v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+            const float v = float(readUnsigned(p, componentType));
+            return normalized ? v / 65535.0f : v;
+        }
+        default: {
+            int16_t s;
+            std::memcpy(&s, p, 2);
+            return normalized ? std::max(float(s) / 32767.0f, -1.0f) : float(s);
+        }
+    }
+}
+
+// count * components floats of a validated accessor.
+std::vector<float> decodeFloats(const Model& model, int index, const std::string& what) {
+    const Accessor& accessor = model.accessors[size_t(index)];
+    const AccessorLayout layout = accessorLayout(model, index);
+    std::vector<unsigned char> bytes(layout.count * layout.elem, 0);
+    decodeInto(layout, index, bytes.data());
+    const uint64_t components = uint64_t(tinygltf::GetNumComponentsInType(uint32_t(accessor.type)));
+    std::vector<float> out(layout.count * components);
+    for (size_t i = 0; i < out.size(); ++i) {
+        out[i] = componentValue(bytes.data() + i * (layout.elem / components), accessor.componentType, accessor.normalized);
+        if (!std::isfinite(out[i])) fail(what + " accessor " + std::to_string(index) + " has non-finite values");
+    }
+    return out;
+}
+
 std::vector<glm::vec3> readPositions(const Model& model, int index) {
-    static_assert(sizeof(glm::vec3) == 12, "POSITION elements are copied as three packed floats");
-    const AccessorLayout layout = positionLayout(model, index);
-    std::vector<glm::vec3> positions(layout.count, glm::vec3(0.0f));
-    decodeInto(layout, index, reinterpret_cast<unsigned char*>(positions.data()));
-    for (const glm::vec3& p : positions)
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-            fail("POSITION accessor " + std::to_string(index) + " has non-finite values");
+    positionLayout(model, index);
+    const std::vector<float> values = decodeFloats(model, index, "POSITION");
+    std::vector<glm::vec3> positions(values.size() / 3);
+    for (size_t i = 0; i < positions.size(); ++i) positions[i] = {values[3 * i], values[3 * i + 1], values[3 * i + 2]};
     return positions;
 }
 
@@ -550,29 +637,18 @@ std::vector<float> readFloats(const Model& model, int index, int type, bool allo
                                c == TINYGLTF_COMPONENT_TYPE_SHORT || c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
     if (accessor.type != type || (c != TINYGLTF_COMPONENT_TYPE_FLOAT && !normalizedOk))
         fail(what + ": accessor " + std::to_string(index) + " has the wrong type or component type");
-    const AccessorLayout layout = accessorLayout(model, index);
-    std::vector<unsigned char> bytes(layout.count * layout.elem, 0);
-    decodeInto(layout, index, bytes.data());
-    const uint64_t components = uint64_t(tinygltf::GetNumComponentsInType(uint32_t(type)));
-    std::vector<float> out(layout.count * components);
-    for (size_t i = 0; i < out.size(); ++i) {
-        const unsigned char* p = bytes.data() + i * (layout.elem / components);
-        float v = 0.0f;
-        switch (c) {
-            case TINYGLTF_COMPONENT_TYPE_FLOAT: std::memcpy(&v, p, 4); break;
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: v = float(*p) / 255.0f; break;
-            case TINYGLTF_COMPONENT_TYPE_BYTE: v = std::max(float(int8_t(*p)) / 127.0f, -1.0f); break;
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: v = float(svgen::readUnsigned(p, c)) / 65535.0f; break;
-            default: {
-                int16_t s;
-                std::memcpy(&s, p, 2);
-                v = std::max(float(s) / 32767.0f, -1.0f);
-            }
-        }
-        if (!std::isfinite(v)) fail(what + ": accessor " + std::to_string(index) + " has non-finite values");
-        out[i] = v;
-    }
-    return out;
+    return decodeFloats(model, index, what + ":");
+}
+
+std::vector<float> readQuantizedFloats(const Model& model, int index, int type, bool allowUnsigned, const std::string& what) {
+    accessorCount(model, index, what);
+    const Accessor& accessor = model.accessors[size_t(index)];
+    const int c = accessor.componentType;
+    const bool integer = c == TINYGLTF_COMPONENT_TYPE_BYTE || c == TINYGLTF_COMPONENT_TYPE_SHORT ||
+                         (allowUnsigned && (c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT));
+    if (accessor.type != type || (c != TINYGLTF_COMPONENT_TYPE_FLOAT && !integer))
+        fail(what + ": accessor " + std::to_string(index) + " has the wrong type or component type");
+    return decodeFloats(model, index, what + ":");
 }
 
 std::vector<uint32_t> readUnsigned(const Model& model, int index, int type, const std::string& what) {
@@ -759,6 +835,9 @@ struct Expansion {
     uint64_t primitives = 0;
     uint64_t instances = 0;  // nodes with a mesh
 
+    Expansion times(uint64_t n) const {
+        return {saturatingMul(vertices, n), saturatingMul(triangles, n), saturatingMul(primitives, n), saturatingMul(instances, n)};
+    }
     void add(const Expansion& e) {
         vertices = saturatingAdd(vertices, e.vertices);
         triangles = saturatingAdd(triangles, e.triangles);
@@ -820,11 +899,19 @@ Expansion planScene(const Model& model, const SceneBudget& budget, Scene& scene)
     NoteList notes{scene.notes, {}, 0};
     std::vector<std::optional<Expansion>> perMesh(model.meshes.size());
     Expansion total;
-    forEachMeshInstance(model, [&](int, int mesh, const glm::dmat4&) {
+    std::vector<int> materials;
+    forEachMeshInstance(model, [&](int node, int mesh, const glm::dmat4&) {
         if (size_t(mesh) >= perMesh.size()) fail("node references missing mesh " + std::to_string(mesh));
-        if (!perMesh[size_t(mesh)]) perMesh[size_t(mesh)] = meshExpansion(model, mesh, notes);
-        total.add(*perMesh[size_t(mesh)]);
+        if (!perMesh[size_t(mesh)]) {
+            perMesh[size_t(mesh)] = meshExpansion(model, mesh, notes);
+            for (const tinygltf::Primitive& prim : model.meshes[size_t(mesh)].primitives) materials.push_back(prim.material);
+        }
+        // EXT_mesh_gpu_instancing: the mesh once per instance, counted before any is read.
+        const std::optional<uint64_t> instances = gltf::instanceCount(model, node);
+        total.add(instances ? perMesh[size_t(mesh)]->times(*instances) : *perMesh[size_t(mesh)]);
     });
+    const std::string alpha = gltf::alphaModeNote(model, materials);
+    if (!alpha.empty()) notes.add(alpha);
     notes.finish();
     holdToLimits(total, budget);
     if (total.triangles == 0) fail(whyNoTriangles(model, total));
@@ -838,15 +925,24 @@ struct SceneBuilder {
     TriangleMesh& out;
     gltf::AnimationBuild* animation = nullptr;  // animated models: every vertex also deforms
 
-    uint32_t appendPositions(int node, int meshIndex, size_t primitive, int accessor, const glm::dmat4& world) {
-        const std::vector<glm::vec3> local = readPositions(model, accessor);
+    // instance: the EXT_mesh_gpu_instancing placement under the node, null for none.
+    uint32_t appendPositions(int node, int meshIndex, size_t primitive, int accessor, const glm::dmat4& world,
+                             const glm::dmat4* instance) {
+        std::vector<glm::vec3> local = readPositions(model, accessor);
         const uint32_t base = uint32_t(out.positions.size());
         if (animation) {  // positions at rest are filled in once the whole soup is built
+            if (instance) {  // the instance sits between the node's motion and the mesh
+                const tinygltf::Primitive& prim = model.meshes[size_t(meshIndex)].primitives[primitive];
+                if (model.nodes[size_t(node)].skin >= 0 || !prim.targets.empty())
+                    fail("node " + std::to_string(node) + ": EXT_mesh_gpu_instancing of a skinned or morphing mesh is not supported");
+                for (glm::vec3& p : local) p = glm::vec3(*instance * glm::dvec4(glm::dvec3(p), 1.0));
+            }
             animation->appendPrimitive(node, meshIndex, primitive, world, animation->moving(node), local, out.positions);
             return base;
         }
+        const glm::dmat4 placed = instance ? world * *instance : world;
         for (const glm::vec3& p : local) {
-            const glm::vec3 w(world * glm::dvec4(glm::dvec3(p), 1.0));
+            const glm::vec3 w(placed * glm::dvec4(glm::dvec3(p), 1.0));
             if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z))
                 fail("transformed POSITION accessor " + std::to_string(accessor) + " is not finite");
             out.positions.push_back(w);
@@ -868,15 +964,15 @@ struct SceneBuilder {
         return key;
     }
 
-    void addPrimitive(int node, const tinygltf::Mesh& mesh, int meshIndex, size_t p, const glm::dmat4& world, bool flip,
-                      std::map<std::string, uint32_t>& positionBase) {
+    void addPrimitive(int node, const tinygltf::Mesh& mesh, int meshIndex, size_t p, const glm::dmat4& world,
+                      const glm::dmat4* instance, bool flip, std::map<std::string, uint32_t>& positionBase) {
         const tinygltf::Primitive& prim = mesh.primitives[p];
         const int mode = primitiveMode(prim);
         if (!isTriangleMode(mode)) return;
         const int accessor = positionAccessor(mesh, meshIndex, p);
         const std::string key = vertexKey(prim, accessor, animation != nullptr);
         auto base = positionBase.find(key);
-        if (base == positionBase.end()) base = positionBase.emplace(key, appendPositions(node, meshIndex, p, accessor, world)).first;
+        if (base == positionBase.end()) base = positionBase.emplace(key, appendPositions(node, meshIndex, p, accessor, world, instance)).first;
         const uint64_t vertexCount = model.accessors[size_t(accessor)].count;
         const std::vector<uint32_t> tris = toTriangleList(readIndices(model, prim.indices, vertexCount), mode);
         for (size_t t = 0; t < tris.size(); t += 3) {
@@ -886,11 +982,17 @@ struct SceneBuilder {
         out.triangleColors.resize(out.triangleCount(), materialColor(model, prim.material));
     }
 
-    void addMesh(int node, int meshIndex, const glm::dmat4& world) {
+    void addMesh(int node, int meshIndex, const glm::dmat4& world, const glm::dmat4* instance = nullptr) {
         const tinygltf::Mesh& mesh = meshAt(model, meshIndex);
-        const bool flip = glm::determinant(glm::dmat3(world)) < 0.0;
+        const bool flip = glm::determinant(glm::dmat3(instance ? world * *instance : world)) < 0.0;
         std::map<std::string, uint32_t> positionBase;
-        for (size_t p = 0; p < mesh.primitives.size(); ++p) addPrimitive(node, mesh, meshIndex, p, world, flip, positionBase);
+        for (size_t p = 0; p < mesh.primitives.size(); ++p)
+            addPrimitive(node, mesh, meshIndex, p, world, instance, flip, positionBase);
+    }
+    // The node's mesh, once per EXT_mesh_gpu_instancing instance when it has the extension.
+    void addNode(int node, int meshIndex, const glm::dmat4& world) {
+        if (!gltf::instanceCount(model, node)) return addMesh(node, meshIndex, world);
+        for (const glm::dmat4& instance : gltf::instanceMatrices(model, node)) addMesh(node, meshIndex, world, &instance);
     }
 };
 
@@ -903,7 +1005,7 @@ std::shared_ptr<SceneAnimation> buildScene(const Model& model, const Expansion& 
     std::optional<gltf::AnimationBuild> animation;
     if (gltf::isAnimated(model)) animation.emplace(model, scene.notes);
     SceneBuilder builder{model, mesh, animation ? &*animation : nullptr};
-    forEachMeshInstance(model, [&](int node, int index, const glm::dmat4& world) { builder.addMesh(node, index, world); });
+    forEachMeshInstance(model, [&](int node, int index, const glm::dmat4& world) { builder.addNode(node, index, world); });
     if (!animation) return nullptr;
     auto motion = std::make_shared<SceneAnimation>(animation->finish());
     const uint64_t bytes = saturatingAdd(saturatingMul(motion->deform.vertices.size(), sizeof(gpu::DeformVertex)),
@@ -949,6 +1051,7 @@ bool loadGltf(const std::string& path, Scene& scene, std::string& error, const S
     return guardedLoad(path, scene, error, [&](Scene& loaded) {
         Model model;
         parseFile(path, model, loaded.notes);
+        decodeCompressed(model, budget);
         std::shared_ptr<SceneAnimation> motion = buildScene(model, planScene(model, budget, loaded), budget, loaded);
         addLightsAndCameras(model, nodePlacements(model), loaded);
         if (motion) {  // their rest placements, which poseScene moves with their nodes

@@ -4,7 +4,8 @@ include(GoogleTest)
 file(GLOB SVGEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 # The API tests' caller device is samples/embed's own (made without svgen).
 add_executable(svgen_tests ${SVGEN_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/samples/embed/caller_device.cpp)
-target_link_libraries(svgen_tests PRIVATE svgen_app GTest::gtest GTest::gtest_main)
+# The glTF encoders make the compressed test files at test time (tests/gltf_encode_util.cpp).
+target_link_libraries(svgen_tests PRIVATE svgen_app GTest::gtest GTest::gtest_main meshoptimizer::meshoptimizer draco::draco)
 target_compile_options(svgen_tests PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 svgen_instrument(svgen_tests)
 target_compile_definitions(svgen_tests PRIVATE
