@@ -112,4 +112,22 @@ TEST(GltfInstancing, BudgetCountsInstancesTimesTriangles) {
     EXPECT_FALSE(fs::exists(out("budget_mask.png")) || fs::exists(out("budget.png"))) << "nothing written";
 }
 
+// The Draco test file of assimp-testmodels against the same model uncompressed: Draco's
+// quantization moves vertices, the shadows stay (auto-framed view and light on both).
+TEST(GltfCompression, RealDracoFileNearItsUncompressedOriginal) {
+    const std::string draco = "/usr/share/assimp/models/glTF2/draco/2CylinderEngine.gltf";
+    const std::string plain = "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+    if (!fs::exists(draco) || !fs::exists(plain)) GTEST_SKIP() << "assimp-testmodels not installed";
+    const auto render = [](const std::string& scene, const std::string& name) {
+        const std::string mask = out(name + "_mask.png");
+        const cli_test::CliRun r = svgen("render " + scene + " --out " + out(name + ".png") + " --mask " + mask + " --width 320 --height 240");
+        EXPECT_EQ(r.status, 0) << r.err;
+        EXPECT_EQ(r.err.find("note:"), std::string::npos) << r.err;
+        return cli_test::png(mask);
+    };
+    const svgen::MaskComparison c = svgen::compareMasks(render(draco, "engine_draco"), render(plain, "engine_plain"), nullptr);
+    std::cout << "[ info ] 2CylinderEngine Draco vs GLB: interior error " << c.interiorErrorPercent() << "%\n";
+    EXPECT_LE(c.interiorErrorPercent(), 0.1);
+}
+
 }  // namespace

@@ -381,6 +381,34 @@ TEST(SceneLoader, SparseAccessor) {
     EXPECT_EQ(s.mesh.positions[2], glm::vec3(0, 4, 0));
 }
 
+// KHR_mesh_quantization: a sparse POSITION accessor of normalized 16-bit values, and morph
+// target deltas of normalized bytes (the animation path), as quantizing pipelines write them.
+TEST(SceneLoader, QuantizedSparsePositionsAndMorphDeltas) {
+    GltfBuilder g;
+    const std::vector<uint16_t> base = {0, 0, 0, 0, 65535, 0, 0, 0, 0, 65535, 0, 0};  // VEC3 padded to stride 8
+    const int position = g.accessor(g.view(base, 8), kU16, 3, "VEC3");
+    g.doc["accessors"][position]["normalized"] = true;
+    const std::vector<uint8_t> which = {2};
+    const std::vector<uint16_t> values = {0, 65535, 0, 0};
+    g.doc["accessors"][position]["sparse"] = {{"count", 1},
+                                              {"indices", {{"bufferView", g.view(which)}, {"componentType", kU8}}},
+                                              {"values", {{"bufferView", g.view(values)}}}};
+    const std::vector<int8_t> delta = {127, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};  // vertex 0 moves +1 in x at weight 1
+    const int target = g.accessor(g.view(delta, 4), 5120, 3, "VEC3");
+    g.doc["accessors"][target]["normalized"] = true;
+    json p = prim(position);
+    p["targets"] = json::array({{{"POSITION", target}}});
+    g.mesh({p});
+    g.doc["meshes"][0]["weights"] = {0.5};
+    g.scene({g.node({{"mesh", 0}})});
+    g.doc["extensionsRequired"] = {"KHR_mesh_quantization"};
+    const Scene s = mustLoad(g.write("quantized_sparse_morph.gltf"));
+    ASSERT_EQ(s.mesh.positions.size(), 3u);
+    expectNear(s.mesh.positions[0], {0.5f, 0, 0});
+    expectNear(s.mesh.positions[1], {1, 0, 0});
+    expectNear(s.mesh.positions[2], {0, 1, 0});
+}
+
 TEST(SceneLoader, ImagesAreIgnored) {
     GltfBuilder g;
     g.single({prim(g.positions(kTriangle))});
@@ -453,9 +481,38 @@ TEST(SceneLoaderHostile, MissingPosition) {
 
 TEST(SceneLoaderHostile, IntegerPositions) {
     GltfBuilder g;
-    const std::vector<uint16_t> p = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-    g.single({prim(g.accessor(g.view(p), kU16, 3, "VEC3"))});
-    EXPECT_NE(mustFail(g.write("int_position.gltf")).find("unsupported POSITION component type"), std::string::npos);
+    const std::vector<uint32_t> p = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    g.single({prim(g.accessor(g.view(p), kU32, 3, "VEC3"))});
+    EXPECT_NE(mustFail(g.write("int_position.gltf")).find("unsupported POSITION component type 5125"), std::string::npos)
+        << "KHR_mesh_quantization allows 8- and 16-bit integers only";
+}
+
+// KHR_mesh_quantization: every POSITION component type it allows, normalized or not.
+TEST(SceneLoader, QuantizedPositionComponentTypes) {
+    constexpr int kI8 = 5120, kI16 = 5122;
+    struct Form {
+        int type;
+        bool normalized;
+        float scale;  // what the stored value 100 becomes
+    };
+    for (const Form f : {Form{kI8, false, 100.0f}, Form{kI8, true, 100.0f / 127.0f}, Form{kU8, false, 100.0f},
+                         Form{kU8, true, 100.0f / 255.0f}, Form{kI16, false, 100.0f}, Form{kI16, true, 100.0f / 32767.0f},
+                         Form{kU16, false, 100.0f}, Form{kU16, true, 100.0f / 65535.0f}}) {
+        SCOPED_TRACE(std::to_string(f.type) + (f.normalized ? " normalized" : ""));
+        GltfBuilder g;
+        const size_t size = f.type == kI8 || f.type == kU8 ? 1 : 2;
+        std::vector<uint8_t> bytes(3 * 4 * size, 0);  // 3 vertices, each VEC3 padded to 4 components
+        const auto put = [&](size_t vertex, size_t component) { bytes[(vertex * 4 + component) * size] = 100; };
+        put(1, 0), put(2, 1);
+        const int accessor = g.accessor(g.view(bytes, int(4 * size)), f.type, 3, "VEC3");
+        g.doc["accessors"][size_t(accessor)]["normalized"] = f.normalized;
+        g.single({prim(accessor)});
+        g.doc["extensionsRequired"] = {"KHR_mesh_quantization"};
+        const Scene s = mustLoad(g.write("quantized_" + std::to_string(f.type) + std::to_string(f.normalized) + ".gltf"));
+        ASSERT_EQ(s.mesh.positions.size(), 3u);
+        expectNear(s.mesh.positions[1], {f.scale, 0, 0});
+        expectNear(s.mesh.positions[2], {0, f.scale, 0});
+    }
 }
 
 TEST(SceneLoaderHostile, NonFinitePosition) {
@@ -611,8 +668,9 @@ TEST(SceneLoaderHostile, RequiredExtensions) {
     g.doc["extensionsRequired"] = {"KHR_texture_transform"};
     EXPECT_EQ(mustLoad(g.write("texture_transform.gltf")).mesh.triangleCount(), 1u) << "textures are never read";
     g.doc["extensionsRequired"] = {"KHR_mesh_quantization", "KHR_texture_transform", "EXT_meshopt_compression"};
-    EXPECT_NE(mustFail(g.write("quantized.gltf"))
-                  .find("requires extensions KHR_mesh_quantization, EXT_meshopt_compression, not supported"),
+    EXPECT_EQ(mustLoad(g.write("quantized.gltf")).mesh.triangleCount(), 1u) << "svgen decodes both (issue 27)";
+    g.doc["extensionsRequired"] = {"KHR_node_visibility", "KHR_texture_transform", "MSFT_lod"};
+    EXPECT_NE(mustFail(g.write("visibility.gltf")).find("requires extensions KHR_node_visibility, MSFT_lod, not supported"),
               std::string::npos);
 }
 
