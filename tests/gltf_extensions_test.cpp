@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
+#include <map>
 
 #include "gltf_encode_util.h"
 #include "samples/gltf_extensions.h"
@@ -70,6 +72,25 @@ TEST(GltfExtensions, AlphaMaskAndBlendGetOneNote) {
         ASSERT_TRUE(svgen::loadGltf(path, scene, error)) << error;
         EXPECT_EQ(mentions(scene.notes, "1 material has alphaMode MASK or BLEND; shadow volumes cast them as solid"),
                   std::string(mode) != "OPAQUE");
+    }
+}
+
+// docs/gltf.md's list is the loader's table: the same rows, treatments and texts, in order.
+TEST(GltfExtensions, DocsListTheLoadersTable) {
+    std::ifstream docs(std::string(SVGEN_SOURCE_DIR) + "/docs/gltf.md");
+    ASSERT_TRUE(docs) << "docs/gltf.md";
+    std::vector<std::string> rows;
+    for (std::string line; std::getline(docs, line);)
+        if (line.rfind("| `", 0) == 0) rows.push_back(line);
+    const auto& table = svgen::gltf::extensionTable();
+    ASSERT_EQ(rows.size(), table.size());
+    const std::map<ExtensionTreatment, std::string> words = {
+        {ExtensionTreatment::Implemented, "implemented"}, {ExtensionTreatment::Noted, "noted"}, {ExtensionTreatment::Appearance, "appearance"}};
+    for (size_t i = 0; i < rows.size(); ++i) {
+        const std::string what = table[i].what;
+        const std::string expected =
+            std::string("| `") + table[i].name + "` | " + words.at(table[i].treatment) + " | " + (what.empty() ? "|" : what + " |");
+        EXPECT_EQ(rows[i], expected);
     }
 }
 

@@ -10,7 +10,7 @@ svgen_target_defaults(svgen_fuzz_common)
 target_link_libraries(svgen_fuzz_common PUBLIC svgen_app)
 
 set(SVGEN_FUZZ_WORK ${PROJECT_BINARY_DIR}/fuzz-work)
-foreach(name gltf mesh_import adjacency)
+foreach(name gltf mesh_import adjacency meshopt draco)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   svgen_target_defaults(fuzz_${name})
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
