@@ -40,6 +40,8 @@ gtest_discover_tests(svgen_tests PROPERTIES ENVIRONMENT "${SVGEN_TEST_ENV}" DISC
 set(SVGEN_SANITIZE_TESTS
   "^(AdjacencyWeld|AdjacencyEdges|AdjacencyContract|GenerationLayout|CpuGenerator|ReferenceGenerator[A-Za-z]*|MaskMetric|Raycast|LowLights/RaycastEdges|FillCuts|FillMap|ProceduralTest|ImageIo)[.]"
   "^(MeshImport[A-Za-z]*|SceneLoader|SceneLoaderHostile|SceneBudget|SceneRoundTrip|SceneFraming|SceneRealFiles|HostileInput)[.]"
+  "^(GltfExtensions|GltfHostileStreams)[.]"
+  "^GltfInstancing[.]BudgetCountsInstancesTimesTriangles$"
   "^GpuGenerator[.](ClosedMesh|OpenMesh|NonManifoldMesh|MixedPartModes)MatchesReference$"
   "^GpuGenerator[.]RenderRegeneratesAfterOverflowWithTheSameResult$"
   "^GpuRender[.](MasksMatchRayTracedReferenceOnClosedOpenAndNonManifoldScenes|ZFailSurvivesEyeInsideShadowVolumeWhereZPassInverts)$"
@@ -49,7 +51,7 @@ set(SVGEN_SANITIZE_TESTS
   "^GpuAnimation[.]DeformKernelMatchesTheCpuPose$"
   "^CliAnimation[.]BadAnimationInputIsAUsageError$"
   "^(CliNumbers|CliOutputs|OutputFiles)[.]")
-set(SVGEN_VULKAN_TESTS "^(Gpu[A-Za-z]*|Cli|CliAnimation|CliNumbers|CliOutputs|HostileInput|Api)[.]")
+set(SVGEN_VULKAN_TESTS "^(Gpu[A-Za-z]*|Cli|CliAnimation|CliNumbers|CliOutputs|HostileInput|Api|GltfHostileStreams|GltfInstancing)[.]")
 list(JOIN SVGEN_SANITIZE_TESTS "|" SVGEN_SANITIZE_REGEX)
 configure_file(sanitize_labels.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sanitize_labels.cmake @ONLY)
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/sanitize_labels.cmake)
