@@ -129,9 +129,32 @@ std::vector<unsigned char> decodeMeshoptStream(const unsigned char* data, size_t
     return out;
 }
 
+// Buffers a meshopt extension marks as fallback: they hold no data svgen may read.
+std::vector<bool> fallbackBuffers(const tinygltf::Model& model) {
+    std::vector<bool> out(model.buffers.size(), false);
+    for (size_t b = 0; b < model.buffers.size(); ++b)
+        for (const char* name : {kExt, kKhr}) {
+            const std::string what = "buffer " + std::to_string(b) + " " + name;
+            const tinygltf::Value* e = extensionObject(model.buffers[b].extensions, name, "buffer " + std::to_string(b));
+            if (e && boolMember(*e, "fallback", what)) out[b] = true;
+        }
+    return out;
+}
+
 void decodeMeshoptViews(tinygltf::Model& model, const SceneBudget& budget) {
     uint64_t decoded = 0;
     const size_t views = model.bufferViews.size();
+    // The extension's fallback rule: only compressed views may point at a fallback buffer, and
+    // no compressed stream may live in one.
+    const std::vector<bool> fallback = fallbackBuffers(model);
+    const auto isFallback = [&](int64_t b) { return b >= 0 && size_t(b) < fallback.size() && fallback[size_t(b)]; };
+    for (size_t i = 0; i < views; ++i) {
+        const tinygltf::BufferView& v = model.bufferViews[i];
+        const bool compressed = v.extensions.count(kExt) || v.extensions.count(kKhr);
+        if (!compressed && isFallback(v.buffer))
+            fail("buffer view " + std::to_string(i) + " is not compressed but uses buffer " + std::to_string(v.buffer) +
+                 ", a meshopt fallback buffer, which holds no data");
+    }
     for (size_t i = 0; i < views; ++i) {
         const std::string what = "buffer view " + std::to_string(i);
         const tinygltf::Value* ext = extensionObject(model.bufferViews[i].extensions, kExt, what);
@@ -149,6 +172,7 @@ void decodeMeshoptViews(tinygltf::Model& model, const SceneBudget& budget) {
         s.count = uintMember(e, "count", true, 0, kMaxCount, where);
         s.mode = parseMode(stringMember(e, "mode", true, "", where), where);
         s.filter = parseFilter(stringMember(e, "filter", false, "NONE", where), s.khr, where);
+        if (isFallback(int64_t(buffer))) fail(where + ": the compressed stream is in a fallback buffer (" + std::to_string(buffer) + ")");
         const unsigned char* source = bufferBytes(model, buffer, offset, length, where);
         const uint64_t remaining = budget.maxBytes > decoded ? budget.maxBytes - decoded : 0;
         std::vector<unsigned char> bytes = decodeMeshoptStream(source, size_t(length), s, remaining, where);

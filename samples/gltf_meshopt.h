@@ -38,7 +38,8 @@ std::vector<unsigned char> decodeMeshoptStream(const unsigned char* data, size_t
                                                uint64_t maxBytes, const std::string& what);
 
 // Decodes every buffer view that carries either extension into a new buffer and points the view
-// at it. The decoded sizes together must fit budget.maxBytes.
+// at it. The decoded sizes together must fit budget.maxBytes. Views without the extension must
+// not use a fallback buffer, and no stream may live in one.
 void decodeMeshoptViews(tinygltf::Model& model, const SceneBudget& budget);
 
 }  // namespace svgen::gltf

@@ -46,6 +46,15 @@ const std::vector<Hostile>& hostileFiles() {
          "exceeds buffer 0"},
         {"meshopt_fewer_than_accessor", Variant::MeshoptFloat, false,
          [](json& d, Buffers&) { meshopt(d, 0)["count"] = meshopt(d, 0)["count"].get<int>() / 2; }, "exceeds buffer view 0"},
+        {"meshopt_plain_view_on_fallback", Variant::MeshoptFloat, false,
+         [](json& d, Buffers&) {
+             d["bufferViews"].push_back({{"buffer", 1}, {"byteLength", 12}});
+             d["accessors"][0]["bufferView"] = d["bufferViews"].size() - 1;
+             d["accessors"][0]["count"] = 1;
+         },
+         "is not compressed but uses buffer 1, a meshopt fallback buffer, which holds no data"},
+        {"meshopt_stream_in_fallback", Variant::MeshoptFloat, false, [](json& d, Buffers&) { meshopt(d, 0)["buffer"] = 1; },
+         "the compressed stream is in a fallback buffer (1)"},
         {"khr_meshopt_vertex_codec_1", Variant::MeshoptFloat, true,
          [](json& d, Buffers& b) { b[0][meshopt(d, 0, true)["byteOffset"].get<size_t>()] = 0xA1; },
          "KHR_meshopt_compression codec version 1 of vertex data is not decoded by meshoptimizer 0.18 (up to version 0)"},

@@ -409,6 +409,30 @@ TEST(SceneLoader, QuantizedSparsePositionsAndMorphDeltas) {
     expectNear(s.mesh.positions[2], {0, 1, 0});
 }
 
+// EXT_mesh_gpu_instancing with KHR_mesh_quantization's forms: i16 translations, normalized i16
+// rotations, u8 scales; each instance placed like a child node under its node's transform.
+TEST(SceneLoader, QuantizedGpuInstances) {
+    GltfBuilder g;
+    const int position = g.positions(kTriangle);
+    const std::vector<int16_t> t = {10, 0, 0, 0, 20, 0};
+    const std::vector<int16_t> r = {0, 0, 0, 32767, 0, 0, 23170, 23170};  // identity; 90 degrees about z
+    const std::vector<uint8_t> sc = {2, 2, 2, 0, 1, 1, 1, 0};
+    json attributes = {{"TRANSLATION", g.accessor(g.view(t), 5122, 2, "VEC3")},
+                       {"ROTATION", g.accessor(g.view(r), 5122, 2, "VEC4")},
+                       {"SCALE", g.accessor(g.view(sc, 4), kU8, 2, "VEC3")}};
+    g.doc["accessors"][attributes["ROTATION"].get<int>()]["normalized"] = true;
+    g.mesh({prim(position)});
+    g.scene({g.node({{"mesh", 0}, {"translation", {0, 0, 5}}, {"extensions", {{"EXT_mesh_gpu_instancing", {{"attributes", attributes}}}}}})});
+    g.doc["extensionsUsed"] = {"EXT_mesh_gpu_instancing", "KHR_mesh_quantization"};
+    const Scene s = mustLoad(g.write("quantized_instances.gltf"));
+    ASSERT_EQ(s.mesh.triangleCount(), 2u);
+    EXPECT_TRUE(s.notes.empty()) << s.notes.front();
+    expectNear(s.mesh.positions[s.mesh.indices[1]], {12, 0, 5}, 1e-4f);  // (1,0,0) scaled 2, moved +10 x
+    expectNear(s.mesh.positions[s.mesh.indices[4]], {0, 21, 5}, 1e-3f);  // (1,0,0) turned to +y, moved +20 y
+    g.doc["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"]["attributes"]["SCALE"] = g.accessor(g.view(sc, 4), kU8, 3, "VEC3");
+    EXPECT_NE(mustFail(g.write("instances_disagree.gltf")).find("attribute accessors have different counts"), std::string::npos);
+}
+
 TEST(SceneLoader, ImagesAreIgnored) {
     GltfBuilder g;
     g.single({prim(g.positions(kTriangle))});
