@@ -2,7 +2,8 @@
 //
 // Design: for each primitive with the extension, the extension's buffer view is range-checked,
 // the counts its accessors declare (POSITION's count, the index accessor's count) are held to
-// the scene budget, and the stream's header must say "triangular mesh" before the decoder runs
+// the scene budget (all Draco primitives together), and the stream's header must say
+// "triangular mesh" before the decoder runs
 // on it. After decoding, the counts must equal the declared ones, every attribute the primitive
 // maps must exist with the declared component count, and every point's value index and every
 // face index is checked against what the decoder holds before it is read. The decoded
@@ -95,8 +96,14 @@ int appendAccessor(tinygltf::Model& model, const tinygltf::Accessor& declared, s
     return int(model.accessors.size()) - 1;
 }
 
+// Points and triangles the Draco primitives declared so far: the budget holds them together.
+struct DracoTotals {
+    uint64_t points = 0;
+    uint64_t triangles = 0;
+};
+
 void decodePrimitive(tinygltf::Model& model, tinygltf::Primitive& prim, const tinygltf::Value& ext, const SceneBudget& budget,
-                     const std::string& what) {
+                     DracoTotals& totals, const std::string& what) {
     if (prim.mode >= 0 && prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP)
         fail(what + ": " + kExt + " needs mode TRIANGLES or TRIANGLE_STRIP");
     if (prim.indices < 0 && ext.Has(kDracoIndicesKey))
@@ -128,7 +135,9 @@ void decodePrimitive(tinygltf::Model& model, tinygltf::Primitive& prim, const ti
     if (declared.points > kMaxCount || declared.indices > 3 * kMaxCount)
         fail(what + ": declares " + std::to_string(declared.points) + " points and " + std::to_string(declared.indices) +
              " indices, more than svgen decodes");
-    enforceBudget(budget, declared.points, declared.indices / 3, what + ": Draco primitive declares", "");
+    totals.points += declared.points;
+    totals.triangles += declared.indices / 3;
+    enforceBudget(budget, totals.points, totals.triangles, what + ": Draco primitives declare", " up to this one");
 
     const DracoMesh mesh = decodeDracoStream(data, size_t(bv.byteLength), declared, what);
     for (const auto& [name, values] : mesh.attributes) {
@@ -194,12 +203,13 @@ bool prepareDracoPrimitives(nlohmann::json& document) {
 }
 
 void decodeDracoPrimitives(tinygltf::Model& model, const SceneBudget& budget) {
+    DracoTotals totals;
     for (size_t m = 0; m < model.meshes.size(); ++m)
         for (size_t p = 0; p < model.meshes[m].primitives.size(); ++p) {
             const std::string what = "mesh " + std::to_string(m) + " primitive " + std::to_string(p);
             tinygltf::Primitive& prim = model.meshes[m].primitives[p];
             const tinygltf::Value* ext = extensionObject(prim.extensions, kExt, what);
-            if (ext) decodePrimitive(model, prim, *ext, budget, what);
+            if (ext) decodePrimitive(model, prim, *ext, budget, totals, what);
         }
 }
 

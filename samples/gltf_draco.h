@@ -43,7 +43,7 @@ bool prepareDracoPrimitives(nlohmann::json& document);
 
 // Decodes every primitive with the extension: its POSITION, JOINTS_n and WEIGHTS_n (what svgen
 // reads) and indices go to new buffers, and the primitive is pointed at new accessors. The
-// declared counts are held to the scene budget before any decoding.
+// declared counts, all primitives together, are held to the scene budget before each decode.
 void decodeDracoPrimitives(tinygltf::Model& model, const SceneBudget& budget);
 
 }  // namespace svgen::gltf

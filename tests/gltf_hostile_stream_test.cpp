@@ -73,7 +73,7 @@ const std::vector<Hostile>& hostileFiles() {
              d["accessors"][0]["count"] = 50000000;
              d["accessors"][1]["count"] = 150000000;
          },
-         "Draco primitive declares"},
+         "Draco primitives declare"},
         {"draco_missing_attribute", Variant::Draco, false,
          [](json& d, Buffers&) { d["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"]["attributes"]["POSITION"] = 7; },
          "Draco stream has no attribute with id 7"},
