@@ -55,6 +55,12 @@ std::vector<float> readAttribute(const draco::Mesh& mesh, uint32_t id, int compo
     if (attr->num_components() != components)
         fail(what + ": Draco attribute " + std::to_string(id) + " has " + std::to_string(attr->num_components()) +
              " components, the accessor " + std::to_string(components));
+    // Only numeric storage is read: the header's converter would load a DT_BOOL byte of any value
+    // as bool (undefined behaviour, found by fuzz_draco).
+    const draco::DataType type = attr->data_type();
+    if (type == draco::DT_INVALID || type == draco::DT_BOOL || type >= draco::DT_TYPES_COUNT)
+        fail(what + ": Draco attribute " + std::to_string(id) + " is not stored as numbers (data type " +
+             std::to_string(int(type)) + ")");
     const uint64_t points = mesh.num_points();
     if (!attr->is_mapping_identity() && attr->indices_map_size() < points)
         fail(what + ": Draco attribute " + std::to_string(id) + " maps fewer points than the mesh has");

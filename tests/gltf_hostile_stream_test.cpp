@@ -5,9 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "cli_util.h"
 #include "gltf_encode_util.h"
+#include "samples/gltf_draco.h"
+#include "samples/load_guard.h"
 #include "samples/procedural.h"
 #include "samples/scene.h"
 
@@ -96,6 +100,24 @@ TEST(GltfHostileStreams, EveryStreamFailsWithItsNamedReason) {
         EXPECT_NE(error.find(h.reason), std::string::npos) << error;
         EXPECT_EQ(error.find('\n'), std::string::npos) << error;
         EXPECT_EQ(scene.mesh.triangleCount(), 0u);
+    }
+}
+
+// Found by fuzz_draco: a stream whose POSITION is stored as DT_BOOL, which Draco's converter
+// would load as bool whatever the byte (undefined behaviour). Layout as fuzz_draco reads it.
+TEST(GltfHostileStreams, DracoBoolAttributeIsRefused) {
+    std::ifstream in(std::string(SVGEN_SOURCE_DIR) + "/tests/fuzz/corpus/draco/bool_attribute_ubsan", std::ios::binary);
+    const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_GT(bytes.size(), 9u);
+    svgen::gltf::DracoDeclared declared;
+    declared.points = bytes[0];
+    declared.indices = bytes[4];
+    declared.attributes["POSITION"] = {bytes[8], 3};
+    try {
+        svgen::gltf::decodeDracoStream(bytes.data() + 9, bytes.size() - 9, declared, "seed");
+        FAIL() << "decoded";
+    } catch (const svgen::LoadError& e) {
+        EXPECT_NE(std::string(e.what()).find("is not stored as numbers"), std::string::npos) << e.what();
     }
 }
 
