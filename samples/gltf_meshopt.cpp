@@ -177,11 +177,16 @@ void decodeMeshoptViews(tinygltf::Model& model, const SceneBudget& budget) {
         const uint64_t remaining = budget.maxBytes > decoded ? budget.maxBytes - decoded : 0;
         std::vector<unsigned char> bytes = decodeMeshoptStream(source, size_t(length), s, remaining, where);
         decoded += bytes.size();
-        const size_t stride = model.bufferViews[i].byteStride;
-        const int view = appendBufferView(model, std::move(bytes), stride);
+        // The decoded elements sit s.stride apart, whatever the view says (animation and
+        // instance views often declare no stride); a view that declares another is an error.
+        const size_t declared = model.bufferViews[i].byteStride;
+        if (s.mode == MeshoptMode::Attributes && declared != 0 && declared != s.stride)
+            fail(where + ": byteStride " + std::to_string(s.stride) + " differs from the buffer view's " + std::to_string(declared));
+        const int view = appendBufferView(model, std::move(bytes), 0);
         model.bufferViews[i].buffer = model.bufferViews[size_t(view)].buffer;
         model.bufferViews[i].byteOffset = 0;
         model.bufferViews[i].byteLength = model.bufferViews[size_t(view)].byteLength;
+        if (s.mode == MeshoptMode::Attributes) model.bufferViews[i].byteStride = size_t(s.stride);
         model.bufferViews.pop_back();
     }
 }

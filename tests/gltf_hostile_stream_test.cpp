@@ -46,6 +46,8 @@ const std::vector<Hostile>& hostileFiles() {
          "unknown mode \"LINES\""},
         {"meshopt_bad_stride", Variant::MeshoptFloat, false, [](json& d, Buffers&) { meshopt(d, 0)["byteStride"] = 6; },
          "ATTRIBUTES byteStride 6 is not a multiple of 4"},
+        {"meshopt_stride_disagrees", Variant::MeshoptFloat, false, [](json& d, Buffers&) { d["bufferViews"][0]["byteStride"] = 16; },
+         "byteStride 12 differs from the buffer view's 16"},
         {"meshopt_outside_buffer", Variant::MeshoptFloat, false, [](json& d, Buffers&) { meshopt(d, 0)["byteOffset"] = 1 << 30; },
          "exceeds buffer 0"},
         {"meshopt_fewer_than_accessor", Variant::MeshoptFloat, false,
