@@ -1,14 +1,19 @@
 // glTF 2.0 loading, camera framing and the default light.
 //
-// Design: loading runs in four steps, and nothing scene-sized is allocated before the last.
+// Design: loading runs in four steps, and nothing scene-sized is allocated before the last but
+// compressed data, decoded in step 2 within the scene budget.
 //   1. Preflight: a SAX scan of the JSON (the .gltf text or the GLB JSON chunk) names what
 //      tinygltf would misreport or silently ignore: glTF 1.0, required extensions svgen lacks,
 //      members of the wrong JSON type.
 //   2. tinygltf parses the container (JSON or GLB, buffers and data URIs); images are neither
-//      decoded nor read from disk.
+//      decoded nor read from disk. Files with meshopt fallback buffers or Draco primitives are
+//      first prepared so that tinygltf 2.7 accepts them, and their compressed data is then
+//      decoded next to tinygltf, budget-checked, into buffers of its own (gltf_meshopt.h,
+//      gltf_draco.h). extensionsUsed gets its notes from the table (gltf_extensions.h).
 //   3. Plan: walk the node hierarchy, validate every accessor and buffer view range the scene
 //      uses (tinygltf 2.7 trusts them all), count vertices and triangles after instancing and
-//      hold them to the SceneBudget; note what the build will skip. All arithmetic is
+//      hold them to the SceneBudget (EXT_mesh_gpu_instancing: instances x triangles, counted
+//      before any instance is read); note what the build will skip. All arithmetic is
 //      overflow-safe uint64.
 //   4. Build: decode and transform into the world-space soup, reserved to the planned size.
 // Validation failures throw LoadError internally and come out of loadGltf as a one-line
@@ -330,8 +335,8 @@ void appendLe32(std::string& out, uint32_t v) { out.append(reinterpret_cast<cons
 
 // The file as tinygltf 2.7 can load it when it has meshopt fallback buffers with no uri
 // (gltf_meshopt.h) or Draco primitives (gltf_draco.h): false, and nothing read beyond the JSON,
-// when it has neither. A GLB is
-// reassembled around the rewritten JSON chunk, its other chunks as they were.
+// when it has neither. A GLB is reassembled around the rewritten JSON chunk, its other chunks as
+// they were.
 bool prepareDocument(const std::string& path, bool binary, std::string& out) {
     const std::string text = documentText(path, binary);
     // Only files that name either extension are parsed into a DOM (the preflight scan builds none).
@@ -370,7 +375,7 @@ void parseFile(const std::string& path, Model& model, std::vector<std::string>& 
     tinygltf::TinyGLTF parser;
     parser.SetImageLoader(&ignoreImage, nullptr);
     std::string err, warn;
-    std::string prepared;  // the file with meshopt fallback buffers made loadable, when it has any
+    std::string prepared;  // the file made loadable (meshopt fallbacks, Draco indices), when it needs it
     const bool rewritten = prepareDocument(path, binary, prepared);
     const std::string baseDir = std::filesystem::path(path).parent_path().string();
     const auto* bytes = reinterpret_cast<const unsigned char*>(prepared.data());

@@ -55,7 +55,9 @@ float largestCoordinate(const Bounds& bounds);
 // primitives of mode TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN (others noted and skipped),
 // u8/u16/u32 or absent indices, any byteStride; every accessor/bufferView range is validated
 // before anything is allocated, and the expanded scene must fit the budget. Lights and cameras
-// on the scene's nodes are read too (samples/gltf_lights_cameras.h).
+// on the scene's nodes are read too (samples/gltf_lights_cameras.h), and quantized, meshopt- and
+// Draco-compressed and GPU-instanced geometry (docs/gltf.md; instances are baked); extensions
+// that change geometry and are not read give a note, or an error when required.
 // On failure returns false with a one-line message in error.
 bool loadGltf(const std::string& path, Scene& scene, std::string& error, const SceneBudget& budget = {});
 
