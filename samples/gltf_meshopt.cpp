@@ -87,9 +87,8 @@ void checkHeader(const unsigned char* data, size_t size, const MeshoptStream& s,
     if (kind != expected) fail(what + ": stream header does not match mode (corrupt stream)");
     const unsigned newest = s.mode == MeshoptMode::Triangles ? 1u : s.mode == MeshoptMode::Indices ? 1u : 0u;
     if (version > newest)
-        fail(what + ": " + extName(s.khr) + " codec version " + std::to_string(version) + " of " +
-             (s.mode == MeshoptMode::Attributes ? "vertex" : "index") +
-             " data is not decoded by meshoptimizer 0.18 (up to version " + std::to_string(newest) + ")");
+        fail(what + ": " + (s.mode == MeshoptMode::Attributes ? "vertex" : "index") + " codec version " +
+             std::to_string(version) + " is not decoded by meshoptimizer 0.18 (versions up to " + std::to_string(newest) + ")");
 }
 
 }  // namespace

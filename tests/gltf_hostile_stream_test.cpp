@@ -63,7 +63,7 @@ const std::vector<Hostile>& hostileFiles() {
          "the compressed stream is in a fallback buffer (1)"},
         {"khr_meshopt_vertex_codec_1", Variant::MeshoptFloat, true,
          [](json& d, Buffers& b) { b[0][meshopt(d, 0, true)["byteOffset"].get<size_t>()] = 0xA1; },
-         "KHR_meshopt_compression codec version 1 of vertex data is not decoded by meshoptimizer 0.18 (up to version 0)"},
+         "buffer view 0 KHR_meshopt_compression: vertex codec version 1 is not decoded by meshoptimizer 0.18 (versions up to 0)"},
         {"khr_meshopt_color_filter", Variant::MeshoptFloat, true, [](json& d, Buffers&) { meshopt(d, 0, true)["filter"] = "COLOR"; },
          "filter COLOR is not decoded by meshoptimizer 0.18"},
         {"draco_truncated", Variant::Draco, false,
