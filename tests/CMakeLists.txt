@@ -5,7 +5,8 @@ file(GLOB SVGEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 # The API tests' caller device is samples/embed's own (made without svgen).
 add_executable(svgen_tests ${SVGEN_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/samples/embed/caller_device.cpp
                            ${PROJECT_SOURCE_DIR}/samples/embed/shadow_masks.cpp)
-target_link_libraries(svgen_tests PRIVATE svgen_app GTest::gtest GTest::gtest_main)
+# The glTF encoders make the compressed test files at test time (tests/gltf_encode_util.cpp).
+target_link_libraries(svgen_tests PRIVATE svgen_app GTest::gtest GTest::gtest_main meshoptimizer::meshoptimizer draco::draco)
 target_compile_options(svgen_tests PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 svgen_instrument(svgen_tests)
 target_compile_definitions(svgen_tests PRIVATE
@@ -40,6 +41,8 @@ gtest_discover_tests(svgen_tests PROPERTIES ENVIRONMENT "${SVGEN_TEST_ENV}" DISC
 set(SVGEN_SANITIZE_TESTS
   "^(AdjacencyWeld|AdjacencyEdges|AdjacencyContract|GenerationLayout|CpuGenerator|ReferenceGenerator[A-Za-z]*|MaskMetric|Raycast|LowLights/RaycastEdges|FillCuts|FillMap|ProceduralTest|ImageIo)[.]"
   "^(MeshImport[A-Za-z]*|SceneLoader|SceneLoaderHostile|SceneBudget|SceneRoundTrip|SceneFraming|SceneRealFiles|HostileInput)[.]"
+  "^(GltfExtensions|GltfHostileStreams)[.]"
+  "^GltfInstancing[.]BudgetCountsInstancesTimesTriangles$"
   "^GpuGenerator[.](ClosedMesh|OpenMesh|NonManifoldMesh|MixedPartModes)MatchesReference$"
   "^GpuGenerator[.]RenderRegeneratesAfterOverflowWithTheSameResult$"
   "^GpuRender[.](MasksMatchRayTracedReferenceOnClosedOpenAndNonManifoldScenes|ZFailSurvivesEyeInsideShadowVolumeWhereZPassInverts)$"
@@ -49,7 +52,7 @@ set(SVGEN_SANITIZE_TESTS
   "^GpuAnimation[.]DeformKernelMatchesTheCpuPose$"
   "^CliAnimation[.]BadAnimationInputIsAUsageError$"
   "^(CliNumbers|CliOutputs|OutputFiles)[.]")
-set(SVGEN_VULKAN_TESTS "^(Gpu[A-Za-z]*|Cli|CliAnimation|CliNumbers|CliOutputs|HostileInput|Api)[.]")
+set(SVGEN_VULKAN_TESTS "^(Gpu[A-Za-z]*|Cli|CliAnimation|CliNumbers|CliOutputs|HostileInput|Api|GltfHostileStreams|GltfInstancing)[.]")
 list(JOIN SVGEN_SANITIZE_TESTS "|" SVGEN_SANITIZE_REGEX)
 configure_file(sanitize_labels.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sanitize_labels.cmake @ONLY)
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/sanitize_labels.cmake)
