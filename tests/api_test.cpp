@@ -628,10 +628,10 @@ TEST_F(Api, TileCullingLeavesTheMasksExact) {
     ctx = nullptr;
     const TriangleMesh scene = procedural::city(300);
     Camera street;  // low over the city: z-pass sides behind the near boxes
-    street.eye = glm::vec3(0.0f, 6.0f, 38.0f);
+    street.eye = glm::vec3(0.0f, 4.0f, 13.0f);
     street.target = glm::vec3(0.0f, 0.0f, 0.0f);
     const View view{street, 320, 240};
-    const std::vector<Light> lights = {Light::point(glm::vec3(8.0f, 30.0f, 10.0f)), Light::directional(glm::vec3(0.3f, -1.0f, -0.4f))};
+    const std::vector<Light> lights = {Light::point(glm::vec3(4.0f, 12.0f, 6.0f)), Light::directional(glm::vec3(0.3f, -1.0f, -0.4f))};
     for (VolumeRule rule : {VolumeRule::Auto, VolumeRule::ZPass}) {
         PartPolicy policy;
         policy.rule = rule;
