@@ -68,14 +68,16 @@ void appendBytes(std::vector<uint8_t>& out, const void* data, size_t size) {
     out.insert(out.end(), p, p + size);
 }
 
-json positionAccessor(const TriangleMesh& mesh) {
+json positionAccessor(const TriangleMesh& mesh, size_t byteOffset) {
     glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
     for (const glm::vec3& p : mesh.positions) {
         lo = glm::min(lo, p);
         hi = glm::max(hi, p);
     }
-    return {{"bufferView", 0}, {"componentType", kFloat}, {"count", mesh.positions.size()}, {"type", "VEC3"},
-            {"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}};
+    json a = {{"bufferView", 0}, {"componentType", kFloat}, {"count", mesh.positions.size()}, {"type", "VEC3"},
+              {"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}};
+    if (byteOffset != 0) a["byteOffset"] = byteOffset;
+    return a;
 }
 
 json materialJson(glm::vec3 c) {
@@ -83,30 +85,54 @@ json materialJson(glm::vec3 c) {
                                       {"metallicFactor", 0.0}, {"roughnessFactor", 1.0}}}};
 }
 
-json buildDocument(const TriangleMesh& mesh, size_t& binSize, std::vector<uint8_t>& bin) {
+// nodes empty: one node holding meshes[0] (writeGltf's file).
+json buildDocument(const std::vector<TriangleMesh>& meshes, const std::vector<GltfNode>& nodes, size_t& binSize,
+                   std::vector<uint8_t>& bin) {
     std::vector<glm::vec3> materials;
-    const std::vector<Run> runs = colourRuns(mesh, materials);
-    appendBytes(bin, mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
+    std::vector<std::vector<Run>> runs;
+    for (const TriangleMesh& mesh : meshes) runs.push_back(colourRuns(mesh, materials));
+    std::vector<size_t> positionOffsets, indexOffsets;
+    for (const TriangleMesh& mesh : meshes) {
+        positionOffsets.push_back(bin.size());
+        appendBytes(bin, mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
+    }
     const size_t indexOffset = bin.size();
-    appendBytes(bin, mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
+    for (const TriangleMesh& mesh : meshes) {
+        indexOffsets.push_back(bin.size() - indexOffset);
+        appendBytes(bin, mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
+    }
     binSize = bin.size();
 
-    json accessors = json::array({positionAccessor(mesh)});
-    json primitives = json::array();
-    for (const Run& run : runs) {
-        accessors.push_back({{"bufferView", 1}, {"byteOffset", size_t(run.firstTriangle) * 12},
-                             {"componentType", kUnsignedInt}, {"count", size_t(run.triangleCount) * 3},
-                             {"type", "SCALAR"}});
-        json prim = {{"attributes", {{"POSITION", 0}}}, {"indices", accessors.size() - 1}, {"mode", 4}};
-        if (run.material >= 0) prim["material"] = run.material;
-        primitives.push_back(prim);
+    json accessors = json::array();
+    json meshesJson = json::array();
+    for (size_t m = 0; m < meshes.size(); ++m) {
+        const size_t position = accessors.size();
+        accessors.push_back(positionAccessor(meshes[m], positionOffsets[m]));
+        json primitives = json::array();
+        for (const Run& run : runs[m]) {
+            accessors.push_back({{"bufferView", 1}, {"byteOffset", indexOffsets[m] + size_t(run.firstTriangle) * 12},
+                                 {"componentType", kUnsignedInt}, {"count", size_t(run.triangleCount) * 3},
+                                 {"type", "SCALAR"}});
+            json prim = {{"attributes", {{"POSITION", position}}}, {"indices", accessors.size() - 1}, {"mode", 4}};
+            if (run.material >= 0) prim["material"] = run.material;
+            primitives.push_back(prim);
+        }
+        meshesJson.push_back({{"primitives", primitives}});
     }
+    json nodesJson = json::array(), roots = json::array();
+    if (nodes.empty()) nodesJson.push_back({{"mesh", 0}});
+    for (const GltfNode& n : nodes)
+        nodesJson.push_back({{"mesh", n.mesh},
+                             {"translation", {n.translation.x, n.translation.y, n.translation.z}},
+                             {"rotation", {n.rotation.x, n.rotation.y, n.rotation.z, n.rotation.w}},
+                             {"scale", {n.scale.x, n.scale.y, n.scale.z}}});
+    for (size_t i = 0; i < nodesJson.size(); ++i) roots.push_back(i);
     json doc = {
         {"asset", {{"version", "2.0"}, {"generator", "svgen"}}},
         {"scene", 0},
-        {"scenes", json::array({{{"nodes", {0}}}})},
-        {"nodes", json::array({{{"mesh", 0}}})},
-        {"meshes", json::array({{{"primitives", primitives}}})},
+        {"scenes", json::array({{{"nodes", roots}}})},
+        {"nodes", nodesJson},
+        {"meshes", meshesJson},
         {"accessors", accessors},
         {"bufferViews", json::array({{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", indexOffset}, {"target", kArrayBuffer}},
                                      {{"buffer", 0}, {"byteOffset", indexOffset}, {"byteLength", binSize - indexOffset},
@@ -177,19 +203,26 @@ std::string base64Encode(const std::vector<uint8_t>& bytes) {
     return out;
 }
 
-bool writeGltf(const std::string& path, const TriangleMesh& mesh, std::string& error) {
-    error = validate(mesh);
-    if (!error.empty()) {
-        error = "cannot write '" + path + "': " + error;
-        return false;
+namespace {
+
+bool writeDocument(const std::string& path, const std::vector<TriangleMesh>& meshes, const std::vector<GltfNode>& nodes,
+                   std::string& error) {
+    size_t bytes = 0;
+    for (const TriangleMesh& mesh : meshes) {
+        error = validate(mesh);
+        if (!error.empty()) {
+            error = "cannot write '" + path + "': " + error;
+            return false;
+        }
+        bytes += mesh.positions.size() * sizeof(glm::vec3) + mesh.indices.size() * 4;
     }
-    if (mesh.positions.size() * sizeof(glm::vec3) + mesh.indices.size() * 4 > (size_t(1) << 31)) {
+    if (bytes > (size_t(1) << 31)) {
         error = "cannot write '" + path + "': mesh too large for one glTF buffer";
         return false;
     }
     size_t binSize = 0;
     std::vector<uint8_t> bin;
-    json doc = buildDocument(mesh, binSize, bin);
+    json doc = buildDocument(meshes, nodes, binSize, bin);
     if (isGlbPath(path)) {
         const std::vector<uint8_t> glb = glbBytes(doc, std::move(bin));
         return writeFile(path, glb.data(), glb.size(), error);
@@ -197,6 +230,36 @@ bool writeGltf(const std::string& path, const TriangleMesh& mesh, std::string& e
     doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64Encode(bin);
     const std::string text = doc.dump(1);
     return writeFile(path, text.data(), text.size(), error);
+}
+
+}  // namespace
+
+bool writeGltf(const std::string& path, const TriangleMesh& mesh, std::string& error) {
+    return writeDocument(path, {mesh}, {}, error);
+}
+
+bool writeGltfNodes(const std::string& path, const std::vector<TriangleMesh>& meshes, const std::vector<GltfNode>& nodes,
+                    std::string& error) {
+    const auto finite = [](auto v) {
+        for (int k = 0; k < int(v.length()); ++k)
+            if (!std::isfinite(v[k])) return false;
+        return true;
+    };
+    if (meshes.empty() || nodes.empty()) {
+        error = "cannot write '" + path + "': no meshes or no nodes";
+        return false;
+    }
+    for (const GltfNode& n : nodes) {
+        if (n.mesh >= meshes.size()) {
+            error = "cannot write '" + path + "': node names mesh " + std::to_string(n.mesh) + ", which is not there";
+            return false;
+        }
+        if (!finite(n.translation) || !finite(n.rotation) || !finite(n.scale)) {
+            error = "cannot write '" + path + "': non-finite node transform";
+            return false;
+        }
+    }
+    return writeDocument(path, meshes, nodes, error);
 }
 
 }  // namespace svgen

@@ -166,7 +166,7 @@ TriangleMesh fence(glm::vec3 origin, float length, float height, int posts, int 
     return finish(m, color);
 }
 
-TriangleMesh city(int boxes) {
+CityLayout cityLayout(int boxes) {
     boxes = std::clamp(boxes, 1, kMaxCityBoxes);
     const int side = int(std::ceil(std::sqrt(double(boxes))));
     constexpr float kCell = 1.0f;
@@ -177,21 +177,46 @@ TriangleMesh city(int boxes) {
         h ^= h >> 15, h *= 0x2C1B3C6Du, h ^= h >> 12, h *= 0x297A2D39u, h ^= h >> 15;
         return float(h >> 8) / float(1u << 24);  // [0, 1)
     };
-    TriangleMesh m = quad({0.0f, 0.0f}, half + kCell, half + kCell, 0.0f, glm::vec3(0.75f, 0.75f, 0.72f));
+    CityLayout layout;
+    layout.groundHalf = half + kCell;
+    layout.groundColour = glm::vec3(0.75f, 0.75f, 0.72f);
+    layout.boxes.reserve(size_t(boxes));
     for (int b = 0; b < boxes; ++b) {
         const uint32_t i = uint32_t(b);
-        const glm::vec2 centre(-half + kCell * (float(b % side) + 0.5f), -half + kCell * (float(b / side) + 0.5f));
+        CityBox box;
+        box.centre = glm::vec2(-half + kCell * (float(b % side) + 0.5f), -half + kCell * (float(b / side) + 0.5f));
         // Footprints up to 0.5 x 0.5 cells: any yaw keeps a box inside its own cell (0.5 * sqrt(2) < 1).
         const float sx = 0.2f + 0.3f * draw(i, 0), sz = 0.2f + 0.3f * draw(i, 1);
         const float height = 0.3f + 2.7f * draw(i, 2) * draw(i, 3);
-        const float yaw = 1.5707964f * draw(i, 4);
-        TriangleMesh building = box({-0.5f * sx, 0.0f, -0.5f * sz}, {0.5f * sx, height, 0.5f * sz},
-                                    glm::vec3(0.45f + 0.4f * draw(i, 5), 0.45f + 0.3f * draw(i, 6), 0.5f + 0.3f * draw(i, 7)));
-        const float c = std::cos(yaw), s = std::sin(yaw);
-        for (glm::vec3& p : building.positions) p = glm::vec3(c * p.x + s * p.z + centre.x, p.y, -s * p.x + c * p.z + centre.y);
+        box.yaw = 1.5707964f * draw(i, 4);
+        box.size = glm::vec3(sx, height, sz);
+        box.colour = glm::vec3(0.45f + 0.4f * draw(i, 5), 0.45f + 0.3f * draw(i, 6), 0.5f + 0.3f * draw(i, 7));
+        layout.boxes.push_back(box);
+    }
+    return layout;
+}
+
+TriangleMesh city(int boxes) {
+    const CityLayout layout = cityLayout(boxes);
+    TriangleMesh m = quad({0.0f, 0.0f}, layout.groundHalf, layout.groundHalf, 0.0f, layout.groundColour);
+    for (const CityBox& b : layout.boxes) {
+        const float sx = b.size.x, height = b.size.y, sz = b.size.z;
+        TriangleMesh building = box({-0.5f * sx, 0.0f, -0.5f * sz}, {0.5f * sx, height, 0.5f * sz}, b.colour);
+        const float c = std::cos(b.yaw), s = std::sin(b.yaw);
+        for (glm::vec3& p : building.positions) p = glm::vec3(c * p.x + s * p.z + b.centre.x, p.y, -s * p.x + c * p.z + b.centre.y);
         m.append(building);
     }
     return m;
+}
+
+std::optional<int> cityBoxCount(const std::string& name) {
+    const std::string cityPrefix = "city-";
+    if (name.compare(0, cityPrefix.size(), cityPrefix) != 0) return std::nullopt;
+    const std::string count = name.substr(cityPrefix.size());
+    const bool digits = !count.empty() && count.size() <= 6 && count.find_first_not_of("0123456789") == std::string::npos;
+    const long n = digits ? std::stol(count) : 0;
+    if (n >= 1 && n <= kMaxCityBoxes) return int(n);
+    throw std::invalid_argument("builtin:city-N takes N from 1 to " + std::to_string(kMaxCityBoxes) + ", got '" + name + "'");
 }
 
 namespace {
@@ -241,14 +266,7 @@ const Sample kSamples[] = {
 TriangleMesh sampleScene(const std::string& name) {
     for (const Sample& s : kSamples)
         if (name == s.name) return s.make();
-    const std::string cityPrefix = "city-";
-    if (name.compare(0, cityPrefix.size(), cityPrefix) == 0) {
-        const std::string count = name.substr(cityPrefix.size());
-        const bool digits = !count.empty() && count.size() <= 6 && count.find_first_not_of("0123456789") == std::string::npos;
-        const long n = digits ? std::stol(count) : 0;
-        if (n >= 1 && n <= kMaxCityBoxes) return city(int(n));
-        throw std::invalid_argument("builtin:city-N takes N from 1 to " + std::to_string(kMaxCityBoxes) + ", got '" + name + "'");
-    }
+    if (const std::optional<int> boxes = cityBoxCount(name)) return city(*boxes);
     throw std::invalid_argument("unknown sample scene '" + name + "'");
 }
 

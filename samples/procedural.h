@@ -47,6 +47,26 @@ TriangleMesh fence(glm::vec3 origin, float length, float height, int posts, int 
 constexpr int kMaxCityBoxes = 100000;
 TriangleMesh city(int boxes);
 
+// city's parameters, its one source: box b is box({-sx/2, 0, -sz/2}, {sx/2, height, sz/2}) with
+// size = (sx, height, sz), turned by yaw radians about +Y (x' = cos x + sin z, z' = -sin x + cos z)
+// and moved to (centre.x, 0, centre.y); the ground is quad({0, 0}, groundHalf, groundHalf, 0).
+struct CityBox {
+    glm::vec2 centre;
+    float yaw = 0.0f;
+    glm::vec3 size;
+    glm::vec3 colour;
+};
+struct CityLayout {
+    float groundHalf = 0.0f;
+    glm::vec3 groundColour;
+    std::vector<CityBox> boxes;
+};
+CityLayout cityLayout(int boxes);
+
+// N for "city-N", std::nullopt for a name without the "city-" prefix, std::invalid_argument for a
+// city-N with N outside 1..kMaxCityBoxes.
+std::optional<int> cityBoxCount(const std::string& name);
+
 // A built-in scene by name, a single mesh with per-triangle colours: one of sampleSceneNames, or
 // "city-N" for any N in 1..kMaxCityBoxes; std::invalid_argument for any other name.
 TriangleMesh sampleScene(const std::string& name);

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "cli_util.h"
 #include "gltf_encode_util.h"
@@ -74,6 +77,38 @@ TEST(GltfTransformFiles, RenderLikeThePlainFilesTheyCameFrom) {
         EXPECT_TRUE(compressed.pixels == renderMask(floats, stem + "_floats", f.flags).pixels)
             << "the decoded geometry as floats renders another mask";
     }
+}
+
+// Issue 27's last "done means": `svgen write-scene builtin:city-1000` writes a shared box mesh
+// and a node per box, and `gltf-transform instance` of it (city1000_instance.glb, README there)
+// draws all 1000 boxes: 1000 x 12 + 2 triangles, and the mask of the one-node-per-box file that
+// write-scene writes here, pixel for pixel.
+TEST(GltfTransformFiles, InstancedCity1000DrawsAllItsBoxes) {
+    const std::string nodes = out("city1000_nodes.glb");
+    const cli_test::CliRun w = cli_test::svgen("write-scene builtin:city-1000 --out " + nodes);
+    ASSERT_EQ(w.status, 0) << w.err;
+    EXPECT_NE(w.out.find("12002 triangles"), std::string::npos) << w.out;
+    std::string error;
+    svgen::Scene written, instanced;
+    ASSERT_TRUE(svgen::loadGltf(nodes, written, error)) << error;
+    ASSERT_TRUE(svgen::loadGltf(data("city1000_instance.glb"), instanced, error)) << error;
+    EXPECT_EQ(written.mesh.triangleCount(), 2u + 12u * 1000u);
+    EXPECT_EQ(instanced.mesh.triangleCount(), 2u + 12u * 1000u) << "every instance is drawn";
+    EXPECT_TRUE(instanced.notes.empty()) << instanced.notes.front();
+
+    const std::string stats = out("city1000_instance.json");
+    const svgen::Image8 mask = renderMask(data("city1000_instance.glb"), "city1000_instance", "--stats " + stats);
+    std::ifstream f(stats);
+    ASSERT_TRUE(f) << stats;
+    EXPECT_EQ(nlohmann::json::parse(f)["triangles"], 2 + 12 * 1000) << "svgen render sees all the boxes";
+    const svgen::Image8 plain = renderMask(nodes, "city1000_nodes", "");
+    EXPECT_TRUE(mask.pixels == plain.pixels) << "instances are placed like write-scene's nodes";
+
+    // And the nodes are the builtin's boxes: the same shadows as builtin:city-1000's merged mesh
+    // (node transforms round differently from city()'s own arithmetic, hence not bit for bit).
+    const svgen::MaskComparison c = svgen::compareMasks(plain, renderMask("builtin:city-1000", "city1000_builtin", ""), nullptr);
+    std::cout << "[ info ] write-scene builtin:city-1000 vs builtin:city-1000: interior error " << c.interiorErrorPercent() << "%\n";
+    EXPECT_LE(c.interiorErrorPercent(), 0.1);
 }
 
 }  // namespace

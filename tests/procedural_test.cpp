@@ -237,6 +237,50 @@ TEST(ProceduralTest, CityIsClosedBoxesOnAGround) {
         EXPECT_THROW(proc::sampleScene(bad), std::invalid_argument) << bad;
 }
 
+// city() as it was before cityLayout shared its parameters with `svgen write-scene`, verbatim:
+// the charts and the tests' masks depend on these exact triangles.
+TriangleMesh cityBeforeLayout(int boxes) {
+    boxes = std::clamp(boxes, 1, proc::kMaxCityBoxes);
+    const int side = int(std::ceil(std::sqrt(double(boxes))));
+    constexpr float kCell = 1.0f;
+    const float half = 0.5f * kCell * float(side);
+    const auto draw = [](uint32_t box, uint32_t k) {
+        uint32_t h = box * 0x9E3779B1u ^ (k + 1u) * 0x85EBCA77u;
+        h ^= h >> 15, h *= 0x2C1B3C6Du, h ^= h >> 12, h *= 0x297A2D39u, h ^= h >> 15;
+        return float(h >> 8) / float(1u << 24);  // [0, 1)
+    };
+    TriangleMesh m = proc::quad({0.0f, 0.0f}, half + kCell, half + kCell, 0.0f, glm::vec3(0.75f, 0.75f, 0.72f));
+    for (int b = 0; b < boxes; ++b) {
+        const uint32_t i = uint32_t(b);
+        const glm::vec2 centre(-half + kCell * (float(b % side) + 0.5f), -half + kCell * (float(b / side) + 0.5f));
+        const float sx = 0.2f + 0.3f * draw(i, 0), sz = 0.2f + 0.3f * draw(i, 1);
+        const float height = 0.3f + 2.7f * draw(i, 2) * draw(i, 3);
+        const float yaw = 1.5707964f * draw(i, 4);
+        TriangleMesh building = proc::box({-0.5f * sx, 0.0f, -0.5f * sz}, {0.5f * sx, height, 0.5f * sz},
+                                          glm::vec3(0.45f + 0.4f * draw(i, 5), 0.45f + 0.3f * draw(i, 6), 0.5f + 0.3f * draw(i, 7)));
+        const float c = std::cos(yaw), s = std::sin(yaw);
+        for (glm::vec3& p : building.positions) p = glm::vec3(c * p.x + s * p.z + centre.x, p.y, -s * p.x + c * p.z + centre.y);
+        m.append(building);
+    }
+    return m;
+}
+
+TEST(ProceduralTest, CityKeepsItsTrianglesWithTheSharedLayout) {
+    for (int boxes : {1, 7, 1000, 10000}) {
+        SCOPED_TRACE(boxes);
+        const TriangleMesh now = proc::city(boxes), before = cityBeforeLayout(boxes);
+        EXPECT_TRUE(now.positions == before.positions) << "positions moved";
+        EXPECT_EQ(now.indices, before.indices);
+        EXPECT_TRUE(now.triangleColors == before.triangleColors) << "colours changed";
+        const proc::CityLayout layout = proc::cityLayout(boxes);
+        ASSERT_EQ(layout.boxes.size(), size_t(boxes));
+        EXPECT_EQ(now.triangleCount(), 2u + 12u * layout.boxes.size());
+    }
+    EXPECT_EQ(proc::cityBoxCount("city-1000").value_or(0), 1000);
+    EXPECT_FALSE(proc::cityBoxCount("cube-on-plane").has_value());
+    EXPECT_THROW(proc::cityBoxCount("city-0"), std::invalid_argument);
+}
+
 TEST(ProceduralTest, CubeOnPlaneLayout) {
     const TriangleMesh m = proc::sampleScene("cube-on-plane");
     EXPECT_EQ(m.triangleCount(), 14u);
