@@ -5,6 +5,7 @@
 #include "../compute/generation_layout.h"
 #include "../samples/render/reference_generator.h"
 #include "../samples/procedural.h"
+#include "generate_readback.h"
 #include "gpu_test_util.h"
 #include "mesh_fixtures.h"
 

@@ -164,7 +164,7 @@ struct Renderer {
     StencilPass* stencil = nullptr;  // the API's stencil counting, in the light pass's formats
     Volumes* volumes = nullptr;      // one slot per light, shared by every mesh; grows on demand
     uint32_t requestedCapacity = 0;  // 0: sized from the mesh; else each stream exactly this at first
-    uint32_t requestedSilhouettes = 0;  // generateAndReadBack: the silhouette list's entries (0: as record sizes it)
+    uint32_t requestedSilhouettes = 0;  // tests/generate_readback.h: the silhouette list's entries (0: as record sizes it)
     uint32_t volumesCapacity = 0;    // the requestedCapacity volumes was made with
     uint64_t frame = 0;              // frames recorded, for svgen::collect
     ShadowMapPass* shadowMap = nullptr;  // created on first use
@@ -194,23 +194,6 @@ struct ScenePose {
 // InvalidInput.
 FrameResult renderFrame(Renderer& r, const SceneGPU& scene, const FrameSettings& settings, const ScenePose* pose = nullptr);
 
-// Generation alone, once, read back for tests: the index stream (z-fail then z-pass; cap slots
-// that cast nothing hold placeholders (a, a, a)) and the counters (no regeneration: on overflow
-// the stream is empty and counters.overflow is set).
-std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, glm::vec4 light, uint32_t flags,
-                                          gpu::GenCounters& counters);
-// The same with one SVGEN_PART_* mode per part (as the auto method mixes them).
-std::vector<uint32_t> generateAndReadBack(Renderer& r, const SceneGPU& scene, glm::vec4 light,
-                                          const std::vector<uint32_t>& partModes, gpu::GenCounters& counters);
-// Several lights in one dispatch (at most SVGEN_MAX_LIGHTS), one mode list per light; per light the
-// z-fail stream (its cap slots, placeholders (a, a, a) included, then sides) followed by the z-pass
-// stream, then the up and down ranges (z-pass sides written once for two) each listed twice (the
-// volume as the CPU reference emits it: a side drawn once for multiplicity 2 is two sides).
-// clipFromObject: a view (256 x 256 pixels), without which no side is written once for two.
-std::vector<std::vector<uint32_t>> generateAndReadBack(Renderer& r, const SceneGPU& scene, const std::vector<glm::vec4>& lights,
-                                                       const std::vector<std::vector<uint32_t>>& partModes,
-                                                       std::vector<gpu::GenCounters>& counters, SideDoubling sideDoubling = SideDoubling::Auto,
-                                                       const glm::mat4* clipFromObject = nullptr);
 
 // Eye-relative view-projection (positions have the eye subtracted first; see shaders/volume.vert).
 glm::mat4 frameViewProjection(const FrameSettings& settings);

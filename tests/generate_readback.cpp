@@ -1,10 +1,10 @@
-// generateAndReadBack (renderer.h): the generation kernels alone, with explicit part modes, and
-// their streams copied back to the CPU, for the tests that compare them with the CPU reference.
-#include "renderer.h"
-#include "../../compute/api_internal.h"
-#include "reference_generator.h"
-#include "../../compute/vk/barrier.h"
-#include "../../compute/vk/calls.h"
+// generateAndReadBack (generate_readback.h).
+#include "generate_readback.h"
+
+#include "../compute/api_internal.h"
+#include "../compute/vk/barrier.h"
+#include "../compute/vk/calls.h"
+#include "../samples/render/reference_generator.h"
 
 namespace svgen {
 
