@@ -14,7 +14,11 @@ forbid_in_link_line(${WORK_DIR}/build svgen_embed "embree|OpenImageIO" "links Em
 # Bad input: a clear one-line error and exit 2, as svgen render.
 foreach(bad "builtin:nope" "builtin:default;--light;sun:0,1,0" "builtin:default;--method;shadowmap" "${WORK_DIR}/missing.gltf"
             "builtin:default;--repeat;10001" "builtin:default;--repeat;-1" "builtin:default;--repeat;nan"
-            "builtin:default;--fill-cuts;nope" "builtin:default;--fill-cuts;scissor,,box")
+            "builtin:default;--fill-cuts;nope" "builtin:default;--fill-cuts;scissor,,box"
+            # glTF extensions' paths: a hostile Draco stream, instances over the budget, a required
+            # extension svgen lacks.
+            "${SOURCE_DIR}/tests/data/hostile/draco_required.gltf" "${SOURCE_DIR}/tests/data/hostile/instanced_huge.gltf"
+            "${SOURCE_DIR}/tests/data/hostile/lod_required.gltf")
   execute_process(COMMAND ${EMBED} ${bad} --mask ${WORK_DIR}/bad.png RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
   if(NOT rc EQUAL 2 OR NOT err MATCHES "^svgen_embed: error: [^\n]+\n$")
     message(FATAL_ERROR "svgen_embed ${bad}: expected one error line and exit 2, got ${rc}: ${err}")
