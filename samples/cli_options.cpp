@@ -22,9 +22,6 @@ void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
                    "z-pass volume triangles drawn only in the screen tiles where they can be nearer than the "
                    "visible surface (exact): auto (default: scenes of at least 50,000 triangles), on, off")
         ->check(CLI::IsMember({"auto", "on", "off"}));
-    app.add_option("--tile-size", f.tileSize,
-                   "tile culling's tile side in pixels, 8 to 1024 (default 64: llvmpipe's bins; a GPU may prefer 128 or 256)")
-        ->check(CLI::Range(8u, 1024u));
 }
 
 TileCulling tileCullingFrom(const std::string& value) {
@@ -37,7 +34,6 @@ void applyFillCutFlags(const FillCutFlags& f, FillCutSettings& cuts) {
     cuts.clipVolumeBox = !f.noBoxClip;
     cuts.truncateVolumes = !f.noTruncation;
     cuts.tileCulling = tileCullingFrom(f.tileCull);
-    cuts.tileSize = f.tileSize;
     cuts.sideDoubling = f.sideDoubling == "off" ? SideDoubling::Off : f.sideDoubling == "always" ? SideDoubling::Always : SideDoubling::Auto;
 }
 

@@ -26,7 +26,6 @@ struct FillCutFlags {
     bool noTruncation = false;
     std::string sideDoubling = "auto";
     std::string tileCull = "auto";
-    uint32_t tileSize = 64;
 };
 void addFillCutFlags(CLI::App& app, FillCutFlags& flags);
 void applyFillCutFlags(const FillCutFlags& flags, FillCutSettings& cuts);

@@ -397,7 +397,6 @@ void recordGeneration(const FrameContext& f, VkCommandBuffer cmd) {
     p.cuts.boxClip = c.clipVolumeBox;
     p.cuts.truncate = c.truncateVolumes;
     p.cuts.tiles = f.tiling ? c.tileCulling : TileCulling::Off;
-    p.cuts.tileSize = c.tileSize;
     p.receivers = &f.scene.bounds;
     p.depthImage = f.targets.depth.image;
     p.depthFormat = f.r.pipelines.formats.depthStencil;

@@ -65,11 +65,10 @@ struct FillCutSettings {
     bool clipVolumeBox = true;    // z-pass / z-fail clipped to the scene box's faces on the eye's / the far side
     bool truncateVolumes = true;  // with clipVolumeBox: z-pass far vertices stopped on a clipped face, not at w = 0
     SideDoubling sideDoubling = SideDoubling::Auto;  // sides of multiplicity 2 drawn once for two (stencil_doubling.h)
-    // Per light, z-pass volume triangles drawn only in the screen tiles (tileSize pixels a side)
-    // where they can be nearer than the visible surface (svgen::record's tile culling). Exact: the
+    // Per light, z-pass volume triangles drawn only in the screen tiles (RecordParams::Cuts'
+    // default size) where they can be nearer than the visible surface (svgen::record's tile culling). Exact: the
     // masks are the same bit for bit. Needs the D32_SFLOAT_S8_UINT depth format; not with show Volumes.
     TileCulling tileCulling = TileCulling::Auto;
-    uint32_t tileSize = RecordParams::Cuts{}.tileSize;
 };
 
 // What the frame measures and shows besides its masks: overflow detection, fill counts, the view mode.
