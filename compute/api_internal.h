@@ -48,6 +48,13 @@ struct Volumes {
     TileCullPass* tiles = nullptr;  // tile culling's kernels and buffers, made at its first use
 };
 
+// The homogeneous object-space light relative to the instance's eye, (L.xyz - eye * L.w, L.w), as
+// the helpers push it and tile culling projects with it (svgen render's volume.vert gets the same floats).
+inline glm::vec4 lightFromEye(const glm::vec4& objectLight, const glm::vec3& eye) {
+    const glm::dvec3 rel = glm::dvec3(objectLight) - glm::dvec3(eye) * double(objectLight.w);
+    return {float(rel.x), float(rel.y), float(rel.z), objectLight.w};
+}
+
 // Throws InvalidInput(message) when cond is false.
 inline void require(bool cond, const std::string& message) {
     if (!cond) throw InvalidInput(message);

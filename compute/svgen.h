@@ -343,6 +343,12 @@ inline VkDeviceSize tileDrawOffset(const VolumeDraw& d, uint32_t command, uint32
     return d.tileDrawBase + (VkDeviceSize(command) * d.tilesX * d.tilesY + VkDeviceSize(ty) * d.tilesX + tx) * 20;
 }
 
+// For callers that draw the volumes with their own pipelines: right after drawing z-pass command
+// `command` of d (tileDrawOffset's numbering), with the same pipeline and state bound, its tile
+// pieces: each tile meeting scissor (the stream's, within the caller's) in its part of scissor.
+// Afterwards the scissor is scissor and d.indexBuffer is bound at offset 0. Nothing when d is not tiled.
+void recordTilePieces(Context* ctx, VkCommandBuffer cmd, const VolumeDraw& d, uint32_t command, const VkRect2D& scissor);
+
 // Records, into cmd (outside any rendering pass): the position gather (when positions is set), the
 // generation kernels for every slot, and a copy of the counters into the read-back ring. Barriers:
 // before, it waits for the previous frame's volume draws and copies (index, indirect, vertex,

@@ -116,12 +116,6 @@ gpu::InstanceCut instanceCut(const StreamCut& cut, const glm::dmat4& model, cons
     return c;
 }
 
-// The homogeneous object-space light relative to the eye, as the helpers push it.
-glm::vec4 lightFromEye(const glm::vec4& objectLight, const glm::vec3& eye) {
-    const glm::dvec3 rel = glm::dvec3(objectLight) - glm::dvec3(eye) * double(objectLight.w);
-    return {float(rel.x), float(rel.y), float(rel.z), objectLight.w};
-}
-
 // Slot (instance, light)'s tile-culling transform (tile_split.comp): the draw's, with the z-pass
 // stream's truncation face as a plane (n, d) in eye-relative object space.
 gpu::TileFrame tileTransform(const InstanceTransform& t, const glm::dmat4& model, const Camera& camera, const glm::vec4& objectLight,

@@ -95,8 +95,8 @@ VkPipeline createPipeline(const vk::Device& dev, const StencilPass& p, const Ste
 gpu::InstanceRasterParams rasterParams(const InstanceTransform& t, glm::vec4 objectLight) {
     gpu::InstanceRasterParams params{};
     std::memcpy(params.clipFromEye.m, &t.clipFromEye[0][0], sizeof(params.clipFromEye.m));
-    const glm::dvec3 rel = glm::dvec3(objectLight) - glm::dvec3(t.eye) * double(objectLight.w);
-    params.light = {float(rel.x), float(rel.y), float(rel.z), objectLight.w};
+    const glm::vec4 light = lightFromEye(objectLight, t.eye);
+    params.light = {light.x, light.y, light.z, light.w};
     params.eye = {t.eye.x, t.eye.y, t.eye.z, 1.0f};
     return params;
 }
@@ -210,9 +210,12 @@ uint32_t tileCommand(VkDeviceSize VolumeDraw::*offset) {
     return 0;
 }
 
-// Tile culling: command c's pieces, bin by bin over the tiles that meet scissor (the stream's,
-// within the caller's), each in its tile's part of it; then the stream's index buffer and scissor again.
-void drawTilePieces(VkCommandBuffer cmd, const VolumeDraw& d, uint32_t command, const VkRect2D& scissor) {
+}  // namespace
+
+void recordTilePieces(Context* ctx, VkCommandBuffer cmd, const VolumeDraw& d, uint32_t command, const VkRect2D& scissor) {
+    require(ctx && cmd, "svgen::recordTilePieces: context and command buffer are required");
+    require(command < 5, "svgen::recordTilePieces: command must be 0 to 4");
+    if (!d.tiled) return;
     const int64_t size = d.tileSize, x1 = int64_t(scissor.offset.x) + scissor.extent.width, y1 = int64_t(scissor.offset.y) + scissor.extent.height;
     vkCmdBindIndexBuffer(cmd, d.tileIndexBuffer, 0, VK_INDEX_TYPE_UINT32);
     for (int64_t ty = scissor.offset.y / size; ty * size < y1 && ty < int64_t(d.tilesY); ++ty)
@@ -226,8 +229,6 @@ void drawTilePieces(VkCommandBuffer cmd, const VolumeDraw& d, uint32_t command, 
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
 }
-
-}  // namespace
 
 void recordStencilVolumes(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const Mesh* m, const std::vector<VolumeDraw>& draws,
                           const VkRect2D* callerScissor) {
@@ -284,7 +285,7 @@ void recordStencilVolumes(Context* ctx, StencilPass* p, VkCommandBuffer cmd, con
             for (VkDeviceSize VolumeDraw::*offset : {first, second}) {
                 if (!offset) continue;
                 vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, d.*offset, 1, sizeof(VkDrawIndexedIndirectCommand));
-                if (!zfail && d.tiled) drawTilePieces(cmd, d, tileCommand(offset), s);
+                if (!zfail) recordTilePieces(ctx, cmd, d, tileCommand(offset), s);
             }
         }
     };

@@ -124,29 +124,13 @@ void applyCut(const FrameContext& f, VkCommandBuffer cmd, size_t l, const Stream
     vkCmdPushConstants(cmd, f.r.pipelines.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(p), &p);
 }
 
-// Tile culling (svgen::record, VolumeDraw's tile fields): after a z-pass command, its pieces, bin
-// by bin over the tiles of the stream's scissor, each in its tile's part of it; then the stream's
-// index buffer and scissor again.
+// Tile culling (svgen::record): after a z-pass command, its pieces in the stream's scissor.
 void drawTilePieces(const FrameContext& f, VkCommandBuffer cmd, size_t l, const VolumeDraw& d, VkDeviceSize offset) {
     const VkDeviceSize commands[gpu::SVGEN_TILE_COMMANDS] = {d.zpassDrawOffset, d.upParityDrawOffset, d.downParityDrawOffset,
                                                              d.upTwiceDrawOffset, d.downTwiceDrawOffset};
     const VkDeviceSize* c = std::find(commands, commands + gpu::SVGEN_TILE_COMMANDS, offset);
-    if (!d.tiled || c == commands + gpu::SVGEN_TILE_COMMANDS) return;
-    const VkRect2D s = f.targets.cuts[l].zpass.scissor;
-    const int32_t size = int32_t(d.tileSize);
-    const int32_t sx1 = s.offset.x + int32_t(s.extent.width), sy1 = s.offset.y + int32_t(s.extent.height);
-    vkCmdBindIndexBuffer(cmd, d.tileIndexBuffer, 0, VK_INDEX_TYPE_UINT32);  // bins carry the slot's region in firstIndex
-    for (int32_t ty = s.offset.y / size; ty * size < sy1 && ty < int32_t(d.tilesY); ++ty)
-        for (int32_t tx = s.offset.x / size; tx * size < sx1 && tx < int32_t(d.tilesX); ++tx) {
-            const int32_t x0 = std::max(tx * size, s.offset.x), y0 = std::max(ty * size, s.offset.y);
-            const int32_t x1 = std::min((tx + 1) * size, sx1), y1 = std::min((ty + 1) * size, sy1);
-            const VkRect2D tile{{x0, y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
-            vkCmdSetScissor(cmd, 0, 1, &tile);
-            vkCmdDrawIndexedIndirect(cmd, d.tileDrawBuffer, tileDrawOffset(d, uint32_t(c - commands), uint32_t(tx), uint32_t(ty)), 1,
-                                     sizeof(VkDrawIndexedIndirectCommand));
-        }
-    vkCmdSetScissor(cmd, 0, 1, &s);
-    vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
+    if (c != commands + gpu::SVGEN_TILE_COMMANDS)
+        recordTilePieces(f.r.api, cmd, d, uint32_t(c - commands), f.targets.cuts[l].zpass.scissor);
 }
 
 enum class VolumePass { Stencil, Crossings, Fill };
@@ -529,7 +513,9 @@ void writeLightShading(const Renderer& r, const FrameSettings& s, Targets& t) {
     }
 }
 
-void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, FrameResult& out) {
+// ownDraws: the frame draws svgen::record's volumes with the renderer's own pipelines too (the
+// counting passes, a finite far plane), which apply the cuts themselves; else record's are all.
+void writePartModes(const SceneGPU& scene, const FrameSettings& s, bool ownDraws, Targets& t, FrameResult& out) {
     if (!scene.edges) throw InvalidInput("GPU volumes need the scene's edge buffer");
     out.lights.resize(s.view.lights.size());
     for (size_t l = 0; l < s.view.lights.size(); ++l) {
@@ -538,6 +524,7 @@ void writePartModes(const SceneGPU& scene, const FrameSettings& s, Targets& t, F
             LightStats& st = out.lights[l];
             ++((modes[p] & gpu::SVGEN_PART_SKIP) ? st.culledParts : (modes[p] & gpu::SVGEN_PART_ZFAIL) ? st.zfailParts : st.zpassParts);
         }
+        if (!ownDraws) continue;
         const FrameView& v = s.view;
         const FillCutSettings& c = s.cuts;
         t.cuts.push_back(volumeCuts(partBoundsOf(scene), modes, scene.bounds, v.lights[l].position, v.camera, v.width, v.height,
@@ -613,6 +600,7 @@ struct FramePlan {
     bool gpuVolumes;  // svgen::record's volumes
     bool tiling;
     bool countFill;
+    bool ownVolumeDraws;  // GPU volumes also drawn with the renderer's pipelines: counting passes, a finite far plane
 };
 
 // A deforming frame shadows its pose: the pose's bounds, part boxes and CPU mesh replace the bind pose's.
@@ -641,6 +629,7 @@ FramePlan planFrame(const Renderer& r, const FrameSettings& settings) {
     plan.tiling = plan.gpuVolumes && settings.cuts.tileCulling != TileCulling::Off && settings.diagnostics.show != FrameShow::Volumes &&
                   r.pipelines.formats.depthStencil == VK_FORMAT_D32_SFLOAT_S8_UINT;
     plan.countFill = settings.diagnostics.countFill && settings.method != ShadowMethod::ShadowMap;
+    plan.ownVolumeDraws = plan.gpuVolumes && (plan.counting || plan.countFill || settings.view.farPlane > 0.0f);
     return plan;
 }
 
@@ -649,7 +638,7 @@ FramePlan planFrame(const Renderer& r, const FrameSettings& settings) {
 void prepareFrame(Renderer& r, const SceneGPU& scene, const FrameSettings& settings, const FramePlan& plan, Targets& targets,
                   FrameResult& out) {
     writeLightShading(r, settings, targets);
-    if (plan.gpuVolumes) writePartModes(scene, settings, targets, out);
+    if (plan.gpuVolumes) writePartModes(scene, settings, plan.ownVolumeDraws, targets, out);
     if (plan.gpuVolumes && (!r.volumes || r.volumesCapacity != r.requestedCapacity)) {
         // An explicitly requested capacity is honoured exactly, so tests can force the overflow path.
         destroyVolumes(r.api, r.volumes);
