@@ -29,7 +29,7 @@
 //
 // Versions (the package's, svgenConfigVersion.cmake; a minor version change may break the API):
 //  0.4  Tile culling in the API (RecordParams::Cuts::tiles, tileSize, tileMinTriangles; depthImage,
-//       depthFormat; VolumeDraw's tile fields and tileDrawOffset; SlotCounters' tile counts), on
+//       depthFormat; VolumeDraw's tile fields, tileDrawOffset, recordTilePieces; SlotCounters' tile counts), on
 //       by default for meshes from 50k triangles when the pre-pass depth is given. One eye-relative
 //       transform (InstanceTransform, instanceTransform, VolumeDraw::transform), svgen render's:
 //       recordDepthPrepass and recordShadowMask take the View, recordStencilVolumes no viewProj.
