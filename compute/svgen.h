@@ -253,7 +253,9 @@ struct RecordParams {
     //   tiles      tile culling (raster/tile_cull.h): the z-pass streams' triangles are drawn only
     //              in the screen tiles where the caller's depth pre-pass (depthImage below) leaves
     //              a fragment of theirs able to count (Aila & Akenine-Moller 2004); exact, as the
-    //              pieces are drawn in pixel-exact tile scissors. Auto: for meshes of at least
+    //              pieces are drawn in pixel-exact tile scissors, at every pixel where the pre-pass
+    //              drew a surface (its depth is not 0). A pixel it left at 0 has no surface to shadow
+    //              (the mask's "no geometry"): its count is left unspecified. Auto: for meshes of at least
     //              tileMinTriangles triangles. It needs depthImage in VK_FORMAT_D32_SFLOAT_S8_UINT:
     //              without it, or with another format, Auto is off (VolumeDraw::tiled says so) and
     //              On is an error. tileSize: pixels per tile side. 64 is llvmpipe's bin, where a

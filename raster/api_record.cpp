@@ -49,6 +49,11 @@ void validate(const RecordParams& p) {
             "svgen::record: cuts.tiles is not a TileCulling value");
     require(c.tileSize >= 8 && c.tileSize <= 1024, "svgen::record: cuts.tileSize must lie in 8 .. 1024 pixels, not " +
                                                        std::to_string(c.tileSize));
+    // Tile indices are packed in 16 bits (shaders/tile_split.comp's decisions).
+    const uint64_t tiles = uint64_t((p.view.width + c.tileSize - 1) / c.tileSize) * ((p.view.height + c.tileSize - 1) / c.tileSize);
+    require(c.tiles == TileCulling::Off || tiles <= 65536,
+            "svgen::record: the view holds " + std::to_string(tiles) + " tiles of cuts.tileSize " + std::to_string(c.tileSize) +
+                " pixels; tile culling takes at most 65,536 (a larger tileSize, or cuts.tiles Off)");
     require(!p.depthImage || p.depthFormat != VK_FORMAT_UNDEFINED, "svgen::record: depthImage is given without its depthFormat");
     require(c.tiles != TileCulling::On || (p.depthImage && p.depthFormat == VK_FORMAT_D32_SFLOAT_S8_UINT),
             "svgen::record: tile culling (cuts.tiles On) needs depthImage in VK_FORMAT_D32_SFLOAT_S8_UINT (the pre-pass depth it reads)");

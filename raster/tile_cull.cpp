@@ -13,9 +13,9 @@ namespace {
 
 constexpr VkPipelineStageFlags2 kCompute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
 constexpr VkAccessFlags2 kShaderRW = VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_WRITE_BIT;
-constexpr uint32_t kInitialCapacity = 3u << 16;                   // indices of pieces per light at first
+constexpr uint32_t kInitialCapacity = 3u << 18;                   // indices of pieces per light at first
 constexpr uint32_t kMaxCapacity = 3u << 22;                      // 48 MiB of pieces per light, in one storage binding
-constexpr uint32_t kMaxPieces = 2;
+constexpr uint32_t kMaxPieces = 6;
 constexpr float kRelativeMargin = 1e-4f, kAbsoluteMargin = 1e-6f;
 
 uint32_t tileCount(const TileCullPass& p) { return p.tilesX * p.tilesY; }
@@ -122,7 +122,7 @@ void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& p,
         if (p.active[l]) lights.push_back(l), triangles = std::max(triangles, streams[l].indexBytes / 12);
     if (lights.empty()) return;
     const VkDeviceSize align = std::max<VkDeviceSize>(16, dev.properties.limits.minStorageBufferOffsetAlignment);
-    p.decisionStride = vk::alignUp(triangles * 8, align);
+    p.decisionStride = vk::alignUp(triangles * 32, align);
     vk::ensureStorageBuffer(dev, p.decisions, p.decisionStride * p.active.size(), vk::MemoryUse::DeviceLocal);
     // The generation's commands and streams are read (the streams rewritten) here; the earlier
     // frames' kernels and draws that read these buffers come before in submission order.

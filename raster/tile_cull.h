@@ -2,8 +2,10 @@
 // fragment of theirs can count (the tile classification of Aila & Akenine-Moller, "A Hierarchical
 // Shadow Volume Algorithm", Graphics Hardware 2004, applied to whole tiles, before rasterization).
 //
-// A z-pass fragment changes the stencil only where it is nearer than the visible surface. Each
-// tile (64x64 by default: llvmpipe's bins) knows its farthest visible depth from the pre-pass. A triangle whose
+// A z-pass fragment changes the stencil only where it is nearer than the visible surface, and its
+// count matters only where the pre-pass drew a surface (elsewhere the mask says "no geometry", and
+// the stencil there is left unspecified). Each tile (64x64 by default: llvmpipe's bins) knows the
+// farthest depth of its pixels that see a surface (none: every triangle is hidden in it). A triangle whose
 // depth over a tile (the affine depth plane's largest value over the tile's part of the triangle's
 // box, and at most its nearest vertex) stays beyond that, less a relative and an absolute margin,
 // has no fragment there that counts. Such tiles are left out: the triangle becomes pieces, the same
@@ -13,7 +15,7 @@
 // is rewritten (a, a, a) in the light's stream and rasterizes nothing.
 //
 // Left whole: a triangle with a vertex at or behind the eye plane (its screen projection is not a
-// triangle), one touching no hidden tile, and one kept in more than maxPieces tiles (each piece
+// triangle), one touching no hidden tile, and one kept in more than maxPieces (6) tiles (each piece
 // costs a triangle setup). Split: the z-pass single sides and both ranges of the sides written once
 // for two (their parity and twice commands both get bins); the z-fail stream is not (its fragments
 // count behind the surface, and its caps reach infinity).
@@ -55,7 +57,7 @@ struct TileCullPass {
     vk::Buffer binDraws;               // per slot SVGEN_TILE_COMMANDS x tiles DrawIndexed
     vk::Buffer pieces;                 // per slot `capacity` indices
     vk::Buffer readback;               // per (ring, slot) its TileState, copied after the split
-    vk::Buffer decisions;              // per slot a uvec2 per triangle its streams can hold
+    vk::Buffer decisions;              // per slot two uvec4 per triangle its streams can hold
     VkDeviceSize frameStride = 0, stateStride = 0, binDrawStride = 0, pieceStride = 0, decisionStride = 0;
     std::vector<bool> active;          // per slot: it culls this frame
     VkExtent2D extent{};

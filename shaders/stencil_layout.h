@@ -39,11 +39,11 @@ SVGEN_CONST uint SVGEN_TILE_POSITIONS = 5u;   // vec4 per vertex: the generator'
 SVGEN_CONST uint SVGEN_TILE_STATE = 6u;       // TileState, then per bin its count of pieces, then per bin its cursor
 SVGEN_CONST uint SVGEN_TILE_BIN_DRAWS = 7u;   // DrawIndexed per (command, tile): the pieces, drawn in the tile's scissor
 SVGEN_CONST uint SVGEN_TILE_PIECES = 8u;      // uint indices: the pieces, bin after bin
-SVGEN_CONST uint SVGEN_TILE_DECISIONS = 9u;   // uvec2 per triangle of the split ranges: 0 whole, else kept tiles + 1 and the tiles
+SVGEN_CONST uint SVGEN_TILE_DECISIONS = 9u;   // two uvec4 per triangle of the split ranges: 0 whole, else kept tiles + 1 and the tiles
 SVGEN_CONST uint SVGEN_TILE_BINDINGS = 10u;
 SVGEN_CONST uint SVGEN_TILE_RANGES = 3u;      // index ranges split: z-pass single sides, doubles counting up, down
 SVGEN_CONST uint SVGEN_TILE_COMMANDS = 5u;    // the commands drawing them: zpass, upParity, downParity, upTwice, downTwice
-SVGEN_CONST uint SVGEN_TILE_MAX_PIECES = 2u;  // the most tiles a split triangle is drawn in (TileFrame::maxPieces at most)
+SVGEN_CONST uint SVGEN_TILE_MAX_PIECES = 8u;  // the most tiles a split triangle is drawn in (TileFrame::maxPieces at most)
 
 // Push constants of shaders/instance_volume.vert and instance_mask.frag (public API helpers). The
 // transform is volume.vert's, eye-relative, in the instance's object space: clip = clipFromEye *

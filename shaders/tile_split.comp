@@ -24,7 +24,7 @@ layout(std430, binding = SVGEN_TILE_DRAWS) readonly buffer Draws { DrawIndexed d
 layout(std430, binding = SVGEN_TILE_INDICES) buffer Indices { uint indices[]; };
 layout(std430, binding = SVGEN_TILE_POSITIONS) readonly buffer Positions { vec4 positions[]; };
 layout(std430, binding = SVGEN_TILE_PIECES) writeonly buffer Pieces { uint pieces[]; };
-layout(std430, binding = SVGEN_TILE_DECISIONS) buffer Decisions { uvec2 decisions[]; };
+layout(std430, binding = SVGEN_TILE_DECISIONS) buffer Decisions { uvec4 decisions[]; };  // per triangle: its kept tiles (16 bits each), then (kept + 1, 0, 0, 0)
 
 // The screen position (pixels) and depth of a stream index, placed as instance_volume.glsl places
 // it (relative to the eye here); false when it is not in front of the eye.
@@ -56,11 +56,16 @@ void addSpan(vec2 p, vec2 q, float y0, float y1, inout vec2 span) {
     span = vec2(min(span.x, min(xa, xb)), max(span.y, max(xa, xb)));
 }
 
+// Tile k of packed (16 bits each), without dynamic indexing (which llvmpipe turns into memory).
+uint packedTile(uvec4 packed, uint k) {
+    uint word = k < 4u ? (k < 2u ? packed.x : packed.y) : (k < 6u ? packed.z : packed.w);
+    return (k & 1u) != 0u ? word >> 16u : word & 0xffffu;
+}
+
 // The tiles of the triangle whose fragments may count: false when it stays whole (see above);
-// else the kept tiles (at most SVGEN_TILE_MAX_PIECES: tile0, tile1), none when it is hidden
-// everywhere. Scalars, not arrays: llvmpipe makes every private array memory.
-bool classify(uvec3 tri, out uint tile0, out uint tile1, out uint kept) {
-    kept = 0u, tile0 = 0u, tile1 = 0u;
+// else the kept tiles (at most maxPieces, 16 bits each in packed), none when it is hidden everywhere.
+bool classify(uvec3 tri, out uvec4 packed, out uint kept) {
+    kept = 0u, packed = uvec4(0u);
     vec3 a, b, c;
     if (!project(tri.x, a) || !project(tri.y, b) || !project(tri.z, c)) return false;
     // A pixel wider: snapping to the rasterizer's subpixel grid may move a vertex onto a pixel centre.
@@ -99,8 +104,11 @@ bool classify(uvec3 tri, out uint tile0, out uint tile1, out uint kept) {
             } else {
                 if (kept == maxPieces) return false;  // too many pieces: whole
                 uint tile = ty * frame.tilesX + tx;
-                if (kept == 0u) tile0 = tile;
-                else tile1 = tile;
+                uint bits = tile << (16u * (kept & 1u));
+                if (kept < 2u) packed.x |= bits;
+                else if (kept < 4u) packed.y |= bits;
+                else if (kept < 6u) packed.z |= bits;
+                else packed.w |= bits;
                 ++kept;
             }
         }
@@ -129,21 +137,22 @@ void main() {
     if (MODE == 0u) {
         // Counting: the decision is kept for the writing kernel (which must not decide again: its
         // compiled floats may round a borderline tile the other way).
-        uint tile0, tile1, kept;
-        bool cut = classify(tri, tile0, tile1, kept);
-        decisions[item] = cut ? uvec2(kept + 1u, tile0 | tile1 << 16u) : uvec2(0u);
+        uvec4 packed;
+        uint kept;
+        bool cut = classify(tri, packed, kept);
+        decisions[2u * item] = packed;
+        decisions[2u * item + 1u] = uvec4(cut ? kept + 1u : 0u, 0u, 0u, 0u);
         if (!cut) return;
         if (kept == 0u) atomicAdd(state.dropped, 1u);
         else atomicAdd(state.split, 1u);
-        if (kept > 0u) atomicAdd(bins[binBase + tile0], 1u);
-        if (kept > 1u) atomicAdd(bins[binBase + tile1], 1u);
+        for (uint k = 0u; k < kept; ++k) atomicAdd(bins[binBase + packedTile(packed, k)], 1u);
         return;
     }
     // Writing (unless the pieces overflowed: then every triangle stays whole).
-    uvec2 decision = decisions[item];
-    if (decision.x == 0u || state.overflow != 0u) return;
+    uint decision = decisions[2u * item + 1u].x;
+    if (decision == 0u || state.overflow != 0u) return;
+    uvec4 packed = decisions[2u * item];
     uint cursors = SVGEN_TILE_RANGES * tileCount() + binBase;
-    if (decision.x > 1u) writePiece(tri, decision.y & 0xffffu, cursors);
-    if (decision.x > 2u) writePiece(tri, decision.y >> 16u, cursors);
+    for (uint k = 0u; k + 1u < decision; ++k) writePiece(tri, packedTile(packed, k), cursors);
     indices[first + 1u] = tri.x, indices[first + 2u] = tri.x;
 }
