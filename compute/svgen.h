@@ -284,6 +284,27 @@ struct RecordParams {
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;
 };
 
+// A stream's fill cut as clip planes (RecordParams::cuts), for callers that draw the volumes with
+// their own vertex shader; recordStencilVolumes applies it itself. Keep a vertex h (homogeneous,
+// world space; w = 0 for an index with kFarBit) where every named plane's distance is >= 0:
+//   kClipFar   depth * h.w - viewDepth(h) (the view depth: h's distance along the camera's forward
+//              axis from the eye, times h.w; clip.w for svgen's projections), kClipNear the negation;
+//   kClipBoxMin << 2 * axis   h[axis] - box.min[axis] * h.w;  kClipBoxMax << 2 * axis   box.max[axis] * h.w - h[axis].
+// truncFace (z-pass; 0: none; else 1 + 2 * axis + (0: min face, 1: max face)): an index with
+// kTruncBit (and kFarBit) is the vertex p moved from infinity along its ray p + t (p - light)
+// (p * light.w - light.xyz for any light) to where the ray meets that face of box (t >= 0, the
+// vertex itself when it lies beyond): everything past the face is clipped anyway.
+struct StreamClip {
+    uint32_t flags = 0;
+    float depth = 0.0f;
+    Bounds box;
+    uint32_t truncFace = 0;
+};
+constexpr uint32_t kClipFar = 2u, kClipNear = 4u, kClipBoxMin = 8u, kClipBoxMax = 16u;
+// The index streams' vertex encoding: mesh vertex i, i | kFarBit (extruded to infinity away from
+// the light, w = 0), i | kFarBit | kTruncBit (z-pass: truncated, StreamClip::truncFace).
+constexpr uint32_t kFarBit = 0x80000000u, kTruncBit = 0x40000000u;
+
 // One slot's draws. Indices are uint32 in indexBuffer, bound at offset 0 (the draw commands carry
 // firstIndex); the VkDrawIndexedIndirectCommands sit in indirectBuffer at the offsets. z-fail draws
 // count with depth-fail ops, the others with depth-pass ops. The count of one light, over all its
@@ -323,6 +344,7 @@ struct VolumeDraw {
     // caller drawing the volumes with its own pipelines may use the scissors and flags alone.
     bool zfailDrawn = true, zpassDrawn = true;
     VkRect2D zfailScissor{}, zpassScissor{};
+    StreamClip zfailClip, zpassClip;  // the streams' clip planes and truncation face, in world space
     VkBuffer cutBuffer = VK_NULL_HANDLE;
     VkDeviceSize zfailCutOffset = 0, zpassCutOffset = 0;
     VkExtent2D viewExtent{};  // record's view: width, height
@@ -338,6 +360,9 @@ struct VolumeDraw {
     VkBuffer tileDrawBuffer = VK_NULL_HANDLE;
     VkDeviceSize tileDrawBase = 0;
     uint32_t tileSize = 0, tilesX = 0, tilesY = 0;
+    // What the policy (RecordParams::policy) decided for this slot's parts: z-fail (caps), z-pass,
+    // or nothing (outside the view or the light's range).
+    uint32_t zfailParts = 0, zpassParts = 0, culledParts = 0;
 };
 
 // The bin draw of z-pass command c (0 zpass, 1 upParity, 2 downParity, 3 upTwice, 4 downTwice) for tile (tx, ty).

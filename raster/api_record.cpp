@@ -107,6 +107,20 @@ bool fits(const Volumes& v, const Mesh& m, uint32_t slots) {
 // The stream's cut (fill_cuts.h) as instance_volume_cut.vert applies it: volume.vert's flags,
 // depth and clip box relative to the eye (the same floats svgen render pushes), and the model's
 // linear part that takes eye-relative object points to eye-relative world ones.
+static_assert(kClipFar == gpu::SVGEN_RASTER_CLIP_FAR && kClipNear == gpu::SVGEN_RASTER_CLIP_NEAR &&
+                  kClipBoxMin == 1u << gpu::SVGEN_RASTER_CLIP_BOX_SHIFT && kClipBoxMax == 2u << gpu::SVGEN_RASTER_CLIP_BOX_SHIFT,
+              "StreamClip's flags are the raster flags");
+static_assert(kFarBit == gpu::SVGEN_FAR_BIT && kTruncBit == gpu::SVGEN_TRUNC_BIT, "the streams' index bits");
+
+StreamClip streamClip(const StreamCut& cut, bool truncate) {
+    StreamClip c;
+    c.flags = cut.clipFlags;
+    c.depth = cut.clipDepth;
+    c.box = cut.clipBox;
+    c.truncFace = truncate ? cut.truncFace : 0u;
+    return c;
+}
+
 gpu::InstanceCut instanceCut(const StreamCut& cut, const glm::dmat4& model, const Camera& camera, bool truncate) {
     gpu::InstanceCut c{};
     const glm::mat4 linear = glm::mat4(glm::mat3(glm::mat4(model)));
@@ -258,6 +272,8 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
             d.objectLight = object;
             d.zfailScissor = d.zpassScissor = whole;
             d.viewExtent = whole.extent;
+            for (uint32_t mode : modes)
+                ++((mode & gpu::SVGEN_PART_SKIP) ? d.culledParts : (mode & gpu::SVGEN_PART_ZFAIL) ? d.zfailParts : d.zpassParts);
             glm::vec3 truncNormal(0.0f);
             StreamCut zpassCut;
             d.transform = instanceTransform(p.view, glm::mat4(model));
@@ -268,6 +284,8 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
                 d.zpassDrawn = vc.zpass.draw;
                 d.zfailScissor = vc.zfail.scissor;
                 d.zpassScissor = vc.zpass.scissor;
+                d.zfailClip = streamClip(vc.zfail, false);
+                d.zpassClip = streamClip(vc.zpass, truncate);
                 const size_t slot = plans.size();
                 cutRecords[2 * slot] = instanceCut(vc.zfail, model, p.view.camera, false);
                 cutRecords[2 * slot + 1] = instanceCut(vc.zpass, model, p.view.camera, truncate);

@@ -32,7 +32,6 @@ Targets createTargets(const vk::Device& dev, const RasterFormats& f, VkExtent2D 
 void releaseFrameBuffers(const vk::Device& dev, Targets& t) {
     vk::destroyBuffer(dev, t.cpuIndices);
     vk::destroyBuffer(dev, t.lightShading);
-    t.cuts.clear();
     t.cpuFirst.clear();
     t.cpuCount.clear();
 }

@@ -1,11 +1,10 @@
 // The CLI renderer's render targets (colour, mask, depth/stencil, overflow count), their read-back
-// buffers and the per-frame pieces (fill cuts, CPU-generated indices), kept between frames of the
+// buffers and the per-frame pieces (CPU-generated indices), kept between frames of the
 // same size and light count; and the rendering / copy helpers its passes share.
 #pragma once
 #include <vector>
 
 #include "../../compute/vk/buffer.h"
-#include "../../raster/fill_cuts.h"
 #include "../eval/image.h"
 #include "passes.h"
 #include "renderer.h"
@@ -18,7 +17,6 @@ struct Targets {
     vk::Image count;          // stencil-overflow detection only
     vk::Buffer countReadback;
     vk::Buffer colorReadback, maskReadback;
-    std::vector<VolumeCuts> cuts;          // GPU volumes: per light, the fill cuts of its two streams
     vk::Buffer cpuIndices;                 // cpu-zfail: every light's uploaded volume
     vk::Buffer lightShading;               // per light a gpu::LightShading, lightShadingStride bytes apart
     VkDeviceSize lightShadingStride = 0;

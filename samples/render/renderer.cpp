@@ -14,7 +14,6 @@
 #include "../../compute/vk/pipeline.h"
 #include "fill_count.h"
 #include "frame_targets.h"
-#include "../../raster/fill_cuts.h"
 #include "count_view.h"
 #include "stencil_readback.h"
 #include "volume_view.h"
@@ -35,8 +34,7 @@ PartPolicy partPolicyFor(const FrameSettings& s) {
     return policy;
 }
 
-// What svgen::record decides for each part (the same call on the same bounds), for the fill cuts
-// and the stats.
+// cpu-zfail's parts: what svgen::record decides for each (the same call on the same bounds).
 const std::vector<Bounds>& partBoundsOf(const SceneGPU& scene) { return scene.partBounds ? *scene.partBounds : scene.edges->partBounds; }
 
 std::vector<uint32_t> partModesFor(const SceneGPU& scene, const FrameSettings& s, const Light& light) {
@@ -103,12 +101,12 @@ bool usesGpuVolumes(ShadowMethod m) {
     return m == ShadowMethod::Auto || m == ShadowMethod::ZFail || m == ShadowMethod::ZPass;
 }
 
-// A stream's raster params with its fill cut (fill_cuts.h): clip plane, clip box, truncation face.
-gpu::RasterParams volumeParams(const FrameContext& f, size_t l, const StreamCut* cut) {
+// A stream's raster params with record's fill cut (VolumeDraw's StreamClip): clip plane, clip box, truncation face.
+gpu::RasterParams volumeParams(const FrameContext& f, size_t l, const StreamClip* clip) {
     gpu::RasterParams p = rasterParams(f, f.settings.view.lights[l].position, glm::vec4(f.settings.view.lights[l].color, 0.0f));
-    if (cut) p.rasterFlags |= cut->clipFlags | cut->truncFace << gpu::SVGEN_RASTER_TRUNC_SHIFT, p.clipDepth = cut->clipDepth;
-    if (cut && (cut->clipFlags & gpu::SVGEN_RASTER_CLIP_BOX_MASK)) {  // eye-relative, in lightColor (unused by volume draws)
-        const glm::dvec3 eye(f.settings.view.camera.eye), lo = glm::dvec3(cut->clipBox.min) - eye, hi = glm::dvec3(cut->clipBox.max) - eye;
+    if (clip) p.rasterFlags |= clip->flags | clip->truncFace << gpu::SVGEN_RASTER_TRUNC_SHIFT, p.clipDepth = clip->depth;
+    if (clip && (clip->flags & gpu::SVGEN_RASTER_CLIP_BOX_MASK)) {  // eye-relative, in lightColor (unused by volume draws)
+        const glm::dvec3 eye(f.settings.view.camera.eye), lo = glm::dvec3(clip->box.min) - eye, hi = glm::dvec3(clip->box.max) - eye;
         p.lightColor = {float(lo.x), float(lo.y), float(lo.z), float(hi.x)};
         p.eye.w = float(hi.y);
         p.clipBoxMaxZ = float(hi.z);
@@ -116,21 +114,21 @@ gpu::RasterParams volumeParams(const FrameContext& f, size_t l, const StreamCut*
     return p;
 }
 
-// A stream's fill cut: its scissor, and volumeParams in the push constants.
-void applyCut(const FrameContext& f, VkCommandBuffer cmd, size_t l, const StreamCut* cut) {
-    const gpu::RasterParams p = volumeParams(f, l, cut);
+// A stream's fill cut: its scissor (null: the whole image, no clip), and volumeParams in the push constants.
+void applyCut(const FrameContext& f, VkCommandBuffer cmd, size_t l, const VkRect2D* scissor, const StreamClip* clip) {
+    const gpu::RasterParams p = volumeParams(f, l, clip);
     const VkRect2D whole{{0, 0}, f.extent};
-    vkCmdSetScissor(cmd, 0, 1, cut ? &cut->scissor : &whole);
+    vkCmdSetScissor(cmd, 0, 1, scissor ? scissor : &whole);
     vkCmdPushConstants(cmd, f.r.pipelines.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(p), &p);
 }
 
 // Tile culling (svgen::record): after a z-pass command, its pieces in the stream's scissor.
-void drawTilePieces(const FrameContext& f, VkCommandBuffer cmd, size_t l, const VolumeDraw& d, VkDeviceSize offset) {
+void drawTilePieces(const FrameContext& f, VkCommandBuffer cmd, const VolumeDraw& d, VkDeviceSize offset) {
     const VkDeviceSize commands[gpu::SVGEN_TILE_COMMANDS] = {d.zpassDrawOffset, d.upParityDrawOffset, d.downParityDrawOffset,
                                                              d.upTwiceDrawOffset, d.downTwiceDrawOffset};
     const VkDeviceSize* c = std::find(commands, commands + gpu::SVGEN_TILE_COMMANDS, offset);
     if (c != commands + gpu::SVGEN_TILE_COMMANDS)
-        recordTilePieces(f.r.api, cmd, d, uint32_t(c - commands), f.targets.cuts[l].zpass.scissor);
+        recordTilePieces(f.r.api, cmd, d, uint32_t(c - commands), d.zpassScissor);
 }
 
 enum class VolumePass { Stencil, Crossings, Fill };
@@ -149,15 +147,14 @@ RasterPipelines volumePipelines(const FrameContext& f, VolumePass pass) {
     return p;
 }
 
-// One stream of light l's volumes in its fill cut, then its tile pieces.
-void drawStream(const FrameContext& f, VkCommandBuffer cmd, size_t l, const StreamCut& cut, VkPipeline pipeline,
-                VkDeviceSize offset) {
-    if (!cut.draw) return;
+// One stream of light l's volumes (z-fail or z-pass) in its fill cut, then its tile pieces.
+void drawStream(const FrameContext& f, VkCommandBuffer cmd, size_t l, bool zfail, VkPipeline pipeline, VkDeviceSize offset) {
     const VolumeDraw& d = (*f.draws)[l];
-    applyCut(f, cmd, l, &cut);
+    if (!(zfail ? d.zfailDrawn : d.zpassDrawn)) return;
+    applyCut(f, cmd, l, zfail ? &d.zfailScissor : &d.zpassScissor, zfail ? &d.zfailClip : &d.zpassClip);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, offset, 1, sizeof(VkDrawIndexedIndirectCommand));
-    drawTilePieces(f, cmd, l, d, offset);
+    drawTilePieces(f, cmd, d, offset);
 }
 
 // The z-pass sides written once for two, between the bit passes: the rectangle (no vertices
@@ -165,13 +162,12 @@ void drawStream(const FrameContext& f, VkCommandBuffer cmd, size_t l, const Stre
 // fragment of its sides.
 void recordDoubledSides(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass, const RasterPipelines& p) {
     const VolumeDraw& d = (*f.draws)[l];
-    const StreamCut& zpass = f.targets.cuts[l].zpass;
     const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     const std::vector<DoublingRect> rect = {{d.indirectBuffer, d.slot, d.doublingDrawOffset}};
     // The crossing count has no bits to flip: it doubles its unwrapped count after both ranges.
     const bool crossings = pass == VolumePass::Crossings;
     const auto rectPass = [&](uint32_t bit) {  // its vertex shader reads only the slot it pushes
-        vkCmdSetScissor(cmd, 0, 1, &zpass.scissor);
+        vkCmdSetScissor(cmd, 0, 1, &d.zpassScissor);
         if (crossings)
             recordCountDoubling(f.r.ctx->dev, cmd, f.r.pipelines.countDoubling, f.r.pipelines.layout, stages, rect);
         else
@@ -182,12 +178,12 @@ void recordDoubledSides(const FrameContext& f, VkCommandBuffer cmd, size_t l, Vo
     };
     const VkPipeline parity = pass == VolumePass::Stencil ? p.stencilParity : p.stencilZPass;
     if (!crossings) rectPass(1);
-    drawStream(f, cmd, l, zpass, parity, d.upParityDrawOffset);
+    drawStream(f, cmd, l, false, parity, d.upParityDrawOffset);
     if (!crossings) rectPass(0);
-    drawStream(f, cmd, l, zpass, parity, d.downParityDrawOffset);
+    drawStream(f, cmd, l, false, parity, d.downParityDrawOffset);
     if (crossings) rectPass(0);
-    drawStream(f, cmd, l, zpass, p.stencilZPass, d.upTwiceDrawOffset);
-    drawStream(f, cmd, l, zpass, p.stencilZPass, d.downTwiceDrawOffset);
+    drawStream(f, cmd, l, false, p.stencilZPass, d.upTwiceDrawOffset);
+    drawStream(f, cmd, l, false, p.stencilZPass, d.downTwiceDrawOffset);
 }
 
 // Every stream of this light's range, each with its own counting rule, adds into one stencil
@@ -198,12 +194,11 @@ void recordDoubledSides(const FrameContext& f, VkCommandBuffer cmd, size_t l, Vo
 // fill count adds the bit passes' fragments.
 void recordVolumeStreams(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass, const RasterPipelines& p) {
     const VolumeDraw& d = (*f.draws)[l];
-    const VolumeCuts& cuts = f.targets.cuts[l];
     vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
-    if (d.doubleSides && cuts.zpass.draw) recordDoubledSides(f, cmd, l, pass, p);
-    drawStream(f, cmd, l, cuts.zfail, p.stencilZFail, d.zfailDrawOffset);
-    drawStream(f, cmd, l, cuts.zpass, p.stencilZPass, d.zpassDrawOffset);
-    applyCut(f, cmd, l, nullptr);  // the passes after the volumes: whole image, no clip
+    if (d.doubleSides && d.zpassDrawn) recordDoubledSides(f, cmd, l, pass, p);
+    drawStream(f, cmd, l, true, p.stencilZFail, d.zfailDrawOffset);
+    drawStream(f, cmd, l, false, p.stencilZPass, d.zpassDrawOffset);
+    applyCut(f, cmd, l, nullptr, nullptr);  // the passes after the volumes: whole image, no clip
 }
 
 void recordVolumes(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass = VolumePass::Stencil) {
@@ -374,8 +369,7 @@ void recordGeneration(const FrameContext& f, VkCommandBuffer cmd) {
     p.frame = f.r.frame;
     const FillCutSettings& c = f.settings.cuts;
     p.sideDoubling = c.sideDoubling;
-    // The same cuts as the renderer's own (writePartModes: the same boxes and receivers), which it
-    // applies with its pipelines; record marks the truncated vertices and culls tiles with them.
+    // record's cuts serve the renderer's own volume draws too (VolumeDraw's scissors and StreamClips).
     p.cuts.scissor = c.scissorVolumes;
     p.cuts.depthClip = c.clipVolumeDepth;
     p.cuts.boxClip = c.clipVolumeBox;
@@ -513,25 +507,6 @@ void writeLightShading(const Renderer& r, const FrameSettings& s, Targets& t) {
     }
 }
 
-// ownDraws: the frame draws svgen::record's volumes with the renderer's own pipelines too (the
-// counting passes, a finite far plane), which apply the cuts themselves; else record's are all.
-void writePartModes(const SceneGPU& scene, const FrameSettings& s, bool ownDraws, Targets& t, FrameResult& out) {
-    if (!scene.edges) throw InvalidInput("GPU volumes need the scene's edge buffer");
-    out.lights.resize(s.view.lights.size());
-    for (size_t l = 0; l < s.view.lights.size(); ++l) {
-        const std::vector<uint32_t> modes = partModesFor(scene, s, s.view.lights[l]);
-        for (size_t p = 0; p < modes.size() && p < scene.edges->partBounds.size(); ++p) {
-            LightStats& st = out.lights[l];
-            ++((modes[p] & gpu::SVGEN_PART_SKIP) ? st.culledParts : (modes[p] & gpu::SVGEN_PART_ZFAIL) ? st.zfailParts : st.zpassParts);
-        }
-        if (!ownDraws) continue;
-        const FrameView& v = s.view;
-        const FillCutSettings& c = s.cuts;
-        t.cuts.push_back(volumeCuts(partBoundsOf(scene), modes, scene.bounds, v.lights[l].position, v.camera, v.width, v.height,
-                                    {c.scissorVolumes, c.clipVolumeDepth, c.clipVolumeBox, c.truncateVolumes}));
-    }
-}
-
 }  // namespace
 
 glm::mat4 frameViewProjection(const FrameSettings& s) {
@@ -600,7 +575,6 @@ struct FramePlan {
     bool gpuVolumes;  // svgen::record's volumes
     bool tiling;
     bool countFill;
-    bool ownVolumeDraws;  // GPU volumes also drawn with the renderer's pipelines: counting passes, a finite far plane
 };
 
 // A deforming frame shadows its pose: the pose's bounds, part boxes and CPU mesh replace the bind pose's.
@@ -629,7 +603,6 @@ FramePlan planFrame(const Renderer& r, const FrameSettings& settings) {
     plan.tiling = plan.gpuVolumes && settings.cuts.tileCulling != TileCulling::Off && settings.diagnostics.show != FrameShow::Volumes &&
                   r.pipelines.formats.depthStencil == VK_FORMAT_D32_SFLOAT_S8_UINT;
     plan.countFill = settings.diagnostics.countFill && settings.method != ShadowMethod::ShadowMap;
-    plan.ownVolumeDraws = plan.gpuVolumes && (plan.counting || plan.countFill || settings.view.farPlane > 0.0f);
     return plan;
 }
 
@@ -638,7 +611,6 @@ FramePlan planFrame(const Renderer& r, const FrameSettings& settings) {
 void prepareFrame(Renderer& r, const SceneGPU& scene, const FrameSettings& settings, const FramePlan& plan, Targets& targets,
                   FrameResult& out) {
     writeLightShading(r, settings, targets);
-    if (plan.gpuVolumes) writePartModes(scene, settings, plan.ownVolumeDraws, targets, out);
     if (plan.gpuVolumes && (!r.volumes || r.volumesCapacity != r.requestedCapacity)) {
         // An explicitly requested capacity is honoured exactly, so tests can force the overflow path.
         destroyVolumes(r.api, r.volumes);
@@ -676,6 +648,11 @@ bool collectVolumes(Renderer& r, uint64_t frame, size_t lights, const std::vecto
     }
     if (st.overflowed) throw vk::VulkanError("shadow volume buffer still overflowing after regeneration");
     for (size_t l = 0; l < lights && l < st.slots.size(); ++l) {
+        if (l < draws.size()) {
+            out.lights[l].zfailParts = draws[l].zfailParts;
+            out.lights[l].zpassParts = draws[l].zpassParts;
+            out.lights[l].culledParts = draws[l].culledParts;
+        }
         out.lights[l].silhouetteEdges = st.slots[l].silhouetteEdges;
         out.lights[l].sideTriangles = st.slots[l].sideTriangles;
         out.lights[l].capTriangles = st.slots[l].capTriangles;

@@ -57,8 +57,8 @@ struct FrameView {
     float farPlane = 0.0f;
 };
 
-// GPU volumes: the fill cuts, each a switch that drops only fragments no visible count depends on
-// (raster/fill_cuts.h, raster/tile_cull.h, raster/stencil_doubling.h).
+// GPU volumes: the fill cuts (svgen::RecordParams::Cuts), each a switch that drops only fragments
+// no visible count depends on.
 struct FillCutSettings {
     bool scissorVolumes = true;   // per light and stream, the screen rectangle where shadows can fall on the scene
     bool clipVolumeDepth = true;  // z-pass clipped just beyond the scene's farthest depth, z-fail just before its nearest
