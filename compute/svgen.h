@@ -199,6 +199,8 @@ void destroyVolumes(Context* ctx, Volumes* volumes);
 
 // Each (instance, light) pair is one slot: instanceCount * lightCount <= kMaxSlots per record.
 constexpr uint32_t kMaxSlots = 16;
+// Lights one record generates for at once (lightCount at most).
+constexpr uint32_t kMaxLights = 16;
 
 // How a side of multiplicity 2 counts twice.
 enum class SideDoubling : uint32_t {
@@ -304,6 +306,8 @@ constexpr uint32_t kClipFar = 2u, kClipNear = 4u, kClipBoxMin = 8u, kClipBoxMax 
 // The index streams' vertex encoding: mesh vertex i, i | kFarBit (extruded to infinity away from
 // the light, w = 0), i | kFarBit | kTruncBit (z-pass: truncated, StreamClip::truncFace).
 constexpr uint32_t kFarBit = 0x80000000u, kTruncBit = 0x40000000u;
+// The stencil write mask of the upParity and downParity draws (VolumeDraw's order, steps 2 and 4).
+constexpr uint32_t kParityWriteMask = 0xfe;
 
 // One slot's draws. Indices are uint32 in indexBuffer, bound at offset 0 (the draw commands carry
 // firstIndex); the VkDrawIndexedIndirectCommands sit in indirectBuffer at the offsets. z-fail draws
@@ -312,7 +316,7 @@ constexpr uint32_t kFarBit = 0x80000000u, kTruncBit = 0x40000000u;
 // too), on a stencil cleared to 0:
 //   1. where some slot has doubleSides, a bit pass: its doubling rectangle draw (6 vertices or
 //      none) setting stencil bit 0 to 1 (compare ALWAYS, REPLACE, write mask 1, reference 1);
-//   2. every slot's upParity draw with the z-pass ops and write mask 0xfe (each fragment +2);
+//   2. every slot's upParity draw with the z-pass ops and write mask kParityWriteMask (each fragment +2);
 //   3. the bit pass again with reference 0;
 //   4. every slot's downParity draw as in 2 (each fragment -2);
 //   5. every slot's upTwice and downTwice draws (z-pass; instanceCount 2 where a light draws them
@@ -329,9 +333,11 @@ struct VolumeDraw {
     // by parity (instanceCount 1 or 0) or twice (the twice draws: instanceCount 2 or 0).
     VkDeviceSize upParityDrawOffset = 0, downParityDrawOffset = 0, upTwiceDrawOffset = 0, downTwiceDrawOffset = 0;
     bool doubleSides = false;  // the up / down draws may hold sides: steps 1-5 above are needed
-    // The bit passes' indirect rectangle draw in indirectBuffer (6 vertices or none), and the slot
-    // whose GenCounters the rectangle's vertex shader reads.
-    VkDeviceSize doublingDrawOffset = 0;
+    // The bit passes' rectangle: a VkDrawIndirectCommand in indirectBuffer (6 vertices or none) at
+    // doublingDrawOffset, drawing two triangles (corners 0 1 2, 2 1 3; corner c at x = c & 1 ? x1 :
+    // x0, y = c & 2 ? y1 : y0, any depth) over the NDC rectangle (x0, y0, x1, y1), four floats at
+    // doublingRectOffset in indirectBuffer, written by the generation. slot: the draws' slot.
+    VkDeviceSize doublingDrawOffset = 0, doublingRectOffset = 0;
     uint32_t slot = 0;
     glm::dmat4 model{1.0};
     glm::vec4 objectLight{0.0f};  // the light in the instance's object space

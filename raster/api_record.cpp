@@ -110,6 +110,7 @@ bool fits(const Volumes& v, const Mesh& m, uint32_t slots) {
 static_assert(kClipFar == gpu::SVGEN_RASTER_CLIP_FAR && kClipNear == gpu::SVGEN_RASTER_CLIP_NEAR &&
                   kClipBoxMin == 1u << gpu::SVGEN_RASTER_CLIP_BOX_SHIFT && kClipBoxMax == 2u << gpu::SVGEN_RASTER_CLIP_BOX_SHIFT,
               "StreamClip's flags are the raster flags");
+static_assert(kMaxLights == gpu::SVGEN_MAX_LIGHTS, "the kernels' light limit");
 static_assert(kFarBit == gpu::SVGEN_FAR_BIT && kTruncBit == gpu::SVGEN_TRUNC_BIT, "the streams' index bits");
 
 StreamClip streamClip(const StreamCut& cut, bool truncate) {
@@ -363,6 +364,7 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
         draws[s].upTwiceDrawOffset = countersOffset(s, offsetof(gpu::GenCounters, upTwice));
         draws[s].downTwiceDrawOffset = countersOffset(s, offsetof(gpu::GenCounters, downTwice));
         draws[s].doublingDrawOffset = countersOffset(s, offsetof(gpu::GenCounters, doubling));
+        draws[s].doublingRectOffset = countersOffset(s, offsetof(gpu::GenCounters, doublingRect));
         draws[s].slot = s;
         draws[s].cutBuffer = anyCut ? vol->cuts.buffer : VK_NULL_HANDLE;  // none: the uncut pipelines
         draws[s].zfailCutOffset = VkDeviceSize(2 * s) * sizeof(gpu::InstanceCut);

@@ -35,9 +35,6 @@ namespace svgen {
 VkPipeline createStencilDoubling(const vk::Device& dev, VkPipelineLayout layout, VkFormat depthStencilFormat,
                                  const std::vector<VkFormat>& colorFormats);
 
-// The write mask of the up and down draws (their pipelines: the z-pass stencil ops).
-constexpr uint32_t kParityWriteMask = 0xfe;
-
 // One slot's doubling rectangle: its GenCounters' buffer, slot and draw command offset.
 struct DoublingRect {
     VkBuffer counters = VK_NULL_HANDLE;
@@ -51,12 +48,5 @@ struct DoublingRect {
 // own again. All rectangles must name the same counters buffer.
 void recordParityBit(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
                      VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects, uint32_t bit);
-
-
-// The doubling for the unwrapped R32F crossing count (stencil-overflow detection), after the up
-// and down draws: one pass per rectangle, blended (DST_COLOR, ONE), so count -> 2 count.
-VkPipeline createCountDoubling(const vk::Device& dev, VkPipelineLayout layout, VkFormat depthStencilFormat, VkFormat countFormat);
-void recordCountDoubling(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
-                         VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects);
 
 }  // namespace svgen

@@ -324,7 +324,7 @@ void addBenchGenerationCommand(CLI::App& app, BenchGenerationOptions& o) {
     app.add_option("--triangles", o.triangles, "closed torus of at least N triangles (repeatable; default 1k 10k 100k 1M 4M)")
         ->check(CLI::Range(uint64_t(8), uint64_t(1) << 26));
     app.add_option("--lights", o.lights, "point lights in one dispatch (repeatable; default 1 4 16)")
-        ->check(CLI::Range(1, int(gpu::SVGEN_MAX_LIGHTS)));
+        ->check(CLI::Range(1, int(kMaxLights)));
     app.add_option("--repeats", o.repeats, "timed runs per row (median and minimum reported)")->check(CLI::Range(1, 1000));
     app.add_option("--plot", o.plot, "log-log chart of time against triangles (PNG, needs gnuplot)");
     app.add_flag("--no-engine", o.noEngine, "leave out the rows of the 121k-triangle engine mesh");

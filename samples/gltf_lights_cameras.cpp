@@ -16,7 +16,7 @@
 #include <limits>
 #include <optional>
 
-#include "../compute/gpu_layout.h"
+#include "../compute/svgen.h"
 #include "load_guard.h"
 
 namespace svgen {
@@ -162,9 +162,9 @@ void addLightsAndCameras(const tinygltf::Model& model, const std::vector<NodePla
                             plural(model.cameras.size(), "camera", "cameras") + ")");
         scene.cameras.push_back(placeCamera(model.cameras[size_t(node.camera)], node.camera, at, bounds));
     }
-    if (scene.lights.size() > gpu::SVGEN_MAX_LIGHTS)
+    if (scene.lights.size() > kMaxLights)
         scene.notes.push_back("the scene has " + std::to_string(scene.lights.size()) + " lights; svgen renders the first " +
-                              std::to_string(gpu::SVGEN_MAX_LIGHTS));
+                              std::to_string(kMaxLights));
 }
 
 }  // namespace svgen

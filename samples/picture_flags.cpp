@@ -1,6 +1,6 @@
 #include "picture_flags.h"
 
-#include "../compute/gpu_layout.h"
+#include "../compute/svgen.h"
 #include "area_light.h"
 #include "usage_error.h"
 #include "view_options.h"
@@ -17,7 +17,7 @@ void addPictureFlags(CLI::App& app, PictureOptions& o) {
                                        "soft shadows: every light becomes N lights (1/N of its colour each) on a disc "
                                        "of --area-radius facing the scene centre, a sun N directions in a cone; "
                                        "--mask then writes each original light's lit fraction, floor(255 x lit/N)")
-                            ->check(CLI::Range(1, int(gpu::SVGEN_MAX_LIGHTS)));
+                            ->check(CLI::Range(1, int(kMaxLights)));
     app.add_option("--area-radius", o.areaRadius,
                    "--area-light's disc radius (default 0.05 x the scene's bounding radius); a sun's cone has half-angle "
                    "atan(R / scene radius)")
@@ -42,9 +42,9 @@ FrameShow parseShow(const PictureOptions& o, ShadowMethod method) {
 std::vector<Light> pictureLights(const PictureOptions& o, const std::vector<Light>& lights, const Bounds& bounds, int width,
                                  int height) {
     const uint64_t total = uint64_t(lights.size()) * uint64_t(o.areaLight);
-    if (total > gpu::SVGEN_MAX_LIGHTS)
+    if (total > kMaxLights)
         throw UsageError("--area-light " + std::to_string(o.areaLight) + " x " + std::to_string(lights.size()) + " light(s) = " +
-                         std::to_string(total) + " lights, over svgen's limit of " + std::to_string(gpu::SVGEN_MAX_LIGHTS));
+                         std::to_string(total) + " lights, over svgen's limit of " + std::to_string(kMaxLights));
     if (uint64_t(width) * uint64_t(height) * total > kMaxPixels)
         throw UsageError("--width x --height x " + std::to_string(total) + " area-light samples exceeds the budget of " +
                          std::to_string(kMaxPixels) + " pixels (width x height x lights)");

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "../compute/gpu_layout.h"
+#include "../compute/svgen.h"
 
 namespace svgen::cli {
 namespace {
@@ -53,7 +53,7 @@ std::vector<Light> exposedLights(const std::vector<SceneLight>& lights, const Bo
     std::vector<Light> out;
     std::vector<glm::dvec3> illuminance;
     double brightest = 0.0;
-    for (size_t i = 0; i < lights.size() && i < gpu::SVGEN_MAX_LIGHTS; ++i) {
+    for (size_t i = 0; i < lights.size() && i < kMaxLights; ++i) {
         const Light& l = lights[i].light;
         double lux = lights[i].intensity;
         if (l.position.w != 0.0f) {

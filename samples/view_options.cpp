@@ -4,14 +4,14 @@
 #include <cmath>
 #include <iostream>
 
-#include "../compute/gpu_layout.h"
+#include "../compute/svgen.h"
 #include "numbers.h"
 #include "scene_spec.h"
 
 namespace svgen::cli {
 
 void checkImageBudget(const ViewOptions& o) {
-    if (o.lights.size() > gpu::SVGEN_MAX_LIGHTS) throw UsageError("at most " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " --light flags");
+    if (o.lights.size() > kMaxLights) throw UsageError("at most " + std::to_string(kMaxLights) + " --light flags");
     checkPixelBudget(o.width, o.height, o.lights.size());
 }
 
@@ -118,8 +118,8 @@ Camera resolveCamera(const ViewOptions& o, const Bounds& bounds, const Camera& s
 
 std::vector<Light> resolveLights(const ViewOptions& o, const Bounds& bounds) {
     std::vector<Light> lights;
-    if (o.lights.size() > gpu::SVGEN_MAX_LIGHTS)
-        throw UsageError("at most " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " --light flags");
+    if (o.lights.size() > kMaxLights)
+        throw UsageError("at most " + std::to_string(kMaxLights) + " --light flags");
     for (const std::string& l : o.lights) lights.push_back(parseLight(l));
     if (lights.empty()) lights.push_back(defaultLight(bounds));
     return lights;

@@ -27,7 +27,7 @@ FillCounter* createFillCounter(const vk::Device& dev, const RasterPipelines& p) 
     try {
         f->volumes = fillPipeline(dev, p, "volume.vert");
         f->vertexNormal = fillPipeline(dev, p, "extrude_normal.vert");
-        f->doubling = fillPipeline(dev, p, "doubling_rect.vert", true);
+        f->doubling = fillPipeline(dev, p, "volume_rect.vert", true);
     } catch (...) {
         destroyFillCounter(dev, f);
         throw;

@@ -3,7 +3,7 @@
 #include "cli_gpu_layout.h"
 #include "../../compute/vk/pipeline.h"
 #include "../../compute/vk/calls.h"
-#include "../../raster/stencil_doubling.h"
+#include "doubling_rect.h"
 
 namespace svgen {
 namespace {
@@ -41,7 +41,7 @@ void setDepthStencil(Pass pass, VkPipelineDepthStencilStateCreateInfo& ds) {
             ds.back = stencilOps(keep, inc, VK_COMPARE_OP_ALWAYS);
             break;
         case Pass::StencilZPass:
-        case Pass::StencilParity:  // the sides written once for two: bits 1-7 only (stencil_doubling.h)
+        case Pass::StencilParity:  // the sides written once for two: bits 1-7 only (doubling_rect.h)
             ds.stencilTestEnable = VK_TRUE;
             ds.front = stencilOps(inc, keep, VK_COMPARE_OP_ALWAYS);
             ds.back = stencilOps(dec, keep, VK_COMPARE_OP_ALWAYS);
@@ -112,7 +112,7 @@ RasterPipelines createRasterPipelines(const vk::Device& dev) {
     p.countZFail = createPass(dev, p, Pass::CountZFail, "count_zfail.frag");
     p.countZPass = createPass(dev, p, Pass::CountZPass, "count_zpass.frag");
     p.countVertexNormal = createPass(dev, p, Pass::CountZFail, "count_zfail.frag", "extrude_normal.vert");
-    p.stencilDoubling = createStencilDoubling(dev, p.layout, p.formats.depthStencil, {p.formats.color, p.formats.mask});
+    p.stencilDoubling = createBitPass(dev, p.layout, p.formats.depthStencil, {p.formats.color, p.formats.mask});
     p.countDoubling = createCountDoubling(dev, p.layout, p.formats.depthStencil, p.formats.count);
     return p;
 }

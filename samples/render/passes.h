@@ -11,7 +11,7 @@
 //   light       depth EQUAL, stencil == 0: additive Lambert, mask 255 where it faces the light (MAX
 //               blend; light.frag never discards, so the depth and stencil tests run before it)
 //   count*      the stencil passes' signed increments, added up in R32F (stencil-overflow detection)
-//   stencilDoubling  the bit passes around a light's up and down draws (stencil_doubling.h)
+//   stencilDoubling  the bit passes around a light's up and down draws (doubling_rect.h)
 #pragma once
 #include <vulkan/vulkan.h>
 

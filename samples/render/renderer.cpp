@@ -1,5 +1,4 @@
 #include "renderer.h"
-#include "../../raster/stencil_doubling.h"
 
 #include <algorithm>
 #include <chrono>
@@ -15,6 +14,7 @@
 #include "fill_count.h"
 #include "frame_targets.h"
 #include "count_view.h"
+#include "doubling_rect.h"
 #include "stencil_readback.h"
 #include "volume_view.h"
 #include "../../compute/vk/calls.h"
@@ -163,16 +163,15 @@ void drawStream(const FrameContext& f, VkCommandBuffer cmd, size_t l, bool zfail
 void recordDoubledSides(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass, const RasterPipelines& p) {
     const VolumeDraw& d = (*f.draws)[l];
     const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    const std::vector<DoublingRect> rect = {{d.indirectBuffer, d.slot, d.doublingDrawOffset}};
     // The crossing count has no bits to flip: it doubles its unwrapped count after both ranges.
     const bool crossings = pass == VolumePass::Crossings;
-    const auto rectPass = [&](uint32_t bit) {  // its vertex shader reads only the slot it pushes
+    const auto rectPass = [&](uint32_t bit) {
         vkCmdSetScissor(cmd, 0, 1, &d.zpassScissor);
         if (crossings)
-            recordCountDoubling(f.r.ctx->dev, cmd, f.r.pipelines.countDoubling, f.r.pipelines.layout, stages, rect);
+            recordDoublingRect(f.r.ctx->dev, cmd, f.r.pipelines.countDoubling, f.r.pipelines.layout, stages, d, nullptr);
         else
-            recordParityBit(f.r.ctx->dev, cmd, pass == VolumePass::Fill ? f.r.fill->doubling : f.r.pipelines.stencilDoubling,
-                            f.r.pipelines.layout, stages, rect, bit);
+            recordDoublingRect(f.r.ctx->dev, cmd, pass == VolumePass::Fill ? f.r.fill->doubling : f.r.pipelines.stencilDoubling,
+                               f.r.pipelines.layout, stages, d, &bit);
         pushRasterBuffers(f, cmd, l);  // the rectangle took binding 0; the draws push their constants
         vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
     };
@@ -455,8 +454,8 @@ void validate(const FrameSettings& s) {
     // Read-back buffers hold every light's mask (and, when detecting overflow, an R32F count).
     if (uint64_t(v.width) * uint64_t(v.height) * v.lights.size() > (uint64_t(1) << 27))
         throw InvalidInput("width x height x lights must stay within 134M pixels");
-    if (v.lights.size() > gpu::SVGEN_MAX_LIGHTS)
-        throw InvalidInput("at most " + std::to_string(gpu::SVGEN_MAX_LIGHTS) + " lights");
+    if (v.lights.size() > kMaxLights)
+        throw InvalidInput("at most " + std::to_string(kMaxLights) + " lights");
     for (const Light& light : v.lights)
         if (!(light.range >= 0.0f && std::isfinite(light.range)) || !(light.spotCosInner > light.spotCosOuter))
             throw InvalidInput("a light's range must be finite and not negative, its spot's inner cone narrower than its outer");

@@ -63,7 +63,7 @@ VolumeView* createVolumeView(const vk::Device& dev, const RasterPipelines& p) {
         v->pipeline = vk::createGraphicsPipeline(dev, d);
         const VkDeviceSize align = std::max<VkDeviceSize>(16, dev.properties.limits.minStorageBufferOffsetAlignment);
         v->colorStride = (sizeof(glm::vec4) + align - 1) / align * align;
-        v->colors = vk::createBuffer(dev, v->colorStride * gpu::SVGEN_MAX_LIGHTS, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+        v->colors = vk::createBuffer(dev, v->colorStride * kMaxLights, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                      vk::MemoryUse::HostVisible);
     } catch (...) {
         destroyVolumeView(dev, v);
@@ -91,7 +91,7 @@ void recordVolumeView(VkCommandBuffer cmd, const vk::Device& dev, const VolumeVi
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, view.pipeline);
     constexpr uint32_t stride = sizeof(VkDrawIndexedIndirectCommand);
     const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    for (size_t l = 0; l < lights.size() && l < gpu::SVGEN_MAX_LIGHTS; ++l) {
+    for (size_t l = 0; l < lights.size() && l < kMaxLights; ++l) {
         const glm::vec4 color = volumeViewColor(lights[l].color);
         std::memcpy(static_cast<char*>(view.colors.mapped) + l * view.colorStride, &color, sizeof(color));
         gpu::RasterParams p = paramsFor(l);
