@@ -215,7 +215,7 @@ if(SVGEN_INSTALL)
     install(FILES ${SVGEN_SCENE_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/samples)
     # What the scene headers include besides the public ones (the deform kernel's vertex layout).
     install(FILES ${SVGEN_DIR}/compute/text.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/compute)
-    install(FILES ${SVGEN_DIR}/shaders/svgen_shared.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/shaders)
+    install(FILES ${SVGEN_DIR}/shaders/layout_prelude.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/shaders)
     install(FILES ${SVGEN_DIR}/shaders/cli/deform_layout.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/svgen/shaders/cli)
   endif()
   install(EXPORT svgenTargets NAMESPACE svgen:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/svgen)

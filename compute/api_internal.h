@@ -55,6 +55,10 @@ inline glm::vec4 lightFromEye(const glm::vec4& objectLight, const glm::vec3& eye
     return {float(rel.x), float(rel.y), float(rel.z), objectLight.w};
 }
 
+// Tests only: as SideDoubling::Auto, but every light takes the parity passes (the path Auto
+// picks where they are cheaper), so small scenes exercise it.
+constexpr SideDoubling kSideDoublingParity = static_cast<SideDoubling>(2);
+
 // Throws InvalidInput(message) when cond is false.
 inline void require(bool cond, const std::string& message) {
     if (!cond) throw InvalidInput(message);

@@ -208,7 +208,6 @@ enum class SideDoubling : uint32_t {
     Auto = 1,    // z-pass ones of clear facing written once, into the up / down draws; per light the
                  // GPU picks the cheaper of the parity passes over those sides' screen box and
                  // drawing them twice (VolumeDraw); z-fail ones written twice
-    Always = 2,  // as Auto, always the parity passes (tests and measurements)
 };
 
 // Tile culling of the z-pass streams (RecordParams::Cuts::tiles).
@@ -309,21 +308,10 @@ constexpr uint32_t kFarBit = 0x80000000u, kTruncBit = 0x40000000u;
 // The stencil write mask of the upParity and downParity draws (VolumeDraw's order, steps 2 and 4).
 constexpr uint32_t kParityWriteMask = 0xfe;
 
-// One slot's draws. Indices are uint32 in indexBuffer, bound at offset 0 (the draw commands carry
-// firstIndex); the VkDrawIndexedIndirectCommands sit in indirectBuffer at the offsets. z-fail draws
-// count with depth-fail ops, the others with depth-pass ops. The count of one light, over all its
-// slots, in this order (recordStencilVolumes keeps it; a caller that draws the volumes itself must
-// too), on a stencil cleared to 0:
-//   1. where some slot has doubleSides, a bit pass: its doubling rectangle draw (6 vertices or
-//      none) setting stencil bit 0 to 1 (compare ALWAYS, REPLACE, write mask 1, reference 1);
-//   2. every slot's upParity draw with the z-pass ops and write mask kParityWriteMask (each fragment +2);
-//   3. the bit pass again with reference 0;
-//   4. every slot's downParity draw as in 2 (each fragment -2);
-//   5. every slot's upTwice and downTwice draws (z-pass; instanceCount 2 where a light draws them
-//      twice instead, else 0);
-//   6. every slot's zfail and zpass draws.
-// The parity draws hold z-pass sides of multiplicity 2 sorted by the facing record's view sees:
-// draw them with the draw's transform and a viewport of positive height.
+// One slot's draws (record's output). Indices are uint32 in indexBuffer, bound at offset 0 (the
+// draw commands carry firstIndex); the draw commands sit in indirectBuffer at the offsets. The
+// order and stencil state a light's count needs are volumeSteps' (below): recordStencilVolumes
+// records them, and a caller that draws the volumes with its own pipelines follows them.
 struct VolumeDraw {
     uint32_t instance = 0, light = 0;
     VkBuffer indexBuffer = VK_NULL_HANDLE;
@@ -332,7 +320,7 @@ struct VolumeDraw {
     // z-pass sides of multiplicity 2 written once: front-facing (up) and back-facing (down), drawn
     // by parity (instanceCount 1 or 0) or twice (the twice draws: instanceCount 2 or 0).
     VkDeviceSize upParityDrawOffset = 0, downParityDrawOffset = 0, upTwiceDrawOffset = 0, downTwiceDrawOffset = 0;
-    bool doubleSides = false;  // the up / down draws may hold sides: steps 1-5 above are needed
+    bool doubleSides = false;  // the up / down draws may hold sides: the bit and parity steps are needed
     // The bit passes' rectangle: a VkDrawIndirectCommand in indirectBuffer (6 vertices or none) at
     // doublingDrawOffset, drawing two triangles (corners 0 1 2, 2 1 3; corner c at x = c & 1 ? x1 :
     // x0, y = c & 2 ? y1 : y0, any depth) over the NDC rectangle (x0, y0, x1, y1), four floats at
@@ -370,6 +358,35 @@ struct VolumeDraw {
     // or nothing (outside the view or the light's range).
     uint32_t zfailParts = 0, zpassParts = 0, culledParts = 0;
 };
+
+// One light's stencil count as an ordered list (volumeSteps). On a stencil cleared to 0, each step
+// is one indirect draw of step.draw's buffers in step.scissor, two-sided, wrapping:
+//   BitSet, BitClear  the slot's doubling rectangle (VkDrawIndirectCommand at offset, 6 vertices or
+//                     none; VolumeDraw::doublingRectOffset), no depth test: ALWAYS, REPLACE, write
+//                     mask 1, reference 1 (BitSet) or 0 (BitClear);
+//   UpParity, DownParity  indexed, the z-pass ops (depth test GREATER, reversed Z, no depth writes;
+//                     on depth pass front faces +1, back faces -1) with write mask kParityWriteMask;
+//   ZPass             indexed, the z-pass ops, write mask 0xff;
+//   ZFail             indexed, depth-fail ops (on depth fail back faces +1, front faces -1), 0xff.
+// The indexed steps use the draw's transform (VolumeDraw::transform) and clip (its StreamClip; the
+// whole stream without the cuts); where tiled, recordTilePieces(ctx, cmd, *draw, tileCommand,
+// scissor) follows with the same pipeline and state. The parity steps hold z-pass sides of
+// multiplicity 2 sorted by the facing record's view sees: draw them with a viewport of positive height.
+struct VolumeStep {
+    enum class Op : uint32_t { BitSet, UpParity, BitClear, DownParity, ZPass, ZFail };
+    Op op = Op::ZPass;
+    const VolumeDraw* draw = nullptr;
+    VkDeviceSize offset = 0;           // the draw command in draw->indirectBuffer
+    VkRect2D scissor{};                // within the caller's
+    const StreamClip* clip = nullptr;  // the indexed steps' stream clip
+    bool tiled = false;
+    uint32_t tileCommand = 0;          // recordTilePieces' command
+};
+constexpr uint32_t kMaxStepsPerDraw = 8;
+// The steps of one light's draws (`count` of record's draws, all of that light), in order, with
+// every scissor within callerScissor (null: the whole view). Writes the first `capacity` into out
+// and returns how many there are (at most kMaxStepsPerDraw * count). Allocates nothing.
+uint32_t volumeSteps(const VolumeDraw* draws, uint32_t count, const VkRect2D* callerScissor, VolumeStep* out, uint32_t capacity);
 
 // The bin draw of z-pass command c (0 zpass, 1 upParity, 2 downParity, 3 upTwice, 4 downTwice) for tile (tx, ty).
 inline VkDeviceSize tileDrawOffset(const VolumeDraw& d, uint32_t command, uint32_t tx, uint32_t ty) {

@@ -45,6 +45,8 @@ void validate(const RecordParams& p) {
         }
     if (p.positions) validatePositions(*p.positions, "svgen::record");
     const RecordParams::Cuts& c = p.cuts;
+    require(p.sideDoubling == SideDoubling::Off || p.sideDoubling == SideDoubling::Auto || p.sideDoubling == kSideDoublingParity,
+            "svgen::record: sideDoubling is not a SideDoubling value");
     require(c.tiles == TileCulling::Off || c.tiles == TileCulling::Auto || c.tiles == TileCulling::On,
             "svgen::record: cuts.tiles is not a TileCulling value");
     require(c.tileSize >= 8 && c.tileSize <= 1024, "svgen::record: cuts.tileSize must lie in 8 .. 1024 pixels, not " +

@@ -9,6 +9,7 @@
 #include "../compute/vk/pipeline.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include "../compute/vk/calls.h"
@@ -230,78 +231,95 @@ void recordTilePieces(Context* ctx, VkCommandBuffer cmd, const VolumeDraw& d, ui
     vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
 }
 
+uint32_t volumeSteps(const VolumeDraw* draws, uint32_t count, const VkRect2D* callerScissor, VolumeStep* out, uint32_t capacity) {
+    require(count == 0 || draws, "svgen::volumeSteps: draws is null");
+    require(capacity == 0 || out, "svgen::volumeSteps: out is null");
+    VkRect2D whole{};  // the caller's scissor, or record's whole view
+    for (uint32_t i = 0; i < count; ++i) {
+        require(draws[i].indexBuffer && draws[i].indirectBuffer, "svgen::volumeSteps: a draw does not come from record()");
+        whole = unite(whole, {{0, 0}, draws[i].viewExtent});
+    }
+    if (callerScissor) whole = *callerScissor;
+    uint32_t n = 0;
+    const auto add = [&](const VolumeStep& step) {
+        if (n < capacity) out[n] = step;
+        ++n;
+    };
+    // The bit steps cover the union of the doubling slots' z-pass scissors: outside it they leave
+    // bit 0 as it was. Setting a bit is idempotent, so the slots' rectangles may overlap.
+    VkRect2D bitScissor{};
+    for (uint32_t i = 0; i < count; ++i)
+        if (draws[i].doubleSides && draws[i].zpassDrawn) bitScissor = unite(bitScissor, intersect(draws[i].zpassScissor, whole));
+    const auto bits = [&](VolumeStep::Op op) {
+        for (uint32_t i = 0; i < count; ++i) {
+            const VolumeDraw& d = draws[i];
+            if (d.doubleSides && d.zpassDrawn && !isEmpty(intersect(d.zpassScissor, whole)))
+                add({op, &d, d.doublingDrawOffset, bitScissor, nullptr, false, 0});
+        }
+    };
+    const auto streams = [&](VolumeStep::Op op, std::initializer_list<VkDeviceSize VolumeDraw::*> offsets, bool doublesOnly) {
+        const bool zfail = op == VolumeStep::Op::ZFail;
+        for (uint32_t i = 0; i < count; ++i) {
+            const VolumeDraw& d = draws[i];
+            if ((doublesOnly && !d.doubleSides) || !(zfail ? d.zfailDrawn : d.zpassDrawn)) continue;
+            const VkRect2D s = intersect(zfail ? d.zfailScissor : d.zpassScissor, whole);
+            if (isEmpty(s)) continue;
+            for (VkDeviceSize VolumeDraw::*offset : offsets)
+                add({op, &d, d.*offset, s, zfail ? &d.zfailClip : &d.zpassClip, d.tiled && !zfail, tileCommand(offset)});
+        }
+    };
+    if (!isEmpty(bitScissor)) {
+        bits(VolumeStep::Op::BitSet);
+        streams(VolumeStep::Op::UpParity, {&VolumeDraw::upParityDrawOffset}, true);
+        bits(VolumeStep::Op::BitClear);
+        streams(VolumeStep::Op::DownParity, {&VolumeDraw::downParityDrawOffset}, true);
+        streams(VolumeStep::Op::ZPass, {&VolumeDraw::upTwiceDrawOffset, &VolumeDraw::downTwiceDrawOffset}, true);
+    }
+    streams(VolumeStep::Op::ZFail, {&VolumeDraw::zfailDrawOffset}, false);
+    streams(VolumeStep::Op::ZPass, {&VolumeDraw::zpassDrawOffset}, false);
+    return n;
+}
+
 void recordStencilVolumes(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const Mesh* m, const std::vector<VolumeDraw>& draws,
                           const VkRect2D* callerScissor) {
     require(ctx && p && cmd && m, "svgen::recordStencilVolumes: context, pass, command buffer and mesh are required");
-    // VolumeDraw's order: the sides written once for two (the parity draws around the bit passes,
-    // then the twice draws), then every slot's caps and other sides. Each stream in its fill cut
-    // (RecordParams::cuts): its scissor within the caller's, its clip planes (the cut pipelines,
-    // for draws whose record made cut records), or not at all.
-    bool doubling = false, scissorSet = false;
-    VkRect2D whole{};  // the caller's scissor, or record's whole view
-    VkRect2D bitScissor{};  // the bit passes: the union of the doubling slots' z-pass scissors
-    std::vector<DoublingRect> rects;
-    for (const VolumeDraw& d : draws) {
-        require(d.indexBuffer && d.indirectBuffer, "svgen::recordStencilVolumes: a draw does not come from record()");
-        whole = unite(whole, {{0, 0}, d.viewExtent});
-    }
-    if (callerScissor) whole = *callerScissor;
-    for (const VolumeDraw& d : draws) {
-        if (!d.doubleSides || !d.zpassDrawn) continue;
-        const VkRect2D s = intersect(d.zpassScissor, whole);
-        if (isEmpty(s)) continue;
-        doubling = true;
-        bitScissor = unite(bitScissor, s);
-        rects.push_back({d.indirectBuffer, d.slot, d.doublingDrawOffset});
-    }
-    const auto setScissor = [&](const VkRect2D& r) {
-        vkCmdSetScissor(cmd, 0, 1, &r);
-        scissorSet = true;
-    };
-    const auto drawAll = [&](bool zfail, VkDeviceSize VolumeDraw::*first, VkDeviceSize VolumeDraw::*second, bool doublesOnly,
-                             bool parity) {
-        VkPipeline bound = VK_NULL_HANDLE;
-        for (const VolumeDraw& d : draws) {
-            if (doublesOnly && !d.doubleSides) continue;
-            if (!(zfail ? d.zfailDrawn : d.zpassDrawn)) continue;
-            const VkRect2D s = intersect(zfail ? d.zfailScissor : d.zpassScissor, whole);
-            if (isEmpty(s)) continue;
-            const bool cut = d.cutBuffer != VK_NULL_HANDLE;
-            const VkPipeline pipeline = parity ? (cut ? p->cutParity : p->parity)
-                                               : zfail ? (cut ? p->cutZFail : p->zfail) : (cut ? p->cutZPass : p->zpass);
-            if (pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline), bound = pipeline;
-            if (cut) {
-                gpu::InstanceRasterParams params = rasterParams(d.transform, d.objectLight);
-                const uint32_t record = uint32_t((zfail ? d.zfailCutOffset : d.zpassCutOffset) / sizeof(gpu::InstanceCut));
-                std::memcpy(&params.range.y, &record, sizeof(record));
-                vkCmdPushConstants(cmd, p->cutLayout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(params), &params);
-                vk::pushStorageBuffers(ctx->dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p->cutLayout,
-                                       {{m->gpu.positions.buffer, 0, VK_WHOLE_SIZE}, {d.cutBuffer, 0, VK_WHOLE_SIZE}});
-            } else {
-                push(*ctx, *p, cmd, *m, d.transform, d.objectLight);
-            }
-            setScissor(s);
-            vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
-            for (VkDeviceSize VolumeDraw::*offset : {first, second}) {
-                if (!offset) continue;
-                vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, d.*offset, 1, sizeof(VkDrawIndexedIndirectCommand));
-                if (!zfail) recordTilePieces(ctx, cmd, d, tileCommand(offset), s);
-            }
+    require(draws.size() <= kMaxSlots, "svgen::recordStencilVolumes: more draws than one record makes");
+    std::array<VolumeStep, kMaxStepsPerDraw * kMaxSlots> steps;
+    const uint32_t n = volumeSteps(draws.data(), uint32_t(draws.size()), callerScissor, steps.data(), uint32_t(steps.size()));
+    using Op = VolumeStep::Op;
+    for (uint32_t i = 0; i < n; ++i) {
+        const VolumeStep& step = steps[i];
+        const VolumeDraw& d = *step.draw;
+        vkCmdSetScissor(cmd, 0, 1, &step.scissor);
+        if (step.op == Op::BitSet || step.op == Op::BitClear) {
+            recordParityBit(ctx->dev, cmd, p->doubling, p->layout, VK_SHADER_STAGE_VERTEX_BIT, {d.indirectBuffer, d.slot, step.offset},
+                            step.op == Op::BitSet ? 1u : 0u);
+            continue;
         }
-    };
-    if (doubling) {
-        // The bit passes cover every parity draw's scissor: outside them they leave bit 0 as it was.
-        setScissor(bitScissor);
-        recordParityBit(ctx->dev, cmd, p->doubling, p->layout, VK_SHADER_STAGE_VERTEX_BIT, rects, 1);
-        drawAll(false, &VolumeDraw::upParityDrawOffset, nullptr, true, true);
-        setScissor(bitScissor);
-        recordParityBit(ctx->dev, cmd, p->doubling, p->layout, VK_SHADER_STAGE_VERTEX_BIT, rects, 0);
-        drawAll(false, &VolumeDraw::downParityDrawOffset, nullptr, true, true);
-        drawAll(false, &VolumeDraw::upTwiceDrawOffset, &VolumeDraw::downTwiceDrawOffset, true, false);
+        // Each stream with its fill cut (the cut pipelines and its InstanceCut record), or uncut.
+        const bool zfail = step.op == Op::ZFail, parity = step.op == Op::UpParity || step.op == Op::DownParity;
+        const bool cut = d.cutBuffer != VK_NULL_HANDLE;
+        const VkPipeline pipeline = parity ? (cut ? p->cutParity : p->parity) : zfail ? (cut ? p->cutZFail : p->zfail) : (cut ? p->cutZPass : p->zpass);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+        if (cut) {
+            gpu::InstanceRasterParams params = rasterParams(d.transform, d.objectLight);
+            const uint32_t record = uint32_t((zfail ? d.zfailCutOffset : d.zpassCutOffset) / sizeof(gpu::InstanceCut));
+            std::memcpy(&params.range.y, &record, sizeof(record));
+            vkCmdPushConstants(cmd, p->cutLayout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(params), &params);
+            vk::pushStorageBuffers(ctx->dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p->cutLayout,
+                                   {{m->gpu.positions.buffer, 0, VK_WHOLE_SIZE}, {d.cutBuffer, 0, VK_WHOLE_SIZE}});
+        } else {
+            push(*ctx, *p, cmd, *m, d.transform, d.objectLight);
+        }
+        vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, step.offset, 1, sizeof(VkDrawIndexedIndirectCommand));
+        if (step.tiled) recordTilePieces(ctx, cmd, d, step.tileCommand, step.scissor);
     }
-    drawAll(true, &VolumeDraw::zfailDrawOffset, nullptr, false, false);
-    drawAll(false, &VolumeDraw::zpassDrawOffset, nullptr, false, false);
-    if (scissorSet) vkCmdSetScissor(cmd, 0, 1, &whole);
+    if (n > 0) {
+        VkRect2D whole{};
+        for (const VolumeDraw& d : draws) whole = unite(whole, {{0, 0}, d.viewExtent});
+        vkCmdSetScissor(cmd, 0, 1, callerScissor ? callerScissor : &whole);
+    }
 }
 
 void recordShadowMask(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const Mesh* m, const Instance& instance, const View& view,

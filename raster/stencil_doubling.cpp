@@ -28,15 +28,12 @@ VkPipeline createStencilDoubling(const vk::Device& dev, VkPipelineLayout layout,
 }
 
 void recordParityBit(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
-                     VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects, uint32_t bit) {
-    if (rects.empty()) return;
+                     VkShaderStageFlags pushStages, const DoublingRect& rect, uint32_t bit) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    vk::pushStorageBuffers(dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, {{rects[0].counters, 0, VK_WHOLE_SIZE}});
+    vk::pushStorageBuffers(dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, {{rect.counters, 0, VK_WHOLE_SIZE}});
     vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, bit & 1u);
-    for (const DoublingRect& r : rects) {
-        vkCmdPushConstants(cmd, layout, pushStages, 0, sizeof(uint32_t), &r.slot);
-        vkCmdDrawIndirect(cmd, r.counters, r.drawOffset, 1, sizeof(VkDrawIndirectCommand));
-    }
+    vkCmdPushConstants(cmd, layout, pushStages, 0, sizeof(uint32_t), &rect.slot);
+    vkCmdDrawIndirect(cmd, rect.counters, rect.drawOffset, 1, sizeof(VkDrawIndirectCommand));
 }
 
 }  // namespace svgen

@@ -42,11 +42,11 @@ struct DoublingRect {
     VkDeviceSize drawOffset = 0;
 };
 
-// Records one bit pass (bit 0 := bit) over every rectangle inside the caller's rendering pass,
+// Records one bit pass (bit 0 := bit) over the rectangle inside the caller's rendering pass,
 // within its current scissor. It pushes the counters at storage binding 0 and the slot as the
 // first push constant word (pushStages: the layout's push-constant stages): the caller pushes its
-// own again. All rectangles must name the same counters buffer.
+// own again.
 void recordParityBit(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
-                     VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects, uint32_t bit);
+                     VkShaderStageFlags pushStages, const DoublingRect& rect, uint32_t bit);
 
 }  // namespace svgen

@@ -15,9 +15,8 @@ void addFillCutFlags(CLI::App& app, FillCutFlags& f) {
                  "z-pass far vertices at infinity, not stopped on the clipped scene-box face most of the light's rays leave through");
     app.add_option("--side-doubling", f.sideDoubling,
                    "sides of multiplicity 2 (open parts): auto (default: z-pass ones drawn once, then per light the cheaper of "
-                   "counting them twice by stencil parity and drawing them twice), always (parity), off (fill cut off: written "
-                   "and drawn twice)")
-        ->check(CLI::IsMember({"auto", "always", "off"}));
+                   "counting them twice by stencil parity and drawing them twice), off (fill cut off: written and drawn twice)")
+        ->check(CLI::IsMember({"auto", "off"}));
     app.add_option("--tile-cull", f.tileCull,
                    "z-pass volume triangles drawn only in the screen tiles where they can be nearer than the "
                    "visible surface (exact): auto (default: scenes of at least 50,000 triangles), on, off")
@@ -34,7 +33,7 @@ void applyFillCutFlags(const FillCutFlags& f, FillCutSettings& cuts) {
     cuts.clipVolumeBox = !f.noBoxClip;
     cuts.truncateVolumes = !f.noTruncation;
     cuts.tileCulling = tileCullingFrom(f.tileCull);
-    cuts.sideDoubling = f.sideDoubling == "off" ? SideDoubling::Off : f.sideDoubling == "always" ? SideDoubling::Always : SideDoubling::Auto;
+    cuts.sideDoubling = f.sideDoubling == "off" ? SideDoubling::Off : SideDoubling::Auto;
 }
 
 }  // namespace svgen::cli

@@ -77,7 +77,7 @@ nlohmann::json statsJson(const RenderOptions& o, const PreparedMesh& mesh, const
     j["volume_scissor"] = cuts.scissorVolumes;
     j["volume_depth_clip"] = cuts.clipVolumeDepth;
     j["volume_box_clip"] = cuts.clipVolumeBox;
-    j["side_doubling"] = cuts.sideDoubling == SideDoubling::Off ? "off" : cuts.sideDoubling == SideDoubling::Always ? "always" : "auto";
+    j["side_doubling"] = cuts.sideDoubling == SideDoubling::Off ? "off" : "auto";
     j["far_truncation"] = cuts.clipVolumeBox && cuts.truncateVolumes;
     j["tile_cull"] = cuts.tileCulling == TileCulling::Off ? "off" : cuts.tileCulling == TileCulling::On ? "on" : "auto";
     nlohmann::json lights = nlohmann::json::array();

@@ -15,17 +15,10 @@
 // through both of its forms.
 #ifndef SVGEN_SHARED_H
 #define SVGEN_SHARED_H
+#include "layout_prelude.h"
 
 #ifdef __cplusplus
-#include <cstdint>
 namespace svgen::gpu {
-typedef uint32_t uint;
-struct vec4 { float x, y, z, w; };
-struct uvec4 { uint32_t x, y, z, w; };
-struct mat4 { float m[16]; };
-#define SVGEN_CONST static constexpr
-#else
-#define SVGEN_CONST const
 #endif
 
 SVGEN_CONST uint SVGEN_GROUP_SIZE = 64u;

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "../compute/api_internal.h"
 #include "../compute/svgen.h"
 #include "../samples/render/cli_shaders.h"
 #include "../compute/vk/barrier.h"
@@ -370,7 +371,7 @@ TEST_F(Api, SidesDrawnOnceForTwoLeaveTheSameCounts) {
         for (uint8_t v : twice.stencil) shadowed += v != 0;
         EXPECT_GT(shadowed, 200u);
         // The cost rule's choice, and the stencil doubling forced.
-        for (SideDoubling mode : {SideDoubling::Auto, SideDoubling::Always}) {
+        for (SideDoubling mode : {SideDoubling::Auto, kSideDoublingParity}) {
             p.sideDoubling = mode;
             Frame once = draw(volumes, p, frame++);
             if (once.status.overflowed) once = draw(volumes, p, frame++);

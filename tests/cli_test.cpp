@@ -92,12 +92,13 @@ TEST(Cli, FillMapAndStencilFragments) {
     expectUsageError("render builtin:cube-on-plane --method shadowmap --fill-map " + d + "/x.png --out " + d + "/x.png", "--fill-map");
 }
 
-// --side-doubling: the open box's silhouettes have multiplicity 2; drawn twice, once with the
-// stencil doubled, or as the cost rule picks, the masks are the same bytes, and the stats say which.
+// --side-doubling: the open box's silhouettes have multiplicity 2; drawn twice, or once as the
+// cost rule picks, the masks are the same bytes, and the stats say which (the forced parity path
+// is the renderer tests', tests/gpu_fill_test.cpp). "always" is no longer a mode.
 TEST(Cli, SideDoublingModesGiveTheSameMask) {
     const std::string d = outDir();
     std::vector<svgen::Image8> masks;
-    for (const char* mode : {"off", "always", "auto"}) {
+    for (const char* mode : {"off", "auto"}) {
         const std::string base = d + "/sides_" + mode;
         const CliRun r = svgen(std::string("render ") + sceneFile("open-box.gltf") + " --width 96 --height 64 --validate --side-doubling " +
                                mode + " --out " + base + ".png --mask " + base + "_mask.png --stats " + base + ".json");
@@ -107,7 +108,7 @@ TEST(Cli, SideDoublingModesGiveTheSameMask) {
         EXPECT_EQ(nlohmann::json::parse(f)["side_doubling"], mode);
     }
     EXPECT_EQ(masks[1].pixels, masks[0].pixels);
-    EXPECT_EQ(masks[2].pixels, masks[0].pixels);
+    EXPECT_NE(svgen(std::string("render ") + sceneFile("open-box.gltf") + " --side-doubling always --out " + d + "/sides_x.png").status, 0);
     expectUsageError("render builtin:cube-on-plane --side-doubling twice --out " + d + "/x.png", "--side-doubling");
 }
 
@@ -147,7 +148,7 @@ TEST(Cli, TileCullingIsASwitchThatKeepsTheMask) {
         EXPECT_EQ(j["lights"][0]["tile_split_triangles"].is_null(), mode != "on") << mode;
     }
     EXPECT_EQ(masks[1].pixels, masks[0].pixels);
-    EXPECT_EQ(masks[2].pixels, masks[0].pixels);
+    EXPECT_NE(svgen(std::string("render ") + sceneFile("open-box.gltf") + " --side-doubling always --out " + d + "/sides_x.png").status, 0);
     const CliRun bad = svgen("render builtin:default --tile-cull sometimes --out " + d + "/bad.png");
     EXPECT_NE(bad.status, 0);
     EXPECT_NE(bad.err.find("--tile-cull"), std::string::npos) << bad.err;

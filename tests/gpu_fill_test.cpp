@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "../compute/api_internal.h"
 #include "../raster/fill_cuts.h"
 #include "../raster/tile_cull.h"
 #include "../samples/procedural.h"
@@ -101,7 +102,7 @@ void GpuFill::expectCutsExact(const TriangleMesh& m, FrameSettings s, const char
             s.cuts.clipVolumeBox = cut & 4;
             s.cuts.truncateVolumes = cut & 16;  // far vertices stopped on a clipped face (with the box clip)
             // Sides drawn once for two: the cost rule's choice, and the stencil doubling forced.
-            s.cuts.sideDoubling = (cut & 8) ? (cut & 1 ? SideDoubling::Always : SideDoubling::Auto) : SideDoubling::Off;
+            s.cuts.sideDoubling = (cut & 8) ? (cut & 1 ? kSideDoublingParity : SideDoubling::Auto) : SideDoubling::Off;
             const FrameResult on = render(m, s);
             for (size_t l = 0; l < s.view.lights.size(); ++l) {
                 size_t differ = 0;
@@ -163,7 +164,7 @@ TEST_F(GpuFill, TileCullingLeavesMasksIdenticalAndSplitsHiddenTriangles) {
                                        Light::point(glm::vec3(4.5f, 1.5f, 0.5f))};
     for (const Camera& cam : {side, under})
         for (ShadowMethod method : {ShadowMethod::Auto, ShadowMethod::ZPass, ShadowMethod::ZFail})
-            for (SideDoubling doubling : {SideDoubling::Auto, SideDoubling::Always, SideDoubling::Off}) {
+            for (SideDoubling doubling : {SideDoubling::Auto, kSideDoublingParity, SideDoubling::Off}) {
                 FrameSettings s = tileSettings(cam, lights, 320, 240, method, doubling);  // 5 x 4 tiles
                 const FrameResult off = render(scene, s);
                 s.cuts.tileCulling = TileCulling::On;

@@ -3,7 +3,7 @@
 #pragma once
 #include <cstddef>
 
-#include "../../raster/stencil_gpu_layout.h"
+#include "../../compute/svgen.h"
 #include "../../shaders/cli/cli_shared.h"
 
 namespace svgen::gpu {
@@ -13,4 +13,10 @@ static_assert(offsetof(RasterParams, eye) == 96);
 static_assert(offsetof(RasterParams, positionStride) == 112);
 static_assert(SVGEN_RASTER_LIGHT + 1 == SVGEN_RASTER_BUFFERS);
 static_assert(sizeof(LightShading) == 32, "two vec4 in std430");
+static_assert(SVGEN_CLI_FAR_BIT == kFarBit && SVGEN_CLI_TRUNC_BIT == kTruncBit, "svgen.h's index bits");
+static_assert(SVGEN_CLI_CLIP_FAR == kClipFar && SVGEN_CLI_CLIP_NEAR == kClipNear && 1u << SVGEN_CLI_CLIP_BOX_SHIFT == kClipBoxMin &&
+                  2u << SVGEN_CLI_CLIP_BOX_SHIFT == kClipBoxMax,
+              "svgen.h's StreamClip flags");
+static_assert((SVGEN_CLI_CLIP_BOX_MASK & (SVGEN_CLI_TRUNC_MASK | SVGEN_CLI_PIN_FAR | SVGEN_CLI_CLIP_FAR | SVGEN_CLI_CLIP_NEAR)) == 0,
+              "the raster flags do not overlap");
 }  // namespace svgen::gpu

@@ -4,7 +4,7 @@
 #include <cstring>
 
 #include "../../compute/error.h"
-#include "../../compute/generator.h"
+#include "cli_gpu_layout.h"
 #include "../../compute/vk/barrier.h"
 #include "../../compute/vk/pipeline.h"
 #include "../../compute/vk/calls.h"
@@ -69,8 +69,10 @@ void recordDeform(VkCommandBuffer cmd, const vk::Device& dev, const DeformPass& 
     params.outWordOffset = 0;
     params.outStrideWords = 3;
     vkCmdPushConstants(cmd, p.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-    const Grid grid = gridFor(p.vertexCount);
-    vkCmdDispatch(cmd, grid.x, grid.y, 1);
+    // deform.comp numbers vertices row by row over a 2D grid (maxComputeWorkGroupCount[0] >= 65535).
+    const uint32_t groups = (p.vertexCount + gpu::SVGEN_CLI_GROUP_SIZE - 1) / gpu::SVGEN_CLI_GROUP_SIZE;
+    const uint32_t x = std::min<uint32_t>(groups, 65535u);
+    vkCmdDispatch(cmd, x, (groups + x - 1) / x, 1);
     vk::memoryBarrier(cmd, cs, VK_ACCESS_2_SHADER_WRITE_BIT, cs | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_READ_BIT);
 }
 

@@ -1,6 +1,7 @@
 #include "renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -62,7 +63,7 @@ gpu::RasterParams rasterParams(const FrameContext& f, glm::vec4 light, glm::vec4
     p.lightColor = {lightColor.x, lightColor.y, lightColor.z, lightColor.w};
     p.eye = {f.settings.view.camera.eye.x, f.settings.view.camera.eye.y, f.settings.view.camera.eye.z, 1.0f};
     p.positionStride = 3;  // svgen::meshBuffers: tightly packed float3
-    p.rasterFlags = f.settings.view.farPlane > 0.0f ? 0u : gpu::SVGEN_RASTER_PIN_FAR;
+    p.rasterFlags = f.settings.view.farPlane > 0.0f ? 0u : gpu::SVGEN_CLI_PIN_FAR;
     return p;
 }
 
@@ -104,8 +105,8 @@ bool usesGpuVolumes(ShadowMethod m) {
 // A stream's raster params with record's fill cut (VolumeDraw's StreamClip): clip plane, clip box, truncation face.
 gpu::RasterParams volumeParams(const FrameContext& f, size_t l, const StreamClip* clip) {
     gpu::RasterParams p = rasterParams(f, f.settings.view.lights[l].position, glm::vec4(f.settings.view.lights[l].color, 0.0f));
-    if (clip) p.rasterFlags |= clip->flags | clip->truncFace << gpu::SVGEN_RASTER_TRUNC_SHIFT, p.clipDepth = clip->depth;
-    if (clip && (clip->flags & gpu::SVGEN_RASTER_CLIP_BOX_MASK)) {  // eye-relative, in lightColor (unused by volume draws)
+    if (clip) p.rasterFlags |= clip->flags | clip->truncFace << gpu::SVGEN_CLI_TRUNC_SHIFT, p.clipDepth = clip->depth;
+    if (clip && (clip->flags & gpu::SVGEN_CLI_CLIP_BOX_MASK)) {  // eye-relative, in lightColor (unused by volume draws)
         const glm::dvec3 eye(f.settings.view.camera.eye), lo = glm::dvec3(clip->box.min) - eye, hi = glm::dvec3(clip->box.max) - eye;
         p.lightColor = {float(lo.x), float(lo.y), float(lo.z), float(hi.x)};
         p.eye.w = float(hi.y);
@@ -120,15 +121,6 @@ void applyCut(const FrameContext& f, VkCommandBuffer cmd, size_t l, const VkRect
     const VkRect2D whole{{0, 0}, f.extent};
     vkCmdSetScissor(cmd, 0, 1, scissor ? scissor : &whole);
     vkCmdPushConstants(cmd, f.r.pipelines.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(p), &p);
-}
-
-// Tile culling (svgen::record): after a z-pass command, its pieces in the stream's scissor.
-void drawTilePieces(const FrameContext& f, VkCommandBuffer cmd, const VolumeDraw& d, VkDeviceSize offset) {
-    const VkDeviceSize commands[gpu::SVGEN_TILE_COMMANDS] = {d.zpassDrawOffset, d.upParityDrawOffset, d.downParityDrawOffset,
-                                                             d.upTwiceDrawOffset, d.downTwiceDrawOffset};
-    const VkDeviceSize* c = std::find(commands, commands + gpu::SVGEN_TILE_COMMANDS, offset);
-    if (c != commands + gpu::SVGEN_TILE_COMMANDS)
-        recordTilePieces(f.r.api, cmd, d, uint32_t(c - commands), d.zpassScissor);
 }
 
 enum class VolumePass { Stencil, Crossings, Fill };
@@ -147,56 +139,40 @@ RasterPipelines volumePipelines(const FrameContext& f, VolumePass pass) {
     return p;
 }
 
-// One stream of light l's volumes (z-fail or z-pass) in its fill cut, then its tile pieces.
-void drawStream(const FrameContext& f, VkCommandBuffer cmd, size_t l, bool zfail, VkPipeline pipeline, VkDeviceSize offset) {
-    const VolumeDraw& d = (*f.draws)[l];
-    if (!(zfail ? d.zfailDrawn : d.zpassDrawn)) return;
-    applyCut(f, cmd, l, zfail ? &d.zfailScissor : &d.zpassScissor, zfail ? &d.zfailClip : &d.zpassClip);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, offset, 1, sizeof(VkDrawIndexedIndirectCommand));
-    drawTilePieces(f, cmd, d, offset);
-}
-
-// The z-pass sides written once for two, between the bit passes: the rectangle (no vertices
-// when finalize chose to draw them twice), in the z-pass stream's scissor, which holds every
-// fragment of its sides.
-void recordDoubledSides(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass, const RasterPipelines& p) {
-    const VolumeDraw& d = (*f.draws)[l];
-    const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    // The crossing count has no bits to flip: it doubles its unwrapped count after both ranges.
-    const bool crossings = pass == VolumePass::Crossings;
-    const auto rectPass = [&](uint32_t bit) {
-        vkCmdSetScissor(cmd, 0, 1, &d.zpassScissor);
-        if (crossings)
-            recordDoublingRect(f.r.ctx->dev, cmd, f.r.pipelines.countDoubling, f.r.pipelines.layout, stages, d, nullptr);
-        else
-            recordDoublingRect(f.r.ctx->dev, cmd, pass == VolumePass::Fill ? f.r.fill->doubling : f.r.pipelines.stencilDoubling,
-                               f.r.pipelines.layout, stages, d, &bit);
-        pushRasterBuffers(f, cmd, l);  // the rectangle took binding 0; the draws push their constants
-        vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
-    };
-    const VkPipeline parity = pass == VolumePass::Stencil ? p.stencilParity : p.stencilZPass;
-    if (!crossings) rectPass(1);
-    drawStream(f, cmd, l, false, parity, d.upParityDrawOffset);
-    if (!crossings) rectPass(0);
-    drawStream(f, cmd, l, false, parity, d.downParityDrawOffset);
-    if (crossings) rectPass(0);
-    drawStream(f, cmd, l, false, p.stencilZPass, d.upTwiceDrawOffset);
-    drawStream(f, cmd, l, false, p.stencilZPass, d.downTwiceDrawOffset);
-}
-
-// Every stream of this light's range, each with its own counting rule, adds into one stencil
-// count: the sides written once for two (z-pass; by parity around the bit passes, or drawn
-// twice: stencil_doubling.h), then caps and the other sides. The index buffer is bound at 0
-// (indirect draws ignore bind offsets on lavapipe); the draw commands carry firstIndex. The
-// counting passes repeat it: crossings double their unwrapped count after the parity draws, the
-// fill count adds the bit passes' fragments.
+// Light l's volumes in svgen::volumeSteps' order, with the pass's pipelines. The counting passes
+// repeat the stencil's steps: the fill count adds the bit steps' fragments; the crossing count has
+// no bits to flip, so it skips them and doubles its unwrapped count over the rectangle after the
+// parity draws. The index buffer is bound at 0 (indirect draws ignore bind offsets on lavapipe).
 void recordVolumeStreams(const FrameContext& f, VkCommandBuffer cmd, size_t l, VolumePass pass, const RasterPipelines& p) {
     const VolumeDraw& d = (*f.draws)[l];
-    vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
-    if (d.doubleSides && d.zpassDrawn) recordDoubledSides(f, cmd, l, pass, p);
-    drawStream(f, cmd, l, true, p.stencilZFail, d.zfailDrawOffset);
-    drawStream(f, cmd, l, false, p.stencilZPass, d.zpassDrawOffset);
+    std::array<VolumeStep, kMaxStepsPerDraw> steps;
+    const uint32_t n = volumeSteps(&d, 1, nullptr, steps.data(), uint32_t(steps.size()));
+    const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    const bool crossings = pass == VolumePass::Crossings;
+    using Op = VolumeStep::Op;
+    for (uint32_t i = 0; i < n; ++i) {
+        const VolumeStep& step = steps[i];
+        if (step.op == Op::BitSet || step.op == Op::BitClear) {
+            if (crossings) continue;
+            const uint32_t bit = step.op == Op::BitSet ? 1u : 0u;
+            vkCmdSetScissor(cmd, 0, 1, &step.scissor);
+            recordDoublingRect(f.r.ctx->dev, cmd, pass == VolumePass::Fill ? f.r.fill->doubling : f.r.pipelines.stencilDoubling,
+                               f.r.pipelines.layout, stages, d, &bit);
+            pushRasterBuffers(f, cmd, l);  // the rectangle took binding 0; the draws push their constants
+            continue;
+        }
+        const bool parity = step.op == Op::UpParity || step.op == Op::DownParity;
+        applyCut(f, cmd, l, &step.scissor, step.clip);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                          step.op == Op::ZFail ? p.stencilZFail : parity && pass == VolumePass::Stencil ? p.stencilParity : p.stencilZPass);
+        vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexedIndirect(cmd, d.indirectBuffer, step.offset, 1, sizeof(VkDrawIndexedIndirectCommand));
+        if (step.tiled) recordTilePieces(f.r.api, cmd, d, step.tileCommand, step.scissor);
+        if (crossings && step.op == Op::DownParity && (i + 1 == n || steps[i + 1].op != Op::DownParity)) {
+            recordDoublingRect(f.r.ctx->dev, cmd, f.r.pipelines.countDoubling, f.r.pipelines.layout, stages, d, nullptr);
+            pushRasterBuffers(f, cmd, l);
+        }
+    }
     applyCut(f, cmd, l, nullptr, nullptr);  // the passes after the volumes: whole image, no clip
 }
 

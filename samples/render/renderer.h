@@ -13,7 +13,7 @@
 
 #include "../../compute/camera.h"
 #include "deform_pass.h"
-#include "../../compute/generator.h"
+#include "../../compute/adjacency.h"
 #include "../../compute/svgen.h"
 #include "../eval/image.h"
 #include "passes.h"

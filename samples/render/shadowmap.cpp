@@ -63,8 +63,8 @@ constexpr float kMaxSlope = 10.0f;  // cap on tan(theta) in the slope bias
 
 // Bindings of the one push-descriptor set both pipelines share.
 enum Binding : uint32_t {
-    kPositions = gpu::SVGEN_RASTER_POSITIONS,
-    kTriangles = gpu::SVGEN_RASTER_TRIANGLES,
+    kPositions = gpu::SVGEN_CLI_POSITIONS,
+    kTriangles = gpu::SVGEN_CLI_TRIANGLES,
     kColors = gpu::SVGEN_RASTER_COLORS,
     kCubeMap = gpu::SVGEN_SHADOW_CUBE_MAP,
     kSunMap = gpu::SVGEN_SHADOW_SUN_MAP,

@@ -39,7 +39,7 @@ void beginOverlay(VkCommandBuffer cmd, const Targets& t, VkExtent2D extent) {
 void clipToScene(gpu::RasterParams& p, const Bounds& b, glm::vec3 eye) {
     const double pad = 1e-2 * glm::length(glm::dvec3(b.max) - glm::dvec3(b.min));
     const glm::dvec3 lo = glm::dvec3(b.min) - pad - glm::dvec3(eye), hi = glm::dvec3(b.max) + pad - glm::dvec3(eye);
-    p.rasterFlags |= gpu::SVGEN_RASTER_CLIP_BOX_MASK;
+    p.rasterFlags |= gpu::SVGEN_CLI_CLIP_BOX_MASK;
     p.lightColor = {float(lo.x), float(lo.y), float(lo.z), float(hi.x)};
     p.eye.w = float(hi.y);
     p.clipBoxMaxZ = float(hi.z);

@@ -3,7 +3,7 @@
 // Depth pre-pass colour: ambient term only; and the base mask: every visible surface starts in
 // shadow (0; cleared to 128, no geometry), each light's mask a copy of it.
 #include "raster_common.glsl"
-layout(std430, binding = SVGEN_RASTER_POSITIONS) readonly buffer Positions { float positions[]; };
+layout(std430, binding = SVGEN_CLI_POSITIONS) readonly buffer Positions { float positions[]; };
 #include "surface.glsl"
 
 layout(location = 0) in vec3 worldPos;

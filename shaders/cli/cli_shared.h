@@ -1,17 +1,39 @@
 // The CLI's raster passes' layouts (shaders/cli/: shading, shadow maps, counting views, the
-// vertex-normal and deform passes), outside svgen::svgen; samples/render/cli_gpu_layout.h checks
-// them from C++.
+// vertex-normal and deform passes), outside svgen::svgen: nothing here comes from svgen's own
+// layouts. samples/render/cli_gpu_layout.h checks them from C++, and the values svgen publishes
+// (compute/svgen.h) against svgen's.
 #ifndef SVGEN_CLI_SHARED_H
 #define SVGEN_CLI_SHARED_H
 #include "deform_layout.h"
-#include "../stencil_layout.h"
 
 #ifdef __cplusplus
 namespace svgen::gpu {
 #endif
 
-// The raster passes' storage buffers (samples/render/passes.cpp, shadowmap.cpp) after
-// SVGEN_RASTER_POSITIONS and _TRIANGLES:
+// Invocations per workgroup of the CLI's kernels (deform.comp).
+SVGEN_CONST uint SVGEN_CLI_GROUP_SIZE = 64u;
+
+// svgen.h's index bits of the volume streams (kFarBit, kTruncBit: a vertex extruded to infinity,
+// and one stopped on the truncation face), for volume.vert.
+SVGEN_CONST uint SVGEN_CLI_FAR_BIT = 0x80000000u;
+SVGEN_CONST uint SVGEN_CLI_TRUNC_BIT = 0x40000000u;
+
+// RasterParams.rasterFlags. Vertices at infinity get z_clip = w_clip * 2^-30, a depth just inside
+// the far end of the reversed range (Pinf gives them exactly 0, on the clip boundary, which
+// clippers need not keep), as svgen's own volume draws place them.
+SVGEN_CONST uint SVGEN_CLI_PIN_FAR = 1u;
+// A volume stream's fill cut, svgen.h's StreamClip: its flags (kClipFar, kClipNear, the box faces
+// from kClipBoxMin at bit SHIFT + 2 * axis), and its truncation face (stored + 1) at TRUNC_SHIFT.
+SVGEN_CONST uint SVGEN_CLI_CLIP_FAR = 2u;
+SVGEN_CONST uint SVGEN_CLI_CLIP_NEAR = 4u;
+SVGEN_CONST uint SVGEN_CLI_CLIP_BOX_SHIFT = 3u;
+SVGEN_CONST uint SVGEN_CLI_CLIP_BOX_MASK = 63u << 3u;
+SVGEN_CONST uint SVGEN_CLI_TRUNC_SHIFT = 9u;
+SVGEN_CONST uint SVGEN_CLI_TRUNC_MASK = 7u << 9u;
+
+// The raster passes' storage buffers (samples/render/passes.cpp, shadowmap.cpp):
+SVGEN_CONST uint SVGEN_CLI_POSITIONS = 0u;        // float3 per vertex
+SVGEN_CONST uint SVGEN_CLI_TRIANGLES = 1u;        // uint3 per triangle
 SVGEN_CONST uint SVGEN_RASTER_COLORS = 2u;        // float3 per triangle
 SVGEN_CONST uint SVGEN_RASTER_NORMALS = 3u;       // float3 per vertex (vertex-normal extrusion)
 SVGEN_CONST uint SVGEN_RASTER_LIGHT = 4u;         // LightShading of the light being shaded (light pass)

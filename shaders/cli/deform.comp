@@ -5,7 +5,7 @@
 // the generator and the raster passes read. The arithmetic order matches deformOnCpu.
 #include "cli_shared.h"
 
-layout(local_size_x = SVGEN_GROUP_SIZE) in;
+layout(local_size_x = SVGEN_CLI_GROUP_SIZE) in;
 layout(push_constant) uniform Push { DeformParams params; };
 layout(std430, binding = 0) readonly buffer Vertices { DeformVertex vertices[]; };
 layout(std430, binding = 1) readonly buffer Deltas { float deltas[]; };
@@ -19,7 +19,7 @@ uint jointOf(DeformVertex d, uint i) {
 }
 
 void main() {
-    uint v = gl_WorkGroupID.y * gl_NumWorkGroups.x * SVGEN_GROUP_SIZE + gl_GlobalInvocationID.x;
+    uint v = gl_WorkGroupID.y * gl_NumWorkGroups.x * SVGEN_CLI_GROUP_SIZE + gl_GlobalInvocationID.x;
     if (v >= params.vertexCount) return;
     DeformVertex d = vertices[v];
     precise vec3 q = d.bind.xyz;

@@ -2,7 +2,7 @@
 // their sizes), for the CLI's CPU and GPU skinning and morphing.
 #ifndef SVGEN_DEFORM_LAYOUT_H
 #define SVGEN_DEFORM_LAYOUT_H
-#include "../svgen_shared.h"
+#include "../layout_prelude.h"
 
 #ifdef __cplusplus
 namespace svgen::gpu {

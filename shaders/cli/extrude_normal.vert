@@ -6,7 +6,7 @@
 // where the smooth normals disagree with the faces (coarse meshes, hard edges).
 #include "raster_common.glsl"
 
-layout(std430, binding = SVGEN_RASTER_POSITIONS) readonly buffer Positions { float positions[]; };
+layout(std430, binding = SVGEN_CLI_POSITIONS) readonly buffer Positions { float positions[]; };
 layout(std430, binding = SVGEN_RASTER_NORMALS) readonly buffer Normals { float normals[]; };
 
 invariant gl_Position;
@@ -22,6 +22,6 @@ void main() {
     worldPos = p;
     // precise: no pipeline may fuse these differently (Mesa drops invariant on gl_PerVertex members).
     precise vec4 clip = params.viewProj * h;
-    if (h.w == 0.0 && (params.rasterFlags & SVGEN_RASTER_PIN_FAR) != 0u) clip.z = clip.w * (1.0 / 1073741824.0);
+    if (h.w == 0.0 && (params.rasterFlags & SVGEN_CLI_PIN_FAR) != 0u) clip.z = clip.w * (1.0 / 1073741824.0);
     gl_Position = clip;
 }

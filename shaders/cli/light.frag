@@ -5,7 +5,7 @@
 // set to 0 on every visible surface by the pre-pass (ambient.frag; copied per light); lit
 // surfaces facing the light become 255.
 #include "raster_common.glsl"
-layout(std430, binding = SVGEN_RASTER_POSITIONS) readonly buffer Positions { float positions[]; };
+layout(std430, binding = SVGEN_CLI_POSITIONS) readonly buffer Positions { float positions[]; };
 #include "surface.glsl"
 layout(std430, binding = SVGEN_RASTER_LIGHT) readonly buffer Shading { LightShading shading; };
 #include "shading.glsl"

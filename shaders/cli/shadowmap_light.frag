@@ -6,7 +6,7 @@
 // Lit: additive Lambert and mask 1 (attachment 1). With PCF (3x3 texels) the colour is scaled by
 // the visibility and the mask stays binary: 1 iff visibility > 0.5.
 #include "raster_common.glsl"
-layout(std430, binding = SVGEN_RASTER_POSITIONS) readonly buffer Positions { float positions[]; };
+layout(std430, binding = SVGEN_CLI_POSITIONS) readonly buffer Positions { float positions[]; };
 #include "surface.glsl"
 layout(std430, binding = SVGEN_SHADOW_LIGHT) readonly buffer Shading { LightShading shading; };
 #include "shading.glsl"

@@ -1,5 +1,5 @@
 // Per-triangle surface data for the raster fragment shaders (gl_PrimitiveID = triangle index).
-layout(std430, binding = SVGEN_RASTER_TRIANGLES) readonly buffer Triangles { uint triangles[]; };
+layout(std430, binding = SVGEN_CLI_TRIANGLES) readonly buffer Triangles { uint triangles[]; };
 layout(std430, binding = SVGEN_RASTER_COLORS) readonly buffer Colors { float colors[]; };
 
 vec3 fetchPosition(uint v) {
