@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(svgen LANGUAGES CXX VERSION 0.4.0)
+project(svgen LANGUAGES CXX VERSION 0.5.0)
 
 # Defaults only when svgen is the top-level project: under add_subdirectory the host's build type
 # and flags stay the host's, and every svgen setting below is scoped to svgen's own targets.

@@ -1,5 +1,6 @@
 // Public API (compute/svgen.h): the context on the caller's device.
 #include <cstring>
+#include <memory>
 
 #include "api_internal.h"
 #include "vk/pipeline.h"
@@ -16,11 +17,10 @@ const VkPhysicalDeviceVulkan13Features* findVulkan13(const VkPhysicalDeviceFeatu
     return nullptr;
 }
 
-void destroyPartial(Context* c, VkInstance instance) {
+void destroyPartial(Context* c) {
     vk::destroyPipelines(c->dev, {c->gather}, c->gatherLayout, c->gatherSetLayout);
     destroyVolumeGenerator(c->dev, c->generator);
-    delete c;
-    vk::releaseInstanceFunctions(instance);
+    delete c;  // unregisters its entry points
 }
 
 }  // namespace
@@ -35,16 +35,15 @@ Context* createContext(const DeviceInfo& info) {
     require(info.enabledFeatures && info.enabledFeatures->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2,
             "svgen::createContext: enabledFeatures must be the VkPhysicalDeviceFeatures2 chain the device was created with");
     require(info.enabledExtensionCount == 0 || info.enabledExtensions, "svgen::createContext: enabledExtensions is null");
+    std::unique_ptr<Context> owner(new Context);  // until the pipelines' cleanup takes over
+    Context* c = owner.get();
     try {
-        vk::acquireInstanceFunctions(info.getInstanceProcAddr, info.instance);
+        c->dispatch.loadInstance(info.getInstanceProcAddr, info.instance);
+        c->dispatch.registerPhysicalDevices(&info.physicalDevice, 1);
+        c->dispatch.loadDevice(info.getDeviceProcAddr, info.device);
     } catch (const std::exception& e) {
         throw Error(std::string("svgen::createContext: ") + e.what());
     }
-    struct Release {  // until the context owns the acquisition
-        VkInstance instance;
-        bool armed = true;
-        ~Release() { if (armed) vk::releaseInstanceFunctions(instance); }
-    } release{info.instance};
     VkPhysicalDeviceVulkan13Features none{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     const VkPhysicalDeviceVulkan13Features* f13 = findVulkan13(info.enabledFeatures);
     std::vector<std::string> extensions;
@@ -57,17 +56,15 @@ Context* createContext(const DeviceInfo& info) {
         throw Error("svgen::createContext: the device lacks " + what +
                     " (enable what svgen::requiredDeviceExtensions and svgen::requireFeatures name)");
     }
-    auto* c = new Context;
     c->instance = info.instance;
-    release.armed = false;
     c->dev.physical = info.physicalDevice;
     c->dev.device = info.device;
     c->dev.queueFamily = info.queueFamily;
     vkGetPhysicalDeviceProperties(info.physicalDevice, &c->dev.properties);
     vkGetPhysicalDeviceMemoryProperties(info.physicalDevice, &c->dev.memory);
     // Extension entry points come through the caller's loader.
-    c->dev.cmdPushDescriptorSet =
-        reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(info.getDeviceProcAddr(info.device, "vkCmdPushDescriptorSetKHR"));
+    c->dev.cmdPushDescriptorSet = c->dispatch.table().vkCmdPushDescriptorSetKHR;
+    owner.release();
     try {
         require(c->dev.cmdPushDescriptorSet != nullptr, "svgen::createContext: vkCmdPushDescriptorSetKHR is not available on the device");
         c->generator = createVolumeGenerator(c->dev);
@@ -75,17 +72,17 @@ Context* createContext(const DeviceInfo& info) {
         c->gatherLayout = vk::createPipelineLayout(c->dev, c->gatherSetLayout, sizeof(gpu::GatherParams), VK_SHADER_STAGE_COMPUTE_BIT);
         c->gather = vk::createComputePipeline(c->dev, c->gatherLayout, "gather_positions.comp");
     } catch (const Error&) {
-        destroyPartial(c, c->instance);
+        destroyPartial(c);
         throw;
     } catch (const std::exception& e) {
-        destroyPartial(c, c->instance);
+        destroyPartial(c);
         throw Error(std::string("svgen::createContext: ") + e.what());
     }
     return c;
 }
 
 void destroyContext(Context* c) {
-    if (c) destroyPartial(c, c->instance);
+    if (c) destroyPartial(c);
 }
 
 }  // namespace svgen

@@ -7,13 +7,15 @@
 #include "part_policy.h"
 #include "svgen.h"
 #include "vk/buffer.h"
+#include "vk/dispatch.h"
 
 namespace svgen {
 
 struct TileCullPass;  // raster/tile_cull.h
 
 struct Context {
-    VkInstance instance = VK_NULL_HANDLE;  // its entry points are acquired (vk/dispatch.h)
+    VkInstance instance = VK_NULL_HANDLE;
+    vk::Dispatch dispatch;  // the caller's entry points for this instance and device (vk/dispatch.h)
     vk::Device dev;
     VolumeGenerator generator;
     VkDescriptorSetLayout gatherSetLayout = VK_NULL_HANDLE;

@@ -2,7 +2,7 @@
 // the caller's command buffers. svgen never creates, owns or destroys the instance, the device or a
 // queue, and never submits: everything below records, and the caller submits and synchronises.
 //
-//   Context   one per VkDevice: svgen's pipelines and the function pointers it was given.
+//   Context   one per VkDevice: svgen's pipelines and its own table of the entry points it was given.
 //   Mesh      a triangle mesh registered from CPU arrays: welded and given its edge buffer
 //             (compute/adjacency.h) once; its per-frame positions may come from the caller's own
 //             VkBuffer.
@@ -28,6 +28,9 @@
 // builds.
 //
 // Versions (the package's, svgenConfigVersion.cmake; a minor version change may break the API):
+//  0.5  A context per VkInstance: each Context owns the entry points it loads through its
+//       DeviceInfo's getInstanceProcAddr / getDeviceProcAddr; contexts on several instances and
+//       devices may live and record at once (0.4 refused a second live VkInstance).
 //  0.4  Tile culling in the API (RecordParams::Cuts::tiles, tileSize, tileMinTriangles; depthImage,
 //       depthFormat; VolumeDraw's tile fields, tileDrawOffset, recordTilePieces; SlotCounters' tile counts), on
 //       by default for meshes from 50k triangles when the pre-pass depth is given. One eye-relative
@@ -67,7 +70,14 @@ struct PartPolicy {
     bool cullVolumes = true;  // skip parts whose volume misses the view
 };
 
-// The caller's device, as it was created.
+// The caller's device, as it was created. Every Vulkan command svgen records or calls for the
+// context made from it comes from these two functions: instance-level commands (first parameter
+// a VkInstance or VkPhysicalDevice) from getInstanceProcAddr(instance, ...), the others from
+// getDeviceProcAddr(device, ...); the context keeps that table (svgen links no loader). So a
+// caller may wrap them (to count or trace svgen's calls), and may have several contexts on several
+// VkInstances and VkDevices at once, each served by its own entry points; the handles must come
+// through the Vulkan loader (or a layer). Contexts on the same device (or instance) share the
+// entry points of the first of them still alive: give them the same functions.
 struct DeviceInfo {
     VkInstance instance = VK_NULL_HANDLE;
     VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
@@ -90,7 +100,8 @@ std::vector<const char*> requiredDeviceExtensions();
 void requireFeatures(VkPhysicalDeviceFeatures2& features, VkPhysicalDeviceVulkan13Features& features13);
 
 struct Context;
-// Throws Error naming every missing extension, feature or property.
+// Throws Error naming every missing extension, feature or property. Any number of contexts may
+// live at once, on one or several instances (at most 64 live instances and devices in all).
 Context* createContext(const DeviceInfo& info);
 // The caller first makes sure no command buffer recorded with ctx is still pending.
 void destroyContext(Context* ctx);

@@ -47,8 +47,7 @@ TriangleMesh scene() {
     return m;
 }
 
-// The CLI's renderer on its own (owning) context, for the reference masks. svgen serves one
-// VkInstance at a time, so it runs after the caller's device is gone.
+// The CLI's renderer on its own (owning) context, for the reference masks.
 FrameResult cliRender(const TriangleMesh& mesh, const FrameSettings& settings) {
     vk::Context owning;
     vk::ContextOptions options;
@@ -220,6 +219,16 @@ protected:
         const size_t pixels = mask.pixels.size();
         for (size_t i = 0; i < pixels; ++i) differ += f.mask[l * pixels + i] != mask.pixels[i];
         return differ;
+    }
+
+    // Makes the fixture's caller (device, ctx) the other one, and back when called again.
+    struct OtherCaller {
+        std::unique_ptr<CallerDevice> device;
+        Context* ctx = nullptr;
+    };
+    void swapCaller(OtherCaller& other) {
+        std::swap(device, other.device);
+        std::swap(ctx, other.ctx);
     }
 
     std::unique_ptr<CallerDevice> device;
@@ -656,6 +665,52 @@ TEST_F(Api, TileCullingLeavesTheMasksExact) {
     }
 }
 
+// Two VkInstances at once (issue 26): a caller device and a context on each, the mesh registered
+// and frames recorded, drawn and collected on both in turn, each context through its own entry
+// points. The counts and masks equal those of one instance alone.
+TEST_F(Api, ContextsOnTwoInstancesAtOnce) {
+    const TriangleMesh m = scene();
+    const std::vector<Light> lights = {Light::point(glm::vec3(-2.0f, 4.5f, 1.0f)), Light::directional(glm::vec3(0.35f, -1.0f, -0.25f))};
+    Mesh* mesh = registerMesh(m);
+    Volumes* volumes = createVolumes(ctx);
+    const Frame alone = draw(volumes, frameOf(mesh, lights, VolumeRule::Auto), 0);
+    ASSERT_TRUE(alone.status.recorded);
+    ASSERT_FALSE(alone.status.overflowed);
+    const std::vector<SlotCounters> aloneSlots(alone.status.slots.begin(), alone.status.slots.end());
+    const char* v = std::getenv("SVGEN_VALIDATION");
+    OtherCaller other;
+    other.device = std::make_unique<CallerDevice>("", v && std::string(v) == "1");
+    other.ctx = createContext(other.device->info());
+    swapCaller(other);
+    Mesh* otherMesh = registerMesh(m);
+    Volumes* otherVolumes = createVolumes(ctx);
+    swapCaller(other);
+    const auto sameCounts = [&](const Frame& f) {
+        ASSERT_EQ(f.status.slots.size(), aloneSlots.size());
+        for (size_t s = 0; s < aloneSlots.size(); ++s) {
+            EXPECT_EQ(f.status.slots[s].silhouetteEdges, aloneSlots[s].silhouetteEdges);
+            EXPECT_EQ(f.status.slots[s].indices, aloneSlots[s].indices);
+        }
+    };
+    for (uint64_t frame = 1; frame <= 3; ++frame) {
+        const Frame a = draw(volumes, frameOf(mesh, lights, VolumeRule::Auto), frame);
+        sameCounts(a);
+        swapCaller(other);
+        const Frame b = draw(otherVolumes, frameOf(otherMesh, lights, VolumeRule::Auto), frame);
+        sameCounts(b);
+        swapCaller(other);
+        EXPECT_TRUE(a.stencil == alone.stencil && a.mask == alone.mask) << "frame " << frame << " on the first instance";
+        EXPECT_TRUE(b.stencil == alone.stencil && b.mask == alone.mask) << "frame " << frame << " on the second instance";
+    }
+    swapCaller(other);
+    destroyVolumes(ctx, otherVolumes);
+    destroyMesh(ctx, otherMesh);
+    closeCaller();  // the second caller's context and device, checked for validation messages
+    swapCaller(other);
+    destroyVolumes(ctx, volumes);
+    destroyMesh(ctx, mesh);
+}
+
 TEST_F(Api, ErrorsNameWhatIsWrong) {
     // A device that (as far as its creation info says) lacks a feature and the extension.
     VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
@@ -721,17 +776,6 @@ TEST_F(Api, ErrorsNameWhatIsWrong) {
     dev().submitAndWait(cmd);
     destroyVolumes(ctx, volumes);
     destroyMesh(ctx, mesh);
-    // One VkInstance at a time: the CLI's own context on a second instance is refused, clearly.
-    vk::Context owning;
-    vk::ContextOptions options;
-    options.getInstanceProcAddr = vkGetInstanceProcAddr;
-    options.extraShaders = cli::findShader;
-    try {
-        vk::createContext(owning, options);
-        FAIL() << "a second live instance was accepted";
-    } catch (const vk::VulkanError& e) {
-        EXPECT_NE(std::string(e.what()).find("one VkInstance at a time"), std::string::npos) << e.what();
-    }
 }
 
 }  // namespace

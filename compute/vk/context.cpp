@@ -105,8 +105,8 @@ void createInstance(Context& ctx, bool validation, PFN_vkGetInstanceProcAddr gip
     info.ppEnabledExtensionNames = extensions.data();
     VK_CHECK(vkCreateInstance(&info, nullptr, &ctx.instance));
     try {
-        acquireInstanceFunctions(gipa, ctx.instance);
-    } catch (...) {  // another instance is in use: this one is not svgen's to keep
+        ctx.dispatch.loadInstance(gipa, ctx.instance);
+    } catch (...) {  // the registry is full: this instance is not svgen's to keep
         reinterpret_cast<PFN_vkDestroyInstance>(gipa(ctx.instance, "vkDestroyInstance"))(ctx.instance, nullptr);
         ctx.instance = VK_NULL_HANDLE;
         throw;
@@ -118,15 +118,24 @@ void createInstance(Context& ctx, bool validation, PFN_vkGetInstanceProcAddr gip
                     VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
     m.pfnUserCallback = onDebugMessage;
     m.pUserData = &ctx;
-    if (!vkCreateDebugUtilsMessengerEXT) throw VulkanError("vkCreateDebugUtilsMessengerEXT unavailable");
+    if (!ctx.dispatch.table().vkCreateDebugUtilsMessengerEXT) throw VulkanError("vkCreateDebugUtilsMessengerEXT unavailable");
     VK_CHECK(vkCreateDebugUtilsMessengerEXT(ctx.instance, &m, nullptr, &ctx.messenger));
 }
 
-VkPhysicalDevice pickDevice(VkInstance instance, const std::string& wanted) {
+// Every physical device of instance, registered with dispatch.
+std::vector<VkPhysicalDevice> physicalDevices(Dispatch& dispatch, VkInstance instance) {
     uint32_t n = 0;
     VK_CHECK(vkEnumeratePhysicalDevices(instance, &n, nullptr));
     std::vector<VkPhysicalDevice> devices(n);
     VK_CHECK(vkEnumeratePhysicalDevices(instance, &n, devices.data()));
+    devices.resize(n);
+    dispatch.registerPhysicalDevices(devices.data(), n);
+    return devices;
+}
+
+VkPhysicalDevice pickDevice(Context& ctx, const std::string& wanted) {
+    const std::vector<VkPhysicalDevice> devices = physicalDevices(ctx.dispatch, ctx.instance);
+    const size_t n = devices.size();
     VkPhysicalDevice best = VK_NULL_HANDLE;
     int bestRank = 1 << 30;
     std::string reasons;
@@ -170,6 +179,7 @@ void createDevice(Context& ctx) {
     info.enabledExtensionCount = uint32_t(extensions.size());
     info.ppEnabledExtensionNames = extensions.data();
     VK_CHECK(vkCreateDevice(d.physical, &info, nullptr, &d.device));
+    ctx.dispatch.loadDevice(nullptr, d.device);
     vkGetDeviceQueue(d.device, d.queueFamily, 0, &d.queue);
     d.cmdPushDescriptorSet = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
         vkGetDeviceProcAddr(d.device, "vkCmdPushDescriptorSetKHR"));
@@ -181,7 +191,7 @@ void createDevice(Context& ctx) {
 void createContext(Context& ctx, const ContextOptions& options) {
     ctx.getInstanceProcAddr = options.getInstanceProcAddr;
     createInstance(ctx, options.validation, options.getInstanceProcAddr);
-    ctx.dev.physical = pickDevice(ctx.instance, options.deviceName);
+    ctx.dev.physical = pickDevice(ctx, options.deviceName);
     ctx.dev.extraShaders = options.extraShaders;
     createDevice(ctx);
     VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
@@ -196,11 +206,10 @@ void destroyContext(Context& ctx) {
         if (ctx.commandPool) vkDestroyCommandPool(ctx.dev.device, ctx.commandPool, nullptr);
         vkDestroyDevice(ctx.dev.device, nullptr);
     }
-    if (ctx.messenger && vkDestroyDebugUtilsMessengerEXT) vkDestroyDebugUtilsMessengerEXT(ctx.instance, ctx.messenger, nullptr);
-    if (ctx.instance) {
-        vkDestroyInstance(ctx.instance, nullptr);
-        releaseInstanceFunctions(ctx.instance);
-    }
+    if (ctx.messenger && ctx.dispatch.table().vkDestroyDebugUtilsMessengerEXT)
+        vkDestroyDebugUtilsMessengerEXT(ctx.instance, ctx.messenger, nullptr);
+    if (ctx.instance) vkDestroyInstance(ctx.instance, nullptr);
+    ctx.dispatch.release();
     ctx.commandPool = VK_NULL_HANDLE;
     ctx.dev = Device{};
     ctx.messenger = VK_NULL_HANDLE;
@@ -216,19 +225,15 @@ std::vector<std::string> listDevices(PFN_vkGetInstanceProcAddr gipa) {
     VkInstance instance;
     std::vector<std::string> names;
     if (vkCreateInstance(&info, nullptr, &instance) != VK_SUCCESS) return names;
-    acquireInstanceFunctions(gipa, instance);
-    uint32_t n = 0;
-    vkEnumeratePhysicalDevices(instance, &n, nullptr);
-    std::vector<VkPhysicalDevice> devices(n);
-    vkEnumeratePhysicalDevices(instance, &n, devices.data());
-    for (VkPhysicalDevice pd : devices) {
+    Dispatch dispatch;
+    dispatch.loadInstance(gipa, instance);
+    for (VkPhysicalDevice pd : physicalDevices(dispatch, instance)) {
         VkPhysicalDeviceProperties props;
         vkGetPhysicalDeviceProperties(pd, &props);
         const std::string why = unsuitableReason(pd);
         names.push_back(std::string(props.deviceName) + (why.empty() ? "" : " (unsuitable: " + why + ")"));
     }
     vkDestroyInstance(instance, nullptr);
-    releaseInstanceFunctions(instance);
     return names;
 }
 

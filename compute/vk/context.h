@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "check.h"
+#include "dispatch.h"
 #include "shaders.h"
 
 namespace svgen::vk {
@@ -42,6 +43,7 @@ struct ContextOptions {
 struct Context {
     VkInstance instance = VK_NULL_HANDLE;
     PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;  // what the instance was loaded through
+    Dispatch dispatch;  // this context's entry points (dispatch.h), released by destroyContext
     VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
     Device dev;
     VkCommandPool commandPool = VK_NULL_HANDLE;

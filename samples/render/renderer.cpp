@@ -555,7 +555,7 @@ Renderer createRenderer(vk::Context& ctx) {
     info.device = ctx.dev.device;
     info.queueFamily = ctx.dev.queueFamily;
     info.getInstanceProcAddr = ctx.getInstanceProcAddr;
-    info.getDeviceProcAddr = vkGetDeviceProcAddr;
+    info.getDeviceProcAddr = ctx.dispatch.table().vkGetDeviceProcAddr;
     info.enabledFeatures = &f2;
     info.enabledExtensions = extensions.data();
     info.enabledExtensionCount = uint32_t(extensions.size());
