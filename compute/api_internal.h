@@ -1,6 +1,9 @@
 // The public API's objects (compute/svgen.h), shared by its implementation files only.
 #pragma once
 #include <array>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "adjacency.h"
 #include "generator.h"
@@ -8,10 +11,10 @@
 #include "svgen.h"
 #include "vk/buffer.h"
 #include "vk/dispatch.h"
+#include "../raster/tile_cull.h"
 
 namespace svgen {
 
-struct TileCullPass;  // raster/tile_cull.h
 
 struct Context {
     VkInstance instance = VK_NULL_HANDLE;
@@ -48,6 +51,17 @@ struct Volumes {
     std::array<uint32_t, kReadbackFrames> slots{};  // 0: nothing recorded there (or collected)
     std::array<bool, kReadbackFrames> tiled{};      // the frame there ran tile culling
     TileCullPass* tiles = nullptr;  // tile culling's kernels and buffers, made at its first use
+    // What record and collect return, and their working storage: kept from frame to frame, so
+    // that once sized they allocate nothing (svgen.h).
+    std::array<VolumeDraw, kMaxSlots> draws{};
+    FrameStatus status;
+    std::array<SlotCounters, kMaxSlots> statusSlots{};
+    std::vector<LightPlan> plans;  // [0, slots) this frame's; never shrinks (the parts' storage stays)
+    std::vector<Bounds> world;     // every instance's part boxes in world space
+    std::vector<Bounds> instanceWorld;
+    std::vector<uint32_t> modes;
+    std::vector<TileCullSlot> tileSlots;
+    std::vector<TileCullStreams> tileStreams;
 };
 
 // The homogeneous object-space light relative to the instance's eye, (L.xyz - eye * L.w, L.w), as
@@ -57,9 +71,17 @@ inline glm::vec4 lightFromEye(const glm::vec4& objectLight, const glm::vec3& eye
     return {float(rel.x), float(rel.y), float(rel.z), objectLight.w};
 }
 
-// Throws InvalidInput(message) when cond is false.
-inline void require(bool cond, const std::string& message) {
+// Throws InvalidInput(message) when cond is false. A message built from parts is given as a
+// callable returning it: built only on failure, so that a passing check allocates nothing.
+inline void require(bool cond, const char* message) {
     if (!cond) throw InvalidInput(message);
+}
+inline void require(bool cond, const std::string& message) {  // outside the per-frame calls
+    if (!cond) throw InvalidInput(message);
+}
+template <class Message, class = decltype(std::string(std::declval<Message>()()))>
+void require(bool cond, Message&& message) {
+    if (!cond) throw InvalidInput(message());
 }
 
 }  // namespace svgen

@@ -74,10 +74,14 @@ GenerationLayout buildGenerationLayout(const TriangleMesh& welded, const EdgeBuf
     return g;
 }
 
-LightPlan planLight(const std::vector<uint32_t>& partStart, const std::vector<uint8_t>& partClosed, glm::vec4 position,
-                    const std::vector<uint32_t>& partModes) {
-    LightPlan plan;
+void planLight(const std::vector<uint32_t>& partStart, const std::vector<uint8_t>& partClosed, glm::vec4 position,
+               const std::vector<uint32_t>& partModes, LightPlan& plan) {
     plan.position = position;
+    plan.uniform = true;
+    plan.viewKnown = false;
+    plan.clipFromObject = glm::mat4(1.0f);
+    plan.group = 0;
+    plan.farNormal = glm::vec3(0.0f);
     const size_t parts = partClosed.size();
     if (partModes.size() < parts) throw InvalidInput("one part mode per part is needed");
     plan.parts.resize(parts);
@@ -96,7 +100,6 @@ LightPlan planLight(const std::vector<uint32_t>& partStart, const std::vector<ui
     }
     if (slots >= (uint64_t(1) << 31)) throw InvalidInput("cap slots of one light exceed 2^31 indices");
     plan.capSlots = uint32_t(slots);
-    return plan;
 }
 
 std::vector<uint32_t> withoutPlaceholders(const std::vector<uint32_t>& indices) {

@@ -65,8 +65,15 @@ struct LightPlan {
     glm::vec3 farNormal{0.0f};
 };
 
-LightPlan planLight(const std::vector<uint32_t>& partStart, const std::vector<uint8_t>& partClosed, glm::vec4 position,
-                    const std::vector<uint32_t>& partModes);
+// Into plan, every field set (its parts' storage kept from call to call).
+void planLight(const std::vector<uint32_t>& partStart, const std::vector<uint8_t>& partClosed, glm::vec4 position,
+               const std::vector<uint32_t>& partModes, LightPlan& plan);
+inline LightPlan planLight(const std::vector<uint32_t>& partStart, const std::vector<uint8_t>& partClosed, glm::vec4 position,
+                           const std::vector<uint32_t>& partModes) {
+    LightPlan plan;
+    planLight(partStart, partClosed, position, partModes, plan);
+    return plan;
+}
 inline LightPlan planLight(const GenerationLayout& layout, glm::vec4 position, const std::vector<uint32_t>& partModes) {
     return planLight(layout.partStart, layout.partClosed, position, partModes);
 }

@@ -5,6 +5,8 @@
 #include "generator.h"
 
 #include <algorithm>
+#include <array>
+#include <iterator>
 #include <cassert>
 #include <cstring>
 #include <stdexcept>
@@ -185,7 +187,11 @@ LightPlan planLight(const GeneratorMesh& mesh, glm::vec4 light, const std::vecto
     return planLight(mesh.partStart, mesh.partClosed, light, partModes);
 }
 
-StreamCapacity initialCapacity(const vk::Device& dev, const GeneratorMesh& mesh, const std::vector<LightPlan>& plans) {
+void planLight(const GeneratorMesh& mesh, glm::vec4 light, const std::vector<uint32_t>& partModes, LightPlan& plan) {
+    planLight(mesh.partStart, mesh.partClosed, light, partModes, plan);
+}
+
+StreamCapacity initialCapacity(const vk::Device& dev, const GeneratorMesh& mesh, Span<LightPlan> plans) {
     uint64_t caps = 0;
     bool zfailUsed = false, zpassUsed = false;
     for (const LightPlan& p : plans) {
@@ -272,7 +278,7 @@ struct Variant {
     uint32_t trunc = 0;    // some light has a far plane (z-pass far vertices truncated)
 };
 
-Variant chooseVariant(const GeneratorMesh& mesh, const GeneratorOutput& out, const std::vector<LightPlan>& plans,
+Variant chooseVariant(const GeneratorMesh& mesh, const GeneratorOutput& out, Span<LightPlan> plans,
                       const GenerateOptions& options) {
     Variant v;
     v.lights = uint32_t(plans.size());
@@ -313,7 +319,7 @@ gpu::GenLight genLight(const LightPlan& p) {
 
 // The lights (and for mixed parts the part table) written, the counters and the silhouette
 // list's header cleared, all visible to the kernels.
-void uploadLights(VkCommandBuffer cmd, const GeneratorMesh& mesh, const GeneratorOutput& out, const std::vector<LightPlan>& plans,
+void uploadLights(VkCommandBuffer cmd, const GeneratorMesh& mesh, const GeneratorOutput& out, Span<LightPlan> plans,
                   bool mixed) {
     const uint32_t lights = uint32_t(plans.size());
     // Earlier users of the output: the previous frame's stencil draws and counter copies.
@@ -323,14 +329,18 @@ void uploadLights(VkCommandBuffer cmd, const GeneratorMesh& mesh, const Generato
                       VK_ACCESS_2_MEMORY_READ_BIT,
                       VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                       VK_ACCESS_2_MEMORY_WRITE_BIT);
-    std::vector<gpu::GenLight> gl(gpu::SVGEN_MAX_LIGHTS, gpu::GenLight{});
+    std::array<gpu::GenLight, gpu::SVGEN_MAX_LIGHTS> gl{};
     for (uint32_t l = 0; l < lights; ++l) gl[l] = genLight(plans[l]);
     updateBuffer(cmd, out.lights, gl.data(), gl.size() * sizeof(gpu::GenLight));
-    if (mixed) {
-        std::vector<gpu::PartLight> table(size_t(mesh.partCount) * lights);
-        for (uint32_t part = 0; part < mesh.partCount; ++part)
-            for (uint32_t l = 0; l < lights; ++l) table[size_t(part) * lights + l] = plans[l].parts[part];
-        updateBuffer(cmd, out.partLights, table.data(), table.size() * sizeof(gpu::PartLight));
+    if (mixed) {  // the part table (part-major), in chunks of one vkCmdUpdateBuffer each: nothing allocated
+        constexpr size_t kChunk = 65536 / sizeof(gpu::PartLight);
+        std::array<gpu::PartLight, kChunk> chunk;
+        const size_t entries = size_t(mesh.partCount) * lights;
+        for (size_t at = 0; at < entries; at += kChunk) {
+            const size_t n = std::min(kChunk, entries - at);
+            for (size_t i = 0; i < n; ++i) chunk[i] = plans[(at + i) % lights].parts[(at + i) / lights];
+            vkCmdUpdateBuffer(cmd, out.partLights.buffer, at * sizeof(gpu::PartLight), n * sizeof(gpu::PartLight), chunk.data());
+        }
     }
     vkCmdFillBuffer(cmd, out.counters.buffer, 0, VK_WHOLE_SIZE, 0);
     vkCmdFillBuffer(cmd, out.silhouettes.buffer, 0, 4 * gpu::SVGEN_SILHOUETTE_LIST, 0);
@@ -358,7 +368,8 @@ void pushBindings(VkCommandBuffer cmd, const vk::Device& dev, const VolumeGenera
     // Unused output slots name light 0's buffer: the pipeline variant never writes them.
     VkDescriptorBufferInfo outIndices[gpu::SVGEN_MAX_LIGHTS];
     for (uint32_t l = 0; l < gpu::SVGEN_MAX_LIGHTS; ++l) outIndices[l] = whole(out.indices[l < out.lightSlots ? l : 0]);
-    std::vector<VkWriteDescriptorSet> writes;
+    std::array<VkWriteDescriptorSet, std::size(kBindings)> writes{};
+    uint32_t count = 0;
     for (const BindingKind& k : kBindings) {
         VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         w.dstBinding = k.binding;
@@ -366,9 +377,9 @@ void pushBindings(VkCommandBuffer cmd, const vk::Device& dev, const VolumeGenera
         w.descriptorType = k.type;
         if (k.type == kTexel) w.pTexelBufferView = &views[k.binding];
         else w.pBufferInfo = k.binding == gpu::SVGEN_GEN_OUT_INDICES ? outIndices : &buffers[k.binding];
-        writes.push_back(w);
+        writes[count++] = w;
     }
-    dev.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, gen.layout, 0, uint32_t(writes.size()), writes.data());
+    dev.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, gen.layout, 0, count, writes.data());
 }
 
 void pushParams(VkCommandBuffer cmd, const VolumeGenerator& gen, const GeneratorMesh& mesh, const GeneratorOutput& out,
@@ -436,7 +447,7 @@ void dispatchKernels(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator
 void setGeneratorTimestamps(const GeneratorTimestamps* t) { tTimestamps = t; }
 
 void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
-                    const GeneratorOutput& out, const std::vector<LightPlan>& plans, const GenerateOptions& options) {
+                    const GeneratorOutput& out, Span<LightPlan> plans, const GenerateOptions& options) {
     const Variant v = chooseVariant(mesh, out, plans, options);
     timestamp(cmd, 0);
     uploadLights(cmd, mesh, out, plans, v.mixed != 0);

@@ -42,6 +42,7 @@
 
 #include "adjacency.h"
 #include "generation_layout.h"
+#include "span.h"
 #include "vk/buffer.h"
 
 namespace svgen {
@@ -125,11 +126,12 @@ uint64_t worstCaseIndices(const TriangleMesh& welded, const EdgeBuffer& edges);
 
 // The plan of one light: partModes holds one SVGEN_PART_* word per part.
 LightPlan planLight(const GeneratorMesh& mesh, glm::vec4 light, const std::vector<uint32_t>& partModes);
+void planLight(const GeneratorMesh& mesh, glm::vec4 light, const std::vector<uint32_t>& partModes, LightPlan& plan);
 
 // A first capacity per light: the cap slots of the largest plan plus room for a generous
 // silhouette; at most the worst case. A stream no plan uses gets a token size. The silhouette
 // list: a quarter of the edges, at least 16384, at most one per edge.
-StreamCapacity initialCapacity(const vk::Device& dev, const GeneratorMesh& mesh, const std::vector<LightPlan>& plans);
+StreamCapacity initialCapacity(const vk::Device& dev, const GeneratorMesh& mesh, Span<LightPlan> plans);
 // Throws VulkanError when one light's streams, or the silhouette list, exceed what one
 // storage-buffer binding can address.
 GeneratorOutput createGeneratorOutput(const vk::Device& dev, const GeneratorMesh& mesh, StreamCapacity capacity,
@@ -150,7 +152,7 @@ struct GenerateOptions {
     uint32_t viewportWidth = 0, viewportHeight = 0;
 };
 void recordGenerate(VkCommandBuffer cmd, const vk::Device& dev, VolumeGenerator& gen, const GeneratorMesh& mesh,
-                    const GeneratorOutput& out, const std::vector<LightPlan>& plans, const GenerateOptions& options);
+                    const GeneratorOutput& out, Span<LightPlan> plans, const GenerateOptions& options);
 
 // Instrumentation for svgen bench-generation (the public API is unchanged): while a pool is set on
 // the calling thread, recordGenerate writes kGeneratorTimestamps timestamps into it, from query

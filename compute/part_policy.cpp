@@ -6,10 +6,10 @@
 
 namespace svgen {
 
-std::vector<uint32_t> partModes(const std::vector<Bounds>& partBounds, const std::vector<uint8_t>& partClosed,
-                                const PartPolicy& policy, const Light& lightSource, const Camera& camera, float aspect) {
+void partModes(const std::vector<Bounds>& partBounds, const std::vector<uint8_t>& partClosed, const PartPolicy& policy,
+               const Light& lightSource, const Camera& camera, float aspect, std::vector<uint32_t>& modes) {
     const glm::vec4 light = lightSource.position;
-    std::vector<uint32_t> modes(std::max<size_t>(1, partBounds.size()), 0u);
+    modes.assign(std::max<size_t>(1, partBounds.size()), 0u);
     for (size_t p = 0; p < partBounds.size(); ++p) {
         uint32_t m = 0;
         switch (policy.rule) {
@@ -24,7 +24,6 @@ std::vector<uint32_t> partModes(const std::vector<Bounds>& partBounds, const std
         if (policy.cullVolumes && beyondRange(partBounds[p], lightSource)) m |= gpu::SVGEN_PART_SKIP;
         modes[p] = m;
     }
-    return modes;
 }
 
 bool beyondRange(const Bounds& box, const Light& light) {

@@ -18,8 +18,15 @@ namespace svgen {
 
 // One SVGEN_PART_* word per part (at least one word); partBounds in the space of light and
 // camera (world space for instances: the transformed parts' boxes). aspect = width / height.
-std::vector<uint32_t> partModes(const std::vector<Bounds>& partBounds, const std::vector<uint8_t>& partClosed,
-                                const PartPolicy& policy, const Light& light, const Camera& camera, float aspect);
+// Into modes (resized; its storage kept from call to call).
+void partModes(const std::vector<Bounds>& partBounds, const std::vector<uint8_t>& partClosed, const PartPolicy& policy,
+               const Light& light, const Camera& camera, float aspect, std::vector<uint32_t>& modes);
+inline std::vector<uint32_t> partModes(const std::vector<Bounds>& partBounds, const std::vector<uint8_t>& partClosed,
+                                       const PartPolicy& policy, const Light& light, const Camera& camera, float aspect) {
+    std::vector<uint32_t> modes;
+    partModes(partBounds, partClosed, policy, light, camera, aspect, modes);
+    return modes;
+}
 inline std::vector<uint32_t> partModes(const std::vector<Bounds>& partBounds, const std::vector<uint8_t>& partClosed,
                                        const PartPolicy& policy, glm::vec4 light, const Camera& camera, float aspect) {
     return partModes(partBounds, partClosed, policy, Light{light}, camera, aspect);

@@ -30,7 +30,9 @@
 // Versions (the package's, svgenConfigVersion.cmake; a minor version change may break the API):
 //  0.5  A context per VkInstance: each Context owns the entry points it loads through its
 //       DeviceInfo's getInstanceProcAddr / getDeviceProcAddr; contexts on several instances and
-//       devices may live and record at once (0.4 refused a second live VkInstance).
+//       devices may live and record at once (0.4 refused a second live VkInstance). Nothing
+//       allocated per frame: record returns a DrawList and collect a const FrameStatus& (slots a
+//       ListView), both views into the volumes' storage; recordStencilVolumes takes a DrawList.
 //  0.4  Tile culling in the API (RecordParams::Cuts::tiles, tileSize, tileMinTriangles; depthImage,
 //       depthFormat; VolumeDraw's tile fields, tileDrawOffset, recordTilePieces; SlotCounters' tile counts), on
 //       by default for meshes from 50k triangles when the pre-pass depth is given. One eye-relative
@@ -351,6 +353,20 @@ struct VolumeDraw {
     uint32_t tileSize = 0, tilesX = 0, tilesY = 0;
 };
 
+// A read-only view of elements svgen owns (record's draws, collect's slots); see each for how long it is valid.
+template <class T>
+struct ListView {
+    const T* data = nullptr;
+    uint32_t count = 0;
+    const T* begin() const { return data; }
+    const T* end() const { return data + count; }
+    uint32_t size() const { return count; }
+    bool empty() const { return count == 0; }
+    const T& operator[](uint32_t i) const { return data[i]; }
+};
+// record()'s draws, one per slot.
+using DrawList = ListView<VolumeDraw>;
+
 // The bin draw of z-pass command c (0 zpass, 1 upParity, 2 downParity, 3 upTwice, 4 downTwice) for tile (tx, ty).
 inline VkDeviceSize tileDrawOffset(const VolumeDraw& d, uint32_t command, uint32_t tx, uint32_t ty) {
     return d.tileDrawBase + (VkDeviceSize(command) * d.tilesX * d.tilesY + VkDeviceSize(ty) * d.tilesX + tx) * 20;
@@ -372,7 +388,11 @@ void recordTilePieces(Context* ctx, VkCommandBuffer cmd, const VolumeDraw& d, ui
 // slots, and after a collected overflow of its pieces. Then every frame recorded before with these
 // volumes must have completed (one frame in flight, or collect before record). With
 // RecordParams::depthImage, record also reads the pre-pass depth: see there for its barriers.
-std::vector<VolumeDraw> record(Context* ctx, Volumes* volumes, VkCommandBuffer cmd, const RecordParams& params);
+// The draws live in the volumes' storage: the view is valid until the next record with these
+// volumes (or destroyVolumes). After the first frame of a given mesh, slot count and view size
+// (and once the streams have grown to what the frames need), record and collect allocate no host
+// memory.
+DrawList record(Context* ctx, Volumes* volumes, VkCommandBuffer cmd, const RecordParams& params);
 
 struct SlotCounters {
     uint32_t silhouetteEdges = 0;  // edges that cast for this slot's light
@@ -389,11 +409,13 @@ struct FrameStatus {
                               // shadow, but missing volumes); the next record() grows the streams
     uint32_t requiredIndices = 0;  // the most one slot's streams asked for
     uint32_t capacity = 0;         // indices each slot's two streams held for the frame
-    std::vector<SlotCounters> slots;  // in the order of record()'s draws
+    ListView<SlotCounters> slots;  // in the order of record()'s draws
 };
 // Reads frame's counters; call it after the submission of the command buffer frame was recorded
 // into has completed (the caller's fence). No stall: nothing is read before it is asked for.
-FrameStatus collect(Context* ctx, Volumes* volumes, uint64_t frame);
+// The status (and its slots) lives in the volumes' storage: valid until the next collect with
+// these volumes (or destroyVolumes); copy what must outlive it.
+const FrameStatus& collect(Context* ctx, Volumes* volumes, uint64_t frame);
 
 // Pipelines for the caller's dynamic-rendering pass: its depth/stencil format (8 stencil bits) and
 // colour formats (written by none of the helpers but recordShadowMask). shadowMask: also make the
@@ -423,8 +445,9 @@ void recordDepthPrepass(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, co
 // caller's (callerScissor; null: the whole view, (0, 0, view.width, view.height)), clipped by its
 // planes, or not at all. Dynamic state left behind: the scissor is set back to callerScissor (or
 // the whole view); the stencil reference is undefined.
-void recordStencilVolumes(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, const Mesh* mesh,
-                          const std::vector<VolumeDraw>& draws, const VkRect2D* callerScissor = nullptr);
+// draws: record's, or any subset of them (one light's) in the caller's storage: DrawList{data, count}.
+void recordStencilVolumes(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, const Mesh* mesh, DrawList draws,
+                          const VkRect2D* callerScissor = nullptr);
 // The light's shadow mask of one instance, into colour attachment 0 (pass made with shadowMask),
 // after recordDepthPrepass (every instance) and recordStencilVolumes (this light's slots) in the
 // same pass, same view. On the pixels where this instance is the visible surface (depth EQUAL

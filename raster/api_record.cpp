@@ -21,39 +21,39 @@ namespace svgen {
 namespace {
 
 void validatePositions(const PositionBuffer& pb, const char* who) {
-    require(pb.buffer != VK_NULL_HANDLE, std::string(who) + ": the position buffer is null");
-    require(pb.stride >= 12 && pb.stride % 4 == 0 && pb.offset % 4 == 0,
-            std::string(who) + ": position offset and stride must be multiples of 4, stride at least 12");
+    require(pb.buffer != VK_NULL_HANDLE, [&] { return std::string(who) + ": the position buffer is null"; });
+    require(pb.stride >= 12 && pb.stride % 4 == 0 && pb.offset % 4 == 0, [&] { return
+            std::string(who) + ": position offset and stride must be multiples of 4, stride at least 12"; });
 }
 
 void validate(const RecordParams& p) {
     require(p.mesh != nullptr, "svgen::record: mesh is null");
     require(p.lightCount >= 1 && p.lights, "svgen::record: at least one light is needed");
     require(p.instanceCount >= 1 && (p.instances || p.instanceCount == 1), "svgen::record: instances is null");
-    require(uint64_t(p.instanceCount) * p.lightCount <= kMaxSlots,
+    require(uint64_t(p.instanceCount) * p.lightCount <= kMaxSlots, [&] { return
             "svgen::record: instances x lights is " + std::to_string(uint64_t(p.instanceCount) * p.lightCount) + ", more than the " +
-                std::to_string(kMaxSlots) + " slots of one record (record again into other Volumes)");
+                std::to_string(kMaxSlots) + " slots of one record (record again into other Volumes)"; });
     require(p.view.width > 0 && p.view.height > 0, "svgen::record: the view has no pixels");
     const std::string camera = cameraProblem(p.view.camera);
-    require(camera.empty(), "svgen::record: the camera's " + camera);
+    require(camera.empty(), [&] { return "svgen::record: the camera's " + camera; });
     if (p.partBounds)
         for (uint32_t part = 0; part < p.mesh->edges.partBounds.size(); ++part) {
             const Bounds& b = p.partBounds[part];
             require(std::isfinite(b.min.x) && std::isfinite(b.min.y) && std::isfinite(b.min.z) && std::isfinite(b.max.x) &&
-                        std::isfinite(b.max.y) && std::isfinite(b.max.z),
-                    "svgen::record: partBounds[" + std::to_string(part) + "] is not finite");
+                        std::isfinite(b.max.y) && std::isfinite(b.max.z), [&] { return
+                    "svgen::record: partBounds[" + std::to_string(part) + "] is not finite"; });
         }
     if (p.positions) validatePositions(*p.positions, "svgen::record");
     const RecordParams::Cuts& c = p.cuts;
     require(c.tiles == TileCulling::Off || c.tiles == TileCulling::Auto || c.tiles == TileCulling::On,
             "svgen::record: cuts.tiles is not a TileCulling value");
-    require(c.tileSize >= 8 && c.tileSize <= 1024, "svgen::record: cuts.tileSize must lie in 8 .. 1024 pixels, not " +
-                                                       std::to_string(c.tileSize));
+    require(c.tileSize >= 8 && c.tileSize <= 1024, [&] { return "svgen::record: cuts.tileSize must lie in 8 .. 1024 pixels, not " +
+                                                       std::to_string(c.tileSize); });
     // Tile indices are packed in 16 bits (shaders/tile_split.comp's decisions).
     const uint64_t tiles = uint64_t((p.view.width + c.tileSize - 1) / c.tileSize) * ((p.view.height + c.tileSize - 1) / c.tileSize);
-    require(c.tiles == TileCulling::Off || tiles <= 65536,
+    require(c.tiles == TileCulling::Off || tiles <= 65536, [&] { return
             "svgen::record: the view holds " + std::to_string(tiles) + " tiles of cuts.tileSize " + std::to_string(c.tileSize) +
-                " pixels; tile culling takes at most 65,536 (a larger tileSize, or cuts.tiles Off)");
+                " pixels; tile culling takes at most 65,536 (a larger tileSize, or cuts.tiles Off)"; });
     require(!p.depthImage || p.depthFormat != VK_FORMAT_UNDEFINED, "svgen::record: depthImage is given without its depthFormat");
     require(c.tiles != TileCulling::On || (p.depthImage && p.depthFormat == VK_FORMAT_D32_SFLOAT_S8_UINT),
             "svgen::record: tile culling (cuts.tiles On) needs depthImage in VK_FORMAT_D32_SFLOAT_S8_UINT (the pre-pass depth it reads)");
@@ -69,9 +69,9 @@ VkDescriptorBufferInfo positionRange(const Context& ctx, const Mesh& m, const Po
     const VkDeviceSize align = std::max<VkDeviceSize>(4, ctx.dev.properties.limits.minStorageBufferOffsetAlignment);
     const VkDeviceSize start = pb.offset - pb.offset % align;
     const VkDeviceSize end = pb.offset + VkDeviceSize(m.callerVertices - 1) * pb.stride + 12;
-    require(end - start <= ctx.dev.properties.limits.maxStorageBufferRange,
+    require(end - start <= ctx.dev.properties.limits.maxStorageBufferRange, [&] { return
             "svgen::record: the mesh's positions span " + std::to_string(end - start) + " bytes, more than one storage binding (" +
-                std::to_string(ctx.dev.properties.limits.maxStorageBufferRange) + ")");
+                std::to_string(ctx.dev.properties.limits.maxStorageBufferRange) + ")"; });
     wordOffset = uint32_t((pb.offset - start) / 4);
     return {pb.buffer, start, end - start};
 }
@@ -209,24 +209,26 @@ void destroyVolumes(Context* ctx, Volumes* v) {
     delete v;
 }
 
-std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, const RecordParams& p) {
+DrawList record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, const RecordParams& p) {
     require(ctx && vol && cmd, "svgen::record: context, volumes and command buffer are required");
     validate(p);
     const Mesh& m = *p.mesh;
     const float aspect = float(p.view.width) / float(p.view.height);
     const glm::dmat4 viewProj = viewProjection(p.view);
-    std::vector<LightPlan> plans;
-    std::vector<VolumeDraw> draws;
+    const uint32_t slots = p.instanceCount * p.lightCount;
+    if (vol->plans.size() < slots) vol->plans.resize(slots);
+    const Span<LightPlan> plans(vol->plans.data(), slots);
+    VolumeDraw* const draws = vol->draws.data();
     // Every instance's part boxes in world space, and the receivers' box (fill cuts).
     const size_t parts = m.edges.partBounds.size();
-    std::vector<Bounds> world;
-    world.reserve(parts * p.instanceCount);
+    std::vector<Bounds>& world = vol->world;
+    world.clear();
     Bounds receivers = Bounds::none();
     for (uint32_t i = 0; i < p.instanceCount; ++i) {
         const glm::dmat4 model = p.instances ? glm::dmat4(p.instances[i].model) : glm::dmat4(1.0);
         const double det = glm::determinant(glm::dmat3(model));
-        require(det > 0.0 && model[0][3] == 0.0 && model[1][3] == 0.0 && model[2][3] == 0.0 && model[3][3] == 1.0,
-                "svgen::record: instance " + std::to_string(i) + "'s model matrix must be affine with a positive determinant");
+        require(det > 0.0 && model[0][3] == 0.0 && model[1][3] == 0.0 && model[2][3] == 0.0 && model[3][3] == 1.0, [&] { return
+                "svgen::record: instance " + std::to_string(i) + "'s model matrix must be affine with a positive determinant"; });
         for (size_t part = 0; part < parts; ++part) {
             world.push_back(transformed(p.partBounds ? p.partBounds[part] : m.edges.partBounds[part], model));
             receivers.grow(world.back());
@@ -240,8 +242,12 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
     const VkRect2D whole{{0, 0}, {p.view.width, p.view.height}};
     std::array<gpu::InstanceCut, 2 * kMaxSlots> cutRecords{};
     const bool tiling = tilesWanted(p);
-    std::vector<TileCullSlot> tileSlots;
-    std::vector<Bounds> instanceWorld(parts);
+    std::vector<TileCullSlot>& tileSlots = vol->tileSlots;
+    tileSlots.clear();
+    std::vector<Bounds>& instanceWorld = vol->instanceWorld;
+    instanceWorld.resize(parts);
+    std::vector<uint32_t>& modes = vol->modes;
+    uint32_t slot = 0;
     for (uint32_t i = 0; i < p.instanceCount; ++i) {
         const glm::dmat4 model = p.instances ? glm::dmat4(p.instances[i].model) : glm::dmat4(1.0);
         const glm::dmat4 inverse = glm::inverse(model);
@@ -249,9 +255,9 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
         for (uint32_t l = 0; l < p.lightCount; ++l) {
             const glm::vec4 light = p.lights[l].position;
             const glm::vec4 object(inverse * glm::dvec4(light));
-            const std::vector<uint32_t> modes =
-                partModes(instanceWorld, m.edges.partClosed, p.policy, p.lights[l], p.view.camera, aspect);
-            VolumeDraw d;
+            partModes(instanceWorld, m.edges.partClosed, p.policy, p.lights[l], p.view.camera, aspect, modes);
+            VolumeDraw& d = draws[slot];
+            d = VolumeDraw{};
             d.instance = i;
             d.light = l;
             d.model = model;
@@ -268,7 +274,6 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
                 d.zpassDrawn = vc.zpass.draw;
                 d.zfailScissor = vc.zfail.scissor;
                 d.zpassScissor = vc.zpass.scissor;
-                const size_t slot = plans.size();
                 cutRecords[2 * slot] = instanceCut(vc.zfail, model, p.view.camera, false);
                 cutRecords[2 * slot + 1] = instanceCut(vc.zpass, model, p.view.camera, truncate);
                 if (truncate && vc.zpass.truncFace != 0) truncNormal = vc.zpass.truncNormal;
@@ -276,18 +281,18 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
             }
             if (tiling)
                 tileSlots.push_back({d.zpassDrawn, tileTransform(d.transform, model, p.view.camera, object, zpassCut, truncate), d.zpassScissor});
-            plans.push_back(planLight(m.gpu, object, modes));
+            LightPlan& plan = vol->plans[slot];
+            planLight(m.gpu, object, modes, plan);
             // The parity sides' facing and bounds come from float coordinates: trusted near the origin only.
-            plans.back().viewKnown = glm::length(glm::dvec3(p.view.camera.eye)) < 1e4 && glm::length(glm::dvec3(model[3])) < 1e4;
-            plans.back().clipFromObject = glm::mat4(viewProj * model);
-            plans.back().group = l;  // every instance's slot of light l is counted into that light's stencil
+            plan.viewKnown = glm::length(glm::dvec3(p.view.camera.eye)) < 1e4 && glm::length(glm::dvec3(model[3])) < 1e4;
+            plan.clipFromObject = glm::mat4(viewProj * model);
+            plan.group = l;  // every instance's slot of light l is counted into that light's stencil
             const glm::vec3 farNormal = p.farNormals ? p.farNormals[l] : truncNormal;
             if (farNormal != glm::vec3(0.0f))  // a covector: n . (M d) = (M^T n) . d
-                plans.back().farNormal = glm::vec3(glm::transpose(glm::dmat3(model)) * glm::dvec3(farNormal));
-            draws.push_back(d);
+                plan.farNormal = glm::vec3(glm::transpose(glm::dmat3(model)) * glm::dvec3(farNormal));
+            ++slot;
         }
     }
-    const uint32_t slots = uint32_t(plans.size());
     uint32_t capSlots = 0;  // caps are known exactly: a stream short of them would overflow for sure
     for (const LightPlan& plan : plans) capSlots = std::max(capSlots, plan.capSlots);
     if (fits(*vol, m, slots) && capSlots > vol->out.zfailCapacity && !vol->grow.zfail)
@@ -310,7 +315,7 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
     if (anyCut) {  // the cut records: after the previous frame's volume draws read them, before this frame's
         vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT,
                           VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-        vkCmdUpdateBuffer(cmd, vol->cuts.buffer, 0, sizeof(gpu::InstanceCut) * 2 * plans.size(), cutRecords.data());
+        vkCmdUpdateBuffer(cmd, vol->cuts.buffer, 0, sizeof(gpu::InstanceCut) * 2 * slots, cutRecords.data());
         vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                           VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
     }
@@ -321,7 +326,8 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
             if (vol->initialIndices) vol->tiles->capacity = vol->initialIndices;  // exercises the pieces' overflow path
         }
         prepareTileCull(ctx->dev, *vol->tiles, tileSlots, {p.view.width, p.view.height}, p.cuts.tileSize);
-        std::vector<TileCullStreams> streams;
+        std::vector<TileCullStreams>& streams = vol->tileStreams;
+        streams.clear();
         for (uint32_t s = 0; s < slots; ++s)
             streams.push_back({vol->out.counters.buffer, countersOffset(s, offsetof(gpu::GenCounters, zfail)), vol->out.indices[s].buffer,
                                vol->out.indices[s].size});
@@ -361,12 +367,13 @@ std::vector<VolumeDraw> record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, 
             draws[s].tilesY = t.tilesY;
         }
     }
-    return draws;
+    return {draws, slots};
 }
 
-FrameStatus collect(Context* ctx, Volumes* vol, uint64_t frame) {
+const FrameStatus& collect(Context* ctx, Volumes* vol, uint64_t frame) {
     require(ctx && vol, "svgen::collect: context and volumes are required");
-    FrameStatus st;
+    FrameStatus& st = vol->status;
+    st = FrameStatus{};
     const uint32_t ring = uint32_t(frame % kReadbackFrames);
     if (vol->slots[ring] == 0 || vol->frame[ring] != frame) return st;
     st.recorded = true;
@@ -397,8 +404,9 @@ FrameStatus collect(Context* ctx, Volumes* vol, uint64_t frame) {
             k.tileSplitTriangles = t.overflow ? 0 : t.split;
             k.tileDroppedTriangles = t.overflow ? 0 : t.dropped;
         }
-        st.slots.push_back(k);
+        vol->statusSlots[s] = k;
     }
+    st.slots = {vol->statusSlots.data(), vol->slots[ring]};
     st.requiredIndices = required.zfail + required.zpass;
     st.capacity = vol->out.zfailCapacity + vol->out.zpassCapacity;
     if (vol->tiled[ring] && vol->tiles) growTileCapacity(*vol->tiles, ring, vol->slots[ring]);

@@ -230,9 +230,10 @@ void recordTilePieces(Context* ctx, VkCommandBuffer cmd, const VolumeDraw& d, ui
     vkCmdBindIndexBuffer(cmd, d.indexBuffer, 0, VK_INDEX_TYPE_UINT32);
 }
 
-void recordStencilVolumes(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const Mesh* m, const std::vector<VolumeDraw>& draws,
-                          const VkRect2D* callerScissor) {
+void recordStencilVolumes(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const Mesh* m, DrawList draws, const VkRect2D* callerScissor) {
     require(ctx && p && cmd && m, "svgen::recordStencilVolumes: context, pass, command buffer and mesh are required");
+    require(draws.size() <= kMaxSlots, "svgen::recordStencilVolumes: more draws than one record makes (kMaxSlots)");
+    require(draws.empty() || draws.data, "svgen::recordStencilVolumes: draws.data is null");
     // VolumeDraw's order: the sides written once for two (the parity draws around the bit passes,
     // then the twice draws), then every slot's caps and other sides. Each stream in its fill cut
     // (RecordParams::cuts): its scissor within the caller's, its clip planes (the cut pipelines,
@@ -240,7 +241,8 @@ void recordStencilVolumes(Context* ctx, StencilPass* p, VkCommandBuffer cmd, con
     bool doubling = false, scissorSet = false;
     VkRect2D whole{};  // the caller's scissor, or record's whole view
     VkRect2D bitScissor{};  // the bit passes: the union of the doubling slots' z-pass scissors
-    std::vector<DoublingRect> rects;
+    std::array<DoublingRect, kMaxSlots> rectStorage;
+    size_t rectCount = 0;
     for (const VolumeDraw& d : draws) {
         require(d.indexBuffer && d.indirectBuffer, "svgen::recordStencilVolumes: a draw does not come from record()");
         whole = unite(whole, {{0, 0}, d.viewExtent});
@@ -252,8 +254,9 @@ void recordStencilVolumes(Context* ctx, StencilPass* p, VkCommandBuffer cmd, con
         if (isEmpty(s)) continue;
         doubling = true;
         bitScissor = unite(bitScissor, s);
-        rects.push_back({d.indirectBuffer, d.slot, d.doublingDrawOffset});
+        rectStorage[rectCount++] = {d.indirectBuffer, d.slot, d.doublingDrawOffset};
     }
+    const Span<DoublingRect> rects(rectStorage.data(), rectCount);
     const auto setScissor = [&](const VkRect2D& r) {
         vkCmdSetScissor(cmd, 0, 1, &r);
         scissorSet = true;

@@ -18,12 +18,24 @@ struct Plane {
     double eval(const dvec3& x) const { return glm::dot(n, x) + d; }
 };
 
+// A polytope's half-spaces, at most 6 + 5 + 18 (box, frustum, shadow hull: 6 faces, 12 edges):
+// fixed storage, so a record allocates nothing for them.
+struct Planes {
+    std::array<Plane, 32> items;
+    size_t count = 0;
+    void push_back(const Plane& p) { items[count++] = p; }
+    size_t size() const { return count; }
+    const Plane& operator[](size_t i) const { return items[i]; }
+    const Plane* begin() const { return items.data(); }
+    const Plane* end() const { return items.data() + count; }
+};
+
 dvec3 corner(const Bounds& b, int c) {
     return dvec3((c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y, (c & 4) ? b.max.z : b.min.z);
 }
 
 // The six faces of a box grown by pad on every side.
-void addBox(std::vector<Plane>& out, const Bounds& b, double pad) {
+void addBox(Planes& out, const Bounds& b, double pad) {
     for (int a = 0; a < 3; ++a) {
         dvec3 e(0.0);
         e[a] = 1.0;
@@ -35,7 +47,7 @@ void addBox(std::vector<Plane>& out, const Bounds& b, double pad) {
 // Half-spaces holding E(P): every ray leaving the box away from the light (away(p) = p * w - xyz).
 // Lights with w < 0 extrude toward the light's mirror; they get no planes (E is then unbounded by
 // them, which only widens).
-void addShadowHull(std::vector<Plane>& out, const Bounds& b, glm::dvec4 light, double tol) {
+void addShadowHull(Planes& out, const Bounds& b, glm::dvec4 light, double tol) {
     if (light.w < 0.0) return;
     const dvec3 xyz(light);
     // Box faces the rays cannot leave: max over the box of dot(o, away) = w * c - dot(o, xyz) <= 0.
@@ -71,7 +83,7 @@ void addShadowHull(std::vector<Plane>& out, const Bounds& b, glm::dvec4 light, d
 }
 
 // The frustum (near plane and four sides, widened by 2%), inward normals.
-void addFrustum(std::vector<Plane>& out, const Camera& cam, const CameraBasis& basis) {
+void addFrustum(Planes& out, const Camera& cam, const CameraBasis& basis) {
     const dvec3 eye(cam.eye), f(basis.forward), r(basis.right), u(basis.up);
     const double tx = 1.02 * basis.tanHalfX, ty = 1.02 * basis.tanHalfY;
     for (const dvec3& n : {f + r / tx, f - r / tx, f + u / ty, f - u / ty}) {
@@ -140,7 +152,7 @@ void addTruncation(StreamCut& zpass, const Bounds& receivers, glm::vec4 light) {
 }  // namespace
 
 std::vector<glm::dvec4> shadowHullPlanes(const Bounds& part, glm::vec4 light, double tol) {
-    std::vector<Plane> planes;
+    Planes planes;
     if (!part.empty()) addShadowHull(planes, part, glm::dvec4(light), tol);
     std::vector<glm::dvec4> out;
     for (const Plane& p : planes) out.push_back(glm::dvec4(p.n, p.d));
@@ -163,7 +175,7 @@ PixelRect shadowScreenRect(const Bounds& part, const Bounds& receivers, glm::vec
     if (part.empty() || receivers.empty()) return rect;
     const CameraBasis basis = cameraBasis(cam, width, height);
     const double scale = sceneScale(receivers, cam), tol = 1e-6 * scale;
-    std::vector<Plane> planes;
+    Planes planes;
     addBox(planes, receivers, tol + 1e-5 * glm::length(dvec3(receivers.max) - dvec3(receivers.min)));
     addFrustum(planes, cam, basis);
     addShadowHull(planes, part, glm::dvec4(light), tol);

@@ -39,12 +39,12 @@ VkPipeline createStencilDoubling(const vk::Device& dev, VkPipelineLayout layout,
 namespace {
 
 void bindRects(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
-               const std::vector<DoublingRect>& rects) {
+               Span<DoublingRect> rects) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     vk::pushStorageBuffers(dev, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, {{rects[0].counters, 0, VK_WHOLE_SIZE}});
 }
 
-void drawRects(VkCommandBuffer cmd, VkPipelineLayout layout, VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects) {
+void drawRects(VkCommandBuffer cmd, VkPipelineLayout layout, VkShaderStageFlags pushStages, Span<DoublingRect> rects) {
     for (const DoublingRect& r : rects) {
         vkCmdPushConstants(cmd, layout, pushStages, 0, sizeof(uint32_t), &r.slot);
         vkCmdDrawIndirect(cmd, r.counters, r.drawOffset, 1, sizeof(VkDrawIndirectCommand));
@@ -65,14 +65,14 @@ VkPipeline createCountDoubling(const vk::Device& dev, VkPipelineLayout layout, V
 }
 
 void recordCountDoubling(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
-                         VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects) {
+                         VkShaderStageFlags pushStages, Span<DoublingRect> rects) {
     if (rects.empty()) return;
     bindRects(dev, cmd, pipeline, layout, rects);
     drawRects(cmd, layout, pushStages, rects);
 }
 
 void recordParityBit(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
-                     VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects, uint32_t bit) {
+                     VkShaderStageFlags pushStages, Span<DoublingRect> rects, uint32_t bit) {
     if (rects.empty()) return;
     bindRects(dev, cmd, pipeline, layout, rects);
     vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, bit & 1u);

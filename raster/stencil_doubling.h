@@ -27,6 +27,8 @@
 #pragma once
 #include <vector>
 
+#include "../compute/span.h"
+
 #include "../compute/vk/context.h"
 
 namespace svgen {
@@ -50,13 +52,13 @@ struct DoublingRect {
 // first push constant word (pushStages: the layout's push-constant stages): the caller pushes its
 // own again. All rectangles must name the same counters buffer.
 void recordParityBit(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
-                     VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects, uint32_t bit);
+                     VkShaderStageFlags pushStages, Span<DoublingRect> rects, uint32_t bit);
 
 
 // The doubling for the unwrapped R32F crossing count (stencil-overflow detection), after the up
 // and down draws: one pass per rectangle, blended (DST_COLOR, ONE), so count -> 2 count.
 VkPipeline createCountDoubling(const vk::Device& dev, VkPipelineLayout layout, VkFormat depthStencilFormat, VkFormat countFormat);
 void recordCountDoubling(const vk::Device& dev, VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout,
-                         VkShaderStageFlags pushStages, const std::vector<DoublingRect>& rects);
+                         VkShaderStageFlags pushStages, Span<DoublingRect> rects);
 
 }  // namespace svgen

@@ -79,7 +79,7 @@ void destroyTileCullPass(const vk::Device& dev, TileCullPass* p) {
     delete p;
 }
 
-void prepareTileCull(const vk::Device& dev, TileCullPass& p, const std::vector<TileCullSlot>& slots, VkExtent2D extent,
+void prepareTileCull(const vk::Device& dev, TileCullPass& p, Span<TileCullSlot> slots, VkExtent2D extent,
                      uint32_t tileSize) {
     const VkDeviceSize align = std::max<VkDeviceSize>(16, dev.properties.limits.minStorageBufferOffsetAlignment);
     const size_t n = std::max<size_t>(slots.size(), 1);
@@ -115,8 +115,9 @@ void prepareTileCull(const vk::Device& dev, TileCullPass& p, const std::vector<T
 }
 
 void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& p, VkImage depthStencil, VkBuffer positions,
-                    const std::vector<TileCullStreams>& streams, uint32_t ring) {
-    std::vector<size_t> lights;
+                    Span<TileCullStreams> streams, uint32_t ring) {
+    std::vector<size_t>& lights = p.lights;
+    lights.clear();
     VkDeviceSize triangles = 1;
     for (size_t l = 0; l < p.active.size() && l < streams.size(); ++l)
         if (p.active[l]) lights.push_back(l), triangles = std::max(triangles, streams[l].indexBytes / 12);

@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "stencil_gpu_layout.h"
+#include "../compute/span.h"
 #include "../compute/vk/buffer.h"
 
 namespace svgen {
@@ -60,6 +61,7 @@ struct TileCullPass {
     vk::Buffer decisions;              // per slot two uvec4 per triangle its streams can hold
     VkDeviceSize frameStride = 0, stateStride = 0, binDrawStride = 0, pieceStride = 0, decisionStride = 0;
     std::vector<bool> active;          // per slot: it culls this frame
+    std::vector<size_t> lights;        // recordTileCull's active slots (kept: no allocation per frame)
     VkExtent2D extent{};
     uint32_t tileSize = 64, tilesX = 0, tilesY = 0;
     uint32_t capacity = 0;             // indices of pieces per slot; grows after an overflow
@@ -78,7 +80,7 @@ void destroyTileCullPass(const vk::Device& dev, TileCullPass* pass);
 
 // Fills every slot's TileFrame and sizes the buffers for the frame (their contents are lost where
 // they grow: no frame recorded before may still be pending then).
-void prepareTileCull(const vk::Device& dev, TileCullPass& pass, const std::vector<TileCullSlot>& slots, VkExtent2D extent,
+void prepareTileCull(const vk::Device& dev, TileCullPass& pass, Span<TileCullSlot> slots, VkExtent2D extent,
                      uint32_t tileSize);
 
 // After the depth pre-pass and the generation (outside a rendering): the depth copied from the
@@ -93,7 +95,7 @@ struct TileCullStreams {
     VkDeviceSize indexBytes = 0;  // the stream buffer's size: it holds at most indexBytes / 12 triangles
 };
 void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& pass, VkImage depthStencil, VkBuffer positions,
-                    const std::vector<TileCullStreams>& streams, uint32_t ring);
+                    Span<TileCullStreams> streams, uint32_t ring);
 
 // Where command c (0: zpass, 1: upParity, 2: downParity, 3: upTwice, 4: downTwice) of slot s's
 // bin for tile (tx, ty) lies in binDraws: tileDrawBase(s) + (c * tiles + ty * tilesX + tx) * 20.

@@ -104,7 +104,12 @@ protected:
         std::vector<uint8_t> stencil;  // per light: count modulo 256 per pixel
         std::vector<uint8_t> mask;     // per light: recordShadowMask's mask
         std::vector<float> depth;
-        FrameStatus status;
+        // collect's status, copied (its slots are svgen's until the next collect).
+        struct Status {
+            bool recorded = false, overflowed = false;
+            uint32_t requiredIndices = 0, capacity = 0;
+            std::vector<SlotCounters> slots;
+        } status;
     };
     // Per light: pre-pass of every instance, then that light's slots counted into a cleared stencil,
     // then every instance's shadow mask into an R8 attachment cleared to 128. countVolumes false
@@ -122,7 +127,7 @@ protected:
         StencilPass* pass = createStencilPass(ctx, st);
         p.frame = frame;
         VkCommandBuffer cmd = dev().begin();
-        const std::vector<VolumeDraw> draws = record(ctx, volumes, cmd, p);
+        const DrawList draws = record(ctx, volumes, cmd, p);
         const VkPipelineStageFlags2 tests = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
         const VkAccessFlags2 rw = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
         for (uint32_t l = 0; l < p.lightCount; ++l) {
@@ -159,7 +164,7 @@ protected:
             std::vector<VolumeDraw> mine;
             for (const VolumeDraw& d : draws)
                 if (d.light == l) mine.push_back(d);
-            if (countVolumes) recordStencilVolumes(ctx, pass, cmd, p.mesh, mine);
+            if (countVolumes) recordStencilVolumes(ctx, pass, cmd, p.mesh, {mine.data(), uint32_t(mine.size())});
             for (uint32_t i = 0; i < p.instanceCount; ++i)
                 recordShadowMask(ctx, pass, cmd, p.mesh, p.instances ? p.instances[i] : Instance{}, p.view, p.lights[l]);
             vkCmdEndRendering(cmd);
@@ -184,7 +189,8 @@ protected:
                           VK_ACCESS_2_HOST_READ_BIT);
         dev().submitAndWait(cmd);
         Frame f;
-        f.status = collect(ctx, volumes, frame);
+        const FrameStatus& status = collect(ctx, volumes, frame);
+        f.status = {status.recorded, status.overflowed, status.requiredIndices, status.capacity, {status.slots.begin(), status.slots.end()}};
         const auto* s = static_cast<const uint8_t*>(stencil.mapped);
         f.stencil.assign(s, s + size_t(w) * h * p.lightCount);
         const auto* mk = static_cast<const uint8_t*>(masks.mapped);
@@ -612,7 +618,7 @@ TEST_F(Api, FillCutsLeaveTheMasksExact) {
                 p.cuts = RecordParams::Cuts{};
                 VkCommandBuffer cmd = dev().begin();
                 p.frame = frame++;
-                const std::vector<VolumeDraw> draws = record(ctx, volumes, cmd, p);
+                const DrawList draws = record(ctx, volumes, cmd, p);
                 dev().submitAndWait(cmd);
                 collect(ctx, volumes, p.frame);
                 for (const VolumeDraw& d : draws) {
@@ -657,9 +663,9 @@ TEST_F(Api, TileCullingLeavesTheMasksExact) {
         for (size_t l = 0; l < lights.size(); ++l) {
             EXPECT_EQ(a[l], b[l]) << "rule " << int(rule) << ", light " << l;
             EXPECT_GT(std::count(b[l].begin(), b[l].end(), uint8_t(kMaskShadow)), 2000) << "the city casts shadows";
-            split += culled.status().slots.at(l).tileSplitTriangles + culled.status().slots.at(l).tileDroppedTriangles;
-            EXPECT_EQ(whole.status().slots.at(l).tileSplitTriangles + whole.status().slots.at(l).tileDroppedTriangles, 0u);
-            EXPECT_FALSE(culled.status().slots.at(l).tileOverflowed);
+            split += culled.status().slots[uint32_t(l)].tileSplitTriangles + culled.status().slots[uint32_t(l)].tileDroppedTriangles;
+            EXPECT_EQ(whole.status().slots[uint32_t(l)].tileSplitTriangles + whole.status().slots[uint32_t(l)].tileDroppedTriangles, 0u);
+            EXPECT_FALSE(culled.status().slots[uint32_t(l)].tileOverflowed);
         }
         EXPECT_GT(split, 0u) << "rule " << int(rule) << ": sides pass behind the boxes nearest the eye";
     }

@@ -1,5 +1,6 @@
 #include "pipeline.h"
 
+#include <array>
 #include <string>
 
 #include "shaders.h"
@@ -162,8 +163,9 @@ VkPipelineColorBlendAttachmentState maxOf(VkColorComponentFlags components) {
 }
 
 void pushStorageBuffers(const Device& dev, VkCommandBuffer cmd, VkPipelineBindPoint bind, VkPipelineLayout layout,
-                        const std::vector<VkDescriptorBufferInfo>& buffers) {
-    std::vector<VkWriteDescriptorSet> writes(buffers.size());
+                        Span<VkDescriptorBufferInfo> buffers) {
+    if (buffers.size() > kMaxPushedBuffers) throw VulkanError("pushStorageBuffers: more than 16 bindings");
+    std::array<VkWriteDescriptorSet, kMaxPushedBuffers> writes{};
     for (size_t i = 0; i < buffers.size(); ++i) {
         writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         writes[i].dstBinding = uint32_t(i);
@@ -171,7 +173,7 @@ void pushStorageBuffers(const Device& dev, VkCommandBuffer cmd, VkPipelineBindPo
         writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
         writes[i].pBufferInfo = &buffers[i];
     }
-    dev.cmdPushDescriptorSet(cmd, bind, layout, 0, uint32_t(writes.size()), writes.data());
+    dev.cmdPushDescriptorSet(cmd, bind, layout, 0, uint32_t(buffers.size()), writes.data());
 }
 
 }  // namespace svgen::vk

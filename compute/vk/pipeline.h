@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "context.h"
+#include "../span.h"
 
 namespace svgen::vk {
 
@@ -51,8 +52,9 @@ VkPipelineColorBlendAttachmentState additiveRgb();
 // Keeps the larger of source and destination in the given components (blend op MAX).
 VkPipelineColorBlendAttachmentState maxOf(VkColorComponentFlags components);
 
-// Pushes storage-buffer descriptors for bindings 0..buffers.size()-1 (whole ranges).
+// Pushes storage-buffer descriptors for bindings 0..buffers.size()-1 (at most kMaxPushedBuffers).
+constexpr size_t kMaxPushedBuffers = 16;
 void pushStorageBuffers(const Device& dev, VkCommandBuffer cmd, VkPipelineBindPoint bind, VkPipelineLayout layout,
-                        const std::vector<VkDescriptorBufferInfo>& buffers);
+                        Span<VkDescriptorBufferInfo> buffers);
 
 }  // namespace svgen::vk

@@ -1,5 +1,7 @@
 #include "shadow_masks.h"
 
+#include <array>
+
 #include <cstring>
 
 namespace embed {
@@ -118,7 +120,7 @@ void recordPrepass(VkCommandBuffer cmd, const SvgenObjects& s, const Resources& 
 
 // The light's pass, on the pre-pass's depth: stencil cleared, the mask cleared to 128 (no
 // geometry), stencil count of this light's slots, mask.
-void recordLight(VkCommandBuffer cmd, const SvgenObjects& s, const Resources& r, const std::vector<svgen::VolumeDraw>& draws,
+void recordLight(VkCommandBuffer cmd, const SvgenObjects& s, const Resources& r, svgen::DrawList draws,
                  const svgen::View& view, const svgen::Light& light, uint32_t index) {
     const VkPipelineStageFlags2 tests = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
     const VkAccessFlags2 dsAccess = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
@@ -134,10 +136,11 @@ void recordLight(VkCommandBuffer cmd, const SvgenObjects& s, const Resources& r,
     VkRenderingAttachmentInfo stencil = attachmentInfo(r.depthStencil.view, ds, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_DONT_CARE);
     stencil.clearValue.depthStencil = {0.0f, 0};
     beginRendering(cmd, view, color, depth, stencil);
-    std::vector<svgen::VolumeDraw> mine;
+    std::array<svgen::VolumeDraw, svgen::kMaxSlots> mine;  // this light's slots
+    uint32_t count = 0;
     for (const svgen::VolumeDraw& d : draws)
-        if (d.light == index) mine.push_back(d);
-    svgen::recordStencilVolumes(s.ctx, s.pass, cmd, s.mesh, mine);
+        if (d.light == index) mine[count++] = d;
+    svgen::recordStencilVolumes(s.ctx, s.pass, cmd, s.mesh, {mine.data(), count});
     svgen::recordShadowMask(s.ctx, s.pass, cmd, s.mesh, svgen::Instance{}, view, light);
     vkCmdEndRendering(cmd);
 }
@@ -166,7 +169,7 @@ struct ShadowMasks::State {
     svgen::PositionBuffer positions;
     svgen::RecordParams params;
     uint64_t nextFrame = 0;       // RecordParams::frame: the API's frame number, one per submission
-    svgen::FrameStatus status;    // the last frame's
+    svgen::FrameStatus status;    // the last frame's (its slots: svgen's storage, until the next collect)
     double msPerTick = 0.0;       // timestampPeriod, in milliseconds
     uint64_t tickMask = ~0ull;    // the queue family's timestampValidBits
     explicit State(const CallerDevice& dev) : r{dev} {}
@@ -271,7 +274,7 @@ double ShadowMasks::draw() {
             }
             // The pre-pass first: record reads its depth for tile culling (RecordParams::depthImage).
             recordPrepass(cmd, st.s, st.r, st.view);
-            const std::vector<svgen::VolumeDraw> draws = svgen::record(st.s.ctx, st.s.volumes, cmd, st.params);
+            const svgen::DrawList draws = svgen::record(st.s.ctx, st.s.volumes, cmd, st.params);
             for (uint32_t l = 0; l < st.params.lightCount; ++l) {
                 recordLight(cmd, st.s, st.r, draws, st.view, st.lights[l], l);
                 if (st.r.timestamps && l + 1 == st.params.lightCount)

@@ -43,7 +43,7 @@ public:
     uint32_t triangles() const;
 
     // svgen::collect's status of the last frame drawn (per slot: silhouettes, tile culling's split
-    // and dropped triangles).
+    // and dropped triangles); its slots are valid until the next frame is drawn.
     const svgen::FrameStatus& status() const;
 
     struct State;

@@ -136,7 +136,7 @@ void run(const char* path) {
     check(vkBeginCommandBuffer(cmd, &begin), "vkBeginCommandBuffer");
     svgen::RecordParams params;
     params.mesh = mesh, params.lights = &light, params.lightCount = 1, params.view = view, params.frame = 0;
-    const std::vector<svgen::VolumeDraw> draws = svgen::record(ctx, volumes, cmd, params);
+    const svgen::DrawList draws = svgen::record(ctx, volumes, cmd, params);  // valid until the next record
     barrier(cmd, depth.image, VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
             VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL);
     barrier(cmd, mask.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);

@@ -273,7 +273,7 @@ void recordLight(const FrameContext& f, VkCommandBuffer cmd, size_t l) {
         // The public API counts svgen::record's volumes (their cuts and tile pieces) into the stencil.
         // (A finite far plane, the failure the stability suite shows, is not the API's: the
         // renderer's own pipelines draw that with its projection.)
-        recordStencilVolumes(f.r.api, f.r.stencil, cmd, f.scene.mesh, {(*f.draws)[l]});
+        recordStencilVolumes(f.r.api, f.r.stencil, cmd, f.scene.mesh, {&(*f.draws)[l], 1});
         vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, 0);  // the light pass tests stencil == 0
         pushRaster(f, cmd, light.position, glm::vec4(light.color, 0.0f), l);
     } else {
@@ -384,7 +384,8 @@ void recordGeneration(const FrameContext& f, VkCommandBuffer cmd) {
     p.receivers = &f.scene.bounds;
     p.depthImage = f.targets.depth.image;
     p.depthFormat = f.r.pipelines.formats.depthStencil;
-    *f.draws = record(f.r.api, f.r.volumes, cmd, p);
+    const DrawList draws = record(f.r.api, f.r.volumes, cmd, p);
+    f.draws->assign(draws.begin(), draws.end());
 }
 
 void recordLights(const FrameContext& f, VkCommandBuffer cmd) {
@@ -669,7 +670,7 @@ void submitFrame(const FrameContext& f) {
 // The API's way: the frame's counters are read after its fence, and an overflowed frame (which
 // drew no volume of the light) is drawn again with grown streams. False: draw it again.
 bool collectVolumes(Renderer& r, uint64_t frame, size_t lights, const std::vector<VolumeDraw>& draws, FrameResult& out) {
-    const FrameStatus st = collect(r.api, r.volumes, frame);
+    const FrameStatus& st = collect(r.api, r.volumes, frame);
     if (st.overflowed && out.regenerations < kMaxRegenerations) {
         ++out.regenerations;
         return false;
