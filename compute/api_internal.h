@@ -35,8 +35,18 @@ struct Mesh {
     vk::Uploader upload;
 };
 
-// Counters of up to kReadbackFrames frames in flight, kMaxSlots each.
-constexpr uint32_t kReadbackFrames = 4;
+// The read-back ring holds the counters of kReadbackFrames (svgen.h) frames in flight, kMaxSlots each.
+
+// Growth without a stall: a buffer record outgrows is replaced by a new one from that frame on;
+// the old one is retired with the last frame recorded before (the newest that may use it), and
+// released by the collect after which no frame up to that one is pending (svgen.h's rule: at
+// most kReadbackFrames frames recorded and not yet collected, frame numbers increasing), or by
+// destroyVolumes. Nothing waits for the device.
+struct Retired {
+    GeneratorOutput out;  // a whole generator output (streams, counters, lists), or
+    vk::Buffer buffer;    // one of tile culling's buffers
+    uint64_t lastFrame = 0;
+};
 
 struct Volumes {
     GeneratorOutput out;
@@ -50,6 +60,9 @@ struct Volumes {
     std::array<uint64_t, kReadbackFrames> frame{};
     std::array<uint32_t, kReadbackFrames> slots{};  // 0: nothing recorded there (or collected)
     std::array<bool, kReadbackFrames> tiled{};      // the frame there ran tile culling
+    bool recordedAny = false;
+    uint64_t lastFrame = 0;        // the newest frame recorded
+    std::vector<Retired> retired;  // outgrown buffers earlier frames may still use
     TileCullPass* tiles = nullptr;  // tile culling's kernels and buffers, made at its first use
     // What record and collect return, and their working storage: kept from frame to frame, so
     // that once sized they allocate nothing (svgen.h).

@@ -14,7 +14,15 @@ struct Span {
     size_t count = 0;
     Span() = default;
     Span(const T* p, size_t n) : ptr(p), count(n) {}
-    Span(std::initializer_list<T> l) : ptr(l.begin()), count(l.size()) {}  // valid for the call it is passed to
+    // A braced list lives until the end of the call it is passed to: a Span of it is a parameter only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Winit-list-lifetime"
+#endif
+    Span(std::initializer_list<T> l) : ptr(l.begin()), count(l.size()) {}
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
     template <class A>
     Span(const std::vector<T, A>& v) : ptr(v.data()), count(v.size()) {}
     template <size_t N>

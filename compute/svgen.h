@@ -33,6 +33,8 @@
 //       devices may live and record at once (0.4 refused a second live VkInstance). Nothing
 //       allocated per frame: record returns a DrawList and collect a const FrameStatus& (slots a
 //       ListView), both views into the volumes' storage; recordStencilVolumes takes a DrawList.
+//       Growth without a stall: up to kReadbackFrames (4) frames in flight, frame numbers
+//       increasing (record refuses others), outgrown buffers released by collect.
 //  0.4  Tile culling in the API (RecordParams::Cuts::tiles, tileSize, tileMinTriangles; depthImage,
 //       depthFormat; VolumeDraw's tile fields, tileDrawOffset, recordTilePieces; SlotCounters' tile counts), on
 //       by default for meshes from 50k triangles when the pre-pass depth is given. One eye-relative
@@ -207,11 +209,14 @@ struct Volumes;
 // record; otherwise both streams start with that many indices (a small value exercises the
 // overflow path) and the list with one entry per edge; so do tile culling's pieces (per slot).
 Volumes* createVolumes(Context* ctx, uint32_t initialIndices = 0);
-// The caller makes sure no submitted frame that used the volumes is still pending.
+// The caller makes sure no submitted frame that used the volumes is still pending (uncollected
+// frames need not be collected first).
 void destroyVolumes(Context* ctx, Volumes* volumes);
 
 // Each (instance, light) pair is one slot: instanceCount * lightCount <= kMaxSlots per record.
 constexpr uint32_t kMaxSlots = 16;
+// The most frames recorded with one Volumes and not yet collected (record's rule on frames in flight).
+constexpr uint32_t kReadbackFrames = 4;
 
 // How a side of multiplicity 2 counts twice.
 enum class SideDoubling : uint32_t {
@@ -382,12 +387,19 @@ void recordTilePieces(Context* ctx, VkCommandBuffer cmd, const VolumeDraw& d, ui
 // generation kernels for every slot, and a copy of the counters into the read-back ring. Barriers:
 // before, it waits for the previous frame's volume draws and copies (index, indirect, vertex,
 // transfer reads); after, the streams and draw commands are visible to index input, indirect and
-// vertex-shader reads. record (re)allocates the streams on first use, for another mesh, for more
-// slots than before, when the caps alone need more than a z-fail stream holds, and after a
-// collected overflow; so do tile culling's buffers at its first use, for a larger view or more
-// slots, and after a collected overflow of its pieces. Then every frame recorded before with these
-// volumes must have completed (one frame in flight, or collect before record). With
-// RecordParams::depthImage, record also reads the pre-pass depth: see there for its barriers.
+// vertex-shader reads. With RecordParams::depthImage, record also reads the pre-pass depth: see
+// there for its barriers.
+// Frames in flight: up to kReadbackFrames (4) frames may be recorded with the same volumes and not
+// yet collected; their frame numbers (RecordParams::frame) must increase from record to record,
+// and collect must be called once for each recorded frame, after its submission has completed.
+// record refuses (InvalidInput) a frame number that does not increase, and a fifth frame while
+// four are uncollected; it never waits for the device (nor does collect, or any helper below).
+// Growth without a stall: record makes new streams on first use, for another mesh, for more slots
+// than before, when the caps alone need more than a z-fail stream holds, and after a collected
+// overflow; so does tile culling with its buffers at its first use, for a larger view or more
+// slots, and after a collected overflow of its pieces. This frame and the later ones use the new
+// buffers; the old ones stay alive for the frames in flight that use them and are released by the
+// collect after which all of those are collected (or by destroyVolumes).
 // The draws live in the volumes' storage: the view is valid until the next record with these
 // volumes (or destroyVolumes). After the first frame of a given mesh, slot count and view size
 // (and once the streams have grown to what the frames need), record and collect allocate no host

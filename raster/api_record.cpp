@@ -200,8 +200,48 @@ Volumes* createVolumes(Context* ctx, uint32_t initialIndices) {
     return v;
 }
 
+namespace {
+
+void release(const vk::Device& dev, Retired& r) {
+    if (!r.out.indices.empty()) destroyGeneratorOutput(dev, r.out);
+    vk::destroyBuffer(dev, r.buffer);
+}
+
+// Retires what this record replaced: with the frame recorded last before it (released at once
+// when there is none).
+void retire(const vk::Device& dev, Volumes& v, Retired r) {
+    if (!v.recordedAny) return release(dev, r);
+    r.lastFrame = v.lastFrame;
+    v.retired.push_back(std::move(r));
+}
+
+void retireTileBuffers(const vk::Device& dev, Volumes& v) {
+    for (const vk::Buffer& b : v.tiles->replaced) retire(dev, v, Retired{{}, b, 0});
+    v.tiles->replaced.clear();
+}
+
+// Releases what no pending frame can use any more: every frame up to its tag has been collected.
+void releaseRetired(const vk::Device& dev, Volumes& v) {
+    bool pending = false;
+    uint64_t oldest = 0;
+    for (uint32_t r = 0; r < kReadbackFrames; ++r)
+        if (v.slots[r] && (!pending || v.frame[r] < oldest)) pending = true, oldest = v.frame[r];
+    for (size_t i = 0; i < v.retired.size();) {
+        if (pending && v.retired[i].lastFrame >= oldest) {
+            ++i;
+            continue;
+        }
+        release(dev, v.retired[i]);
+        v.retired[i] = std::move(v.retired.back());
+        v.retired.pop_back();
+    }
+}
+
+}  // namespace
+
 void destroyVolumes(Context* ctx, Volumes* v) {
     if (!v) return;
+    for (Retired& r : v->retired) release(ctx->dev, r);
     if (!v->out.indices.empty()) destroyGeneratorOutput(ctx->dev, v->out);
     vk::destroyBuffer(ctx->dev, v->readback);
     vk::destroyBuffer(ctx->dev, v->cuts);
@@ -212,6 +252,15 @@ void destroyVolumes(Context* ctx, Volumes* v) {
 DrawList record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, const RecordParams& p) {
     require(ctx && vol && cmd, "svgen::record: context, volumes and command buffer are required");
     validate(p);
+    require(!vol->recordedAny || p.frame > vol->lastFrame, [&] {
+        return "svgen::record: frame " + std::to_string(p.frame) + " after frame " + std::to_string(vol->lastFrame) +
+               ": frame numbers must increase from record to record with the same volumes";
+    });
+    const uint32_t pendingRing = uint32_t(p.frame % kReadbackFrames);
+    require(vol->slots[pendingRing] == 0, [&] {
+        return "svgen::record: frame " + std::to_string(vol->frame[pendingRing]) + " is not collected yet: at most " +
+               std::to_string(kReadbackFrames) + " frames may be in flight (recorded and not collected) with the same volumes";
+    });
     const Mesh& m = *p.mesh;
     const float aspect = float(p.view.width) / float(p.view.height);
     const glm::dmat4 viewProj = viewProjection(p.view);
@@ -301,8 +350,9 @@ DrawList record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, const RecordPar
     if (vol->grow.zfail || !fits(*vol, m, slots)) {
         StreamCapacity want = vol->grow.zfail ? vol->grow : initialCapacity(ctx->dev, m.gpu, plans);
         if (!vol->grow.zfail && vol->initialIndices) want = {vol->initialIndices, vol->initialIndices, 0};  // list: every edge
-        if (!vol->out.indices.empty()) destroyGeneratorOutput(ctx->dev, vol->out);
-        vol->out = createGeneratorOutput(ctx->dev, m.gpu, want, std::max<uint32_t>(slots, vol->out.lightSlots));
+        GeneratorOutput grown = createGeneratorOutput(ctx->dev, m.gpu, want, std::max<uint32_t>(slots, vol->out.lightSlots));
+        if (!vol->out.indices.empty()) retire(ctx->dev, *vol, Retired{std::move(vol->out), {}, 0});
+        vol->out = std::move(grown);
         vol->sizedFor = &m;
         vol->grow = StreamCapacity{};
     }
@@ -326,12 +376,14 @@ DrawList record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, const RecordPar
             if (vol->initialIndices) vol->tiles->capacity = vol->initialIndices;  // exercises the pieces' overflow path
         }
         prepareTileCull(ctx->dev, *vol->tiles, tileSlots, {p.view.width, p.view.height}, p.cuts.tileSize);
+        retireTileBuffers(ctx->dev, *vol);
         std::vector<TileCullStreams>& streams = vol->tileStreams;
         streams.clear();
         for (uint32_t s = 0; s < slots; ++s)
             streams.push_back({vol->out.counters.buffer, countersOffset(s, offsetof(gpu::GenCounters, zfail)), vol->out.indices[s].buffer,
                                vol->out.indices[s].size});
         recordTileCull(ctx->dev, cmd, *vol->tiles, p.depthImage, m.gpu.genPositions.buffer, streams, ring);
+        retireTileBuffers(ctx->dev, *vol);
     }
     // collect reads this frame's TileStates only where its kernels ran (recordTileCull runs none
     // when no slot's z-pass stream is drawn).
@@ -341,6 +393,8 @@ DrawList record(Context* ctx, Volumes* vol, VkCommandBuffer cmd, const RecordPar
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
     vol->frame[ring] = p.frame;
     vol->slots[ring] = slots;
+    vol->recordedAny = true;
+    vol->lastFrame = p.frame;
     for (uint32_t s = 0; s < slots; ++s) {
         draws[s].indexBuffer = vol->out.indices[s].buffer;
         draws[s].indirectBuffer = vol->out.counters.buffer;
@@ -411,6 +465,7 @@ const FrameStatus& collect(Context* ctx, Volumes* vol, uint64_t frame) {
     st.capacity = vol->out.zfailCapacity + vol->out.zpassCapacity;
     if (vol->tiled[ring] && vol->tiles) growTileCapacity(*vol->tiles, ring, vol->slots[ring]);
     vol->slots[ring] = 0;
+    releaseRetired(ctx->dev, *vol);
     if (st.overflowed && vol->sizedFor) {
         const uint64_t worst = vol->sizedFor->gpu.worstCaseIndices;
         const auto grown = [worst](uint32_t need, uint32_t have) {
@@ -427,10 +482,15 @@ const FrameStatus& collect(Context* ctx, Volumes* vol, uint64_t frame) {
             zfail = needZFail + spare * (zfail - needZFail) / wanted;
             zpass = needZPass + spare * (zpass - needZPass) / wanted;
         }
-        vol->grow.zfail = uint32_t(zfail);
-        vol->grow.zpass = uint32_t(zpass);
         const uint32_t edges = std::max<uint32_t>(vol->sizedFor->gpu.edgeCount, 1);
-        vol->grow.silhouettes = std::max(vol->out.silhouetteCapacity, uint32_t(std::min<uint64_t>(uint64_t(required.silhouettes) * 5 / 4, edges)));
+        const StreamCapacity want{uint32_t(zfail), uint32_t(zpass),
+                                  std::max(vol->out.silhouetteCapacity, uint32_t(std::min<uint64_t>(uint64_t(required.silhouettes) * 5 / 4, edges)))};
+        // A frame recorded before the streams last grew asks for what they may hold already.
+        const bool more = required.zfail > vol->out.zfailCapacity || required.zpass > vol->out.zpassCapacity ||
+                          required.silhouettes > vol->out.silhouetteCapacity;
+        if (more && (want.zfail > vol->grow.zfail || want.zpass > vol->grow.zpass || want.silhouettes > vol->grow.silhouettes))
+            vol->grow = {std::max(want.zfail, vol->grow.zfail), std::max(want.zpass, vol->grow.zpass),
+                         std::max(want.silhouettes, vol->grow.silhouettes)};
     }
     return st;
 }

@@ -41,6 +41,15 @@ VkPipeline splitKernel(const vk::Device& dev, VkPipelineLayout layout, uint32_t 
     return vk::createComputePipeline(dev, layout, "tile_split.comp", &info);
 }
 
+// b holds at least size bytes: a new buffer where it did not, the old one kept for the caller in
+// p.replaced (earlier frames in flight may read it). Storage usage plus extra.
+void grow(const vk::Device& dev, TileCullPass& p, vk::Buffer& b, VkDeviceSize size, VkBufferUsageFlags extra = 0) {
+    if (b.buffer && b.size >= size) return;
+    if (b.buffer) p.replaced.push_back(b);
+    b = vk::Buffer{};  // never an alias of a replaced buffer, even when createBuffer throws
+    b = vk::createBuffer(dev, size > 16 ? size : 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | extra, vk::MemoryUse::DeviceLocal);
+}
+
 }  // namespace
 
 TileCullPass* createTileCullPass(const vk::Device& dev, uint32_t rings, uint32_t slots) {
@@ -76,6 +85,7 @@ void destroyTileCullPass(const vk::Device& dev, TileCullPass* p) {
     vk::destroyPipelines(dev, {p->depth, p->args, p->count, p->scan, p->write}, p->layout, p->setLayout);
     for (vk::Buffer* b : {&p->frames, &p->depthFloats, &p->farthest, &p->state, &p->binDraws, &p->pieces, &p->readback, &p->decisions})
         vk::destroyBuffer(dev, *b);
+    for (vk::Buffer& b : p->replaced) vk::destroyBuffer(dev, b);
     delete p;
 }
 
@@ -91,12 +101,12 @@ void prepareTileCull(const vk::Device& dev, TileCullPass& p, Span<TileCullSlot> 
     p.stateStride = vk::alignUp(stateBytes(p), align);
     p.binDrawStride = vk::alignUp(VkDeviceSize(gpu::SVGEN_TILE_COMMANDS) * tileCount(p) * sizeof(gpu::DrawIndexed), align);
     p.pieceStride = vk::alignUp(VkDeviceSize(p.capacity) * 4, align);
-    vk::ensureStorageBuffer(dev, p.frames, p.frameStride * n, vk::MemoryUse::DeviceLocal);
-    vk::ensureStorageBuffer(dev, p.depthFloats, VkDeviceSize(extent.width) * extent.height * 4, vk::MemoryUse::DeviceLocal);
-    vk::ensureStorageBuffer(dev, p.farthest, VkDeviceSize(tileCount(p)) * 4, vk::MemoryUse::DeviceLocal);
-    vk::ensureStorageBuffer(dev, p.state, p.stateStride * n, vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
-    vk::ensureStorageBuffer(dev, p.binDraws, p.binDrawStride * n, vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
-    vk::ensureStorageBuffer(dev, p.pieces, p.pieceStride * n, vk::MemoryUse::DeviceLocal, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    grow(dev, p, p.frames, p.frameStride * n);
+    grow(dev, p, p.depthFloats, VkDeviceSize(extent.width) * extent.height * 4);
+    grow(dev, p, p.farthest, VkDeviceSize(tileCount(p)) * 4);
+    grow(dev, p, p.state, p.stateStride * n, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    grow(dev, p, p.binDraws, p.binDrawStride * n, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    grow(dev, p, p.pieces, p.pieceStride * n, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     p.active.assign(slots.size(), false);
     p.frameData.assign(slots.size(), gpu::TileFrame{});
     for (size_t l = 0; l < slots.size(); ++l) {
@@ -124,7 +134,7 @@ void recordTileCull(const vk::Device& dev, VkCommandBuffer cmd, TileCullPass& p,
     if (lights.empty()) return;
     const VkDeviceSize align = std::max<VkDeviceSize>(16, dev.properties.limits.minStorageBufferOffsetAlignment);
     p.decisionStride = vk::alignUp(triangles * 32, align);
-    vk::ensureStorageBuffer(dev, p.decisions, p.decisionStride * p.active.size(), vk::MemoryUse::DeviceLocal);
+    grow(dev, p, p.decisions, p.decisionStride * p.active.size());
     // The generation's commands and streams are read (the streams rewritten) here; the earlier
     // frames' kernels and draws that read these buffers come before in submission order.
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_SHADER_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
@@ -191,7 +201,7 @@ bool growTileCapacity(TileCullPass& p, uint32_t ring, uint32_t slots) {
         const gpu::TileState s = tileState(p, ring, l);
         if (s.overflow) required = std::max(required, s.required);
     }
-    if (!required) return false;
+    if (!required || required <= p.capacity) return false;  // none, or grown since (after a later frame's overflow)
     const uint32_t grown = std::min(kMaxCapacity, std::max(p.capacity * 2, required + required / 4));
     if (grown == p.capacity) return false;  // at the cap: such frames draw their streams whole
     p.capacity = grown;

@@ -62,6 +62,7 @@ struct TileCullPass {
     VkDeviceSize frameStride = 0, stateStride = 0, binDrawStride = 0, pieceStride = 0, decisionStride = 0;
     std::vector<bool> active;          // per slot: it culls this frame
     std::vector<size_t> lights;        // recordTileCull's active slots (kept: no allocation per frame)
+    std::vector<vk::Buffer> replaced;  // buffers a larger one took the place of, not yet released
     VkExtent2D extent{};
     uint32_t tileSize = 64, tilesX = 0, tilesY = 0;
     uint32_t capacity = 0;             // indices of pieces per slot; grows after an overflow
@@ -78,8 +79,9 @@ struct TileCullSlot {
 TileCullPass* createTileCullPass(const vk::Device& dev, uint32_t rings, uint32_t slots);
 void destroyTileCullPass(const vk::Device& dev, TileCullPass* pass);
 
-// Fills every slot's TileFrame and sizes the buffers for the frame (their contents are lost where
-// they grow: no frame recorded before may still be pending then).
+// Fills every slot's TileFrame and sizes the buffers for the frame. A buffer that must grow is
+// replaced by a new one; the old one goes to pass.replaced (frames recorded before may still be
+// pending with it: the caller releases it once they have completed).
 void prepareTileCull(const vk::Device& dev, TileCullPass& pass, Span<TileCullSlot> slots, VkExtent2D extent,
                      uint32_t tileSize);
 

@@ -95,3 +95,10 @@ add_test(NAME Package.AddSubdirectory
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${SVGEN_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/subdirectory-test
           -DHOST_DIR=${CMAKE_CURRENT_SOURCE_DIR}/subdirectory -P ${CMAKE_CURRENT_SOURCE_DIR}/subdirectory/run.cmake)
 set_tests_properties(Package.AddSubdirectory PROPERTIES TIMEOUT 900)
+
+# The public API's frames in flight and per-frame allocations (tests/frames/): an executable of
+# its own, as it replaces the global operator new and delete to count allocations.
+add_executable(svgen_frames_tests ${CMAKE_CURRENT_SOURCE_DIR}/frames/frames_test.cpp ${PROJECT_SOURCE_DIR}/samples/embed/caller_device.cpp)
+target_link_libraries(svgen_frames_tests PRIVATE svgen svgen_scene Vulkan::Vulkan GTest::gtest GTest::gtest_main)
+target_compile_options(svgen_frames_tests PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
+gtest_discover_tests(svgen_frames_tests PROPERTIES ENVIRONMENT "${SVGEN_TEST_ENV}" DISCOVERY_TIMEOUT 60)

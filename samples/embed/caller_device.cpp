@@ -155,6 +155,14 @@ void CallerDevice::submitAndWait(VkCommandBuffer cmd) const {
 
 void CallerDevice::discard(VkCommandBuffer cmd) const { vkFreeCommandBuffers(device_, pool_, 1, &cmd); }
 
+void CallerDevice::submit(VkCommandBuffer cmd, VkFence fence) const {
+    check(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
+    VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    si.commandBufferCount = 1;
+    si.pCommandBuffers = &cmd;
+    check(vkQueueSubmit(queue_, 1, &si, fence), "vkQueueSubmit");
+}
+
 uint32_t CallerDevice::memoryType(uint32_t bits, VkMemoryPropertyFlags flags) const {
     VkPhysicalDeviceMemoryProperties mp;
     vkGetPhysicalDeviceMemoryProperties(physical_, &mp);

@@ -34,6 +34,8 @@ public:
     VkCommandBuffer begin() const;   // a one-time primary command buffer, recording
     void submitAndWait(VkCommandBuffer cmd) const;  // ends, submits, waits and frees it
     void discard(VkCommandBuffer cmd) const;        // frees it unsubmitted (after an error while recording)
+    void submit(VkCommandBuffer cmd, VkFence fence) const;  // ends and submits it; free it (discard) once fence is signalled
+    VkQueue queue() const { return queue_; }
     uint32_t memoryType(uint32_t bits, VkMemoryPropertyFlags flags) const;
 
     VkDevice device() const { return device_; }
