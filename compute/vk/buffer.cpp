@@ -7,12 +7,6 @@
 
 namespace svgen::vk {
 
-void ensureStorageBuffer(const Device& dev, Buffer& b, VkDeviceSize size, MemoryUse use, VkBufferUsageFlags extra) {
-    if (b.buffer && b.size >= size) return;
-    destroyBuffer(dev, b);
-    b = createBuffer(dev, size > 16 ? size : 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | extra, use);
-}
-
 uint32_t findMemoryType(const Device& dev, uint32_t typeBits, VkMemoryPropertyFlags required,
                         VkMemoryPropertyFlags preferred) {
     uint32_t fallback = UINT32_MAX;

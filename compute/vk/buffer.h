@@ -20,9 +20,6 @@ Buffer createBuffer(const Device& dev, VkDeviceSize size, VkBufferUsageFlags usa
 void destroyBuffer(const Device& dev, Buffer& buffer);
 inline VkDeviceSize alignUp(VkDeviceSize x, VkDeviceSize a) { return (x + a - 1) / a * a; }
 
-// Recreates b (its contents lost) when it holds fewer than size bytes: a storage buffer, plus extra usage.
-void ensureStorageBuffer(const Device& dev, Buffer& b, VkDeviceSize size, MemoryUse use, VkBufferUsageFlags extra = 0);
-
 uint32_t findMemoryType(const Device& dev, uint32_t typeBits, VkMemoryPropertyFlags required,
                         VkMemoryPropertyFlags preferred);
 
