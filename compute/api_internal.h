@@ -1,19 +1,24 @@
 // The public API's objects (compute/svgen.h), shared by its implementation files only.
 #pragma once
 #include <array>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "adjacency.h"
 #include "generator.h"
 #include "part_policy.h"
 #include "svgen.h"
 #include "vk/buffer.h"
+#include "vk/dispatch.h"
+#include "../raster/tile_cull.h"
 
 namespace svgen {
 
-struct TileCullPass;  // raster/tile_cull.h
 
 struct Context {
-    VkInstance instance = VK_NULL_HANDLE;  // its entry points are acquired (vk/dispatch.h)
+    VkInstance instance = VK_NULL_HANDLE;
+    vk::Dispatch dispatch;  // the caller's entry points for this instance and device (vk/dispatch.h)
     vk::Device dev;
     VolumeGenerator generator;
     VkDescriptorSetLayout gatherSetLayout = VK_NULL_HANDLE;
@@ -30,8 +35,18 @@ struct Mesh {
     vk::Uploader upload;
 };
 
-// Counters of up to kReadbackFrames frames in flight, kMaxSlots each.
-constexpr uint32_t kReadbackFrames = 4;
+// The read-back ring holds the counters of kReadbackFrames (svgen.h) frames in flight, kMaxSlots each.
+
+// Growth without a stall: a buffer record outgrows is replaced by a new one from that frame on;
+// the old one is retired with the last frame recorded before (the newest that may use it), and
+// released by the collect after which no frame up to that one is pending (svgen.h's rule: at
+// most kReadbackFrames frames recorded and not yet collected, frame numbers increasing), or by
+// destroyVolumes. Nothing waits for the device.
+struct Retired {
+    GeneratorOutput out;  // a whole generator output (streams, counters, lists), or
+    vk::Buffer buffer;    // one of tile culling's buffers
+    uint64_t lastFrame = 0;
+};
 
 struct Volumes {
     GeneratorOutput out;
@@ -45,7 +60,21 @@ struct Volumes {
     std::array<uint64_t, kReadbackFrames> frame{};
     std::array<uint32_t, kReadbackFrames> slots{};  // 0: nothing recorded there (or collected)
     std::array<bool, kReadbackFrames> tiled{};      // the frame there ran tile culling
+    bool recordedAny = false;
+    uint64_t lastFrame = 0;        // the newest frame recorded
+    std::vector<Retired> retired;  // outgrown buffers earlier frames may still use
     TileCullPass* tiles = nullptr;  // tile culling's kernels and buffers, made at its first use
+    // What record and collect return, and their working storage: kept from frame to frame, so
+    // that once sized they allocate nothing (svgen.h).
+    std::array<VolumeDraw, kMaxSlots> draws{};
+    FrameStatus status;
+    std::array<SlotCounters, kMaxSlots> statusSlots{};
+    std::vector<LightPlan> plans;  // [0, slots) this frame's; never shrinks (the parts' storage stays)
+    std::vector<Bounds> world;     // every instance's part boxes in world space
+    std::vector<Bounds> instanceWorld;
+    std::vector<uint32_t> modes;
+    std::vector<TileCullSlot> tileSlots;
+    std::vector<TileCullStreams> tileStreams;
 };
 
 // The homogeneous object-space light relative to the instance's eye, (L.xyz - eye * L.w, L.w), as
@@ -59,9 +88,17 @@ inline glm::vec4 lightFromEye(const glm::vec4& objectLight, const glm::vec3& eye
 // picks where they are cheaper), so small scenes exercise it.
 constexpr SideDoubling kSideDoublingParity = static_cast<SideDoubling>(2);
 
-// Throws InvalidInput(message) when cond is false.
-inline void require(bool cond, const std::string& message) {
+// Throws InvalidInput(message) when cond is false. A message built from parts is given as a
+// callable returning it: built only on failure, so that a passing check allocates nothing.
+inline void require(bool cond, const char* message) {
     if (!cond) throw InvalidInput(message);
+}
+inline void require(bool cond, const std::string& message) {  // outside the per-frame calls
+    if (!cond) throw InvalidInput(message);
+}
+template <class Message, class = decltype(std::string(std::declval<Message>()()))>
+void require(bool cond, Message&& message) {
+    if (!cond) throw InvalidInput(message());
 }
 
 }  // namespace svgen

@@ -2,7 +2,7 @@
 // the caller's command buffers. svgen never creates, owns or destroys the instance, the device or a
 // queue, and never submits: everything below records, and the caller submits and synchronises.
 //
-//   Context   one per VkDevice: svgen's pipelines and the function pointers it was given.
+//   Context   one per VkDevice: svgen's pipelines and its own table of the entry points it was given.
 //   Mesh      a triangle mesh registered from CPU arrays: welded and given its edge buffer
 //             (compute/adjacency.h) once; its per-frame positions may come from the caller's own
 //             VkBuffer.
@@ -28,6 +28,13 @@
 // builds.
 //
 // Versions (the package's, svgenConfigVersion.cmake; a minor version change may break the API):
+//  0.5  A context per VkInstance: each Context owns the entry points it loads through its
+//       DeviceInfo's getInstanceProcAddr / getDeviceProcAddr; contexts on several instances and
+//       devices may live and record at once (0.4 refused a second live VkInstance). Nothing
+//       allocated per frame: record returns a DrawList and collect a const FrameStatus& (slots a
+//       ListView), both views into the volumes' storage; recordStencilVolumes takes a DrawList.
+//       Growth without a stall: up to kReadbackFrames (4) frames in flight, frame numbers
+//       increasing (record refuses others), outgrown buffers released by collect.
 //  0.4  Tile culling in the API (RecordParams::Cuts::tiles, tileSize, tileMinTriangles; depthImage,
 //       depthFormat; VolumeDraw's tile fields, tileDrawOffset, recordTilePieces; SlotCounters' tile counts), on
 //       by default for meshes from 50k triangles when the pre-pass depth is given. One eye-relative
@@ -67,7 +74,14 @@ struct PartPolicy {
     bool cullVolumes = true;  // skip parts whose volume misses the view
 };
 
-// The caller's device, as it was created.
+// The caller's device, as it was created. Every Vulkan command svgen records or calls for the
+// context made from it comes from these two functions: instance-level commands (first parameter
+// a VkInstance or VkPhysicalDevice) from getInstanceProcAddr(instance, ...), the others from
+// getDeviceProcAddr(device, ...); the context keeps that table (svgen links no loader). So a
+// caller may wrap them (to count or trace svgen's calls), and may have several contexts on several
+// VkInstances and VkDevices at once, each served by its own entry points; the handles must come
+// through the Vulkan loader (or a layer). Contexts on the same device (or instance) share the
+// entry points of the first of them still alive: give them the same functions.
 struct DeviceInfo {
     VkInstance instance = VK_NULL_HANDLE;
     VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
@@ -90,7 +104,8 @@ std::vector<const char*> requiredDeviceExtensions();
 void requireFeatures(VkPhysicalDeviceFeatures2& features, VkPhysicalDeviceVulkan13Features& features13);
 
 struct Context;
-// Throws Error naming every missing extension, feature or property.
+// Throws Error naming every missing extension, feature or property. Any number of contexts may
+// live at once, on one or several instances (at most 64 live instances and devices in all).
 Context* createContext(const DeviceInfo& info);
 // The caller first makes sure no command buffer recorded with ctx is still pending.
 void destroyContext(Context* ctx);
@@ -194,13 +209,16 @@ struct Volumes;
 // record; otherwise both streams start with that many indices (a small value exercises the
 // overflow path) and the list with one entry per edge; so do tile culling's pieces (per slot).
 Volumes* createVolumes(Context* ctx, uint32_t initialIndices = 0);
-// The caller makes sure no submitted frame that used the volumes is still pending.
+// The caller makes sure no submitted frame that used the volumes is still pending (uncollected
+// frames need not be collected first).
 void destroyVolumes(Context* ctx, Volumes* volumes);
 
 // Each (instance, light) pair is one slot: instanceCount * lightCount <= kMaxSlots per record.
 constexpr uint32_t kMaxSlots = 16;
 // Lights one record generates for at once (lightCount at most).
 constexpr uint32_t kMaxLights = 16;
+// The most frames recorded with one Volumes and not yet collected (record's rule on frames in flight).
+constexpr uint32_t kReadbackFrames = 4;
 
 // How a side of multiplicity 2 counts twice.
 enum class SideDoubling : uint32_t {
@@ -387,6 +405,19 @@ constexpr uint32_t kMaxStepsPerDraw = 8;
 // every scissor within callerScissor (null: the whole view). Writes the first `capacity` into out
 // and returns how many there are (at most kMaxStepsPerDraw * count). Allocates nothing.
 uint32_t volumeSteps(const VolumeDraw* draws, uint32_t count, const VkRect2D* callerScissor, VolumeStep* out, uint32_t capacity);
+// A read-only view of elements svgen owns (record's draws, collect's slots); see each for how long it is valid.
+template <class T>
+struct ListView {
+    const T* data = nullptr;
+    uint32_t count = 0;
+    const T* begin() const { return data; }
+    const T* end() const { return data + count; }
+    uint32_t size() const { return count; }
+    bool empty() const { return count == 0; }
+    const T& operator[](uint32_t i) const { return data[i]; }
+};
+// record()'s draws, one per slot.
+using DrawList = ListView<VolumeDraw>;
 
 // The bin draw of z-pass command c (0 zpass, 1 upParity, 2 downParity, 3 upTwice, 4 downTwice) for tile (tx, ty).
 inline VkDeviceSize tileDrawOffset(const VolumeDraw& d, uint32_t command, uint32_t tx, uint32_t ty) {
@@ -403,13 +434,24 @@ void recordTilePieces(Context* ctx, VkCommandBuffer cmd, const VolumeDraw& d, ui
 // generation kernels for every slot, and a copy of the counters into the read-back ring. Barriers:
 // before, it waits for the previous frame's volume draws and copies (index, indirect, vertex,
 // transfer reads); after, the streams and draw commands are visible to index input, indirect and
-// vertex-shader reads. record (re)allocates the streams on first use, for another mesh, for more
-// slots than before, when the caps alone need more than a z-fail stream holds, and after a
-// collected overflow; so do tile culling's buffers at its first use, for a larger view or more
-// slots, and after a collected overflow of its pieces. Then every frame recorded before with these
-// volumes must have completed (one frame in flight, or collect before record). With
-// RecordParams::depthImage, record also reads the pre-pass depth: see there for its barriers.
-std::vector<VolumeDraw> record(Context* ctx, Volumes* volumes, VkCommandBuffer cmd, const RecordParams& params);
+// vertex-shader reads. With RecordParams::depthImage, record also reads the pre-pass depth: see
+// there for its barriers.
+// Frames in flight: up to kReadbackFrames (4) frames may be recorded with the same volumes and not
+// yet collected; their frame numbers (RecordParams::frame) must increase from record to record,
+// and collect must be called once for each recorded frame, after its submission has completed.
+// record refuses (InvalidInput) a frame number that does not increase, and a fifth frame while
+// four are uncollected; it never waits for the device (nor does collect, or any helper below).
+// Growth without a stall: record makes new streams on first use, for another mesh, for more slots
+// than before, when the caps alone need more than a z-fail stream holds, and after a collected
+// overflow; so does tile culling with its buffers at its first use, for a larger view or more
+// slots, and after a collected overflow of its pieces. This frame and the later ones use the new
+// buffers; the old ones stay alive for the frames in flight that use them and are released by the
+// collect after which all of those are collected (or by destroyVolumes).
+// The draws live in the volumes' storage: the view is valid until the next record with these
+// volumes (or destroyVolumes). After the first frame of a given mesh, slot count and view size
+// (and once the streams have grown to what the frames need), record and collect allocate no host
+// memory.
+DrawList record(Context* ctx, Volumes* volumes, VkCommandBuffer cmd, const RecordParams& params);
 
 struct SlotCounters {
     uint32_t silhouetteEdges = 0;  // edges that cast for this slot's light
@@ -426,11 +468,13 @@ struct FrameStatus {
                               // shadow, but missing volumes); the next record() grows the streams
     uint32_t requiredIndices = 0;  // the most one slot's streams asked for
     uint32_t capacity = 0;         // indices each slot's two streams held for the frame
-    std::vector<SlotCounters> slots;  // in the order of record()'s draws
+    ListView<SlotCounters> slots;  // in the order of record()'s draws
 };
 // Reads frame's counters; call it after the submission of the command buffer frame was recorded
 // into has completed (the caller's fence). No stall: nothing is read before it is asked for.
-FrameStatus collect(Context* ctx, Volumes* volumes, uint64_t frame);
+// The status (and its slots) lives in the volumes' storage: valid until the next collect with
+// these volumes (or destroyVolumes); copy what must outlive it.
+const FrameStatus& collect(Context* ctx, Volumes* volumes, uint64_t frame);
 
 // Pipelines for the caller's dynamic-rendering pass: its depth/stencil format (8 stencil bits) and
 // colour formats (written by none of the helpers but recordShadowMask). shadowMask: also make the
@@ -460,8 +504,9 @@ void recordDepthPrepass(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, co
 // caller's (callerScissor; null: the whole view, (0, 0, view.width, view.height)), clipped by its
 // planes, or not at all. Dynamic state left behind: the scissor is set back to callerScissor (or
 // the whole view); the stencil reference is undefined.
-void recordStencilVolumes(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, const Mesh* mesh,
-                          const std::vector<VolumeDraw>& draws, const VkRect2D* callerScissor = nullptr);
+// draws: record's, or any subset of them (one light's) in the caller's storage: DrawList{data, count}.
+void recordStencilVolumes(Context* ctx, StencilPass* pass, VkCommandBuffer cmd, const Mesh* mesh, DrawList draws,
+                          const VkRect2D* callerScissor = nullptr);
 // The light's shadow mask of one instance, into colour attachment 0 (pass made with shadowMask),
 // after recordDepthPrepass (every instance) and recordStencilVolumes (this light's slots) in the
 // same pass, same view. On the pixels where this instance is the visible surface (depth EQUAL

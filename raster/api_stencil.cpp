@@ -280,12 +280,12 @@ uint32_t volumeSteps(const VolumeDraw* draws, uint32_t count, const VkRect2D* ca
     return n;
 }
 
-void recordStencilVolumes(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const Mesh* m, const std::vector<VolumeDraw>& draws,
-                          const VkRect2D* callerScissor) {
+void recordStencilVolumes(Context* ctx, StencilPass* p, VkCommandBuffer cmd, const Mesh* m, DrawList draws, const VkRect2D* callerScissor) {
     require(ctx && p && cmd && m, "svgen::recordStencilVolumes: context, pass, command buffer and mesh are required");
-    require(draws.size() <= kMaxSlots, "svgen::recordStencilVolumes: more draws than one record makes");
+    require(draws.size() <= kMaxSlots, "svgen::recordStencilVolumes: more draws than one record makes (kMaxSlots)");
+    require(draws.empty() || draws.data, "svgen::recordStencilVolumes: draws.data is null");
     std::array<VolumeStep, kMaxStepsPerDraw * kMaxSlots> steps;
-    const uint32_t n = volumeSteps(draws.data(), uint32_t(draws.size()), callerScissor, steps.data(), uint32_t(steps.size()));
+    const uint32_t n = volumeSteps(draws.data, draws.count, callerScissor, steps.data(), uint32_t(steps.size()));
     using Op = VolumeStep::Op;
     for (uint32_t i = 0; i < n; ++i) {
         const VolumeStep& step = steps[i];

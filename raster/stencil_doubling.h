@@ -27,6 +27,7 @@
 #pragma once
 #include <vector>
 
+
 #include "../compute/vk/context.h"
 
 namespace svgen {

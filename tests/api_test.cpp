@@ -48,8 +48,7 @@ TriangleMesh scene() {
     return m;
 }
 
-// The CLI's renderer on its own (owning) context, for the reference masks. svgen serves one
-// VkInstance at a time, so it runs after the caller's device is gone.
+// The CLI's renderer on its own (owning) context, for the reference masks.
 FrameResult cliRender(const TriangleMesh& mesh, const FrameSettings& settings) {
     vk::Context owning;
     vk::ContextOptions options;
@@ -106,7 +105,12 @@ protected:
         std::vector<uint8_t> stencil;  // per light: count modulo 256 per pixel
         std::vector<uint8_t> mask;     // per light: recordShadowMask's mask
         std::vector<float> depth;
-        FrameStatus status;
+        // collect's status, copied (its slots are svgen's until the next collect).
+        struct Status {
+            bool recorded = false, overflowed = false;
+            uint32_t requiredIndices = 0, capacity = 0;
+            std::vector<SlotCounters> slots;
+        } status;
     };
     // Per light: pre-pass of every instance, then that light's slots counted into a cleared stencil,
     // then every instance's shadow mask into an R8 attachment cleared to 128. countVolumes false
@@ -124,7 +128,7 @@ protected:
         StencilPass* pass = createStencilPass(ctx, st);
         p.frame = frame;
         VkCommandBuffer cmd = dev().begin();
-        const std::vector<VolumeDraw> draws = record(ctx, volumes, cmd, p);
+        const DrawList draws = record(ctx, volumes, cmd, p);
         const VkPipelineStageFlags2 tests = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
         const VkAccessFlags2 rw = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
         for (uint32_t l = 0; l < p.lightCount; ++l) {
@@ -161,7 +165,7 @@ protected:
             std::vector<VolumeDraw> mine;
             for (const VolumeDraw& d : draws)
                 if (d.light == l) mine.push_back(d);
-            if (countVolumes) recordStencilVolumes(ctx, pass, cmd, p.mesh, mine);
+            if (countVolumes) recordStencilVolumes(ctx, pass, cmd, p.mesh, {mine.data(), uint32_t(mine.size())});
             for (uint32_t i = 0; i < p.instanceCount; ++i)
                 recordShadowMask(ctx, pass, cmd, p.mesh, p.instances ? p.instances[i] : Instance{}, p.view, p.lights[l]);
             vkCmdEndRendering(cmd);
@@ -186,7 +190,8 @@ protected:
                           VK_ACCESS_2_HOST_READ_BIT);
         dev().submitAndWait(cmd);
         Frame f;
-        f.status = collect(ctx, volumes, frame);
+        const FrameStatus& status = collect(ctx, volumes, frame);
+        f.status = {status.recorded, status.overflowed, status.requiredIndices, status.capacity, {status.slots.begin(), status.slots.end()}};
         const auto* s = static_cast<const uint8_t*>(stencil.mapped);
         f.stencil.assign(s, s + size_t(w) * h * p.lightCount);
         const auto* mk = static_cast<const uint8_t*>(masks.mapped);
@@ -221,6 +226,16 @@ protected:
         const size_t pixels = mask.pixels.size();
         for (size_t i = 0; i < pixels; ++i) differ += f.mask[l * pixels + i] != mask.pixels[i];
         return differ;
+    }
+
+    // Makes the fixture's caller (device, ctx) the other one, and back when called again.
+    struct OtherCaller {
+        std::unique_ptr<CallerDevice> device;
+        Context* ctx = nullptr;
+    };
+    void swapCaller(OtherCaller& other) {
+        std::swap(device, other.device);
+        std::swap(ctx, other.ctx);
     }
 
     std::unique_ptr<CallerDevice> device;
@@ -604,7 +619,7 @@ TEST_F(Api, FillCutsLeaveTheMasksExact) {
                 p.cuts = RecordParams::Cuts{};
                 VkCommandBuffer cmd = dev().begin();
                 p.frame = frame++;
-                const std::vector<VolumeDraw> draws = record(ctx, volumes, cmd, p);
+                const DrawList draws = record(ctx, volumes, cmd, p);
                 dev().submitAndWait(cmd);
                 collect(ctx, volumes, p.frame);
                 for (const VolumeDraw& d : draws) {
@@ -649,12 +664,58 @@ TEST_F(Api, TileCullingLeavesTheMasksExact) {
         for (size_t l = 0; l < lights.size(); ++l) {
             EXPECT_EQ(a[l], b[l]) << "rule " << int(rule) << ", light " << l;
             EXPECT_GT(std::count(b[l].begin(), b[l].end(), uint8_t(kMaskShadow)), 2000) << "the city casts shadows";
-            split += culled.status().slots.at(l).tileSplitTriangles + culled.status().slots.at(l).tileDroppedTriangles;
-            EXPECT_EQ(whole.status().slots.at(l).tileSplitTriangles + whole.status().slots.at(l).tileDroppedTriangles, 0u);
-            EXPECT_FALSE(culled.status().slots.at(l).tileOverflowed);
+            split += culled.status().slots[uint32_t(l)].tileSplitTriangles + culled.status().slots[uint32_t(l)].tileDroppedTriangles;
+            EXPECT_EQ(whole.status().slots[uint32_t(l)].tileSplitTriangles + whole.status().slots[uint32_t(l)].tileDroppedTriangles, 0u);
+            EXPECT_FALSE(culled.status().slots[uint32_t(l)].tileOverflowed);
         }
         EXPECT_GT(split, 0u) << "rule " << int(rule) << ": sides pass behind the boxes nearest the eye";
     }
+}
+
+// Two VkInstances at once (issue 26): a caller device and a context on each, the mesh registered
+// and frames recorded, drawn and collected on both in turn, each context through its own entry
+// points. The counts and masks equal those of one instance alone.
+TEST_F(Api, ContextsOnTwoInstancesAtOnce) {
+    const TriangleMesh m = scene();
+    const std::vector<Light> lights = {Light::point(glm::vec3(-2.0f, 4.5f, 1.0f)), Light::directional(glm::vec3(0.35f, -1.0f, -0.25f))};
+    Mesh* mesh = registerMesh(m);
+    Volumes* volumes = createVolumes(ctx);
+    const Frame alone = draw(volumes, frameOf(mesh, lights, VolumeRule::Auto), 0);
+    ASSERT_TRUE(alone.status.recorded);
+    ASSERT_FALSE(alone.status.overflowed);
+    const std::vector<SlotCounters> aloneSlots(alone.status.slots.begin(), alone.status.slots.end());
+    const char* v = std::getenv("SVGEN_VALIDATION");
+    OtherCaller other;
+    other.device = std::make_unique<CallerDevice>("", v && std::string(v) == "1");
+    other.ctx = createContext(other.device->info());
+    swapCaller(other);
+    Mesh* otherMesh = registerMesh(m);
+    Volumes* otherVolumes = createVolumes(ctx);
+    swapCaller(other);
+    const auto sameCounts = [&](const Frame& f) {
+        ASSERT_EQ(f.status.slots.size(), aloneSlots.size());
+        for (size_t s = 0; s < aloneSlots.size(); ++s) {
+            EXPECT_EQ(f.status.slots[s].silhouetteEdges, aloneSlots[s].silhouetteEdges);
+            EXPECT_EQ(f.status.slots[s].indices, aloneSlots[s].indices);
+        }
+    };
+    for (uint64_t frame = 1; frame <= 3; ++frame) {
+        const Frame a = draw(volumes, frameOf(mesh, lights, VolumeRule::Auto), frame);
+        sameCounts(a);
+        swapCaller(other);
+        const Frame b = draw(otherVolumes, frameOf(otherMesh, lights, VolumeRule::Auto), frame);
+        sameCounts(b);
+        swapCaller(other);
+        EXPECT_TRUE(a.stencil == alone.stencil && a.mask == alone.mask) << "frame " << frame << " on the first instance";
+        EXPECT_TRUE(b.stencil == alone.stencil && b.mask == alone.mask) << "frame " << frame << " on the second instance";
+    }
+    swapCaller(other);
+    destroyVolumes(ctx, otherVolumes);
+    destroyMesh(ctx, otherMesh);
+    closeCaller();  // the second caller's context and device, checked for validation messages
+    swapCaller(other);
+    destroyVolumes(ctx, volumes);
+    destroyMesh(ctx, mesh);
 }
 
 TEST_F(Api, ErrorsNameWhatIsWrong) {
@@ -722,17 +783,6 @@ TEST_F(Api, ErrorsNameWhatIsWrong) {
     dev().submitAndWait(cmd);
     destroyVolumes(ctx, volumes);
     destroyMesh(ctx, mesh);
-    // One VkInstance at a time: the CLI's own context on a second instance is refused, clearly.
-    vk::Context owning;
-    vk::ContextOptions options;
-    options.getInstanceProcAddr = vkGetInstanceProcAddr;
-    options.extraShaders = cli::findShader;
-    try {
-        vk::createContext(owning, options);
-        FAIL() << "a second live instance was accepted";
-    } catch (const vk::VulkanError& e) {
-        EXPECT_NE(std::string(e.what()).find("one VkInstance at a time"), std::string::npos) << e.what();
-    }
 }
 
 }  // namespace
