@@ -34,7 +34,12 @@
 //       allocated per frame: record returns a DrawList and collect a const FrameStatus& (slots a
 //       ListView), both views into the volumes' storage; recordStencilVolumes takes a DrawList.
 //       Growth without a stall: up to kReadbackFrames (4) frames in flight, frame numbers
-//       increasing (record refuses others), outgrown buffers released by collect.
+//       increasing (record refuses others), outgrown buffers released by collect. The draw
+//       contract: volumeSteps (VolumeStep) lists a light's count for callers with their own
+//       pipelines; VolumeDraw carries its StreamClips (kClip*), part counts and doublingRectOffset;
+//       kFarBit, kTruncBit, kParityWriteMask, kMaxLights. SideDoubling::Always is gone. Tile
+//       culling leaves the count unspecified where the pre-pass drew nothing, and refuses views of
+//       more than 65,536 tiles.
 //  0.4  Tile culling in the API (RecordParams::Cuts::tiles, tileSize, tileMinTriangles; depthImage,
 //       depthFormat; VolumeDraw's tile fields, tileDrawOffset, recordTilePieces; SlotCounters' tile counts), on
 //       by default for meshes from 50k triangles when the pre-pass depth is given. One eye-relative

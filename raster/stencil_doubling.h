@@ -27,7 +27,6 @@
 #pragma once
 #include <vector>
 
-
 #include "../compute/vk/context.h"
 
 namespace svgen {
