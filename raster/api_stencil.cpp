@@ -73,20 +73,14 @@ VkPipeline createPipeline(const vk::Device& dev, const StencilPass& p, const Ste
     if (kind == Kind::Parity) ds.front.writeMask = ds.back.writeMask = kParityWriteMask;  // stencil_doubling.h
     if (kind == Kind::MaskShadowed || kind == Kind::MaskTested) {
         // Visible surfaces only (the pre-pass's own depths), each pixel written by exactly one of
-        // the two: stencil != 0 gets 0 (the blend multiplies the shader's value by zero), stencil
-        // == 0 the shader's light-facing test.
+        // the two: stencil != 0 gets 0 (instance_mask_zero.frag), stencil == 0 the light-facing
+        // test of instance_mask.frag.
         d.layout = p.maskLayout;
-        d.fragmentShader = "instance_mask.frag";
+        d.fragmentShader = kind == Kind::MaskShadowed ? "instance_mask_zero.frag" : "instance_mask.frag";
         ds.depthCompareOp = VK_COMPARE_OP_EQUAL;
         ds.stencilTestEnable = VK_TRUE;
         ds.front = ds.back = testZero(kind == Kind::MaskShadowed ? VK_COMPARE_OP_NOT_EQUAL : VK_COMPARE_OP_EQUAL);
         d.blend[0] = vk::overwrite(VK_COLOR_COMPONENT_R_BIT);
-        if (kind == Kind::MaskShadowed) {
-            VkPipelineColorBlendAttachmentState& b = d.blend[0];
-            b.blendEnable = VK_TRUE;
-            b.srcColorBlendFactor = b.dstColorBlendFactor = b.srcAlphaBlendFactor = b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
-            b.colorBlendOp = b.alphaBlendOp = VK_BLEND_OP_ADD;
-        }
     }
     return vk::createGraphicsPipeline(dev, d);
 }

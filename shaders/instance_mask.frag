@@ -4,7 +4,7 @@
 // pipeline's tests pass (depth EQUAL the pre-pass, stencil == 0) and the triangle faces the light,
 // else 0; 0 too beyond a point light's range. The facing and range rules are shaders/shading.glsl's shadeLit: the geometric normal, turned toward
 // the eye, against the direction to the light, both relative to the eye. The draw for the
-// stencil != 0 pixels uses the same shader with a blend that writes 0.
+// stencil != 0 pixels writes 0 (instance_mask_zero.frag).
 #include "stencil_layout.h"
 
 layout(push_constant) uniform Push { InstanceRasterParams params; };
