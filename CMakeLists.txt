@@ -133,14 +133,14 @@ set(SVGEN_SCENE_SOURCES
   ${SVGEN_DIR}/samples/gltf_lights_cameras.cpp ${SVGEN_DIR}/samples/scene_view.cpp ${SVGEN_DIR}/samples/numbers.cpp
   ${SVGEN_DIR}/samples/output_files.cpp ${SVGEN_DIR}/samples/deform.cpp ${SVGEN_DIR}/samples/gltf_extensions.cpp
   ${SVGEN_DIR}/samples/gltf_ext_value.cpp ${SVGEN_DIR}/samples/gltf_meshopt.cpp ${SVGEN_DIR}/samples/gltf_draco.cpp
-  ${SVGEN_DIR}/samples/gltf_instancing.cpp)
+  ${SVGEN_DIR}/samples/gltf_instancing.cpp ${SVGEN_DIR}/samples/keep_freed_memory.cpp)
 set(SVGEN_SCENE_HEADERS
   ${SVGEN_DIR}/samples/scene.h ${SVGEN_DIR}/samples/mesh_import.h ${SVGEN_DIR}/samples/load_guard.h
   ${SVGEN_DIR}/samples/procedural.h ${SVGEN_DIR}/samples/scene_spec.h ${SVGEN_DIR}/samples/view_options.h
   ${SVGEN_DIR}/samples/mask_path.h ${SVGEN_DIR}/samples/usage_error.h ${SVGEN_DIR}/samples/view_flags.h
   ${SVGEN_DIR}/samples/animation.h ${SVGEN_DIR}/samples/scene_lights_cameras.h ${SVGEN_DIR}/samples/scene_view.h
   ${SVGEN_DIR}/samples/numbers.h ${SVGEN_DIR}/samples/output_files.h ${SVGEN_DIR}/samples/deform.h
-  ${SVGEN_DIR}/samples/median.h)
+  ${SVGEN_DIR}/samples/median.h ${SVGEN_DIR}/samples/keep_freed_memory.h)
 if(SVGEN_BUILD_SCENE)
   find_package(TinyGLTF REQUIRED)
   find_package(nlohmann_json REQUIRED)

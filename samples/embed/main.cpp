@@ -32,6 +32,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <svgen/samples/keep_freed_memory.h>
 #include <svgen/samples/mask_path.h>
 #include <svgen/samples/median.h>
 #include <svgen/samples/output_files.h>
@@ -95,6 +96,7 @@ bool validationRequested(bool flag) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    svgen::cli::keepFreedMemory();  // as svgen render: lavapipe's per-frame blocks stay mapped
     setenv("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1", 0);  // lavapipe's banner is not an error
     CLI::App app{"svgen_embed: shadow masks with svgen's public API on a device of its own"};
     svgen::cli::ViewOptions view;
