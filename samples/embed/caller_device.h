@@ -83,4 +83,10 @@ Image createImage(const CallerDevice& dev, VkFormat format, VkImageUsageFlags us
                   uint32_t height);
 void destroy(const CallerDevice& dev, Image& image);
 
+// One image layout transition, and one global memory dependency (synchronization2).
+void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
+                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
+                   VkAccessFlags2 dstAccess);
+
 }  // namespace embed
