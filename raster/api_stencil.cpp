@@ -196,6 +196,14 @@ VkRect2D unite(const VkRect2D& a, const VkRect2D& b) {
 
 bool isEmpty(const VkRect2D& r) { return r.extent.width == 0 || r.extent.height == 0; }
 
+// Where the volumes are drawn: the caller's scissor, or else record's whole view.
+VkRect2D drawArea(const VolumeDraw* draws, uint32_t count, const VkRect2D* callerScissor) {
+    if (callerScissor) return *callerScissor;
+    VkRect2D whole{};
+    for (uint32_t i = 0; i < count; ++i) whole = unite(whole, {{0, 0}, draws[i].viewExtent});
+    return whole;
+}
+
 // The z-pass command a VolumeDraw offset names, in tileDrawOffset's numbering.
 uint32_t tileCommand(VkDeviceSize VolumeDraw::*offset) {
     if (offset == &VolumeDraw::upParityDrawOffset) return 1;
@@ -228,12 +236,9 @@ void recordTilePieces(Context* ctx, VkCommandBuffer cmd, const VolumeDraw& d, ui
 uint32_t volumeSteps(const VolumeDraw* draws, uint32_t count, const VkRect2D* callerScissor, VolumeStep* out, uint32_t capacity) {
     require(count == 0 || draws, "svgen::volumeSteps: draws is null");
     require(capacity == 0 || out, "svgen::volumeSteps: out is null");
-    VkRect2D whole{};  // the caller's scissor, or record's whole view
-    for (uint32_t i = 0; i < count; ++i) {
+    for (uint32_t i = 0; i < count; ++i)
         require(draws[i].indexBuffer && draws[i].indirectBuffer, "svgen::volumeSteps: a draw does not come from record()");
-        whole = unite(whole, {{0, 0}, draws[i].viewExtent});
-    }
-    if (callerScissor) whole = *callerScissor;
+    const VkRect2D whole = drawArea(draws, count, callerScissor);
     uint32_t n = 0;
     const auto add = [&](const VolumeStep& step) {
         if (n < capacity) out[n] = step;
@@ -310,9 +315,8 @@ void recordStencilVolumes(Context* ctx, StencilPass* p, VkCommandBuffer cmd, con
         if (step.tiled) recordTilePieces(ctx, cmd, d, step.tileCommand, step.scissor);
     }
     if (n > 0) {
-        VkRect2D whole{};
-        for (const VolumeDraw& d : draws) whole = unite(whole, {{0, 0}, d.viewExtent});
-        vkCmdSetScissor(cmd, 0, 1, callerScissor ? callerScissor : &whole);
+        const VkRect2D whole = drawArea(draws.data, draws.count, callerScissor);
+        vkCmdSetScissor(cmd, 0, 1, &whole);
     }
 }
 

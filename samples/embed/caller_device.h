@@ -83,6 +83,13 @@ Image createImage(const CallerDevice& dev, VkFormat format, VkImageUsageFlags us
                   uint32_t height);
 void destroy(const CallerDevice& dev, Image& image);
 
+// A dynamic-rendering attachment of view in layout, with its load and store ops (clear value 0).
+VkRenderingAttachmentInfo attachmentInfo(VkImageView view, VkImageLayout layout, VkAttachmentLoadOp load, VkAttachmentStoreOp store);
+// A rendering of w x h pixels with one colour attachment and the depth/stencil image, its
+// viewport and scissor the whole area.
+void beginRendering(VkCommandBuffer cmd, uint32_t w, uint32_t h, const VkRenderingAttachmentInfo& color,
+                    const VkRenderingAttachmentInfo& depth, const VkRenderingAttachmentInfo& stencil);
+
 // One image layout transition, and one global memory dependency (synchronization2).
 void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
                   VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);

@@ -46,34 +46,6 @@ VkFormat depthStencilFormat(const CallerDevice& dev) {
     throw DeviceError("the device has no depth format with 8 stencil bits");
 }
 
-VkRenderingAttachmentInfo attachmentInfo(VkImageView view, VkImageLayout layout, VkAttachmentLoadOp load, VkAttachmentStoreOp store) {
-    VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    a.imageView = view;
-    a.imageLayout = layout;
-    a.loadOp = load;
-    a.storeOp = store;
-    return a;
-}
-
-// A rendering over the view with the mask as colour attachment 0 and the depth/stencil image, its
-// viewport and scissor set.
-void beginRendering(VkCommandBuffer cmd, const svgen::View& view, const VkRenderingAttachmentInfo& color,
-                    const VkRenderingAttachmentInfo& depth, const VkRenderingAttachmentInfo& stencil) {
-    const uint32_t w = view.width, h = view.height;
-    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    ri.renderArea = {{0, 0}, {w, h}};
-    ri.layerCount = 1;
-    ri.colorAttachmentCount = 1;
-    ri.pColorAttachments = &color;
-    ri.pDepthAttachment = &depth;
-    ri.pStencilAttachment = &stencil;
-    vkCmdBeginRendering(cmd, &ri);
-    const VkViewport viewport{0.0f, 0.0f, float(w), float(h), 0.0f, 1.0f};
-    const VkRect2D scissor{{0, 0}, {w, h}};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-}
-
 // The frame's depth pre-pass, once for every light: depth cleared, the mesh drawn (the mask
 // attachment is there for the pipelines' formats; nothing writes it).
 void recordPrepass(VkCommandBuffer cmd, const SvgenObjects& s, const Resources& r, const svgen::View& view) {
@@ -86,7 +58,7 @@ void recordPrepass(VkCommandBuffer cmd, const SvgenObjects& s, const Resources& 
     const VkImageLayout ds = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
     VkRenderingAttachmentInfo depth = attachmentInfo(r.depthStencil.view, ds, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_STORE);
     depth.clearValue.depthStencil = {0.0f, 0};  // reversed depth: 0 is infinitely far
-    beginRendering(cmd, view,
+    beginRendering(cmd, view.width, view.height,
                    attachmentInfo(r.mask.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_DONT_CARE,
                                   VK_ATTACHMENT_STORE_OP_DONT_CARE),
                    depth, depth);
@@ -111,7 +83,7 @@ void recordLight(VkCommandBuffer cmd, const SvgenObjects& s, const Resources& r,
     const VkRenderingAttachmentInfo depth = attachmentInfo(r.depthStencil.view, ds, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_STORE_OP_STORE);
     VkRenderingAttachmentInfo stencil = attachmentInfo(r.depthStencil.view, ds, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_DONT_CARE);
     stencil.clearValue.depthStencil = {0.0f, 0};
-    beginRendering(cmd, view, color, depth, stencil);
+    beginRendering(cmd, view.width, view.height, color, depth, stencil);
     std::array<svgen::VolumeDraw, svgen::kMaxSlots> mine;  // this light's slots
     uint32_t count = 0;
     for (const svgen::VolumeDraw& d : draws)

@@ -268,31 +268,13 @@ private:
 
     void beginRendering(VkCommandBuffer cmd, const Targets& t, uint32_t w, uint32_t h, VkAttachmentLoadOp depthLoad,
                         VkAttachmentLoadOp stencilLoad) {
-        VkRenderingAttachmentInfo c{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        c.imageView = t.mask.view;
-        c.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-        c.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        c.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        VkRenderingAttachmentInfo c = embed::attachmentInfo(t.mask.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                                            VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_STORE);
         c.clearValue.color.float32[0] = float(kMaskEmpty) / 255.0f;
-        VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        depth.imageView = t.depth.view;
-        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-        depth.loadOp = depthLoad;
-        depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-        depth.clearValue.depthStencil = {0.0f, 0};
-        VkRenderingAttachmentInfo stencil = depth;
-        stencil.loadOp = stencilLoad;
-        VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        ri.renderArea = {{0, 0}, {w, h}};
-        ri.layerCount = 1;
-        ri.colorAttachmentCount = 1;
-        ri.pColorAttachments = &c;
-        ri.pDepthAttachment = &depth;
-        ri.pStencilAttachment = &stencil;
-        vkCmdBeginRendering(cmd, &ri);
-        const VkViewport viewport{0.0f, 0.0f, float(w), float(h), 0.0f, 1.0f};
-        vkCmdSetViewport(cmd, 0, 1, &viewport);
-        vkCmdSetScissor(cmd, 0, 1, &ri.renderArea);
+        const VkImageLayout ds = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+        const VkRenderingAttachmentInfo depth = embed::attachmentInfo(t.depth.view, ds, depthLoad, VK_ATTACHMENT_STORE_OP_STORE);
+        const VkRenderingAttachmentInfo stencil = embed::attachmentInfo(t.depth.view, ds, stencilLoad, VK_ATTACHMENT_STORE_OP_STORE);
+        embed::beginRendering(cmd, w, h, c, depth, stencil);
     }
 
     // Pre-pass, record (tile culling on, reading the pre-pass depth), then per light the stencil
