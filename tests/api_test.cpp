@@ -137,29 +137,12 @@ protected:
             vk::imageBarrier(cmd, maskTarget.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                              VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
                              VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-            VkRenderingAttachmentInfo c{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-            c.imageView = maskTarget.view;
-            c.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-            c.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-            c.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+            VkRenderingAttachmentInfo c = embed::attachmentInfo(maskTarget.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                                                VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_STORE);
             c.clearValue.color.float32[0] = float(kMaskEmpty) / 255.0f;
-            VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-            a.imageView = target.view;
-            a.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-            a.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-            a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-            a.clearValue.depthStencil = {0.0f, 0};
-            VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-            ri.renderArea = {{0, 0}, {w, h}};
-            ri.layerCount = 1;
-            ri.pDepthAttachment = ri.pStencilAttachment = &a;
-            ri.colorAttachmentCount = 1;
-            ri.pColorAttachments = &c;
-            vkCmdBeginRendering(cmd, &ri);
-            const VkViewport viewport{0.0f, 0.0f, float(w), float(h), 0.0f, 1.0f};
-            const VkRect2D scissor{{0, 0}, {w, h}};
-            vkCmdSetViewport(cmd, 0, 1, &viewport);
-            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            const VkRenderingAttachmentInfo a = embed::attachmentInfo(target.view, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
+                                                                      VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_STORE);
+            embed::beginRendering(cmd, w, h, c, a, a);
             for (uint32_t i = 0; i < p.instanceCount; ++i)
                 recordDepthPrepass(ctx, pass, cmd, p.mesh, p.instances ? p.instances[i] : Instance{}, p.view);
             std::vector<VolumeDraw> mine;
